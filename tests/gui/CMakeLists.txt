@@ -5,3 +5,4 @@ rotortwin_add_test(NAME WorkbenchGuiTest SOURCES WorkbenchGuiTest.cpp
 rotortwin_add_test(NAME WorkbenchUnitTest SOURCES WorkbenchUnitTest.cpp
   LIBS rotortwin_workbench LABELS gui)
 set_tests_properties(WorkbenchUnitTest PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+include(faults.cmake)

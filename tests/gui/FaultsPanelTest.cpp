@@ -1,0 +1,388 @@
+/// Drives the real Faults panel with QTest on the shipped RK 4 thesis model and its simulated
+/// sample log (models/rk4-thesis-simulated-sample.csv: `rotortwin-cli simulate` of that very
+/// model at 1200 rpm with a keyphasor, resources/make-simulated-sample.sh). Because the sample
+/// is a time integration of the model, the model's harmonic solution is the reference for every
+/// measured number here: the compare panel's test finds 1x amplitudes within 0.2 % and phases
+/// within 1 degree (asserted there with 2 % and 3 degrees; the same tolerances are used here).
+/// The sample's only excitation is the model's unbalance: 3.0e-5 kg m (30 g mm) at 0 deg on disk
+/// D2 at z = 0.36 m (models/rk4-thesis.rotor.json), which the identification must find.
+/// With ROTORTWIN_SCREENSHOT_DIR set, screenshots of the panel's pages and both views are saved.
+#include "TestSupport.h"
+
+#include "model/ModelFile.h"
+#include "views/ResidualMapView.h"
+#include "views/TornadoView.h"
+#include "workbench/FaultsPanel.h"
+#include "workbench/LogLoader.h"
+#include "workbench/ProjectDocument.h"
+#include "workbench/WorkbenchApplication.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QBarCategoryAxis>
+#include <QBarSet>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHorizontalBarSeries>
+#include <QImage>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLineSeries>
+#include <QListWidget>
+#include <QMainWindow>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScatterSeries>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QUndoStack>
+
+#include <memory>
+
+using namespace rotortwin;
+using namespace rotortwin::workbench;
+
+namespace
+{
+const QString kModel = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis.rotor.json");
+const QString kSample = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis-simulated-sample.csv");
+
+LoadedLog loadSample(const model::Rotor& rotor, bool withKeyphasor = true)
+{
+  const io::RigLog raw = readRawLog(kSample);
+  LogReference ref;
+  ref.path = kSample;
+  ref.name = withKeyphasor ? QStringLiteral("rk4-thesis-simulated-sample.csv")
+                           : QStringLiteral("sample without keyphasor");
+  ref.simulated = true;
+  ref.channels = guessMapping(raw, rotor);
+  if (!withKeyphasor)
+    for (auto& c : ref.channels)
+      if (c.role == ChannelMapping::Role::Keyphasor)
+        c.role = ChannelMapping::Role::Unused;
+  return mapLog(raw, ref);
+}
+
+bool waitIdle(FaultsPanel& panel, int timeoutMs = 300000)
+{
+  QElapsedTimer t;
+  t.start();
+  while (panel.isRunning() && t.elapsed() < timeoutMs)
+    QTest::qWait(20);
+  QTest::qWait(20);
+  return !panel.isRunning();
+}
+
+int columnOf(QTableWidget* table, const QString& header)
+{
+  for (int c = 0; c < table->columnCount(); ++c)
+    if (table->horizontalHeaderItem(c) && table->horizontalHeaderItem(c)->text() == header)
+      return c;
+  return -1;
+}
+} // namespace
+
+class FaultsPanelTest : public QObject
+{
+  Q_OBJECT
+
+  std::unique_ptr<QMainWindow> m_window;
+  ProjectDocument* m_document = nullptr;
+  FaultsPanel* m_panel = nullptr;
+  model::Rotor m_original;
+  QTemporaryDir m_dir;
+
+  void screenshot(const QString& name, QWidget* widget)
+  {
+    const QString dir = qEnvironmentVariable("ROTORTWIN_SCREENSHOT_DIR");
+    if (dir.isEmpty())
+      return;
+    QCoreApplication::processEvents();
+    QTest::qWait(200);
+    widget->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+  }
+
+private Q_SLOTS:
+  void initTestCase()
+  {
+    m_window = std::make_unique<QMainWindow>();
+    m_document = new ProjectDocument(m_window.get());
+    m_original = model::readModelFile(kModel.toStdString());
+    m_document->resetToModel(m_original, kModel);
+    m_document->addLog(loadSample(m_original));
+    m_panel = new FaultsPanel(m_document, m_window.get());
+    m_window->setCentralWidget(m_panel);
+    // Ctrl+Z as the main window wires it: the document's undo stack behind QKeySequence::Undo.
+    QAction* undo = m_document->undoStack()->createUndoAction(m_window.get());
+    undo->setShortcut(QKeySequence::Undo);
+    m_window->addAction(undo);
+    m_window->resize(1280, 900);
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QCOMPARE(m_panel->logCombo()->count(), 1);
+  }
+
+  void errorsNameWhatIsMissing()
+  {
+    // No log: every study that needs the measured vectors says so in place and starts nothing.
+    ProjectDocument empty;
+    empty.resetToModel(m_original, kModel);
+    FaultsPanel noLog(&empty);
+    noLog.runIdentification();
+    QVERIFY(!noLog.isRunning());
+    QVERIFY2(noLog.pageMessage(FaultsPanel::IdentificationPage).contains(QStringLiteral("No log")),
+             qPrintable(noLog.pageMessage(FaultsPanel::IdentificationPage)));
+    noLog.runDiagnosis();
+    QVERIFY(noLog.pageMessage(FaultsPanel::DiagnosisPage).contains(QStringLiteral("No log")));
+
+    // A log without keyphasor: named, and the keyphasor is what is missing.
+    empty.addLog(loadSample(m_original, false));
+    noLog.runIdentification();
+    QVERIFY(!noLog.isRunning());
+    const QString kp = noLog.pageMessage(FaultsPanel::IdentificationPage);
+    QVERIFY2(kp.contains(QStringLiteral("keyphasor")) &&
+               kp.contains(QStringLiteral("sample without keyphasor")),
+             qPrintable(kp));
+
+    // A model without probes.
+    model::Rotor noProbes = m_original;
+    noProbes.probes.clear();
+    ProjectDocument bare;
+    bare.resetToModel(noProbes, kModel);
+    FaultsPanel noProbePanel(&bare);
+    noProbePanel.runLoadCases();
+    QVERIFY(noProbePanel.pageMessage(FaultsPanel::LoadCasePage).contains(QStringLiteral("probes")));
+
+    // A bad increment and an unknown parameter path are refused before anything runs.
+    m_panel->incrementsEdit()->setText(QStringLiteral("1.05, abc"));
+    m_panel->runLoadCases();
+    QVERIFY(!m_panel->isRunning());
+    QVERIFY(m_panel->pageMessage(FaultsPanel::LoadCasePage).contains(QStringLiteral("abc")));
+    m_panel->incrementsEdit()->setText(QStringLiteral("1.05, 1.10, 1.15, 1.20, 1.25, 1.30"));
+    const int row = m_panel->caseTable()->rowCount();
+    m_panel->caseTable()->insertRow(row);
+    auto* name = new QTableWidgetItem(QStringLiteral("bad"));
+    name->setCheckState(Qt::Checked);
+    m_panel->caseTable()->setItem(row, 0, name);
+    m_panel->caseTable()->setItem(
+      row, 1, new QTableWidgetItem(QStringLiteral("bearings/7/kxx_n_per_m")));
+    m_panel->runLoadCases();
+    QVERIFY(!m_panel->isRunning());
+    QVERIFY2(m_panel->pageMessage(FaultsPanel::LoadCasePage).contains(QStringLiteral("bearings/7")),
+             qPrintable(m_panel->pageMessage(FaultsPanel::LoadCasePage)));
+    m_panel->caseTable()->removeRow(row);
+  }
+
+  void loadCaseStudyFillsTableAndTornado()
+  {
+    m_panel->pages()->setCurrentIndex(FaultsPanel::LoadCasePage);
+    m_panel->measuredSourceCombo()->setCurrentIndex(
+      m_panel->measuredSourceCombo()->findData(FaultsPanel::MeasuredFromLog));
+    QCOMPARE(m_panel->caseTable()->rowCount(), 5); // LC1..LC5 preset
+    QTest::mouseClick(m_panel->loadCaseRunButton(), Qt::LeftButton);
+    QVERIFY(m_panel->isRunning());
+    QVERIFY(waitIdle(*m_panel));
+    QVERIFY2(m_panel->sweepResult().has_value(),
+             qPrintable(m_panel->pageMessage(FaultsPanel::LoadCasePage) + m_panel->statusText()));
+
+    // Baseline + 5 cases x 6 increments; case, factor, then amplitude and error per probe.
+    QTableWidget* table = m_panel->loadCaseTable();
+    QCOMPARE(table->rowCount(), 1 + 5 * 6);
+    QCOMPARE(table->columnCount(), 2 + 6 * 2);
+    QCOMPARE(table->item(0, 0)->text(), QStringLiteral("baseline"));
+    QCOMPARE(table->item(1, 0)->text(), QStringLiteral("LC1"));
+    QCOMPARE(table->item(30, 0)->text(), QStringLiteral("LC5"));
+    QCOMPARE(table->item(30, 1)->text(), QStringLiteral("1.30"));
+    // The baseline is the model the sample was simulated from: errors within 2 % (see top).
+    const auto& r = *m_panel->sweepResult();
+    QCOMPARE(r.errorPercent.front().size(), std::size_t(6));
+    for (std::size_t p = 0; p < 6; ++p)
+      QVERIFY2(std::abs(r.errorPercent.front()[p]) < 2.0,
+               qPrintable(QStringLiteral("%1: %2 %")
+                            .arg(QString::fromStdString(r.probes[p]))
+                            .arg(r.errorPercent.front()[p])));
+    QCOMPARE(r.config.speedRpm > 1190.0 && r.config.speedRpm < 1210.0, true); // keyphasor speed
+
+    // Tornado: one pair of bars per case, ordered by the study's swing (largest first, on top).
+    views::TornadoView* tornado = m_panel->tornadoView();
+    QCOMPARE(tornado->barCount(), 5);
+    QCOMPARE(tornado->categoryAxis()->count(), 5);
+    QCOMPARE(tornado->series()->count(), 2);
+    QCOMPARE(tornado->series()->barSets().at(1)->count(), 5);
+    QVERIFY(tornado->data().bars.front().label.startsWith(
+      QString::fromStdString(r.tornado.front().caseName)));
+    QCOMPARE(tornado->categoryAxis()->at(4), tornado->data().bars.front().label);
+    for (const auto& b : tornado->data().bars)
+      QVERIFY(std::isfinite(b.low) && std::isfinite(b.high));
+
+    const QString csv = m_dir.filePath(QStringLiteral("loadcases.csv"));
+    QString error;
+    QVERIFY2(m_panel->exportLoadCaseCsv(csv, &error), qPrintable(error));
+    QFile f(csv);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll().count('\n'), 1 + 31);
+    QVERIFY2(tornado->exportPng(m_dir.filePath(QStringLiteral("t.png")), &error),
+             qPrintable(error));
+    QVERIFY2(tornado->exportSvg(m_dir.filePath(QStringLiteral("t.svg")), &error),
+             qPrintable(error));
+    QVERIFY2(tornado->exportCsv(m_dir.filePath(QStringLiteral("t.csv")), &error),
+             qPrintable(error));
+    QVERIFY(QImage(m_dir.filePath(QStringLiteral("t.png"))).width() > 100);
+    QCOMPARE(tornado->csvText().count(QLatin1Char('\n')), 1 + 5);
+    screenshot(QStringLiteral("faults-loadcases"), m_panel);
+    screenshot(QStringLiteral("view-tornado"), tornado);
+  }
+
+  void identificationFindsTheUnbalancedDisk()
+  {
+    m_panel->pages()->setCurrentIndex(FaultsPanel::IdentificationPage);
+    m_panel->monteCarloCheck()->setChecked(true);
+    m_panel->monteCarloSamples()->setValue(500);
+    QTest::mouseClick(m_panel->identificationRunButton(), Qt::LeftButton);
+    QVERIFY(waitIdle(*m_panel));
+    QVERIFY2(m_panel->identification().has_value(),
+             qPrintable(m_panel->pageMessage(FaultsPanel::IdentificationPage)));
+    const auto& run = *m_panel->identification();
+    QCOMPARE(run.leastSquares.size(), std::size_t(2)); // 1x and 2x
+    QCOMPARE(run.monteCarlo.size(), std::size_t(2));
+    const auto& oneX = run.leastSquares.front();
+    QCOMPARE(oneX.order, 1);
+    const auto& best = oneX.bestFit();
+    qInfo("1x least squares: %s", oneX.describeBest().c_str());
+    qInfo("1x Monte Carlo:   %s", run.monteCarlo.front().describeBest().c_str());
+    // D2 at z = 0.36 m carries the sample's unbalance (models/rk4-thesis.rotor.json).
+    QVERIFY2(std::abs(best.positionM - 0.36) < 1e-3, oneX.describeBest().c_str());
+    // 3.0e-5 kg m = 30 g mm at 0 deg: magnitude within 5 %, angle within 5 deg (issue 5's
+    // tolerance; the sample's transient from rest is part of its average).
+    const std::complex<double> u = best.parameters(0);
+    RT_COMPARE_REL(std::abs(u), 3.0e-5, 0.05);
+    QVERIFY2(std::abs(std::remainder(std::arg(u) * 180.0 / M_PI, 360.0)) < 5.0,
+             oneX.describeBest().c_str());
+    QTableWidget* table = m_panel->identificationTable();
+    QCOMPARE(table->rowCount(), 4); // 1x LS, 1x MC, 2x LS, 2x MC
+    QVERIFY(table->item(0, 4)->text().contains(QStringLiteral("D2")));
+    QVERIFY(table->item(0, 5)->text().contains(QStringLiteral("g mm")));
+
+    // The residual map: every node of each curve, the 3 disks and 2 bearings marked.
+    views::ResidualMapView* map = m_panel->residualMapView();
+    QCOMPARE(static_cast<int>(map->data().curves.size()), 4);
+    QCOMPARE(map->curveSeries(0)->count(), static_cast<int>(oneX.candidates.size()));
+    QVERIFY(oneX.candidates.size() > 60);
+    QCOMPARE(map->markerCount(), 5);
+    QCOMPARE(map->bestSeries()->count(), 4);
+    QString error;
+    QVERIFY2(map->exportPng(m_dir.filePath(QStringLiteral("r.png")), &error), qPrintable(error));
+    QVERIFY2(map->exportSvg(m_dir.filePath(QStringLiteral("r.svg")), &error), qPrintable(error));
+    QVERIFY2(map->exportCsv(m_dir.filePath(QStringLiteral("r.csv")), &error), qPrintable(error));
+    screenshot(QStringLiteral("faults-identification"), m_panel);
+    screenshot(QStringLiteral("view-residualmap"), map);
+  }
+
+  void cancelKeepsThePreviousResult()
+  {
+    // A Monte Carlo baseline of 200000 samples per node runs for many seconds: Cancel ends it
+    // between nodes and the previous identification stays shown.
+    const double before = m_panel->identification()->leastSquares.front().bestFit().positionM;
+    m_panel->monteCarloSamples()->setValue(200000);
+    m_panel->runIdentification();
+    QVERIFY(m_panel->isRunning());
+    QTest::qWait(300);
+    QTest::mouseClick(m_panel->cancelButton(), Qt::LeftButton);
+    QVERIFY(waitIdle(*m_panel, 60000));
+    QVERIFY2(m_panel->statusText().contains(QStringLiteral("cancelled")),
+             qPrintable(m_panel->statusText()));
+    QCOMPARE(m_panel->identification()->leastSquares.front().bestFit().positionM, before);
+    QCOMPARE(m_panel->progressBar()->value(), 0);
+    m_panel->monteCarloSamples()->setValue(500);
+  }
+
+  void updateAndApplyIsOneUndoableEdit()
+  {
+    // Double the model's unbalance (one undoable edit), then fit its magnitude back to the
+    // sample's 1x vectors: 3.0e-5 kg m within 2 % (see top).
+    model::Rotor doubled = m_original;
+    doubled.unbalances[0].magnitudeKgM *= 2.0;
+    QVERIFY(m_document->editRotor(doubled, QStringLiteral("double the unbalance")).empty());
+    m_panel->pages()->setCurrentIndex(FaultsPanel::UpdatingPage);
+    m_panel->setUpdateParameters({ QStringLiteral("unbalances/0/magnitude_kg_m") });
+    QTableWidget* targets = m_panel->updateTargetTable();
+    QCOMPARE(targets->rowCount(), 6); // one 1x vector per probe, no identified modes
+    QTest::mouseClick(m_panel->updateRunButton(), Qt::LeftButton);
+    QVERIFY(waitIdle(*m_panel));
+    QVERIFY2(m_panel->updateResult().has_value(),
+             qPrintable(m_panel->pageMessage(FaultsPanel::UpdatingPage)));
+    const auto& result = *m_panel->updateResult();
+    QCOMPARE(result.parameters.size(), std::size_t(1));
+    RT_COMPARE_REL(result.parameters[0].initial, 6.0e-5, 1e-12);
+    RT_COMPARE_REL(result.parameters[0].value, 3.0e-5, 0.02);
+    QVERIFY(std::isfinite(result.parameters[0].standardDeviation));
+    QVERIFY(result.costAfter < 1e-2 * result.costBefore);
+    QCOMPARE(m_panel->updateEstimateTable()->rowCount(), 1);
+    QCOMPARE(m_panel->correlationTable()->rowCount(), 1);
+    QCOMPARE(m_panel->updateResidualTable()->rowCount(), 12 + 1); // re/im per probe + cost
+    QVERIFY(m_panel->applyButton()->isEnabled());
+    screenshot(QStringLiteral("faults-updating"), m_panel);
+
+    const int undoCount = m_document->undoStack()->count();
+    QTest::mouseClick(m_panel->applyButton(), Qt::LeftButton);
+    QCOMPARE(m_document->undoStack()->count(), undoCount + 1);
+    RT_COMPARE_REL(m_document->rotor().unbalances[0].magnitudeKgM, 3.0e-5, 0.02);
+
+    // Ctrl+Z restores the rotor exactly, twice back to the model as opened.
+    m_window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QWidget* focus = QApplication::focusWidget() ? QApplication::focusWidget() : m_window.get();
+    QTest::keySequence(focus, QKeySequence::Undo);
+    QVERIFY(m_document->rotor() == doubled);
+    QTest::keySequence(focus, QKeySequence::Undo);
+    QVERIFY(m_document->rotor() == m_original);
+  }
+
+  void diagnosisListsFindings()
+  {
+    m_panel->pages()->setCurrentIndex(FaultsPanel::DiagnosisPage);
+    QTest::mouseClick(m_panel->diagnosisRunButton(), Qt::LeftButton);
+    QVERIFY(waitIdle(*m_panel));
+    QVERIFY2(m_panel->diagnosis().has_value(),
+             qPrintable(m_panel->pageMessage(FaultsPanel::DiagnosisPage)));
+    const auto& run = *m_panel->diagnosis();
+    // The residual monitor: 6 probes x orders 1, 2; the sample is the twin itself, so no
+    // residual exceeds 25 % of the twin (2 % seen by the compare test).
+    QCOMPARE(run.residuals.size(), std::size_t(12));
+    for (const auto& r : run.residuals)
+      QVERIFY2(!r.exceeded, r.probe.c_str());
+    QCOMPARE(m_panel->monitorTable()->rowCount(), 12);
+    QCOMPARE(m_panel->findingsTable()->rowCount(), static_cast<int>(run.findings.size()));
+    for (const auto& f : run.findings)
+      qInfo("finding %s %.2f [%s] %s",
+            f.kind.c_str(),
+            f.confidence,
+            f.channel.c_str(),
+            f.evidence.c_str());
+    // The sample's only excitation is the unbalance: the spectral rules' 1x finding.
+    QVERIFY(!run.findings.empty());
+    QCOMPARE(run.findings.front().kind, std::string("unbalance"));
+    screenshot(QStringLiteral("faults-diagnosis"), m_panel);
+  }
+
+  void cleanupTestCase()
+  {
+    if (m_window)
+    {
+      m_document->markSaved();
+      m_window.reset();
+    }
+  }
+};
+
+int main(int argc, char** argv)
+{
+  rotortwin::workbench::prepareApplication();
+  QApplication app(argc, argv);
+  FaultsPanelTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "FaultsPanelTest.moc"

@@ -1,0 +1,4 @@
+# The Faults panel (load cases, updating, fault identification, diagnosis) driven with QTest on
+# the shipped RK 4 model and its simulated sample log. Needs a display (xvfb-run) for the charts.
+rotortwin_add_test(NAME FaultsPanelTest SOURCES FaultsPanelTest.cpp
+  LIBS rotortwin_workbench LABELS gui TIMEOUT 900)
