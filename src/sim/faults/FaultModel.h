@@ -12,7 +12,13 @@
 ///   BowFault              1x, present already at slow roll (the probe sees the bow itself)
 ///   BearingChangeFault    no new harmonic: it changes the response of the others (e.g. -50 %)
 ///   ForceInputFault       A sin(wt+a) + B sin(2wt+b) + C sin(3wt+c) at a node, fixed direction
-/// The rub (RubSimulation.h) is nonlinear and exists in the time domain only.
+/// Time domain only (nonlinear or time-varying, no phasor model; not FaultModel subclasses):
+///   rub                   RubFault.h: contact stiffness and friction at a clearance
+///   crack                 BreathingCrack.h: breathing transverse crack (hinge or cos model);
+///                         1x, 2x, 3x, the 2x peaking at half the first critical speed
+///   force_time_series     TimeSeriesForce.h: a force at a node from a rig-log channel
+/// The model file (model/ModelFile.h, rotortwin-model v1) has no fault section: faults are
+/// given to the library or as CLI options (simulate --force-file ..., --gravity).
 
 #include "model/Rotor.h"
 #include "sim/RotorAssembler.h"
