@@ -692,6 +692,13 @@ void FaultsPanel::refreshLogs()
   m_logCombo->blockSignals(false);
 }
 
+void FaultsPanel::setActiveLog(const QString& name)
+{
+  const int i = m_logCombo->findText(name);
+  if (i >= 0)
+    m_logCombo->setCurrentIndex(i);
+}
+
 void FaultsPanel::refreshModelChoices()
 {
   const model::Rotor& rotor = m_document->rotor();

@@ -144,6 +144,8 @@ public:
   const std::optional<FaultIdentificationRun>& identification() const { return m_identification; }
   const std::optional<FaultDiagnosisRun>& diagnosis() const { return m_diagnosis; }
 
+  /// Select the log the studies use (the main window's active log); ignored when not loaded.
+  void setActiveLog(const QString& name);
   /// Check exactly these parameter paths in the updating list (adding paths not listed).
   void setUpdateParameters(const QStringList& paths);
   /// The load-case table as CSV (sim::faults::sweepResultCsv), written atomically.

@@ -75,13 +75,6 @@ bool waitIdle(FaultsPanel& panel, int timeoutMs = 300000)
   return !panel.isRunning();
 }
 
-int columnOf(QTableWidget* table, const QString& header)
-{
-  for (int c = 0; c < table->columnCount(); ++c)
-    if (table->horizontalHeaderItem(c) && table->horizontalHeaderItem(c)->text() == header)
-      return c;
-  return -1;
-}
 } // namespace
 
 class FaultsPanelTest : public QObject
@@ -184,6 +177,7 @@ private Q_SLOTS:
     QTest::mouseClick(m_panel->loadCaseRunButton(), Qt::LeftButton);
     QVERIFY(m_panel->isRunning());
     QVERIFY(waitIdle(*m_panel));
+    qInfo("%s", qPrintable(m_panel->statusText()));
     QVERIFY2(m_panel->sweepResult().has_value(),
              qPrintable(m_panel->pageMessage(FaultsPanel::LoadCasePage) + m_panel->statusText()));
 
@@ -242,6 +236,7 @@ private Q_SLOTS:
     m_panel->monteCarloSamples()->setValue(500);
     QTest::mouseClick(m_panel->identificationRunButton(), Qt::LeftButton);
     QVERIFY(waitIdle(*m_panel));
+    qInfo("%s", qPrintable(m_panel->statusText()));
     QVERIFY2(m_panel->identification().has_value(),
              qPrintable(m_panel->pageMessage(FaultsPanel::IdentificationPage)));
     const auto& run = *m_panel->identification();
@@ -311,6 +306,7 @@ private Q_SLOTS:
     QCOMPARE(targets->rowCount(), 6); // one 1x vector per probe, no identified modes
     QTest::mouseClick(m_panel->updateRunButton(), Qt::LeftButton);
     QVERIFY(waitIdle(*m_panel));
+    qInfo("%s", qPrintable(m_panel->statusText()));
     QVERIFY2(m_panel->updateResult().has_value(),
              qPrintable(m_panel->pageMessage(FaultsPanel::UpdatingPage)));
     const auto& result = *m_panel->updateResult();
@@ -345,6 +341,7 @@ private Q_SLOTS:
     m_panel->pages()->setCurrentIndex(FaultsPanel::DiagnosisPage);
     QTest::mouseClick(m_panel->diagnosisRunButton(), Qt::LeftButton);
     QVERIFY(waitIdle(*m_panel));
+    qInfo("%s", qPrintable(m_panel->statusText()));
     QVERIFY2(m_panel->diagnosis().has_value(),
              qPrintable(m_panel->pageMessage(FaultsPanel::DiagnosisPage)));
     const auto& run = *m_panel->diagnosis();
