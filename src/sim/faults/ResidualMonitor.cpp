@@ -1,5 +1,7 @@
 #include "sim/faults/ResidualMonitor.h"
 
+#include "sim/faults/FaultModel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,21 +10,72 @@
 namespace rotortwin::sim::faults
 {
 
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+double lagDeg(std::complex<double> p)
+{
+  double d = -std::arg(p) * 180.0 / kPi;
+  if (d < 0.0)
+    d += 360.0;
+  return d >= 360.0 ? 0.0 : d;
+}
+
+/// mean + sigma * std of k >= 2 values, 2 x of one, at least floor; NaNs are left out (no
+/// comparable value: the floor applies).
+double learnedThreshold(const std::vector<double>& values, double sigma, double floor)
+{
+  std::vector<double> e;
+  for (double v : values)
+    if (std::isfinite(v))
+      e.push_back(v);
+  double t = 0.0;
+  if (e.size() == 1)
+    t = 2.0 * e[0];
+  else if (e.size() > 1)
+  {
+    double mean = 0.0, var = 0.0;
+    for (double v : e)
+      mean += v / static_cast<double>(e.size());
+    for (double v : e)
+      var += (v - mean) * (v - mean) / static_cast<double>(e.size() - 1);
+    t = mean + sigma * std::sqrt(var);
+  }
+  return std::max(t, floor);
+}
+} // namespace
+
 ResidualMonitor::ResidualMonitor(std::vector<std::string> probes,
                                  std::vector<int> orders,
                                  bool magnitudeOnly,
                                  double sigmaFactor,
-                                 double floorM)
+                                 double floorM,
+                                 double phaseFloorDeg)
   : m_probes(std::move(probes))
   , m_orders(std::move(orders))
   , m_magnitudeOnly(magnitudeOnly)
   , m_sigma(sigmaFactor)
   , m_floor(floorM)
+  , m_phaseFloor(phaseFloorDeg)
 {
   if (m_probes.empty() || m_orders.empty())
     throw std::invalid_argument("residual monitor: needs at least one probe and one order");
-  if (!(sigmaFactor > 0.0) || !(floorM >= 0.0))
-    throw std::invalid_argument("residual monitor: sigma factor > 0 and floor >= 0 required");
+  if (!(sigmaFactor > 0.0) || !(floorM >= 0.0) || !(phaseFloorDeg >= 0.0))
+    throw std::invalid_argument(
+      "residual monitor: sigma factor > 0, floor >= 0 and phase floor >= 0 required");
+}
+
+double ResidualMonitor::phaseDifference(std::complex<double> m, std::complex<double> t) const
+{
+  if (m_magnitudeOnly || !(std::abs(m) >= m_floor) || !(std::abs(t) >= m_floor) ||
+      std::abs(m) == 0.0 || std::abs(t) == 0.0)
+    return NAN;
+  // P = A e^{-i phi}: arg(P_m conj(P_t)) = -(phi_m - phi_t), already in (-pi, pi].
+  double d = -std::arg(m * std::conj(t)) * 180.0 / kPi;
+  if (d <= -180.0)
+    d += 360.0;
+  return d;
 }
 
 double ResidualMonitor::residual(std::complex<double> m, std::complex<double> t) const
@@ -50,25 +103,22 @@ void ResidualMonitor::learn(const std::vector<NxRecord>& healthy, const std::vec
     check(twin[k], "twin record " + std::to_string(k));
   }
   m_threshold.assign(m_probes.size(), std::vector<double>(m_orders.size(), m_floor));
+  m_ampThreshold = m_threshold;
+  m_phaseThreshold.assign(m_probes.size(), std::vector<double>(m_orders.size(), m_phaseFloor));
   for (std::size_t p = 0; p < m_probes.size(); ++p)
     for (std::size_t o = 0; o < m_orders.size(); ++o)
     {
-      std::vector<double> e;
+      std::vector<double> e, ea, ep;
       for (std::size_t k = 0; k < healthy.size(); ++k)
-        e.push_back(residual(healthy[k].value[p][o], twin[k].value[p][o]));
-      double t = 0.0;
-      if (e.size() == 1)
-        t = 2.0 * e[0];
-      else
       {
-        double mean = 0.0, var = 0.0;
-        for (double v : e)
-          mean += v / static_cast<double>(e.size());
-        for (double v : e)
-          var += (v - mean) * (v - mean) / static_cast<double>(e.size() - 1);
-        t = mean + m_sigma * std::sqrt(var);
+        const auto m = healthy[k].value[p][o], t = twin[k].value[p][o];
+        e.push_back(residual(m, t));
+        ea.push_back(std::abs(std::abs(m) - std::abs(t)));
+        ep.push_back(std::abs(phaseDifference(m, t)));
       }
-      m_threshold[p][o] = std::max(t, m_floor);
+      m_threshold[p][o] = learnedThreshold(e, m_sigma, m_floor);
+      m_ampThreshold[p][o] = learnedThreshold(ea, m_sigma, m_floor);
+      m_phaseThreshold[p][o] = learnedThreshold(ep, m_sigma, m_phaseFloor);
     }
 }
 
@@ -86,27 +136,75 @@ std::vector<ProbeOrderResidual> ResidualMonitor::evaluate(const NxRecord& measur
       r.order = m_orders[o];
       r.measuredM = std::abs(measured.value[p][o]);
       r.twinM = std::abs(twin.value[p][o]);
-      r.residualM = residual(measured.value[p][o], twin.value[p][o]);
+      const auto m = measured.value[p][o], t = twin.value[p][o];
+      r.residualM = residual(m, t);
       r.thresholdM = learned() ? m_threshold[p][o] : std::max(m_relative * r.twinM, m_floor);
-      r.exceeded = std::isfinite(r.residualM) && r.residualM > r.thresholdM;
+      r.amplitudeResidualM = std::abs(std::abs(m) - std::abs(t));
+      r.amplitudeThresholdM =
+        learned() ? m_ampThreshold[p][o] : std::max(m_relative * r.twinM, m_floor);
+      r.amplitudeExceeded =
+        std::isfinite(r.amplitudeResidualM) && r.amplitudeResidualM > r.amplitudeThresholdM;
+      r.measuredPhaseDeg = lagDeg(m);
+      r.twinPhaseDeg = lagDeg(t);
+      const double dphi = phaseDifference(m, t);
+      r.phaseValid = std::isfinite(dphi);
+      r.phaseDifferenceDeg = r.phaseValid ? dphi : 0.0;
+      r.phaseThresholdDeg = learned() ? m_phaseThreshold[p][o] : std::max(30.0, m_phaseFloor);
+      r.phaseExceeded = r.phaseValid && std::abs(dphi) > r.phaseThresholdDeg;
+      r.exceeded = (std::isfinite(r.residualM) && r.residualM > r.thresholdM) || r.phaseExceeded;
       out.push_back(r);
     }
   return out;
 }
 
+NxRecord twinRecord(const FaultResponse& response, const std::vector<int>& orders)
+{
+  NxRecord rec;
+  rec.speedRpm = response.speedRpm;
+  for (std::size_t p = 0; p < response.probes.size(); ++p)
+  {
+    std::vector<std::complex<double>> v;
+    for (int order : orders)
+    {
+      std::complex<double> z = 0.0;
+      for (std::size_t k = 0; k < response.orders.size(); ++k)
+        if (response.orders[k] == order)
+          z = response.phasors[k](static_cast<Eigen::Index>(p));
+      v.push_back(z);
+    }
+    rec.value.push_back(v);
+  }
+  return rec;
+}
+
+namespace
+{
+/// How far past its thresholds a residual is: the larger of e / threshold and |dphi| / phase
+/// threshold.
+double exceedance(const ProbeOrderResidual& r)
+{
+  double x = r.thresholdM > 0.0 ? r.residualM / r.thresholdM : 0.0;
+  if (r.phaseValid && r.phaseThresholdDeg > 0.0)
+    x = std::max(x, std::abs(r.phaseDifferenceDeg) / r.phaseThresholdDeg);
+  return x;
+}
+} // namespace
+
 std::vector<signal::Finding> residualFindings(const std::vector<ProbeOrderResidual>& residuals,
                                               double speedRpm)
 {
   std::map<int, const ProbeOrderResidual*> worst;
-  std::map<int, int> count, total;
+  std::map<int, int> count, total, phaseCount;
   for (const auto& r : residuals)
   {
     ++total[r.order];
     if (!r.exceeded)
       continue;
     ++count[r.order];
+    if (r.phaseExceeded)
+      ++phaseCount[r.order];
     auto& w = worst[r.order];
-    if (w == nullptr || r.residualM / r.thresholdM > w->residualM / w->thresholdM)
+    if (w == nullptr || exceedance(r) > exceedance(*w))
       w = &r;
   }
   std::vector<signal::Finding> out;
@@ -114,11 +212,11 @@ std::vector<signal::Finding> residualFindings(const std::vector<ProbeOrderResidu
   {
     signal::Finding f;
     f.kind = order == 1 ? "unbalance" : (order <= 3 ? "misalignment" : "looseness");
-    const double x = r->residualM / r->thresholdM;
+    const double x = std::max(exceedance(*r), 1.0);
     // Spread over probes adds confidence: a fault seen at every probe is not a sensor issue.
     const double spread = static_cast<double>(count[order]) / static_cast<double>(total[order]);
     f.confidence = std::clamp((1.0 - 1.0 / x) * (0.5 + 0.5 * spread), 0.0, 1.0);
-    char buf[400];
+    char buf[600];
     std::snprintf(buf,
                   sizeof buf,
                   "%dx residual against the twin %.3g um at %s (threshold %.3g um; measured "
@@ -132,6 +230,33 @@ std::vector<signal::Finding> residualFindings(const std::vector<ProbeOrderResidu
                   count[order],
                   total[order]);
     f.evidence = buf;
+    if (r->phaseValid)
+    {
+      std::snprintf(buf,
+                    sizeof buf,
+                    "; phase %.1f deg against the twin's %.1f deg: a change of %+.1f deg "
+                    "(threshold %.1f deg)%s",
+                    r->measuredPhaseDeg,
+                    r->twinPhaseDeg,
+                    r->phaseDifferenceDeg,
+                    r->phaseThresholdDeg,
+                    r->phaseExceeded ? ", exceeded" : "");
+      f.evidence += buf;
+      if (phaseCount[order] > 0 && !r->amplitudeExceeded)
+      {
+        std::snprintf(buf,
+                      sizeof buf,
+                      "; the amplitude is within its threshold (%.3g um of %.3g um): the "
+                      "phase change is the evidence%s",
+                      r->amplitudeResidualM * 1e6,
+                      r->amplitudeThresholdM * 1e6,
+                      order == 1 ? " (the unbalance moved to another angle)" : "");
+        f.evidence += buf;
+      }
+    }
+    if (order == 2)
+      f.evidence += "; 2x also fits a breathing crack (2x peaks near half the first critical "
+                    "speed)";
     if (order == 3)
       f.evidence += "; 3x also fits looseness";
     f.channel = r->probe;
