@@ -124,8 +124,8 @@ void ResidualMapView::rebuild()
   m_best->setName(tr("Best position"));
   m_best->setMarkerShape(QScatterSeries::MarkerShapeCircle);
   m_best->setMarkerSize(11.0);
-  m_best->setColor(QColor(220, 40, 40));
-  m_best->setBorderColor(QColor(90, 0, 0));
+  m_best->setColor(QColor(250, 200, 0));
+  m_best->setBorderColor(QColor(40, 40, 40));
   QList<QPointF> bestPts;
   for (const ResidualMapBest& b : m_data.best)
   {
@@ -133,7 +133,7 @@ void ResidualMapView::rebuild()
     bestPts.append(p);
     auto* label = new QGraphicsSimpleTextItem(chart());
     label->setText(b.label);
-    label->setBrush(QColor(150, 0, 0));
+    label->setBrush(QColor(20, 20, 20));
     label->setZValue(11);
     label->setData(0, p);
     m_bestLabels.push_back(label);
@@ -162,9 +162,9 @@ void ResidualMapView::placeLabels()
     const double zMm = label->data(0).toDouble();
     const QPointF pos = chart()->mapToPosition(QPointF(zMm, 1.0), m_markerLines[i]);
     const double w = label->boundingRect().width();
-    const double h = label->boundingRect().height();
-    // Rotated -90 deg: the text runs upwards from its origin, so anchor it near the top edge.
-    label->setPos(pos.x() - h - 1.0, area.top() + 4.0 + w);
+    // Rotated -90 deg: the text runs upwards from its origin and its height extends to the
+    // right, so this puts it just right of the line, reading up from near the top edge.
+    label->setPos(pos.x() + 2.0, area.top() + 4.0 + w);
     label->setVisible(pos.x() >= area.left() && pos.x() <= area.right());
   }
   if (!m_best)

@@ -2,6 +2,7 @@
 
 #include <QBarCategoryAxis>
 #include <QBarSet>
+#include <QCategoryAxis>
 #include <QChart>
 #include <QHorizontalBarSeries>
 #include <QLegend>
@@ -18,7 +19,11 @@ TornadoView::TornadoView(QWidget* parent)
   : ChartViewBase(parent)
 {
   addPane();
-  auto* x = new QValueAxis;
+  // Value labels at exact multiples of a 1-2-5 step (a dynamic value axis prints the zero of
+  // a range like -1..1 as -5.6e-17).
+  auto* x = new QCategoryAxis;
+  x->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+  x->setProperty("rotortwinFixedTicks", true);
   m_categories = new QBarCategoryAxis;
   setAxes(0, x, m_categories);
   chart()->legend()->setAlignment(Qt::AlignBottom);
@@ -49,7 +54,7 @@ void TornadoView::rebuild()
   high->setColor(curveColour(0).darker(130));
   low->setBorderColor(Qt::transparent);
   high->setBorderColor(Qt::transparent);
-  double extent = 0.0;
+  double lowest = 0.0, highest = 0.0;
   for (auto it = m_data.bars.rbegin(); it != m_data.bars.rend(); ++it)
   {
     labels.append(it->label);
@@ -57,7 +62,8 @@ void TornadoView::rebuild()
     const double h = std::isfinite(it->high) ? it->high : 0.0;
     low->append(l);
     high->append(h);
-    extent = std::max({ extent, std::abs(l), std::abs(h) });
+    lowest = std::min({ lowest, l, h });
+    highest = std::max({ highest, l, h });
   }
   m_series = new QHorizontalBarSeries;
   m_series->append(low);
@@ -67,15 +73,32 @@ void TornadoView::rebuild()
   m_series->setLabelsPosition(QAbstractBarSeries::LabelsOutsideEnd);
   m_series->setLabelsFormat(QStringLiteral("@value"));
   m_series->setLabelsPrecision(3);
+  low->setLabelColor(QColor(30, 30, 30));
+  high->setLabelColor(QColor(30, 30, 30));
   m_categories->clear();
   m_categories->append(labels.isEmpty() ? QStringList{ QString() } : labels);
   addSeries(0, m_series);
 
-  if (!(extent > 0.0))
-    extent = 1.0;
-  // Room for the value labels beside the bars on both sides of zero.
-  const double pad = 0.25 * extent;
-  setHomeRange(0, AxisRange{ -extent - pad, extent + pad, 0.0, 1.0 });
+  // From zero to the extreme changes (all increments > 1 usually give changes of one sign),
+  // with room beside the bars for their value labels, rounded out to whole steps.
+  double span = highest - lowest;
+  if (!(span > 0.0))
+    span = 1.0;
+  const double raw = span / 5.0;
+  const double p10 = std::pow(10.0, std::floor(std::log10(raw)));
+  const double m = raw / p10;
+  const double step = (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p10;
+  const long first =
+    static_cast<long>(std::floor((lowest - (lowest < 0.0 ? 0.15 * span : 0.0)) / step));
+  const long last =
+    static_cast<long>(std::ceil((highest + (highest > 0.0 ? 0.15 * span : 0.0)) / step));
+  auto* x = static_cast<QCategoryAxis*>(xAxis(0));
+  for (const QString& label : x->categoriesLabels())
+    x->remove(label);
+  x->setStartValue(first * step - 1e-9 * step);
+  for (long k = first; k <= last; ++k)
+    x->append(QString::number(k * step, 'g', 4), k * step);
+  setHomeRange(0, AxisRange{ first * step, last * step, 0.0, 1.0 });
   resetZoom();
 }
 

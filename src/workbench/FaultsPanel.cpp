@@ -278,15 +278,19 @@ QString loadName(EquivalentLoad load)
 
 /// The best fit in physical terms: unbalance in g mm at its angle (from +x towards +y at t = 0,
 /// as model::Unbalance::phaseDeg), forces in N with the phase of fx = |Fx| cos(n Omega t + p).
-void describeFit(const OrderIdentification& id, QString& magnitude, QString& angle)
+void describeFit(const OrderIdentification& id, QString& magnitude, QString& angle, QString& brief)
 {
   const auto& p = id.bestFit().parameters;
   if (id.load == EquivalentLoad::Unbalance && p.size() > 0)
   {
     magnitude = QObject::tr("%1 g mm").arg(std::abs(p(0)) * 1e6, 0, 'g', 4);
     angle = QString::number(degOf(p(0)), 'f', 1);
+    brief = QStringLiteral("%1 ∠%2°").arg(magnitude, angle);
     return;
   }
+  if (p.size() > 0)
+    brief =
+      QStringLiteral("Fx %1 N ∠%2°").arg(std::abs(p(0)), 0, 'g', 3).arg(degOf(p(0)), 0, 'f', 0);
   const char* names[] = { "Fx", "Fy", "Mx", "My" };
   QStringList m, a;
   for (Eigen::Index k = 0; k < p.size() && k < 4; ++k)
@@ -393,7 +397,11 @@ QWidget* FaultsPanel::buildLoadCasePage()
   m_caseTable = new QTableWidget(0, 3, page);
   m_caseTable->setHorizontalHeaderLabels(
     { tr("Case"), tr("Parameter paths (comma-separated, scaled together)"), tr("Description") });
+  m_caseTable->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
   m_caseTable->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+  m_caseTable->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+  m_caseTable->setWordWrap(false);
+  m_caseTable->verticalHeader()->setDefaultSectionSize(m_caseTable->fontMetrics().height() + 8);
   m_caseTable->verticalHeader()->hide();
   m_caseTable->setToolTip(tr("Checked cases are run; every path of a case is multiplied by the "
                              "same increment"));
@@ -841,7 +849,6 @@ void FaultsPanel::addCase(const QString& name, const QString& paths, const QStri
   m_caseTable->setItem(r, 0, n);
   m_caseTable->setItem(r, 1, new QTableWidgetItem(paths));
   m_caseTable->setItem(r, 2, new QTableWidgetItem(description));
-  m_caseTable->resizeColumnToContents(0);
 }
 
 void FaultsPanel::setPageMessage(Page page, const QString& text, bool error)
@@ -1544,6 +1551,19 @@ void FaultsPanel::runIdentification()
           h.probePhasors(static_cast<Eigen::Index>(p)) = src[p];
         data.push_back(h);
       }
+      double max1 = 0.0, max2 = 0.0;
+      for (std::size_t p = 0; p < v.probes.size(); ++p)
+        if (finite(v.oneX[p]))
+        {
+          max1 = std::max(max1, std::abs(v.oneX[p]));
+          max2 = std::max(max2, std::abs(v.twoX[p]));
+        }
+      for (const auto& [order, load] : orders)
+        if (order == 2 && max2 < 0.01 * max1)
+          job.notes << QObject::tr("The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 "
+                                   "µm): the 2x fit describes noise, not a fault.")
+                         .arg(max2 * 1e6, 0, 'g', 2)
+                         .arg(max1 * 1e6, 0, 'g', 3);
       ctx.check();
       ctx.progress(0.02);
       const sim::RotorAssembler assembler(rotor);
@@ -1600,8 +1620,8 @@ void FaultsPanel::showIdentification()
   auto add = [&](const OrderIdentification& id, bool baseline)
   {
     const auto& best = id.bestFit();
-    QString magnitude, angle;
-    describeFit(id, magnitude, angle);
+    QString magnitude, angle, brief;
+    describeFit(id, magnitude, angle, brief);
     const int row = m_identificationTable->rowCount();
     m_identificationTable->insertRow(row);
     m_identificationTable->setItem(row, 0, cell(QStringLiteral("%1x").arg(id.order)));
@@ -1631,13 +1651,10 @@ void FaultsPanel::showIdentification()
       curve.relativeResidual.push_back(c.relativeResidual);
     }
     map.curves.push_back(std::move(curve));
-    map.best.push_back({ QStringLiteral("%1x%2: %3 @ %4°")
-                           .arg(id.order)
-                           .arg(baseline ? tr(" MC") : QString())
-                           .arg(magnitude.section(QLatin1Char(','), 0, 0))
-                           .arg(angle.section(QLatin1Char(','), 0, 0)),
-                         best.positionM,
-                         best.relativeResidual });
+    map.best.push_back(
+      { QStringLiteral("%1x%2: %3").arg(id.order).arg(baseline ? tr(" MC") : QString()).arg(brief),
+        best.positionM,
+        best.relativeResidual });
   };
   for (std::size_t k = 0; k < run.leastSquares.size(); ++k)
   {
@@ -1702,6 +1719,12 @@ void FaultsPanel::runDiagnosis()
       sim::faults::ResidualMonitor monitor(v.probes, orders, false);
       monitor.setRelativeThreshold(fraction);
       job.run.residuals = monitor.evaluate(measured, twin);
+      if (std::none_of(job.run.residuals.begin(),
+                       job.run.residuals.end(),
+                       [](const sim::faults::ProbeOrderResidual& r) { return r.exceeded; }))
+        job.notes << QObject::tr("Residual monitor: every probe and order within its threshold "
+                                 "(the log agrees with the twin at %1 rpm).")
+                       .arg(v.speedRpm, 0, 'f', 0);
       std::vector<std::pair<signal::Finding, QString>> all;
       for (auto& f : sim::faults::residualFindings(job.run.residuals, v.speedRpm))
         all.emplace_back(f, QObject::tr("twin residual"));

@@ -336,6 +336,42 @@ private Q_SLOTS:
     QVERIFY(m_document->rotor() == m_original);
   }
 
+  void identifiedModeIsAFrequencyTarget()
+  {
+    // A mode accepted from a hammer test becomes a frequency target (and, with a damping ratio,
+    // an optional damping target). The model's first bending pair at rest is 30.96 / 31.01 Hz
+    // (issue 2 figures for rk4-thesis); the updater matches the mode nearest the target. Fitting
+    // Young's modulus alone to 31.6 Hz (2 % above) must reproduce the target frequency: the
+    // model's value after the fit within 0.1 % of it (one residual, one parameter: exact).
+    IdentifiedMode mode;
+    mode.logName = QStringLiteral("synthetic hammer test");
+    mode.naturalFrequencyHz = 31.6;
+    mode.dampingRatio = 0.02;
+    m_document->addMode(mode);
+    QTableWidget* targets = m_panel->updateTargetTable();
+    QCOMPARE(targets->rowCount(), 6 + 2);
+    for (int r = 0; r < targets->rowCount(); ++r)
+      targets->item(r, 0)->setCheckState(r == 0 ? Qt::Checked : Qt::Unchecked);
+    QVERIFY(targets->item(0, 0)->text().contains(QStringLiteral("synthetic hammer test")));
+    m_panel->setUpdateParameters({ QStringLiteral("materials/0/youngs_modulus_pa") });
+    m_panel->runUpdate();
+    QVERIFY(waitIdle(*m_panel));
+    qInfo("%s", qPrintable(m_panel->statusText()));
+    QVERIFY2(m_panel->updateResult().has_value(),
+             qPrintable(m_panel->pageMessage(FaultsPanel::UpdatingPage)));
+    const auto& result = *m_panel->updateResult();
+    QCOMPARE(result.modelAfter.size(), std::size_t(1));
+    qInfo("E %.4g -> %.4g Pa, f %.4f -> %.4f Hz",
+          result.parameters[0].initial,
+          result.parameters[0].value,
+          result.modelBefore[0],
+          result.modelAfter[0]);
+    RT_COMPARE_REL(result.modelAfter[0], 31.6, 1e-3);
+    QVERIFY(result.parameters[0].value > result.parameters[0].initial);
+    m_document->clearModes();
+    QCOMPARE(targets->rowCount(), 6);
+  }
+
   void diagnosisListsFindings()
   {
     m_panel->pages()->setCurrentIndex(FaultsPanel::DiagnosisPage);
