@@ -8,6 +8,8 @@
 #include <complex>
 #include <numbers>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 namespace rotortwin::signal
 {
@@ -16,6 +18,11 @@ namespace
 {
 
 using Segmentation = SegmentPlan;
+
+/// Segment chunks of one spectrum (and at most as many threads).
+constexpr std::size_t kChunks = 4;
+/// Segments x FFT length from which the chunks run on threads.
+constexpr std::size_t kParallelSamples = std::size_t(1) << 18;
 
 Segmentation segmentationFor(std::size_t n, const SpectrumOptions& o)
 {
@@ -87,29 +94,56 @@ struct SegmentAccumulator
     }
     if (!(sumW > 0.0))
       throw std::invalid_argument("spectrum: the window sums to zero");
-    acc.assign(fftLength / 2 + 1, 0.0);
-    std::vector<double> buffer(fftLength, 0.0);
-    std::vector<std::complex<double>> spectrum;
-    for (std::size_t s = 0; s < seg.count; ++s)
+    // Segments are split into a fixed number of consecutive chunks, each accumulated on its own
+    // thread and combined in chunk order: the result does not depend on how many cores run it.
+    const std::size_t chunks = std::min<std::size_t>(seg.count, kChunks);
+    std::vector<std::vector<double>> partial(chunks);
+    const auto runChunk = [&](std::size_t c)
     {
-      const double* p = x.data() + s * seg.step;
-      double mean = 0.0;
-      if (o.removeMean)
+      std::vector<double> a(fftLength / 2 + 1, 0.0);
+      std::vector<double> buffer(fftLength, 0.0);
+      std::vector<std::complex<double>> spectrum;
+      for (std::size_t s = c * seg.count / chunks; s < (c + 1) * seg.count / chunks; ++s)
       {
+        const double* p = x.data() + s * seg.step;
+        double mean = 0.0;
+        if (o.removeMean)
+        {
+          for (std::size_t i = 0; i < seg.length; ++i)
+            mean += p[i];
+          mean /= static_cast<double>(seg.length);
+        }
         for (std::size_t i = 0; i < seg.length; ++i)
-          mean += p[i];
-        mean /= static_cast<double>(seg.length);
+          buffer[i] = (p[i] - mean) * window[i];
+        realFft(buffer.data(), fftLength, spectrum);
+        if (o.averaging == Averaging::PeakHold)
+          for (std::size_t k = 0; k < a.size(); ++k)
+            a[k] = std::max(a[k], std::abs(spectrum[k]));
+        else
+          for (std::size_t k = 0; k < a.size(); ++k)
+            a[k] += std::norm(spectrum[k]);
       }
-      for (std::size_t i = 0; i < seg.length; ++i)
-        buffer[i] = (p[i] - mean) * window[i];
-      realFft(buffer.data(), fftLength, spectrum);
-      if (o.averaging == Averaging::PeakHold)
-        for (std::size_t k = 0; k < acc.size(); ++k)
-          acc[k] = std::max(acc[k], std::abs(spectrum[k]));
-      else
-        for (std::size_t k = 0; k < acc.size(); ++k)
-          acc[k] += std::norm(spectrum[k]);
+      partial[c] = std::move(a);
+    };
+    // Threads only when the work is worth their start-up (about 50 us each).
+    const bool parallel = chunks > 1 && seg.count * fftLength >= kParallelSamples;
+    if (parallel)
+    {
+      std::vector<std::thread> threads;
+      for (std::size_t c = 1; c < chunks; ++c)
+        threads.emplace_back(runChunk, c);
+      runChunk(0);
+      for (auto& t : threads)
+        t.join();
     }
+    else
+      for (std::size_t c = 0; c < chunks; ++c)
+        runChunk(c);
+    acc = std::move(partial[0]);
+    for (std::size_t c = 1; c < chunks; ++c)
+      for (std::size_t k = 0; k < acc.size(); ++k)
+        acc[k] = o.averaging == Averaging::PeakHold ? std::max(acc[k], partial[c][k])
+                                                    : acc[k] + partial[c][k];
   }
 
   /// |X[k]| averaged as asked.

@@ -160,6 +160,31 @@ private Q_SLOTS:
     RT_COMPARE_REL(amplitudeSpectrum(x, fs, o).values[64], std::sqrt(5.0), 1e-9);
   }
 
+  void longRecordsAverageAcrossThreads()
+  {
+    // The same closed form as peakHoldKeepsTheLargestSegment on a record long enough (16 x 2^16
+    // samples) for the segments to be accumulated in four chunks on threads: peak hold 3, power
+    // average sqrt(5), tolerance 1e-9; and the result is the same on every call (the chunks are
+    // combined in a fixed order, whatever the number of cores).
+    const double fs = 65536.0;
+    const std::size_t n = std::size_t(1) << 20;
+    auto x = sine(n, fs, 1024.0, 1.0);
+    const auto loud = sine(n, fs, 1024.0, 3.0);
+    for (std::size_t i = n / 2; i < n; ++i)
+      x[i] = loud[i];
+    SpectrumOptions o;
+    o.segmentLength = std::size_t(1) << 16;
+    o.overlap = 0.0;
+    o.averaging = Averaging::PeakHold;
+    const Spectrum held = amplitudeSpectrum(x, fs, o);
+    QCOMPARE(held.segments, std::size_t(16));
+    RT_COMPARE_REL(held.values[held.binOf(1024.0)], 3.0, 1e-9);
+    o.averaging = Averaging::Power;
+    const Spectrum power = amplitudeSpectrum(x, fs, o);
+    RT_COMPARE_REL(power.values[power.binOf(1024.0)], std::sqrt(5.0), 1e-9);
+    QVERIFY(amplitudeSpectrum(x, fs, o).values == power.values);
+  }
+
   void zeroPaddingInterpolatesWithoutChangingTheLine()
   {
     // Padding 4x: bin spacing fs/(4L), and the line (on a padded bin) still reads its
