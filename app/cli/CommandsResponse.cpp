@@ -3,6 +3,14 @@
 ///   simulate MODEL --speed-rpm S --duration SEC --rate HZ --out FILE.csv [--modes N] [--full]
 ///            [--method state-space|newmark] [--speed-control [--start-rpm R] [--bandwidth-hz B]
 ///            [--torque-limit-nm T]] [--json]
+///            [--force-file F --force-channel NAME [--force-angle DEG] | --force-channel-x NX
+///             --force-channel-y NY] (--force-position Z | --force-node K) [--force-scale S]
+///            [--no-unbalance] [--gravity]
+/// A force file is any rig log src/io reads (CSV, WAV, .mat, .lvm, UFF 58); its channel(s) in
+/// N (kN, mN; or any unit with --force-scale N per unit) give a force at a node from the file's
+/// first sample on (run time 0), linearly interpolated onto the integration steps
+/// (sim/faults/TimeSeriesForce.h). A positive force acts along +x, +y, or along DEG from +x
+/// towards +y.
 /// Amplitudes are zero-to-peak in metres, phases are lags in degrees 0..360 from the keyphasor
 /// (shaft angle zero at t = 0) to the next positive peak of the 1x signal (sim/HarmonicLoad.h).
 #include "CommandRegistry.h"
@@ -13,6 +21,9 @@
 #include "sim/SpeedControlledRun.h"
 #include "sim/TimeResponse.h"
 #include "sim/UnbalanceResponse.h"
+#include "sim/faults/TimeSeriesForce.h"
+
+#include "io/RigLogReader.h"
 
 #include <nlohmann/json.hpp>
 
@@ -234,6 +245,103 @@ std::optional<std::complex<double>> oneTimes(const Eigen::VectorXd& t,
   return 2.0 * sum / static_cast<double>(count);
 }
 
+/// Newtons per unit of a force channel; throws naming file and channel for other units.
+double newtonsPerUnit(const io::Channel& ch, const std::string& file, const Args& args)
+{
+  if (args.value("force-scale"))
+  {
+    const double s = parseNumber(*args.value("force-scale"), "--force-scale");
+    if (!(s != 0.0) || !std::isfinite(s))
+      throw UsageError("--force-scale must be finite and non-zero");
+    return s;
+  }
+  if (ch.unit == "N")
+    return 1.0;
+  if (ch.unit == "kN")
+    return 1e3;
+  if (ch.unit == "mN")
+    return 1e-3;
+  throw std::runtime_error(file + ": channel '" + ch.name + "' has unit '" + ch.unit +
+                           "'; a force channel needs N, kN or mN (or give --force-scale, N per "
+                           "channel unit)");
+}
+
+/// The force series of the --force-* options, read through src/io. Errors name the file and
+/// the channel.
+sim::faults::TimeSeriesForce forceFromFile(const Args& args, const sim::RotorAssembler& assembler)
+{
+  const std::string file = args.required("force-file");
+  const bool pair = args.value("force-channel-x") || args.value("force-channel-y");
+  if (pair && args.value("force-channel"))
+    throw UsageError("--force-channel and --force-channel-x/-y exclude each other");
+  if (pair && !(args.value("force-channel-x") && args.value("force-channel-y")))
+    throw UsageError("--force-channel-x and --force-channel-y go together");
+  if (!pair && !args.value("force-channel"))
+    throw UsageError("--force-file needs --force-channel NAME (or --force-channel-x/-y)");
+  if (pair && args.value("force-angle"))
+    throw UsageError("--force-angle goes with --force-channel, not with -x/-y channels");
+  if (args.value("force-position") && args.value("force-node"))
+    throw UsageError("--force-position and --force-node exclude each other");
+  double positionM = 0.0;
+  if (args.value("force-node"))
+  {
+    const double k = parseNumber(*args.value("force-node"), "--force-node");
+    const auto& z = assembler.mesh().nodePositionsM;
+    if (k < 0 || k != std::floor(k) || k >= static_cast<double>(z.size()))
+      throw UsageError("--force-node must be a node index 0.." + std::to_string(z.size() - 1));
+    positionM = z[static_cast<std::size_t>(k)];
+  }
+  else if (args.value("force-position"))
+    positionM = parseNumber(*args.value("force-position"), "--force-position");
+  else
+    throw UsageError("--force-file needs --force-position Z [m] or --force-node K");
+  const std::vector<std::string> names =
+    pair
+      ? std::vector<std::string>{ *args.value("force-channel-x"), *args.value("force-channel-y") }
+      : std::vector<std::string>{ *args.value("force-channel") };
+  std::string label = names.size() == 1 ? "channel '" + names[0] + "'"
+                                        : "channels '" + names[0] + "', '" + names[1] + "'";
+  io::RigLog log;
+  try
+  {
+    log = io::readRigLog(file);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error(std::string(e.what()) + " (--force-file, " + label + ")");
+  }
+  std::vector<std::vector<double>> values;
+  std::vector<double> times;
+  for (const auto& name : names)
+  {
+    const io::Channel* ch = log.find(name);
+    if (ch == nullptr)
+    {
+      std::string have;
+      for (const auto& c : log.channels)
+        have += (have.empty() ? "" : ", ") + c.name;
+      throw std::runtime_error(file + ": no channel '" + name + "' (the file has: " + have + ")");
+    }
+    if (!(ch->sampleRateHz > 0.0))
+      throw std::runtime_error(file + ": channel '" + name + "' has no sample rate");
+    const double scale = newtonsPerUnit(*ch, file, args);
+    std::vector<double> v(ch->samples.size());
+    for (std::size_t k = 0; k < v.size(); ++k)
+      v[k] = ch->samples[k] * scale;
+    std::vector<double> t = sim::faults::TimeSeriesForce::uniformTimes(v.size(), ch->sampleRateHz);
+    if (!times.empty() && (t.size() != times.size() || t.back() != times.back()))
+      throw std::runtime_error(file + ": channels '" + names[0] + "' and '" + name +
+                               "' differ in length or rate");
+    times = std::move(t);
+    values.push_back(std::move(v));
+  }
+  const std::string source = file + ", " + label;
+  if (values.size() == 2)
+    return sim::faults::TimeSeriesForce(source, positionM, times, values[0], values[1]);
+  return sim::faults::TimeSeriesForce::alongAngle(
+    source, positionM, times, values[0], args.number("force-angle", 0.0));
+}
+
 int runSimulate(const std::vector<std::string>& argv)
 {
   const Args args(argv,
@@ -245,8 +353,16 @@ int runSimulate(const std::vector<std::string>& argv)
                     "method",
                     "start-rpm",
                     "bandwidth-hz",
-                    "torque-limit-nm" });
-  args.rejectUnknown({ "json", "full", "speed-control" });
+                    "torque-limit-nm",
+                    "force-file",
+                    "force-channel",
+                    "force-channel-x",
+                    "force-channel-y",
+                    "force-angle",
+                    "force-position",
+                    "force-node",
+                    "force-scale" });
+  args.rejectUnknown({ "json", "full", "speed-control", "no-unbalance", "gravity" });
   const std::string path = args.positional(0, "MODEL");
   if (args.positionals().size() > 1)
     throw UsageError("unexpected argument '" + args.positionals()[1] + "'");
@@ -274,6 +390,18 @@ int runSimulate(const std::vector<std::string>& argv)
     throw UsageError("--start-rpm, --bandwidth-hz and --torque-limit-nm need --speed-control");
   if (control && method != "newmark" && args.value("method"))
     throw UsageError("--speed-control integrates with Newmark; drop --method");
+  const bool forced = args.value("force-file").has_value();
+  for (const char* o : { "force-channel",
+                         "force-channel-x",
+                         "force-channel-y",
+                         "force-angle",
+                         "force-position",
+                         "force-node",
+                         "force-scale" })
+    if (!forced && args.value(o))
+      throw UsageError(std::string("--") + o + " needs --force-file");
+  if (control && (forced || args.flag("gravity") || args.flag("no-unbalance")))
+    throw UsageError("--speed-control does not take --force-file, --gravity or --no-unbalance");
   const bool json = args.flag("json");
   if (rate < 4.0 * speedRpm / 60.0)
     std::cerr << "rotortwin-cli simulate: warning: --rate " << rate
@@ -296,7 +424,35 @@ int runSimulate(const std::vector<std::string>& argv)
   csv.imbue(std::locale::classic());
   Eigen::MatrixXd extra;
   std::vector<std::string> extraHeader;
-  if (!control)
+  if (!control && (forced || args.flag("gravity") || args.flag("no-unbalance")))
+  {
+    const sim::RotorAssembler assembler(rotor);
+    std::vector<sim::faults::TimeSeriesForce> forces;
+    if (forced)
+      forces.push_back(forceFromFile(args, assembler));
+    sim::faults::ForcedRunOptions o;
+    o.speedRpm = speedRpm;
+    o.durationS = duration;
+    o.sampleRateHz = rate;
+    o.modeCount = modes;
+    o.method =
+      method == "newmark" ? sim::TimeIntegration::Newmark : sim::TimeIntegration::StateSpace;
+    o.includeUnbalance = !args.flag("no-unbalance");
+    o.gravity = args.flag("gravity");
+    auto sim = sim::faults::simulateWithForces(assembler, forces, o);
+    names = sim.probeNames;
+    traces = std::move(sim.traces);
+    summary["method"] = method;
+    summary["system_dofs"] = sim.systemSize;
+    summary["basis_size"] = sim.basisSize;
+    summary["unbalance"] = o.includeUnbalance;
+    summary["gravity"] = o.gravity;
+    if (forced)
+      summary["force"] = { { "source", forces.front().source() },
+                           { "position_m", forces.front().positionM() },
+                           { "covered_s", forces.front().coveredS() } };
+  }
+  else if (!control)
   {
     const sim::RotorAssembler assembler(rotor);
     sim::RotorSimulationOptions o;
@@ -430,8 +586,11 @@ const CommandRegistrar kSimulate{
   { "simulate",
     "simulate MODEL --speed-rpm S --duration SEC --rate HZ --out FILE.csv [--modes N | --full] "
     "[--method state-space|newmark] [--speed-control [--start-rpm R] [--bandwidth-hz B] "
-    "[--torque-limit-nm T]] [--json]",
-    "time response to the unbalances at a speed (or under PI speed control), CSV of the probes",
+    "[--torque-limit-nm T]] [--force-file F (--force-channel NAME [--force-angle DEG] | "
+    "--force-channel-x NX --force-channel-y NY) (--force-position Z | --force-node K) "
+    "[--force-scale S]] [--no-unbalance] [--gravity] [--json]",
+    "time response to the unbalances (and a force read from a rig log, gravity) at a speed, or "
+    "under PI speed control; CSV of the probes",
     &runSimulate }
 };
 

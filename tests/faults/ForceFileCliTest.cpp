@@ -152,9 +152,10 @@ private Q_SLOTS:
     // Missing channel: the file and the channel named, with the channels the file has.
     expectFailure(cli(base + QStringList{ "--force-file", good, "--force-channel", "Fz" }),
                   { good.toStdString(), "no channel 'Fz'", "F, V" });
-    // NaN sample: file, channel, sample index.
+    // NaN sample: the reader's message with file, line and column (row 17 is line 19 after
+    // the header), and the channel.
     expectFailure(cli(base + QStringList{ "--force-file", nan, "--force-channel", "F" }),
-                  { nan.toStdString(), "channel 'F'", "sample 17" });
+                  { nan.toStdString() + ":19", "NaN", "channel 'F'" });
     // Time going backwards: the reader's message with the file, and the channel.
     expectFailure(cli(base + QStringList{ "--force-file", back, "--force-channel", "F" }),
                   { back.toStdString(), "channel 'F'" });
