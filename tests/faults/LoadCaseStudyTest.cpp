@@ -133,6 +133,39 @@ private Q_SLOTS:
     QCOMPARE(monteCarloResultJson(mergeMonteCarloShards(shards, {})), monteCarloResultJson(whole));
   }
 
+  void fastPathAgreesWithPlainPath()
+  {
+    // The fast path (shaft assembled once, bearing stamps on a sparse Z, sparse LU) against the
+    // reference path (re-mesh, re-assemble, dense LU) for every item of LC1..LC5, plus a case
+    // that takes the re-assembling branch (Young's modulus) and one on the unbalance. Both
+    // solve the same linear system, so they agree to round-off: amplitude 1e-9 relative, phase
+    // 1e-6 deg.
+    const model::Rotor rotor = thesisRotor();
+    SweepConfig config = thesisConfig(rotor);
+    config.cases.push_back({ "E", "Young's modulus", { "materials/0/youngs_modulus_pa" } });
+    config.cases.push_back({ "U", "unbalance", { "unbalances/0/magnitude_kg_m" } });
+    LoadCaseStudy study(rotor, config);
+    for (std::size_t c = 0; c < 5; ++c)
+      QVERIFY(study.caseIsFast(c));
+    QVERIFY(!study.caseIsFast(5));
+    QVERIFY(study.caseIsFast(6));
+    for (std::size_t i = 0; i < study.itemCount(); ++i)
+    {
+      const SweepItem fast = study.runItem(i);
+      const SweepItem plain = study.runItemPlain(i);
+      QCOMPARE(fast.index, plain.index);
+      QCOMPARE(fast.factor, plain.factor);
+      QCOMPARE(fast.amplitudeM.size(), plain.amplitudeM.size());
+      for (std::size_t p = 0; p < fast.amplitudeM.size(); ++p)
+      {
+        RT_COMPARE_REL(fast.amplitudeM[p], plain.amplitudeM[p], 1e-9);
+        double d = std::abs(fast.phaseDeg[p] - plain.phaseDeg[p]);
+        d = std::min(d, 360.0 - d);
+        QVERIFY2(d < 1e-6, qPrintable(QString("item %1 probe %2: %3 deg").arg(i).arg(p).arg(d)));
+      }
+    }
+  }
+
   void badPathsAndSpecs()
   {
     const model::Rotor rotor = thesisRotor();

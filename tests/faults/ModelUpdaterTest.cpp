@@ -78,13 +78,74 @@ private Q_SLOTS:
 
   void fitsHammerTestFrequencies()
   {
-    // Digest, hammer test 2: fn = 36.042 Hz in X and 30.000 Hz in Y (standing rotor). Fit kxx
-    // and kyy (each tied over both bearings) so that the FE model's first x and y modes sit
-    // there. Required: Y within 0.01 %. X: on the shipped 560 mm span the first x mode
-    // saturates near the rigid-support value below 36 Hz (the thesis' 36 Hz comes from its
-    // 16 kg equivalent model, not from this shaft), so the fit must end below 36.042 Hz with
-    // kx far above ky, and the residual of that target must stay - the updater does not
-    // pretend to fit it.
+    // Digest, hammer test 2: fn = 36.042 Hz in X and 30.000 Hz in Y (standing rotor).
+    // On this model the translational bearing stiffnesses cannot place either mode: the
+    // thesis' bearing damping (cx 11490, cy 7960 N s/m, i.e. c w ~ 1.5e6 N/m at 31 Hz, more
+    // than kyy) pins the shaft at the bearings, so over kyy x 1e-3 .. x 1e3 the first y mode
+    // stays within 30.87 .. 31.12 Hz, and kxx moves the x mode only 31.006 .. 31.113 Hz
+    // (measured with this model while writing the test). What does move them is the
+    // rotational stiffness of the bearings, which the issue lists as a parameter: k_rot_y
+    // (about y; thetaY = +dx/dz, so it resists x bending) for the x mode and k_rot_x (about x;
+    // thetaX = -dy/dz, resists y bending) for the y mode, each tied over both bearings.
+    // Required: both frequencies within 0.01 %.
+    // Measurement sigmas, from the spread over the digest's other valid hammer tests (X mostly
+    // 35.8-36.0 Hz, Y 29.4-30.0 Hz): 0.1 Hz in X, 0.3 Hz in Y (half the ranges). They give the
+    // standard deviations of the fitted values (known-variance covariance; 2 targets for 2
+    // parameters leave no residual variance to estimate).
+    const model::Rotor nominal = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
+    UpdateTarget fx, fy;
+    fx.frequencyHz = 36.042;
+    fx.direction = "x";
+    fx.sigma = 0.1;
+    fy.frequencyHz = 30.000;
+    fy.direction = "y";
+    fy.sigma = 0.3;
+    ModelUpdater updater(
+      nominal, { "bearings/*/k_rot_y_n_m_per_rad", "bearings/*/k_rot_x_n_m_per_rad" }, { fx, fy });
+    const UpdateResult res = updater.run();
+    QCOMPARE(res.modelAfter.size(), std::size_t(2));
+    RT_COMPARE_REL(res.modelAfter[0], 36.042, 1e-4);
+    RT_COMPARE_REL(res.modelAfter[1], 30.000, 1e-4);
+    for (const auto& e : res.parameters)
+    {
+      QVERIFY(std::isfinite(e.standardDeviation) && e.standardDeviation > 0.0);
+      QVERIFY(e.identifiable);
+    }
+    // The thesis' "equivalent" values k = (2 pi fn)^2 m with m = 16 kg (kx 8.2052e5, ky
+    // 5.6849e5 N/m) are lumped single-DOF stiffnesses; this model keeps them as its kxx, kyy
+    // (the shipped values) and fits the rotational terms instead. Printed for comparison.
+    const auto& b0 = nominal.bearings[0].coefficients[0];
+    qInfo("fitted k_rot_y = %.6g +- %.3g N m/rad (x mode %.4f Hz), k_rot_x = %.6g +- %.3g N m/rad "
+          "(y mode %.4f Hz), nominal 1000 each, correlation %.3f; kxx, kyy held at %.6g, %.6g "
+          "N/m = the thesis equivalents 8.2052e5, 5.6849e5 N/m",
+          res.parameters[0].value,
+          res.parameters[0].standardDeviation,
+          res.modelAfter[0],
+          res.parameters[1].value,
+          res.parameters[1].standardDeviation,
+          res.modelAfter[1],
+          res.correlation(0, 1),
+          b0.kxxNPerM,
+          b0.kyyNPerM);
+  }
+
+  void lmDoesNotStallOnUnreachableTarget()
+  {
+    // The defect that used to stall LM: one parameter whose target is out of reach. kxx (tied
+    // over both bearings) cannot bring the x mode to 36.042 Hz: on this damping-dominated
+    // support the damped x mode only moves between 31.006 Hz (nominal) and ~31.115 Hz, reached
+    // at either extreme (kxx x 1e-3 or x 1e3). Its column of J is then ~1e-5, as small as the
+    // finite-difference noise of the modal solution at the old 1e-5 step, and the old LM
+    // (global step scaling max |dp| <= 2, Marquardt damping proportional to that vanishing
+    // diagonal) let the noise steer kxx while the reachable parameter's step was rejected: built
+    // against this problem, the previous ModelUpdater.cpp stopped after 3 iterations with the
+    // y mode at 30.916 Hz (3 % off; kxx 1.5e4 N/m, k_rot_x 993 N m/rad). (Its XFAIL test used
+    // kyy, which cannot reach 30 Hz at all here: its optimum is 30.871 Hz, found by both the
+    // old and the new LM.) Now modal sensitivities use central
+    // differences at 1e-3, steps are clipped per parameter, and kxx runs to its bound (1e3 x
+    // nominal either way) and is held there, while k_rot_x fits the reachable y target.
+    // Required: y within 0.01 %, x below its target with its residual left (the updater does
+    // not pretend to fit it) and above its start, and a warning naming the bound.
     const model::Rotor nominal = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
     UpdateTarget fx, fy;
     fx.frequencyHz = 36.042;
@@ -92,23 +153,98 @@ private Q_SLOTS:
     fy.frequencyHz = 30.000;
     fy.direction = "y";
     ModelUpdater updater(
-      nominal, { "bearings/*/kxx_n_per_m", "bearings/*/kyy_n_per_m" }, { fx, fy });
+      nominal, { "bearings/*/kxx_n_per_m", "bearings/*/k_rot_x_n_m_per_rad" }, { fx, fy });
     const UpdateResult res = updater.run();
-    QCOMPARE(res.modelAfter.size(), std::size_t(2));
-    // Known defect (open): with the x target out of reach, LM stops with the y mode at ~30.9 Hz
-    // instead of 30.000 Hz (the saturated kx column makes J^T J nearly singular and every damped
-    // step is rejected). Fitting y alone, or a bounded kx, is the fix still to be made.
-    QEXPECT_FAIL("", "LM stalls when one target is unreachable (see comment)", Continue);
     RT_COMPARE_REL(res.modelAfter[1], 30.000, 1e-4);
     QVERIFY(res.modelAfter[0] < 36.042);
-    QVERIFY(res.modelAfter[0] > res.modelBefore[0]); // kx raised as far as it helps
+    QVERIFY(res.modelAfter[0] > res.modelBefore[0]);
     QVERIFY(std::abs(res.residualsAfter(0)) > 1e-3);
-    qInfo("fitted kx = %.6g N/m (x mode %.4f Hz, target 36.042), ky = %.6g N/m (y mode %.4f Hz); "
-          "thesis equivalent values 8.2052e5, 5.6849e5",
+    const double factor = res.parameters[0].value / res.parameters[0].initial;
+    RT_COMPARE_REL(std::abs(std::log(factor)), std::log(1e3), 1e-9);
+    bool warned = false;
+    for (const auto& w : res.warnings)
+      warned = warned || w.find("bound") != std::string::npos;
+    QVERIFY(warned);
+    qInfo("kx %.4g N/m (factor %.3g; x mode %.4f Hz), k_rot_x %.6g N m/rad (y mode %.4f Hz), "
+          "%d iterations",
           res.parameters[0].value,
+          factor,
           res.modelAfter[0],
           res.parameters[1].value,
-          res.modelAfter[1]);
+          res.modelAfter[1],
+          res.iterations);
+  }
+
+  void fastSensitivitiesAgreeWithPlainPath()
+  {
+    // The benchmark's problem (6 parameters: 4 bearing stiffnesses, a disk mass, the
+    // unbalance; 1x vectors at 6 probes and 2 speeds). Fast path (no re-meshing, sparse LU,
+    // sensitivities from one factorization per speed) against the plain path (re-mesh, dense
+    // LU, finite differences of whole solutions):
+    //   residuals at an off-nominal point: 1e-9 absolute (they are relative residuals, O(1));
+    //   Jacobian: 1e-5 of each column's norm against central differences of whole plain
+    //   solutions, step 1e-4 (their round-off, eps cond(Z) / h, is ~1e-6; the fast one
+    //   differences only the matrices, then one solve);
+    //   the fitted parameters of a whole run: 1e-6 relative.
+    const model::Rotor nominal = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
+    const std::vector<std::string> paths{ "bearings/0/kxx_n_per_m", "bearings/1/kxx_n_per_m",
+                                          "bearings/0/kyy_n_per_m", "bearings/1/kyy_n_per_m",
+                                          "disks/1/mass_kg",        "unbalances/0/magnitude_kg_m" };
+    const std::vector<double> factors{ 1.2, 0.9, 0.85, 1.1, 1.05, 1.3 };
+    model::Rotor truth = nominal;
+    for (std::size_t k = 0; k < paths.size(); ++k)
+      ParameterPath(paths[k], truth).scale(truth, factors[k]);
+    RotorAssembler assembler(truth);
+    std::vector<UpdateTarget> targets;
+    for (double rpm : { 900.0, 1800.0 })
+    {
+      const Eigen::VectorXcd r = faults::unbalanceProbePhasors(assembler, rpm);
+      for (Eigen::Index p = 0; p < r.size(); ++p)
+      {
+        UpdateTarget t;
+        t.kind = UpdateTarget::Kind::Vector;
+        t.speedRpm = rpm;
+        t.probe = truth.probes[static_cast<std::size_t>(p)].name;
+        t.amplitudeM = std::abs(r(p));
+        t.phaseDeg = -std::arg(r(p)) * 180.0 / 3.14159265358979323846;
+        targets.push_back(t);
+      }
+    }
+    ModelUpdater fast(nominal, paths, targets);
+    ModelUpdater plain(nominal, paths, targets);
+    QVERIFY(fast.fastAssembly());
+    plain.setFastAssembly(false);
+    QVERIFY(!plain.fastAssembly());
+    Eigen::VectorXd p(6);
+    p << 0.1, -0.05, 0.2, -0.1, 0.03, 0.15;
+    const Eigen::VectorXd rf = fast.residuals(p, nullptr);
+    const Eigen::VectorXd rp = plain.residuals(p, nullptr);
+    QVERIFY((rf - rp).cwiseAbs().maxCoeff() < 1e-9);
+    UpdateOptions fd;
+    fd.analyticSensitivities = false;
+    const Eigen::MatrixXd jf = fast.jacobian(p, rf);
+    // Reference: central differences of whole plain solutions, step 1e-4 (truncation ~1e-8).
+    Eigen::MatrixXd jp(jf.rows(), jf.cols());
+    for (Eigen::Index k = 0; k < jf.cols(); ++k)
+    {
+      Eigen::VectorXd a = p, b = p;
+      a(k) += 1e-4;
+      b(k) -= 1e-4;
+      jp.col(k) = (plain.residuals(a, nullptr) - plain.residuals(b, nullptr)) / 2e-4;
+    }
+    for (Eigen::Index k = 0; k < jf.cols(); ++k)
+      QVERIFY2((jf.col(k) - jp.col(k)).norm() < 1e-5 * jp.col(k).norm(),
+               qPrintable(QString("column %1: %2 vs norm %3")
+                            .arg(k)
+                            .arg((jf.col(k) - jp.col(k)).norm())
+                            .arg(jp.col(k).norm())));
+    const UpdateResult a = fast.run();
+    const UpdateResult b = plain.run(fd);
+    for (std::size_t k = 0; k < paths.size(); ++k)
+    {
+      RT_COMPARE_REL(a.parameters[k].value, b.parameters[k].value, 1e-6);
+      RT_COMPARE_REL(a.parameters[k].value, ParameterPath(paths[k], truth).value(truth), 1e-6);
+    }
   }
 
   void warnsAboutUnidentifiableParameter()

@@ -1,10 +1,13 @@
 #include "sim/faults/FaultForceIdentifier.h"
 
 #include "sim/faults/ProbeReceptance.h"
+#include "sim/faults/SparseHarmonicSolver.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -36,6 +39,14 @@ std::size_t unknownCount(EquivalentLoad load)
       return 4;
   }
   return 1;
+}
+
+/// 1 / |b_i| per equation, with a floor of 1e-3 max |b| so that a phasor at the noise floor
+/// does not dominate.
+Eigen::VectorXd relativeWeights(const Eigen::VectorXcd& b)
+{
+  const double floor = 1e-3 * std::max(b.cwiseAbs().maxCoeff(), 1e-300);
+  return b.cwiseAbs().cwiseMax(floor).cwiseInverse();
 }
 
 double relativeResidual(const Eigen::MatrixXcd& a,
@@ -103,9 +114,14 @@ std::string OrderIdentification::describeBest() const
 }
 
 FaultForceIdentifier::FaultForceIdentifier(const RotorAssembler& healthy,
-                                           std::vector<HarmonicMeasurement> data)
+                                           std::vector<HarmonicMeasurement> data,
+                                           ReceptanceSolver solver)
   : m_assembler(healthy)
 {
+  // Constant bearings: one sparse copy of the matrices serves every speed.
+  std::optional<SparseSystem> constantSystem;
+  if (solver == ReceptanceSolver::Sparse && !healthy.speedDependent())
+    constantSystem = SparseSystem::fromDense(healthy.at(0.0));
   const auto& probes = healthy.rotor().probes;
   Eigen::MatrixXd rows(static_cast<Eigen::Index>(probes.size()),
                        static_cast<Eigen::Index>(healthy.layout().size()));
@@ -141,7 +157,15 @@ FaultForceIdentifier::FaultForceIdentifier(const RotorAssembler& healthy,
     }
     block.omega = radPerSFromRpm(m.speedRpm);
     block.order = m.order;
-    block.receptance = probeReceptance(healthy.at(m.speedRpm), usedRows, block.omega, block.order);
+    if (solver == ReceptanceSolver::Dense)
+      block.receptance =
+        probeReceptance(healthy.at(m.speedRpm), usedRows, block.omega, block.order);
+    else
+      block.receptance = sparseProbeReceptance(
+        constantSystem ? *constantSystem : SparseSystem::fromDense(healthy.at(m.speedRpm)),
+        usedRows,
+        block.omega,
+        block.order);
     m_blocks.push_back(std::move(block));
   }
   if (!anyFinite)
@@ -220,7 +244,8 @@ void FaultForceIdentifier::system(std::size_t node,
 OrderIdentification FaultForceIdentifier::leastSquares(
   int order,
   EquivalentLoad load,
-  const std::vector<std::size_t>& candidateNodes) const
+  const std::vector<std::size_t>& candidateNodes,
+  Weighting weighting) const
 {
   OrderIdentification result;
   result.order = order;
@@ -238,6 +263,12 @@ OrderIdentification FaultForceIdentifier::leastSquares(
       throw std::invalid_argument("order " + std::to_string(order) + ": " +
                                   std::to_string(b.size()) + " measured phasors for " +
                                   std::to_string(a.cols()) + " unknowns");
+    if (weighting == Weighting::Relative)
+    {
+      const Eigen::VectorXd w = relativeWeights(b);
+      a = w.asDiagonal() * a;
+      b = w.asDiagonal() * b;
+    }
     CandidateFit fit;
     fit.node = node;
     fit.positionM = m_assembler.mesh().nodePositionsM.at(node);
@@ -253,6 +284,226 @@ OrderIdentification FaultForceIdentifier::leastSquares(
     ++result.evaluations;
   }
   return result;
+}
+
+namespace
+{
+/// Continued fraction of the incomplete beta function (modified Lentz; Numerical Recipes 6.4).
+double betaContinuedFraction(double a, double b, double x)
+{
+  constexpr double kTiny = 1e-300, kEps = 1e-15;
+  const double qab = a + b, qap = a + 1.0, qam = a - 1.0;
+  double c = 1.0, d = 1.0 - qab * x / qap;
+  if (std::abs(d) < kTiny)
+    d = kTiny;
+  d = 1.0 / d;
+  double h = d;
+  for (int m = 1; m <= 1000; ++m)
+  {
+    const double m2 = 2.0 * m;
+    double aa = m * (b - m) * x / ((qam + m2) * (a + m2));
+    d = 1.0 + aa * d;
+    d = std::abs(d) < kTiny ? kTiny : d;
+    c = 1.0 + aa / c;
+    c = std::abs(c) < kTiny ? kTiny : c;
+    d = 1.0 / d;
+    h *= d * c;
+    aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2));
+    d = 1.0 + aa * d;
+    d = std::abs(d) < kTiny ? kTiny : d;
+    c = 1.0 + aa / c;
+    c = std::abs(c) < kTiny ? kTiny : c;
+    d = 1.0 / d;
+    const double del = d * c;
+    h *= del;
+    if (std::abs(del - 1.0) < kEps)
+      break;
+  }
+  return h;
+}
+
+/// Regularized incomplete beta I_x(a, b).
+double regularizedBeta(double a, double b, double x)
+{
+  if (x <= 0.0)
+    return 0.0;
+  if (x >= 1.0)
+    return 1.0;
+  const double lbt =
+    std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
+  if (x < (a + 1.0) / (a + b + 2.0))
+    return std::exp(lbt) * betaContinuedFraction(a, b, x) / a;
+  return 1.0 - std::exp(lbt) * betaContinuedFraction(b, a, 1.0 - x) / b;
+}
+
+std::string describeLoad(EquivalentLoad load, int order, double z, const Eigen::VectorXcd& x)
+{
+  char buf[256];
+  if (load == EquivalentLoad::Unbalance)
+  {
+    std::snprintf(buf,
+                  sizeof buf,
+                  "%dx unbalance %.4g g mm at %.1f deg at z = %.4f m",
+                  order,
+                  std::abs(x(0)) * 1e6,
+                  wrapDeg(std::arg(x(0)) * 180.0 / kPi),
+                  z);
+    return buf;
+  }
+  std::snprintf(buf, sizeof buf, "%dx load at z = %.4f m:", order, z);
+  std::string text = buf;
+  const char* names[] = { "Fx", "Fy", "Mx", "My" };
+  const char* units[] = { "N", "N", "N m", "N m" };
+  for (Eigen::Index k = 0; k < x.size(); ++k)
+  {
+    std::snprintf(buf,
+                  sizeof buf,
+                  " %s %.4g %s (phase %.1f deg)",
+                  names[k],
+                  std::abs(x(k)),
+                  units[k],
+                  wrapDeg(std::arg(x(k)) * 180.0 / kPi));
+    text += buf;
+  }
+  return text;
+}
+} // namespace
+
+double fDistributionUpperTail(double f, double d1, double d2)
+{
+  if (!(d1 > 0.0) || !(d2 > 0.0))
+    throw std::invalid_argument("F distribution needs positive degrees of freedom");
+  if (!(f > 0.0))
+    return 1.0;
+  return regularizedBeta(0.5 * d2, 0.5 * d1, d2 / (d2 + d1 * f));
+}
+
+std::string TwoFaultIdentification::describe(bool forceTwo) const
+{
+  char buf[160];
+  if (!secondFaultNeeded && !forceTwo)
+  {
+    std::snprintf(buf,
+                  sizeof buf,
+                  " (one fault suffices: F = %.3g, p = %.3g >= %.3g / %zu pairs)",
+                  fStatistic,
+                  pValue,
+                  alpha,
+                  pairsTried);
+    return single.describeBest() + buf;
+  }
+  std::snprintf(buf,
+                sizeof buf,
+                " (two faults: relative residual %.3g vs %.3g for one, F = %.3g, p = %.3g)",
+                bestPair.relativeResidual,
+                single.bestFit().relativeResidual,
+                fStatistic,
+                pValue);
+  return describeLoad(load, order, bestPair.positionAM, bestPair.parametersA) + "; " +
+         describeLoad(load, order, bestPair.positionBM, bestPair.parametersB) + buf;
+}
+
+TwoFaultIdentification FaultForceIdentifier::twoFaults(
+  int order,
+  EquivalentLoad load,
+  double alpha,
+  const std::vector<std::size_t>& candidateNodes,
+  Weighting weighting) const
+{
+  TwoFaultIdentification out;
+  out.order = order;
+  out.load = load;
+  out.alpha = alpha;
+  out.weighting = weighting;
+  const std::vector<std::size_t> nodes = nodesOrAll(candidateNodes);
+  out.single = leastSquares(order, load, nodes, weighting);
+  const auto u = static_cast<Eigen::Index>(unknownCount(load));
+  const auto m = static_cast<Eigen::Index>(out.single.measurementCount);
+  out.dof1 = static_cast<int>(2 * u);
+  out.dof2 = static_cast<int>(2 * m - 4 * u);
+  if (out.dof2 < 1 || nodes.size() < 2)
+    throw std::invalid_argument("order " + std::to_string(order) + ": " + std::to_string(m) +
+                                " measured phasors are too few to identify two faults with " +
+                                std::to_string(u) + " unknowns each");
+  // Every node's columns side by side (m x N u), its Gram matrix and A^H b: one set for all
+  // pairs.
+  const auto nn = static_cast<Eigen::Index>(nodes.size());
+  Eigen::MatrixXcd all(m, nn * u);
+  Eigen::MatrixXcd a;
+  Eigen::VectorXcd b;
+  for (Eigen::Index j = 0; j < nn; ++j)
+  {
+    system(nodes[static_cast<std::size_t>(j)], order, load, a, b);
+    all.middleCols(j * u, u) = a;
+  }
+  if (weighting == Weighting::Relative)
+  {
+    const Eigen::VectorXd w = relativeWeights(b);
+    all = w.asDiagonal() * all;
+    b = w.asDiagonal() * b;
+  }
+  const Eigen::MatrixXcd gram = all.adjoint() * all;
+  const Eigen::VectorXcd h = all.adjoint() * b;
+  const double bb = b.squaredNorm();
+  double bestS2 = 1e300;
+  Eigen::Index bestJ = 0, bestK = 1;
+  Eigen::MatrixXcd g2(2 * u, 2 * u);
+  Eigen::VectorXcd h2(2 * u);
+  for (Eigen::Index j = 0; j < nn; ++j)
+    for (Eigen::Index k = j + 1; k < nn; ++k)
+    {
+      g2.topLeftCorner(u, u) = gram.block(j * u, j * u, u, u);
+      g2.topRightCorner(u, u) = gram.block(j * u, k * u, u, u);
+      g2.bottomLeftCorner(u, u) = gram.block(k * u, j * u, u, u);
+      g2.bottomRightCorner(u, u) = gram.block(k * u, k * u, u, u);
+      h2.head(u) = h.segment(j * u, u);
+      h2.tail(u) = h.segment(k * u, u);
+      const Eigen::LDLT<Eigen::MatrixXcd> ldlt(g2);
+      if (ldlt.info() != Eigen::Success)
+        continue;
+      const Eigen::VectorXcd x = ldlt.solve(h2);
+      const double s2 = bb - x.dot(h2).real(); // x^H h2
+      ++out.pairsTried;
+      if (s2 < bestS2)
+      {
+        bestS2 = s2;
+        bestJ = j;
+        bestK = k;
+      }
+    }
+  // The winning pair once more by QR on its own columns (no squared condition number).
+  Eigen::MatrixXcd a2(m, 2 * u);
+  a2.leftCols(u) = all.middleCols(bestJ * u, u);
+  a2.rightCols(u) = all.middleCols(bestK * u, u);
+  const Eigen::VectorXcd x = a2.colPivHouseholderQr().solve(b);
+  PairFit& pair = out.bestPair;
+  pair.nodeA = nodes[static_cast<std::size_t>(bestJ)];
+  pair.nodeB = nodes[static_cast<std::size_t>(bestK)];
+  if (pair.nodeA > pair.nodeB)
+  {
+    std::swap(pair.nodeA, pair.nodeB);
+    pair.parametersA = x.tail(u);
+    pair.parametersB = x.head(u);
+  }
+  else
+  {
+    pair.parametersA = x.head(u);
+    pair.parametersB = x.tail(u);
+  }
+  pair.positionAM = m_assembler.mesh().nodePositionsM.at(pair.nodeA);
+  pair.positionBM = m_assembler.mesh().nodePositionsM.at(pair.nodeB);
+  pair.relativeResidual = relativeResidual(a2, x, b);
+  const double s1 = std::pow(out.single.bestFit().relativeResidual, 2) * bb;
+  const double s2 = std::pow(pair.relativeResidual, 2) * bb;
+  out.fStatistic =
+    s2 > 0.0 ? ((s1 - s2) / out.dof1) / (s2 / out.dof2) : std::numeric_limits<double>::infinity();
+  out.pValue = std::isfinite(out.fStatistic)
+                 ? fDistributionUpperTail(std::max(out.fStatistic, 0.0), out.dof1, out.dof2)
+                 : 0.0;
+  // Bonferroni: the best of pairsTried nested models is tested, so each at alpha / pairs.
+  out.secondFaultNeeded =
+    out.pValue < alpha / static_cast<double>(std::max<std::size_t>(out.pairsTried, 1));
+  return out;
 }
 
 OrderIdentification FaultForceIdentifier::monteCarlo(

@@ -1,5 +1,7 @@
 #include "sim/faults/LoadCaseStudy.h"
 
+#include "sim/BearingElement.h"
+#include "sim/HarmonicLoad.h"
 #include "sim/RotorAssembler.h"
 #include "sim/faults/ProbeReceptance.h"
 #include "sim/updating/ParameterPath.h"
@@ -55,6 +57,42 @@ MeasuredAmplitudes digestMeasured20Hz()
            { 0.029e-3, 0.028e-3, 0.052e-3, 0.049e-3, 0.0123e-3, 0.0149e-3 } };
 }
 
+namespace
+{
+/// True when every address of the path leaves the mesh and the shaft/disk matrices alone:
+/// bearing coefficients, unbalance magnitude and phase.
+bool onlyBearingsOrUnbalance(const std::string& path)
+{
+  std::size_t start = 0;
+  while (start <= path.size())
+  {
+    std::size_t end = path.find('+', start);
+    if (end == std::string::npos)
+      end = path.size();
+    const std::string part = path.substr(start, end - start);
+    const bool bearing = part.rfind("bearings/", 0) == 0;
+    const bool unbalance = part.rfind("unbalances/", 0) == 0 &&
+                           (part.ends_with("/magnitude_kg_m") || part.ends_with("/phase_deg"));
+    if (!bearing && !unbalance)
+      return false;
+    start = end + 1;
+  }
+  return true;
+}
+
+void phasorsToItem(const Eigen::VectorXcd& r, SweepItem& item)
+{
+  for (Eigen::Index p = 0; p < r.size(); ++p)
+  {
+    item.amplitudeM.push_back(std::abs(r(p)));
+    double ph = -std::arg(r(p)) * 180.0 / 3.14159265358979323846;
+    if (ph < 0.0)
+      ph += 360.0;
+    item.phaseDeg.push_back(ph);
+  }
+}
+} // namespace
+
 LoadCaseStudy::LoadCaseStudy(model::Rotor rotor, SweepConfig config)
   : m_rotor(std::move(rotor))
   , m_config(std::move(config))
@@ -68,10 +106,22 @@ LoadCaseStudy::LoadCaseStudy(model::Rotor rotor, SweepConfig config)
       throw std::invalid_argument("sweep: increment " + std::to_string(f) +
                                   " must be positive and finite");
   for (const LoadCase& c : m_config.cases)
+  {
+    bool fast = true;
     for (const std::string& p : c.paths)
+    {
       updating::ParameterPath(p, m_rotor); // validates
+      fast = fast && onlyBearingsOrUnbalance(p);
+    }
+    m_caseFast.push_back(fast);
+  }
   for (const auto& p : m_rotor.probes)
     m_probes.push_back(p.name);
+  auto assembler = std::make_shared<const RotorAssembler>(m_rotor);
+  m_probeRows = allProbeRows(*assembler).cast<std::complex<double>>();
+  m_zNoBearings = SparseSystem::fromDense(assembler->speedIndependent())
+                    .dynamicStiffness(radPerSFromRpm(m_config.speedRpm), 1);
+  m_assembler = std::move(assembler);
 }
 
 std::size_t LoadCaseStudy::itemCount() const
@@ -79,11 +129,10 @@ std::size_t LoadCaseStudy::itemCount() const
   return 1 + m_config.cases.size() * m_config.increments.size();
 }
 
-SweepItem LoadCaseStudy::runItem(std::size_t index) const
+model::Rotor LoadCaseStudy::scaledRotor(std::size_t index, SweepItem& item) const
 {
   if (index >= itemCount())
     throw std::out_of_range("sweep item " + std::to_string(index) + " out of range");
-  SweepItem item;
   item.index = index;
   model::Rotor rotor = m_rotor;
   if (index > 0)
@@ -95,16 +144,71 @@ SweepItem LoadCaseStudy::runItem(std::size_t index) const
     for (const std::string& p : m_config.cases[c].paths)
       updating::ParameterPath(p, rotor).scale(rotor, item.factor);
   }
+  return rotor;
+}
+
+SweepItem LoadCaseStudy::runItemPlain(std::size_t index) const
+{
+  SweepItem item;
+  const model::Rotor rotor = scaledRotor(index, item);
   RotorAssembler assembler(rotor);
-  const Eigen::VectorXcd r = unbalanceProbePhasors(assembler, m_config.speedRpm);
-  for (Eigen::Index p = 0; p < r.size(); ++p)
+  phasorsToItem(unbalanceProbePhasors(assembler, m_config.speedRpm), item);
+  return item;
+}
+
+SweepItem LoadCaseStudy::runItem(std::size_t index) const
+{
+  SweepItem item;
+  const model::Rotor rotor = scaledRotor(index, item);
+  if (item.caseIndex >= 0 && !m_caseFast[static_cast<std::size_t>(item.caseIndex)])
   {
-    item.amplitudeM.push_back(std::abs(r(p)));
-    double ph = -std::arg(r(p)) * 180.0 / 3.14159265358979323846;
-    if (ph < 0.0)
-      ph += 360.0;
-    item.phaseDeg.push_back(ph);
+    // Geometry, material or disk parameters: a new mesh and assembly, sparse solve.
+    RotorAssembler assembler(rotor);
+    const auto n = static_cast<Eigen::Index>(assembler.layout().size());
+    const auto forcing = assembleForcing(
+      unbalanceLoads(rotor), n, [&](double z, Dof d) { return assembler.dofAt(z, d); });
+    const double omega = radPerSFromRpm(m_config.speedRpm);
+    Eigen::VectorXcd r = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(rotor.probes.size()));
+    for (const HarmonicForcing& f : forcing)
+      if (f.order == 1)
+      {
+        const SparseHarmonicFactorization lu(
+          SparseSystem::fromDense(assembler.at(m_config.speedRpm)), omega, 1);
+        r = allProbeRows(assembler).cast<std::complex<double>>() * lu.solve(f.at(omega));
+      }
+    phasorsToItem(r, item);
+    return item;
   }
+  // Shaft and disks as assembled once; this item's bearings stamped onto Z at the study speed:
+  // Z += K_b + i Omega C_b on each bearing node's (x, y, thetaX, thetaY).
+  const double omega = radPerSFromRpm(m_config.speedRpm);
+  const auto n = static_cast<Eigen::Index>(m_assembler->layout().size());
+  const auto forcing = assembleForcing(
+    unbalanceLoads(rotor), n, [&](double z, Dof d) { return m_assembler->dofAt(z, d); });
+  Eigen::VectorXcd r = Eigen::VectorXcd::Zero(m_probeRows.rows());
+  for (const HarmonicForcing& f : forcing)
+  {
+    if (f.order != 1)
+      continue;
+    const std::vector<BearingStamp> stamps = m_assembler->bearingStamps(m_config.speedRpm);
+    std::vector<Eigen::Triplet<std::complex<double>>> t;
+    for (std::size_t b = 0; b < stamps.size(); ++b)
+    {
+      const BearingElement element{ rotor.bearings[b].at(m_config.speedRpm) };
+      const Eigen::Matrix4d kb = element.stiffness(), cb = element.damping();
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          if (kb(i, j) != 0.0 || cb(i, j) != 0.0)
+            t.emplace_back(static_cast<int>(stamps[b].dofs[static_cast<std::size_t>(i)]),
+                           static_cast<int>(stamps[b].dofs[static_cast<std::size_t>(j)]),
+                           std::complex<double>(kb(i, j), omega * cb(i, j)));
+    }
+    SparseMatrixC bearings(n, n);
+    bearings.setFromTriplets(t.begin(), t.end());
+    const SparseHarmonicFactorization lu(SparseMatrixC(m_zNoBearings + bearings));
+    r = m_probeRows * lu.solve(f.at(omega));
+  }
+  phasorsToItem(r, item);
   return item;
 }
 

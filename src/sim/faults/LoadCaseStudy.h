@@ -12,15 +12,28 @@
 ///   LC4  bearing 1 kyy      LC5  bearing 2 kyy
 /// Any other case scales any set of ParameterPath's.
 ///
+/// Fast path: a case whose paths are all bearing coefficients (or unbalance magnitude/phase)
+/// changes neither the mesh nor the shaft and disk matrices, so the shaft is assembled once and
+/// only the bearing stamps (BearingElement.h) are added to the fixed sparse dynamic stiffness at
+/// the study speed, which is then factorized sparsely (SparseHarmonicSolver.h). Other cases
+/// re-assemble the rotor. runItemPlain() is the reference path (re-mesh, dense LU).
+///
 /// Work items for sharding (Shard.h): item 0 is the baseline (every factor 1), then case c at
 /// increment j is item 1 + c * increments + j.
 
 #include "model/Rotor.h"
 #include "sim/faults/Shard.h"
+#include "sim/faults/SparseHarmonicSolver.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+namespace rotortwin::sim
+{
+class RotorAssembler;
+}
 
 namespace rotortwin::sim::faults
 {
@@ -98,6 +111,10 @@ public:
 
   std::size_t itemCount() const;
   SweepItem runItem(std::size_t index) const;
+  /// The same item by the reference path: re-mesh, re-assemble, dense LU (for tests).
+  SweepItem runItemPlain(std::size_t index) const;
+  /// True when case c takes the fast path (bearing / unbalance parameters only).
+  bool caseIsFast(std::size_t c) const { return m_caseFast.at(c); }
   /// The items this shard owns, ascending index.
   std::vector<SweepItem> run(const Shard& shard = {}) const;
   const SweepConfig& config() const { return m_config; }
@@ -107,6 +124,13 @@ private:
   model::Rotor m_rotor;
   SweepConfig m_config;
   std::vector<std::string> m_probes;
+  /// Fast path state: the base assembler, probe rows, Z without bearings at the study speed.
+  std::shared_ptr<const RotorAssembler> m_assembler;
+  Eigen::MatrixXcd m_probeRows;
+  SparseMatrixC m_zNoBearings;
+  std::vector<bool> m_caseFast;
+
+  model::Rotor scaledRotor(std::size_t index, SweepItem& item) const;
 };
 
 /// Errors and tornado from a complete item set (throws std::invalid_argument when items are

@@ -4,10 +4,12 @@
 #include "sim/RotorAssembler.h"
 #include "sim/faults/FaultForceIdentifier.h"
 #include "sim/faults/ProbeReceptance.h"
+#include "sim/updating/IncrementalAssembly.h"
 #include "sim/updating/ParameterPath.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -62,6 +64,9 @@ std::vector<UpdateTarget> parseUpdateTargets(const std::string& text, const std:
       u.weight = t.value("weight", 1.0);
       u.speedRpm = t.value("speed_rpm", 0.0);
       u.direction = t.value("direction", "any");
+      u.sigma = t.value("sigma", 0.0);
+      if (!(u.sigma >= 0.0) || !std::isfinite(u.sigma))
+        throw std::invalid_argument(where + "/sigma: must be non-negative");
       if (kind == "frequency")
       {
         u.kind = UpdateTarget::Kind::Frequency;
@@ -136,6 +141,14 @@ ModelUpdater::ModelUpdater(model::Rotor rotor,
         throw std::invalid_argument("update: target probe '" + t.probe + "' is not in the model");
     }
   }
+  bool anyVector = false;
+  for (const UpdateTarget& t : m_targets)
+    anyVector = anyVector || t.kind == UpdateTarget::Kind::Vector;
+  if (anyVector && IncrementalAssembly::covers(m_paths))
+  {
+    m_incremental = std::make_shared<const IncrementalAssembly>(m_rotor);
+    m_fastAssembly = true;
+  }
 }
 
 Eigen::Index ModelUpdater::residualCount() const
@@ -197,12 +210,27 @@ const ComplexMode& matchMode(const std::vector<ComplexMode>& modes,
 Eigen::VectorXd ModelUpdater::residuals(const Eigen::VectorXd& p,
                                         std::vector<double>* modelValues) const
 {
+  return residualsOf(p, modelValues, Select::All);
+}
+
+Eigen::VectorXd ModelUpdater::residualsOf(const Eigen::VectorXd& p,
+                                          std::vector<double>* modelValues,
+                                          Select select) const
+{
   const model::Rotor rotor = rotorAt(p);
-  RotorAssembler assembler(rotor);
+  bool needAssembler = select != Select::Vectors;
+  if (select != Select::Modes && !m_fastAssembly)
+    needAssembler = true;
+  bool anyModal = false;
+  for (const UpdateTarget& t : m_targets)
+    anyModal = anyModal || t.kind != UpdateTarget::Kind::Vector;
+  std::unique_ptr<RotorAssembler> assembler;
+  if (needAssembler && (anyModal || !m_fastAssembly))
+    assembler = std::make_unique<RotorAssembler>(rotor);
   std::map<double, std::vector<ComplexMode>> modesBySpeed;
   std::map<double, Eigen::VectorXcd> vectorsBySpeed;
   std::unique_ptr<ModalAnalysis> modal;
-  Eigen::VectorXd r(residualCount());
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(residualCount());
   if (modelValues)
     modelValues->clear();
   Eigen::Index row = 0;
@@ -210,11 +238,27 @@ Eigen::VectorXd ModelUpdater::residuals(const Eigen::VectorXd& p,
   {
     if (t.kind == UpdateTarget::Kind::Vector)
     {
+      if (select == Select::Modes)
+      {
+        row += 2;
+        continue;
+      }
       auto it = vectorsBySpeed.find(t.speedRpm);
       if (it == vectorsBySpeed.end())
-        it =
-          vectorsBySpeed.emplace(t.speedRpm, faults::unbalanceProbePhasors(assembler, t.speedRpm))
-            .first;
+      {
+        Eigen::VectorXcd phasors;
+        if (m_fastAssembly)
+        {
+          const double omega = faults::radPerSFromRpm(t.speedRpm);
+          const faults::SparseHarmonicFactorization lu(
+            m_incremental->at(rotor, t.speedRpm), omega, 1);
+          phasors =
+            m_incremental->probeRows() * lu.solve(m_incremental->unbalanceLoad(rotor, omega));
+        }
+        else
+          phasors = faults::unbalanceProbePhasors(*assembler, t.speedRpm);
+        it = vectorsBySpeed.emplace(t.speedRpm, phasors).first;
+      }
       std::size_t probe = 0;
       while (rotor.probes[probe].name != t.probe)
         ++probe;
@@ -227,12 +271,17 @@ Eigen::VectorXd ModelUpdater::residuals(const Eigen::VectorXd& p,
         modelValues->push_back(std::abs(model));
       continue;
     }
+    if (select == Select::Vectors)
+    {
+      ++row;
+      continue;
+    }
     if (!modal)
-      modal = std::make_unique<ModalAnalysis>(assembler, ModalSolver::Reduced);
+      modal = std::make_unique<ModalAnalysis>(*assembler, ModalSolver::Reduced);
     auto it = modesBySpeed.find(t.speedRpm);
     if (it == modesBySpeed.end())
       it = modesBySpeed.emplace(t.speedRpm, modal->modesAt(t.speedRpm, 12, true)).first;
-    const ComplexMode& m = matchMode(it->second, t, assembler.layout());
+    const ComplexMode& m = matchMode(it->second, t, assembler->layout());
     if (t.kind == UpdateTarget::Kind::Frequency)
     {
       r(row++) = t.weight * (m.naturalFrequencyHz - t.frequencyHz) / t.frequencyHz;
@@ -247,6 +296,128 @@ Eigen::VectorXd ModelUpdater::residuals(const Eigen::VectorXd& p,
     }
   }
   return r;
+}
+
+Eigen::MatrixXd ModelUpdater::jacobian(const Eigen::VectorXd& p,
+                                       const Eigen::VectorXd& r0,
+                                       const UpdateOptions& options) const
+{
+  const auto n = static_cast<Eigen::Index>(m_paths.size());
+  const Eigen::Index m = residualCount();
+  const double h = options.finiteDifferenceStep;
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
+  bool anyModal = false;
+  for (const UpdateTarget& t : m_targets)
+    anyModal = anyModal || t.kind != UpdateTarget::Kind::Vector;
+  // Modal rows by central differences of the eigenvalue problem.
+  if (anyModal)
+  {
+    const double hm = options.modalFiniteDifferenceStep;
+    for (Eigen::Index k = 0; k < n; ++k)
+    {
+      Eigen::VectorXd qp = p, qm = p;
+      qp(k) += hm;
+      qm(k) -= hm;
+      const Eigen::VectorXd d =
+        (residualsOf(qp, nullptr, Select::Modes) - residualsOf(qm, nullptr, Select::Modes)) /
+        (2.0 * hm);
+      Eigen::Index row = 0;
+      for (const UpdateTarget& t : m_targets)
+      {
+        if (t.kind == UpdateTarget::Kind::Vector)
+        {
+          row += 2;
+          continue;
+        }
+        J(row, k) = d(row);
+        ++row;
+      }
+    }
+  }
+  bool anyVector = false;
+  for (const UpdateTarget& t : m_targets)
+    anyVector = anyVector || t.kind == UpdateTarget::Kind::Vector;
+  if (!anyVector)
+    return J;
+  if (!(options.analyticSensitivities && m_fastAssembly))
+  {
+    // Plain path: forward differences of whole solutions (vector rows only).
+    for (Eigen::Index k = 0; k < n; ++k)
+    {
+      Eigen::VectorXd q = p;
+      q(k) += h;
+      const Eigen::VectorXd d = (residualsOf(q, nullptr, Select::Vectors) - r0) / h;
+      Eigen::Index row = 0;
+      for (const UpdateTarget& t : m_targets)
+      {
+        if (t.kind != UpdateTarget::Kind::Vector)
+        {
+          ++row;
+          continue;
+        }
+        J(row, k) = d(row);
+        J(row + 1, k) = d(row + 1);
+        row += 2;
+      }
+    }
+    return J;
+  }
+  // Vector rows: dR/dp_k = Cp Z^-1 (dF_k - dZ_k Q) from one LU of Z per speed; dZ_k, dF_k by
+  // central differences of the assembled matrices (no factorization) at p +- h e_k.
+  const model::Rotor rotor = rotorAt(p);
+  std::vector<model::Rotor> plus, minus;
+  for (Eigen::Index k = 0; k < n; ++k)
+  {
+    Eigen::VectorXd q = p;
+    q(k) += h;
+    plus.push_back(rotorAt(q));
+    q(k) -= 2.0 * h;
+    minus.push_back(rotorAt(q));
+  }
+  std::map<double, Eigen::MatrixXcd> dPhasorsBySpeed; // probes x parameters
+  Eigen::Index row = 0;
+  for (const UpdateTarget& t : m_targets)
+  {
+    if (t.kind != UpdateTarget::Kind::Vector)
+    {
+      ++row;
+      continue;
+    }
+    auto it = dPhasorsBySpeed.find(t.speedRpm);
+    if (it == dPhasorsBySpeed.end())
+    {
+      const double omega = faults::radPerSFromRpm(t.speedRpm);
+      const faults::SparseHarmonicFactorization lu(m_incremental->at(rotor, t.speedRpm), omega, 1);
+      const Eigen::VectorXcd q = lu.solve(m_incremental->unbalanceLoad(rotor, omega));
+      Eigen::MatrixXcd rhs(q.size(), n);
+      for (Eigen::Index k = 0; k < n; ++k)
+      {
+        const auto ku = static_cast<std::size_t>(k);
+        const faults::SparseMatrixC dz =
+          (m_incremental->at(plus[ku], t.speedRpm).dynamicStiffness(omega, 1) -
+           m_incremental->at(minus[ku], t.speedRpm).dynamicStiffness(omega, 1)) /
+          std::complex<double>(2.0 * h);
+        const Eigen::VectorXcd df = (m_incremental->unbalanceLoad(plus[ku], omega) -
+                                     m_incremental->unbalanceLoad(minus[ku], omega)) /
+                                    (2.0 * h);
+        rhs.col(k) = df - dz * q;
+      }
+      it = dPhasorsBySpeed.emplace(t.speedRpm, m_incremental->probeRows() * lu.solve(rhs)).first;
+    }
+    std::size_t probe = 0;
+    while (rotor.probes[probe].name != t.probe)
+      ++probe;
+    const double scale =
+      t.weight / std::abs(faults::phasorFromAmplitudePhase(t.amplitudeM, t.phaseDeg));
+    for (Eigen::Index k = 0; k < n; ++k)
+    {
+      const std::complex<double> d = it->second(static_cast<Eigen::Index>(probe), k) * scale;
+      J(row, k) = d.real();
+      J(row + 1, k) = d.imag();
+    }
+    row += 2;
+  }
+  return J;
 }
 
 UpdateResult ModelUpdater::run(const UpdateOptions& options) const
@@ -268,35 +439,61 @@ UpdateResult ModelUpdater::run(const UpdateOptions& options) const
   Eigen::VectorXd r = residuals(p, &result.modelBefore);
   result.residualsBefore = r;
   result.costBefore = r.squaredNorm();
-  auto jacobian = [&](const Eigen::VectorXd& at, const Eigen::VectorXd& r0)
-  {
-    Eigen::MatrixXd J(m, n);
-    for (Eigen::Index k = 0; k < n; ++k)
-    {
-      Eigen::VectorXd q = at;
-      q(k) += options.finiteDifferenceStep;
-      J.col(k) = (residuals(q, nullptr) - r0) / options.finiteDifferenceStep;
-    }
-    return J;
-  };
+  auto jacobianAt = [&](const Eigen::VectorXd& at, const Eigen::VectorXd& r0)
+  { return jacobian(at, r0, options); };
   double lambda = options.initialLambda;
   double cost = result.costBefore;
-  Eigen::MatrixXd J = jacobian(p, r);
+  const double bound = options.logBound;
+  if (!(bound > 0.0))
+    throw std::invalid_argument("update: logBound must be positive");
+  Eigen::MatrixXd J = jacobianAt(p, r);
   for (int it = 0; it < options.maxIterations; ++it)
   {
     result.iterations = it + 1;
     const Eigen::MatrixXd A = J.transpose() * J;
     const Eigen::VectorXd g = J.transpose() * r;
-    bool accepted = false;
-    for (int tries = 0; tries < 12 && !accepted; ++tries)
+    // Free parameters: not held at a bound by a gradient pointing out of the box.
+    std::vector<Eigen::Index> free;
+    for (Eigen::Index k = 0; k < n; ++k)
     {
-      Eigen::MatrixXd Al = A;
-      for (Eigen::Index k = 0; k < n; ++k)
-        Al(k, k) += lambda * std::max(A(k, k), 1e-12);
-      const Eigen::VectorXd dp = Al.ldlt().solve(-g);
-      // Keep a step within a factor e^2 per iteration (robust mode matching).
-      const double scale = std::min(1.0, 2.0 / std::max(dp.cwiseAbs().maxCoeff(), 1e-300));
-      const Eigen::VectorXd pNew = p + scale * dp;
+      const bool atUpper = p(k) >= bound * (1.0 - 1e-12) && -g(k) > 0.0;
+      const bool atLower = p(k) <= -bound * (1.0 - 1e-12) && -g(k) < 0.0;
+      if (!atUpper && !atLower)
+        free.push_back(k);
+    }
+    if (free.empty())
+    {
+      result.converged = true; // every parameter pinned at a bound
+      break;
+    }
+    const auto nf = static_cast<Eigen::Index>(free.size());
+    Eigen::MatrixXd Af(nf, nf);
+    Eigen::VectorXd gf(nf);
+    double maxDiag = 0.0;
+    for (Eigen::Index a = 0; a < nf; ++a)
+    {
+      gf(a) = g(free[static_cast<std::size_t>(a)]);
+      for (Eigen::Index b = 0; b < nf; ++b)
+        Af(a, b) = A(free[static_cast<std::size_t>(a)], free[static_cast<std::size_t>(b)]);
+      maxDiag = std::max(maxDiag, Af(a, a));
+    }
+    bool accepted = false;
+    for (int tries = 0; tries < 16 && !accepted; ++tries)
+    {
+      // Marquardt scaling with a floor: a parameter whose column has (nearly) vanished still
+      // gets damping relative to the others instead of an unbounded step.
+      Eigen::MatrixXd Al = Af;
+      for (Eigen::Index k = 0; k < nf; ++k)
+        Al(k, k) += lambda * std::max(Af(k, k), std::max(1e-9 * maxDiag, 1e-300));
+      const Eigen::VectorXd dpf = Al.ldlt().solve(-gf);
+      // Per-parameter trust region (a factor e^2 per iteration, robust mode matching) and
+      // projection onto the box; other parameters keep their full step.
+      Eigen::VectorXd pNew = p;
+      for (Eigen::Index a = 0; a < nf; ++a)
+      {
+        const Eigen::Index k = free[static_cast<std::size_t>(a)];
+        pNew(k) = std::clamp(p(k) + std::clamp(dpf(a), -2.0, 2.0), -bound, bound);
+      }
       Eigen::VectorXd rNew;
       try
       {
@@ -308,10 +505,10 @@ UpdateResult ModelUpdater::run(const UpdateOptions& options) const
         continue;
       }
       const double costNew = rNew.squaredNorm();
-      if (costNew < cost)
+      if (std::isfinite(costNew) && costNew < cost)
       {
         const double decrease = (cost - costNew) / std::max(cost, 1e-300);
-        const double step = (scale * dp).norm();
+        const double step = (pNew - p).norm();
         p = pNew;
         r = rNew;
         cost = costNew;
@@ -328,7 +525,7 @@ UpdateResult ModelUpdater::run(const UpdateOptions& options) const
       result.converged = true; // no descent direction left: a (local) minimum
       break;
     }
-    J = jacobian(p, r);
+    J = jacobianAt(p, r);
     if (result.converged)
       break;
   }
@@ -336,7 +533,31 @@ UpdateResult ModelUpdater::run(const UpdateOptions& options) const
   result.costAfter = result.residualsAfter.squaredNorm();
   result.updated = rotorAt(p);
 
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  // Known measurement sigmas: weight the rows by 1 / (residual sigma) and use s^2 = 1.
+  bool knownVariance = true;
+  for (const UpdateTarget& t : m_targets)
+    knownVariance = knownVariance && t.sigma > 0.0;
+  Eigen::MatrixXd Js = J;
+  if (knownVariance)
+  {
+    Eigen::Index row = 0;
+    for (const UpdateTarget& t : m_targets)
+    {
+      const double ref = t.kind == UpdateTarget::Kind::Frequency ? t.frequencyHz
+                         : t.kind == UpdateTarget::Kind::Damping ? t.dampingRatio
+                                                                 : t.amplitudeM;
+      const double residualSigma = t.weight * t.sigma / ref;
+      const int rows = t.kind == UpdateTarget::Kind::Vector ? 2 : 1;
+      for (int k = 0; k < rows; ++k)
+        Js.row(row++) /= residualSigma;
+    }
+  }
+  for (Eigen::Index k = 0; k < n; ++k)
+    if (std::abs(p(k)) >= bound * (1.0 - 1e-12))
+      result.warnings.push_back("parameter '" + m_paths[static_cast<std::size_t>(k)] +
+                                "' ended at its bound (factor " + std::to_string(std::exp(p(k))) +
+                                " of nominal): a target it acts on is out of reach");
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Js, Eigen::ComputeThinU | Eigen::ComputeThinV);
   result.singularValues = svd.singularValues();
   const double smax = result.singularValues.size() ? result.singularValues(0) : 0.0;
   Eigen::VectorXd invS2 = Eigen::VectorXd::Zero(result.singularValues.size());
@@ -355,8 +576,9 @@ UpdateResult ModelUpdater::run(const UpdateOptions& options) const
   }
   // The rank-deficient directions have no finite variance: mark them infinite.
   const Eigen::MatrixXd covUnit = svd.matrixV() * invS2.asDiagonal() * svd.matrixV().transpose();
-  const double s2 =
-    m > n ? cost / static_cast<double>(m - n) : std::numeric_limits<double>::quiet_NaN();
+  const double s2 = knownVariance ? 1.0
+                    : m > n       ? cost / static_cast<double>(m - n)
+                                  : std::numeric_limits<double>::quiet_NaN();
   const Eigen::MatrixXd cov = s2 * covUnit;
   result.correlation = Eigen::MatrixXd::Identity(n, n);
   for (Eigen::Index a = 0; a < n; ++a)
@@ -383,7 +605,7 @@ UpdateResult ModelUpdater::run(const UpdateOptions& options) const
                                 "than the value)");
     result.parameters.push_back(e);
   }
-  if (m <= n)
+  if (m <= n && !knownVariance)
     result.warnings.push_back("as many parameters as residuals (" + std::to_string(n) +
                               " >= " + std::to_string(m) +
                               "): exact fit, no residual variance, standard deviations unknown");

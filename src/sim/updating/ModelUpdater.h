@@ -12,9 +12,13 @@
 ///              mode)
 ///   vector     (R_model - R_meas) / |R_meas| as real and imaginary part, R the 1x phasor of the
 ///              model's unbalances at a probe and speed (HarmonicLoad.h phasor convention)
-/// Step: (J^T J + lambda diag(J^T J)) dp = -J^T r, lambda adapted (x1/3 on success, x4 else).
+/// Step: (J^T J + lambda diag(J^T J)) dp = -J^T r, lambda adapted (x1/3 on success, x4 else),
+/// within the log-parameter box |p| <= logBound (projected step; parameters at a bound with
+/// the gradient pointing out are held for the step, so the others still move).
 /// Uncertainty at the optimum: cov(p) = s^2 (J^T J)^-1 with s^2 = |r|^2 / (m - n) (m residuals,
-/// n parameters; unavailable when m <= n), std(value) = value * std(p) (delta method).
+/// n parameters; unavailable when m <= n), std(value) = value * std(p) (delta method). When
+/// every target states its measurement sigma, cov(p) = (J^T S^-2 J)^-1 with S the residual
+/// sigmas (known variance), which also serves m = n.
 /// A parameter is reported as not identifiable when J has a near-zero singular value
 /// (sigma_min < 1e-8 sigma_max, the parameter with the largest share of that singular vector) or
 /// its relative standard deviation exceeds 1.
@@ -23,11 +27,14 @@
 
 #include <Eigen/Dense>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace rotortwin::sim::updating
 {
+
+class IncrementalAssembly;
 
 struct UpdateTarget
 {
@@ -46,6 +53,10 @@ struct UpdateTarget
   std::string probe;       ///< Vector
   double amplitudeM = 0.0; ///< Vector, zero-to-peak
   double phaseDeg = 0.0;   ///< Vector, phase lag
+  /// Standard deviation of the measured value (Hz for a frequency, - for a damping ratio, m for
+  /// a vector's amplitude, complex), 0 when unknown. When every target states one, the
+  /// parameter covariance uses these (known variance) instead of the residual variance.
+  double sigma = 0.0;
   std::string label() const;
 };
 
@@ -60,8 +71,21 @@ std::vector<UpdateTarget> parseUpdateTargets(const std::string& jsonText,
 struct UpdateOptions
 {
   int maxIterations = 50;
-  double finiteDifferenceStep = 1e-5; ///< in log-parameter
-  double tolerance = 1e-10;           ///< on the relative cost decrease and the step
+  /// Vector-target sensitivities from one factorization per speed, dR/dp = Cp Z^-1 (dF/dp -
+  /// dZ/dp Q) with dZ/dp, dF/dp by central differences of the (cheap) matrices; false: finite
+  /// differences of whole solutions. Modal targets always use finite differences.
+  bool analyticSensitivities = true;
+  /// Log-parameter bounds: |p| <= logBound, i.e. value within nominal e^{-b} .. e^{b}
+  /// (default b = ln 1e3). A step that would leave the box is projected onto it, and a
+  /// parameter at its bound whose gradient points outwards is frozen for that step, so an
+  /// unreachable target cannot drag a parameter to 0 or infinity while the others stall.
+  double logBound = 6.907755278982137;
+  double finiteDifferenceStep = 1e-5; ///< in log-parameter (vector targets, plain path)
+  /// Central-difference step for frequency and damping targets, in log-parameter. The
+  /// eigensolver's round-off (~1e-10 relative) over a 1e-5 step would put noise of 1e-5 into
+  /// J, as large as a weak parameter's true sensitivity; at 1e-3 the truncation is ~1e-7.
+  double modalFiniteDifferenceStep = 1e-3;
+  double tolerance = 1e-10; ///< on the relative cost decrease and the step
   double initialLambda = 1e-3;
 };
 
@@ -102,6 +126,14 @@ public:
   /// The weighted residual vector at log-parameters p (size residualCount()).
   Eigen::VectorXd residuals(const Eigen::VectorXd& p, std::vector<double>* modelValues) const;
   Eigen::Index residualCount() const;
+  /// d r / d p at p (residualCount() x parameters), r0 = residuals(p).
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& p,
+                           const Eigen::VectorXd& r0,
+                           const UpdateOptions& options = {}) const;
+  /// Vector targets without re-meshing (IncrementalAssembly.h) when every parameter allows it
+  /// (default on); off: re-mesh and dense solve per evaluation (the reference path).
+  void setFastAssembly(bool enabled) { m_fastAssembly = enabled && m_incremental != nullptr; }
+  bool fastAssembly() const { return m_fastAssembly; }
   model::Rotor rotorAt(const Eigen::VectorXd& p) const;
 
 private:
@@ -109,6 +141,18 @@ private:
   std::vector<std::string> m_paths;
   std::vector<double> m_nominal;
   std::vector<UpdateTarget> m_targets;
+  std::shared_ptr<const IncrementalAssembly> m_incremental;
+  bool m_fastAssembly = false;
+
+  enum class Select
+  {
+    All,
+    Vectors,
+    Modes
+  };
+  Eigen::VectorXd residualsOf(const Eigen::VectorXd& p,
+                              std::vector<double>* modelValues,
+                              Select select) const;
 };
 
 /// The result as JSON text (parameters with std, correlation, residuals, warnings).

@@ -1,0 +1,97 @@
+#include "sim/faults/SparseHarmonicSolver.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rotortwin::sim::faults
+{
+
+namespace
+{
+SparseMatrixD sparseOf(const Eigen::MatrixXd& dense)
+{
+  std::vector<Eigen::Triplet<double>> t;
+  for (Eigen::Index c = 0; c < dense.cols(); ++c)
+    for (Eigen::Index r = 0; r < dense.rows(); ++r)
+      if (dense(r, c) != 0.0)
+        t.emplace_back(r, c, dense(r, c));
+  SparseMatrixD s(dense.rows(), dense.cols());
+  s.setFromTriplets(t.begin(), t.end());
+  return s;
+}
+} // namespace
+
+SparseSystem SparseSystem::fromDense(const SystemMatrices& m)
+{
+  const Eigen::Index n = m.K.rows();
+  if (m.K.cols() != n || m.M.rows() != n || m.M.cols() != n || m.C.rows() != n || m.C.cols() != n ||
+      m.G.rows() != n || m.G.cols() != n)
+    throw std::invalid_argument("system matrices must be square and of one size");
+  return { sparseOf(m.M), sparseOf(m.C), sparseOf(m.G), sparseOf(m.K) };
+}
+
+SparseMatrixC SparseSystem::dynamicStiffness(double omega, int order) const
+{
+  SparseMatrixC z = K.cast<std::complex<double>>();
+  if (order != 0)
+  {
+    const double w = order * omega;
+    const std::complex<double> iw(0.0, w);
+    const SparseMatrixD damping = C + omega * G;
+    z += iw * damping.cast<std::complex<double>>();
+    z -= (w * w) * M.cast<std::complex<double>>();
+  }
+  return z;
+}
+
+struct SparseHarmonicFactorization::Impl
+{
+  Eigen::SparseLU<SparseMatrixC, Eigen::COLAMDOrdering<int>> lu;
+};
+
+SparseHarmonicFactorization::SparseHarmonicFactorization(const SparseMatrixC& z, bool transposed)
+  : m_impl(std::make_unique<Impl>())
+{
+  if (z.rows() != z.cols() || z.rows() == 0)
+    throw std::invalid_argument("dynamic stiffness must be square and non-empty");
+  SparseMatrixC a = transposed ? SparseMatrixC(z.transpose()) : z;
+  a.makeCompressed();
+  m_impl->lu.compute(a);
+  if (m_impl->lu.info() != Eigen::Success)
+    throw std::runtime_error("dynamic stiffness is singular (" + m_impl->lu.lastErrorMessage() +
+                             "): an undamped resonance, or a rigid-body mode without bearings");
+}
+
+SparseHarmonicFactorization::SparseHarmonicFactorization(const SparseSystem& system,
+                                                         double omega,
+                                                         int order,
+                                                         bool transposed)
+  : SparseHarmonicFactorization(system.dynamicStiffness(omega, order), transposed)
+{
+}
+
+SparseHarmonicFactorization::~SparseHarmonicFactorization() = default;
+SparseHarmonicFactorization::SparseHarmonicFactorization(SparseHarmonicFactorization&&) noexcept =
+  default;
+SparseHarmonicFactorization& SparseHarmonicFactorization::operator=(
+  SparseHarmonicFactorization&&) noexcept = default;
+
+Eigen::MatrixXcd SparseHarmonicFactorization::solve(const Eigen::MatrixXcd& b) const
+{
+  Eigen::MatrixXcd x = m_impl->lu.solve(b);
+  if (m_impl->lu.info() != Eigen::Success || !x.allFinite())
+    throw std::runtime_error("harmonic solve failed (dynamic stiffness numerically singular)");
+  return x;
+}
+
+Eigen::MatrixXcd sparseProbeReceptance(const SparseSystem& system,
+                                       const Eigen::MatrixXd& probeRows,
+                                       double omega,
+                                       int order)
+{
+  const SparseHarmonicFactorization lu(system, omega, order, true);
+  return lu.solve(probeRows.transpose().cast<std::complex<double>>()).transpose();
+}
+
+} // namespace rotortwin::sim::faults

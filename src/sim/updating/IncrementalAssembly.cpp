@@ -1,0 +1,111 @@
+#include "sim/updating/IncrementalAssembly.h"
+
+#include "sim/BearingElement.h"
+#include "sim/HarmonicLoad.h"
+#include "sim/RigidDiskElement.h"
+#include "sim/faults/ProbeReceptance.h"
+
+#include <stdexcept>
+
+namespace rotortwin::sim::updating
+{
+
+IncrementalAssembly::IncrementalAssembly(const model::Rotor& reference)
+  : m_reference(reference)
+  , m_assembler(std::make_unique<RotorAssembler>(reference))
+  , m_shaft(faults::SparseSystem::fromDense(m_assembler->speedIndependent()))
+  , m_probeRows(faults::allProbeRows(*m_assembler).cast<std::complex<double>>())
+{
+  for (const auto& d : reference.disks)
+    m_diskNodes.push_back(m_assembler->nodeAt(d.positionM));
+}
+
+bool IncrementalAssembly::covers(const std::vector<std::string>& paths)
+{
+  for (const std::string& path : paths)
+  {
+    std::size_t start = 0;
+    while (start <= path.size())
+    {
+      std::size_t end = path.find('+', start);
+      if (end == std::string::npos)
+        end = path.size();
+      const std::string part = path.substr(start, end - start);
+      const bool ok = part.rfind("bearings/", 0) == 0 ||
+                      (part.rfind("disks/", 0) == 0 && !part.ends_with("/position_m")) ||
+                      (part.rfind("unbalances/", 0) == 0 &&
+                       (part.ends_with("/magnitude_kg_m") || part.ends_with("/phase_deg")));
+      if (!ok)
+        return false;
+      start = end + 1;
+    }
+  }
+  return true;
+}
+
+faults::SparseSystem IncrementalAssembly::at(const model::Rotor& rotor, double speedRpm) const
+{
+  if (rotor.disks.size() != m_reference.disks.size() ||
+      rotor.bearings.size() != m_reference.bearings.size())
+    throw std::invalid_argument("incremental assembly: the rotor's disks or bearings differ");
+  const auto n = static_cast<Eigen::Index>(m_assembler->layout().size());
+  std::vector<Eigen::Triplet<double>> tm, tg, tk, tc;
+  for (std::size_t d = 0; d < rotor.disks.size(); ++d)
+  {
+    const auto& a = rotor.disks[d];
+    const auto& r = m_reference.disks[d];
+    if (a.massKg == r.massKg && a.diametralInertiaKgM2 == r.diametralInertiaKgM2 &&
+        a.polarInertiaKgM2 == r.polarInertiaKgM2)
+      continue;
+    const RigidDiskElement now{ a.massKg, a.diametralInertiaKgM2, a.polarInertiaKgM2 };
+    const RigidDiskElement ref{ r.massKg, r.diametralInertiaKgM2, r.polarInertiaKgM2 };
+    const Eigen::Matrix4d dm = now.mass() - ref.mass(), dg = now.gyroscopic() - ref.gyroscopic();
+    const auto i0 = static_cast<int>(m_assembler->layout().index(m_diskNodes[d], Dof::X));
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+      {
+        if (dm(i, j) != 0.0)
+          tm.emplace_back(i0 + i, i0 + j, dm(i, j));
+        if (dg(i, j) != 0.0)
+          tg.emplace_back(i0 + i, i0 + j, dg(i, j));
+      }
+  }
+  const std::vector<BearingStamp> stamps = m_assembler->bearingStamps(speedRpm);
+  for (std::size_t b = 0; b < stamps.size(); ++b)
+  {
+    const BearingElement element{ rotor.bearings[b].at(speedRpm) };
+    const Eigen::Matrix4d kb = element.stiffness(), cb = element.damping();
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+      {
+        const auto r = static_cast<int>(stamps[b].dofs[static_cast<std::size_t>(i)]);
+        const auto c = static_cast<int>(stamps[b].dofs[static_cast<std::size_t>(j)]);
+        if (kb(i, j) != 0.0)
+          tk.emplace_back(r, c, kb(i, j));
+        if (cb(i, j) != 0.0)
+          tc.emplace_back(r, c, cb(i, j));
+      }
+  }
+  auto plus = [n](const faults::SparseMatrixD& base, const std::vector<Eigen::Triplet<double>>& t)
+  {
+    if (t.empty())
+      return base;
+    faults::SparseMatrixD add(n, n);
+    add.setFromTriplets(t.begin(), t.end());
+    return faults::SparseMatrixD(base + add);
+  };
+  return { plus(m_shaft.M, tm), plus(m_shaft.C, tc), plus(m_shaft.G, tg), plus(m_shaft.K, tk) };
+}
+
+Eigen::VectorXcd IncrementalAssembly::unbalanceLoad(const model::Rotor& rotor, double omega) const
+{
+  const auto n = static_cast<Eigen::Index>(m_assembler->layout().size());
+  const auto forcing = assembleForcing(
+    unbalanceLoads(rotor), n, [&](double z, Dof d) { return m_assembler->dofAt(z, d); });
+  for (const HarmonicForcing& f : forcing)
+    if (f.order == 1)
+      return f.at(omega);
+  return Eigen::VectorXcd::Zero(n);
+}
+
+} // namespace rotortwin::sim::updating
