@@ -139,6 +139,30 @@ private Q_SLOTS:
                kp.contains(QStringLiteral("sample without keyphasor")),
              qPrintable(kp));
 
+    // A NaN in one channel: that probe is left out, named, and the rest is used.
+    {
+      LoadedLog nanLog = loadSample(m_original);
+      auto rig = std::make_shared<io::RigLog>(*nanLog.log);
+      for (auto& c : rig->channels)
+        if (c.name == "X1")
+          c.samples[c.samples.size() / 2] = std::numeric_limits<double>::quiet_NaN();
+      nanLog.log = rig;
+      nanLog.reference.name = QStringLiteral("sample with a NaN in X1");
+      ProjectDocument doc;
+      doc.resetToModel(m_original, kModel);
+      doc.addLog(nanLog);
+      FaultsPanel panel(&doc);
+      panel.monteCarloCheck()->setChecked(false);
+      panel.runIdentification();
+      QVERIFY(waitIdle(panel));
+      const QString note = panel.pageMessage(FaultsPanel::IdentificationPage);
+      qInfo("NaN log: %s", qPrintable(note));
+      QVERIFY2(note.contains(QStringLiteral("X1")) && note.contains(QStringLiteral("NaN")),
+               qPrintable(note));
+      QVERIFY(panel.identification().has_value());
+      QCOMPARE(panel.identification()->leastSquares.front().measurementCount, std::size_t(5));
+    }
+
     // A model without probes.
     model::Rotor noProbes = m_original;
     noProbes.probes.clear();
