@@ -4,7 +4,8 @@
 ///   montecarlo MODEL --spec FILE --samples N [--seed S] [--shard K/N] [--out FILE] [--json]
 ///   merge FILES... --out FILE
 ///   update MODEL --targets FILE --params P1,P2,... [--out MODEL2] [--json]
-///   identify-faults MODEL --vectors FILE [--method ls|montecarlo|both] [--samples N] [--json]
+///   identify-faults MODEL --vectors FILE [--method ls|montecarlo|both] [--faults 1|2|auto]
+///                   [--alpha A] [--samples N] [--json]
 ///   diagnose-twin LOG --model MODEL --rpm R [--reference LOG] [--json]
 /// Amplitudes are zero-to-peak [m] in JSON, mm in the text tables. Findings use the signal
 /// layer's Finding entries (kind, evidence, confidence, channel, frequency_hz).
@@ -473,6 +474,73 @@ Json identificationJson(const OrderIdentification& id)
            { "residual_map", map } };
 }
 
+Json loadJson(EquivalentLoad load, std::size_t node, double z, const Eigen::VectorXcd& x)
+{
+  Json j{ { "node", node }, { "position_m", z } };
+  if (load == EquivalentLoad::Unbalance)
+  {
+    double ang = std::arg(x(0)) * 180.0 / 3.14159265358979323846;
+    if (ang < 0)
+      ang += 360.0;
+    j["unbalance_g_mm"] = std::abs(x(0)) * 1e6;
+    j["unbalance_angle_deg"] = ang;
+    return j;
+  }
+  const char* names[] = { "fx", "fy", "mx", "my" };
+  for (Eigen::Index k = 0; k < x.size(); ++k)
+  {
+    double ang = std::arg(x(k)) * 180.0 / 3.14159265358979323846;
+    if (ang < 0)
+      ang += 360.0;
+    j[std::string(names[k]) + (k < 2 ? "_n" : "_n_m")] = std::abs(x(k));
+    j[std::string(names[k]) + "_phase_deg"] = ang;
+  }
+  return j;
+}
+
+/// Two-fault search: the faults reported ("faults": one or two entries) and the F-test.
+Json twoFaultJson(const TwoFaultIdentification& t, bool forceTwo)
+{
+  Json faults = Json::array();
+  const bool two = forceTwo || t.secondFaultNeeded;
+  if (two)
+  {
+    faults.push_back(
+      loadJson(t.load, t.bestPair.nodeA, t.bestPair.positionAM, t.bestPair.parametersA));
+    faults.push_back(
+      loadJson(t.load, t.bestPair.nodeB, t.bestPair.positionBM, t.bestPair.parametersB));
+  }
+  else
+  {
+    const auto& b = t.single.bestFit();
+    faults.push_back(loadJson(t.load, b.node, b.positionM, b.parameters));
+  }
+  return {
+    { "order", t.order },
+    { "method", "least-squares-pairs" },
+    { "load", toString(t.load) },
+    { "faults", faults },
+    { "relative_residual",
+      two ? t.bestPair.relativeResidual : t.single.bestFit().relativeResidual },
+    { "relative_residual_one_fault", t.single.bestFit().relativeResidual },
+    { "relative_residual_two_faults", t.bestPair.relativeResidual },
+    { "pairs_tried", t.pairsTried },
+    { "weighting", t.weighting == Weighting::Relative ? "relative" : "absolute" },
+    { "f_test",
+      { { "f", std::isfinite(t.fStatistic) ? Json(t.fStatistic) : Json(nullptr) },
+        { "dof1", t.dof1 },
+        { "dof2", t.dof2 },
+        { "p_value", t.pValue },
+        { "alpha", t.alpha },
+        { "alpha_per_pair", t.alpha / static_cast<double>(std::max<std::size_t>(t.pairsTried, 1)) },
+        { "second_fault_needed", t.secondFaultNeeded } } },
+    { "summary",
+      two && !t.secondFaultNeeded
+        ? "two faults requested (the F-test does not need the second): " + t.describe(true)
+        : t.describe() }
+  };
+}
+
 signal::Finding findingOf(const OrderIdentification& id)
 {
   signal::Finding f;
@@ -484,19 +552,26 @@ signal::Finding findingOf(const OrderIdentification& id)
 
 int runIdentify(const std::vector<std::string>& argv)
 {
-  Args args(argv, { "vectors", "method", "samples", "seed" });
+  Args args(argv, { "vectors", "method", "samples", "seed", "faults", "alpha" });
   args.rejectUnknown({ "json", "moments" });
   const model::Rotor rotor = model::readModelFile(args.positional(0, "MODEL"));
   const auto data = readVectors(args.required("vectors"), rotor);
   const std::string method = args.value("method").value_or("ls");
   if (method != "ls" && method != "montecarlo" && method != "both")
     throw UsageError("--method must be ls, montecarlo or both");
+  const std::string faultCount = args.value("faults").value_or("1");
+  if (faultCount != "1" && faultCount != "2" && faultCount != "auto")
+    throw UsageError("--faults must be 1, 2 or auto");
+  const double alpha = args.number("alpha", 1e-2);
+  if (!(alpha > 0.0 && alpha < 1.0))
+    throw UsageError("--alpha must be between 0 and 1");
   sim::RotorAssembler assembler(rotor);
   FaultForceIdentifier identifier(assembler, data);
   MonteCarloSearchOptions mc;
   mc.samplesPerNode = static_cast<std::size_t>(args.number("samples", 3000));
   mc.seed = static_cast<std::uint64_t>(args.number("seed", 1));
   std::vector<OrderIdentification> ids;
+  std::vector<TwoFaultIdentification> pairs;
   for (int order : identifier.orders())
   {
     EquivalentLoad load = FaultForceIdentifier::defaultLoadFor(order);
@@ -506,10 +581,34 @@ int runIdentify(const std::vector<std::string>& argv)
       ids.push_back(identifier.leastSquares(order, load));
     if (method != "ls")
       ids.push_back(identifier.monteCarlo(order, load, mc));
+    if (faultCount != "1")
+    {
+      try
+      {
+        pairs.push_back(identifier.twoFaults(order, load, alpha));
+      }
+      catch (const std::invalid_argument& e)
+      {
+        throw std::runtime_error(std::string("--faults ") + faultCount + ": " + e.what());
+      }
+    }
   }
   std::vector<signal::Finding> findings;
-  for (const auto& id : ids)
-    findings.push_back(findingOf(id));
+  if (pairs.empty())
+    for (const auto& id : ids)
+      findings.push_back(findingOf(id));
+  for (const auto& t : pairs)
+  {
+    const bool two = faultCount == "2" || t.secondFaultNeeded;
+    signal::Finding f;
+    f.kind = t.order == 1 ? "unbalance" : "misalignment";
+    f.evidence = t.describe(two) + " [least-squares-pairs]";
+    f.confidence = std::max(
+      0.0,
+      std::min(1.0,
+               1.0 - (two ? t.bestPair.relativeResidual : t.single.bestFit().relativeResidual)));
+    findings.push_back(f);
+  }
   signal::sortByConfidence(findings);
   if (args.flag("json"))
   {
@@ -519,6 +618,13 @@ int runIdentify(const std::vector<std::string>& argv)
     for (const auto& id : ids)
       arr.push_back(identificationJson(id));
     j["identifications"] = arr;
+    if (!pairs.empty())
+    {
+      Json pj = Json::array();
+      for (const auto& t : pairs)
+        pj.push_back(twoFaultJson(t, faultCount == "2"));
+      j["multiple_faults"] = pj;
+    }
     Json fj = Json::array();
     for (const auto& f : findings)
       fj.push_back({ { "kind", f.kind },
@@ -538,6 +644,12 @@ int runIdentify(const std::vector<std::string>& argv)
         std::cout << " " << fmt("%.3f", c.positionM) << ":" << fmt("%.2g", c.relativeResidual);
     std::cout << "\n";
   }
+  for (const auto& t : pairs)
+    std::cout << "two-fault search (" << t.pairsTried << " pairs): "
+              << (faultCount == "2" && !t.secondFaultNeeded
+                    ? "two faults requested (the F-test does not need the second): "
+                    : "")
+              << t.describe(faultCount == "2") << "\n";
   return 0;
 }
 
@@ -724,7 +836,7 @@ const CommandRegistrar kUpdate{
 const CommandRegistrar kIdentify{
   { "identify-faults",
     "identify-faults MODEL --vectors FILE [--method ls|montecarlo|both] [--moments] "
-    "[--samples N] [--seed S] [--json]",
+    "[--faults 1|2|auto] [--alpha A] [--samples N] [--seed S] [--json]",
     "equivalent fault forces by complex least squares per node (Bachschmid et al. 2002) or the "
     "thesis' random search",
     &runIdentify }

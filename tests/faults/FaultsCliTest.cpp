@@ -12,6 +12,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 
 using namespace rotortwin;
@@ -112,6 +113,57 @@ private Q_SLOTS:
     RT_COMPARE_REL(ls.at("best").at("unbalance_g_mm").get<double>(), 25.0, 0.05);
     QVERIFY(!j.at("findings").empty());
     QCOMPARE(j.at("findings").at(0).at("kind").get<std::string>(), std::string("unbalance"));
+  }
+
+  void identifyFaultsFindsTwoUnbalances()
+  {
+    // 20 g mm at 60 deg on D1 and 15 g mm at 200 deg on D3, 1x vectors at seven speeds to
+    // 6000 rpm from the library's steady-state solve with 1 % complex noise (seeded).
+    // `--faults auto --json` must report two faults, at the two disks, within 5 %, with the
+    // F-test calling for the second; `--faults 3` is a usage error.
+    model::Rotor rotor = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
+    rotor.unbalances = { { "u1", rotor.disks[0].positionM, 20e-6, 60.0 },
+                         { "u3", rotor.disks[2].positionM, 15e-6, 200.0 } };
+    sim::RotorAssembler a(rotor);
+    std::mt19937 rng(21);
+    std::normal_distribution<double> gauss(0.0, 0.01);
+    nlohmann::json vectors = nlohmann::json::array();
+    for (double rpm : { 900.0, 1500.0, 1800.0, 2400.0, 3600.0, 4800.0, 6000.0 })
+    {
+      const Eigen::VectorXcd r = sim::faults::unbalanceProbePhasors(a, rpm);
+      for (Eigen::Index p = 0; p < r.size(); ++p)
+      {
+        const std::complex<double> v = r(p) * std::complex<double>(1.0 + gauss(rng), gauss(rng));
+        vectors.push_back({ { "speed_rpm", rpm },
+                            { "order", 1 },
+                            { "probe", rotor.probes[static_cast<std::size_t>(p)].name },
+                            { "amplitude_m", std::abs(v) },
+                            { "phase_deg", -std::arg(v) * 180.0 / 3.14159265358979323846 } });
+      }
+    }
+    QTemporaryDir dir;
+    const QString vf = dir.filePath("vectors2.json");
+    std::ofstream(vf.toStdString()) << nlohmann::json{ { "vectors", vectors } }.dump();
+    Run r = cli({ "identify-faults", kModel, "--vectors", vf, "--faults", "auto", "--json" });
+    QVERIFY2(r.code == 0, r.err.constData());
+    const auto j = nlohmann::json::parse(r.out.toStdString());
+    const auto& mf = j.at("multiple_faults").at(0);
+    QVERIFY(mf.at("f_test").at("second_fault_needed").get<bool>());
+    const auto& faults = mf.at("faults");
+    QCOMPARE(faults.size(), std::size_t(2));
+    QCOMPARE(faults.at(0).at("position_m").get<double>(), rotor.disks[0].positionM);
+    QCOMPARE(faults.at(1).at("position_m").get<double>(), rotor.disks[2].positionM);
+    RT_COMPARE_REL(faults.at(0).at("unbalance_g_mm").get<double>(), 20.0, 0.05);
+    RT_COMPARE_REL(faults.at(1).at("unbalance_g_mm").get<double>(), 15.0, 0.05);
+    QVERIFY(j.at("findings").at(0).at("evidence").get<std::string>().find("two faults") !=
+            std::string::npos);
+    r = cli({ "identify-faults", kModel, "--vectors", vf, "--faults", "2" });
+    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.out.contains("two-fault search (2415 pairs)") && r.out.contains("z = 0.4700 m"),
+             r.out.constData());
+    r = cli({ "identify-faults", kModel, "--vectors", vf, "--faults", "3" });
+    QCOMPARE(r.code, 2);
+    QVERIFY(r.err.contains("--faults"));
   }
 
   void updateNeverOverwritesInputAndErrorsAreClear()
