@@ -37,6 +37,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <ctime>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -924,6 +925,13 @@ void FaultsPanel::startJob(Page page, const QString& what, Work work, Done done)
       FaultsJobOutcome out;
       QElapsedTimer timer;
       timer.start();
+      const auto threadCpuMs = []
+      {
+        timespec ts{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+      };
+      const double cpu0 = threadCpuMs();
       try
       {
         out.value = work(ctx);
@@ -939,6 +947,7 @@ void FaultsPanel::startJob(Page page, const QString& what, Work work, Done done)
         out.error = QString::fromStdString(e.what());
       }
       out.elapsedMs = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+      out.cpuMs = threadCpuMs() - cpu0;
       return out;
     }));
 }
@@ -964,18 +973,21 @@ void FaultsPanel::jobDone()
   if (out.cancelled)
   {
     m_progress->setValue(0);
-    m_status->setText(tr("%1 cancelled; nothing was changed.").arg(m_runningWhat));
+    m_status->setText(tr("Cancelled: %1; nothing was changed.").arg(m_runningWhat));
   }
   else if (!out.error.isEmpty())
   {
     m_progress->setValue(0);
-    m_status->setText(tr("%1 failed.").arg(m_runningWhat));
+    m_status->setText(tr("Failed: %1 (the message is shown on its page).").arg(m_runningWhat));
     setPageMessage(page, out.error, true);
   }
   else
   {
     m_progress->setValue(1000);
-    m_status->setText(tr("%1 done in %2 ms.").arg(m_runningWhat).arg(out.elapsedMs, 0, 'f', 0));
+    m_status->setText(tr("Done: %1 in %2 ms (CPU %3 ms).")
+                        .arg(m_runningWhat)
+                        .arg(out.elapsedMs, 0, 'f', 0)
+                        .arg(out.cpuMs, 0, 'f', 0));
     try
     {
       if (done)

@@ -63,6 +63,7 @@ struct FaultsJobOutcome
   QString error;
   bool cancelled = false;
   double elapsedMs = 0.0;
+  double cpuMs = 0.0; ///< CPU time of the worker thread
 };
 
 /// Results of one fault identification run (least squares, and the Monte Carlo baseline when

@@ -310,7 +310,7 @@ private Q_SLOTS:
     QTest::qWait(300);
     QTest::mouseClick(m_panel->cancelButton(), Qt::LeftButton);
     QVERIFY(waitIdle(*m_panel, 60000));
-    QVERIFY2(m_panel->statusText().contains(QStringLiteral("cancelled")),
+    QVERIFY2(m_panel->statusText().startsWith(QStringLiteral("Cancelled")),
              qPrintable(m_panel->statusText()));
     QCOMPARE(m_panel->identification()->leastSquares.front().bestFit().positionM, before);
     QCOMPARE(m_panel->progressBar()->value(), 0);
