@@ -2,12 +2,17 @@
 
 #include "views/ChartViewBase.h"
 
+#include <QAbstractAxis>
+#include <QChart>
 #include <QContextMenuEvent>
 #include <QKeyEvent>
+#include <QLegend>
 #include <QMouseEvent>
+#include <QResizeEvent>
 #include <QRubberBand>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rotortwin::views
@@ -31,6 +36,42 @@ ChartPane::ChartPane(ChartViewBase* owner, int index, QChart* chart)
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
   setDragMode(QGraphicsView::NoDrag);
+}
+
+void ChartPane::resizeEvent(QResizeEvent* event)
+{
+  QChartView::resizeEvent(event);
+  // A chart in a dock or a small window: smaller legend, title and axis fonts and margins, so
+  // the plot area keeps most of the pane.
+  const QSize s = event->size();
+  const int compact = s.width() < 560 || s.height() < 320 ? 1 : 0;
+  if (compact == m_compact)
+    return;
+  m_compact = compact;
+  applyFonts();
+}
+
+void ChartPane::applyFonts()
+{
+  if (m_compact < 0 || !chart())
+    return;
+  const bool compact = m_compact == 1;
+  const QFont base = font();
+  auto sized = [&base](double delta, bool bold = false)
+  {
+    QFont f = base;
+    f.setPointSizeF(std::max(6.5, base.pointSizeF() + delta));
+    f.setBold(bold);
+    return f;
+  };
+  chart()->legend()->setFont(sized(compact ? -2.0 : 0.0));
+  chart()->setTitleFont(sized(compact ? -1.5 : 0.5, true));
+  for (QAbstractAxis* axis : chart()->axes())
+  {
+    axis->setLabelsFont(sized(compact ? -2.0 : -0.5));
+    axis->setTitleFont(sized(compact ? -1.5 : 0.0));
+  }
+  chart()->setMargins(compact ? QMargins(2, 2, 8, 2) : QMargins(4, 4, 18, 4));
 }
 
 void ChartPane::mousePressEvent(QMouseEvent* event)

@@ -16,6 +16,9 @@ class ChartPane : public QChartView
 {
 public:
   ChartPane(ChartViewBase* owner, int index, QChart* chart);
+  /// Applies the fonts of the current size class to the chart's legend, title and axes (after a
+  /// resize, and when the view adds or replaces an axis).
+  void applyFonts();
 
 protected:
   void mousePressEvent(QMouseEvent* event) override;
@@ -25,6 +28,7 @@ protected:
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
   void contextMenuEvent(QContextMenuEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
 private:
   enum class Drag
@@ -40,6 +44,7 @@ private:
   QPoint m_pressPos;
   QPoint m_lastPos;
   QRubberBand* m_band = nullptr;
+  int m_compact = -1; ///< -1 not decided yet, else whether the small fonts are in use
 };
 
 } // namespace rotortwin::views

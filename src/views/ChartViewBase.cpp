@@ -86,10 +86,21 @@ ChartViewBase::ChartViewBase(QWidget* parent)
 {
   m_layout->setContentsMargins(0, 0, 0, 0);
   m_layout->setSpacing(0);
-  setMinimumSize(320, 240);
+  // Small enough for a dock at 1280 x 800, large enough for axes, labels and a legend.
+  setMinimumSize(280, 200);
 }
 
 ChartViewBase::~ChartViewBase() = default;
+
+QSize ChartViewBase::sizeHint() const
+{
+  return { 480, 200 + 140 * std::max(1, paneCount()) };
+}
+
+void ChartViewBase::addControlRow(QWidget* row)
+{
+  m_layout->insertWidget(0, row);
+}
 
 int ChartViewBase::paneCount() const
 {
@@ -366,10 +377,12 @@ void ChartViewBase::setAxes(int pane, QAbstractAxis* x, QAbstractAxis* y)
   {
     polar->addAxis(x, QPolarChart::PolarOrientationAngular);
     polar->addAxis(y, QPolarChart::PolarOrientationRadial);
+    m_panes.at(pane)->applyFonts();
     return;
   }
   c->addAxis(x, Qt::AlignBottom);
   c->addAxis(y, Qt::AlignLeft);
+  m_panes.at(pane)->applyFonts();
 }
 
 void ChartViewBase::replaceYAxis(int pane, QAbstractAxis* y)
@@ -387,6 +400,7 @@ void ChartViewBase::replaceYAxis(int pane, QAbstractAxis* y)
   c->addAxis(y, Qt::AlignLeft);
   for (QAbstractSeries* s : series)
     s->attachAxis(y);
+  m_panes.at(pane)->applyFonts();
 }
 
 void ChartViewBase::addSeries(int pane, QAbstractSeries* series, bool inLegend)

@@ -42,6 +42,8 @@ public:
   explicit ChartViewBase(QWidget* parent = nullptr);
   ~ChartViewBase() override;
 
+  /// Room for axes, a legend and a readable plot; splitters and docks start from this.
+  QSize sizeHint() const override;
   int paneCount() const;
   QChart* chart(int pane = 0) const;
   QChartView* chartView(int pane = 0) const;
@@ -84,6 +86,8 @@ Q_SIGNALS:
   void viewRangeChanged(int pane);
 
 protected:
+  /// Put a row of controls (a source or station chooser) above the panes.
+  void addControlRow(QWidget* row);
   /// Add a pane with a cartesian chart (or a polar chart) and return its index.
   int addPane(bool polar = false);
   /// Attach the axes of a pane (the pane's chart takes ownership).

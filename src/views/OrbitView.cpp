@@ -1,6 +1,9 @@
 #include "views/OrbitView.h"
 
 #include <QChart>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QTextStream>
@@ -22,11 +25,71 @@ OrbitView::OrbitView(QWidget* parent)
   setAxes(0, m_x, m_y);
   m_x->setTitleText(tr("x [µm]"));
   m_y->setTitleText(tr("y [µm]"));
+  auto* row = new QWidget(this);
+  auto* layout = new QHBoxLayout(row);
+  layout->setContentsMargins(6, 2, 6, 2);
+  m_groupCombo = new QComboBox(row);
+  m_groupCombo->setObjectName(QStringLiteral("orbitStation"));
+  m_groupCombo->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  layout->addWidget(new QLabel(tr("Station:"), row));
+  layout->addWidget(m_groupCombo);
+  layout->addStretch(1);
+  addControlRow(row);
+  connect(m_groupCombo,
+          &QComboBox::activated,
+          this,
+          [this](int index) { showGroup(m_groupCombo->itemData(index).toString()); });
+}
+
+QStringList OrbitView::groups() const
+{
+  QStringList out;
+  for (const OrbitCurve& c : m_data.curves)
+    if (!c.group.isEmpty() && !out.contains(c.group))
+      out << c.group;
+  return out;
+}
+
+QString OrbitView::shownGroup() const
+{
+  return m_group;
+}
+
+void OrbitView::showGroup(const QString& group)
+{
+  m_group = groups().contains(group) ? group : QString();
+  rebuild();
+}
+
+std::vector<const OrbitCurve*> OrbitView::shownCurves() const
+{
+  std::vector<const OrbitCurve*> out;
+  for (const OrbitCurve& c : m_data.curves)
+    if (m_group.isEmpty() || c.group == m_group)
+      out.push_back(&c);
+  return out;
 }
 
 void OrbitView::setData(OrbitData data)
 {
   m_data = std::move(data);
+  const QStringList g = groups();
+  if (!g.contains(m_group))
+    m_group = g.isEmpty() ? QString() : g.front();
+  rebuild();
+}
+
+void OrbitView::rebuild()
+{
+  {
+    const QSignalBlocker block(m_groupCombo);
+    m_groupCombo->clear();
+    m_groupCombo->addItem(tr("all stations"), QString());
+    for (const QString& g : groups())
+      m_groupCombo->addItem(g, g);
+    m_groupCombo->setCurrentIndex(std::max(0, m_groupCombo->findData(m_group)));
+    m_groupCombo->setEnabled(!groups().isEmpty());
+  }
   clearSeries(0);
   m_x->setTitleText(tr("x (horizontal) [%1]").arg(m_data.unit));
   m_y->setTitleText(tr("y (vertical) [%1]").arg(m_data.unit));
@@ -35,9 +98,10 @@ void OrbitView::setData(OrbitData data)
   double hi = -lo;
   double cx = 0.0, cy = 0.0;
   double xMin = lo, xMax = hi, yMin = lo, yMax = hi;
-  for (std::size_t i = 0; i < m_data.curves.size(); ++i)
+  const auto shown = shownCurves();
+  for (std::size_t i = 0; i < shown.size(); ++i)
   {
-    const OrbitCurve& c = m_data.curves[i];
+    const OrbitCurve& c = *shown[i];
     const std::size_t n = std::min(c.x.size(), c.y.size());
     auto* s = new QLineSeries;
     s->setName(c.name + (c.filtered ? tr(" (filtered)") : tr(" (direct)")));

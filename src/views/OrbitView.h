@@ -5,6 +5,7 @@
 #include "views/ChartViewBase.h"
 #include "views/ViewData.h"
 
+class QComboBox;
 class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
@@ -22,6 +23,15 @@ public:
   void setData(OrbitData data);
   const OrbitData& data() const { return m_data; }
 
+  /// Probe stations (curve groups) in order of first appearance; the chooser lists them and
+  /// "all stations". The shown station is kept across setData while it still exists.
+  QStringList groups() const;
+  QString shownGroup() const; ///< empty: all stations
+  void showGroup(const QString& group);
+  QComboBox* groupCombo() const { return m_groupCombo; }
+  /// The curves drawn now (those of the shown station).
+  std::vector<const OrbitCurve*> shownCurves() const;
+
   /// Units per pixel along x and along y of the current view (equal within a pixel's rounding).
   double unitsPerPixelX() const;
   double unitsPerPixelY() const;
@@ -33,10 +43,13 @@ protected:
 
 private:
   void enforceEqualAspect();
+  void rebuild();
 
   OrbitData m_data;
   QValueAxis* m_x = nullptr;
   QValueAxis* m_y = nullptr;
+  QComboBox* m_groupCombo = nullptr;
+  QString m_group;
 };
 
 } // namespace rotortwin::views

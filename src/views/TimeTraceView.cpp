@@ -25,6 +25,9 @@ TimeTraceView::TimeTraceView(QWidget* parent)
   m_x->setTitleText(tr("Time [s]"));
   m_y->setTitleText(tr("Signal"));
   setAxes(0, m_x, m_y);
+  m_yRight = new QValueAxis;
+  chart()->addAxis(m_yRight, Qt::AlignRight);
+  m_yRight->setVisible(false);
   for (int k = 0; k < 2; ++k)
   {
     auto* s = new QLineSeries;
@@ -62,31 +65,56 @@ void TimeTraceView::setData(TimeTraceData data)
 
   QString unit;
   bool sameUnit = true;
+  bool firstLeft = true;
   double tMin = std::numeric_limits<double>::infinity();
   double tMax = -tMin;
   double vMin = tMin, vMax = -tMin;
+  double rMin = tMin, rMax = -tMin;
+  QString rightTitle;
   for (std::size_t i = 0; i < m_data.channels.size(); ++i)
   {
     const TraceChannel& ch = m_data.channels[i];
-    if (i == 0)
-      unit = ch.unit;
-    else if (ch.unit != unit)
-      sameUnit = false;
+    if (!ch.rightAxis)
+    {
+      if (firstLeft)
+        unit = ch.unit;
+      else if (ch.unit != unit)
+        sameUnit = false;
+      firstLeft = false;
+    }
+    else if (rightTitle.isEmpty())
+      rightTitle = ch.unit.isEmpty() ? ch.name : QStringLiteral("%1 [%2]").arg(ch.name, ch.unit);
     auto* s = new QLineSeries;
     s->setName(ch.unit.isEmpty() ? ch.name : QStringLiteral("%1 [%2]").arg(ch.name, ch.unit));
-    s->setPen(curvePen(static_cast<int>(i), ch.origin, 1.0));
-    addSeries(0, s);
+    s->setPen(curvePen(static_cast<int>(i), ch.origin, ch.rightAxis ? 2.0 : 1.0));
+    if (ch.rightAxis)
+    {
+      chart()->addSeries(s);
+      s->attachAxis(m_x);
+      s->attachAxis(m_yRight);
+    }
+    else
+      addSeries(0, s);
     m_series.push_back(s);
     if (ch.samples.empty() || !(ch.sampleRateHz > 0.0))
       continue;
     tMin = std::min(tMin, ch.startOffsetS);
     tMax = std::max(tMax, ch.startOffsetS + (ch.samples.size() - 1) / ch.sampleRateHz);
+    double& lo = ch.rightAxis ? rMin : vMin;
+    double& hi = ch.rightAxis ? rMax : vMax;
     for (double v : ch.samples)
       if (std::isfinite(v))
       {
-        vMin = std::min(vMin, v);
-        vMax = std::max(vMax, v);
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
       }
+  }
+  m_yRight->setVisible(std::isfinite(rMin));
+  if (std::isfinite(rMin))
+  {
+    const double pad = rMax > rMin ? 0.05 * (rMax - rMin) : std::max(std::abs(rMax), 1.0) * 0.1;
+    m_yRight->setRange(std::min(0.0, rMin - pad), rMax + pad);
+    m_yRight->setTitleText(rightTitle);
   }
   QString title = m_data.quantity;
   if (!m_data.channels.empty())

@@ -30,6 +30,8 @@ public:
 
   /// The series drawing channel i (its points are the decimated signal currently shown).
   QLineSeries* channelSeries(int channel) const;
+  /// The secondary value axis (channels with rightAxis set); hidden when there are none.
+  QValueAxis* rightAxis() const { return m_yRight; }
 
   /// Cursor 0 (A) or 1 (B) at a time [s]; the readout lists t and each channel's raw sample
   /// value nearest to t (and dt between the cursors when both are set).
@@ -56,6 +58,7 @@ private:
   TimeTraceData m_data;
   QValueAxis* m_x = nullptr;
   QValueAxis* m_y = nullptr;
+  QValueAxis* m_yRight = nullptr;
   std::vector<QLineSeries*> m_series;
   std::array<QLineSeries*, 2> m_cursorSeries{};
   std::array<std::optional<double>, 2> m_cursorT;

@@ -30,6 +30,9 @@ struct TraceChannel
   double startOffsetS = 0.0;
   std::vector<double> samples;
   CurveOrigin origin = CurveOrigin::Measured;
+  /// Drawn against the secondary (right) value axis, e.g. shaft speed in rpm beside probe
+  /// displacements; that axis keeps its home range while the left one zooms.
+  bool rightAxis = false;
 };
 
 struct TimeTraceData
@@ -51,6 +54,8 @@ struct OrbitCurve
   /// nx-filtered (true, drawn thick) or unfiltered/direct (false, drawn thin).
   bool filtered = false;
   CurveOrigin origin = CurveOrigin::Measured;
+  /// The probe station (e.g. "z = 0.330 m"): the view shows one station at a time or all.
+  QString group;
 };
 
 struct OrbitData
@@ -138,6 +143,8 @@ struct CampbellData
 /// (speed in rpm or time in s, as rowTitle says).
 struct WaterfallData
 {
+  /// What the map is of (channel and source), listed in the view's source chooser.
+  QString name;
   QString unit = QStringLiteral("µm");
   QString rowTitle = QStringLiteral("Speed [rpm]");
   std::vector<double> frequencyHz;

@@ -3,9 +3,12 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QChart>
+#include <QComboBox>
 #include <QGraphicsPixmapItem>
 #include <QGraphicsRectItem>
 #include <QGraphicsSimpleTextItem>
+#include <QHBoxLayout>
+#include <QLabel>
 #include <QLegend>
 #include <QLineSeries>
 #include <QMenu>
@@ -23,6 +26,8 @@ namespace
 {
 /// The colour map spans this many decibels below the largest amplitude.
 constexpr double kColourRangeDb = 60.0;
+/// Content this far below the largest amplitude sets the frequency range of the home view.
+constexpr double kHomeRangeDb = 40.0;
 
 /// Viridis at five stops, interpolated linearly: perceptually ordered and readable in grey.
 QColor viridis(double t)
@@ -58,6 +63,17 @@ WaterfallView::WaterfallView(QWidget* parent)
   frame->setZValue(1);
   m_pixmap = new QGraphicsPixmapItem(frame);
   m_pixmap->setTransformationMode(Qt::FastTransformation);
+  auto* row = new QWidget(this);
+  auto* layout = new QHBoxLayout(row);
+  layout->setContentsMargins(6, 2, 6, 2);
+  m_sourceCombo = new QComboBox(row);
+  m_sourceCombo->setObjectName(QStringLiteral("waterfallSource"));
+  m_sourceCombo->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  layout->addWidget(new QLabel(tr("Source:"), row));
+  layout->addWidget(m_sourceCombo);
+  layout->addStretch(1);
+  addControlRow(row);
+  connect(m_sourceCombo, &QComboBox::activated, this, &WaterfallView::showDataSet);
 }
 
 WaterfallView::~WaterfallView() = default;
@@ -72,7 +88,41 @@ QColor WaterfallView::colourFor(double amplitude, double maxAmplitude)
 
 void WaterfallView::setData(WaterfallData data)
 {
-  m_data = std::move(data);
+  std::vector<WaterfallData> sets;
+  sets.push_back(std::move(data));
+  setDataSets(std::move(sets));
+}
+
+void WaterfallView::setDataSets(std::vector<WaterfallData> sets)
+{
+  const QString shownName = m_shown >= 0 ? m_data.name : QString();
+  m_sets = std::move(sets);
+  int index = m_sets.empty() ? -1 : 0;
+  for (std::size_t i = 0; i < m_sets.size(); ++i)
+    if (!shownName.isEmpty() && m_sets[i].name == shownName)
+      index = static_cast<int>(i);
+  {
+    const QSignalBlocker block(m_sourceCombo);
+    m_sourceCombo->clear();
+    for (const auto& d : m_sets)
+      m_sourceCombo->addItem(d.name.isEmpty() ? tr("(unnamed)") : d.name);
+    m_sourceCombo->setEnabled(m_sets.size() > 1);
+  }
+  m_shown = -2; // force the rebuild
+  showDataSet(index);
+}
+
+void WaterfallView::showDataSet(int index)
+{
+  if (index == m_shown)
+    return;
+  m_shown = index >= 0 && index < static_cast<int>(m_sets.size()) ? index : -1;
+  m_data = m_shown >= 0 ? m_sets[m_shown] : WaterfallData{};
+  if (m_sourceCombo->currentIndex() != m_shown)
+  {
+    const QSignalBlocker block(m_sourceCombo);
+    m_sourceCombo->setCurrentIndex(m_shown);
+  }
   rebuild();
 }
 
@@ -99,6 +149,21 @@ void WaterfallView::rebuild()
 
   const double fMin = bins ? m_data.frequencyHz.front() : 0.0;
   const double fMax = bins > 1 ? m_data.frequencyHz.back() : fMin + 1.0;
+  // The home view ends a quarter beyond the highest bin within kHomeRangeDb of the largest
+  // amplitude, so a 20 Hz rotor is not a sliver at the left of a 1.3 kHz axis.
+  double fShown = fMax;
+  if (aMax > 0.0 && bins > 1)
+  {
+    std::size_t highest = 0;
+    const double floor = aMax * std::pow(10.0, -kHomeRangeDb / 20.0);
+    for (std::size_t r = 0; r < rows; ++r)
+      for (std::size_t k = 0; k < std::min(bins, m_data.amplitude[r].size()); ++k)
+        if (std::abs(m_data.amplitude[r][k]) >= floor)
+          highest = std::max(highest, k);
+    fShown = std::min(fMax,
+                      fMin + 1.25 * (m_data.frequencyHz[highest] - fMin) +
+                        2.0 * (m_data.frequencyHz[1] - m_data.frequencyHz[0]));
+  }
   const double rMin = rows ? m_data.rows.front() : 0.0;
   const double rMax = rows > 1 ? m_data.rows[rows - 1] : rMin + 1.0;
   const double spacing = rows > 1 ? (rMax - rMin) / (rows - 1) : 1.0;
@@ -142,12 +207,12 @@ void WaterfallView::rebuild()
       m_lines.push_back(s);
     }
     chart()->legend()->hide();
-    setHomeRange(0, AxisRange{ fMin, fMax, rMin - 0.5 * spacing, rMax + 2.5 * spacing });
+    setHomeRange(0, AxisRange{ fMin, fShown, rMin - 0.5 * spacing, rMax + 2.5 * spacing });
   }
   else
   {
     chart()->legend()->hide();
-    setHomeRange(0, AxisRange{ fMin, fMax, rMin - 0.5 * spacing, rMax + 0.5 * spacing });
+    setHomeRange(0, AxisRange{ fMin, fShown, rMin - 0.5 * spacing, rMax + 0.5 * spacing });
   }
   chart()->setTitle(
     m_mode == Mode::ColourMap

@@ -8,6 +8,7 @@
 
 #include <QImage>
 
+class QComboBox;
 class QGraphicsPixmapItem;
 class QLineSeries;
 
@@ -28,7 +29,16 @@ public:
   explicit WaterfallView(QWidget* parent = nullptr);
   ~WaterfallView() override;
 
+  /// One map (the source chooser then lists just it).
   void setData(WaterfallData data);
+  /// Several maps (measured channels, model runs); the chooser picks the one shown, by name
+  /// kept across calls while a map of that name exists.
+  void setDataSets(std::vector<WaterfallData> sets);
+  const std::vector<WaterfallData>& dataSets() const { return m_sets; }
+  void showDataSet(int index);
+  int shownDataSet() const { return m_shown; }
+  QComboBox* sourceCombo() const { return m_sourceCombo; }
+  /// The map shown.
   const WaterfallData& data() const { return m_data; }
 
   void setMode(Mode mode);
@@ -51,6 +61,9 @@ private:
   void placeImage();
 
   WaterfallData m_data;
+  std::vector<WaterfallData> m_sets;
+  int m_shown = -1;
+  QComboBox* m_sourceCombo = nullptr;
   Mode m_mode = Mode::ColourMap;
   QImage m_image;
   QGraphicsPixmapItem* m_pixmap = nullptr;

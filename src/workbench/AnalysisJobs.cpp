@@ -1,9 +1,12 @@
 #include "workbench/AnalysisJobs.h"
 
+#include "signal/Spectrum.h"
 #include "sim/CampbellDiagram.h"
 #include "sim/CriticalSpeeds.h"
 #include "sim/ModalAnalysis.h"
 #include "sim/RotorAssembler.h"
+#include "sim/SpeedControlledRun.h"
+#include "workbench/ProbeStations.h"
 #include "workbench/SteadyStateModel.h"
 
 #include <QElapsedTimer>
@@ -12,6 +15,8 @@
 #include <QJsonArray>
 
 #include <cmath>
+#include <memory>
+#include <optional>
 
 namespace rotortwin::workbench
 {
@@ -217,7 +222,215 @@ QJsonObject runCriticalSpeeds(const model::Rotor& rotor,
   return data;
 }
 
+constexpr double kRadPerSPerRpm = 2.0 * M_PI / 60.0;
+
+/// Time response with PI speed control (sim::runSpeedControlled): the probe traces, shaft and
+/// reference speed and motor torque, and from them (signal library) the keyphasor of the run,
+/// the orbits at each probe station over the last revolutions, each probe's spectrum and a
+/// run-up map of the first probe of each station. Values in SI (m, rpm, N m, Hz).
+///
+/// The library has no progress or cancel hook of its own; it calls the reference speed function
+/// once per integration step (plus 102 times around the start), so the job counts those calls
+/// for the progress bar and throws AnalysisCancelled from there, which unwinds the run.
+QJsonObject runSpeedControl(const model::Rotor& rotor,
+                            const AnalysisParameters& p,
+                            const AnalysisContext& ctx)
+{
+  QElapsedTimer timer;
+  timer.start();
+  const QString problem = speedControlProblem(p, rotor);
+  if (!problem.isEmpty())
+    throw std::invalid_argument(problem.toStdString());
+  const auto system = sim::SpeedControlledSystem::fromRotor(rotor);
+  ctx.check();
+  sim::SpeedControlledRunOptions o;
+  const bool ramp = p.profile == ReferenceProfile::Ramp;
+  const double from = (ramp ? p.rampFromRpm : p.constantSpeedRpm) * kRadPerSPerRpm;
+  const double to = (ramp ? p.rampToRpm : p.constantSpeedRpm) * kRadPerSPerRpm;
+  const double rampS = ramp ? p.rampDurationS : 0.0;
+  auto reference = [from, to, rampS](double t)
+  { return t >= rampS ? to : from + (to - from) * t / rampS; };
+  const double steps = std::round(p.durationS * p.sampleRateHz);
+  const double expectedCalls = 102.0 + 2.0 * steps + 1.0;
+  const auto every = static_cast<long long>(std::max(1.0, expectedCalls / 200.0));
+  auto calls = std::make_shared<long long>(0);
+  o.referenceRadPerS = [reference, ctx, calls, every, expectedCalls](double t)
+  {
+    if (++*calls % every == 0)
+    {
+      ctx.check();
+      if (ctx.progress)
+        ctx.progress(std::min(0.9, 0.9 * static_cast<double>(*calls) / expectedCalls));
+    }
+    return reference(t);
+  };
+  o.initialSpeedRadPerS = from;
+  o.durationS = p.durationS;
+  o.sampleRateHz = p.sampleRateHz;
+  o.controller.kp = p.kpNmsPerRad;
+  o.controller.ki = p.kiNmPerRad;
+  // Torque limit: three times the torque the ramp needs, and at least the torque for
+  // 100 rad/s^2, so a sensible controller is not saturated by the profile itself.
+  const double J = system.driveInertiaKgM2();
+  const double rampAccel = rampS > 0.0 ? std::abs(to - from) / rampS : 0.0;
+  o.controller.torqueLimitNm = J * std::max(100.0, 3.0 * rampAccel);
+  o.torqueLimitNm = o.controller.torqueLimitNm;
+  const sim::SpeedControlledRunResult run = sim::runSpeedControlled(system, o);
+  ctx.check();
+  if (!run.probes.values.allFinite())
+    throw std::runtime_error("the speed-controlled run became non-finite");
+
+  const auto samples = static_cast<std::size_t>(run.probes.timeS.size());
+  auto column = [&](Eigen::Index j)
+  {
+    std::vector<double> v(samples);
+    for (std::size_t i = 0; i < samples; ++i)
+      v[i] = run.probes.values(static_cast<Eigen::Index>(i), j);
+    return v;
+  };
+  auto toRpm = [&](const Eigen::VectorXd& w)
+  {
+    std::vector<double> v(static_cast<std::size_t>(w.size()));
+    for (Eigen::Index i = 0; i < w.size(); ++i)
+      v[static_cast<std::size_t>(i)] = w[i] / kRadPerSPerRpm;
+    return v;
+  };
+  QJsonObject data;
+  data[QStringLiteral("sample_rate_hz")] = p.sampleRateHz;
+  data[QStringLiteral("duration_s")] = p.durationS;
+  std::vector<std::vector<double>> traces;
+  QJsonArray probes;
+  for (std::size_t j = 0; j < system.probeNames.size(); ++j)
+  {
+    traces.push_back(column(static_cast<Eigen::Index>(j)));
+    probes.append(
+      QJsonObject{ { QStringLiteral("name"), QString::fromStdString(system.probeNames[j]) },
+                   { QStringLiteral("samples_m"), toArray(traces.back()) } });
+  }
+  data[QStringLiteral("probes")] = probes;
+  const std::vector<double> shaftRpm = toRpm(run.shaftSpeedRadPerS);
+  data[QStringLiteral("shaft_speed_rpm")] = toArray(shaftRpm);
+  data[QStringLiteral("reference_rpm")] = toArray(toRpm(run.referenceRadPerS));
+  data[QStringLiteral("motor_torque_nm")] =
+    toArray(std::vector<double>(run.motorTorqueNm.begin(), run.motorTorqueNm.end()));
+  data[QStringLiteral("controller")] =
+    QJsonObject{ { QStringLiteral("kp_nms_per_rad"), run.controller.kp },
+                 { QStringLiteral("ki_nm_per_rad"), run.controller.ki },
+                 { QStringLiteral("torque_limit_nm"), run.controller.torqueLimitNm },
+                 { QStringLiteral("drive_inertia_kg_m2"), J } };
+  data[QStringLiteral("final_speed_rpm")] = shaftRpm.empty() ? 0.0 : shaftRpm.back();
+  data[QStringLiteral("lateral_basis_size")] = static_cast<qint64>(run.lateralBasisSize);
+  if (ctx.progress)
+    ctx.progress(0.92);
+
+  std::vector<double> shaftRad(run.shaftSpeedRadPerS.begin(), run.shaftSpeedRadPerS.end());
+  const signal::KeyphasorPulses pulses = pulsesFromShaftSpeed(shaftRad, p.sampleRateHz);
+  data[QStringLiteral("keyphasor_times_s")] = toArray(pulses.timesS);
+  std::optional<signal::SpeedProfile> profile;
+  if (pulses.timesS.size() >= 2)
+    profile = signal::speedProfile(pulses);
+
+  auto indexOf = [&](const std::string& name) -> std::optional<std::size_t>
+  {
+    for (std::size_t j = 0; j < system.probeNames.size(); ++j)
+      if (system.probeNames[j] == name)
+        return j;
+    return std::nullopt;
+  };
+  QJsonArray orbits, maps;
+  for (const ProbeStation& st : probeStations(rotor))
+  {
+    const auto a = indexOf(st.first);
+    const auto b = indexOf(st.second);
+    if (!a || !b)
+      continue;
+    for (const auto& c : stationOrbits(st,
+                                       traces[*a],
+                                       traces[*b],
+                                       p.sampleRateHz,
+                                       profile ? &pulses : nullptr,
+                                       QString::fromStdString(st.first + "/" + st.second),
+                                       views::CurveOrigin::Model))
+      orbits.append(orbitToJson(c));
+    maps.append(waterfallToJson(runUpMap(traces[*a],
+                                         p.sampleRateHz,
+                                         profile ? &*profile : nullptr,
+                                         QString::fromStdString(st.first),
+                                         QStringLiteral("m"))));
+    ctx.check();
+  }
+  data[QStringLiteral("orbits")] = orbits;
+  data[QStringLiteral("waterfalls")] = maps;
+  if (ctx.progress)
+    ctx.progress(0.97);
+
+  QJsonArray spectra;
+  for (std::size_t j = 0; j < traces.size(); ++j)
+  {
+    signal::SpectrumOptions so;
+    so.averages = traces[j].size() > 4096 ? 4 : 1;
+    const signal::Spectrum s = signal::amplitudeSpectrum(traces[j], p.sampleRateHz, so, "m");
+    spectra.append(
+      QJsonObject{ { QStringLiteral("name"), QString::fromStdString(system.probeNames[j]) },
+                   { QStringLiteral("frequency_hz"), toArray(s.frequencyHz) },
+                   { QStringLiteral("amplitude_m"), toArray(s.values) } });
+  }
+  data[QStringLiteral("spectra")] = spectra;
+  data[QStringLiteral("compute_ms")] = timer.nsecsElapsed() * 1e-6;
+  if (ctx.progress)
+    ctx.progress(1.0);
+  return data;
+}
+
+QString referenceName(ReferenceProfile p)
+{
+  return p == ReferenceProfile::Ramp ? QStringLiteral("ramp") : QStringLiteral("constant");
+}
+
 } // namespace
+
+QString speedControlProblem(const AnalysisParameters& p, const model::Rotor& rotor)
+{
+  auto bad = [](double v) { return !std::isfinite(v); };
+  if (!rotor.drive)
+    return QCoreApplication::translate(
+      "AnalysisJobs",
+      "The model has no drive (/drive: motor inertia and coupling): a time response "
+      "with speed control needs one. Add it in the model file.");
+  if (bad(p.kpNmsPerRad) || p.kpNmsPerRad < 0)
+    return QCoreApplication::translate("AnalysisJobs",
+                                       "Kp must be zero or positive (it is %1 N m s/rad).")
+      .arg(p.kpNmsPerRad);
+  if (bad(p.kiNmPerRad) || p.kiNmPerRad < 0)
+    return QCoreApplication::translate("AnalysisJobs",
+                                       "Ki must be zero or positive (it is %1 N m/rad).")
+      .arg(p.kiNmPerRad);
+  if (bad(p.durationS) || p.durationS <= 0)
+    return QCoreApplication::translate("AnalysisJobs", "Duration must be above 0 s (it is %1 s).")
+      .arg(p.durationS);
+  if (bad(p.sampleRateHz) || p.sampleRateHz <= 0)
+    return QCoreApplication::translate("AnalysisJobs",
+                                       "Sample rate must be above 0 Hz (it is %1 Hz).")
+      .arg(p.sampleRateHz);
+  if (p.durationS * p.sampleRateHz > 2.0e6)
+    return QCoreApplication::translate(
+             "AnalysisJobs",
+             "Duration times sample rate gives %1 samples; at most 2000000 are kept.")
+      .arg(p.durationS * p.sampleRateHz, 0, 'f', 0);
+  if (p.profile == ReferenceProfile::Ramp)
+  {
+    if (bad(p.rampDurationS) || p.rampDurationS <= 0)
+      return QCoreApplication::translate("AnalysisJobs",
+                                         "Ramp time must be above 0 s (it is %1 s).")
+        .arg(p.rampDurationS);
+    if (bad(p.rampFromRpm) || bad(p.rampToRpm) || p.rampFromRpm < 0 || p.rampToRpm < 0)
+      return QCoreApplication::translate("AnalysisJobs",
+                                         "Ramp from and Ramp to must be zero or positive speeds.");
+  }
+  else if (bad(p.constantSpeedRpm) || p.constantSpeedRpm < 0)
+    return QCoreApplication::translate("AnalysisJobs", "Reference speed must be zero or positive.");
+  return {};
+}
 
 const QVector<AnalysisKind>& analysisKinds()
 {
@@ -225,6 +438,18 @@ const QVector<AnalysisKind>& analysisKinds()
     { QStringLiteral("unbalance"),
       QCoreApplication::translate("AnalysisJobs", "Unbalance response sweep"),
       runUnbalance },
+    { QStringLiteral("speed-control"),
+      QCoreApplication::translate("AnalysisJobs", "Time response with speed control"),
+      runSpeedControl },
+    { QStringLiteral("modes"),
+      QCoreApplication::translate("AnalysisJobs", "Modes at the operating speed"),
+      runModes },
+    { QStringLiteral("campbell"),
+      QCoreApplication::translate("AnalysisJobs", "Campbell diagram"),
+      runCampbell },
+    { QStringLiteral("critical-speeds"),
+      QCoreApplication::translate("AnalysisJobs", "Critical speeds"),
+      runCriticalSpeeds },
   };
   return kinds;
 }
@@ -245,6 +470,15 @@ QJsonObject parametersToJson(const AnalysisParameters& p)
   o[QStringLiteral("speed_count")] = p.speedCount;
   o[QStringLiteral("operating_speed_rpm")] = p.operatingSpeedRpm;
   o[QStringLiteral("mode_count")] = p.modeCount;
+  o[QStringLiteral("reference_profile")] = referenceName(p.profile);
+  o[QStringLiteral("constant_speed_rpm")] = p.constantSpeedRpm;
+  o[QStringLiteral("ramp_from_rpm")] = p.rampFromRpm;
+  o[QStringLiteral("ramp_to_rpm")] = p.rampToRpm;
+  o[QStringLiteral("ramp_duration_s")] = p.rampDurationS;
+  o[QStringLiteral("kp_nms_per_rad")] = p.kpNmsPerRad;
+  o[QStringLiteral("ki_nm_per_rad")] = p.kiNmPerRad;
+  o[QStringLiteral("duration_s")] = p.durationS;
+  o[QStringLiteral("sample_rate_hz")] = p.sampleRateHz;
   return o;
 }
 
@@ -257,6 +491,19 @@ AnalysisParameters parametersFromJson(const QJsonObject& o)
   p.operatingSpeedRpm =
     o.value(QStringLiteral("operating_speed_rpm")).toDouble(p.operatingSpeedRpm);
   p.modeCount = o.value(QStringLiteral("mode_count")).toInt(p.modeCount);
+  p.profile = o.value(QStringLiteral("reference_profile")).toString() == QLatin1String("constant")
+                ? ReferenceProfile::Constant
+                : ReferenceProfile::Ramp;
+  auto number = [&o](const char* key, double fallback)
+  { return o.value(QLatin1String(key)).toDouble(fallback); };
+  p.constantSpeedRpm = number("constant_speed_rpm", p.constantSpeedRpm);
+  p.rampFromRpm = number("ramp_from_rpm", p.rampFromRpm);
+  p.rampToRpm = number("ramp_to_rpm", p.rampToRpm);
+  p.rampDurationS = number("ramp_duration_s", p.rampDurationS);
+  p.kpNmsPerRad = number("kp_nms_per_rad", p.kpNmsPerRad);
+  p.kiNmPerRad = number("ki_nm_per_rad", p.kiNmPerRad);
+  p.durationS = number("duration_s", p.durationS);
+  p.sampleRateHz = number("sample_rate_hz", p.sampleRateHz);
   return p;
 }
 

@@ -16,6 +16,14 @@
 namespace rotortwin::workbench
 {
 
+/// Reference speed of a speed-controlled time response: held constant, or a ramp from one
+/// speed to another over a time and then held.
+enum class ReferenceProfile
+{
+  Constant,
+  Ramp
+};
+
 /// Parameters of a run, as the simulation panel collects them.
 struct AnalysisParameters
 {
@@ -24,7 +32,23 @@ struct AnalysisParameters
   int speedCount = 61;
   double operatingSpeedRpm = 1200.0;
   int modeCount = 8;
+  // Time response with speed control (sim::runSpeedControlled).
+  ReferenceProfile profile = ReferenceProfile::Ramp;
+  double constantSpeedRpm = 1200.0; ///< reference and start speed of a constant profile
+  double rampFromRpm = 300.0;       ///< start speed of a ramp (the shaft starts there)
+  double rampToRpm = 2700.0;
+  double rampDurationS = 3.0;
+  /// PI gains of the motor speed controller (SpeedController.h); both zero: designed from the
+  /// drive inertia for a 2 Hz closed loop.
+  double kpNmsPerRad = 0.05;
+  double kiNmPerRad = 0.3;
+  double durationS = 4.0;
+  double sampleRateHz = 2048.0;
 };
+
+/// Why the speed-control settings cannot run, naming the field as the panel labels it ("Ki",
+/// "Duration", ...) or the model's missing drive; empty when they can.
+QString speedControlProblem(const AnalysisParameters& p, const model::Rotor& rotor);
 
 /// Thrown inside a job when it sees the cancel flag; the run is then discarded.
 struct AnalysisCancelled

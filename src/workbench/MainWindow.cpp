@@ -20,6 +20,7 @@
 #include "workbench/LogLoader.h"
 #include "workbench/ModalPanel.h"
 #include "workbench/ModelEditorPanel.h"
+#include "workbench/ProbeStations.h"
 #include "workbench/ReportWriter.h"
 #include "workbench/SettingsDialog.h"
 #include "workbench/SimulationPanel.h"
@@ -41,6 +42,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoView>
 
@@ -50,6 +52,9 @@ namespace rotortwin::workbench
 {
 namespace
 {
+/// Version of the saved dock layout; layouts from before the proportional docks are dropped.
+constexpr int kStateVersion = 2;
+
 bool isModelFile(const QString& path)
 {
   return path.endsWith(QLatin1String(".rotor.json"), Qt::CaseInsensitive);
@@ -117,14 +122,26 @@ MainWindow::MainWindow(QWidget* parent)
             requestLive();
           });
   connect(m_tuner, &LiveTuner::resultReady, this, &MainWindow::showLive);
-  connect(m_simulation, &SimulationPanel::checkedRunsChanged, this, &MainWindow::refreshModelViews);
+  connect(m_simulation,
+          &SimulationPanel::checkedRunsChanged,
+          this,
+          [this]
+          {
+            refreshSignalViews();
+            refreshModelViews();
+          });
   connect(
     m_import, &ImportPanel::imported, this, [this](const QString& name) { setActiveLog(name); });
 
   QSettings settings;
   restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-  if (!restoreState(settings.value(QStringLiteral("window/state")).toByteArray()))
+  if (!restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), kStateVersion))
+  {
     resize(1500, 950);
+    m_fitDocksOnShow = true;
+  }
+  else
+    m_userArrangedDocks = true;
   retranslate();
   updateTitle();
 }
@@ -192,7 +209,57 @@ void MainWindow::createDocks()
   editorDock->raise();
   simDock->raise();
   (void)compareDock;
-  resizeDocks({ editorDock, simDock }, { 560, 380 }, Qt::Horizontal);
+  // Dock tabs on top, where they read like the view tabs; panels keep a usable width.
+  setTabPosition(Qt::AllDockWidgetAreas, QTabWidget::North);
+  setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks | GroupedDragging);
+  m_import->setMinimumWidth(300);
+  m_modal->setMinimumWidth(300);
+  m_editor->setMinimumWidth(300);
+  m_simulation->setMinimumWidth(260);
+  m_compare->setMinimumWidth(260);
+  fitDocks();
+}
+
+void MainWindow::fitDocks()
+{
+  // Left panels (charts, tables) get 30 % of the width, the right ones 22 %, the views the
+  // rest; on the right the simulation panel takes 60 % of the height above the comparison.
+  QDockWidget *left = nullptr, *right = nullptr, *compare = nullptr;
+  for (auto* d : m_docks)
+  {
+    if (d->widget() == m_editor)
+      left = d;
+    else if (d->widget() == m_simulation)
+      right = d;
+    else if (d->widget() == m_compare)
+      compare = d;
+  }
+  if (!left || !right || !compare)
+    return;
+  const int w = std::max(width(), 1000);
+  const int h = std::max(height(), 600);
+  resizeDocks({ left, right }, { w * 30 / 100, w * 22 / 100 }, Qt::Horizontal);
+  resizeDocks({ right, compare }, { h * 60 / 100, h * 40 / 100 }, Qt::Vertical);
+}
+
+void MainWindow::showEvent(QShowEvent* event)
+{
+  QMainWindow::showEvent(event);
+  if (m_fitDocksOnShow)
+  {
+    m_fitDocksOnShow = false;
+    // After the first layout pass: resizeDocks before it works from provisional sizes.
+    QTimer::singleShot(0, this, &MainWindow::fitDocks);
+  }
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event)
+{
+  QMainWindow::resizeEvent(event);
+  // Until the user has arranged the docks, keep the proportions when the window is resized
+  // (a first maximise, the test's 1600 x 1000 and 1280 x 800).
+  if (!m_userArrangedDocks && isVisible())
+    QTimer::singleShot(0, this, &MainWindow::fitDocks);
 }
 
 void MainWindow::createActions()
@@ -648,25 +715,42 @@ void MainWindow::showLive(const SteadyStateResult& result)
 void MainWindow::refreshMeasuredViews()
 {
   const LoadedLog* log = m_document->findLog(m_activeLog);
+  const DisplayUnit unit = AppSettings::displacementDisplayUnit();
   m_measured = {};
-  views::TimeTraceData trace;
-  trace.quantity = tr("Signal");
-  views::SpectrumData spectrum;
+  m_measuredTrace = {};
+  m_measuredTrace.quantity = tr("Signal");
+  m_measuredSpectrum = {};
+  m_measuredOrbits.clear();
+  m_measuredMaps.clear();
   if (log)
   {
     m_measured = summariseMeasurement(*log);
     const QString simulatedTag = log->reference.simulated ? tr(" (simulated)") : QString();
+    const io::Channel* keyphasor =
+      log->log->keyphasorChannel ? &log->log->channels[*log->log->keyphasorChannel] : nullptr;
+    const signal::SpeedProfile profile =
+      m_measured.hasKeyphasor ? signal::speedProfile(m_measured.pulses) : signal::SpeedProfile{};
+    // Length channels are shown in the display unit, like the model's.
+    auto factorOf = [&unit](const std::string& u)
+    {
+      const double toM = metresPerUnit(u);
+      return toM > 0 ? toM * unit.perMetre : 1.0;
+    };
+    auto unitOf = [&unit](const std::string& u)
+    { return metresPerUnit(u) > 0 ? unit.symbol : QString::fromStdString(u); };
     for (const auto& c : log->log->channels)
     {
+      const double f = factorOf(c.unit);
       views::TraceChannel tc;
       tc.name = QString::fromStdString(c.name) + simulatedTag;
-      tc.unit = QString::fromStdString(c.unit);
+      tc.unit = unitOf(c.unit);
       tc.sampleRateHz = c.sampleRateHz;
       tc.startOffsetS = c.startOffsetS;
       tc.samples = c.samples;
-      trace.channels.push_back(std::move(tc));
-      if (log->log->keyphasorChannel &&
-          log->log->channels[*log->log->keyphasorChannel].name == c.name)
+      for (double& v : tc.samples)
+        v *= f;
+      m_measuredTrace.channels.push_back(std::move(tc));
+      if (keyphasor && keyphasor->name == c.name)
         continue;
       try
       {
@@ -677,23 +761,146 @@ void MainWindow::refreshMeasuredViews()
         curve.name = QString::fromStdString(c.name) + simulatedTag;
         curve.frequencyHz = s.frequencyHz;
         curve.amplitude = s.values;
-        spectrum.unit = QString::fromStdString(s.unit);
-        spectrum.curves.push_back(std::move(curve));
+        for (double& v : curve.amplitude)
+          v *= f;
+        m_measuredSpectrum.unit = unitOf(c.unit);
+        m_measuredSpectrum.curves.push_back(std::move(curve));
+        if (m_measuredMaps.size() < 8)
+        {
+          std::vector<double> scaled = c.samples;
+          for (double& v : scaled)
+            v *= f;
+          m_measuredMaps.push_back(
+            runUpMap(scaled,
+                     c.sampleRateHz,
+                     m_measured.hasKeyphasor ? &profile : nullptr,
+                     tr("%1 measured%2").arg(QString::fromStdString(c.name), simulatedTag),
+                     unitOf(c.unit)));
+        }
       }
-      catch (const std::exception&)
+      catch (const std::exception& e)
       {
+        qWarning("%s: %s", c.name.c_str(), e.what());
       }
     }
     if (m_measured.hasKeyphasor)
     {
-      spectrum.runningSpeedHz = m_measured.speedRpm / 60.0;
-      spectrum.harmonicCount = 4;
+      m_measuredSpectrum.runningSpeedHz = m_measured.speedRpm / 60.0;
+      m_measuredSpectrum.harmonicCount = 4;
+    }
+    // Measured orbits at each probe station of the model whose two probes are in the log.
+    for (const ProbeStation& st : probeStations(m_document->rotor()))
+    {
+      const io::Channel* a = log->log->find(st.first);
+      const io::Channel* b = log->log->find(st.second);
+      if (!a || !b || a->samples.size() != b->samples.size() ||
+          a->sampleRateHz != b->sampleRateHz || metresPerUnit(a->unit) <= 0 ||
+          metresPerUnit(b->unit) <= 0)
+        continue;
+      std::vector<double> x = a->samples, y = b->samples;
+      for (double& v : x)
+        v *= factorOf(a->unit);
+      for (double& v : y)
+        v *= factorOf(b->unit);
+      // Keyphasor dots only when the pulses share the probes' sample clock.
+      const bool sameClock =
+        m_measured.hasKeyphasor && keyphasor && keyphasor->sampleRateHz == a->sampleRateHz &&
+        std::abs(keyphasor->startOffsetS - a->startOffsetS) < 0.5 / a->sampleRateHz;
+      try
+      {
+        for (auto& c : stationOrbits(st,
+                                     x,
+                                     y,
+                                     a->sampleRateHz,
+                                     sameClock ? &m_measured.pulses : nullptr,
+                                     tr("%1/%2 measured%3")
+                                       .arg(QString::fromStdString(st.first),
+                                            QString::fromStdString(st.second),
+                                            simulatedTag),
+                                     views::CurveOrigin::Measured))
+          m_measuredOrbits.push_back(std::move(c));
+      }
+      catch (const std::exception& e)
+      {
+        qWarning("orbit at %s: %s", qPrintable(st.label()), e.what());
+      }
+    }
+  }
+  refreshSignalViews();
+  refreshModelViews();
+  refreshCompare();
+}
+
+void MainWindow::refreshSignalViews()
+{
+  const DisplayUnit unit = AppSettings::displacementDisplayUnit();
+  views::TimeTraceData trace = m_measuredTrace;
+  views::SpectrumData spectrum = m_measuredSpectrum;
+  std::vector<views::WaterfallData> maps = m_measuredMaps;
+  const auto& runs = m_document->project().runs;
+  for (int index : m_simulation->checkedRuns())
+  {
+    if (index >= runs.size() || runs[index].analysis != QLatin1String("speed-control"))
+      continue;
+    const QJsonObject& d = runs[index].data;
+    const QString run = runs[index].name;
+    const double rate = d.value(QStringLiteral("sample_rate_hz")).toDouble();
+    auto samples = [](const QJsonValue& v, double factor)
+    {
+      std::vector<double> out;
+      for (const auto& e : v.toArray())
+        out.push_back(e.toDouble() * factor);
+      return out;
+    };
+    for (const auto& pv : d.value(QStringLiteral("probes")).toArray())
+    {
+      const QJsonObject p = pv.toObject();
+      views::TraceChannel tc;
+      tc.name = QStringLiteral("%1 %2").arg(p.value(QStringLiteral("name")).toString(), run);
+      tc.unit = unit.symbol;
+      tc.sampleRateHz = rate;
+      tc.origin = views::CurveOrigin::Model;
+      tc.samples = samples(p.value(QStringLiteral("samples_m")), unit.perMetre);
+      trace.channels.push_back(std::move(tc));
+    }
+    for (const auto& [key, label] :
+         { std::pair{ QStringLiteral("shaft_speed_rpm"), tr("shaft speed") },
+           std::pair{ QStringLiteral("reference_rpm"), tr("reference speed") } })
+    {
+      views::TraceChannel tc;
+      tc.name = QStringLiteral("%1 %2").arg(label, run);
+      tc.unit = QStringLiteral("rpm");
+      tc.sampleRateHz = rate;
+      tc.origin = views::CurveOrigin::Model;
+      tc.rightAxis = true;
+      tc.samples = samples(d.value(key), 1.0);
+      trace.channels.push_back(std::move(tc));
+    }
+    for (const auto& sv : d.value(QStringLiteral("spectra")).toArray())
+    {
+      const QJsonObject so = sv.toObject();
+      views::SpectrumCurve c;
+      c.name = QStringLiteral("%1 %2").arg(so.value(QStringLiteral("name")).toString(), run);
+      c.origin = views::CurveOrigin::Model;
+      c.frequencyHz = samples(so.value(QStringLiteral("frequency_hz")), 1.0);
+      c.amplitude = samples(so.value(QStringLiteral("amplitude_m")), unit.perMetre);
+      spectrum.unit = unit.symbol;
+      spectrum.curves.push_back(std::move(c));
+    }
+    for (const auto& wv : d.value(QStringLiteral("waterfalls")).toArray())
+    {
+      views::WaterfallData w = waterfallFromJson(wv.toObject());
+      w.name = QStringLiteral("%1 %2").arg(w.name, run);
+      w.unit = unit.symbol;
+      for (auto& row : w.amplitude)
+        for (double& v : row)
+          v *= unit.perMetre;
+      maps.push_back(std::move(w));
     }
   }
   m_time->setData(std::move(trace));
   m_spectrum->setData(std::move(spectrum));
-  refreshModelViews();
-  refreshCompare();
+  m_waterfall->setDataSets(std::move(maps));
 }
 
 void MainWindow::refreshModelViews()
@@ -769,23 +976,17 @@ void MainWindow::refreshModelViews()
   orbits.unit = unit.symbol;
   const auto& rotor = m_document->rotor();
   if (m_live.error.empty() && !m_live.nodePositionsM.empty())
-  {
-    std::vector<double> stations;
-    for (const auto& p : rotor.probes)
-      if (std::find_if(stations.begin(),
-                       stations.end(),
-                       [&](double z)
-                       { return std::abs(z - p.positionM) < 1e-9; }) == stations.end())
-        stations.push_back(p.positionM);
-    for (std::size_t s = 0; s < stations.size(); ++s)
+    for (const ProbeStation& st : probeStations(rotor))
     {
       std::size_t node = 0;
       for (std::size_t n = 0; n < m_live.nodePositionsM.size(); ++n)
-        if (std::abs(m_live.nodePositionsM[n] - stations[s]) <
-            std::abs(m_live.nodePositionsM[node] - stations[s]))
+        if (std::abs(m_live.nodePositionsM[n] - st.positionM) <
+            std::abs(m_live.nodePositionsM[node] - st.positionM))
           node = n;
       views::OrbitCurve c;
-      c.name = tr("model z = %1 m").arg(stations[s], 0, 'f', 3);
+      c.name = tr("%1/%2 model 1x (live)")
+                 .arg(QString::fromStdString(st.first), QString::fromStdString(st.second));
+      c.group = st.label();
       c.origin = views::CurveOrigin::Model;
       c.filtered = true;
       const int points = 128;
@@ -797,6 +998,22 @@ void MainWindow::refreshModelViews()
         c.y.push_back((m_live.nodeY[node] * e).real() * unit.perMetre);
       }
       c.keyphasorIndices = { 0 };
+      orbits.curves.push_back(std::move(c));
+    }
+  for (const auto& c : m_measuredOrbits)
+    orbits.curves.push_back(c);
+  for (int index : m_simulation->checkedRuns())
+  {
+    if (index >= runs.size() || runs[index].analysis != QLatin1String("speed-control"))
+      continue;
+    for (const auto& ov : runs[index].data.value(QStringLiteral("orbits")).toArray())
+    {
+      views::OrbitCurve c = orbitFromJson(ov.toObject());
+      c.name = QStringLiteral("%1 %2").arg(c.name, runs[index].name);
+      for (double& v : c.x)
+        v *= unit.perMetre;
+      for (double& v : c.y)
+        v *= unit.perMetre;
       orbits.curves.push_back(std::move(c));
     }
   }
@@ -1093,7 +1310,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
   }
   QSettings settings;
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-  settings.setValue(QStringLiteral("window/state"), saveState());
+  settings.setValue(QStringLiteral("window/state"), saveState(kStateVersion));
   m_document->discardRecovery();
   event->accept();
 }

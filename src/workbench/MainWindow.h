@@ -6,6 +6,7 @@
 /// library; model curves from the live steady-state response (recomputed on every model edit,
 /// coalesced) and from the runs checked in the simulation panel.
 
+#include "views/ViewData.h"
 #include "workbench/MeasurementSummary.h"
 #include "workbench/ProjectDocument.h"
 #include "workbench/SteadyStateModel.h"
@@ -109,10 +110,14 @@ protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
   void changeEvent(QEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
 private:
   void createViews();
   void createDocks();
+  /// Sizes the docks in proportion to the window (until the user arranges them).
+  void fitDocks();
   void createActions();
   void retranslate();
   void updateTitle();
@@ -120,6 +125,9 @@ private:
   void requestLive();
   void showLive(const SteadyStateResult& result);
   void refreshMeasuredViews();
+  /// Time traces, spectra and run-up maps: the active log's and those of the checked
+  /// speed-control runs.
+  void refreshSignalViews();
   void refreshModelViews();
   void refreshCampbell();
   void refreshCompare();
@@ -164,8 +172,15 @@ private:
   QList<QDockWidget*> m_docks;
   SteadyStateResult m_live;
   MeasurementSummary m_measured;
+  /// The active log's signal views in the display unit (recomputed when the log changes).
+  views::TimeTraceData m_measuredTrace;
+  views::SpectrumData m_measuredSpectrum;
+  std::vector<views::OrbitCurve> m_measuredOrbits;
+  std::vector<views::WaterfallData> m_measuredMaps;
   QString m_activeLog;
   qint64 m_liveRequestedNs = 0;
+  bool m_fitDocksOnShow = false;
+  bool m_userArrangedDocks = false;
 };
 
 } // namespace rotortwin::workbench

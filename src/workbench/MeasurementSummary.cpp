@@ -42,6 +42,7 @@ MeasurementSummary summariseMeasurement(const LoadedLog& loaded)
     return summary;
   }
   summary.hasKeyphasor = true;
+  summary.pulses = pulses;
   summary.speedRpm = signal::speedProfile(pulses).meanRpm();
   const std::array<int, 2> orders = { 1, 2 };
   for (const auto& mapping : loaded.reference.channels)

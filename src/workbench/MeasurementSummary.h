@@ -4,6 +4,7 @@
 /// resampleSynchronous, trackVectors: Bently phase-lag convention, the same as the model's), and
 /// each channel's amplitude spectrum. Logs without a keyphasor give spectra only.
 
+#include "signal/Keyphasor.h"
 #include "workbench/ProjectDocument.h"
 
 #include <complex>
@@ -28,6 +29,8 @@ struct MeasuredProbe
 struct MeasurementSummary
 {
   bool hasKeyphasor = false;
+  /// The keyphasor pulses (times from the keyphasor channel's first sample) when hasKeyphasor.
+  signal::KeyphasorPulses pulses;
   double speedRpm = 0.0;
   std::size_t revolutions = 0;
   std::vector<MeasuredProbe> probes;

@@ -49,6 +49,111 @@ QJsonObject mappingToJson(const ChannelMapping& m)
   return o;
 }
 
+ChannelMapping mappingFromJson(const QJsonObject& co, const QString& fileName, const QString& at)
+{
+  ChannelMapping m;
+  m.channelName = co.value(QStringLiteral("channel")).toString();
+  const auto role = roleFromString(co.value(QStringLiteral("role")).toString());
+  if (!role)
+    fail(fileName,
+         at + QStringLiteral("/role"),
+         QStringLiteral("expected \"probe\", \"keyphasor\" or \"unused\""));
+  m.role = *role;
+  m.probeName = co.value(QStringLiteral("probe")).toString();
+  m.unit = co.value(QStringLiteral("unit")).toString();
+  m.scale = finiteNumber(co, QStringLiteral("scale"), fileName, at, 1.0);
+  return m;
+}
+
+QJsonObject logToJson(const LogReference& log)
+{
+  QJsonObject o;
+  o[QStringLiteral("name")] = log.name;
+  o[QStringLiteral("path")] = log.path;
+  o[QStringLiteral("simulated")] = log.simulated;
+  if (log.sampleRateHz > 0.0)
+    o[QStringLiteral("sample_rate_hz")] = log.sampleRateHz;
+  QJsonArray channels;
+  for (const auto& m : log.channels)
+    channels.append(mappingToJson(m));
+  o[QStringLiteral("channels")] = channels;
+  return o;
+}
+
+LogReference logFromJson(const QJsonObject& o, const QString& fileName, const QString& at)
+{
+  LogReference log;
+  log.name = o.value(QStringLiteral("name")).toString();
+  log.path = o.value(QStringLiteral("path")).toString();
+  log.simulated = o.value(QStringLiteral("simulated")).toBool(false);
+  log.sampleRateHz = finiteNumber(o, QStringLiteral("sample_rate_hz"), fileName, at, 0.0);
+  if (log.path.isEmpty())
+    fail(fileName, at + QStringLiteral("/path"), QStringLiteral("missing the log's path"));
+  const QJsonArray channels = o.value(QStringLiteral("channels")).toArray();
+  for (int c = 0; c < channels.size(); ++c)
+    log.channels.append(mappingFromJson(
+      channels.at(c).toObject(), fileName, at + QStringLiteral("/channels/%1").arg(c)));
+  return log;
+}
+
+/// The numeric fields of an identified mode, shared by writing and reading.
+struct ModeField
+{
+  const char* key;
+  double IdentifiedMode::*member;
+};
+constexpr ModeField kModeFields[] = {
+  { "natural_frequency_hz", &IdentifiedMode::naturalFrequencyHz },
+  { "damping_ratio", &IdentifiedMode::dampingRatio },
+  { "mass_kg", &IdentifiedMode::massKg },
+  { "stiffness_n_per_m", &IdentifiedMode::stiffnessNPerM },
+  { "damping_ns_per_m", &IdentifiedMode::dampingNsPerM },
+};
+
+QJsonObject modeToJson(const IdentifiedMode& m)
+{
+  QJsonObject o;
+  o[QStringLiteral("log")] = m.logName;
+  o[QStringLiteral("channel")] = m.channelName;
+  for (const auto& f : kModeFields)
+    o[QLatin1String(f.key)] = m.*f.member;
+  return o;
+}
+
+IdentifiedMode modeFromJson(const QJsonObject& o, const QString& fileName, const QString& at)
+{
+  IdentifiedMode m;
+  m.logName = o.value(QStringLiteral("log")).toString();
+  m.channelName = o.value(QStringLiteral("channel")).toString();
+  for (const auto& f : kModeFields)
+    m.*f.member = finiteNumber(o, QLatin1String(f.key), fileName, at, 0.0);
+  return m;
+}
+
+QJsonObject runToJson(const RunRecord& r)
+{
+  QJsonObject o;
+  o[QStringLiteral("name")] = r.name;
+  o[QStringLiteral("analysis")] = r.analysis;
+  o[QStringLiteral("created_utc")] = r.createdUtc;
+  o[QStringLiteral("parameters")] = r.parameters;
+  o[QStringLiteral("data")] = r.data;
+  return o;
+}
+
+RunRecord runFromJson(const QJsonObject& o, const QString& fileName, const QString& at)
+{
+  RunRecord r;
+  r.name = o.value(QStringLiteral("name")).toString();
+  r.analysis = o.value(QStringLiteral("analysis")).toString();
+  r.createdUtc = o.value(QStringLiteral("created_utc")).toString();
+  r.parameters = o.value(QStringLiteral("parameters")).toObject();
+  r.data = o.value(QStringLiteral("data")).toObject();
+  if (r.analysis.isEmpty())
+    fail(fileName, at + QStringLiteral("/analysis"), QStringLiteral("missing the analysis type"));
+  return r;
+}
+
 } // namespace
 
 QString roleToString(ChannelMapping::Role role)
@@ -86,49 +191,15 @@ QByteArray writeProjectJson(const Project& project)
   root[QStringLiteral("model")] =
     QJsonDocument::fromJson(QByteArray::fromStdString(modelText)).object();
 
-  QJsonArray logs;
+  QJsonArray logs, modes, runs;
   for (const auto& log : project.logs)
-  {
-    QJsonObject o;
-    o[QStringLiteral("name")] = log.name;
-    o[QStringLiteral("path")] = log.path;
-    o[QStringLiteral("simulated")] = log.simulated;
-    if (log.sampleRateHz > 0.0)
-      o[QStringLiteral("sample_rate_hz")] = log.sampleRateHz;
-    QJsonArray channels;
-    for (const auto& m : log.channels)
-      channels.append(mappingToJson(m));
-    o[QStringLiteral("channels")] = channels;
-    logs.append(o);
-  }
-  root[QStringLiteral("logs")] = logs;
-
-  QJsonArray modes;
+    logs.append(logToJson(log));
   for (const auto& m : project.modes)
-  {
-    QJsonObject o;
-    o[QStringLiteral("log")] = m.logName;
-    o[QStringLiteral("channel")] = m.channelName;
-    o[QStringLiteral("natural_frequency_hz")] = m.naturalFrequencyHz;
-    o[QStringLiteral("damping_ratio")] = m.dampingRatio;
-    o[QStringLiteral("mass_kg")] = m.massKg;
-    o[QStringLiteral("stiffness_n_per_m")] = m.stiffnessNPerM;
-    o[QStringLiteral("damping_ns_per_m")] = m.dampingNsPerM;
-    modes.append(o);
-  }
-  root[QStringLiteral("identified_modes")] = modes;
-
-  QJsonArray runs;
+    modes.append(modeToJson(m));
   for (const auto& r : project.runs)
-  {
-    QJsonObject o;
-    o[QStringLiteral("name")] = r.name;
-    o[QStringLiteral("analysis")] = r.analysis;
-    o[QStringLiteral("created_utc")] = r.createdUtc;
-    o[QStringLiteral("parameters")] = r.parameters;
-    o[QStringLiteral("data")] = r.data;
-    runs.append(o);
-  }
+    runs.append(runToJson(r));
+  root[QStringLiteral("logs")] = logs;
+  root[QStringLiteral("identified_modes")] = modes;
   root[QStringLiteral("runs")] = runs;
   root[QStringLiteral("view_settings")] = project.viewSettings;
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
@@ -177,70 +248,14 @@ Project readProjectJson(const QByteArray& json, const QString& fileName)
 
   const QJsonArray logs = root.value(QStringLiteral("logs")).toArray();
   for (int i = 0; i < logs.size(); ++i)
-  {
-    const QString at = QStringLiteral("/logs/%1").arg(i);
-    const QJsonObject o = logs.at(i).toObject();
-    LogReference log;
-    log.name = o.value(QStringLiteral("name")).toString();
-    log.path = o.value(QStringLiteral("path")).toString();
-    log.simulated = o.value(QStringLiteral("simulated")).toBool(false);
-    log.sampleRateHz = finiteNumber(o, QStringLiteral("sample_rate_hz"), fileName, at, 0.0);
-    if (log.path.isEmpty())
-      fail(fileName, at + QStringLiteral("/path"), QStringLiteral("missing the log's path"));
-    const QJsonArray channels = o.value(QStringLiteral("channels")).toArray();
-    for (int c = 0; c < channels.size(); ++c)
-    {
-      const QString cat = at + QStringLiteral("/channels/%1").arg(c);
-      const QJsonObject co = channels.at(c).toObject();
-      ChannelMapping m;
-      m.channelName = co.value(QStringLiteral("channel")).toString();
-      const auto role = roleFromString(co.value(QStringLiteral("role")).toString());
-      if (!role)
-        fail(fileName,
-             cat + QStringLiteral("/role"),
-             QStringLiteral("expected \"probe\", \"keyphasor\" or \"unused\""));
-      m.role = *role;
-      m.probeName = co.value(QStringLiteral("probe")).toString();
-      m.unit = co.value(QStringLiteral("unit")).toString();
-      m.scale = finiteNumber(co, QStringLiteral("scale"), fileName, cat, 1.0);
-      log.channels.append(m);
-    }
-    p.logs.append(log);
-  }
-
+    p.logs.append(logFromJson(logs.at(i).toObject(), fileName, QStringLiteral("/logs/%1").arg(i)));
   const QJsonArray modes = root.value(QStringLiteral("identified_modes")).toArray();
   for (int i = 0; i < modes.size(); ++i)
-  {
-    const QString at = QStringLiteral("/identified_modes/%1").arg(i);
-    const QJsonObject o = modes.at(i).toObject();
-    IdentifiedMode m;
-    m.logName = o.value(QStringLiteral("log")).toString();
-    m.channelName = o.value(QStringLiteral("channel")).toString();
-    m.naturalFrequencyHz =
-      finiteNumber(o, QStringLiteral("natural_frequency_hz"), fileName, at, 0.0);
-    m.dampingRatio = finiteNumber(o, QStringLiteral("damping_ratio"), fileName, at, 0.0);
-    m.massKg = finiteNumber(o, QStringLiteral("mass_kg"), fileName, at, 0.0);
-    m.stiffnessNPerM = finiteNumber(o, QStringLiteral("stiffness_n_per_m"), fileName, at, 0.0);
-    m.dampingNsPerM = finiteNumber(o, QStringLiteral("damping_ns_per_m"), fileName, at, 0.0);
-    p.modes.append(m);
-  }
-
+    p.modes.append(modeFromJson(
+      modes.at(i).toObject(), fileName, QStringLiteral("/identified_modes/%1").arg(i)));
   const QJsonArray runs = root.value(QStringLiteral("runs")).toArray();
   for (int i = 0; i < runs.size(); ++i)
-  {
-    const QJsonObject o = runs.at(i).toObject();
-    RunRecord r;
-    r.name = o.value(QStringLiteral("name")).toString();
-    r.analysis = o.value(QStringLiteral("analysis")).toString();
-    r.createdUtc = o.value(QStringLiteral("created_utc")).toString();
-    r.parameters = o.value(QStringLiteral("parameters")).toObject();
-    r.data = o.value(QStringLiteral("data")).toObject();
-    if (r.analysis.isEmpty())
-      fail(fileName,
-           QStringLiteral("/runs/%1/analysis").arg(i),
-           QStringLiteral("missing the analysis type"));
-    p.runs.append(r);
-  }
+    p.runs.append(runFromJson(runs.at(i).toObject(), fileName, QStringLiteral("/runs/%1").arg(i)));
   p.viewSettings = root.value(QStringLiteral("view_settings")).toObject();
   return p;
 }

@@ -29,6 +29,15 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   , m_count(new QSpinBox(this))
   , m_operating(new QDoubleSpinBox(this))
   , m_modes(new QSpinBox(this))
+  , m_profile(new QComboBox(this))
+  , m_refSpeed(new QDoubleSpinBox(this))
+  , m_rampFrom(new QDoubleSpinBox(this))
+  , m_rampTo(new QDoubleSpinBox(this))
+  , m_rampTime(new QDoubleSpinBox(this))
+  , m_kp(new QDoubleSpinBox(this))
+  , m_ki(new QDoubleSpinBox(this))
+  , m_duration(new QDoubleSpinBox(this))
+  , m_rate(new QDoubleSpinBox(this))
   , m_run(new QPushButton(QIcon(QStringLiteral(":/icons/run.svg")), tr("&Run"), this))
   , m_cancel(new QPushButton(QIcon(QStringLiteral(":/icons/cancel.svg")), tr("Cancel"), this))
   , m_progress(new QProgressBar(this))
@@ -52,6 +61,41 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   m_count->setValue(121);
   m_modes->setRange(1, 50);
   m_modes->setValue(8);
+  const AnalysisParameters defaults;
+  m_profile->setObjectName(QStringLiteral("simProfile"));
+  m_profile->addItem(tr("Constant speed"), static_cast<int>(ReferenceProfile::Constant));
+  m_profile->addItem(tr("Ramp"), static_cast<int>(ReferenceProfile::Ramp));
+  m_profile->setCurrentIndex(defaults.profile == ReferenceProfile::Ramp ? 1 : 0);
+  const struct
+  {
+    QDoubleSpinBox* box;
+    const char* name;
+    double min, max, value, step;
+    int decimals;
+    QString suffix;
+  } spins[] = {
+    { m_refSpeed, "simReferenceSpeed", 0, 1e5, defaults.constantSpeedRpm, 100, 0, tr(" rpm") },
+    { m_rampFrom, "simRampFrom", 0, 1e5, defaults.rampFromRpm, 100, 0, tr(" rpm") },
+    { m_rampTo, "simRampTo", 0, 1e5, defaults.rampToRpm, 100, 0, tr(" rpm") },
+    { m_rampTime, "simRampTime", 0, 3600, defaults.rampDurationS, 0.5, 2, tr(" s") },
+    // Gains and times accept any number so that a wrong one gets a message naming it.
+    { m_kp, "simKp", -1e6, 1e6, defaults.kpNmsPerRad, 0.01, 4, tr(" N m s/rad") },
+    { m_ki, "simKi", -1e6, 1e6, defaults.kiNmPerRad, 0.1, 4, tr(" N m/rad") },
+    { m_duration, "simDuration", -1e4, 1e4, defaults.durationS, 0.5, 2, tr(" s") },
+    { m_rate, "simRate", -1e7, 1e7, defaults.sampleRateHz, 256, 0, tr(" Hz") },
+  };
+  for (const auto& sp : spins)
+  {
+    sp.box->setObjectName(QLatin1String(sp.name));
+    sp.box->setDecimals(sp.decimals);
+    sp.box->setRange(sp.min, sp.max);
+    sp.box->setValue(sp.value);
+    sp.box->setSingleStep(sp.step);
+    sp.box->setSuffix(sp.suffix);
+  }
+  m_kp->setToolTip(tr("Proportional gain of the motor speed controller; Kp = Ki = 0 designs "
+                      "both from the drive inertia for a 2 Hz closed loop"));
+  m_ki->setToolTip(m_kp->toolTip());
   m_cancel->setEnabled(false);
   m_progress->setRange(0, 1000);
   m_progress->setValue(0);
@@ -61,12 +105,22 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   auto* remove = new QPushButton(tr("Remove run"), this);
 
   auto* form = new QFormLayout;
+  m_form = form;
   form->addRow(tr("Analysis:"), m_analysis);
   form->addRow(tr("Speed from:"), m_from);
   form->addRow(tr("Speed to:"), m_to);
   form->addRow(tr("Speed steps:"), m_count);
   form->addRow(tr("Operating speed:"), m_operating);
   form->addRow(tr("Modes:"), m_modes);
+  form->addRow(tr("Reference:"), m_profile);
+  form->addRow(tr("Reference speed:"), m_refSpeed);
+  form->addRow(tr("Ramp from:"), m_rampFrom);
+  form->addRow(tr("Ramp to:"), m_rampTo);
+  form->addRow(tr("Ramp time:"), m_rampTime);
+  form->addRow(tr("Kp:"), m_kp);
+  form->addRow(tr("Ki:"), m_ki);
+  form->addRow(tr("Duration:"), m_duration);
+  form->addRow(tr("Sample rate:"), m_rate);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(m_run);
   buttons->addWidget(m_cancel);
@@ -79,6 +133,9 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   layout->addWidget(m_runs, 1);
   layout->addWidget(remove, 0, Qt::AlignRight);
 
+  connect(m_analysis, &QComboBox::currentIndexChanged, this, &SimulationPanel::updateRows);
+  connect(m_profile, &QComboBox::currentIndexChanged, this, &SimulationPanel::updateRows);
+  updateRows();
   connect(m_run, &QPushButton::clicked, this, &SimulationPanel::run);
   connect(m_cancel, &QPushButton::clicked, this, &SimulationPanel::cancel);
   connect(&m_watcher, &QFutureWatcher<QJsonObject>::finished, this, &SimulationPanel::finished);
@@ -116,7 +173,42 @@ AnalysisParameters SimulationPanel::parameters() const
   p.speedCount = m_count->value();
   p.operatingSpeedRpm = m_operating->value();
   p.modeCount = m_modes->value();
+  p.profile = static_cast<ReferenceProfile>(m_profile->currentData().toInt());
+  p.constantSpeedRpm = m_refSpeed->value();
+  p.rampFromRpm = m_rampFrom->value();
+  p.rampToRpm = m_rampTo->value();
+  p.rampDurationS = m_rampTime->value();
+  p.kpNmsPerRad = m_kp->value();
+  p.kiNmPerRad = m_ki->value();
+  p.durationS = m_duration->value();
+  p.sampleRateHz = m_rate->value();
   return p;
+}
+
+void SimulationPanel::updateRows()
+{
+  const QString id = m_analysis->currentData().toString();
+  const bool control = id == QLatin1String("speed-control");
+  const bool ramp =
+    static_cast<ReferenceProfile>(m_profile->currentData().toInt()) == ReferenceProfile::Ramp;
+  const bool sweep = !control && id != QLatin1String("modes");
+  m_form->setRowVisible(m_from, sweep);
+  m_form->setRowVisible(m_to, sweep);
+  m_form->setRowVisible(m_count, sweep && id != QLatin1String("critical-speeds"));
+  m_form->setRowVisible(m_operating,
+                        id == QLatin1String("unbalance") || id == QLatin1String("modes"));
+  m_form->setRowVisible(m_modes, !control && id != QLatin1String("unbalance"));
+  m_form->setRowVisible(m_profile, control);
+  m_form->setRowVisible(m_refSpeed, control && !ramp);
+  for (QWidget* w : { static_cast<QWidget*>(m_rampFrom),
+                      static_cast<QWidget*>(m_rampTo),
+                      static_cast<QWidget*>(m_rampTime) })
+    m_form->setRowVisible(w, control && ramp);
+  for (QWidget* w : { static_cast<QWidget*>(m_kp),
+                      static_cast<QWidget*>(m_ki),
+                      static_cast<QWidget*>(m_duration),
+                      static_cast<QWidget*>(m_rate) })
+    m_form->setRowVisible(w, control);
 }
 
 void SimulationPanel::run()
@@ -127,7 +219,16 @@ void SimulationPanel::run()
   if (!kind)
     return;
   const AnalysisParameters p = parameters();
-  if (p.speedToRpm <= p.speedFromRpm)
+  if (kind->id == QLatin1String("speed-control"))
+  {
+    const QString problem = speedControlProblem(p, m_document->rotor());
+    if (!problem.isEmpty())
+    {
+      m_status->setText(problem);
+      return;
+    }
+  }
+  else if (p.speedToRpm <= p.speedFromRpm)
   {
     m_status->setText(tr("Speed to must be above speed from."));
     return;

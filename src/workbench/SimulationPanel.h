@@ -18,6 +18,7 @@ class QListWidget;
 class QProgressBar;
 class QPushButton;
 class QLabel;
+class QFormLayout;
 
 namespace rotortwin::workbench
 {
@@ -36,6 +37,14 @@ public:
   QPushButton* runButton() const { return m_run; }
   QPushButton* cancelButton() const { return m_cancel; }
   QListWidget* runList() const { return m_runs; }
+  /// Speed-control settings (object names simProfile, simReferenceSpeed, simRampFrom,
+  /// simRampTo, simRampTime, simKp, simKi, simDuration, simRate).
+  QComboBox* profileCombo() const { return m_profile; }
+  QDoubleSpinBox* kpSpin() const { return m_kp; }
+  QDoubleSpinBox* kiSpin() const { return m_ki; }
+  QDoubleSpinBox* durationSpin() const { return m_duration; }
+  QDoubleSpinBox* sampleRateSpin() const { return m_rate; }
+  QDoubleSpinBox* rampToSpin() const { return m_rampTo; }
   bool isRunning() const { return m_watcher.isRunning(); }
   AnalysisParameters parameters() const;
   /// Indices (into the project's runs) of the runs checked for display.
@@ -53,6 +62,8 @@ Q_SIGNALS:
 private:
   void finished();
   void refreshRuns();
+  /// Shows the rows the chosen analysis (and reference profile) uses.
+  void updateRows();
 
   ProjectDocument* m_document;
   QComboBox* m_analysis;
@@ -61,6 +72,16 @@ private:
   QSpinBox* m_count;
   QDoubleSpinBox* m_operating;
   QSpinBox* m_modes;
+  QComboBox* m_profile;
+  QDoubleSpinBox* m_refSpeed;
+  QDoubleSpinBox* m_rampFrom;
+  QDoubleSpinBox* m_rampTo;
+  QDoubleSpinBox* m_rampTime;
+  QDoubleSpinBox* m_kp;
+  QDoubleSpinBox* m_ki;
+  QDoubleSpinBox* m_duration;
+  QDoubleSpinBox* m_rate;
+  QFormLayout* m_form = nullptr;
   QPushButton* m_run;
   QPushButton* m_cancel;
   QProgressBar* m_progress;

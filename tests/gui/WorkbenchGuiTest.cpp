@@ -12,6 +12,8 @@
 #include "views/OrbitView.h"
 #include "views/ShaftView.h"
 #include "views/TimeTraceView.h"
+#include "views/ViewData.h"
+#include "views/WaterfallView.h"
 #include "workbench/ComparePanel.h"
 #include "workbench/ImportPanel.h"
 #include "workbench/LiveTuner.h"
@@ -34,9 +36,12 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
+#include <QStyle>
+#include <QStyleOptionSlider>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QValueAxis>
 
 using namespace rotortwin;
 using namespace rotortwin::workbench;
@@ -88,6 +93,26 @@ private:
     QCoreApplication::processEvents();
     QTest::qWait(150);
     widget->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+  }
+
+  /// Types a value into a spin box as a user would (select, type, Return).
+  static void typeInto(QDoubleSpinBox* box, double value)
+  {
+    box->setFocus();
+    box->selectAll();
+    QTest::keyClicks(box, box->locale().toString(value, 'f', box->decimals()));
+    QTest::keyClick(box, Qt::Key_Return);
+    QCOMPARE(box->value(), value);
+  }
+
+  /// Picks a combo box entry by its text with the keyboard (Home, then Down), as a user would.
+  static bool chooseByKeys(QComboBox* combo, const QString& text)
+  {
+    combo->setFocus();
+    QTest::keyClick(combo, Qt::Key_Home);
+    for (int i = 0; i < combo->count() && combo->currentText() != text; ++i)
+      QTest::keyClick(combo, Qt::Key_Down);
+    return combo->currentText() == text;
   }
 
   QDockWidget* dockOf(QWidget* panel)
@@ -189,6 +214,135 @@ private Q_SLOTS:
       QCOMPARE(m_window->document()->project().runs.size(), before + 1);
   }
 
+  void runsATimeResponseWithSpeedControl()
+  {
+    SimulationPanel* sim = m_window->simulationPanel();
+    dockOf(sim)->raise();
+    // Choose the analysis with the keyboard.
+    QComboBox* analysis = sim->analysisCombo();
+    analysis->setFocus();
+    for (int i = 0; i < analysis->count() &&
+                    analysis->currentData().toString() != QLatin1String("speed-control");
+         ++i)
+      QTest::keyClick(analysis, Qt::Key_Down);
+    QCOMPARE(analysis->currentData().toString(), QStringLiteral("speed-control"));
+    QVERIFY(sim->kiSpin()->isVisible());
+    QVERIFY(sim->rampToSpin()->isVisible());
+    const int before = m_window->document()->project().runs.size();
+
+    // Bad settings: a clear message naming the field, nothing runs, nothing is added.
+    typeInto(sim->kiSpin(), -1.0);
+    QTest::mouseClick(sim->runButton(), Qt::LeftButton);
+    QVERIFY(!sim->isRunning());
+    QVERIFY2(sim->statusText().startsWith(QStringLiteral("Ki ")), qPrintable(sim->statusText()));
+    typeInto(sim->kiSpin(), 0.3);
+    typeInto(sim->durationSpin(), 0.0);
+    QTest::mouseClick(sim->runButton(), Qt::LeftButton);
+    QVERIFY2(sim->statusText().startsWith(QStringLiteral("Duration")),
+             qPrintable(sim->statusText()));
+    typeInto(sim->durationSpin(), 4.0);
+    auto noDrive = m_window->document()->rotor();
+    noDrive.drive.reset();
+    QVERIFY(m_window->document()->editRotor(noDrive, QStringLiteral("remove drive")).empty());
+    QTest::mouseClick(sim->runButton(), Qt::LeftButton);
+    QVERIFY2(sim->statusText().contains(QStringLiteral("/drive")), qPrintable(sim->statusText()));
+    m_window->document()->undoStack()->undo();
+    QVERIFY(m_window->document()->rotor().drive.has_value());
+    QCOMPARE(m_window->document()->project().runs.size(), before);
+
+    // Run and cancel at once: nothing is added.
+    QTest::mouseClick(sim->runButton(), Qt::LeftButton);
+    QVERIFY(sim->cancelButton()->isEnabled());
+    QTest::mouseClick(sim->cancelButton(), Qt::LeftButton);
+    // The watcher stops running before its finished signal reaches the panel: wait for both.
+    QTRY_VERIFY_WITH_TIMEOUT(!sim->isRunning() &&
+                               sim->statusText().startsWith(QStringLiteral("Cancelled")),
+                             120000);
+    QCOMPARE(m_window->document()->project().runs.size(), before);
+
+    // The default ramp 300 -> 2700 rpm over 3 s, 4 s at 2048 Hz, Kp 0.05, Ki 0.3.
+    QTest::mouseClick(sim->runButton(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!sim->isRunning(), 300000);
+    QTRY_COMPARE_WITH_TIMEOUT(m_window->document()->project().runs.size(), before + 1, 5000);
+    QVERIFY2(sim->statusText().startsWith(QStringLiteral("Done")), qPrintable(sim->statusText()));
+    const auto& run = m_window->document()->project().runs.back();
+    QCOMPARE(run.analysis, QStringLiteral("speed-control"));
+    qInfo("speed-control run: %.0f ms, final speed %.1f rpm, basis %d",
+          run.data.value(QStringLiteral("compute_ms")).toDouble(),
+          run.data.value(QStringLiteral("final_speed_rpm")).toDouble(),
+          run.data.value(QStringLiteral("lateral_basis_size")).toInt());
+    // A PI loop on the drive inertia is type 2: it follows a ramp without steady error, and 1 s
+    // after the ramp (5 closed-loop time constants at 2 Hz) the speed is within 1 % of 2700 rpm.
+    QVERIFY(std::abs(run.data.value(QStringLiteral("final_speed_rpm")).toDouble() - 2700.0) < 27.0);
+
+    // Time traces: six probe traces of the run and its shaft speed on the right axis.
+    auto* trace = qobject_cast<views::TimeTraceView*>(m_window->chartView(MainWindow::TimeTab));
+    int modelProbes = 0;
+    const views::TraceChannel* speed = nullptr;
+    for (const auto& c : trace->data().channels)
+    {
+      if (c.origin == views::CurveOrigin::Model && !c.rightAxis)
+        ++modelProbes;
+      if (c.rightAxis && c.name.startsWith(QStringLiteral("shaft speed")))
+        speed = &c;
+    }
+    QCOMPARE(modelProbes, 6);
+    QVERIFY(speed && !speed->samples.empty());
+    QVERIFY(std::abs(speed->samples.front() - 300.0) < 1.0);
+    QVERIFY(trace->rightAxis()->isVisible());
+
+    // Orbits of the run: unfiltered and 1x-filtered at each of the three stations, with dots.
+    int runOrbits = 0, filtered = 0;
+    for (const auto& c : m_window->orbitView()->data().curves)
+      if (c.name.endsWith(run.name))
+      {
+        ++runOrbits;
+        filtered += c.filtered ? 1 : 0;
+        QVERIFY(!c.keyphasorIndices.empty());
+        QVERIFY(!c.group.isEmpty());
+      }
+    QCOMPARE(runOrbits, 6);
+    QCOMPARE(filtered, 3);
+
+    // Run-up cascade in the waterfall view, rows in rpm over the ramp. The 1x amplitude peaks
+    // near the first critical speed, 1845.6 rpm for this model (docs: note, issue 2; damped
+    // 1x critical of sim::findCriticalSpeeds). Tolerance 10 %: passing a resonance while
+    // accelerating shifts the peak beyond it and the cascade steps are 1/50 of the range.
+    auto* waterfall =
+      qobject_cast<views::WaterfallView*>(m_window->chartView(MainWindow::WaterfallTab));
+    int mapIndex = -1;
+    for (std::size_t i = 0; i < waterfall->dataSets().size(); ++i)
+      if (waterfall->dataSets()[i].name == QStringLiteral("X2 ") + run.name)
+        mapIndex = static_cast<int>(i);
+    QVERIFY(mapIndex >= 0);
+    QVERIFY(chooseByKeys(waterfall->sourceCombo(), QStringLiteral("X2 ") + run.name));
+    QCOMPARE(waterfall->shownDataSet(), mapIndex);
+    const views::WaterfallData& map = waterfall->data();
+    QCOMPARE(map.rowTitle, QStringLiteral("Speed [rpm]"));
+    QVERIFY(map.rows.size() >= 20);
+    QVERIFY(map.rows.front() < 500.0 && map.rows.back() > 2500.0);
+    double best = 0.0, bestRpm = 0.0;
+    for (std::size_t r = 0; r < map.rows.size(); ++r)
+    {
+      const double f1 = map.rows[r] / 60.0;
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < map.frequencyHz.size(); ++i)
+        if (std::abs(map.frequencyHz[i] - f1) < std::abs(map.frequencyHz[k] - f1))
+          k = i;
+      if (map.amplitude[r][k] > best)
+      {
+        best = map.amplitude[r][k];
+        bestRpm = map.rows[r];
+      }
+    }
+    qInfo("run-up 1x peak at %.0f rpm (first critical 1845.6 rpm)", bestRpm);
+    QVERIFY2(std::abs(bestRpm - 1845.6) < 0.10 * 1845.6, qPrintable(QString::number(bestRpm)));
+    m_window->viewTabs()->setCurrentIndex(MainWindow::WaterfallTab);
+    screenshot(QStringLiteral("speed-control-waterfall"), m_window.get());
+    m_window->viewTabs()->setCurrentIndex(MainWindow::TimeTab);
+    screenshot(QStringLiteral("speed-control-time"), m_window.get());
+  }
+
   void stiffnessSliderChangesTheViewAndUndoRestoresIt()
   {
     ModelEditorPanel* editor = m_window->modelEditor();
@@ -197,49 +351,80 @@ private Q_SLOTS:
     const std::vector<double> before = bodeAmplitudes(*m_window);
     const double k0 = m_window->document()->rotor().bearings[0].coefficients[0].kxxNPerM;
     LogScaleSlider* kxx = editor->slider(ModelEditorPanel::TunedQuantity::Kxx);
-    QSignalSpy updated(m_window.get(), &MainWindow::liveViewsUpdated);
-
-    // Drag the slider handle: press, move in steps, release (one undo step).
     QSlider* slider = kxx->slider();
-    slider->setFocus();
-    const int undoBefore = m_window->document()->undoStack()->count();
+    QTRY_VERIFY(slider->isVisible() && slider->width() > 50);
+    QSignalSpy updated(m_window.get(), &MainWindow::liveViewsUpdated);
+    // The stack index: earlier undone edits are dropped by the next push, so count() may not grow.
+    const int undoBefore = m_window->document()->undoStack()->index();
+
+    // Drag the handle with the mouse: press on it, move left in five steps (waiting for the
+    // views to follow each step while the button is still down), release.
+    QStyleOptionSlider opt;
+    opt.initFrom(slider);
+    opt.orientation = slider->orientation();
+    opt.minimum = slider->minimum();
+    opt.maximum = slider->maximum();
+    opt.sliderPosition = slider->sliderPosition();
+    opt.sliderValue = slider->value();
+    opt.subControls = QStyle::SC_SliderHandle | QStyle::SC_SliderGroove;
+    const QRect handle =
+      slider->style()->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, slider);
+    QVERIFY(!handle.isEmpty());
+    QPoint at = handle.center();
+    const int step = std::max(4, at.x() / 6);
     QElapsedTimer timer;
     timer.start();
-    // Five page steps of 50/1000 of six decades: kxx falls by 10^1.5 (8.2e5 -> 2.6e4 N/m).
+    QTest::mousePress(slider, Qt::LeftButton, Qt::NoModifier, at);
+    QVERIFY(kxx->isDragging());
+    bool changedWhileDragging = false;
     for (int i = 0; i < 5; ++i)
-      QTest::keyClick(slider, Qt::Key_PageDown);
+    {
+      at.rx() -= step;
+      const int seen = updated.count();
+      QTest::mouseMove(slider, at);
+      QTRY_VERIFY_WITH_TIMEOUT(updated.count() > seen, 30000);
+      QVERIFY(waitLive(*m_window));
+      if (i == 0)
+        qInfo("first drag step to redrawn views %.1f ms", timer.nsecsElapsed() * 1e-6);
+      QVERIFY(kxx->isDragging());
+      changedWhileDragging = changedWhileDragging || bodeAmplitudes(*m_window) != before;
+    }
+    QVERIFY2(changedWhileDragging, "the Bode data did not change while the handle was dragged");
+    QTest::mouseRelease(slider, Qt::LeftButton, Qt::NoModifier, at);
+    QVERIFY(!kxx->isDragging());
     QVERIFY(waitLive(*m_window));
-    QTRY_VERIFY_WITH_TIMEOUT(updated.count() >= 1, 30000);
     const double dataMs = timer.nsecsElapsed() * 1e-6;
     QElapsedTimer paint;
     paint.start();
     (void)m_window->bodeView()->grab(); // renders both chart panes
-
-    qInfo("slider move to new data %.1f ms, Bode repaint %.1f ms (computations %d for %d requests)",
+    qInfo("five drag steps to new data %.1f ms, Bode repaint %.1f ms (computations %d for %d "
+          "requests)",
           dataMs,
           paint.nsecsElapsed() * 1e-6,
           m_window->liveTuner()->computeCount(),
           m_window->liveTuner()->requestCount());
     const double k1 = m_window->document()->rotor().bearings[0].coefficients[0].kxxNPerM;
-    QVERIFY2(k1 < k0 * 0.5, qPrintable(QStringLiteral("kxx %1 -> %2").arg(k0).arg(k1)));
+    QVERIFY2(k1 < k0 * 0.9, qPrintable(QStringLiteral("kxx %1 -> %2").arg(k0).arg(k1)));
     const std::vector<double> after = bodeAmplitudes(*m_window);
     QCOMPARE(after.size(), before.size());
     QVERIFY(after != before);
-    // Keyboard steps are single undo steps each.
-    QCOMPARE(m_window->document()->undoStack()->count(), undoBefore + 5);
+    // The whole drag is one undo step.
+    QCOMPARE(m_window->document()->undoStack()->index(), undoBefore + 1);
     screenshot(QStringLiteral("live-tuning"), m_window.get());
 
-    // Undo with the keyboard shortcut until the model is back; the view follows.
-    // Shortcuts go to the active window: activate it (no window manager under Xvfb).
+    // One Ctrl+Z undoes the drag; the view follows. Shortcuts go to the active window:
+    // activate it (no window manager under Xvfb).
     m_window->activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
-    for (int i = 0; i < 5; ++i)
-      QTest::keySequence(QApplication::focusWidget() ? QApplication::focusWidget() : m_window.get(),
-                         QKeySequence::Undo);
+    QTest::keySequence(QApplication::focusWidget() ? QApplication::focusWidget() : m_window.get(),
+                       QKeySequence::Undo);
     QCOMPARE(m_window->document()->rotor().bearings[0].coefficients[0].kxxNPerM, k0);
+    QCOMPARE(m_window->document()->undoStack()->index(), undoBefore);
     QVERIFY(waitLive(*m_window));
     QTest::qWait(50);
     QVERIFY(waitLive(*m_window));
+    // Tolerance 1e-9 relative: the same model gives the same numbers (only summation order
+    // could differ).
     const std::vector<double> undone = bodeAmplitudes(*m_window);
     QCOMPARE(undone.size(), before.size());
     for (std::size_t i = 0; i < before.size(); ++i)
@@ -389,8 +574,58 @@ private Q_SLOTS:
       QVERIFY2(std::abs(r.errorPercent) < 2.0, qPrintable(r.probe));
       QVERIFY2(std::abs(r.phaseErrorDeg) < 3.0, qPrintable(r.probe));
     }
+
+    // Measured orbits drawn beside the model's. At mid-span the 1x-filtered orbit of the sample
+    // and the live model's 1x orbit have the same size: the sample is the twin's own time
+    // response, so the largest radius agrees within 3 % (the 1x vectors agree within 2 %
+    // above; the filtered orbit averages the last four revolutions).
     m_window->viewTabs()->setCurrentIndex(MainWindow::OrbitTab);
+    views::OrbitView* orbit = m_window->orbitView();
+    const QString mid = QStringLiteral("z = 0.330 m");
+    QVERIFY(orbit->groups().contains(mid));
+    QVERIFY(chooseByKeys(orbit->groupCombo(), mid));
+    QCOMPARE(orbit->shownGroup(), mid);
+    const views::OrbitCurve *measured1x = nullptr, *direct = nullptr, *model1x = nullptr;
+    for (const views::OrbitCurve* c : orbit->shownCurves())
+    {
+      if (c->origin == views::CurveOrigin::Measured)
+        (c->filtered ? measured1x : direct) = c;
+      else if (c->name.contains(QStringLiteral("live")))
+        model1x = c;
+    }
+    QVERIFY(measured1x && direct && model1x);
+    QVERIFY(!direct->keyphasorIndices.empty());
+    QVERIFY(!measured1x->keyphasorIndices.empty());
+    auto radius = [](const views::OrbitCurve& c)
+    {
+      double r = 0.0;
+      for (std::size_t i = 0; i < c.x.size(); ++i)
+        r = std::max(r, std::hypot(c.x[i], c.y[i]));
+      return r;
+    };
+    qInfo("mid-span 1x orbit radius: measured %.4f, model %.4f, direct %.4f",
+          radius(*measured1x),
+          radius(*model1x),
+          radius(*direct));
+    QVERIFY(std::abs(radius(*measured1x) / radius(*model1x) - 1.0) < 0.03);
     screenshot(QStringLiteral("first-minute"), m_window.get());
+
+    // The measured log's waterfall: at a constant 1200 rpm a map against time whose last row
+    // peaks at 1x = 20 Hz (within one bin).
+    auto* waterfall =
+      qobject_cast<views::WaterfallView*>(m_window->chartView(MainWindow::WaterfallTab));
+    QVERIFY(chooseByKeys(waterfall->sourceCombo(), QStringLiteral("X2 measured (simulated)")));
+    const views::WaterfallData& map = waterfall->data();
+    QCOMPARE(map.rowTitle, QStringLiteral("Time [s]"));
+    QVERIFY(map.rows.size() >= 10 && map.frequencyHz.size() > 8);
+    const auto& last = map.amplitude.back();
+    const auto peak = std::max_element(last.begin(), last.end()) - last.begin();
+    const double bin = map.frequencyHz[1] - map.frequencyHz[0];
+    QVERIFY2(std::abs(map.frequencyHz[peak] - 20.0) <= bin,
+             qPrintable(QString::number(map.frequencyHz[peak])));
+    m_window->viewTabs()->setCurrentIndex(MainWindow::WaterfallTab);
+    screenshot(QStringLiteral("measured-waterfall"), m_window.get());
+    m_window->viewTabs()->setCurrentIndex(MainWindow::OrbitTab);
   }
 
   void screenshotsOfEveryPanelAndView()
@@ -416,6 +651,20 @@ private Q_SLOTS:
       screenshot(QStringLiteral("panel-") + d->objectName(), d);
     }
     screenshot(QStringLiteral("window"), m_window.get());
+
+    // The smaller screen: every dock again at 1280 x 800 (the docks keep their proportions).
+    m_window->resize(1280, 800);
+    QTest::qWait(400);
+    for (auto* d : m_window->findChildren<QDockWidget*>())
+    {
+      d->raise();
+      QTest::qWait(100);
+      screenshot(QStringLiteral("panel-1280-") + d->objectName(), d);
+    }
+    dockOf(m_window->modelEditor())->raise();
+    screenshot(QStringLiteral("window-1280x800"), m_window.get());
+    m_window->resize(1600, 1000);
+    QTest::qWait(200);
   }
 
   void cleanupTestCase()
