@@ -255,9 +255,8 @@ private Q_SLOTS:
     QVERIFY(sim->cancelButton()->isEnabled());
     QTest::mouseClick(sim->cancelButton(), Qt::LeftButton);
     // The watcher stops running before its finished signal reaches the panel: wait for both.
-    QTRY_VERIFY_WITH_TIMEOUT(!sim->isRunning() &&
-                               sim->statusText().startsWith(QStringLiteral("Cancelled")),
-                             120000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+      !sim->isRunning() && sim->statusText().startsWith(QStringLiteral("Cancelled")), 120000);
     QCOMPARE(m_window->document()->project().runs.size(), before);
 
     // The default ramp 300 -> 2700 rpm over 3 s, 4 s at 2048 Hz, Kp 0.05, Ki 0.3.
