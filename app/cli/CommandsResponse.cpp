@@ -6,11 +6,16 @@
 ///            [--force-file F --force-channel NAME [--force-angle DEG] | --force-channel-x NX
 ///             --force-channel-y NY] (--force-position Z | --force-node K) [--force-scale S]
 ///            [--no-unbalance] [--gravity]
+///            [--crack-position Z --crack-depth A_OVER_D [--crack-angle DEG]
+///             [--crack-model hinge|cos] [--substeps N]]
 /// A force file is any rig log src/io reads (CSV, WAV, .mat, .lvm, UFF 58); its channel(s) in
 /// N (kN, mN; or any unit with --force-scale N per unit) give a force at a node from the file's
 /// first sample on (run time 0), linearly interpolated onto the integration steps
 /// (sim/faults/TimeSeriesForce.h). A positive force acts along +x, +y, or along DEG from +x
-/// towards +y.
+/// towards +y. A breathing crack (sim/faults/BreathingCrack.h) at Z of depth a/D, its mouth
+/// at DEG from +x at t = 0, is integrated by Newmark on the full system from the healthy steady
+/// state; the CSV then has the crack's open fraction as its last column. The model file has no
+/// fault section, so these faults are CLI options.
 /// Amplitudes are zero-to-peak in metres, phases are lags in degrees 0..360 from the keyphasor
 /// (shaft angle zero at t = 0) to the next positive peak of the 1x signal (sim/HarmonicLoad.h).
 #include "CommandRegistry.h"
@@ -21,6 +26,7 @@
 #include "sim/SpeedControlledRun.h"
 #include "sim/TimeResponse.h"
 #include "sim/UnbalanceResponse.h"
+#include "sim/faults/BreathingCrack.h"
 #include "sim/faults/TimeSeriesForce.h"
 
 #include "io/RigLogReader.h"
@@ -344,24 +350,12 @@ sim::faults::TimeSeriesForce forceFromFile(const Args& args, const sim::RotorAss
 
 int runSimulate(const std::vector<std::string>& argv)
 {
-  const Args args(argv,
-                  { "speed-rpm",
-                    "duration",
-                    "rate",
-                    "out",
-                    "modes",
-                    "method",
-                    "start-rpm",
-                    "bandwidth-hz",
-                    "torque-limit-nm",
-                    "force-file",
-                    "force-channel",
-                    "force-channel-x",
-                    "force-channel-y",
-                    "force-angle",
-                    "force-position",
-                    "force-node",
-                    "force-scale" });
+  const Args args(argv, { "speed-rpm",       "duration",       "rate",           "out",
+                          "modes",           "method",         "start-rpm",      "bandwidth-hz",
+                          "torque-limit-nm", "force-file",     "force-channel",  "force-channel-x",
+                          "force-channel-y", "force-angle",    "force-position", "force-node",
+                          "force-scale",     "crack-position", "crack-depth",    "crack-angle",
+                          "crack-model",     "substeps" });
   args.rejectUnknown({ "json", "full", "speed-control", "no-unbalance", "gravity" });
   const std::string path = args.positional(0, "MODEL");
   if (args.positionals().size() > 1)
@@ -402,6 +396,16 @@ int runSimulate(const std::vector<std::string>& argv)
       throw UsageError(std::string("--") + o + " needs --force-file");
   if (control && (forced || args.flag("gravity") || args.flag("no-unbalance")))
     throw UsageError("--speed-control does not take --force-file, --gravity or --no-unbalance");
+  const bool cracked = args.value("crack-position") || args.value("crack-depth");
+  if (cracked && !(args.value("crack-position") && args.value("crack-depth")))
+    throw UsageError("--crack-position and --crack-depth go together");
+  for (const char* o : { "crack-angle", "crack-model", "substeps" })
+    if (!cracked && args.value(o))
+      throw UsageError(std::string("--") + o + " needs --crack-position and --crack-depth");
+  if (cracked && (forced || control || args.value("modes") || args.flag("full") ||
+                  (args.value("method") && method != "newmark")))
+    throw UsageError("a crack run integrates the full system by Newmark: it takes no "
+                     "--force-file, --speed-control, --modes, --full or --method state-space");
   const bool json = args.flag("json");
   if (rate < 4.0 * speedRpm / 60.0)
     std::cerr << "rotortwin-cli simulate: warning: --rate " << rate
@@ -424,7 +428,52 @@ int runSimulate(const std::vector<std::string>& argv)
   csv.imbue(std::locale::classic());
   Eigen::MatrixXd extra;
   std::vector<std::string> extraHeader;
-  if (!control && (forced || args.flag("gravity") || args.flag("no-unbalance")))
+  if (cracked)
+  {
+    sim::faults::BreathingCrackParameters c;
+    c.positionM = parseNumber(args.required("crack-position"), "--crack-position");
+    c.depthRatio = parseNumber(args.required("crack-depth"), "--crack-depth");
+    c.angleDeg = args.number("crack-angle", 0.0);
+    const std::string model = args.value("crack-model").value_or("hinge");
+    if (model != "hinge" && model != "cos")
+      throw UsageError("--crack-model must be hinge or cos");
+    c.breathing = model == "cos" ? sim::faults::CrackBreathing::CosFunction
+                                 : sim::faults::CrackBreathing::Hinge;
+    if (!(c.depthRatio >= 0.0 && c.depthRatio < 1.0))
+      throw UsageError("--crack-depth is a/D, 0 <= a/D < 1");
+    sim::faults::CrackRunOptions o;
+    o.speedRpm = speedRpm;
+    o.durationS = duration;
+    o.sampleRateHz = rate;
+    o.substeps = static_cast<int>(args.number("substeps", 2.0));
+    if (o.substeps < 1 || o.substeps > 1000)
+      throw UsageError("--substeps must be 1..1000");
+    o.gravity = args.flag("gravity");
+    o.includeUnbalance = !args.flag("no-unbalance");
+    auto run = sim::faults::simulateBreathingCrack(rotor, c, o);
+    names = run.probes;
+    traces.timeS = run.timeS;
+    traces.values = run.probeSignals;
+    extra = run.openFraction;
+    extraHeader = { "crack open fraction" };
+    summary["method"] = "newmark";
+    summary["unbalance"] = o.includeUnbalance;
+    summary["gravity"] = o.gravity;
+    auto statics = nlohmann::ordered_json::array();
+    for (Eigen::Index j = 0; j < run.staticHealthyM.size(); ++j)
+      statics.push_back(run.staticHealthyM(j));
+    summary["crack"] = { { "position_m", c.positionM },
+                         { "depth_ratio", c.depthRatio },
+                         { "angle_deg", c.angleDeg },
+                         { "model", model },
+                         { "stiffness_loss_xi", run.loss.bendingXi },
+                         { "stiffness_loss_eta", run.loss.bendingEta },
+                         { "element_start_m", run.elementStartM },
+                         { "element_length_m", run.elementLengthM },
+                         { "mean_open_fraction", run.openFraction.mean() },
+                         { "healthy_static_m", statics } };
+  }
+  else if (!control && (forced || args.flag("gravity") || args.flag("no-unbalance")))
   {
     const sim::RotorAssembler assembler(rotor);
     std::vector<sim::faults::TimeSeriesForce> forces;
@@ -588,9 +637,10 @@ const CommandRegistrar kSimulate{
     "[--method state-space|newmark] [--speed-control [--start-rpm R] [--bandwidth-hz B] "
     "[--torque-limit-nm T]] [--force-file F (--force-channel NAME [--force-angle DEG] | "
     "--force-channel-x NX --force-channel-y NY) (--force-position Z | --force-node K) "
-    "[--force-scale S]] [--no-unbalance] [--gravity] [--json]",
-    "time response to the unbalances (and a force read from a rig log, gravity) at a speed, or "
-    "under PI speed control; CSV of the probes",
+    "[--force-scale S]] [--crack-position Z --crack-depth A_OVER_D [--crack-angle DEG] "
+    "[--crack-model hinge|cos] [--substeps N]] [--no-unbalance] [--gravity] [--json]",
+    "time response to the unbalances (and a force read from a rig log, a breathing crack, "
+    "gravity) at a speed, or under PI speed control; CSV of the probes",
     &runSimulate }
 };
 

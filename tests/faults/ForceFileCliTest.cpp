@@ -140,6 +140,38 @@ private Q_SLOTS:
     }
   }
 
+  void breathingCrackRun()
+  {
+    // simulate --crack-position/--crack-depth on the thesis model with gravity: the JSON
+    // reports the section loss of a/D = 0.3 (BreathingCrackTest checks the closed form at 0.5),
+    // the crack breathes (mean open fraction 0.3 .. 0.7: the weight bends the shaft, the
+    // crack opens about half a turn) and the CSV's last column is the open fraction. Depth 0:
+    // no loss, never open. Bad depth and combinations are refused.
+    QTemporaryDir dir;
+    const QString out = dir.filePath("crack.csv");
+    const QStringList base{ "simulate",   kModel,   "--speed-rpm",  "900",
+                            "--duration", "0.5",    "--rate",       "2000",
+                            "--out",      out,      "--gravity",    "--crack-position",
+                            "0.28",       "--json", "--crack-depth" };
+    Run r = cli(base + QStringList{ "0.3" });
+    QVERIFY2(r.code == 0, r.err.constData());
+    auto j = nlohmann::json::parse(r.out.toStdString());
+    QVERIFY(std::abs(j["crack"]["stiffness_loss_xi"].get<double>() - 0.5912) < 1e-3);
+    const double open = j["crack"]["mean_open_fraction"].get<double>();
+    QVERIFY2(open > 0.3 && open < 0.7, qPrintable(QString("open fraction %1").arg(open)));
+    std::ifstream in(out.toStdString());
+    std::string header;
+    std::getline(in, header);
+    QVERIFY(header.size() > 20 && header.substr(header.size() - 19) == "crack open fraction");
+    r = cli(base + QStringList{ "0" });
+    QVERIFY2(r.code == 0, r.err.constData());
+    j = nlohmann::json::parse(r.out.toStdString());
+    QCOMPARE(j["crack"]["stiffness_loss_xi"].get<double>(), 0.0);
+    QCOMPARE(j["crack"]["mean_open_fraction"].get<double>(), 0.0);
+    expectFailure(cli(base + QStringList{ "1.2" }), { "--crack-depth" });
+    expectFailure(cli(base + QStringList{ "0.3", "--modes", "8" }), { "full system" });
+  }
+
   void refusesBadForceInput()
   {
     QTemporaryDir dir;
