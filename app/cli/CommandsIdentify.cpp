@@ -218,6 +218,22 @@ int runIdentify(const std::vector<std::string>& argv)
   const bool timeData = !logs.front().channels.empty() && logs.front().spectra.empty();
   const bool useSpectra = !timeData && !logs.front().spectra.empty() &&
                           (wanted.empty() || logs.front().findSpectrum(wanted.front()));
+  // Rank modes by the displacement they contribute (accelerometer data would otherwise keep the
+  // highest modes): from the unit of the first channel used.
+  {
+    const auto& log = logs.front();
+    std::string unit;
+    if (useSpectra)
+      unit = wanted.empty() ? log.spectra.front().unit : log.findSpectrum(wanted.front())->unit;
+    else if (const io::Channel* c = wanted.empty() ? nullptr : log.find(wanted.front()))
+      unit = c->unit;
+    else
+      for (std::size_t i = 0; i < log.channels.size() && unit.empty(); ++i)
+        if (log.keyphasorChannel != i &&
+            (!args.value("force") || log.channels[i].name != *args.value("force")))
+          unit = log.channels[i].unit;
+    ident.rankingDerivativeOrder = sig::rankingDerivativeOrderOfUnit(unit);
+  }
   // Default method: what the data supports best.
   if (auto m = args.value("method"))
   {

@@ -25,6 +25,7 @@ class IdentifyCliTest : public QObject
 
 private Q_SLOTS:
   void cantileverJson();
+  void cantileverDefaultsKeepLowModes();
   void plexiJsonWithMass();
   void readableTable();
   void impactCsvWithDoubleHit();
@@ -76,6 +77,28 @@ void IdentifyCliTest::cantileverJson()
     RT_COMPARE_REL(m["frequency_hz"].toDouble(), expected[i], 0.01);
     QVERIFY(m["damping_ratio"].toDouble() > 0.0 && m["damping_ratio"].toDouble() < 0.05);
     QVERIFY(m.contains("amplitude") && m.contains("unit") && m.contains("stiffness_n_per_m"));
+  }
+}
+
+void IdentifyCliTest::cantileverDefaultsKeepLowModes()
+{
+  // No --band, no --modes: the accelerometer spectrum ("g") is ranked by the displacement each
+  // mode contributes, so the default eight modes hold the three the source's README names
+  // (6.62, 41.4, 117.5 Hz; 1 %), the first of them first, instead of only the beam's 4th to 6th
+  // modes (230, 380, 569 Hz), which are the tallest peaks in g. Window ripple below 6.6 Hz and
+  // peaks 30 dB under the tallest are not reported.
+  const Run r = run({ "identify", data("real/cantilever-impulse-fft/FFT_data.lvm"), "--json" });
+  QVERIFY2(r.exitCode == 0, r.err.constData());
+  const QJsonObject doc = QJsonDocument::fromJson(r.out).object();
+  const QJsonArray modes = doc["channels"].toArray().at(0).toObject()["modes"].toArray();
+  QCOMPARE(modes.size(), 8);
+  RT_COMPARE_REL(modes.at(0).toObject()["frequency_hz"].toDouble(), 6.62, 0.01);
+  for (double expected : { 41.4, 117.5 })
+  {
+    bool found = false;
+    for (const auto& m : modes)
+      found = found || std::abs(m.toObject()["frequency_hz"].toDouble() / expected - 1.0) < 0.01;
+    QVERIFY2(found, qPrintable(QString("no mode within 1 % of %1 Hz").arg(expected)));
   }
 }
 

@@ -1,5 +1,7 @@
 #include "signal/modal/ModalIdentification.h"
 
+#include "signal/OverallValues.h"
+
 #include "signal/modal/DampedSineFit.h"
 #include "signal/modal/FrfEstimator.h"
 #include "signal/modal/HalfPowerBandwidth.h"
@@ -65,15 +67,20 @@ namespace
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// Keeps the `maxModes` modes of largest amplitude, sorted by frequency.
-void keepStrongest(std::vector<ModeEstimate>& modes, std::size_t maxModes)
+/// Keeps the `maxModes` modes of largest displacement-equivalent amplitude
+/// |A| / (2 pi f)^derivativeOrder, sorted by frequency.
+void keepStrongest(std::vector<ModeEstimate>& modes, std::size_t maxModes, int derivativeOrder)
 {
   if (modes.size() > maxModes)
   {
+    const auto rank = [derivativeOrder](const ModeEstimate& m)
+    {
+      const double w = 2.0 * std::numbers::pi * std::max(m.frequencyHz, 1e-12);
+      return std::abs(m.amplitude) / std::pow(w, derivativeOrder);
+    };
     std::sort(modes.begin(),
               modes.end(),
-              [](const ModeEstimate& a, const ModeEstimate& b)
-              { return a.amplitude > b.amplitude; });
+              [&rank](const ModeEstimate& a, const ModeEstimate& b) { return rank(a) > rank(b); });
     modes.resize(maxModes);
   }
   std::sort(modes.begin(),
@@ -95,7 +102,112 @@ std::pair<double, double> bandAround(const std::vector<SpectralPeak>& peaks, std
   return { lo, hi };
 }
 
+/// Drops peaks that lie under the skirt of a taller neighbour: far from its resonance a mode of
+/// damping zeta at f_q falls as |H_q| zeta f_q / |f - f_q| (single-degree-of-freedom
+/// receptance, |f - f_q| >> zeta f_q), and window side lobes and ripple sit below that skirt
+/// while a second mode stands above it. A factor of 2 (6 dB) keeps the rule on the safe side of
+/// leakage. zeta from the half-power points, or 1.5 line spacings when they are not resolved.
+/// Peaks more than 30 dB below the tallest are dropped as well. Needed when velocity or
+/// acceleration data are ranked by displacement (keepStrongest): the 1/f^2 weighting would
+/// otherwise promote the ripple below the first mode.
+constexpr double kFloorBelowTallest = 0.0316; // -30 dB
+
+std::vector<SpectralPeak> dropSkirtPeaks(const std::vector<double>& frequencyHz,
+                                         const std::vector<double>& magnitude,
+                                         const std::vector<SpectralPeak>& peaks)
+{
+  std::vector<double> halfWidthHz(peaks.size());
+  for (std::size_t i = 0; i < peaks.size(); ++i)
+  {
+    const std::size_t k = peaks[i].index;
+    const double spacing = k + 1 < frequencyHz.size() ? frequencyHz[k + 1] - frequencyHz[k]
+                                                      : frequencyHz[k] - frequencyHz[k - 1];
+    const auto hp = halfPowerBandwidth(frequencyHz, magnitude, k, peaks[i].magnitude);
+    halfWidthHz[i] =
+      hp ? std::max(hp->dampingRatio * peaks[i].frequencyHz, 0.5 * spacing) : 1.5 * spacing;
+  }
+  double tallest = 0.0;
+  for (const auto& p : peaks)
+    tallest = std::max(tallest, p.magnitude);
+  std::vector<SpectralPeak> kept;
+  for (std::size_t i = 0; i < peaks.size(); ++i)
+  {
+    bool masked = peaks[i].magnitude < kFloorBelowTallest * tallest;
+    for (std::size_t j = 0; j < peaks.size() && !masked; ++j)
+    {
+      if (j == i || peaks[j].magnitude <= peaks[i].magnitude)
+        continue;
+      const double distanceHz = std::abs(peaks[i].frequencyHz - peaks[j].frequencyHz);
+      masked = peaks[i].magnitude < 2.0 * peaks[j].magnitude * halfWidthHz[j] / distanceHz;
+    }
+    if (!masked)
+      kept.push_back(peaks[i]);
+  }
+  return kept;
+}
+
+/// The peaks to analyse. Displacement data (rankingDerivativeOrder 0): the `maxPeaks` most
+/// prominent (pickPeaks). Velocity or acceleration data: every peak that is not under a taller
+/// neighbour's skirt (dropSkirtPeaks), scored by its prominence minus the decibels the
+/// displacement weighting 1 / (2 pi f)^order costs at its frequency, the best `maxModes` kept: a
+/// clear peak wins over ripple, and of two clear peaks the one contributing more displacement
+/// wins (the first modes of an accelerometer hammer test, not its loudest high ones).
+/// Frequency order.
+std::vector<SpectralPeak> selectPeaks(const std::vector<double>& frequencyHz,
+                                      const std::vector<double>& magnitude,
+                                      PeakPickingOptions ppo,
+                                      const IdentificationOptions& options)
+{
+  if (options.rankingDerivativeOrder == 0)
+    return pickPeaks(frequencyHz, magnitude, ppo);
+  ppo.maxPeaks = std::numeric_limits<std::size_t>::max();
+  auto peaks = dropSkirtPeaks(frequencyHz, magnitude, pickPeaks(frequencyHz, magnitude, ppo));
+  if (peaks.size() > options.maxModes)
+  {
+    const auto score = [&options](const SpectralPeak& p)
+    {
+      const double w = 2.0 * std::numbers::pi * std::max(p.frequencyHz, 1e-12);
+      return p.prominenceDb - 20.0 * options.rankingDerivativeOrder * std::log10(w);
+    };
+    std::sort(peaks.begin(),
+              peaks.end(),
+              [&score](const SpectralPeak& a, const SpectralPeak& b)
+              { return score(a) > score(b); });
+    peaks.resize(options.maxModes);
+    std::sort(peaks.begin(),
+              peaks.end(),
+              [](const SpectralPeak& a, const SpectralPeak& b)
+              { return a.frequencyHz < b.frequencyHz; });
+  }
+  return peaks;
+}
+
 } // namespace
+
+int rankingDerivativeOrderOfUnit(std::string unit)
+{
+  for (const char* perForce : { "/N", "/lbf", " per N" })
+  {
+    const std::string suffix(perForce);
+    if (unit.size() > suffix.size() && unit.ends_with(suffix))
+      unit.resize(unit.size() - suffix.size());
+  }
+  if (unit.size() > 2 && unit.front() == '(' && unit.back() == ')')
+    unit = unit.substr(1, unit.size() - 2);
+  const auto q = quantityOfUnit(unit);
+  if (!q)
+    return 0;
+  switch (q->quantity)
+  {
+    case Quantity::Displacement:
+      return 0;
+    case Quantity::Velocity:
+      return 1;
+    case Quantity::Acceleration:
+      return 2;
+  }
+  return 0;
+}
 
 IdentifiedModes identifyFromSpectrum(const std::vector<double>& frequencyHz,
                                      const std::vector<std::complex<double>>& values,
@@ -136,7 +248,8 @@ IdentifiedModes identifyFromSpectrum(const std::vector<double>& frequencyHz,
 
   if (options.method == ModalMethod::Peak || options.method == ModalMethod::HalfPower)
   {
-    for (const auto& p : pickPeaks(frequencyHz, mag, ppo))
+    const auto peaks = selectPeaks(frequencyHz, mag, ppo, options);
+    for (const auto& p : peaks)
     {
       ModeEstimate m;
       m.frequencyHz = p.frequencyHz;
@@ -220,7 +333,7 @@ IdentifiedModes identifyFromSpectrum(const std::vector<double>& frequencyHz,
     out.modes.push_back(correctExponentialWindow(m, tauS));
   }
   out.model = std::move(model);
-  keepStrongest(out.modes, options.maxModes);
+  keepStrongest(out.modes, options.maxModes, options.rankingDerivativeOrder);
   return out;
 }
 
@@ -249,7 +362,7 @@ IdentifiedModes identifyFromDecay(const std::vector<double>& decay,
   ppo.maxFrequencyHz = out.highHz;
   ppo.minProminenceDb = options.minProminenceDb;
   ppo.maxPeaks = options.maxModes;
-  const auto peaks = pickPeaks(raw.frequencyHz, mag, ppo);
+  const auto peaks = selectPeaks(raw.frequencyHz, mag, ppo, options);
   for (std::size_t i = 0; i < peaks.size(); ++i)
   {
     const auto [lo, hi] = bandAround(peaks, i);
@@ -284,7 +397,7 @@ IdentifiedModes identifyFromDecay(const std::vector<double>& decay,
     }
     out.modes.push_back(m);
   }
-  keepStrongest(out.modes, options.maxModes);
+  keepStrongest(out.modes, options.maxModes, options.rankingDerivativeOrder);
   return out;
 }
 

@@ -46,8 +46,15 @@ struct IdentificationOptions
   /// Band searched; maxFrequencyHz 0 means up to the last line (or fs / 2).
   double minFrequencyHz = 0.0;
   double maxFrequencyHz = 0.0;
-  /// At most this many modes, the strongest (by peak or modal peak height).
+  /// At most this many modes, the strongest by peak (or modal peak) height divided by
+  /// (2 pi f)^rankingDerivativeOrder.
   std::size_t maxModes = 8;
+  /// How many times the measured quantity is a time derivative of displacement: 0 for a
+  /// displacement (receptance) spectrum, 1 for velocity (mobility), 2 for acceleration
+  /// (accelerance). Ranking by the displacement a mode contributes keeps the low modes of an
+  /// accelerometer hammer test: accelerance grows as f^2, so ranking by its own height keeps the
+  /// highest modes instead (a 759 mm cantilever's 4th-6th modes over its 1st-3rd).
+  int rankingDerivativeOrder = 0;
   double minProminenceDb = 10.0;
   /// LSCF: highest model order of the diagram (0: from the number of peaks in the band).
   std::size_t maxOrder = 0;
@@ -58,6 +65,11 @@ struct IdentificationOptions
   /// LSCF: and its modal peak is at least this fraction of the strongest mode's (-60 dB).
   double minRelativePeak = 1e-3;
 };
+
+/// IdentificationOptions::rankingDerivativeOrder for a channel's unit: 0 displacement, 1 velocity,
+/// 2 acceleration, from quantityOfUnit (OverallValues.h); an FRF's "per force" denominator
+/// ("g/N", "(m/s^2)/N", "m/s/lbf") is ignored. 0 for units it does not know.
+int rankingDerivativeOrderOfUnit(std::string unit);
 
 struct IdentifiedModes
 {
