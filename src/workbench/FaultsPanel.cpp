@@ -314,6 +314,7 @@ struct SweepJob
 struct UpdateJob
 {
   sim::updating::UpdateResult result;
+  std::vector<sim::updating::UpdateTarget> targets;
   QStringList notes;
 };
 struct IdentificationJob
@@ -1382,6 +1383,7 @@ void FaultsPanel::runUpdate()
       if (targets.empty())
         throw std::runtime_error("no usable target: the log has none of the checked probes");
       ctx.progress(-1.0);
+      job.targets = targets;
       const sim::updating::ModelUpdater updater(rotor, paths, targets);
       job.result = updater.run();
       ctx.check();
@@ -1392,6 +1394,21 @@ void FaultsPanel::runUpdate()
       const auto& job = std::any_cast<const UpdateJob&>(v);
       m_update = job.result;
       m_updateInput = rotor;
+      // Show the measured vectors the fit used beside their targets.
+      for (const auto& t : job.targets)
+        if (t.kind == sim::updating::UpdateTarget::Kind::Vector)
+          for (int r = 0; r < m_updateTargets->rowCount(); ++r)
+            if (auto* item = m_updateTargets->item(r, 0);
+                item && item->data(Qt::UserRole + 2).toString() ==
+                          QStringLiteral("v:") + QString::fromStdString(t.probe))
+              m_updateTargets->setItem(r,
+                                       1,
+                                       cell(tr("%1 µm ∠%2° at %3 rpm")
+                                              .arg(t.amplitudeM * 1e6, 0, 'f', 2)
+                                              .arg(t.phaseDeg, 0, 'f', 0)
+                                              .arg(t.speedRpm, 0, 'f', 0),
+                                            true));
+      m_updateTargets->resizeColumnToContents(1);
       setPageMessage(UpdatingPage, job.notes.join(QLatin1Char('\n')), false);
       showUpdate();
     });
