@@ -1,4 +1,5 @@
 /// Steady-state harmonic response on hand-built systems with closed-form answers.
+#include "MassChain.h"
 #include "ResponseTestSystems.h"
 #include "TestSupport.h"
 
@@ -184,33 +185,8 @@ private Q_SLOTS:
   void reducedBasisMatchesFull()
   {
     const int masses = 20, n = 2 * masses;
-    sim::SystemMatrices s;
-    s.M = Eigen::MatrixXd::Zero(n, n);
-    s.K = Eigen::MatrixXd::Zero(n, n);
-    s.G = Eigen::MatrixXd::Zero(n, n);
-    for (int i = 0; i < masses; ++i)
-      for (int d = 0; d < 2; ++d)
-      {
-        const int a = 2 * i + d;
-        s.M(a, a) = 0.1 + 0.01 * i;
-        if (i == 0 || i == masses - 1)
-          s.K(a, a) += 2e5;
-        if (i + 1 < masses)
-        {
-          const int b = 2 * (i + 1) + d;
-          s.K(a, a) += 1e6;
-          s.K(b, b) += 1e6;
-          s.K(a, b) -= 1e6;
-          s.K(b, a) -= 1e6;
-        }
-      }
-    for (int i = 0; i < masses; ++i)
-    {
-      s.G(2 * i, 2 * i + 1) = 1e-3 * (i % 3);
-      s.G(2 * i + 1, 2 * i) = -1e-3 * (i % 3);
-    }
-    s.K(0, 1) = 2e4; // cross-coupled bearing
-    s.C = 1e-4 * s.K + 2.0 * s.M;
+    const sim::SystemMatrices s =
+      test::massChain(masses, { .gyroscopic = true, .crossCouplingNPerM = 2e4 });
     const sim::ResponseSystem full(s);
     Eigen::VectorXcd f = Eigen::VectorXcd::Zero(n);
     f[2 * 7] = 1.0;

@@ -1,4 +1,5 @@
 /// Time response: exact state space, Newmark, reduced basis, against closed forms.
+#include "MassChain.h"
 #include "ResponseTestSystems.h"
 #include "TestSupport.h"
 
@@ -194,27 +195,7 @@ private Q_SLOTS:
   void reducedBasisTimeResponse()
   {
     const int masses = 20, n = 2 * masses;
-    sim::SystemMatrices s;
-    s.M = Eigen::MatrixXd::Zero(n, n);
-    s.K = Eigen::MatrixXd::Zero(n, n);
-    s.G = Eigen::MatrixXd::Zero(n, n);
-    for (int i = 0; i < masses; ++i)
-      for (int d = 0; d < 2; ++d)
-      {
-        const int a = 2 * i + d;
-        s.M(a, a) = 0.1 + 0.01 * i;
-        if (i == 0 || i == masses - 1)
-          s.K(a, a) += 2e5;
-        if (i + 1 < masses)
-        {
-          const int b = 2 * (i + 1) + d;
-          s.K(a, a) += 1e6;
-          s.K(b, b) += 1e6;
-          s.K(a, b) -= 1e6;
-          s.K(b, a) -= 1e6;
-        }
-      }
-    s.C = 1e-4 * s.K + 2.0 * s.M;
+    const sim::SystemMatrices s = test::massChain(masses);
     const sim::ResponseSystem full(s);
     Eigen::VectorXcd f = Eigen::VectorXcd::Zero(n);
     f[2 * 7] = 1.0;
