@@ -8,6 +8,7 @@ namespace rotortwin::workbench
 
 LiveTuner::LiveTuner(QObject* parent)
   : QObject(parent)
+  , m_session(std::make_unique<SteadyStateSession>())
 {
   qRegisterMetaType<rotortwin::workbench::SteadyStateResult>();
   connect(&m_watcher, &QFutureWatcher<SteadyStateResult>::finished, this, &LiveTuner::finished);
@@ -36,8 +37,8 @@ void LiveTuner::start(SteadyStateRequest request)
 {
   m_running = true;
   ++m_computes;
-  m_watcher.setFuture(
-    QtConcurrent::run([r = std::move(request)]() { return computeSteadyState(r); }));
+  m_watcher.setFuture(QtConcurrent::run([session = m_session.get(), r = std::move(request)]()
+                                        { return session->compute(r); }));
 }
 
 void LiveTuner::finished()

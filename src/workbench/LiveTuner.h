@@ -2,13 +2,16 @@
 /// Live tuning: recomputes the steady-state model response on a worker thread while a stiffness
 /// or damping slider moves. Requests coalesce: while one computation runs, only the latest
 /// request is kept (each new one replaces it), so the views follow the slider with at most one
-/// computation in flight and one waiting, never a backlog.
+/// computation in flight and one waiting, never a backlog. The computations share one
+/// SteadyStateSession, so an edit reuses the reduced model of the previous one (rebuilt only
+/// when the rotor's structure changes).
 
 #include "workbench/SteadyStateModel.h"
 
 #include <QFutureWatcher>
 #include <QObject>
 
+#include <memory>
 #include <optional>
 
 namespace rotortwin::workbench
@@ -29,6 +32,8 @@ public:
   int requestCount() const { return m_requests; }
   int computeCount() const { return m_computes; }
   int droppedCount() const { return m_dropped; }
+  /// Reduced models built so far (the first request and each structure change).
+  int modelBuildCount() const { return m_session->buildCount(); }
   /// Block until idle (tests, shutdown).
   void waitIdle();
 
@@ -39,6 +44,7 @@ private:
   void start(SteadyStateRequest request);
   void finished();
 
+  std::unique_ptr<SteadyStateSession> m_session;
   QFutureWatcher<SteadyStateResult> m_watcher;
   std::optional<SteadyStateRequest> m_pending;
   bool m_running = false;

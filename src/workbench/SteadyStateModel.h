@@ -1,14 +1,20 @@
 #pragma once
 /// The model side of the live views: the unbalance (1x) response of a rotor over a speed range
 /// at its probes, and the deflection of every node at the operating speed, computed by the sim
-/// library (RotorAssembler, UnbalanceResponse). The workbench only converts the phasors it gets
-/// into what the views draw.
+/// library (sim::LiveResponseModel for live tuning; RotorAssembler and UnbalanceResponse for a
+/// refined sweep). The workbench only converts the phasors it gets into what the views draw.
 
 #include "model/Rotor.h"
 
 #include <complex>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace rotortwin::sim
+{
+class LiveResponseModel;
+}
 
 namespace rotortwin::workbench
 {
@@ -60,8 +66,38 @@ struct SteadyStateResult
   std::string error;
 };
 
-/// Runs the sim library. Never throws: problems are returned in result.error.
+/// Runs the sim library. Never throws: problems are returned in result.error. A request with
+/// refine uses sim::UnbalanceResponse's adaptive grid (peaks polished by golden-section search);
+/// otherwise it is a one-shot SteadyStateSession.
 SteadyStateResult computeSteadyState(const SteadyStateRequest& request);
+
+/// Live tuning's computation: keeps one sim::LiveResponseModel between requests and applies the
+/// difference to the previous rotor as parameter edits (bearing coefficients, disk masses and
+/// inertias, unbalance magnitudes); it builds a new model only when the structure changes
+/// (sim::LiveResponseModel::sameStructure: shaft, mesh, probes, number or position of disks,
+/// bearings or unbalances) or a speed lies above the basis' range. The Campbell diagram and the
+/// critical speeds are those of the reduced model (compact Campbell basis, critical speeds on
+/// the whole reduced basis; accuracy in tests/response/LiveResponseModelTest.cpp), computed
+/// with every request. Peaks are a parabola through the grid points around each maximum.
+/// Not thread-safe: one compute at a time (LiveTuner runs one computation at a time).
+class SteadyStateSession
+{
+public:
+  SteadyStateSession();
+  ~SteadyStateSession();
+  SteadyStateSession(const SteadyStateSession&) = delete;
+  SteadyStateSession& operator=(const SteadyStateSession&) = delete;
+
+  /// Never throws: problems are returned in result.error (a bad value leaves the model as it
+  /// was).
+  SteadyStateResult compute(const SteadyStateRequest& request);
+  /// How many times a model was built (structure changes, first request).
+  int buildCount() const { return m_builds; }
+
+private:
+  std::unique_ptr<sim::LiveResponseModel> m_model;
+  int m_builds = 0;
+};
 
 /// `count` speeds from `first` to `last` inclusive.
 std::vector<double> linearSpeeds(double first, double last, int count);

@@ -1,9 +1,13 @@
 /// Widget-level tests of the workbench parts that need no OpenGL (offscreen platform): the
 /// project file round trip, undo merging of slider drags, the log-scale slider mapping, the
-/// coalescing of live-tuning requests, and the model-vs-measurement comparison arithmetic.
+/// coalescing of live-tuning requests and the reuse of the live model between edits, and the
+/// model-vs-measurement comparison arithmetic.
 #include "TestSupport.h"
 
 #include "model/ModelFile.h"
+#include "sim/HarmonicLoad.h"
+#include "sim/RotorAssembler.h"
+#include "sim/UnbalanceResponse.h"
 #include "workbench/ComparePanel.h"
 #include "workbench/LiveTuner.h"
 #include "workbench/LogScaleSlider.h"
@@ -161,6 +165,77 @@ private Q_SLOTS:
     QCOMPARE(results, 2);
     QVERIFY2(last.error.empty(), last.error.c_str());
     QCOMPARE(last.operatingSpeedRpm, 1009.0);
+  }
+
+  void liveTunerKeepsItsModelBetweenEdits()
+  {
+    // Stiffness edits reuse the reduced model (one build); adding a disk rebuilds it. The live
+    // result after a 0.1x kxx edit agrees with the full model (sim::UnbalanceResponse without
+    // a basis) within 1e-3 of each probe's peak (measured 7e-5 at 5400 rpm, 64.361 vs
+    // 64.365 um), and undoing the edit restores the first result exactly.
+    LiveTuner tuner;
+    SteadyStateRequest r;
+    r.rotor = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
+    r.speedsRpm = linearSpeeds(0, 6000, 61);
+    std::vector<SteadyStateResult> results;
+    connect(&tuner,
+            &LiveTuner::resultReady,
+            this,
+            [&](const SteadyStateResult& res) { results.push_back(res); });
+    const double k0 = r.rotor.bearings[0].coefficients[0].kxxNPerM;
+    for (double f : { 1.0, 0.1, 10.0, 1.0 })
+    {
+      r.rotor.bearings[0].coefficients[0].kxxNPerM = k0 * f;
+      tuner.request(r);
+      tuner.waitIdle();
+    }
+    QCOMPARE(results.size(), std::size_t(4));
+    for (const auto& res : results)
+      QVERIFY2(res.error.empty(), res.error.c_str());
+    QCOMPARE(tuner.modelBuildCount(), 1);
+    QVERIFY(results[1].probePhasors != results[0].probePhasors);
+    QVERIFY(results[3].probePhasors == results[0].probePhasors);
+    QCOMPARE(results[3].criticalSpeedsRpm, results[0].criticalSpeedsRpm);
+    QCOMPARE(results[0].campbellLines.size(), std::size_t(6));
+    QVERIFY(!results[0].criticalSpeedsRpm.empty());
+
+    // The full model (every DOF, no basis) at the live speeds.
+    model::Rotor edited = r.rotor;
+    edited.bearings[0].coefficients[0].kxxNPerM = k0 * 0.1;
+    const sim::RotorAssembler assembler(edited);
+    sim::UnbalanceResponseOptions fullOptions;
+    fullOptions.refine = false;
+    fullOptions.reduced = false;
+    const sim::UnbalanceResponse full(assembler, sim::unbalanceLoads(edited), 6000.0, fullOptions);
+    const auto& live = results[1];
+    std::vector<Eigen::VectorXcd> reference;
+    for (double speed : live.speedsRpm)
+      reference.push_back(full.solver().outputsAt(speed * M_PI / 30.0, 1));
+    for (std::size_t p = 0; p < live.probeNames.size(); ++p)
+    {
+      double peak = 0.0;
+      for (const auto& v : reference)
+        peak = std::max(peak, std::abs(v(static_cast<Eigen::Index>(p))));
+      for (std::size_t s = 0; s < live.speedsRpm.size(); ++s)
+      {
+        const auto ref = reference[s](static_cast<Eigen::Index>(p));
+        QVERIFY2(std::abs(live.probePhasors[s][p] - ref) <= 1e-3 * peak,
+                 qPrintable(QStringLiteral("probe %1 at %2 rpm: %3 vs %4 um (peak %5 um)")
+                              .arg(p)
+                              .arg(live.speedsRpm[s])
+                              .arg(std::abs(live.probePhasors[s][p]) * 1e6)
+                              .arg(std::abs(ref) * 1e6)
+                              .arg(peak * 1e6)));
+      }
+    }
+
+    r.rotor.disks.push_back(r.rotor.disks.front());
+    r.rotor.disks.back().name = "D4";
+    r.rotor.disks.back().positionM = 0.25;
+    tuner.request(r);
+    tuner.waitIdle();
+    QCOMPARE(tuner.modelBuildCount(), 2);
+    QVERIFY2(results.back().error.empty(), results.back().error.c_str());
   }
 
   void comparisonFollowsTheThesisDefinitions()
