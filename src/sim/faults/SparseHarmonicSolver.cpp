@@ -47,6 +47,7 @@ SparseMatrixC SparseSystem::dynamicStiffness(double omega, int order) const
 
 struct SparseHarmonicFactorization::Impl
 {
+  SparseMatrixC a; ///< the factorized matrix (Z or Z^T), for the residual check
   Eigen::SparseLU<SparseMatrixC, Eigen::COLAMDOrdering<int>> lu;
 };
 
@@ -55,9 +56,9 @@ SparseHarmonicFactorization::SparseHarmonicFactorization(const SparseMatrixC& z,
 {
   if (z.rows() != z.cols() || z.rows() == 0)
     throw std::invalid_argument("dynamic stiffness must be square and non-empty");
-  SparseMatrixC a = transposed ? SparseMatrixC(z.transpose()) : z;
-  a.makeCompressed();
-  m_impl->lu.compute(a);
+  m_impl->a = transposed ? SparseMatrixC(z.transpose()) : z;
+  m_impl->a.makeCompressed();
+  m_impl->lu.compute(m_impl->a);
   if (m_impl->lu.info() != Eigen::Success)
     throw std::runtime_error("dynamic stiffness is singular (" + m_impl->lu.lastErrorMessage() +
                              "): an undamped resonance, or a rigid-body mode without bearings");
@@ -80,8 +81,13 @@ SparseHarmonicFactorization& SparseHarmonicFactorization::operator=(
 Eigen::MatrixXcd SparseHarmonicFactorization::solve(const Eigen::MatrixXcd& b) const
 {
   Eigen::MatrixXcd x = m_impl->lu.solve(b);
-  if (m_impl->lu.info() != Eigen::Success || !x.allFinite())
-    throw std::runtime_error("harmonic solve failed (dynamic stiffness numerically singular)");
+  // Safety net for a breakdown of the factorization: the backward error |Z x - b| /
+  // (|Z| |x| + |b|) of a sound LU is ~1e-15.
+  const double scale = m_impl->a.norm() * x.norm() + b.norm();
+  if (m_impl->lu.info() != Eigen::Success || !x.allFinite() ||
+      (scale > 0.0 && !((m_impl->a * x - b).norm() <= 1e-10 * scale)))
+    throw std::runtime_error("harmonic solve failed: dynamic stiffness numerically singular (an "
+                             "undamped resonance, or a rigid-body mode without bearings)");
   return x;
 }
 

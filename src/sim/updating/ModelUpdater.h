@@ -63,8 +63,9 @@ struct UpdateTarget
 /// Parse a targets file: {"targets": [{"kind": "frequency", "frequency_hz": 36.042,
 /// "direction": "x", "speed_rpm": 0, "weight": 1}, {"kind": "damping", "frequency_hz": 36,
 /// "damping_ratio": 0.015, "direction": "x"}, {"kind": "vector", "probe": "X1", "speed_rpm":
-/// 1200, "amplitude_m": 2.9e-5, "phase_deg": 40}]}. Throws std::invalid_argument naming the file
-/// and the JSON path.
+/// 1200, "amplitude_m": 2.9e-5, "phase_deg": 40}]}; any target may add "sigma" (its measurement
+/// standard deviation, UpdateTarget::sigma). Throws std::invalid_argument naming the file and
+/// the JSON path.
 std::vector<UpdateTarget> parseUpdateTargets(const std::string& jsonText,
                                              const std::string& fileName);
 
