@@ -284,7 +284,12 @@ ComplexMode refineWithFullModel(const RotorAssembler& assembler,
   std::complex<double> lambda = approximate.eigenvalue;
   const Eigen::VectorXcd w = approximate.shape / approximate.shape.squaredNorm();
   Eigen::VectorXcd u = approximate.shape / w.dot(approximate.shape);
+  // Newton's steps shrink quadratically until they reach the rounding level of the LU solve,
+  // about cond(Q) eps: 1e-12 |lambda| for a lightly damped rotor, but 1e-11 with stiff, damped
+  // bearings (5e6 N/m, 1250 N s/m), where the steps then wander at that level. A relative step
+  // of 1e-10 is far below what 0.01 rpm needs (about 1e-7 at 1700 rpm) and above that level.
   bool converged = false;
+  double lastStep = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 30 && !converged; ++k)
   {
     const Eigen::MatrixXcd Q = lambda * lambda * M + lambda * D + K;
@@ -294,11 +299,13 @@ ComplexMode refineWithFullModel(const RotorAssembler& assembler,
     const std::complex<double> step = w.dot(u) / wx;
     lambda -= step;
     u = x / wx;
-    converged = std::abs(step) < 1e-12 * std::abs(lambda);
+    lastStep = std::abs(step) / std::abs(lambda);
+    converged = lastStep < 1e-10;
   }
   if (!converged || !std::isfinite(lambda.real()) || !std::isfinite(lambda.imag()))
     throw std::runtime_error("refineWithFullModel: inverse iteration did not converge at " +
-                             std::to_string(speedRpm) + " rpm");
+                             std::to_string(speedRpm) + " rpm (last relative step " +
+                             std::to_string(lastStep) + ")");
 
   ComplexMode r;
   r.eigenvalue = lambda;

@@ -9,6 +9,8 @@
 #include "sim/RotorAssembler.h"
 #include "sim/TimoshenkoBeamElement.h"
 
+#include "model/ModelFile.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -370,6 +372,34 @@ private Q_SLOTS:
     RT_COMPARE_REL(map.criticalSpeedsRpm[1][0], firstForward, 1e-9);
     QVERIFY(map.criticalSpeedsRpm[0][0] < map.criticalSpeedsRpm[1][0]);
     QVERIFY(map.criticalSpeedsRpm[1][0] < map.criticalSpeedsRpm[2][0]);
+  }
+
+  /// The shipped two-disk RK 4 model with stiff, damped bearings (5e6 N/m, 1250 N s/m): the
+  /// full-model refinement's Newton steps stall at the LU's rounding level (about 1e-11 of the
+  /// eigenvalue) instead of 1e-12, which used to abort `critical-speeds`. Now every 1x critical
+  /// speed up to 6000 rpm is found (two forward, two backward, as on the lightly damped model),
+  /// each a root of 60 f_d = speed within the 0.01 rpm tolerance. (The undamped synchronous
+  /// speeds are no reference here: the bearing dampers, c Omega = 2e5 to 6e5 N/m against
+  /// k = 5e6 N/m, move this model's damped frequencies by 3 to 13 %.)
+  void criticalSpeedsWithStiffDampedBearings()
+  {
+    auto rotor = model::readModelFile(test::modelPath("rk4-two-disk.rotor.json"));
+    for (auto& b : rotor.bearings)
+      for (auto& c : b.coefficients)
+        c.cxxNsPerM = c.cyyNsPerM = 1250.0;
+    const sim::RotorAssembler asmb(rotor);
+    const sim::ModalAnalysis analysis(asmb);
+    sim::CriticalSpeedOptions o;
+    o.maxRpm = 6000;
+    const auto crit = sim::findCriticalSpeeds(analysis, o);
+    QCOMPARE(crit.size(), std::size_t(4));
+    int forward = 0;
+    for (const auto& c : crit)
+    {
+      QVERIFY(std::abs(60.0 * c.frequencyHz - c.speedRpm) < 0.01);
+      forward += c.whirl == sim::Whirl::Forward ? 1 : 0;
+    }
+    QCOMPARE(forward, 2);
   }
 };
 
