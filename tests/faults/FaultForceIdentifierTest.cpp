@@ -12,6 +12,7 @@
 #include "sim/RotorAssembler.h"
 #include "sim/UnbalanceResponse.h"
 #include "sim/faults/FaultForceIdentifier.h"
+#include "sim/faults/SparseHarmonicSolver.h"
 
 #include <random>
 
@@ -256,6 +257,23 @@ private Q_SLOTS:
     QCOMPARE(two.single.bestFit().positionM, 0.0);
     RT_COMPARE_REL(std::abs(two.single.bestFit().parameters(0)), 1.5, 0.05);
     RT_COMPARE_REL(std::abs(two.single.bestFit().parameters(1)), 2.0, 0.05);
+  }
+
+  void sparseSolverRefusesSingularSystem()
+  {
+    // The thesis shaft without bearings is free-free: K has rigid-body modes, so the static
+    // Z = K is singular and Z at 1x at zero speed too; the sparse path must refuse both with a
+    // clear error, as the dense path does, instead of returning a meaningless response.
+    model::Rotor rotor = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
+    rotor.bearings.clear();
+    RotorAssembler assembler(rotor);
+    const SparseSystem system = SparseSystem::fromDense(assembler.at(0.0));
+    QVERIFY_THROWS_EXCEPTION(std::runtime_error, SparseHarmonicFactorization(system, 0.0, 0));
+    QVERIFY_THROWS_EXCEPTION(std::runtime_error, SparseHarmonicFactorization(system, 0.0, 1));
+    // With the bearings the same call succeeds.
+    const model::Rotor full = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
+    RotorAssembler supported(full);
+    SparseHarmonicFactorization(SparseSystem::fromDense(supported.at(0.0)), 0.0, 0);
   }
 
   void badInputIsRejected()

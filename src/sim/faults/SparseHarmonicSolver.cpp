@@ -1,5 +1,7 @@
 #include "sim/faults/SparseHarmonicSolver.h"
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -62,6 +64,26 @@ SparseHarmonicFactorization::SparseHarmonicFactorization(const SparseMatrixC& z,
   if (m_impl->lu.info() != Eigen::Success)
     throw std::runtime_error("dynamic stiffness is singular (" + m_impl->lu.lastErrorMessage() +
                              "): an undamped resonance, or a rigid-body mode without bearings");
+  // Condition estimate |Z|_F |Z^-1 v| / |v| with a fixed spread vector v (a lower bound of
+  // the 2-norm condition within a factor sqrt(N)): refuse what the dense path refuses (pivot
+  // ratio below 1e-14, ProbeReceptance.cpp), an exactly or numerically singular Z.
+  const Eigen::Index n = m_impl->a.rows();
+  Eigen::VectorXcd v(n);
+  for (Eigen::Index k = 0; k < n; ++k)
+    v(k) = std::complex<double>(std::cos(1.3 * static_cast<double>(k)),
+                                std::sin(0.7 * static_cast<double>(k)));
+  const Eigen::VectorXcd y = m_impl->lu.solve(v);
+  const double estimate = m_impl->a.norm() * y.norm() / v.norm();
+  if (!(estimate < 1e14))
+  {
+    char buf[200];
+    std::snprintf(buf,
+                  sizeof buf,
+                  "dynamic stiffness is numerically singular (condition estimate %.3g): an "
+                  "undamped resonance, or a rigid-body mode without bearings",
+                  estimate);
+    throw std::runtime_error(buf);
+  }
 }
 
 SparseHarmonicFactorization::SparseHarmonicFactorization(const SparseSystem& system,
