@@ -122,6 +122,8 @@ NB = {
 "shaft speed": "akselturtall", "reference speed": "referanseturtall",
 "%1 measured%2": "%1 målt%2", "%1/%2 measured%3": "%1/%2 målt%3",
 "%1/%2 model 1x (live)": "%1/%2 modell 1x (direkte)",
+"mode %1 %2 (live)": "mode %1 %2 (direkte)",
+"Stabilisation diagram: needs complex data (a decay or an FRF); this spectrum is magnitude only": "Stabiliseringsdiagram: trenger komplekse data (en utsvingning eller en FRF); dette spekteret har bare amplitude",
 }
 PLURAL = {
 "%n channel(s)": ("%n kanal", "%n kanaler"),
