@@ -133,6 +133,38 @@ private Q_SLOTS:
     QCOMPARE(monteCarloResultJson(mergeMonteCarloShards(shards, {})), monteCarloResultJson(whole));
   }
 
+  void monteCarloFastPathAgreesWithPlainPath()
+  {
+    // Monte Carlo samples by the fast path (bearings and disk mass restamped on the shaft
+    // assembled once, sparse LU) and with a material parameter (re-assembly, sparse LU)
+    // against the reference path (re-mesh, dense LU): same linear systems, so amplitudes agree
+    // to 1e-9 relative (round-off).
+    const model::Rotor rotor = thesisRotor();
+    for (const char* third : { "disks/1/mass_kg", "materials/0/youngs_modulus_pa" })
+    {
+      const std::string specText =
+        "{\"speeds_rpm\": [900, 1800], \"parameters\": ["
+        "{\"path\": \"bearings/*/kxx_n_per_m\", \"distribution\": \"normal\", \"mean\": 1.0, "
+        "\"std\": 0.1}, "
+        "{\"path\": \"bearings/1/kyy_n_per_m\", \"distribution\": \"uniform\", \"min\": 0.8, "
+        "\"max\": 1.2}, "
+        "{\"path\": \"" +
+        std::string(third) + "\", \"distribution\": \"lognormal\", \"mu\": 0.0, \"sigma\": 0.05}]}";
+      MonteCarloSpec spec = parseMonteCarloSpec(specText, "spec.json");
+      spec.samples = 8;
+      MonteCarloStudy study(rotor, spec);
+      QCOMPARE(study.fastPath(), std::string(third) == "disks/1/mass_kg");
+      for (std::size_t i = 0; i < spec.samples; ++i)
+      {
+        const MonteCarloSample a = study.runSample(i), b = study.runSamplePlain(i);
+        QCOMPARE(a.factors, b.factors);
+        for (std::size_t sp = 0; sp < a.amplitudeM.size(); ++sp)
+          for (std::size_t p = 0; p < a.amplitudeM[sp].size(); ++p)
+            RT_COMPARE_REL(a.amplitudeM[sp][p], b.amplitudeM[sp][p], 1e-9);
+      }
+    }
+  }
+
   void fastPathAgreesWithPlainPath()
   {
     // The fast path (shaft assembled once, bearing stamps on a sparse Z, sparse LU) against the

@@ -2,6 +2,8 @@
 
 #include "sim/RotorAssembler.h"
 #include "sim/faults/ProbeReceptance.h"
+#include "sim/faults/SparseHarmonicSolver.h"
+#include "sim/updating/IncrementalAssembly.h"
 #include "sim/updating/ParameterPath.h"
 
 #include <nlohmann/json.hpp>
@@ -87,11 +89,15 @@ MonteCarloStudy::MonteCarloStudy(model::Rotor rotor, MonteCarloSpec spec)
     throw std::invalid_argument("montecarlo: samples must be >= 1");
   for (const auto& p : m_rotor.probes)
     m_probes.push_back(p.name);
+  std::vector<std::string> paths;
+  for (const auto& d : m_spec.parameters)
+    paths.push_back(d.path);
+  if (updating::IncrementalAssembly::covers(paths))
+    m_incremental = std::make_shared<const updating::IncrementalAssembly>(m_rotor);
 }
 
-MonteCarloSample MonteCarloStudy::runSample(std::size_t index) const
+model::Rotor MonteCarloStudy::sampledRotor(std::size_t index, MonteCarloSample& s) const
 {
-  MonteCarloSample s;
   s.index = index;
   std::seed_seq seq{ static_cast<std::uint32_t>(m_spec.seed & 0xffffffffu),
                      static_cast<std::uint32_t>(m_spec.seed >> 32),
@@ -115,6 +121,40 @@ MonteCarloSample MonteCarloStudy::runSample(std::size_t index) const
     s.factors.push_back(f);
     updating::ParameterPath(d.path, rotor).scale(rotor, f);
   }
+  return rotor;
+}
+
+MonteCarloSample MonteCarloStudy::runSample(std::size_t index) const
+{
+  MonteCarloSample s;
+  const model::Rotor rotor = sampledRotor(index, s);
+  std::unique_ptr<RotorAssembler> own;
+  if (!m_incremental)
+    own = std::make_unique<RotorAssembler>(rotor);
+  for (double rpm : m_spec.speedsRpm)
+  {
+    const double omega = radPerSFromRpm(rpm);
+    Eigen::VectorXcd r;
+    if (m_incremental)
+      r = m_incremental->probeRows() *
+          SparseHarmonicFactorization(m_incremental->at(rotor, rpm), omega, 1)
+            .solve(m_incremental->unbalanceLoad(rotor, omega));
+    else
+      r = allProbeRows(*own).cast<std::complex<double>>() *
+          SparseHarmonicFactorization(SparseSystem::fromDense(own->at(rpm)), omega, 1)
+            .solve(updating::IncrementalAssembly::unbalanceLoadOf(*own, rotor, omega));
+    std::vector<double> amp;
+    for (Eigen::Index p = 0; p < r.size(); ++p)
+      amp.push_back(std::abs(r(p)));
+    s.amplitudeM.push_back(amp);
+  }
+  return s;
+}
+
+MonteCarloSample MonteCarloStudy::runSamplePlain(std::size_t index) const
+{
+  MonteCarloSample s;
+  const model::Rotor rotor = sampledRotor(index, s);
   RotorAssembler assembler(rotor);
   for (double rpm : m_spec.speedsRpm)
   {

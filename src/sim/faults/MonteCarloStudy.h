@@ -14,8 +14,14 @@
 #include "sim/faults/Shard.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace rotortwin::sim::updating
+{
+class IncrementalAssembly;
+}
 
 namespace rotortwin::sim::faults
 {
@@ -70,10 +76,21 @@ public:
   const std::vector<std::string>& probeNames() const { return m_probes; }
   const MonteCarloSpec& spec() const { return m_spec; }
 
+  /// The same sample by the reference path (re-mesh, dense LU), for tests.
+  MonteCarloSample runSamplePlain(std::size_t index) const;
+  /// True when the samples take the fast path: every parameter leaves the mesh and the shaft
+  /// alone (bearing coefficients, disk mass/inertia, unbalance magnitude/phase), so the shaft
+  /// is assembled once and each sample only restamps those (updating/IncrementalAssembly.h)
+  /// and solves sparsely (SparseHarmonicSolver.h). Otherwise each sample re-assembles.
+  bool fastPath() const { return m_incremental != nullptr; }
+
 private:
   model::Rotor m_rotor;
   MonteCarloSpec m_spec;
   std::vector<std::string> m_probes;
+  std::shared_ptr<const updating::IncrementalAssembly> m_incremental;
+
+  model::Rotor sampledRotor(std::size_t index, MonteCarloSample& sample) const;
 };
 
 MonteCarloResult finishMonteCarlo(const MonteCarloSpec& spec,

@@ -99,9 +99,16 @@ faults::SparseSystem IncrementalAssembly::at(const model::Rotor& rotor, double s
 
 Eigen::VectorXcd IncrementalAssembly::unbalanceLoad(const model::Rotor& rotor, double omega) const
 {
-  const auto n = static_cast<Eigen::Index>(m_assembler->layout().size());
+  return unbalanceLoadOf(*m_assembler, rotor, omega);
+}
+
+Eigen::VectorXcd IncrementalAssembly::unbalanceLoadOf(const RotorAssembler& assembler,
+                                                      const model::Rotor& rotor,
+                                                      double omega)
+{
+  const auto n = static_cast<Eigen::Index>(assembler.layout().size());
   const auto forcing = assembleForcing(
-    unbalanceLoads(rotor), n, [&](double z, Dof d) { return m_assembler->dofAt(z, d); });
+    unbalanceLoads(rotor), n, [&](double z, Dof d) { return assembler.dofAt(z, d); });
   for (const HarmonicForcing& f : forcing)
     if (f.order == 1)
       return f.at(omega);

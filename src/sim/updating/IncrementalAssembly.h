@@ -35,6 +35,10 @@ public:
   faults::SparseSystem at(const model::Rotor& rotor, double speedRpm) const;
   /// The 1x unbalance load vector of `rotor` at omega (forward pattern, HarmonicLoad.h).
   Eigen::VectorXcd unbalanceLoad(const model::Rotor& rotor, double omegaRadPerS) const;
+  /// The same on any assembler whose mesh has nodes at the rotor's unbalances.
+  static Eigen::VectorXcd unbalanceLoadOf(const RotorAssembler& assembler,
+                                          const model::Rotor& rotor,
+                                          double omegaRadPerS);
   /// Probe rows (model probe order) as a complex matrix.
   const Eigen::MatrixXcd& probeRows() const { return m_probeRows; }
   const RotorAssembler& assembler() const { return *m_assembler; }
