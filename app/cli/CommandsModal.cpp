@@ -202,7 +202,9 @@ int runCampbell(const std::vector<std::string>& argv)
     Json doc{
       { "model", path }, { "speeds_rpm", speeds }, { "orders", orders }, { "modes", tracks }
     };
-    for (auto& [k, v] : criticalJson(crit).items())
+    // Bound to a name: a range-for over items() of a temporary would dangle (before C++23).
+    const Json critical = criticalJson(crit);
+    for (const auto& [k, v] : critical.items())
       doc[k] = v;
     std::cout << doc.dump(2) << "\n";
     return 0;
@@ -246,7 +248,9 @@ int runCriticalSpeeds(const std::vector<std::string>& argv)
   if (args.flag("json"))
   {
     Json doc{ { "model", path }, { "max_rpm", o.maxRpm }, { "orders", o.orders } };
-    for (auto& [k, v] : criticalJson(crit).items())
+    // Bound to a name: a range-for over items() of a temporary would dangle (before C++23).
+    const Json critical = criticalJson(crit);
+    for (const auto& [k, v] : critical.items())
       doc[k] = v;
     std::cout << doc.dump(2) << "\n";
     return 0;
