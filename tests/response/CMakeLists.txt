@@ -15,3 +15,5 @@ if(TARGET rotortwin-cli)
     ROTORTWIN_CLI="$<TARGET_FILE:rotortwin-cli>")
   add_dependencies(test_response_cli rotortwin-cli)
 endif()
+rotortwin_add_test(NAME test_response_live SOURCES LiveResponseModelTest.cpp
+  LIBS rotortwin_sim LABELS unit)
