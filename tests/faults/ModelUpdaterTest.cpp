@@ -82,7 +82,7 @@ private Q_SLOTS:
     // On this model the translational bearing stiffnesses cannot place either mode: the
     // thesis' bearing damping (cx 11490, cy 7960 N s/m, i.e. c w ~ 1.5e6 N/m at 31 Hz, more
     // than kyy) pins the shaft at the bearings, so over kyy x 1e-3 .. x 1e3 the first y mode
-    // stays within 30.87 .. 31.12 Hz, and kxx moves the x mode only 31.006 .. 31.113 Hz
+    // stays within 30.87 .. 31.12 Hz, and kxx moves the x mode only 31.006 .. 31.115 Hz
     // (measured with this model while writing the test). What does move them is the
     // rotational stiffness of the bearings, which the issue lists as a parameter: k_rot_y
     // (about y; thetaY = +dx/dz, so it resists x bending) for the x mode and k_rot_x (about x;
