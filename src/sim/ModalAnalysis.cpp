@@ -105,6 +105,7 @@ std::vector<ComplexMode> ModalAnalysis::modesWith(double speedRpm,
   Eigen::Index n = 0;
   SystemMatrices full;
   bool inverted = false;
+  double shift = 0.0; ///< eigenvalues of the inverted form are 1 / (lambda - shift)
   if (m_solver == ModalSolver::Reduced)
   {
     const SystemMatrices r = m_basis->reducedWith(bearings);
@@ -123,23 +124,36 @@ std::vector<ComplexMode> ModalAnalysis::modesWith(double speedRpm,
     if (llt.info() != Eigen::Success)
       throw std::runtime_error("modal analysis: the mass matrix is not positive definite");
     // A rotor FE model spans many decades of frequency (tiny rotary inertias of short
-    // elements), so A itself is badly scaled and the low eigenvalues lose accuracy. When K is
-    // regular, solve the inverse A^-1 = [-K^-1 D, -K^-1 M; I, 0] (D = C + Omega G) instead: its
-    // largest eigenvalues 1/lambda are the modes of interest, accurate relative to themselves.
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(full.K);
-    A.setZero(2 * n, 2 * n);
-    if (lu.rcond() > 1e-13)
+    // elements), so A itself is badly scaled and the low eigenvalues lose accuracy. Solve the
+    // inverse A^-1 = [-K^-1 D, -K^-1 M; I, 0] (D = C + Omega G) instead: its largest eigenvalues
+    // 1/lambda are the modes of interest, accurate relative to themselves. When K is singular
+    // (free torsion, a rotor without lateral supports), shift first: with lambda = mu + s the
+    // problem becomes mu^2 M + mu (D + 2 s M) + (K + s D + s^2 M) = 0, and for real s > 0
+    // K + s D + s^2 M is regular (x^T (K + s C + s^2 M) x > 0; the skew Omega G adds nothing to
+    // the quadratic form). Rigid-body modes then come out at lambda = 0 and are dropped below.
+    // The direct form is the last resort (0.6 % errors on a free-free torsion model).
+    const Eigen::MatrixXd D = full.C + omega * full.G;
+    for (const double shiftHz : { 0.0, 10.0, 100.0 })
     {
+      const double sh = kTwoPi * shiftHz;
+      const Eigen::MatrixXd Ks = full.K + sh * D + sh * sh * full.M;
+      const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Ks);
+      if (!(lu.rcond() > 1e-13))
+        continue;
       inverted = true;
-      A.topLeftCorner(n, n) = -lu.solve(full.C + omega * full.G);
+      shift = sh;
+      A.setZero(2 * n, 2 * n);
+      A.topLeftCorner(n, n) = -lu.solve(D + 2.0 * sh * full.M);
       A.topRightCorner(n, n) = -lu.solve(full.M);
       A.bottomLeftCorner(n, n).setIdentity();
+      break;
     }
-    else
+    if (!inverted)
     {
+      A.setZero(2 * n, 2 * n);
       A.topRightCorner(n, n).setIdentity();
       A.bottomLeftCorner(n, n) = -llt.solve(full.K);
-      A.bottomRightCorner(n, n) = -llt.solve(full.C + omega * full.G);
+      A.bottomRightCorner(n, n) = -llt.solve(D);
     }
   }
   const Eigen::EigenSolver<Eigen::MatrixXd> es(A, true);
@@ -147,7 +161,7 @@ std::vector<ComplexMode> ModalAnalysis::modesWith(double speedRpm,
     throw std::runtime_error("modal analysis: the eigenvalue solver did not converge");
   Eigen::VectorXcd values = es.eigenvalues();
   if (inverted)
-    values = values.cwiseInverse().eval();
+    values = (values.cwiseInverse().array() + shift).matrix().eval();
 
   std::vector<Candidate> oscillatory, overdamped;
   for (Eigen::Index i = 0; i < values.size(); ++i)

@@ -12,6 +12,11 @@
 ///  - 1x critical speeds (w = Omega): forward sqrt(c / (rho A - rho I k^2)) = 2378.89 rpm,
 ///    backward sqrt(c / (rho A + 3 rho I k^2)) = 2377.72 rpm; tolerance 0.2 % and the whirl
 ///    labels must match (the two differ by 0.05 %).
+///  - Torsion (--torsion): the shaft is free in torsion (bearings carry no torsional terms), so
+///    besides the rigid rotation at 0 Hz its first torsional mode is the free-free bar's
+///    f = sqrt(G / rho) / 2 L with G = E / 2 (1 + nu): 1565.18 Hz (Blevins, table 8-16);
+///    tolerance 0.1 %, full and reduced solvers, and the lateral modes stay within 0.2 % of
+///    Euler-Bernoulli (the full solver used to lose 0.6 % when the torsional K is singular).
 /// Bad input: a missing file and a negative speed give a non-zero exit and a message naming them.
 #include "TestSupport.h"
 
@@ -32,6 +37,8 @@ private Q_SLOTS:
   void modalMatchesEulerBernoulli();
   void campbellGyroscopicSplit();
   void criticalSpeedsOfTheSpinningShaft();
+  void torsionOfTheFreeShaft_data();
+  void torsionOfTheFreeShaft();
   void badInput();
 
 private:
@@ -127,6 +134,43 @@ void ModalCliTest::criticalSpeedsOfTheSpinningShaft()
     RT_COMPARE_REL(o["speed_rpm"].toDouble(), forward ? 2378.89 : 2377.72, 0.002);
   }
   QVERIFY(crit.at(0).toObject()["whirl"].toString() != crit.at(1).toObject()["whirl"].toString());
+}
+
+void ModalCliTest::torsionOfTheFreeShaft_data()
+{
+  QTest::addColumn<bool>("full");
+  QTest::newRow("reduced") << false;
+  QTest::newRow("full") << true;
+}
+
+void ModalCliTest::torsionOfTheFreeShaft()
+{
+  QFETCH(bool, full);
+  QStringList args{ "modal", m_model, "--torsion", "--modes", "16", "--json" };
+  if (full)
+    args << "--full";
+  const Run r = run(args);
+  QVERIFY2(r.exitCode == 0, r.err.constData());
+  const QJsonArray modes = json(r)["modes"].toArray();
+  double torsionalHz = 0.0;
+  int lateralChecked = 0;
+  for (const auto& m : modes)
+  {
+    const QJsonObject o = m.toObject();
+    const double f = o["frequency_hz"].toDouble();
+    if (o["whirl"].toString() == QStringLiteral("torsional"))
+    {
+      if (f > 1.0)
+        torsionalHz = f;
+    }
+    else if (lateralChecked < 2)
+    {
+      RT_COMPARE_REL(f, 39.643, 0.002);
+      ++lateralChecked;
+    }
+  }
+  QCOMPARE(lateralChecked, 2);
+  RT_COMPARE_REL(torsionalHz, 1565.18, 0.001);
 }
 
 void ModalCliTest::badInput()
