@@ -6,7 +6,9 @@
 ///   update MODEL --targets FILE --params P1,P2,... [--out MODEL2] [--json]
 ///   identify-faults MODEL --vectors FILE [--method ls|montecarlo|both] [--faults 1|2|auto]
 ///                   [--alpha A] [--samples N] [--json]
-///   diagnose-twin LOG --model MODEL --rpm R [--reference LOG] [--json]
+///   diagnose-twin LOG --model MODEL [--rpm R] [--keyphasor NAME] [--reference LOG] [--json]
+///     with a keyphasor (--keyphasor or the log's own) the residuals are complex and carry the
+///     phase (sim/faults/ResidualMonitor.h); without one, amplitudes only.
 /// Amplitudes are zero-to-peak [m] in JSON, mm in the text tables. Findings use the signal
 /// layer's Finding entries (kind, evidence, confidence, channel, frequency_hz).
 #include "CommandRegistry.h"
@@ -15,6 +17,8 @@
 #include "model/ModelFile.h"
 #include "signal/Diagnosis.h"
 #include "signal/Finding.h"
+#include "signal/Keyphasor.h"
+#include "signal/OrderTracking.h"
 #include "sim/RotorAssembler.h"
 #include "sim/faults/FaultForceIdentifier.h"
 #include "sim/faults/FaultModel.h"
@@ -674,20 +678,60 @@ double metresPerUnit(const std::string& unit, const std::string& channel, const 
 struct LogVectors
 {
   NxRecord record;
+  bool withPhase = false;
   std::vector<signal::Finding> findings;
   nlohmann::ordered_json channels = nlohmann::ordered_json::array();
 };
 
-/// 1x..3x amplitudes per model probe from a log (magnitude only, via the signal layer's
-/// channel diagnosis) and that diagnosis' own spectral findings.
-LogVectors vectorsOfLog(const std::string& path, const model::Rotor& rotor, double rpm)
+/// The keyphasor channel of a log: --keyphasor NAME, else the one the log or its channel map
+/// names; nullptr when there is none.
+const io::Channel* keyphasorOf(const io::RigLog& log, const std::optional<std::string>& name)
+{
+  if (name)
+  {
+    const io::Channel* c = log.find(*name);
+    if (c == nullptr)
+      throw std::runtime_error(log.sourcePath + ": no keyphasor channel '" + *name + "'");
+    return c;
+  }
+  if (log.keyphasorChannel && *log.keyphasorChannel < log.channels.size())
+    return &log.channels[*log.keyphasorChannel];
+  return nullptr;
+}
+
+/// 1x..3x per model probe from a log and the signal layer's own spectral findings. With a
+/// keyphasor: complex nx vectors (synchronous resampling, vector mean over the revolutions,
+/// Bently lag) and the mean speed; without: amplitudes from the channel diagnosis.
+LogVectors vectorsOfLog(const std::string& path,
+                        const model::Rotor& rotor,
+                        double rpm,
+                        const std::optional<std::string>& keyphasorName)
 {
   const io::RigLog log = io::readRigLog(path);
   LogVectors out;
+  const io::Channel* kp = keyphasorOf(log, keyphasorName);
+  std::optional<signal::KeyphasorPulses> pulses;
+  if (kp != nullptr)
+  {
+    try
+    {
+      pulses = signal::detectKeyphasor(kp->samples, kp->sampleRateHz);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw std::runtime_error(path + ": keyphasor channel '" + kp->name + "': " + e.what());
+    }
+    if (!(rpm > 0.0))
+      rpm = signal::speedProfile(*pulses).meanRpm();
+  }
+  if (!(rpm > 0.0))
+    throw UsageError("diagnose-twin: --rpm R (the run's speed) is required without a keyphasor");
+  out.withPhase = pulses.has_value();
   out.record.speedRpm = rpm;
   signal::DiagnosisOptions o;
   o.shaftHz = rpm / 60.0;
   std::size_t found = 0;
+  const std::vector<int> orders{ 1, 2, 3 };
   for (const auto& probe : rotor.probes)
   {
     const io::Channel* ch = nullptr;
@@ -702,17 +746,42 @@ LogVectors vectorsOfLog(const std::string& path, const model::Rotor& rotor, doub
       o.unit = ch->unit;
       const double scale = metresPerUnit(ch->unit, ch->name, path);
       const signal::ChannelDiagnosis d = signal::diagnoseChannel(ch->samples, ch->sampleRateHz, o);
-      for (std::size_t h = 0; h < 3 && h < d.harmonicAmplitude.size(); ++h)
-        v[h] = d.harmonicAmplitude[h] * scale;
+      if (pulses)
+      {
+        try
+        {
+          const signal::VectorTrack track = signal::trackVectors(
+            signal::resampleSynchronous(
+              ch->samples, ch->sampleRateHz, *pulses, 128, ch->startOffsetS - kp->startOffsetS),
+            orders,
+            ch->unit);
+          for (std::size_t h = 0; h < 3; ++h)
+            v[h] = track.mean(orders[h]).phasor() * scale;
+        }
+        catch (const std::invalid_argument& e)
+        {
+          throw std::runtime_error(path + ": channel '" + ch->name + "': " + e.what());
+        }
+      }
+      else
+        for (std::size_t h = 0; h < 3 && h < d.harmonicAmplitude.size(); ++h)
+          v[h] = d.harmonicAmplitude[h] * scale;
       out.findings.insert(out.findings.end(), d.findings.begin(), d.findings.end());
-      out.channels.push_back({ { "channel", ch->name },
-                               { "zone",
-                                 d.zone ? nlohmann::ordered_json(signal::toString(*d.zone))
-                                        : nlohmann::ordered_json(nullptr) },
-                               { "rms_velocity_mm_per_s",
-                                 d.rmsVelocityMmPerS ? nlohmann::ordered_json(*d.rmsVelocityMmPerS)
-                                                     : nlohmann::ordered_json(nullptr) },
-                               { "amplitude_m", { v[0].real(), v[1].real(), v[2].real() } } });
+      nlohmann::ordered_json cj{
+        { "channel", ch->name },
+        { "zone",
+          d.zone ? nlohmann::ordered_json(signal::toString(*d.zone))
+                 : nlohmann::ordered_json(nullptr) },
+        { "rms_velocity_mm_per_s",
+          d.rmsVelocityMmPerS ? nlohmann::ordered_json(*d.rmsVelocityMmPerS)
+                              : nlohmann::ordered_json(nullptr) },
+        { "amplitude_m", { std::abs(v[0]), std::abs(v[1]), std::abs(v[2]) } }
+      };
+      if (pulses)
+        cj["phase_deg"] = { signal::phaseLagDegOf(v[0]),
+                            signal::phaseLagDegOf(v[1]),
+                            signal::phaseLagDegOf(v[2]) };
+      out.channels.push_back(cj);
     }
     out.record.value.push_back(v);
   }
@@ -724,33 +793,32 @@ LogVectors vectorsOfLog(const std::string& path, const model::Rotor& rotor, doub
 
 int runDiagnoseTwin(const std::vector<std::string>& argv)
 {
-  Args args(argv, { "model", "rpm", "reference" });
+  Args args(argv, { "model", "rpm", "reference", "keyphasor" });
   args.rejectUnknown({ "json" });
   const std::string logPath = args.positional(0, "LOG");
   const model::Rotor rotor = model::readModelFile(args.required("model"));
-  const double rpm = args.number("rpm", 0.0);
-  if (!(rpm > 0.0))
-    throw UsageError("diagnose-twin: --rpm R (the run's speed) is required");
   const std::vector<int> orders{ 1, 2, 3 };
+  LogVectors measured =
+    vectorsOfLog(logPath, rotor, args.number("rpm", 0.0), args.value("keyphasor"));
+  const double rpm = measured.record.speedRpm;
   const FaultResponse twinResponse = faultResponse(rotor, {}, rpm, true);
-  NxRecord twin;
-  twin.speedRpm = rpm;
-  for (std::size_t p = 0; p < rotor.probes.size(); ++p)
-    twin.value.push_back({ twinResponse.amplitudeM(p, 1), 0.0, 0.0 });
+  const NxRecord twin = twinRecord(twinResponse, orders);
   std::vector<std::string> probes;
   for (const auto& p : rotor.probes)
     probes.push_back(p.name);
-  ResidualMonitor monitor(probes, orders, true);
-  LogVectors measured = vectorsOfLog(logPath, rotor, rpm);
+  ResidualMonitor monitor(probes, orders, !measured.withPhase);
   // Missing probes: compare as equal to the twin (no evidence either way).
   for (std::size_t p = 0; p < probes.size(); ++p)
     for (std::size_t o = 0; o < orders.size(); ++o)
       if (!std::isfinite(measured.record.value[p][o].real()))
         measured.record.value[p][o] = twin.value[p][o];
-  std::string thresholds = "25 % of the twin amplitude, at least 2 um";
+  std::string thresholds = "25 % of the twin amplitude, at least 2 um; phase 30 deg";
   if (auto ref = args.value("reference"))
   {
-    LogVectors healthy = vectorsOfLog(*ref, rotor, rpm);
+    LogVectors healthy = vectorsOfLog(*ref, rotor, rpm, args.value("keyphasor"));
+    if (healthy.withPhase != measured.withPhase)
+      throw std::runtime_error(*ref + ": the reference and " + logPath +
+                               " must both have a keyphasor or both not");
     for (std::size_t p = 0; p < probes.size(); ++p)
       for (std::size_t o = 0; o < orders.size(); ++o)
         if (!std::isfinite(healthy.record.value[p][o].real()))
@@ -771,16 +839,35 @@ int runDiagnoseTwin(const std::vector<std::string>& argv)
     j["speed_rpm"] = rpm;
     j["thresholds"] = thresholds;
     j["amplitude_kind"] = "zero_to_peak";
+    j["residual_kind"] = measured.withPhase ? "complex" : "magnitude";
+    j["phase_convention"] = "lag from the keyphasor pulse to the next positive peak, degrees; "
+                            "difference = measured - twin in (-180, 180]";
     j["channels"] = measured.channels;
     Json rj = Json::array();
     for (const auto& r : residuals)
-      rj.push_back({ { "probe", r.probe },
-                     { "order", r.order },
-                     { "measured_m", r.measuredM },
-                     { "twin_m", r.twinM },
-                     { "residual_m", r.residualM },
-                     { "threshold_m", r.thresholdM },
-                     { "exceeded", r.exceeded } });
+    {
+      Json e{ { "probe", r.probe },
+              { "order", r.order },
+              { "measured_m", r.measuredM },
+              { "twin_m", r.twinM },
+              { "residual_m", r.residualM },
+              { "threshold_m", r.thresholdM },
+              { "amplitude_residual_m", r.amplitudeResidualM },
+              { "amplitude_threshold_m", r.amplitudeThresholdM },
+              { "amplitude_exceeded", r.amplitudeExceeded } };
+      if (r.phaseValid)
+      {
+        e["measured_phase_deg"] = r.measuredPhaseDeg;
+        e["twin_phase_deg"] = r.twinPhaseDeg;
+        e["phase_difference_deg"] = r.phaseDifferenceDeg;
+        e["phase_threshold_deg"] = r.phaseThresholdDeg;
+      }
+      else
+        e["phase_difference_deg"] = nullptr;
+      e["phase_exceeded"] = r.phaseExceeded;
+      e["exceeded"] = r.exceeded;
+      rj.push_back(e);
+    }
     j["residuals"] = rj;
     Json fj = Json::array();
     for (const auto& f : findings)
@@ -799,10 +886,16 @@ int runDiagnoseTwin(const std::vector<std::string>& argv)
   std::cout << logPath << " against the twin " << rotor.name << " at " << fmt("%.1f", rpm)
             << " rpm (thresholds: " << thresholds << ")\n";
   for (const auto& r : residuals)
+  {
     std::cout << "  " << r.probe << " " << r.order << "x  measured "
               << fmt("%.2f", r.measuredM * 1e6) << " um  twin " << fmt("%.2f", r.twinM * 1e6)
-              << " um  residual " << fmt("%.2f", r.residualM * 1e6) << " um"
-              << (r.exceeded ? "  EXCEEDS" : "") << "\n";
+              << " um  residual " << fmt("%.2f", r.residualM * 1e6) << " um";
+    if (r.phaseValid)
+      std::cout << "  phase " << fmt("%.1f", r.measuredPhaseDeg) << " vs "
+                << fmt("%.1f", r.twinPhaseDeg) << " deg (" << fmt("%+.1f", r.phaseDifferenceDeg)
+                << ")";
+    std::cout << (r.exceeded ? "  EXCEEDS" : "") << "\n";
+  }
   std::cout << (findings.empty() ? "findings: none\n" : "findings:\n");
   for (const auto& f : findings)
     std::cout << "  " << f.kind << "  confidence " << fmt("%.2f", f.confidence) << "  ["
@@ -843,8 +936,9 @@ const CommandRegistrar kIdentify{
 };
 const CommandRegistrar kDiagnoseTwin{
   { "diagnose-twin",
-    "diagnose-twin LOG --model MODEL --rpm R [--reference LOG] [--json]",
-    "residuals of a measured log against the twin per probe and harmonic, with findings",
+    "diagnose-twin LOG --model MODEL [--rpm R] [--keyphasor NAME] [--reference LOG] [--json]",
+    "residuals of a measured log against the twin per probe and harmonic (with the phase when "
+    "the log has a keyphasor), with findings",
     &runDiagnoseTwin }
 };
 

@@ -166,6 +166,53 @@ private Q_SLOTS:
     QVERIFY(r.err.contains("--faults"));
   }
 
+  void diagnoseTwinSeesAPhaseChange()
+  {
+    // models/rk4-thesis-simulated-sample.csv is a 1200 rpm run of rk4-thesis with its
+    // unbalance at 0 deg (a time simulation, keyphasor KP). Against the same model every 1x
+    // phase agrees within 2 deg and nothing is flagged; against a copy whose unbalance sits at
+    // 40 deg (same magnitude) the amplitudes still agree, the linear model's 1x phases all lag
+    // by 40 deg (within 2 deg), and the finding names the phase change as its evidence.
+    const QString sample =
+      QString::fromStdString(test::modelPath("rk4-thesis-simulated-sample.csv"));
+    const auto diagnose = [&](const QString& model)
+    {
+      const Run r = cli({ "diagnose", sample, "--model", model, "--keyphasor", "KP", "--json" });
+      if (r.code != 0)
+        qWarning("%s", r.err.constData());
+      return nlohmann::json::parse(r.out.toStdString());
+    };
+    const auto healthy = diagnose(kModel);
+    for (const auto& res : healthy.at("residuals"))
+      if (res.at("order") == 1)
+      {
+        QVERIFY(std::abs(res.at("phase_difference_deg").get<double>()) < 2.0);
+        QVERIFY(!res.at("exceeded").get<bool>());
+      }
+    QTemporaryDir dir;
+    const QString moved = dir.filePath("moved.rotor.json");
+    auto rotorJson = nlohmann::json::parse(slurp(kModel));
+    rotorJson["unbalances"][0]["phase_deg"] = 40.0;
+    std::ofstream(moved.toStdString()) << rotorJson.dump(1);
+    const auto changed = diagnose(moved);
+    int flagged = 0;
+    for (const auto& res : changed.at("residuals"))
+      if (res.at("order") == 1)
+      {
+        QVERIFY(std::abs(res.at("phase_difference_deg").get<double>() - 40.0) < 2.0);
+        QVERIFY(!res.at("amplitude_exceeded").get<bool>());
+        flagged += res.at("phase_exceeded").get<bool>() ? 1 : 0;
+      }
+    QCOMPARE(flagged, 6);
+    bool phaseEvidence = false;
+    for (const auto& f : changed.at("findings"))
+      phaseEvidence =
+        phaseEvidence ||
+        f.at("evidence").get<std::string>().find("the phase change is the evidence") !=
+          std::string::npos;
+    QVERIFY(phaseEvidence);
+  }
+
   void updateNeverOverwritesInputAndErrorsAreClear()
   {
     QTemporaryDir dir;
