@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QImageWriter>
+#include <QLegend>
 #include <QLegendMarker>
 #include <QLogValueAxis>
 #include <QMenu>
@@ -28,6 +29,9 @@ namespace rotortwin::views
 
 namespace
 {
+
+/// Property set on series added with inLegend = false.
+constexpr const char* kHiddenInLegend = "rotortwinHiddenInLegend";
 
 bool isLog(const QAbstractAxis* axis)
 {
@@ -87,7 +91,7 @@ ChartViewBase::ChartViewBase(QWidget* parent)
   m_layout->setContentsMargins(0, 0, 0, 0);
   m_layout->setSpacing(0);
   // Small enough for a dock at 1280 x 800, large enough for axes, labels and a legend.
-  setMinimumSize(280, 200);
+  setMinimumSize(200, 140);
 }
 
 ChartViewBase::~ChartViewBase() = default;
@@ -412,8 +416,26 @@ void ChartViewBase::addSeries(int pane, QAbstractSeries* series, bool inLegend)
   if (QAbstractAxis* y = yAxis(pane))
     series->attachAxis(y);
   if (!inLegend)
+  {
+    // Marker visibility reads false until the chart is shown: remember the choice instead.
+    series->setProperty(kHiddenInLegend, true);
     for (QLegendMarker* m : c->legend()->markers(series))
       m->setVisible(false);
+  }
+  arrangeLegend(pane);
+}
+
+void ChartViewBase::arrangeLegend(int pane)
+{
+  // Up to six entries fit in a row above the plot; more would be cut to "X1 m...", so they go
+  // in a column at the right where every name reads in full.
+  QLegend* legend = chart(pane)->legend();
+  int visible = 0;
+  for (QLegendMarker* m : legend->markers())
+    visible += m->series() && !m->series()->property(kHiddenInLegend).toBool() ? 1 : 0;
+  const Qt::Alignment wanted = visible > 6 ? Qt::AlignRight : Qt::AlignTop;
+  if (legend->alignment() != wanted)
+    legend->setAlignment(wanted);
 }
 
 void ChartViewBase::clearSeries(int pane)

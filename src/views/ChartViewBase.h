@@ -96,6 +96,8 @@ protected:
   void replaceYAxis(int pane, QAbstractAxis* y);
   /// Add a series to a pane and attach it to the pane's axes.
   void addSeries(int pane, QAbstractSeries* series, bool inLegend = true);
+  /// Legend above the plot for a few entries, at the right for many (called by addSeries).
+  void arrangeLegend(int pane);
   /// Remove and delete every series of a pane.
   void clearSeries(int pane);
   void setHomeRange(int pane, const AxisRange& range);

@@ -102,6 +102,9 @@ ShaftView::ShaftView(QWidget* parent)
   reset->setText(tr("Reset view"));
   connect(reset, &QToolButton::clicked, this, [this] { resetCamera(); });
   m_label = new QLabel(this);
+  // The motion's description is clipped rather than widening the window (full text in the
+  // tooltip).
+  m_label->setMinimumWidth(40);
   bar->addWidget(m_playButton);
   bar->addWidget(new QLabel(tr("Speed"), this));
   bar->addWidget(m_speedBox);
@@ -320,6 +323,7 @@ void ShaftView::updateScene()
   m_actors->setTrails(trails);
   m_actors->setLabel(text);
   m_label->setText(text);
+  m_label->setToolTip(text);
   m_render->update();
 }
 

@@ -83,7 +83,9 @@ void TimeTraceView::setData(TimeTraceData data)
       firstLeft = false;
     }
     else if (rightTitle.isEmpty())
-      rightTitle = ch.unit.isEmpty() ? ch.name : QStringLiteral("%1 [%2]").arg(ch.name, ch.unit);
+      rightTitle = ch.unit == QLatin1String("rpm") ? tr("Speed [rpm]")
+                   : ch.unit.isEmpty()             ? ch.name
+                                                   : QStringLiteral("[%1]").arg(ch.unit);
     auto* s = new QLineSeries;
     s->setName(ch.unit.isEmpty() ? ch.name : QStringLiteral("%1 [%2]").arg(ch.name, ch.unit));
     s->setPen(curvePen(static_cast<int>(i), ch.origin, ch.rightAxis ? 2.0 : 1.0));
@@ -114,8 +116,10 @@ void TimeTraceView::setData(TimeTraceData data)
   {
     const double pad = rMax > rMin ? 0.05 * (rMax - rMin) : std::max(std::abs(rMax), 1.0) * 0.1;
     m_yRight->setRange(std::min(0.0, rMin - pad), rMax + pad);
+    m_yRight->applyNiceNumbers();
     m_yRight->setTitleText(rightTitle);
   }
+  arrangeLegend(0);
   QString title = m_data.quantity;
   if (!m_data.channels.empty())
     title += sameUnit ? (unit.isEmpty() ? QString() : QStringLiteral(" [%1]").arg(unit))

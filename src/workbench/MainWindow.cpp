@@ -94,6 +94,10 @@ MainWindow::MainWindow(QWidget* parent)
   m_unitsLabel = new QLabel(this);
   m_modelLabel = new QLabel(this);
   m_liveLabel = new QLabel(this);
+  // Long texts must not set the window's minimum width (1280 px screens): clipped, with the
+  // full text in the tooltip.
+  for (QLabel* l : { m_modelLabel, m_liveLabel, m_unitsLabel })
+    l->setMinimumWidth(60);
   statusBar()->addWidget(m_modelLabel, 1);
   statusBar()->addPermanentWidget(m_liveLabel);
   statusBar()->addPermanentWidget(m_unitsLabel);
@@ -205,10 +209,12 @@ void MainWindow::createDocks()
   auto* undoDock = dock(m_undoView, QStringLiteral("dockUndo"), Qt::RightDockWidgetArea);
   tabifyDockWidget(importDock, modalDock);
   tabifyDockWidget(modalDock, editorDock);
-  tabifyDockWidget(simDock, undoDock);
+  // Simulation, comparison and history share the right column as tabs: stacked, neither reads
+  // well at 1280 x 800.
+  tabifyDockWidget(simDock, compareDock);
+  tabifyDockWidget(compareDock, undoDock);
   editorDock->raise();
   simDock->raise();
-  (void)compareDock;
   // Dock tabs on top, where they read like the view tabs; panels keep a usable width.
   setTabPosition(Qt::AllDockWidgetAreas, QTabWidget::North);
   setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks | GroupedDragging);
@@ -223,23 +229,19 @@ void MainWindow::createDocks()
 void MainWindow::fitDocks()
 {
   // Left panels (charts, tables) get 30 % of the width, the right ones 22 %, the views the
-  // rest; on the right the simulation panel takes 60 % of the height above the comparison.
-  QDockWidget *left = nullptr, *right = nullptr, *compare = nullptr;
+  // rest.
+  QDockWidget *left = nullptr, *right = nullptr;
   for (auto* d : m_docks)
   {
     if (d->widget() == m_editor)
       left = d;
     else if (d->widget() == m_simulation)
       right = d;
-    else if (d->widget() == m_compare)
-      compare = d;
   }
-  if (!left || !right || !compare)
+  if (!left || !right)
     return;
   const int w = std::max(width(), 1000);
-  const int h = std::max(height(), 600);
   resizeDocks({ left, right }, { w * 30 / 100, w * 22 / 100 }, Qt::Horizontal);
-  resizeDocks({ right, compare }, { h * 60 / 100, h * 40 / 100 }, Qt::Vertical);
 }
 
 void MainWindow::showEvent(QShowEvent* event)
@@ -452,6 +454,8 @@ void MainWindow::retranslate()
     m_unitsLabel->setText(
       tr("Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m")
         .arg(u.symbol));
+  if (m_unitsLabel)
+    m_unitsLabel->setToolTip(m_unitsLabel->text());
 }
 
 void MainWindow::changeEvent(QEvent* event)
@@ -477,6 +481,7 @@ void MainWindow::updateTitle()
                             .arg(r.disks.size())
                             .arg(r.bearings.size())
                             .arg(r.probes.size()));
+    m_modelLabel->setToolTip(m_modelLabel->text());
   }
 }
 

@@ -47,6 +47,9 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   setObjectName(QStringLiteral("SimulationPanel"));
   for (const auto& k : analysisKinds())
     m_analysis->addItem(k.name, k.id);
+  // The longest analysis name must not set the dock's minimum width.
+  m_analysis->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  m_analysis->setMinimumContentsLength(14);
   for (auto* s : { m_from, m_to, m_operating })
   {
     s->setRange(0.0, 100000.0);

@@ -654,6 +654,17 @@ private Q_SLOTS:
     // The smaller screen: every dock again at 1280 x 800 (the docks keep their proportions).
     m_window->resize(1280, 800);
     QTest::qWait(400);
+    qInfo("window at 1280 x 800: %d x %d (minimum %d x %d)",
+          m_window->width(),
+          m_window->height(),
+          m_window->minimumSizeHint().width(),
+          m_window->minimumSizeHint().height());
+    for (auto* d : m_window->findChildren<QDockWidget*>())
+      qInfo("  dock %s minimum %d x %d",
+            qPrintable(d->objectName()),
+            d->minimumSizeHint().width(),
+            d->minimumSizeHint().height());
+    QVERIFY(m_window->width() <= 1280 && m_window->height() <= 800);
     for (auto* d : m_window->findChildren<QDockWidget*>())
     {
       d->raise();
