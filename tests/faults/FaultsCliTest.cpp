@@ -1,6 +1,7 @@
 /// The fault commands of rotortwin-cli through QProcess: sweep with shards and merge (the merged
 /// file must equal the unsharded one byte for byte), identify-faults on vectors simulated by
 /// the library, update never overwriting its input, and clear errors for bad input.
+#include "CliRun.h"
 #include "TestSupport.h"
 
 #include "model/ModelFile.h"
@@ -19,18 +20,11 @@ using namespace rotortwin;
 
 namespace
 {
-struct Run
-{
-  int code = -1;
-  QByteArray out, err;
-};
+using Run = test::CliRun;
 
 Run cli(const QStringList& args)
 {
-  QProcess p;
-  p.start(ROTORTWIN_CLI, args);
-  p.waitForFinished(300000);
-  return { p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError() };
+  return test::runCli(ROTORTWIN_CLI, args);
 }
 
 std::string slurp(const QString& path)
@@ -53,7 +47,7 @@ private Q_SLOTS:
     QTemporaryDir dir;
     const QString whole = dir.filePath("whole.json");
     Run r = cli({ "sweep", kModel, "--case", "all", "--measured", "digest", "--out", whole });
-    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.exitCode == 0, r.err.constData());
     QStringList shards;
     for (int k = 1; k <= 3; ++k)
     {
@@ -68,18 +62,18 @@ private Q_SLOTS:
                 QString("%1/3").arg(k),
                 "--out",
                 s });
-      QVERIFY2(r.code == 0, r.err.constData());
+      QVERIFY2(r.exitCode == 0, r.err.constData());
       shards << s;
     }
     const QString merged = dir.filePath("merged.json");
     r = cli(QStringList{ "merge" } + shards + QStringList{ "--out", merged });
-    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.exitCode == 0, r.err.constData());
     QCOMPARE(slurp(merged), slurp(whole));
     const auto j = nlohmann::json::parse(slurp(whole));
     QCOMPARE(j.at("tornado").size(), std::size_t(5));
     // A missing shard is named.
     r = cli({ "merge", shards[0], shards[1], "--out", dir.filePath("bad.json") });
-    QVERIFY(r.code != 0);
+    QVERIFY(r.exitCode != 0);
     QVERIFY(r.err.contains("missing"));
   }
 
@@ -105,7 +99,7 @@ private Q_SLOTS:
     const QString vf = dir.filePath("vectors.json");
     std::ofstream(vf.toStdString()) << nlohmann::json{ { "vectors", vectors } }.dump();
     const Run r = cli({ "identify-faults", kModel, "--vectors", vf, "--method", "both", "--json" });
-    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.exitCode == 0, r.err.constData());
     const auto j = nlohmann::json::parse(r.out.toStdString());
     const auto& ls = j.at("identifications").at(0);
     QCOMPARE(ls.at("method").get<std::string>(), std::string("least-squares"));
@@ -145,7 +139,7 @@ private Q_SLOTS:
     const QString vf = dir.filePath("vectors2.json");
     std::ofstream(vf.toStdString()) << nlohmann::json{ { "vectors", vectors } }.dump();
     Run r = cli({ "identify-faults", kModel, "--vectors", vf, "--faults", "auto", "--json" });
-    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.exitCode == 0, r.err.constData());
     const auto j = nlohmann::json::parse(r.out.toStdString());
     const auto& mf = j.at("multiple_faults").at(0);
     QVERIFY(mf.at("f_test").at("second_fault_needed").get<bool>());
@@ -158,11 +152,11 @@ private Q_SLOTS:
     QVERIFY(j.at("findings").at(0).at("evidence").get<std::string>().find("two faults") !=
             std::string::npos);
     r = cli({ "identify-faults", kModel, "--vectors", vf, "--faults", "2" });
-    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.exitCode == 0, r.err.constData());
     QVERIFY2(r.out.contains("two-fault search (2415 pairs)") && r.out.contains("z = 0.4700 m"),
              r.out.constData());
     r = cli({ "identify-faults", kModel, "--vectors", vf, "--faults", "3" });
-    QCOMPARE(r.code, 2);
+    QCOMPARE(r.exitCode, 2);
     QVERIFY(r.err.contains("--faults"));
   }
 
@@ -178,7 +172,7 @@ private Q_SLOTS:
     const auto diagnose = [&](const QString& model)
     {
       const Run r = cli({ "diagnose", sample, "--model", model, "--keyphasor", "KP", "--json" });
-      if (r.code != 0)
+      if (r.exitCode != 0)
         qWarning("%s", r.err.constData());
       return nlohmann::json::parse(r.out.toStdString());
     };
@@ -229,12 +223,12 @@ private Q_SLOTS:
                   "bearings/*/kyy_n_per_m",
                   "--out",
                   model });
-    QCOMPARE(r.code, 2);
+    QCOMPARE(r.exitCode, 2);
     r = cli({ "update", model, "--targets", targets, "--params", "bearings/9/kyy_n_per_m" });
-    QVERIFY(r.code != 0);
+    QVERIFY(r.exitCode != 0);
     QVERIFY(r.err.contains("bearings/9"));
     r = cli({ "sweep", kModel, "--shard", "4/3" });
-    QCOMPARE(r.code, 2);
+    QCOMPARE(r.exitCode, 2);
   }
 };
 

@@ -3,6 +3,7 @@
 /// needs --force-scale, and bad input (missing channel, NaN sample, time going backwards, a
 /// file shorter than the run, a unit that is not a force) is refused with the file and the
 /// channel named.
+#include "CliRun.h"
 #include "TestSupport.h"
 
 #include "model/ModelFile.h"
@@ -22,18 +23,11 @@ using namespace rotortwin;
 
 namespace
 {
-struct Run
-{
-  int code = -1;
-  QByteArray out, err;
-};
+using Run = test::CliRun;
 
 Run cli(const QStringList& args)
 {
-  QProcess p;
-  p.start(ROTORTWIN_CLI, args);
-  p.waitForFinished(300000);
-  return { p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError() };
+  return test::runCli(ROTORTWIN_CLI, args);
 }
 
 const QString kModel = QString::fromStdString(test::modelPath("rk4-thesis.rotor.json"));
@@ -65,7 +59,7 @@ QString writeCsv(const QTemporaryDir& dir,
 
 void expectFailure(const Run& r, const std::vector<std::string>& texts)
 {
-  QVERIFY2(r.code != 0, "the command should have failed");
+  QVERIFY2(r.exitCode != 0, "the command should have failed");
   const std::string err = r.err.toStdString();
   for (const auto& t : texts)
     QVERIFY2(err.find(t) != std::string::npos,
@@ -110,7 +104,7 @@ private Q_SLOTS:
                         "--force-position",
                         QString::number(z, 'g', 17),
                         "--json" });
-    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.exitCode == 0, r.err.constData());
     const auto j = nlohmann::json::parse(r.out.toStdString());
     QCOMPARE(j["force"]["position_m"].get<double>(), z);
     QVERIFY(j["force"]["source"].get<std::string>().find("channel 'F'") != std::string::npos);
@@ -154,7 +148,7 @@ private Q_SLOTS:
                             "--out",      out,      "--gravity",    "--crack-position",
                             "0.28",       "--json", "--crack-depth" };
     Run r = cli(base + QStringList{ "0.3" });
-    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.exitCode == 0, r.err.constData());
     auto j = nlohmann::json::parse(r.out.toStdString());
     QVERIFY(std::abs(j["crack"]["stiffness_loss_xi"].get<double>() - 0.5912) < 1e-3);
     const double open = j["crack"]["mean_open_fraction"].get<double>();
@@ -164,7 +158,7 @@ private Q_SLOTS:
     std::getline(in, header);
     QVERIFY(header.size() > 20 && header.substr(header.size() - 19) == "crack open fraction");
     r = cli(base + QStringList{ "0" });
-    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.exitCode == 0, r.err.constData());
     j = nlohmann::json::parse(r.out.toStdString());
     QCOMPARE(j["crack"]["stiffness_loss_xi"].get<double>(), 0.0);
     QCOMPARE(j["crack"]["mean_open_fraction"].get<double>(), 0.0);
@@ -202,7 +196,7 @@ private Q_SLOTS:
     // ... accepted with a scale (N per V).
     const Run scaled =
       cli(base + QStringList{ "--force-file", good, "--force-channel", "V", "--force-scale", "2" });
-    QVERIFY2(scaled.code == 0, scaled.err.constData());
+    QVERIFY2(scaled.exitCode == 0, scaled.err.constData());
     // No node at the position.
     QStringList off = base;
     off[11] = "0.0123456";

@@ -5,6 +5,7 @@
 ///    (the data set's README; 1 %), with --mass giving k = (2 pi fn)^2 m exactly;
 ///  - bad input: a missing file, a negative mass, LSCF on a magnitude spectrum, an unknown
 ///    method: a non-zero exit and a message naming the problem.
+#include "CliRun.h"
 #include "TestSupport.h"
 
 #include <QFile>
@@ -32,22 +33,10 @@ private Q_SLOTS:
   void badInput();
 
 private:
-  struct Run
-  {
-    int exitCode = -1;
-    QByteArray out, err;
-  };
+  using Run = rotortwin::test::CliRun;
   static Run run(const QStringList& args)
   {
-    QProcess p;
-    p.start(QStringLiteral(ROTORTWIN_CLI_PATH), args);
-    Run r;
-    if (!p.waitForFinished(120000))
-      return r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return rotortwin::test::runCli(QStringLiteral(ROTORTWIN_CLI_PATH), args, 120000);
   }
   static QString data(const char* rel)
   {

@@ -18,6 +18,7 @@
 ///    tolerance 0.1 %, full and reduced solvers, and the lateral modes stay within 0.2 % of
 ///    Euler-Bernoulli (the full solver used to lose 0.6 % when the torsional K is singular).
 /// Bad input: a missing file and a negative speed give a non-zero exit and a message naming them.
+#include "CliRun.h"
 #include "TestSupport.h"
 
 #include <QFile>
@@ -42,22 +43,10 @@ private Q_SLOTS:
   void badInput();
 
 private:
-  struct Run
-  {
-    int exitCode = -1;
-    QByteArray out, err;
-  };
+  using Run = rotortwin::test::CliRun;
   static Run run(const QStringList& args)
   {
-    QProcess p;
-    p.start(QStringLiteral(ROTORTWIN_CLI_PATH), args);
-    Run r;
-    if (!p.waitForFinished(120000))
-      return r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
+    return rotortwin::test::runCli(QStringLiteral(ROTORTWIN_CLI_PATH), args, 120000);
   }
   static QJsonObject json(const Run& r)
   {
