@@ -7,6 +7,7 @@
 #include "sim/updating/ModelUpdater.h"
 #include "sim/updating/ParameterPath.h"
 
+#include <algorithm>
 #include <random>
 
 using namespace rotortwin;
@@ -265,6 +266,139 @@ private Q_SLOTS:
     for (const auto& w : res.warnings)
       warned = warned || w.find("not identifiable") != std::string::npos;
     QVERIFY(warned);
+  }
+
+  void reportsProgressAndCancels()
+  {
+    // The first test's problem (3 parameters, 1x vectors at 4 probes and 3 speeds, exact data
+    // this time). A full run must take more than 2 iterations for "cancel after the 2nd" to
+    // mean anything (asserted). Required of the reports: iterations never decrease and start
+    // at 0, fractions never decrease and stay in [0, 1], the cost never increases (LM accepts
+    // only descents) and the last report is the run's iteration count. Cancelling when the
+    // report of iteration 2 arrives must throw UpdateCancelled at the start of iteration 3,
+    // i.e. with exactly 2 iterations done and no report beyond iteration 2; the updater and its
+    // nominal rotor are untouched, so a later run gives bit-identical estimates.
+    const model::Rotor nominal = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
+    const std::vector<std::string> paths{ "disks/1/mass_kg",
+                                          "unbalances/0/magnitude_kg_m",
+                                          "materials/0/youngs_modulus_pa" };
+    model::Rotor truth = nominal;
+    ParameterPath(paths[0], truth).scale(truth, 1.3);
+    ParameterPath(paths[1], truth).scale(truth, 2.0);
+    ParameterPath(paths[2], truth).scale(truth, 0.8);
+    RotorAssembler assembler(truth);
+    std::vector<UpdateTarget> targets;
+    for (double rpm : { 900.0, 1500.0, 2100.0 })
+    {
+      const Eigen::VectorXcd r = faults::unbalanceProbePhasors(assembler, rpm);
+      for (Eigen::Index p = 0; p < 4; ++p)
+      {
+        UpdateTarget t;
+        t.kind = UpdateTarget::Kind::Vector;
+        t.speedRpm = rpm;
+        t.probe = truth.probes[static_cast<std::size_t>(p)].name;
+        t.amplitudeM = std::abs(r(p));
+        t.phaseDeg = -std::arg(r(p)) * 180.0 / 3.14159265358979323846;
+        targets.push_back(t);
+      }
+    }
+    const ModelUpdater updater(nominal, paths, targets);
+
+    std::vector<UpdateProgress> reports;
+    UpdateOptions watched;
+    watched.progress = [&reports](const UpdateProgress& u) { reports.push_back(u); };
+    const UpdateResult full = updater.run(watched);
+    qInfo("full run: %d iterations, %zu reports, cost %.3g -> %.3g",
+          full.iterations,
+          reports.size(),
+          full.costBefore,
+          full.costAfter);
+    QVERIFY(full.converged);
+    QVERIFY2(full.iterations > 2, "the problem converges too fast to test a cancel");
+    QVERIFY(!reports.empty());
+    QCOMPARE(reports.front().iteration, 0);
+    QCOMPARE(reports.back().iteration, full.iterations);
+    QCOMPARE(reports.back().maxIterations, UpdateOptions{}.maxIterations);
+    RT_COMPARE_REL(reports.front().costBefore, full.costBefore, 1e-12);
+    for (std::size_t k = 1; k < reports.size(); ++k)
+    {
+      QVERIFY(reports[k].iteration >= reports[k - 1].iteration);
+      QVERIFY(reports[k].fraction >= reports[k - 1].fraction);
+      QVERIFY(reports[k].cost <= reports[k - 1].cost);
+    }
+    for (const auto& u : reports)
+      QVERIFY(u.fraction >= 0.0 && u.fraction <= 1.0);
+    // Every iteration 1..n is reported.
+    for (int i = 1; i <= full.iterations; ++i)
+      QVERIFY(std::any_of(
+        reports.begin(), reports.end(), [i](const UpdateProgress& u) { return u.iteration == i; }));
+
+    bool cancel = false;
+    int lastReported = -1;
+    UpdateOptions cancelling;
+    cancelling.progress = [&](const UpdateProgress& u)
+    {
+      lastReported = u.iteration;
+      if (u.iteration >= 2)
+        cancel = true;
+    };
+    cancelling.cancelRequested = [&cancel] { return cancel; };
+    int iterationsDone = -1;
+    try
+    {
+      updater.run(cancelling);
+      QFAIL("the cancelled run returned a result");
+    }
+    catch (const UpdateCancelled& e)
+    {
+      iterationsDone = e.iterationsDone();
+    }
+    QCOMPARE(iterationsDone, 2);
+    QCOMPARE(lastReported, 2);
+    QVERIFY(iterationsDone < full.iterations);
+
+    QCOMPARE(nominal, model::readModelFile(test::modelPath("rk4-thesis.rotor.json")));
+    QCOMPARE(updater.rotorAt(Eigen::VectorXd::Zero(3)), nominal);
+    const UpdateResult again = updater.run();
+    QCOMPARE(again.iterations, full.iterations);
+    for (std::size_t k = 0; k < paths.size(); ++k)
+      QCOMPARE(again.parameters[k].value, full.parameters[k].value);
+  }
+
+  void cancelsInsideTheJacobian()
+  {
+    // The hammer-test problem (2 rotational stiffnesses, 2 modal targets): each Jacobian
+    // parameter costs two eigen solutions. A cancel requested at the first per-parameter report
+    // of the start point's Jacobian must stop before the second parameter (UpdateCancelled, 0
+    // iterations done, exactly one report), and the public jacobian() honours it too.
+    const model::Rotor nominal = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
+    UpdateTarget fx, fy;
+    fx.frequencyHz = 36.042;
+    fx.direction = "x";
+    fy.frequencyHz = 30.000;
+    fy.direction = "y";
+    const ModelUpdater updater(
+      nominal, { "bearings/*/k_rot_y_n_m_per_rad", "bearings/*/k_rot_x_n_m_per_rad" }, { fx, fy });
+    bool cancel = false;
+    int reportCount = 0;
+    UpdateOptions o;
+    o.progress = [&](const UpdateProgress& u)
+    {
+      ++reportCount;
+      QCOMPARE(u.iteration, 0);
+      // Half of the start point's share: 1 of 2 parameters, of maxIterations + 1 parts.
+      RT_COMPARE_REL(u.fraction, 0.5 / (o.maxIterations + 1), 1e-12);
+      cancel = true;
+    };
+    o.cancelRequested = [&cancel] { return cancel; };
+    QVERIFY_THROWS_EXCEPTION(UpdateCancelled, updater.run(o));
+    QCOMPARE(reportCount, 1);
+
+    UpdateOptions always;
+    always.cancelRequested = [] { return true; };
+    const Eigen::VectorXd p0 = Eigen::VectorXd::Zero(2);
+    const Eigen::VectorXd r0 = updater.residuals(p0, nullptr);
+    QVERIFY_THROWS_EXCEPTION(UpdateCancelled, updater.jacobian(p0, r0, always));
   }
 
   void rejectsBadTargets()

@@ -302,19 +302,45 @@ Eigen::MatrixXd ModelUpdater::jacobian(const Eigen::VectorXd& p,
                                        const Eigen::VectorXd& r0,
                                        const UpdateOptions& options) const
 {
+  return jacobianReporting(p, r0, options, {});
+}
+
+Eigen::MatrixXd ModelUpdater::jacobianReporting(const Eigen::VectorXd& p,
+                                                const Eigen::VectorXd& r0,
+                                                const UpdateOptions& options,
+                                                const std::function<void(double)>& onShare) const
+{
+  const auto checkCancel = [&options]
+  {
+    if (options.cancelRequested && options.cancelRequested())
+      throw UpdateCancelled(0);
+  };
   const auto n = static_cast<Eigen::Index>(m_paths.size());
   const Eigen::Index m = residualCount();
   const double h = options.finiteDifferenceStep;
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
-  bool anyModal = false;
+  bool anyModal = false, anyVector = false;
   for (const UpdateTarget& t : m_targets)
+  {
     anyModal = anyModal || t.kind != UpdateTarget::Kind::Vector;
+    anyVector = anyVector || t.kind == UpdateTarget::Kind::Vector;
+  }
+  // Progress: one step per parameter and loop (modal rows, vector rows).
+  const double steps = static_cast<double>(n) * ((anyModal ? 1 : 0) + (anyVector ? 1 : 0));
+  double stepsDone = 0.0;
+  const auto stepDone = [&]
+  {
+    stepsDone += 1.0;
+    if (onShare)
+      onShare(std::min(stepsDone / std::max(steps, 1.0), 1.0));
+  };
   // Modal rows by central differences of the eigenvalue problem.
   if (anyModal)
   {
     const double hm = options.modalFiniteDifferenceStep;
     for (Eigen::Index k = 0; k < n; ++k)
     {
+      checkCancel();
       Eigen::VectorXd qp = p, qm = p;
       qp(k) += hm;
       qm(k) -= hm;
@@ -332,11 +358,9 @@ Eigen::MatrixXd ModelUpdater::jacobian(const Eigen::VectorXd& p,
         J(row, k) = d(row);
         ++row;
       }
+      stepDone();
     }
   }
-  bool anyVector = false;
-  for (const UpdateTarget& t : m_targets)
-    anyVector = anyVector || t.kind == UpdateTarget::Kind::Vector;
   if (!anyVector)
     return J;
   if (!(options.analyticSensitivities && m_fastAssembly))
@@ -344,6 +368,7 @@ Eigen::MatrixXd ModelUpdater::jacobian(const Eigen::VectorXd& p,
     // Plain path: forward differences of whole solutions (vector rows only).
     for (Eigen::Index k = 0; k < n; ++k)
     {
+      checkCancel();
       Eigen::VectorXd q = p;
       q(k) += h;
       const Eigen::VectorXd d = (residualsOf(q, nullptr, Select::Vectors) - r0) / h;
@@ -359,6 +384,7 @@ Eigen::MatrixXd ModelUpdater::jacobian(const Eigen::VectorXd& p,
         J(row + 1, k) = d(row + 1);
         row += 2;
       }
+      stepDone();
     }
     return J;
   }
@@ -392,6 +418,7 @@ Eigen::MatrixXd ModelUpdater::jacobian(const Eigen::VectorXd& p,
       Eigen::MatrixXcd rhs(q.size(), n);
       for (Eigen::Index k = 0; k < n; ++k)
       {
+        checkCancel();
         const auto ku = static_cast<std::size_t>(k);
         const faults::SparseMatrixC dz =
           (m_incremental->at(plus[ku], t.speedRpm).dynamicStiffness(omega, 1) -
@@ -417,6 +444,8 @@ Eigen::MatrixXd ModelUpdater::jacobian(const Eigen::VectorXd& p,
     }
     row += 2;
   }
+  for (Eigen::Index k = 0; k < n; ++k)
+    stepDone(); // the analytic vector rows come from one solve per speed
   return J;
 }
 
@@ -439,16 +468,51 @@ UpdateResult ModelUpdater::run(const UpdateOptions& options) const
   Eigen::VectorXd r = residuals(p, &result.modelBefore);
   result.residualsBefore = r;
   result.costBefore = r.squaredNorm();
-  auto jacobianAt = [&](const Eigen::VectorXd& at, const Eigen::VectorXd& r0)
-  { return jacobian(at, r0, options); };
   double lambda = options.initialLambda;
   double cost = result.costBefore;
   const double bound = options.logBound;
   if (!(bound > 0.0))
     throw std::invalid_argument("update: logBound must be positive");
-  Eigen::MatrixXd J = jacobianAt(p, r);
-  for (int it = 0; it < options.maxIterations; ++it)
+  // Progress: the start point's Jacobian is step 0 of maxIterations + 1, iteration k's step and
+  // Jacobian step k; a report carries the iterations completed so far.
+  const int maxIterations = std::max(options.maxIterations, 0);
+  int done = 0; // iterations completed (accepted steps whose Jacobian is known)
+  const auto report = [&](int completed, double position)
   {
+    if (!options.progress)
+      return;
+    UpdateProgress u;
+    u.iteration = completed;
+    u.maxIterations = maxIterations;
+    u.cost = cost;
+    u.costBefore = result.costBefore;
+    u.fraction = std::clamp(position / static_cast<double>(maxIterations + 1), 0.0, 1.0);
+    options.progress(u);
+  };
+  const auto checkCancel = [&]
+  {
+    if (options.cancelRequested && options.cancelRequested())
+      throw UpdateCancelled(done);
+  };
+  // The Jacobian of step `step` (0: start point; k: after iteration k's accepted step).
+  auto jacobianAt = [&](const Eigen::VectorXd& at, const Eigen::VectorXd& r0, int step)
+  {
+    try
+    {
+      return jacobianReporting(
+        at, r0, options, [&](double share) { report(std::max(step - 1, 0), step + share); });
+    }
+    catch (const UpdateCancelled&)
+    {
+      throw UpdateCancelled(done);
+    }
+  };
+  checkCancel();
+  Eigen::MatrixXd J = jacobianAt(p, r, 0);
+  report(0, 1.0);
+  for (int it = 0; it < maxIterations; ++it)
+  {
+    checkCancel();
     result.iterations = it + 1;
     const Eigen::MatrixXd A = J.transpose() * J;
     const Eigen::VectorXd g = J.transpose() * r;
@@ -494,6 +558,7 @@ UpdateResult ModelUpdater::run(const UpdateOptions& options) const
         const Eigen::Index k = free[static_cast<std::size_t>(a)];
         pNew(k) = std::clamp(p(k) + std::clamp(dpf(a), -2.0, 2.0), -bound, bound);
       }
+      checkCancel(); // one model evaluation per trial step
       Eigen::VectorXd rNew;
       try
       {
@@ -525,7 +590,9 @@ UpdateResult ModelUpdater::run(const UpdateOptions& options) const
       result.converged = true; // no descent direction left: a (local) minimum
       break;
     }
-    J = jacobianAt(p, r);
+    J = jacobianAt(p, r, it + 1);
+    done = it + 1;
+    report(done, done + 1.0);
     if (result.converged)
       break;
   }

@@ -27,7 +27,9 @@
 
 #include <Eigen/Dense>
 
+#include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -69,9 +71,53 @@ struct UpdateTarget
 std::vector<UpdateTarget> parseUpdateTargets(const std::string& jsonText,
                                              const std::string& fileName);
 
+/// Where a running update is: reported by UpdateOptions::progress from the thread that runs it.
+struct UpdateProgress
+{
+  /// Levenberg-Marquardt iterations completed (0: the start point has been evaluated and its
+  /// sensitivities computed, nothing accepted yet); never decreases within a run.
+  int iteration = 0;
+  int maxIterations = 0;
+  double cost = 0.0;       ///< |r|^2 at the current parameters (decreases with every iteration)
+  double costBefore = 0.0; ///< |r|^2 of the start model
+  /// Share of the iteration budget used, in [0, 1], never decreasing: the start point's
+  /// Jacobian and each iteration (step and Jacobian) are one of maxIterations + 1 equal parts,
+  /// advanced per parameter of the Jacobian; a converging run ends well below 1.
+  double fraction = 0.0;
+};
+
+/// Thrown by ModelUpdater::run (and jacobian) when UpdateOptions::cancelRequested returns true.
+/// run() is const and works on its own copies, so a cancelled run changes nothing: the updater,
+/// its nominal rotor and any earlier UpdateResult stay as they were, and no partial result is
+/// returned.
+class UpdateCancelled : public std::runtime_error
+{
+public:
+  explicit UpdateCancelled(int iterationsDone)
+    : std::runtime_error("update: cancelled after " + std::to_string(iterationsDone) +
+                         " iteration(s)")
+    , m_iterations(iterationsDone)
+  {
+  }
+  int iterationsDone() const { return m_iterations; }
+
+private:
+  int m_iterations = 0;
+};
+
 struct UpdateOptions
 {
   int maxIterations = 50;
+  /// Called after the start point's sensitivities (iteration 0), after every accepted
+  /// Levenberg-Marquardt iteration and after each parameter of a Jacobian (same iteration, a
+  /// larger fraction). Runs on the thread that runs the update; must be cheap and thread-safe
+  /// towards whatever it touches. Empty: no reports.
+  std::function<void(const UpdateProgress&)> progress;
+  /// Polled before every residual evaluation of a trial step, once per LM iteration and once
+  /// per parameter inside the Jacobian (both the modal and the vector loops); returning true
+  /// makes the run throw UpdateCancelled at that point, i.e. within one model evaluation.
+  /// Empty: never cancelled.
+  std::function<bool()> cancelRequested;
   /// Vector-target sensitivities from one factorization per speed, dR/dp = Cp Z^-1 (dF/dp -
   /// dZ/dp Q) with dZ/dp, dF/dp by central differences of the (cheap) matrices; false: finite
   /// differences of whole solutions. Modal targets always use finite differences.
@@ -123,11 +169,14 @@ public:
                std::vector<std::string> parameterPaths,
                std::vector<UpdateTarget> targets);
 
+  /// The fit from the nominal model. Cancellation (options.cancelRequested) throws
+  /// UpdateCancelled instead of returning a partial result; progress goes to options.progress.
   UpdateResult run(const UpdateOptions& options = {}) const;
   /// The weighted residual vector at log-parameters p (size residualCount()).
   Eigen::VectorXd residuals(const Eigen::VectorXd& p, std::vector<double>* modelValues) const;
   Eigen::Index residualCount() const;
-  /// d r / d p at p (residualCount() x parameters), r0 = residuals(p).
+  /// d r / d p at p (residualCount() x parameters), r0 = residuals(p). Polls
+  /// options.cancelRequested per parameter (throws UpdateCancelled with 0 iterations).
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& p,
                            const Eigen::VectorXd& r0,
                            const UpdateOptions& options = {}) const;
@@ -151,6 +200,11 @@ private:
     Vectors,
     Modes
   };
+  /// jacobian() with a report after each parameter: share of the Jacobian done, in (0, 1].
+  Eigen::MatrixXd jacobianReporting(const Eigen::VectorXd& p,
+                                    const Eigen::VectorXd& r0,
+                                    const UpdateOptions& options,
+                                    const std::function<void(double)>& onShare) const;
   Eigen::VectorXd residualsOf(const Eigen::VectorXd& p,
                               std::vector<double>* modelValues,
                               Select select) const;
