@@ -317,6 +317,11 @@ struct UpdateJob
   std::vector<sim::updating::UpdateTarget> targets;
   QStringList notes;
 };
+/// What a cancelled update hands back (the run's result is never partial: there is none).
+struct UpdateCancelledJob
+{
+  int iterationsDone = 0;
+};
 struct IdentificationJob
 {
   FaultIdentificationRun run;
@@ -896,6 +901,8 @@ void FaultsPanel::startJob(Page page, const QString& what, Work work, Done done)
   m_cancelFlag = std::make_shared<std::atomic<bool>>(false);
   m_progress->setRange(0, 1000);
   m_progress->setValue(0);
+  m_progress->setFormat(QStringLiteral("%p%"));
+  m_updateIteration = -1;
   m_status->setText(tr("Running %1 ...").arg(what));
   setRunning(true);
   QPointer<QProgressBar> bar = m_progress;
@@ -959,9 +966,30 @@ void FaultsPanel::cancel()
     return;
   m_cancelFlag->store(true);
   m_status->setText(m_runningPage == UpdatingPage
-                      ? tr("Cancelling: the optimiser ends its current run, then the result is "
-                           "discarded ...")
+                      ? tr("Cancelling: the optimiser stops at its next model evaluation; the "
+                           "previous result stays ...")
                       : tr("Cancelling ..."));
+}
+
+void FaultsPanel::showUpdateProgress(int iteration,
+                                     int maxIterations,
+                                     double cost,
+                                     double costBefore,
+                                     double fraction)
+{
+  // Reports queued by a run that has since ended (or by a Cancel in progress) are dropped.
+  if (!m_watcher.isRunning() || m_runningPage != UpdatingPage || !m_cancelFlag ||
+      m_cancelFlag->load())
+    return;
+  m_progress->setRange(0, 1000);
+  m_progress->setValue(static_cast<int>(std::clamp(fraction, 0.0, 1.0) * 1000.0));
+  m_progress->setFormat(tr("iteration %1 of at most %2").arg(iteration).arg(maxIterations));
+  m_updateIteration = iteration;
+  m_status->setText(tr("Running model update: iteration %1 (at most %2), cost %3 (start %4) ...")
+                      .arg(iteration)
+                      .arg(maxIterations)
+                      .arg(cost, 0, 'g', 4)
+                      .arg(costBefore, 0, 'g', 4));
 }
 
 void FaultsPanel::jobDone()
@@ -971,10 +999,17 @@ void FaultsPanel::jobDone()
   const Page page = m_runningPage;
   Done done = std::move(m_done);
   m_done = nullptr;
+  m_progress->setFormat(QStringLiteral("%p%"));
+  m_updateIteration = -1;
   if (out.cancelled)
   {
     m_progress->setValue(0);
-    m_status->setText(tr("Cancelled: %1; nothing was changed.").arg(m_runningWhat));
+    if (const auto* c = std::any_cast<UpdateCancelledJob>(&out.value))
+      m_status->setText(tr("Cancelled: %1 after %2 iteration(s); the previous result stays.")
+                          .arg(m_runningWhat)
+                          .arg(c->iterationsDone));
+    else
+      m_status->setText(tr("Cancelled: %1; nothing was changed.").arg(m_runningWhat));
   }
   else if (!out.error.isEmpty())
   {
@@ -1353,10 +1388,11 @@ void FaultsPanel::runUpdate()
     log = *m_document->findLog(m_logCombo->currentText());
   }
 
+  QPointer<FaultsPanel> self = this;
   startJob(
     UpdatingPage,
     tr("model update"),
-    [rotor, paths, fixedTargets, vectorProbes, log](const AnalysisContext& ctx) -> std::any
+    [rotor, paths, fixedTargets, vectorProbes, log, self](const AnalysisContext& ctx) -> std::any
     {
       UpdateJob job;
       std::vector<sim::updating::UpdateTarget> targets = fixedTargets;
@@ -1382,10 +1418,32 @@ void FaultsPanel::runUpdate()
       }
       if (targets.empty())
         throw std::runtime_error("no usable target: the log has none of the checked probes");
-      ctx.progress(-1.0);
       job.targets = targets;
       const sim::updating::ModelUpdater updater(rotor, paths, targets);
-      job.result = updater.run();
+      // The optimiser polls the flag per model evaluation (each trial step, each Jacobian
+      // parameter), so Cancel ends the run within one iteration; it reports every iteration.
+      sim::updating::UpdateOptions options;
+      options.cancelRequested = [&ctx] { return ctx.cancel && ctx.cancel->load(); };
+      options.progress = [self](const sim::updating::UpdateProgress& u)
+      {
+        QMetaObject::invokeMethod(
+          self.data(),
+          [self, u]
+          {
+            if (self)
+              self->showUpdateProgress(
+                u.iteration, u.maxIterations, u.cost, u.costBefore, u.fraction);
+          },
+          Qt::QueuedConnection);
+      };
+      try
+      {
+        job.result = updater.run(options);
+      }
+      catch (const sim::updating::UpdateCancelled& e)
+      {
+        return UpdateCancelledJob{ e.iterationsDone() };
+      }
       ctx.check();
       return job;
     },

@@ -7,7 +7,9 @@
 ///   Updating        Levenberg-Marquardt on chosen parameters against the project's identified
 ///                   modes and the log's measured 1x vectors: estimates with standard deviation,
 ///                   correlation, residuals before/after, non-identifiability warnings; "Apply"
-///                   makes one undoable model edit
+///                   makes one undoable model edit. The bar follows the optimiser's iterations
+///                   (UpdateOptions::progress) and Cancel stops it at its next model evaluation
+///                   (UpdateOptions::cancelRequested), keeping the previous result
 ///   Identification  equivalent fault loads fitted at every node (complex least squares) with
 ///                   the residual map along the shaft, and the thesis' Monte Carlo search beside
 ///                   it; the best fit in physical terms (g mm at an angle, N at a phase)
@@ -136,6 +138,9 @@ public:
   QTableWidget* monitorTable() const { return m_monitorTable; }
 
   bool isRunning() const { return m_watcher.isRunning(); }
+  /// The last Levenberg-Marquardt iteration a running update reported (0: start point done),
+  /// -1 before the first report and once the job has ended.
+  int updateIteration() const { return m_updateIteration; }
   QString statusText() const;
   /// The message shown in place on a page (errors name what is missing); empty when none.
   QString pageMessage(Page page) const;
@@ -186,6 +191,12 @@ private:
   void showSweep();
   void showTornado();
   void showUpdate();
+  /// A running update's report (sim::updating::UpdateProgress): bar, its text and the status.
+  void showUpdateProgress(int iteration,
+                          int maxIterations,
+                          double cost,
+                          double costBefore,
+                          double fraction);
   void showIdentification();
   void showDiagnosis();
 
@@ -245,6 +256,7 @@ private:
   std::optional<sim::faults::SweepResult> m_sweep;
   std::optional<sim::updating::UpdateResult> m_update;
   model::Rotor m_updateInput; ///< the rotor the update ran on
+  int m_updateIteration = -1;
   std::optional<FaultIdentificationRun> m_identification;
   std::optional<FaultDiagnosisRun> m_diagnosis;
 };

@@ -32,6 +32,7 @@
 #include <QMainWindow>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QScatterSeries>
 #include <QSpinBox>
 #include <QTabWidget>
@@ -394,6 +395,87 @@ private Q_SLOTS:
     QVERIFY(result.parameters[0].value > result.parameters[0].initial);
     m_document->clearModes();
     QCOMPARE(targets->rowCount(), 6);
+  }
+
+  void cancelStopsTheUpdateWithinOneIteration()
+  {
+    // Young's modulus against a 34 Hz hammer-test mode: every iteration costs three reduced
+    // modal solutions (two for the central-difference sensitivity, one per trial step), a run
+    // of a few seconds here. While it runs the bar and the status follow the optimiser's
+    // iterations; Cancel, clicked once iteration 1 is reported, must end the run at its next
+    // model evaluation: at most one more iteration (the report is queued, so one may complete
+    // between it and the click). The status then says Cancelled with the iteration count, the
+    // previous result (the 31.6 Hz fit of the test before) stays shown and applicable, and the
+    // bar is back at 0.
+    QVERIFY(m_panel->updateResult().has_value());
+    const sim::updating::UpdateResult before = *m_panel->updateResult();
+    const QString estimateBefore = m_panel->updateEstimateTable()->item(0, 2)->text();
+    IdentifiedMode mode;
+    mode.logName = QStringLiteral("synthetic hammer test");
+    mode.naturalFrequencyHz = 34.0;
+    mode.dampingRatio = 0.02;
+    m_document->addMode(mode);
+    QTableWidget* targets = m_panel->updateTargetTable();
+    for (int r = 0; r < targets->rowCount(); ++r)
+      targets->item(r, 0)->setCheckState(r == 0 ? Qt::Checked : Qt::Unchecked);
+    m_panel->setUpdateParameters({ QStringLiteral("materials/0/youngs_modulus_pa") });
+    m_panel->pages()->setCurrentIndex(FaultsPanel::UpdatingPage);
+    QTest::mouseClick(m_panel->updateRunButton(), Qt::LeftButton);
+    QVERIFY(m_panel->isRunning());
+    QVERIFY(m_panel->cancelButton()->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(m_panel->updateIteration() >= 1 || !m_panel->isRunning(), 60000);
+    QVERIFY2(m_panel->isRunning(), qPrintable(m_panel->statusText()));
+    const int seen = m_panel->updateIteration();
+    QVERIFY(m_panel->progressBar()->value() > 0);
+    QVERIFY2(m_panel->progressBar()->text().startsWith(QStringLiteral("iteration ")),
+             qPrintable(m_panel->progressBar()->text()));
+    QVERIFY2(m_panel->statusText().contains(QStringLiteral("iteration %1").arg(seen)),
+             qPrintable(m_panel->statusText()));
+    QTest::mouseClick(m_panel->cancelButton(), Qt::LeftButton);
+    QVERIFY(waitIdle(*m_panel, 60000));
+    const QString status = m_panel->statusText();
+    qInfo("%s", qPrintable(status));
+    QVERIFY2(status.startsWith(QStringLiteral("Cancelled")), qPrintable(status));
+    const QRegularExpression after(QStringLiteral("after (\\d+) iteration"));
+    const QRegularExpressionMatch match = after.match(status);
+    QVERIFY2(match.hasMatch(), qPrintable(status));
+    QVERIFY2(match.captured(1).toInt() <= seen + 1,
+             qPrintable(QStringLiteral("clicked at iteration %1: %2").arg(seen).arg(status)));
+    QVERIFY(m_panel->updateResult().has_value());
+    QCOMPARE(m_panel->updateResult()->parameters[0].value, before.parameters[0].value);
+    QCOMPARE(m_panel->updateResult()->modelAfter, before.modelAfter);
+    QCOMPARE(m_panel->updateEstimateTable()->item(0, 2)->text(), estimateBefore);
+    QCOMPARE(m_panel->progressBar()->value(), 0);
+    QVERIFY(m_panel->updateRunButton()->isEnabled());
+    QVERIFY(!m_panel->cancelButton()->isEnabled());
+    QVERIFY(m_panel->applyButton()->isEnabled());
+
+    // The same update again, to its end (a cancelled run leaves nothing behind): the screenshot
+    // is taken while it runs; E alone reproduces the target within 0.1 % (one residual, one
+    // parameter: exact), and the bar text is the percentage again.
+    QTest::mouseClick(m_panel->updateRunButton(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(m_panel->updateIteration() >= 1 || !m_panel->isRunning(), 60000);
+    qInfo("during the run: bar %d/1000 '%s', status '%s'",
+          m_panel->progressBar()->value(),
+          qPrintable(m_panel->progressBar()->text()),
+          qPrintable(m_panel->statusText()));
+    if (const QString dir = qEnvironmentVariable("ROTORTWIN_SCREENSHOT_DIR"); !dir.isEmpty())
+      m_panel->grab().save(dir + QStringLiteral("/faults-updating-running.png"));
+    QVERIFY(waitIdle(*m_panel, 60000));
+    qInfo("%s", qPrintable(m_panel->statusText()));
+    QVERIFY2(m_panel->statusText().startsWith(QStringLiteral("Done")),
+             qPrintable(m_panel->statusText()));
+    QVERIFY(m_panel->updateResult().has_value());
+    qInfo("E %.4g -> %.4g Pa, f %.4f -> %.4f Hz, %d iterations",
+          m_panel->updateResult()->parameters[0].initial,
+          m_panel->updateResult()->parameters[0].value,
+          m_panel->updateResult()->modelBefore[0],
+          m_panel->updateResult()->modelAfter[0],
+          m_panel->updateResult()->iterations);
+    RT_COMPARE_REL(m_panel->updateResult()->modelAfter[0], 34.0, 1e-3);
+    QCOMPARE(m_panel->progressBar()->value(), 1000);
+    QCOMPARE(m_panel->progressBar()->text(), QStringLiteral("100%"));
+    m_document->clearModes();
   }
 
   void diagnosisListsFindings()
