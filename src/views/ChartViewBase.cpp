@@ -427,13 +427,19 @@ void ChartViewBase::addSeries(int pane, QAbstractSeries* series, bool inLegend)
 
 void ChartViewBase::arrangeLegend(int pane)
 {
-  // Up to six entries fit in a row above the plot; more would be cut to "X1 m...", so they go
-  // in a column at the right where every name reads in full.
+  // Up to six short entries fit in a row above the plot; more or longer ones would be cut to
+  // "X1 m...", so they go in a column at the right where the names read in full.
   QLegend* legend = chart(pane)->legend();
   int visible = 0;
+  qsizetype characters = 0;
   for (QLegendMarker* m : legend->markers())
-    visible += m->series() && !m->series()->property(kHiddenInLegend).toBool() ? 1 : 0;
-  const Qt::Alignment wanted = visible > 6 ? Qt::AlignRight : Qt::AlignTop;
+    if (m->series() && !m->series()->property(kHiddenInLegend).toBool())
+    {
+      ++visible;
+      characters += m->series()->name().size();
+    }
+  // A row holds about 110 characters of names at the usual chart widths.
+  const Qt::Alignment wanted = visible > 6 || characters > 110 ? Qt::AlignRight : Qt::AlignTop;
   if (legend->alignment() != wanted)
     legend->setAlignment(wanted);
 }

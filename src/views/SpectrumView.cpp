@@ -196,7 +196,20 @@ void SpectrumView::rebuild()
       }
   }
 
-  setHomeRange(0, AxisRange{ fMin, fMax, yLo, yHi });
+  // The home view of a half spectrum spans the content: a quarter beyond the highest line within 40
+  // dB of the largest (and the harmonic cursors), so a 20 Hz rotor is not a sliver on a 1.3 kHz
+  // axis.
+  double content = 0.0;
+  for (const SpectrumCurve& c : m_data.curves)
+    for (std::size_t k = 0; k < std::min(c.frequencyHz.size(), c.amplitude.size()); ++k)
+      if (std::isfinite(c.amplitude[k]) && std::abs(c.amplitude[k]) >= 0.01 * aMax)
+        content = std::max(content, std::abs(c.frequencyHz[k]));
+  if (m_data.runningSpeedHz > 0.0)
+    content = std::max(content, (m_data.harmonicCount + 0.5) * m_data.runningSpeedHz);
+  const double span = 1.25 * content + 0.01 * (fMax - fMin);
+  // Full spectra keep their symmetric range (forward and backward whirl side by side).
+  const double homeMax = !full && content > 0.0 ? std::min(fMax, span) : fMax;
+  setHomeRange(0, AxisRange{ fMin, homeMax > fMin ? homeMax : fMax, yLo, yHi });
   resetZoom();
 }
 

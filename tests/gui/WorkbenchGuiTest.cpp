@@ -607,6 +607,7 @@ private Q_SLOTS:
           radius(*model1x),
           radius(*direct));
     QVERIFY(std::abs(radius(*measured1x) / radius(*model1x) - 1.0) < 0.03);
+    dockOf(m_window->modelEditor())->raise();
     screenshot(QStringLiteral("first-minute"), m_window.get());
 
     // The measured log's waterfall: at a constant 1200 rpm a map against time whose last row
