@@ -386,7 +386,6 @@ FaultsPanel::FaultsPanel(ProjectDocument* document, QWidget* parent)
   connect(m_document, &ProjectDocument::modesChanged, this, &FaultsPanel::refreshTargets);
   refreshLogs();
   refreshModelChoices();
-  setThesisCases();
 }
 
 FaultsPanel::~FaultsPanel()
@@ -730,6 +729,15 @@ void FaultsPanel::refreshModelChoices()
     checked << QStringLiteral("unbalances/0/magnitude_kg_m");
   setUpdateParameters(checked);
   refreshTargets();
+  // A model opened after the panel was made: the thesis cases when they apply, and no message
+  // left over from the model before.
+  if (m_caseTable->rowCount() == 0)
+  {
+    if (rotor.bearings.size() == 2)
+      setThesisCases();
+    else
+      setPageMessage(LoadCasePage, QString(), false);
+  }
 }
 
 void FaultsPanel::setUpdateParameters(const QStringList& paths)

@@ -15,6 +15,7 @@
 #include "views/WaterfallView.h"
 #include "workbench/AppSettings.h"
 #include "workbench/ComparePanel.h"
+#include "workbench/FaultsPanel.h"
 #include "workbench/ImportPanel.h"
 #include "workbench/LiveTuner.h"
 #include "workbench/LogLoader.h"
@@ -39,6 +40,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -189,6 +191,7 @@ void MainWindow::createDocks()
   m_editor = new ModelEditorPanel(m_document, this);
   m_simulation = new SimulationPanel(m_document, this);
   m_compare = new ComparePanel(this);
+  m_faults = new FaultsPanel(m_document, this);
   m_undoView = new QUndoView(m_document->undoStack(), this);
   m_undoView->setEmptyLabel(tr("<model as opened>"));
 
@@ -207,6 +210,15 @@ void MainWindow::createDocks()
   auto* simDock = dock(m_simulation, QStringLiteral("dockSimulation"), Qt::RightDockWidgetArea);
   auto* compareDock = dock(m_compare, QStringLiteral("dockCompare"), Qt::RightDockWidgetArea);
   auto* undoDock = dock(m_undoView, QStringLiteral("dockUndo"), Qt::RightDockWidgetArea);
+  // Fault studies need the width of the window (tables of probes x cases, the residual map):
+  // below the views, hidden until asked for (Analysis > Fault studies, Ctrl+Shift+F).
+  // In a scroll area: its pages are taller than what is left below the views at 1600 x 1000.
+  auto* faultsScroll = new QScrollArea(this);
+  faultsScroll->setWidget(m_faults);
+  faultsScroll->setWidgetResizable(true);
+  faultsScroll->setFrameShape(QFrame::NoFrame);
+  m_faultsDock = dock(faultsScroll, QStringLiteral("dockFaults"), Qt::BottomDockWidgetArea);
+  m_faultsDock->hide();
   tabifyDockWidget(importDock, modalDock);
   tabifyDockWidget(modalDock, editorDock);
   // Simulation, comparison and history share the right column as tabs: stacked, neither reads
@@ -379,6 +391,26 @@ void MainWindow::createActions()
       QStringLiteral(":/icons/cancel.svg"),
       QKeySequence(Qt::Key_Escape),
       [this] { m_simulation->cancel(); });
+  add(m_analysisMenu,
+      QStringLiteral("actFaults"),
+      QString(),
+      QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F),
+      [this]
+      {
+        // The studies want the window's width and half its height, more than the docked layout
+        // leaves below the views at 1600 x 1000: they open as their own window the first time
+        // (drag the title onto the bottom edge to dock them).
+        if (m_faultsDock->isHidden() && !m_faultsDock->property("placed").toBool())
+        {
+          m_faultsDock->setFloating(true);
+          const QSize size(std::min(1300, width() - 40), std::min(760, height() - 60));
+          m_faultsDock->resize(size);
+          m_faultsDock->move(geometry().center() - QPoint(size.width() / 2, size.height() / 2));
+          m_faultsDock->setProperty("placed", true);
+        }
+        m_faultsDock->show();
+        m_faultsDock->raise();
+      });
   add(m_helpMenu,
       QStringLiteral("actAbout"),
       QString(),
@@ -426,7 +458,8 @@ void MainWindow::retranslate()
     m_tabs->setTabText(i, tabNames.value(i));
   const QStringList dockNames = { tr("Import"),  tr("Modal identification"),
                                   tr("Model"),   tr("Simulation"),
-                                  tr("Compare"), tr("History") };
+                                  tr("Compare"), tr("History"),
+                                  tr("Faults") };
   for (int i = 0; i < m_docks.size(); ++i)
     m_docks[i]->setWindowTitle(dockNames.value(i));
   const QHash<QString, QString> texts = {
@@ -441,6 +474,7 @@ void MainWindow::retranslate()
     { QStringLiteral("actSettings"), tr("&Settings...") },
     { QStringLiteral("actRun"), tr("&Run analysis") },
     { QStringLiteral("actCancel"), tr("&Cancel analysis") },
+    { QStringLiteral("actFaults"), tr("&Fault studies...") },
     { QStringLiteral("actAbout"), tr("&About RotorTwin") },
   };
   for (auto* a : findChildren<QAction*>())
@@ -679,6 +713,8 @@ void MainWindow::setActiveLog(const QString& name)
   m_activeLog = name;
   if (m_logCombo->currentText() != name)
     m_logCombo->setCurrentText(name);
+  if (m_faults)
+    m_faults->setActiveLog(name);
   refreshMeasuredViews();
   requestLive();
 }

@@ -44,6 +44,7 @@ class ModalPanel;
 class ModelEditorPanel;
 class SimulationPanel;
 class ComparePanel;
+class FaultsPanel;
 class LiveTuner;
 
 class MainWindow : public QMainWindow
@@ -90,6 +91,8 @@ public:
   ModelEditorPanel* modelEditor() const { return m_editor; }
   SimulationPanel* simulationPanel() const { return m_simulation; }
   ComparePanel* comparePanel() const { return m_compare; }
+  FaultsPanel* faultsPanel() const { return m_faults; }
+  QDockWidget* faultsDock() const { return m_faultsDock; }
   ModalPanel* modalPanel() const { return m_modal; }
   LiveTuner* liveTuner() const { return m_tuner; }
   /// The latest model response shown (live tuning).
@@ -158,6 +161,8 @@ private:
   ModelEditorPanel* m_editor = nullptr;
   SimulationPanel* m_simulation = nullptr;
   ComparePanel* m_compare = nullptr;
+  FaultsPanel* m_faults = nullptr;
+  QDockWidget* m_faultsDock = nullptr;
   QUndoView* m_undoView = nullptr;
   QComboBox* m_logCombo = nullptr;
   QLabel* m_unitsLabel = nullptr;

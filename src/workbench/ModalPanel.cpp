@@ -102,6 +102,11 @@ ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
   split->addWidget(m_spectrum);
   split->addWidget(m_stabilisation);
   split->addWidget(m_results);
+  // The charts get the height; the results table keeps a few rows (it scrolls).
+  split->setStretchFactor(0, 2);
+  split->setStretchFactor(1, 3);
+  split->setStretchFactor(2, 2);
+  split->setStretchFactor(3, 1);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
   layout->addLayout(buttons);

@@ -15,6 +15,7 @@
 #include "views/ViewData.h"
 #include "views/WaterfallView.h"
 #include "workbench/ComparePanel.h"
+#include "workbench/FaultsPanel.h"
 #include "workbench/ImportPanel.h"
 #include "workbench/LiveTuner.h"
 #include "workbench/LogScaleSlider.h"
@@ -626,6 +627,36 @@ private Q_SLOTS:
     m_window->viewTabs()->setCurrentIndex(MainWindow::WaterfallTab);
     screenshot(QStringLiteral("measured-waterfall"), m_window.get());
     m_window->viewTabs()->setCurrentIndex(MainWindow::OrbitTab);
+  }
+
+  void faultStudiesOpenFromTheAnalysisMenu()
+  {
+    // The Faults panel is hidden until Ctrl+Shift+F (Analysis > Fault studies) shows it, the
+    // first time as a window of its own above the main window (dockable at the bottom).
+    auto* panel = m_window->faultsPanel();
+    QVERIFY(panel);
+    QDockWidget* faultsDock = m_window->faultsDock();
+    QVERIFY(faultsDock && faultsDock->isAncestorOf(panel));
+    faultsDock->hide();
+    auto* action = m_window->findChild<QAction*>(QStringLiteral("actFaults"));
+    QVERIFY(action);
+    QCOMPARE(action->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
+    // Shortcuts reach only the active window.
+    m_window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QTest::keyClick(m_window.get(), Qt::Key_F, Qt::ControlModifier | Qt::ShiftModifier);
+    QTRY_VERIFY_WITH_TIMEOUT(faultsDock->isVisible(), 5000);
+    QVERIFY(faultsDock->isFloating());
+    // Opened on the shipped two-bearing model: the thesis load cases are there, no error, and
+    // the window still fits the screen.
+    QCOMPARE(panel->caseTable()->rowCount(), 5);
+    QVERIFY2(panel->pageMessage(FaultsPanel::LoadCasePage).isEmpty(),
+             qPrintable(panel->pageMessage(FaultsPanel::LoadCasePage)));
+    QVERIFY(m_window->height() <= 1000);
+    QVERIFY2(faultsDock->height() > m_window->height() / 2,
+             qPrintable(QString::number(faultsDock->height())));
+    screenshot(QStringLiteral("faults-dock"), faultsDock);
+    faultsDock->hide();
   }
 
   void screenshotsOfEveryPanelAndView()
