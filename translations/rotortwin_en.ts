@@ -85,18 +85,27 @@
     <name>ImportPanel</name>
     <message numerus="yes">
         <source>%n channel(s)</source>
-        <translation><numerusform>%n channel</numerusform><numerusform>%n channels</numerusform></translation>
+        <translation type="vanished">
+            <numerusform>%n channel</numerusform>
+            <numerusform>%n channels</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n spectrum/spectra (frequency data)</source>
-        <translation><numerusform>%n spectrum (frequency data)</numerusform><numerusform>%n spectra (frequency data)</numerusform></translation>
+        <translation type="vanished">
+            <numerusform>%n spectrum (frequency data)</numerusform>
+            <numerusform>%n spectra (frequency data)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
     <name>ModalPanel</name>
     <message numerus="yes">
         <source>%n result(s); select one and accept it.</source>
-        <translation><numerusform>%n result; select it and accept it.</numerusform><numerusform>%n results; select one and accept it.</numerusform></translation>
+        <translation type="vanished">
+            <numerusform>%n result; select it and accept it.</numerusform>
+            <numerusform>%n results; select one and accept it.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -193,57 +202,57 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1014" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1057" />
         <source>The model has no probes: add the rig's probes in the Model panel (the measured vectors are compared probe by probe).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1017" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1060" />
         <source>No log loaded: import a run with probe channels and a keyphasor (File &gt; Import log).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1021" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1064" />
         <source>Log '%1' is no longer loaded.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1023" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1066" />
         <source>Log '%1' has no keyphasor channel: map one in the Import panel (the 1x and 2x vectors need the shaft angle).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1030" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1073" />
         <source>Log '%1' has no channel mapped to a model probe: map the probe channels in the Import panel.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1592" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1658" />
         <source>The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 µm): the 2x fit describes noise, not a fault.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1754" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1820" />
         <source>Residual monitor: every probe and order within its threshold (the log agrees with the twin at %1 rpm).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1759" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1825" />
         <source>twin residual</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1781" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1847" />
         <source>spectrum</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1783" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1849" />
         <source>%1: ISO 10816-1 zone %2 (%3 mm/s RMS)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1817" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1883" />
         <source>orbit / full spectrum</source>
         <translation type="unfinished" />
     </message>
@@ -278,6 +287,428 @@
     <message>
         <location filename="../ui/SettingsDialog.ui" line="50" />
         <source>A new language applies to menus at once and to every panel after a restart.</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::BodeView</name>
+    <message>
+        <location filename="../src/views/BodeView.cpp" line="23" />
+        <source>Speed [rpm]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/BodeView.cpp" line="37" />
+        <source>Amplitude [%1 0-pk]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/BodeView.cpp" line="38" />
+        <source>Phase lag [deg]</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::CampbellView</name>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="23" />
+        <source>Spin speed [rpm]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="24" />
+        <source>Natural frequency [Hz]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="86" />
+        <source>Forward whirl</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="87" />
+        <source>Backward whirl</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="88" />
+        <source>Whirl not determined</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="112" />
+        <location filename="../src/views/CampbellView.cpp" line="122" />
+        <source>%1x</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="130" />
+        <source>Critical speed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="140" />
+        <source>%1 rpm</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="141" />
+        <source>%1: %2 rpm</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::ChartViewBase</name>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="293" />
+        <location filename="../src/views/ChartViewBase.cpp" line="297" />
+        <location filename="../src/views/ChartViewBase.cpp" line="305" />
+        <location filename="../src/views/ChartViewBase.cpp" line="320" />
+        <location filename="../src/views/ChartViewBase.cpp" line="328" />
+        <location filename="../src/views/ChartViewBase.cpp" line="331" />
+        <source>Cannot write %1: %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="295" />
+        <source>Cannot encode the PNG image %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="550" />
+        <source>Reset zoom</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="555" />
+        <source>Export chart</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="562" />
+        <source>Export failed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="565" />
+        <source>Export PNG...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="567" />
+        <source>PNG image (*.png)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="569" />
+        <source>Export SVG...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="571" />
+        <source>SVG image (*.svg)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="573" />
+        <source>Export data as CSV...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="575" />
+        <source>CSV table (*.csv)</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::ModeShapeView</name>
+    <message>
+        <location filename="../src/views/ModeShapeView.cpp" line="23" />
+        <source>Axial position z [mm]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ModeShapeView.cpp" line="62" />
+        <source>Deflection [%1]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ModeShapeView.cpp" line="72" />
+        <source> (x plane)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ModeShapeView.cpp" line="73" />
+        <source> (y plane)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ModeShapeView.cpp" line="111" />
+        <source>FE nodes</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ModeShapeView.cpp" line="122" />
+        <source>Bearings, disks, probes</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::OrbitView</name>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="26" />
+        <source>x [µm]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="27" />
+        <source>y [µm]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="34" />
+        <source>Station:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="87" />
+        <source>all stations</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="94" />
+        <source>x (horizontal) [%1]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="95" />
+        <source>y (vertical) [%1]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="107" />
+        <source> (filtered)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="107" />
+        <source> (direct)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="127" />
+        <source> keyphasor</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="140" />
+        <source>Keyphasor</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::PolarView</name>
+    <message>
+        <location filename="../src/views/PolarView.cpp" line="23" />
+        <source>Phase lag [deg]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/PolarView.cpp" line="39" />
+        <source>Amplitude [%1 0-pk]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/PolarView.cpp" line="67" />
+        <source> speed</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::ResidualMapView</name>
+    <message>
+        <location filename="../src/views/ResidualMapView.cpp" line="25" />
+        <source>Axial position z [mm]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ResidualMapView.cpp" line="29" />
+        <source>Relative residual [-]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ResidualMapView.cpp" line="124" />
+        <source>Best position</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::ShaftView</name>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="74" />
+        <location filename="../src/views/ShaftView.cpp" line="334" />
+        <source>Play</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="82" />
+        <source>Playback speed: cycles per second (harmonic) or recorded seconds per second (time)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="89" />
+        <source>Amplitude scale: drawn displacement / true displacement</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="98" />
+        <source>Orbit trails</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="102" />
+        <source>Reset view</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="109" />
+        <source>Speed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="111" />
+        <source>Scale</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="241" />
+        <source>The 3D view has no image to export (no OpenGL context?)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="242" />
+        <source>Cannot write %1: %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="286" />
+        <source>   phase %1°</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="317" />
+        <source>   t = %1 s</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="320" />
+        <source>   scale x%1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="334" />
+        <source>Pause</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::SpectrumView</name>
+    <message>
+        <location filename="../src/views/SpectrumView.cpp" line="31" />
+        <location filename="../src/views/SpectrumView.cpp" line="122" />
+        <source>Frequency [Hz]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/SpectrumView.cpp" line="105" />
+        <source>Amplitude [%1 0-pk]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/SpectrumView.cpp" line="121" />
+        <source>Frequency [Hz] (negative: backward whirl, positive: forward)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/SpectrumView.cpp" line="182" />
+        <location filename="../src/views/SpectrumView.cpp" line="191" />
+        <source>%1x</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/SpectrumView.cpp" line="246" />
+        <source>Log amplitude</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::TimeTraceView</name>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="25" />
+        <source>Time [s]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="26" />
+        <source>Signal</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="34" />
+        <source>Cursor A</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="34" />
+        <source>Cursor B</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="86" />
+        <source>Speed [rpm]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="126" />
+        <source> [see legend]</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::WaterfallView</name>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="57" />
+        <source>Frequency [Hz]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="72" />
+        <source>Source:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="108" />
+        <source>(unnamed)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="219" />
+        <source>Colour: amplitude, 0 dB = %1 %2 0-pk, range %3 dB</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="223" />
+        <source>Offset spectra, largest peak = %1 %2 0-pk</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="265" />
+        <source>Colour map</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="266" />
+        <source>Offset lines</source>
         <translation type="unfinished" />
     </message>
 </context>
@@ -352,712 +783,727 @@
 <context>
     <name>rotortwin::workbench::FaultsPanel</name>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="341" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="346" />
         <source>Cancel</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="353" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="358" />
         <source>Load cases</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="354" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="359" />
         <source>Updating</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="355" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="360" />
         <source>Fault identification</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="356" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="361" />
         <source>Diagnosis</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="358" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="363" />
         <source>The measured run the studies compare the model with (it needs probe channels and a keyphasor)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="366" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="371" />
         <source>Measured log:</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="401" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1165" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="405" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1208" />
         <source>Case</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="401" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="405" />
         <source>Parameter paths (comma-separated, scaled together)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="401" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="405" />
         <source>Description</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="408" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="412" />
         <source>Checked cases are run; every path of a case is multiplied by the same increment</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="413" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="417" />
         <source>Any model parameter path, e.g. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="415" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="419" />
         <source>Add case</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="416" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="420" />
         <source>Remove case</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="417" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="421" />
         <source>Thesis LC1–LC5</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="419" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="423" />
         <source>Factors on the nominal value, separated by commas</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="421" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="425" />
         <source>Selected log (1x at its measured speed)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="422" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="426" />
         <source>Thesis digest, 20 Hz run (1200 rpm)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="423" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="427" />
         <source>None (amplitudes only, at the speed below)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="427" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="431" />
         <source> rpm</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="430" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="434" />
         <source>&amp;Run study</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="431" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="435" />
         <source>Export CSV...</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="434" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="438" />
         <source>largest change (any probe)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="448" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="452" />
         <source>Increments:</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="449" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="453" />
         <source>Measured run:</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="450" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="454" />
         <source>Speed:</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="455" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="459" />
         <source>Tornado for:</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="483" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="487" />
         <source>Case %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="499" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="503" />
         <source>Export load-case table</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="499" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="503" />
         <source>CSV table (*.csv)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="508" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="512" />
         <source>Table written to %1.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="523" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="527" />
         <source>Checked parameters are fitted (log-parametrised, so they stay positive)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="526" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="530" />
         <source>another parameter path, e.g. disks/*/mass_kg</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="527" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="531" />
         <source>Add</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="529" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="533" />
         <source>Target</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="529" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="533" />
         <source>Value</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="529" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="533" />
         <source>Weight</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="532" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="536" />
         <source>&amp;Run update</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="533" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="537" />
         <source>Apply to model</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="535" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="539" />
         <source>One undoable model edit (Ctrl+Z restores the model)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="548" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="552" />
         <source>Parameters:</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="557" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="561" />
         <source>Targets (identified modes, measured 1x vectors):</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="567" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="571" />
         <source>Parameters</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="568" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="572" />
         <source>Correlation</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="569" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="573" />
         <source>Residuals</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="611" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="615" />
         <source>1x as an unbalance</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="613" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="617" />
         <source>2x as</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="616" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="620" />
         <source>force (e.g. misalignment)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="617" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="621" />
         <source>force and moment</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="618" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="622" />
         <source>Monte Carlo baseline (thesis), samples per node:</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="624" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="628" />
         <source>&amp;Identify</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="661" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="665" />
         <source> % of the twin (at least 2 µm)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="662" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="666" />
         <source>&amp;Diagnose</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="669" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="673" />
         <source>Residual threshold:</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="679" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="683" />
         <source>Findings (residual monitor and spectral rules):</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="697" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="701" />
         <source>A run produced by the twin itself, not a measurement</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="797" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="810" />
         <source>Natural frequency (%1)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="798" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="811" />
         <source>%1 Hz</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="804" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="817" />
         <source>Damping ratio of the %1 Hz mode (%2)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="814" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="827" />
         <source>1x vector at %1 (selected log)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="815" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="828" />
         <source>from the log</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="899" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="914" />
         <source>Running %1 ...</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="962" />
-        <source>Cancelling: the optimiser ends its current run, then the result is discarded ...</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="977" />
+        <source>Cancelling: the optimiser stops at its next model evaluation; the previous result stays ...</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="964" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="979" />
         <source>Cancelling ...</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="977" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="994" />
+        <source>iteration %1 of at most %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="996" />
+        <source>Running model update: iteration %1 (at most %2), cost %3 (start %4) ...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1016" />
+        <source>Cancelled: %1 after %2 iteration(s); the previous result stays.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1020" />
         <source>Cancelled: %1; nothing was changed.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="982" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1025" />
         <source>Failed: %1 (the message is shown on its page).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="988" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1031" />
         <source>Done: %1 in %2 ms (CPU %3 ms).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1047" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1090" />
         <source>The model has no probes: the study reports the 1x amplitude at each probe (add probes in the Model panel).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1052" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1095" />
         <source>The model has no unbalance: the study scales the model's unbalance response (add one in the Model panel).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1071" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1114" />
         <source>Case '%1' has no parameter path.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1075" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1118" />
         <source>No load case is checked.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1083" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1126" />
         <source>Increment '%1' is not a positive number.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1088" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1131" />
         <source>No increment given (e.g. 1.05, 1.10, ... 1.30).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1117" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1160" />
         <source>load-case study</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1165" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1208" />
         <source>Factor</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1169" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1212" />
         <source>%1 [µm]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1171" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1214" />
         <source>%1 error [%]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1181" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1224" />
         <source>baseline</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1226" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1269" />
         <source>Change of 1x amplitude</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1227" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1270" />
         <source>Sensitivity at %1 rpm (probe with the largest change)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1229" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1272" />
         <source>Sensitivity at %1 rpm, probe %2</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1265" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1308" />
         <source>No load-case result to export: run the study first.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1272" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1279" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1315" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1322" />
         <source>Cannot write %1: %2</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1298" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1341" />
         <source>No parameter is checked.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1313" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1356" />
         <source>The weight of '%1' is not a positive number.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1341" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1384" />
         <source>No target is checked.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1350" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1393" />
         <source>The model has no unbalance: 1x vector targets compare the model's unbalance response with the log (add one, or uncheck them).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1358" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1402" />
         <source>model update</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1406" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1472" />
         <source>%1 µm ∠%2° at %3 rpm</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1423" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1489" />
         <source>Parameter</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1424" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1490" />
         <source>Initial</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1425" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1491" />
         <source>Updated</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1426" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1492" />
         <source>Change [%]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1427" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1493" />
         <source>Std dev</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1428" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1494" />
         <source>Std dev [%]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1429" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1495" />
         <source>Identifiable</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1444" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1896" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1510" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1962" />
         <source>yes</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1444" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1510" />
         <source>NO</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1477" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1543" />
         <source>Residual</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1477" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1543" />
         <source>Before</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1477" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1543" />
         <source>After</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1490" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1556" />
         <source>cost |r|²</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1496" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1562" />
         <source>%1 after %2 iterations; cost %3 → %4.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1497" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1563" />
         <source>Converged</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1497" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1563" />
         <source>Not converged</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1502" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1568" />
         <source>Warning: %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1515" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1581" />
         <source>The model changed after the update ran; run the update again before applying it.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1522" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1588" />
         <source>Model updating: %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1531" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1597" />
         <source>The updated model is not valid; nothing was changed:
 %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1534" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1600" />
         <source>Applied to the model (Edit &gt; Undo restores it).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1555" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1621" />
         <source>Check 1x, 2x or both.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1564" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1630" />
         <source>fault identification</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1633" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1879" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1699" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1945" />
         <source>Order</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1634" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1700" />
         <source>Method</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1635" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1701" />
         <source>Load</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1636" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1702" />
         <source>Best z [mm]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1637" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1703" />
         <source>At</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1638" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1704" />
         <source>Magnitude</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1639" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1705" />
         <source>Angle / phase [deg]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1640" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1706" />
         <source>Relative residual</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1641" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1707" />
         <source>Equations / evaluations</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1644" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1710" />
         <source>Residual map at %1 rpm (%2)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1658" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1724" />
         <source>Monte Carlo (thesis)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1658" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1724" />
         <source>least squares</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1674" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1740" />
         <source>%1x Monte Carlo (thesis)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1675" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1741" />
         <source>%1x least squares (%2)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1684" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1750" />
         <source> MC</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1714" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1780" />
         <source>diagnosis</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1851" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
         <source>Finding</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1851" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
         <source>Confidence</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1851" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
         <source>Channel</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1851" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
         <source>Source</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1851" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
         <source>Evidence</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1869" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1935" />
         <source>No finding at %1 rpm: the log agrees with the twin within the thresholds and no spectral rule fired.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1878" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1944" />
         <source>Probe</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1880" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1946" />
         <source>Measured [µm]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1881" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1947" />
         <source>Twin [µm]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1882" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1948" />
         <source>Residual [µm]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1883" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1949" />
         <source>Threshold [µm]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1884" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1950" />
         <source>Exceeded</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1896" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1962" />
         <source>no</source>
         <translation type="unfinished" />
     </message>
@@ -1188,432 +1634,442 @@
 <context>
     <name>rotortwin::workbench::MainWindow</name>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="193" />
+        <location filename="../src/workbench/MainWindow.cpp" line="196" />
         <source>&lt;model as opened&gt;</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="389" />
+        <location filename="../src/workbench/MainWindow.cpp" line="421" />
         <source>About RotorTwin</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="390" />
+        <location filename="../src/workbench/MainWindow.cpp" line="422" />
         <source>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital-twin workbench for rotor test rigs (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="416" />
+        <location filename="../src/workbench/MainWindow.cpp" line="448" />
         <source>&amp;File</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="417" />
+        <location filename="../src/workbench/MainWindow.cpp" line="449" />
         <source>&amp;Edit</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="418" />
+        <location filename="../src/workbench/MainWindow.cpp" line="450" />
         <source>&amp;View</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="419" />
+        <location filename="../src/workbench/MainWindow.cpp" line="451" />
         <source>&amp;Analysis</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="420" />
+        <location filename="../src/workbench/MainWindow.cpp" line="452" />
         <source>&amp;Help</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="421" />
+        <location filename="../src/workbench/MainWindow.cpp" line="453" />
         <source>Open &amp;recent</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="422" />
+        <location filename="../src/workbench/MainWindow.cpp" line="454" />
         <source>Time traces</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="422" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1246" />
+        <location filename="../src/workbench/MainWindow.cpp" line="454" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1282" />
         <source>Orbits</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="422" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1247" />
+        <location filename="../src/workbench/MainWindow.cpp" line="454" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1283" />
         <source>Spectrum</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="423" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1245" />
+        <location filename="../src/workbench/MainWindow.cpp" line="455" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1281" />
         <source>Bode</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="423" />
+        <location filename="../src/workbench/MainWindow.cpp" line="455" />
         <source>Polar</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="423" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1248" />
+        <location filename="../src/workbench/MainWindow.cpp" line="455" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1284" />
         <source>Campbell</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="424" />
+        <location filename="../src/workbench/MainWindow.cpp" line="456" />
         <source>Waterfall</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="424" />
+        <location filename="../src/workbench/MainWindow.cpp" line="456" />
         <source>Mode shapes</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="424" />
+        <location filename="../src/workbench/MainWindow.cpp" line="456" />
         <source>3D shaft</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="427" />
+        <location filename="../src/workbench/MainWindow.cpp" line="459" />
         <source>Import</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="427" />
+        <location filename="../src/workbench/MainWindow.cpp" line="459" />
         <source>Modal identification</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="428" />
+        <location filename="../src/workbench/MainWindow.cpp" line="460" />
         <source>Model</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="428" />
+        <location filename="../src/workbench/MainWindow.cpp" line="460" />
         <source>Simulation</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="429" />
+        <location filename="../src/workbench/MainWindow.cpp" line="461" />
         <source>Compare</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="429" />
+        <location filename="../src/workbench/MainWindow.cpp" line="461" />
         <source>History</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="433" />
+        <location filename="../src/workbench/MainWindow.cpp" line="462" />
+        <source>Faults</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="466" />
         <source>&amp;Open model...</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="434" />
+        <location filename="../src/workbench/MainWindow.cpp" line="467" />
         <source>&amp;Open project or model...</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="435" />
+        <location filename="../src/workbench/MainWindow.cpp" line="468" />
         <source>&amp;Import log...</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="436" />
+        <location filename="../src/workbench/MainWindow.cpp" line="469" />
         <source>&amp;Save project</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="437" />
+        <location filename="../src/workbench/MainWindow.cpp" line="470" />
         <source>Save project &amp;as...</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="438" />
+        <location filename="../src/workbench/MainWindow.cpp" line="471" />
         <source>Export &amp;report (HTML/PDF)...</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="439" />
+        <location filename="../src/workbench/MainWindow.cpp" line="472" />
         <source>&amp;Export current view (PNG/SVG/CSV)...</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="440" />
+        <location filename="../src/workbench/MainWindow.cpp" line="473" />
         <source>&amp;Quit</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="441" />
+        <location filename="../src/workbench/MainWindow.cpp" line="474" />
         <source>&amp;Settings...</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="442" />
+        <location filename="../src/workbench/MainWindow.cpp" line="475" />
         <source>&amp;Run analysis</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="443" />
+        <location filename="../src/workbench/MainWindow.cpp" line="476" />
         <source>&amp;Cancel analysis</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="444" />
-        <source>&amp;About RotorTwin</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="451" />
-        <source>Show %1</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="455" />
-        <source>Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="473" />
-        <source>untitled</source>
+        <location filename="../src/workbench/MainWindow.cpp" line="477" />
+        <source>&amp;Fault studies...</source>
         <translation type="unfinished" />
     </message>
     <message>
         <location filename="../src/workbench/MainWindow.cpp" line="478" />
+        <source>&amp;About RotorTwin</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="485" />
+        <source>Show %1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="489" />
+        <source>Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="507" />
+        <source>untitled</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="512" />
         <source>Model: %1, L = %2 m, %3 disks, %4 bearings, %5 probes</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="529" />
+        <location filename="../src/workbench/MainWindow.cpp" line="563" />
         <source>Cannot open model</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="555" />
+        <location filename="../src/workbench/MainWindow.cpp" line="589" />
         <source>Logs not found: %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="569" />
+        <location filename="../src/workbench/MainWindow.cpp" line="603" />
         <source>Cannot open project</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="599" />
+        <location filename="../src/workbench/MainWindow.cpp" line="633" />
         <source>Cannot save project</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="606" />
+        <location filename="../src/workbench/MainWindow.cpp" line="640" />
         <source>Saved %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="626" />
+        <location filename="../src/workbench/MainWindow.cpp" line="660" />
         <source>Cannot import log</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="642" />
+        <location filename="../src/workbench/MainWindow.cpp" line="676" />
         <source>Recover unsaved work?</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="643" />
+        <location filename="../src/workbench/MainWindow.cpp" line="677" />
         <source>RotorTwin did not close normally. Recover the project as it was at the last autosave (%1)?</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="662" />
+        <location filename="../src/workbench/MainWindow.cpp" line="696" />
         <source>Recovered the autosaved project</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="666" />
+        <location filename="../src/workbench/MainWindow.cpp" line="700" />
         <source>Recovery failed</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="711" />
+        <location filename="../src/workbench/MainWindow.cpp" line="747" />
         <source>Model: %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="713" />
+        <location filename="../src/workbench/MainWindow.cpp" line="749" />
         <source>Model response %1 ms</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="726" />
+        <location filename="../src/workbench/MainWindow.cpp" line="762" />
         <source>Signal</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="733" />
+        <location filename="../src/workbench/MainWindow.cpp" line="769" />
         <source> (simulated)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="782" />
+        <location filename="../src/workbench/MainWindow.cpp" line="818" />
         <source>%1 measured%2</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="821" />
+        <location filename="../src/workbench/MainWindow.cpp" line="857" />
         <source>%1/%2 measured%3</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="872" />
+        <location filename="../src/workbench/MainWindow.cpp" line="908" />
         <source>shaft speed</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="873" />
+        <location filename="../src/workbench/MainWindow.cpp" line="909" />
         <source>reference speed</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="926" />
+        <location filename="../src/workbench/MainWindow.cpp" line="962" />
         <source>%1 model (live)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="968" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1004" />
         <source>%1 measured</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="992" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1028" />
         <source>%1/%2 model 1x (live)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1029" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1065" />
         <source>Operating deflection at %1 rpm</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1035" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1071" />
         <source>1x unbalance response</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1051" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1087" />
         <source>normalised</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1053" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1089" />
         <source>Modes at %1 rpm</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1064" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1100" />
         <source>mode %1: %2 Hz %3</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1095" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1131" />
         <source>1x operating deflection at %1 rpm</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1152" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1188" />
         <source>mode %1 %2 (live)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1183" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1219" />
         <source>Unsaved changes</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1184" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1220" />
         <source>The project has unsaved changes. Save them?</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1205" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1241" />
         <source>Open a rotor model</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1207" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1243" />
         <source>Rotor models (*.rotor.json)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1218" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1254" />
         <source>Open</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1220" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1256" />
         <source>Projects and models (*.rotortwin.json *.rotor.json);;All files (*)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1228" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1264" />
         <source>Save project</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1228" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1264" />
         <source>RotorTwin projects (*.rotortwin.json)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1255" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1291" />
         <source>Export report</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1255" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1291" />
         <source>PDF (*.pdf);;HTML (*.html)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1260" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1296" />
         <source>Report</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1262" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1298" />
         <source>Report written to %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1272" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1308" />
         <source>Export 3D view</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1272" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1308" />
         <source>PNG image (*.png)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1274" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1295" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1310" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1331" />
         <source>Export</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1282" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1318" />
         <source>Export view</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1284" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1320" />
         <source>PNG image (*.png);;SVG image (*.svg);;CSV data (*.csv)</source>
         <translation type="unfinished" />
     </message>
@@ -1696,98 +2152,98 @@
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="119" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="124" />
         <source>(project only)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="163" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="168" />
         <source>Import a hammer-test log first.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="197" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="202" />
         <source>Decay</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="232" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="237" />
         <source>peak + half power</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="246" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="251" />
         <source>log decrement</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="250" />
-        <location filename="../src/workbench/ModalPanel.cpp" line="282" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="255" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="287" />
         <source>Stabilisation diagram (LSCF)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="257" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="262" />
         <source>stable</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="261" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="266" />
         <source>not stable</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="271" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="276" />
         <source>Frequency [Hz]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="274" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="279" />
         <source>Model order</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="284" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="289" />
         <source>LSCF stable pole</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="287" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="292" />
         <source>Stabilisation diagram: needs complex data (a decay or an FRF); this spectrum is magnitude only</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="296" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="301" />
         <source>Identification failed: %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="301" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="306" />
         <source>No peak found in the band.</source>
         <translation type="unfinished" />
     </message>
     <message numerus="yes">
-        <location filename="../src/workbench/ModalPanel.cpp" line="302" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="307" />
         <source>%n result(s); select one and accept it.</source>
         <translation><numerusform>%n result; select it and accept it.</numerusform><numerusform>%n results; select one and accept it.</numerusform></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="344" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="349" />
         <source>Select a result to accept.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="384" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="389" />
         <source>Identified %1 = %2 N/m into %3</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="390" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="395" />
         <source>Rejected: %1</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="394" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="399" />
         <source>Accepted fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</source>
         <translation type="unfinished" />
     </message>

@@ -85,739 +85,748 @@
     <name>ComparePanel</name>
     <message>
         <source>Probe</source>
-        <translation>Probe</translation>
+        <translation type="vanished">Probe</translation>
     </message>
     <message>
         <source>Measured 1x [%1 pk]</source>
-        <translation>Målt 1x [%1 pk]</translation>
+        <translation type="vanished">Målt 1x [%1 pk]</translation>
     </message>
     <message>
         <source>Model 1x [%1 pk]</source>
-        <translation>Modell 1x [%1 pk]</translation>
+        <translation type="vanished">Modell 1x [%1 pk]</translation>
     </message>
     <message>
         <source>Error [%]</source>
-        <translation>Feil [%]</translation>
+        <translation type="vanished">Feil [%]</translation>
     </message>
     <message>
         <source>χ = X_true/X_model</source>
-        <translation>χ = X_sann/X_modell</translation>
+        <translation type="vanished">χ = X_sann/X_modell</translation>
     </message>
     <message>
         <source>Measured lag [°]</source>
-        <translation>Målt faseforsinkelse [°]</translation>
+        <translation type="vanished">Målt faseforsinkelse [°]</translation>
     </message>
     <message>
         <source>Model lag [°]</source>
-        <translation>Modellens faseforsinkelse [°]</translation>
+        <translation type="vanished">Modellens faseforsinkelse [°]</translation>
     </message>
     <message>
         <source>Δ phase [°]</source>
-        <translation>Δ fase [°]</translation>
+        <translation type="vanished">Δ fase [°]</translation>
     </message>
     <message>
         <source>Import a log with a keyphasor and probe channels to compare.</source>
-        <translation>Importer en logg med keyphasor og probekanaler for å sammenligne.</translation>
+        <translation type="vanished">Importer en logg med keyphasor og probekanaler for å sammenligne.</translation>
     </message>
     <message>
         <source>Model: %1</source>
-        <translation>Modell: %1</translation>
+        <translation type="vanished">Modell: %1</translation>
     </message>
     <message>
         <source>%1 at %2 rpm (%3 revolutions) against the model at the same speed</source>
-        <translation>%1 ved %2 o/min (%3 omdreininger) mot modellen ved samme turtall</translation>
+        <translation type="vanished">%1 ved %2 o/min (%3 omdreininger) mot modellen ved samme turtall</translation>
     </message>
     <message>
         <source>Residual: model - measured, 1x amplitude [%]</source>
-        <translation>Residual: modell - målt, 1x amplitude [%]</translation>
+        <translation type="vanished">Residual: modell - målt, 1x amplitude [%]</translation>
     </message>
     <message>
         <source>error %</source>
-        <translation>feil %</translation>
+        <translation type="vanished">feil %</translation>
     </message>
 </context>
 <context>
     <name>ImportPanel</name>
     <message>
         <source>&amp;Import</source>
-        <translation>&amp;Importer</translation>
+        <translation type="vanished">&amp;Importer</translation>
     </message>
     <message>
         <source>Browse...</source>
-        <translation>Bla gjennom...</translation>
+        <translation type="vanished">Bla gjennom...</translation>
     </message>
     <message>
         <source>Choose or drop a log file (.csv .mat .lvm .uff .wav)</source>
-        <translation>Velg eller slipp en loggfil (.csv .mat .lvm .uff .wav)</translation>
+        <translation type="vanished">Velg eller slipp en loggfil (.csv .mat .lvm .uff .wav)</translation>
     </message>
     <message>
         <source> Hz</source>
-        <translation> Hz</translation>
+        <translation type="vanished"> Hz</translation>
     </message>
     <message>
         <source>from file</source>
-        <translation>fra filen</translation>
+        <translation type="vanished">fra filen</translation>
     </message>
     <message>
         <source>Sample rate for files that do not state one</source>
-        <translation>Samplingsfrekvens for filer som ikke oppgir den</translation>
+        <translation type="vanished">Samplingsfrekvens for filer som ikke oppgir den</translation>
     </message>
     <message>
         <source>File:</source>
-        <translation>Fil:</translation>
+        <translation type="vanished">Fil:</translation>
     </message>
     <message>
         <source>Sample rate:</source>
-        <translation>Samplingsrate:</translation>
+        <translation type="vanished">Samplingsrate:</translation>
     </message>
     <message>
         <source>Channel</source>
-        <translation>Kanal</translation>
+        <translation type="vanished">Kanal</translation>
     </message>
     <message>
         <source>File unit</source>
-        <translation>Enhet i filen</translation>
+        <translation type="vanished">Enhet i filen</translation>
     </message>
     <message>
         <source>Rate [Hz]</source>
-        <translation>Frekvens [Hz]</translation>
+        <translation type="vanished">Frekvens [Hz]</translation>
     </message>
     <message>
         <source>Samples</source>
-        <translation>Sampler</translation>
+        <translation type="vanished">Sampler</translation>
     </message>
     <message>
         <source>Role</source>
-        <translation>Rolle</translation>
+        <translation type="vanished">Rolle</translation>
     </message>
     <message>
         <source>Probe</source>
-        <translation>Probe</translation>
+        <translation type="vanished">Probe</translation>
     </message>
     <message>
         <source>Unit</source>
-        <translation>Enhet</translation>
+        <translation type="vanished">Enhet</translation>
     </message>
     <message>
         <source>Scale</source>
-        <translation>Skala</translation>
+        <translation type="vanished">Skala</translation>
     </message>
     <message>
         <source>Choose a log</source>
-        <translation>Velg en logg</translation>
+        <translation type="vanished">Velg en logg</translation>
     </message>
     <message>
         <source>Rig logs (*.csv *.tsv *.txt *.dat *.mat *.lvm *.uff *.unv *.wav *.flac);;All files (*)</source>
-        <translation>Rigglogger (*.csv *.tsv *.txt *.dat *.mat *.lvm *.uff *.unv *.wav *.flac);;Alle filer (*)</translation>
+        <translation type="vanished">Rigglogger (*.csv *.tsv *.txt *.dat *.mat *.lvm *.uff *.unv *.wav *.flac);;Alle filer (*)</translation>
     </message>
     <message numerus="yes">
         <source>%n channel(s)</source>
-        <translation><numerusform>%n kanal</numerusform><numerusform>%n kanaler</numerusform></translation>
+        <translation type="vanished">
+            <numerusform>%n kanal</numerusform>
+            <numerusform>%n kanaler</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n spectrum/spectra (frequency data)</source>
-        <translation><numerusform>%n spektrum (frekvensdata)</numerusform><numerusform>%n spektre (frekvensdata)</numerusform></translation>
+        <translation type="vanished">
+            <numerusform>%n spektrum (frekvensdata)</numerusform>
+            <numerusform>%n spektre (frekvensdata)</numerusform>
+        </translation>
     </message>
     <message>
         <source>unused</source>
-        <translation>ubrukt</translation>
+        <translation type="vanished">ubrukt</translation>
     </message>
     <message>
         <source>probe</source>
-        <translation>probe</translation>
+        <translation type="vanished">probe</translation>
     </message>
     <message>
         <source>keyphasor</source>
-        <translation>keyphasor</translation>
+        <translation type="vanished">keyphasor</translation>
     </message>
     <message>
         <source>Choose a file first.</source>
-        <translation>Velg en fil først.</translation>
+        <translation type="vanished">Velg en fil først.</translation>
     </message>
 </context>
 <context>
     <name>MainWindow</name>
     <message>
         <source>&lt;model as opened&gt;</source>
-        <translation>&lt;modellen som åpnet&gt;</translation>
+        <translation type="vanished">&lt;modellen som åpnet&gt;</translation>
     </message>
     <message>
         <source>About RotorTwin</source>
-        <translation>Om RotorTwin</translation>
+        <translation type="vanished">Om RotorTwin</translation>
     </message>
     <message>
         <source>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital-twin workbench for rotor test rigs (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</source>
-        <translation>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital tvilling-arbeidsbenk for rotorrigger (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</translation>
+        <translation type="vanished">&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital tvilling-arbeidsbenk for rotorrigger (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation>&amp;Fil</translation>
+        <translation type="vanished">&amp;Fil</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
-        <translation>R&amp;ediger</translation>
+        <translation type="vanished">R&amp;ediger</translation>
     </message>
     <message>
         <source>&amp;View</source>
-        <translation>&amp;Vis</translation>
+        <translation type="vanished">&amp;Vis</translation>
     </message>
     <message>
         <source>&amp;Analysis</source>
-        <translation>&amp;Analyse</translation>
+        <translation type="vanished">&amp;Analyse</translation>
     </message>
     <message>
         <source>&amp;Help</source>
-        <translation>&amp;Hjelp</translation>
+        <translation type="vanished">&amp;Hjelp</translation>
     </message>
     <message>
         <source>Open &amp;recent</source>
-        <translation>Åpne &amp;nylige</translation>
+        <translation type="vanished">Åpne &amp;nylige</translation>
     </message>
     <message>
         <source>Time traces</source>
-        <translation>Tidsforløp</translation>
+        <translation type="vanished">Tidsforløp</translation>
     </message>
     <message>
         <source>Orbits</source>
-        <translation>Baner</translation>
+        <translation type="vanished">Baner</translation>
     </message>
     <message>
         <source>Spectrum</source>
-        <translation>Spektrum</translation>
+        <translation type="vanished">Spektrum</translation>
     </message>
     <message>
         <source>Bode</source>
-        <translation>Bode</translation>
+        <translation type="vanished">Bode</translation>
     </message>
     <message>
         <source>Polar</source>
-        <translation>Polar</translation>
+        <translation type="vanished">Polar</translation>
     </message>
     <message>
         <source>Campbell</source>
-        <translation>Campbell</translation>
+        <translation type="vanished">Campbell</translation>
     </message>
     <message>
         <source>Waterfall</source>
-        <translation>Fossefall</translation>
+        <translation type="vanished">Fossefall</translation>
     </message>
     <message>
         <source>Mode shapes</source>
-        <translation>Modeformer</translation>
+        <translation type="vanished">Modeformer</translation>
     </message>
     <message>
         <source>3D shaft</source>
-        <translation>3D-aksling</translation>
+        <translation type="vanished">3D-aksling</translation>
     </message>
     <message>
         <source>Import</source>
-        <translation>Import</translation>
+        <translation type="vanished">Import</translation>
     </message>
     <message>
         <source>Modal identification</source>
-        <translation>Modal identifikasjon</translation>
+        <translation type="vanished">Modal identifikasjon</translation>
     </message>
     <message>
         <source>Model</source>
-        <translation>Modell</translation>
+        <translation type="vanished">Modell</translation>
     </message>
     <message>
         <source>Simulation</source>
-        <translation>Simulering</translation>
+        <translation type="vanished">Simulering</translation>
     </message>
     <message>
         <source>Compare</source>
-        <translation>Sammenlign</translation>
+        <translation type="vanished">Sammenlign</translation>
     </message>
     <message>
         <source>History</source>
-        <translation>Historikk</translation>
+        <translation type="vanished">Historikk</translation>
     </message>
     <message>
         <source>&amp;Open model...</source>
-        <translation>Åpne &amp;modell...</translation>
+        <translation type="vanished">Åpne &amp;modell...</translation>
     </message>
     <message>
         <source>&amp;Open project or model...</source>
-        <translation>&amp;Åpne prosjekt eller modell...</translation>
+        <translation type="vanished">&amp;Åpne prosjekt eller modell...</translation>
     </message>
     <message>
         <source>&amp;Import log...</source>
-        <translation>&amp;Importer logg...</translation>
+        <translation type="vanished">&amp;Importer logg...</translation>
     </message>
     <message>
         <source>&amp;Save project</source>
-        <translation>&amp;Lagre prosjekt</translation>
+        <translation type="vanished">&amp;Lagre prosjekt</translation>
     </message>
     <message>
         <source>Save project &amp;as...</source>
-        <translation>Lagre prosjekt &amp;som...</translation>
+        <translation type="vanished">Lagre prosjekt &amp;som...</translation>
     </message>
     <message>
         <source>Export &amp;report (HTML/PDF)...</source>
-        <translation>Eksporter &amp;rapport (HTML/PDF)...</translation>
+        <translation type="vanished">Eksporter &amp;rapport (HTML/PDF)...</translation>
     </message>
     <message>
         <source>&amp;Export current view (PNG/SVG/CSV)...</source>
-        <translation>&amp;Eksporter gjeldende visning (PNG/SVG/CSV)...</translation>
+        <translation type="vanished">&amp;Eksporter gjeldende visning (PNG/SVG/CSV)...</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation>&amp;Avslutt</translation>
+        <translation type="vanished">&amp;Avslutt</translation>
     </message>
     <message>
         <source>&amp;Settings...</source>
-        <translation>&amp;Innstillinger...</translation>
+        <translation type="vanished">&amp;Innstillinger...</translation>
     </message>
     <message>
         <source>&amp;Run analysis</source>
-        <translation>&amp;Kjør analyse</translation>
+        <translation type="vanished">&amp;Kjør analyse</translation>
     </message>
     <message>
         <source>&amp;Cancel analysis</source>
-        <translation>&amp;Avbryt analyse</translation>
+        <translation type="vanished">&amp;Avbryt analyse</translation>
     </message>
     <message>
         <source>&amp;About RotorTwin</source>
-        <translation>&amp;Om RotorTwin</translation>
+        <translation type="vanished">&amp;Om RotorTwin</translation>
     </message>
     <message>
         <source>Show %1</source>
-        <translation>Vis %1</translation>
+        <translation type="vanished">Vis %1</translation>
     </message>
     <message>
         <source>Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m</source>
-        <translation>Enheter: forskyvning %1 pk, turtall o/min, frekvens Hz, stivhet N/m, demping N s/m</translation>
+        <translation type="vanished">Enheter: forskyvning %1 pk, turtall o/min, frekvens Hz, stivhet N/m, demping N s/m</translation>
     </message>
     <message>
         <source>untitled</source>
-        <translation>uten navn</translation>
+        <translation type="vanished">uten navn</translation>
     </message>
     <message>
         <source>Model: %1, L = %2 m, %3 disks, %4 bearings, %5 probes</source>
-        <translation>Modell: %1, L = %2 m, %3 skiver, %4 lagre, %5 prober</translation>
+        <translation type="vanished">Modell: %1, L = %2 m, %3 skiver, %4 lagre, %5 prober</translation>
     </message>
     <message>
         <source>Cannot open model</source>
-        <translation>Kan ikke åpne modellen</translation>
+        <translation type="vanished">Kan ikke åpne modellen</translation>
     </message>
     <message>
         <source>Logs not found: %1</source>
-        <translation>Fant ikke logger: %1</translation>
+        <translation type="vanished">Fant ikke logger: %1</translation>
     </message>
     <message>
         <source>Cannot open project</source>
-        <translation>Kan ikke åpne prosjektet</translation>
+        <translation type="vanished">Kan ikke åpne prosjektet</translation>
     </message>
     <message>
         <source>Cannot save project</source>
-        <translation>Kan ikke lagre prosjektet</translation>
+        <translation type="vanished">Kan ikke lagre prosjektet</translation>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation>Lagret %1</translation>
+        <translation type="vanished">Lagret %1</translation>
     </message>
     <message>
         <source>Cannot import log</source>
-        <translation>Kan ikke importere loggen</translation>
+        <translation type="vanished">Kan ikke importere loggen</translation>
     </message>
     <message>
         <source>Recover unsaved work?</source>
-        <translation>Gjenopprette ulagret arbeid?</translation>
+        <translation type="vanished">Gjenopprette ulagret arbeid?</translation>
     </message>
     <message>
         <source>RotorTwin did not close normally. Recover the project as it was at the last autosave (%1)?</source>
-        <translation>RotorTwin ble ikke avsluttet normalt. Gjenopprette prosjektet slik det var ved siste autolagring (%1)?</translation>
+        <translation type="vanished">RotorTwin ble ikke avsluttet normalt. Gjenopprette prosjektet slik det var ved siste autolagring (%1)?</translation>
     </message>
     <message>
         <source>Recovered the autosaved project</source>
-        <translation>Gjenopprettet det autolagrede prosjektet</translation>
+        <translation type="vanished">Gjenopprettet det autolagrede prosjektet</translation>
     </message>
     <message>
         <source>Recovery failed</source>
-        <translation>Gjenoppretting mislyktes</translation>
+        <translation type="vanished">Gjenoppretting mislyktes</translation>
     </message>
     <message>
         <source>Model: %1</source>
-        <translation>Modell: %1</translation>
+        <translation type="vanished">Modell: %1</translation>
     </message>
     <message>
         <source>Model response %1 ms</source>
-        <translation>Modellrespons %1 ms</translation>
+        <translation type="vanished">Modellrespons %1 ms</translation>
     </message>
     <message>
         <source>Signal</source>
-        <translation>Signal</translation>
+        <translation type="vanished">Signal</translation>
     </message>
     <message>
         <source> (simulated)</source>
-        <translation> (simulert)</translation>
+        <translation type="vanished"> (simulert)</translation>
     </message>
     <message>
         <source>%1 model (live)</source>
-        <translation>%1 modell (direkte)</translation>
+        <translation type="vanished">%1 modell (direkte)</translation>
     </message>
     <message>
         <source>%1 measured</source>
-        <translation>%1 målt</translation>
+        <translation type="vanished">%1 målt</translation>
     </message>
     <message>
         <source>model z = %1 m</source>
-        <translation>modell z = %1 m</translation>
+        <translation type="vanished">modell z = %1 m</translation>
     </message>
     <message>
         <source>Operating deflection at %1 rpm</source>
-        <translation>Driftsutbøyning ved %1 o/min</translation>
+        <translation type="vanished">Driftsutbøyning ved %1 o/min</translation>
     </message>
     <message>
         <source>1x unbalance response</source>
-        <translation>1x ubalanserespons</translation>
+        <translation type="vanished">1x ubalanserespons</translation>
     </message>
     <message>
         <source>normalised</source>
-        <translation>normalisert</translation>
+        <translation type="vanished">normalisert</translation>
     </message>
     <message>
         <source>Modes at %1 rpm</source>
-        <translation>Moder ved %1 o/min</translation>
+        <translation type="vanished">Moder ved %1 o/min</translation>
     </message>
     <message>
         <source>mode %1: %2 Hz %3</source>
-        <translation>mode %1: %2 Hz %3</translation>
+        <translation type="vanished">mode %1: %2 Hz %3</translation>
     </message>
     <message>
         <source>1x operating deflection at %1 rpm</source>
-        <translation>1x driftsutbøyning ved %1 o/min</translation>
+        <translation type="vanished">1x driftsutbøyning ved %1 o/min</translation>
     </message>
     <message>
         <source>1x peak %1 rpm</source>
-        <translation>1x topp %1 o/min</translation>
+        <translation type="vanished">1x topp %1 o/min</translation>
     </message>
     <message>
         <source>Unsaved changes</source>
-        <translation>Ulagrede endringer</translation>
+        <translation type="vanished">Ulagrede endringer</translation>
     </message>
     <message>
         <source>The project has unsaved changes. Save them?</source>
-        <translation>Prosjektet har ulagrede endringer. Lagre dem?</translation>
+        <translation type="vanished">Prosjektet har ulagrede endringer. Lagre dem?</translation>
     </message>
     <message>
         <source>Open a rotor model</source>
-        <translation>Åpne en rotormodell</translation>
+        <translation type="vanished">Åpne en rotormodell</translation>
     </message>
     <message>
         <source>Rotor models (*.rotor.json)</source>
-        <translation>Rotormodeller (*.rotor.json)</translation>
+        <translation type="vanished">Rotormodeller (*.rotor.json)</translation>
     </message>
     <message>
         <source>Open</source>
-        <translation>Åpne</translation>
+        <translation type="vanished">Åpne</translation>
     </message>
     <message>
         <source>Projects and models (*.rotortwin.json *.rotor.json);;All files (*)</source>
-        <translation>Prosjekter og modeller (*.rotortwin.json *.rotor.json);;Alle filer (*)</translation>
+        <translation type="vanished">Prosjekter og modeller (*.rotortwin.json *.rotor.json);;Alle filer (*)</translation>
     </message>
     <message>
         <source>Save project</source>
-        <translation>Lagre prosjekt</translation>
+        <translation type="vanished">Lagre prosjekt</translation>
     </message>
     <message>
         <source>RotorTwin projects (*.rotortwin.json)</source>
-        <translation>RotorTwin-prosjekter (*.rotortwin.json)</translation>
+        <translation type="vanished">RotorTwin-prosjekter (*.rotortwin.json)</translation>
     </message>
     <message>
         <source>Export report</source>
-        <translation>Eksporter rapport</translation>
+        <translation type="vanished">Eksporter rapport</translation>
     </message>
     <message>
         <source>PDF (*.pdf);;HTML (*.html)</source>
-        <translation>PDF (*.pdf);;HTML (*.html)</translation>
+        <translation type="vanished">PDF (*.pdf);;HTML (*.html)</translation>
     </message>
     <message>
         <source>Report</source>
-        <translation>Rapport</translation>
+        <translation type="vanished">Rapport</translation>
     </message>
     <message>
         <source>Report written to %1</source>
-        <translation>Rapport skrevet til %1</translation>
+        <translation type="vanished">Rapport skrevet til %1</translation>
     </message>
     <message>
         <source>Export 3D view</source>
-        <translation>Eksporter 3D-visning</translation>
+        <translation type="vanished">Eksporter 3D-visning</translation>
     </message>
     <message>
         <source>PNG image (*.png)</source>
-        <translation>PNG-bilde (*.png)</translation>
+        <translation type="vanished">PNG-bilde (*.png)</translation>
     </message>
     <message>
         <source>Export</source>
-        <translation>Eksport</translation>
+        <translation type="vanished">Eksport</translation>
     </message>
     <message>
         <source>Export view</source>
-        <translation>Eksporter visning</translation>
+        <translation type="vanished">Eksporter visning</translation>
     </message>
     <message>
         <source>PNG image (*.png);;SVG image (*.svg);;CSV data (*.csv)</source>
-        <translation>PNG-bilde (*.png);;SVG-bilde (*.svg);;CSV-data (*.csv)</translation>
+        <translation type="vanished">PNG-bilde (*.png);;SVG-bilde (*.svg);;CSV-data (*.csv)</translation>
     </message>
 </context>
 <context>
     <name>ModalPanel</name>
     <message>
         <source>&amp;Identify</source>
-        <translation>&amp;Identifiser</translation>
+        <translation type="vanished">&amp;Identifiser</translation>
     </message>
     <message>
         <source>&amp;Accept into model</source>
-        <translation>&amp;Godta i modellen</translation>
+        <translation type="vanished">&amp;Godta i modellen</translation>
     </message>
     <message>
         <source> Hz</source>
-        <translation> Hz</translation>
+        <translation type="vanished"> Hz</translation>
     </message>
     <message>
         <source> kg</source>
-        <translation> kg</translation>
+        <translation type="vanished"> kg</translation>
     </message>
     <message>
         <source>Mass for k = (2π fn)² m and c = 2 m ζ (2π fn); an equivalent value</source>
-        <translation>Masse for k = (2π fn)² m og c = 2 m ζ (2π fn); en ekvivalent verdi</translation>
+        <translation type="vanished">Masse for k = (2π fn)² m og c = 2 m ζ (2π fn); en ekvivalent verdi</translation>
     </message>
     <message>
         <source>Method</source>
-        <translation>Metode</translation>
+        <translation type="vanished">Metode</translation>
     </message>
     <message>
         <source>fn [Hz]</source>
-        <translation>fn [Hz]</translation>
+        <translation type="vanished">fn [Hz]</translation>
     </message>
     <message>
         <source>ζ</source>
-        <translation>ζ</translation>
+        <translation type="vanished">ζ</translation>
     </message>
     <message>
         <source>k [N/m]</source>
-        <translation>k [N/m]</translation>
+        <translation type="vanished">k [N/m]</translation>
     </message>
     <message>
         <source>c [N s/m]</source>
-        <translation>c [N s/m]</translation>
+        <translation type="vanished">c [N s/m]</translation>
     </message>
     <message>
         <source>Hammer test log:</source>
-        <translation>Hammertest-logg:</translation>
+        <translation type="vanished">Hammertest-logg:</translation>
     </message>
     <message>
         <source>Channel:</source>
-        <translation>Kanal:</translation>
+        <translation type="vanished">Kanal:</translation>
     </message>
     <message>
         <source>Band:</source>
-        <translation>Bånd:</translation>
+        <translation type="vanished">Bånd:</translation>
     </message>
     <message>
         <source>Mass:</source>
-        <translation>Masse:</translation>
+        <translation type="vanished">Masse:</translation>
     </message>
     <message>
         <source>Into bearing:</source>
-        <translation>Inn i lager:</translation>
+        <translation type="vanished">Inn i lager:</translation>
     </message>
     <message>
         <source>(project only)</source>
-        <translation>(bare prosjektet)</translation>
+        <translation type="vanished">(bare prosjektet)</translation>
     </message>
     <message>
         <source>Import a hammer-test log first.</source>
-        <translation>Importer en hammertest-logg først.</translation>
+        <translation type="vanished">Importer en hammertest-logg først.</translation>
     </message>
     <message>
         <source>Decay</source>
-        <translation>Utsvingning</translation>
+        <translation type="vanished">Utsvingning</translation>
     </message>
     <message>
         <source>peak + half power</source>
-        <translation>topp + halv effekt</translation>
+        <translation type="vanished">topp + halv effekt</translation>
     </message>
     <message>
         <source>log decrement</source>
-        <translation>logaritmisk dekrement</translation>
+        <translation type="vanished">logaritmisk dekrement</translation>
     </message>
     <message>
         <source>Stabilisation diagram (LSCF)</source>
-        <translation>Stabiliseringsdiagram (LSCF)</translation>
+        <translation type="vanished">Stabiliseringsdiagram (LSCF)</translation>
     </message>
     <message>
         <source>stable</source>
-        <translation>stabil</translation>
+        <translation type="vanished">stabil</translation>
     </message>
     <message>
         <source>not stable</source>
-        <translation>ikke stabil</translation>
+        <translation type="vanished">ikke stabil</translation>
     </message>
     <message>
         <source>Frequency [Hz]</source>
-        <translation>Frekvens [Hz]</translation>
+        <translation type="vanished">Frekvens [Hz]</translation>
     </message>
     <message>
         <source>Model order</source>
-        <translation>Modellorden</translation>
+        <translation type="vanished">Modellorden</translation>
     </message>
     <message>
         <source>LSCF stable pole</source>
-        <translation>stabil LSCF-pol</translation>
+        <translation type="vanished">stabil LSCF-pol</translation>
     </message>
     <message>
         <source>Identification failed: %1</source>
-        <translation>Identifikasjon mislyktes: %1</translation>
+        <translation type="vanished">Identifikasjon mislyktes: %1</translation>
     </message>
     <message>
         <source>No peak found in the band.</source>
-        <translation>Ingen topp funnet i båndet.</translation>
+        <translation type="vanished">Ingen topp funnet i båndet.</translation>
     </message>
     <message numerus="yes">
         <source>%n result(s); select one and accept it.</source>
-        <translation><numerusform>%n resultat; velg det og godta det.</numerusform><numerusform>%n resultater; velg ett og godta det.</numerusform></translation>
+        <translation type="vanished">
+            <numerusform>%n resultat; velg det og godta det.</numerusform>
+            <numerusform>%n resultater; velg ett og godta det.</numerusform>
+        </translation>
     </message>
     <message>
         <source>Select a result to accept.</source>
-        <translation>Velg et resultat å godta.</translation>
+        <translation type="vanished">Velg et resultat å godta.</translation>
     </message>
     <message>
         <source>Identified %1 = %2 N/m into %3</source>
-        <translation>Identifisert %1 = %2 N/m inn i %3</translation>
+        <translation type="vanished">Identifisert %1 = %2 N/m inn i %3</translation>
     </message>
     <message>
         <source>Rejected: %1</source>
-        <translation>Avvist: %1</translation>
+        <translation type="vanished">Avvist: %1</translation>
     </message>
     <message>
         <source>Accepted fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</source>
-        <translation>Godtok fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</translation>
+        <translation type="vanished">Godtok fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</translation>
     </message>
 </context>
 <context>
     <name>ModelEditorPanel</name>
     <message>
         <source>Shaft</source>
-        <translation>Aksling</translation>
+        <translation type="vanished">Aksling</translation>
     </message>
     <message>
         <source>Disks</source>
-        <translation>Skiver</translation>
+        <translation type="vanished">Skiver</translation>
     </message>
     <message>
         <source>Bearings</source>
-        <translation>Lagre</translation>
+        <translation type="vanished">Lagre</translation>
     </message>
     <message>
         <source>Probes</source>
-        <translation>Prober</translation>
+        <translation type="vanished">Prober</translation>
     </message>
     <message>
         <source>Unbalances</source>
-        <translation>Ubalanser</translation>
+        <translation type="vanished">Ubalanser</translation>
     </message>
     <message>
         <source>Add</source>
-        <translation>Legg til</translation>
+        <translation type="vanished">Legg til</translation>
     </message>
     <message>
         <source>Remove</source>
-        <translation>Fjern</translation>
+        <translation type="vanished">Fjern</translation>
     </message>
     <message>
         <source>Length [m]</source>
-        <translation>Lengde [m]</translation>
+        <translation type="vanished">Lengde [m]</translation>
     </message>
     <message>
         <source>Outer Ø start [m]</source>
-        <translation>Ytre Ø start [m]</translation>
+        <translation type="vanished">Ytre Ø start [m]</translation>
     </message>
     <message>
         <source>Outer Ø end [m]</source>
-        <translation>Ytre Ø slutt [m]</translation>
+        <translation type="vanished">Ytre Ø slutt [m]</translation>
     </message>
     <message>
         <source>Inner Ø start [m]</source>
-        <translation>Indre Ø start [m]</translation>
+        <translation type="vanished">Indre Ø start [m]</translation>
     </message>
     <message>
         <source>Inner Ø end [m]</source>
-        <translation>Indre Ø slutt [m]</translation>
+        <translation type="vanished">Indre Ø slutt [m]</translation>
     </message>
     <message>
         <source>Material</source>
-        <translation>Materiale</translation>
+        <translation type="vanished">Materiale</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation>Navn</translation>
+        <translation type="vanished">Navn</translation>
     </message>
     <message>
         <source>Position [m]</source>
-        <translation>Posisjon [m]</translation>
+        <translation type="vanished">Posisjon [m]</translation>
     </message>
     <message>
         <source>Mass [kg]</source>
-        <translation>Masse [kg]</translation>
+        <translation type="vanished">Masse [kg]</translation>
     </message>
     <message>
         <source>Ip [kg m²]</source>
-        <translation>Ip [kg m²]</translation>
+        <translation type="vanished">Ip [kg m²]</translation>
     </message>
     <message>
         <source>Id [kg m²]</source>
-        <translation>Id [kg m²]</translation>
+        <translation type="vanished">Id [kg m²]</translation>
     </message>
     <message>
         <source>Angle [°]</source>
-        <translation>Vinkel [°]</translation>
+        <translation type="vanished">Vinkel [°]</translation>
     </message>
     <message>
         <source>m e [kg m]</source>
-        <translation>m e [kg m]</translation>
+        <translation type="vanished">m e [kg m]</translation>
     </message>
     <message>
         <source>Phase [°]</source>
-        <translation>Fase [°]</translation>
+        <translation type="vanished">Fase [°]</translation>
     </message>
     <message>
         <source>%1: "%2" is not a number</source>
-        <translation>%1: «%2» er ikke et tall</translation>
+        <translation type="vanished">%1: «%2» er ikke et tall</translation>
     </message>
     <message>
         <source>Set %1 of %2 %3</source>
-        <translation>Sett %1 i %2 %3</translation>
+        <translation type="vanished">Sett %1 i %2 %3</translation>
     </message>
     <message>
         <source>Rejected: </source>
-        <translation>Avvist: </translation>
+        <translation type="vanished">Avvist: </translation>
     </message>
     <message>
         <source>Add to %1</source>
-        <translation>Legg til i %1</translation>
+        <translation type="vanished">Legg til i %1</translation>
     </message>
     <message>
         <source>Remove from %1</source>
-        <translation>Fjern fra %1</translation>
+        <translation type="vanished">Fjern fra %1</translation>
     </message>
     <message>
         <source>No bearing to tune</source>
-        <translation>Ingen lagre å justere</translation>
+        <translation type="vanished">Ingen lagre å justere</translation>
     </message>
     <message>
         <source>Live tuning: bearing "%1"%2</source>
-        <translation>Direkte justering: lager «%1»%2</translation>
+        <translation type="vanished">Direkte justering: lager «%1»%2</translation>
     </message>
     <message>
         <source> (tabulated: the whole table scales)</source>
-        <translation> (tabulert: hele tabellen skaleres)</translation>
+        <translation type="vanished"> (tabulert: hele tabellen skaleres)</translation>
     </message>
     <message>
         <source>Tune %1 of %2</source>
-        <translation>Juster %1 i %2</translation>
+        <translation type="vanished">Juster %1 i %2</translation>
     </message>
 </context>
 <context>
@@ -861,127 +870,127 @@
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="139" />
         <source>%1: not in log '%2' (left out)</source>
-        <translation type="unfinished" />
+        <translation>%1: finnes ikke i loggen «%2» (utelatt)</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="146" />
         <source>%1: channel '%2' is in '%3', not a length (left out)</source>
-        <translation type="unfinished" />
+        <translation>%1: kanalen «%2» er i «%3», ikke en lengde (utelatt)</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="154" />
         <source>%1: the measured vector is NaN (non-finite samples in '%2'; left out)</source>
-        <translation type="unfinished" />
+        <translation>%1: den målte vektoren er NaN (ikke-endelige sampler i «%2»; utelatt)</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="206" />
         <source>every bearing</source>
-        <translation type="unfinished" />
+        <translation>alle lagre</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="227" />
         <source>disk %1</source>
-        <translation type="unfinished" />
+        <translation>skive %1</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="230" />
         <source>bearing %1</source>
-        <translation type="unfinished" />
+        <translation>lager %1</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="231" />
         <source>node %1</source>
-        <translation type="unfinished" />
+        <translation>node %1</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="271" />
         <source>unbalance</source>
-        <translation type="unfinished" />
+        <translation>ubalanse</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="273" />
         <source>force</source>
-        <translation type="unfinished" />
+        <translation>kraft</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="275" />
         <source>force and moment</source>
-        <translation type="unfinished" />
+        <translation>kraft og moment</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="287" />
         <source>%1 g mm</source>
-        <translation type="unfinished" />
+        <translation>%1 g mm</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1014" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1057" />
         <source>The model has no probes: add the rig's probes in the Model panel (the measured vectors are compared probe by probe).</source>
-        <translation type="unfinished" />
+        <translation>Modellen har ingen prober: legg til riggens prober i Modell-panelet (de målte vektorene sammenlignes probe for probe).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1017" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1060" />
         <source>No log loaded: import a run with probe channels and a keyphasor (File &gt; Import log).</source>
-        <translation type="unfinished" />
+        <translation>Ingen logg er lastet: importer en kjøring med probekanaler og en keyphasor (Fil &gt; Importer logg).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1021" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1064" />
         <source>Log '%1' is no longer loaded.</source>
-        <translation type="unfinished" />
+        <translation>Loggen «%1» er ikke lenger lastet.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1023" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1066" />
         <source>Log '%1' has no keyphasor channel: map one in the Import panel (the 1x and 2x vectors need the shaft angle).</source>
-        <translation type="unfinished" />
+        <translation>Loggen «%1» har ingen keyphasor-kanal: koble en i Import-panelet (1x- og 2x-vektorene trenger akslingsvinkelen).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1030" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1073" />
         <source>Log '%1' has no channel mapped to a model probe: map the probe channels in the Import panel.</source>
-        <translation type="unfinished" />
+        <translation>Loggen «%1» har ingen kanal koblet til en probe i modellen: koble probekanalene i Import-panelet.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1592" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1658" />
         <source>The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 µm): the 2x fit describes noise, not a fault.</source>
-        <translation type="unfinished" />
+        <translation>Målt 2x (høyst %1 µm) er under 1 % av 1x (%2 µm): 2x-tilpasningen beskriver støy, ikke en feil.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1754" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1820" />
         <source>Residual monitor: every probe and order within its threshold (the log agrees with the twin at %1 rpm).</source>
-        <translation type="unfinished" />
+        <translation>Residualovervåking: alle prober og ordener innenfor terskelen (loggen stemmer med tvillingen ved %1 o/min).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1759" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1825" />
         <source>twin residual</source>
-        <translation type="unfinished" />
+        <translation>tvillingresidual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1781" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1847" />
         <source>spectrum</source>
-        <translation type="unfinished" />
+        <translation>spektrum</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1783" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1849" />
         <source>%1: ISO 10816-1 zone %2 (%3 mm/s RMS)</source>
-        <translation type="unfinished" />
+        <translation>%1: ISO 10816-1 sone %2 (%3 mm/s RMS)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1817" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1883" />
         <source>orbit / full spectrum</source>
-        <translation type="unfinished" />
+        <translation>banekurve / fullt spektrum</translation>
     </message>
 </context>
 <context>
     <name>RotorSchematicWidget</name>
     <message>
         <source>Click a section, disk, bearing, probe or unbalance to edit it</source>
-        <translation>Klikk på en seksjon, skive, lager, probe eller ubalanse for å redigere den</translation>
+        <translation type="vanished">Klikk på en seksjon, skive, lager, probe eller ubalanse for å redigere den</translation>
     </message>
     <message>
         <source>No shaft sections</source>
-        <translation>Ingen akslingsseksjoner</translation>
+        <translation type="vanished">Ingen akslingsseksjoner</translation>
     </message>
     <message>
         <source>%1 nodes, L = %2 m</source>
-        <translation>%1 noder, L = %2 m</translation>
+        <translation type="vanished">%1 noder, L = %2 m</translation>
     </message>
 </context>
 <context>
@@ -1021,75 +1030,497 @@
     <name>SimulationPanel</name>
     <message>
         <source>&amp;Run</source>
-        <translation>&amp;Kjør</translation>
+        <translation type="vanished">&amp;Kjør</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation>Avbryt</translation>
+        <translation type="vanished">Avbryt</translation>
     </message>
     <message>
         <source> rpm</source>
-        <translation> o/min</translation>
+        <translation type="vanished"> o/min</translation>
     </message>
     <message>
         <source>Double-click to rename; checked runs are drawn in the views</source>
-        <translation>Dobbeltklikk for å gi nytt navn; avkryssede kjøringer tegnes i visningene</translation>
+        <translation type="vanished">Dobbeltklikk for å gi nytt navn; avkryssede kjøringer tegnes i visningene</translation>
     </message>
     <message>
         <source>Remove run</source>
-        <translation>Fjern kjøring</translation>
+        <translation type="vanished">Fjern kjøring</translation>
     </message>
     <message>
         <source>Analysis:</source>
-        <translation>Analyse:</translation>
+        <translation type="vanished">Analyse:</translation>
     </message>
     <message>
         <source>Speed from:</source>
-        <translation>Turtall fra:</translation>
+        <translation type="vanished">Turtall fra:</translation>
     </message>
     <message>
         <source>Speed to:</source>
-        <translation>Turtall til:</translation>
+        <translation type="vanished">Turtall til:</translation>
     </message>
     <message>
         <source>Speed steps:</source>
-        <translation>Turtallssteg:</translation>
+        <translation type="vanished">Turtallssteg:</translation>
     </message>
     <message>
         <source>Operating speed:</source>
-        <translation>Driftsturtall:</translation>
+        <translation type="vanished">Driftsturtall:</translation>
     </message>
     <message>
         <source>Modes:</source>
-        <translation>Moder:</translation>
+        <translation type="vanished">Moder:</translation>
     </message>
     <message>
         <source>Runs:</source>
-        <translation>Kjøringer:</translation>
+        <translation type="vanished">Kjøringer:</translation>
     </message>
     <message>
         <source>Speed to must be above speed from.</source>
-        <translation>Turtall til må være over turtall fra.</translation>
+        <translation type="vanished">Turtall til må være over turtall fra.</translation>
     </message>
     <message>
         <source>Running %1 ...</source>
-        <translation>Kjører %1 ...</translation>
+        <translation type="vanished">Kjører %1 ...</translation>
     </message>
     <message>
         <source>Cancelling ...</source>
-        <translation>Avbryter ...</translation>
+        <translation type="vanished">Avbryter ...</translation>
     </message>
     <message>
         <source>Cancelled; nothing was added.</source>
-        <translation>Avbrutt; ingenting ble lagt til.</translation>
+        <translation type="vanished">Avbrutt; ingenting ble lagt til.</translation>
     </message>
     <message>
         <source>Failed: %1</source>
-        <translation>Mislyktes: %1</translation>
+        <translation type="vanished">Mislyktes: %1</translation>
     </message>
     <message>
         <source>Done in %1 ms.</source>
-        <translation>Ferdig på %1 ms.</translation>
+        <translation type="vanished">Ferdig på %1 ms.</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::BodeView</name>
+    <message>
+        <location filename="../src/views/BodeView.cpp" line="23" />
+        <source>Speed [rpm]</source>
+        <translation>Turtall [o/min]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/BodeView.cpp" line="37" />
+        <source>Amplitude [%1 0-pk]</source>
+        <translation>Amplitude [%1 0-pk]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/BodeView.cpp" line="38" />
+        <source>Phase lag [deg]</source>
+        <translation>Faseforsinkelse [grader]</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::CampbellView</name>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="23" />
+        <source>Spin speed [rpm]</source>
+        <translation>Turtall [o/min]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="24" />
+        <source>Natural frequency [Hz]</source>
+        <translation>Egenfrekvens [Hz]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="86" />
+        <source>Forward whirl</source>
+        <translation>Medløpende virvling</translation>
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="87" />
+        <source>Backward whirl</source>
+        <translation>Motløpende virvling</translation>
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="88" />
+        <source>Whirl not determined</source>
+        <translation>Virvelretning ikke bestemt</translation>
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="112" />
+        <location filename="../src/views/CampbellView.cpp" line="122" />
+        <source>%1x</source>
+        <translation>%1x</translation>
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="130" />
+        <source>Critical speed</source>
+        <translation>Kritisk turtall</translation>
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="140" />
+        <source>%1 rpm</source>
+        <translation>%1 o/min</translation>
+    </message>
+    <message>
+        <location filename="../src/views/CampbellView.cpp" line="141" />
+        <source>%1: %2 rpm</source>
+        <translation>%1: %2 o/min</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::ChartViewBase</name>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="293" />
+        <location filename="../src/views/ChartViewBase.cpp" line="297" />
+        <location filename="../src/views/ChartViewBase.cpp" line="305" />
+        <location filename="../src/views/ChartViewBase.cpp" line="320" />
+        <location filename="../src/views/ChartViewBase.cpp" line="328" />
+        <location filename="../src/views/ChartViewBase.cpp" line="331" />
+        <source>Cannot write %1: %2</source>
+        <translation>Kan ikke skrive %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="295" />
+        <source>Cannot encode the PNG image %1</source>
+        <translation>Kan ikke kode PNG-bildet %1</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="550" />
+        <source>Reset zoom</source>
+        <translation>Tilbakestill zoom</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="555" />
+        <source>Export chart</source>
+        <translation>Eksporter diagram</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="562" />
+        <source>Export failed</source>
+        <translation>Eksporten mislyktes</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="565" />
+        <source>Export PNG...</source>
+        <translation>Eksporter PNG...</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="567" />
+        <source>PNG image (*.png)</source>
+        <translation>PNG-bilde (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="569" />
+        <source>Export SVG...</source>
+        <translation>Eksporter SVG...</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="571" />
+        <source>SVG image (*.svg)</source>
+        <translation>SVG-bilde (*.svg)</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="573" />
+        <source>Export data as CSV...</source>
+        <translation>Eksporter data som CSV...</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="575" />
+        <source>CSV table (*.csv)</source>
+        <translation>CSV-tabell (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::ModeShapeView</name>
+    <message>
+        <location filename="../src/views/ModeShapeView.cpp" line="23" />
+        <source>Axial position z [mm]</source>
+        <translation>Aksial posisjon z [mm]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ModeShapeView.cpp" line="62" />
+        <source>Deflection [%1]</source>
+        <translation>Utbøyning [%1]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ModeShapeView.cpp" line="72" />
+        <source> (x plane)</source>
+        <translation> (x-planet)</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ModeShapeView.cpp" line="73" />
+        <source> (y plane)</source>
+        <translation> (y-planet)</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ModeShapeView.cpp" line="111" />
+        <source>FE nodes</source>
+        <translation>FE-noder</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ModeShapeView.cpp" line="122" />
+        <source>Bearings, disks, probes</source>
+        <translation>Lagre, skiver, prober</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::OrbitView</name>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="26" />
+        <source>x [µm]</source>
+        <translation>x [µm]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="27" />
+        <source>y [µm]</source>
+        <translation>y [µm]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="34" />
+        <source>Station:</source>
+        <translation>Stasjon:</translation>
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="87" />
+        <source>all stations</source>
+        <translation>alle stasjoner</translation>
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="94" />
+        <source>x (horizontal) [%1]</source>
+        <translation>x (horisontal) [%1]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="95" />
+        <source>y (vertical) [%1]</source>
+        <translation>y (vertikal) [%1]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="107" />
+        <source> (filtered)</source>
+        <translation> (filtrert)</translation>
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="107" />
+        <source> (direct)</source>
+        <translation> (ufiltrert)</translation>
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="127" />
+        <source> keyphasor</source>
+        <translation> keyphasor</translation>
+    </message>
+    <message>
+        <location filename="../src/views/OrbitView.cpp" line="140" />
+        <source>Keyphasor</source>
+        <translation>Keyphasor</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::PolarView</name>
+    <message>
+        <location filename="../src/views/PolarView.cpp" line="23" />
+        <source>Phase lag [deg]</source>
+        <translation>Faseforsinkelse [grader]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/PolarView.cpp" line="39" />
+        <source>Amplitude [%1 0-pk]</source>
+        <translation>Amplitude [%1 0-pk]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/PolarView.cpp" line="67" />
+        <source> speed</source>
+        <translation> turtall</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::ResidualMapView</name>
+    <message>
+        <location filename="../src/views/ResidualMapView.cpp" line="25" />
+        <source>Axial position z [mm]</source>
+        <translation>Aksial posisjon z [mm]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ResidualMapView.cpp" line="29" />
+        <source>Relative residual [-]</source>
+        <translation>Relativ residual [-]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ResidualMapView.cpp" line="124" />
+        <source>Best position</source>
+        <translation>Beste posisjon</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::ShaftView</name>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="74" />
+        <location filename="../src/views/ShaftView.cpp" line="334" />
+        <source>Play</source>
+        <translation>Spill av</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="82" />
+        <source>Playback speed: cycles per second (harmonic) or recorded seconds per second (time)</source>
+        <translation>Avspillingshastighet: perioder per sekund (harmonisk) eller innspilte sekunder per sekund (tid)</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="89" />
+        <source>Amplitude scale: drawn displacement / true displacement</source>
+        <translation>Amplitudeskala: tegnet forskyvning / virkelig forskyvning</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="98" />
+        <source>Orbit trails</source>
+        <translation>Banekurvespor</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="102" />
+        <source>Reset view</source>
+        <translation>Tilbakestill visning</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="109" />
+        <source>Speed</source>
+        <translation>Hastighet</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="111" />
+        <source>Scale</source>
+        <translation>Skala</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="241" />
+        <source>The 3D view has no image to export (no OpenGL context?)</source>
+        <translation>3D-visningen har ikke noe bilde å eksportere (ingen OpenGL-kontekst?)</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="242" />
+        <source>Cannot write %1: %2</source>
+        <translation>Kan ikke skrive %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="286" />
+        <source>   phase %1°</source>
+        <translation>   fase %1°</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="317" />
+        <source>   t = %1 s</source>
+        <translation>   t = %1 s</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="320" />
+        <source>   scale x%1</source>
+        <translation>   skala x%1</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftView.cpp" line="334" />
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::SpectrumView</name>
+    <message>
+        <location filename="../src/views/SpectrumView.cpp" line="31" />
+        <location filename="../src/views/SpectrumView.cpp" line="122" />
+        <source>Frequency [Hz]</source>
+        <translation>Frekvens [Hz]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/SpectrumView.cpp" line="105" />
+        <source>Amplitude [%1 0-pk]</source>
+        <translation>Amplitude [%1 0-pk]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/SpectrumView.cpp" line="121" />
+        <source>Frequency [Hz] (negative: backward whirl, positive: forward)</source>
+        <translation>Frekvens [Hz] (negativ: motløpende virvling, positiv: medløpende)</translation>
+    </message>
+    <message>
+        <location filename="../src/views/SpectrumView.cpp" line="182" />
+        <location filename="../src/views/SpectrumView.cpp" line="191" />
+        <source>%1x</source>
+        <translation>%1x</translation>
+    </message>
+    <message>
+        <location filename="../src/views/SpectrumView.cpp" line="246" />
+        <source>Log amplitude</source>
+        <translation>Logaritmisk amplitude</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::TimeTraceView</name>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="25" />
+        <source>Time [s]</source>
+        <translation>Tid [s]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="26" />
+        <source>Signal</source>
+        <translation>Signal</translation>
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="34" />
+        <source>Cursor A</source>
+        <translation>Markør A</translation>
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="34" />
+        <source>Cursor B</source>
+        <translation>Markør B</translation>
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="86" />
+        <source>Speed [rpm]</source>
+        <translation>Turtall [o/min]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="126" />
+        <source> [see legend]</source>
+        <translation> [se tegnforklaring]</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::WaterfallView</name>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="57" />
+        <source>Frequency [Hz]</source>
+        <translation>Frekvens [Hz]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="72" />
+        <source>Source:</source>
+        <translation>Kilde:</translation>
+    </message>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="108" />
+        <source>(unnamed)</source>
+        <translation>(uten navn)</translation>
+    </message>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="219" />
+        <source>Colour: amplitude, 0 dB = %1 %2 0-pk, range %3 dB</source>
+        <translation>Farge: amplitude, 0 dB = %1 %2 0-pk, område %3 dB</translation>
+    </message>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="223" />
+        <source>Offset spectra, largest peak = %1 %2 0-pk</source>
+        <translation>Forskjøvne spektre, største topp = %1 %2 0-pk</translation>
+    </message>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="265" />
+        <source>Colour map</source>
+        <translation>Fargekart</translation>
+    </message>
+    <message>
+        <location filename="../src/views/WaterfallView.cpp" line="266" />
+        <source>Offset lines</source>
+        <translation>Forskjøvne linjer</translation>
     </message>
 </context>
 <context>
@@ -1163,714 +1594,730 @@
 <context>
     <name>rotortwin::workbench::FaultsPanel</name>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="341" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="346" />
         <source>Cancel</source>
         <translation>Avbryt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="353" />
-        <source>Load cases</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="354" />
-        <source>Updating</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="355" />
-        <source>Fault identification</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="356" />
-        <source>Diagnosis</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="358" />
+        <source>Load cases</source>
+        <translation>Lasttilfeller</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="359" />
+        <source>Updating</source>
+        <translation>Modelloppdatering</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="360" />
+        <source>Fault identification</source>
+        <translation>Feilidentifikasjon</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="361" />
+        <source>Diagnosis</source>
+        <translation>Diagnose</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="363" />
         <source>The measured run the studies compare the model with (it needs probe channels and a keyphasor)</source>
-        <translation type="unfinished" />
+        <translation>Den målte kjøringen som studiene sammenligner modellen med (den trenger probekanaler og en keyphasor)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="366" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="371" />
         <source>Measured log:</source>
-        <translation type="unfinished" />
+        <translation>Målt logg:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="401" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1165" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="405" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1208" />
         <source>Case</source>
-        <translation type="unfinished" />
+        <translation>Tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="401" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="405" />
         <source>Parameter paths (comma-separated, scaled together)</source>
-        <translation type="unfinished" />
+        <translation>Parameterstier (kommaseparert, skaleres sammen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="401" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="405" />
         <source>Description</source>
-        <translation type="unfinished" />
+        <translation>Beskrivelse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="408" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="412" />
         <source>Checked cases are run; every path of a case is multiplied by the same increment</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="413" />
-        <source>Any model parameter path, e.g. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="415" />
-        <source>Add case</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="416" />
-        <source>Remove case</source>
-        <translation type="unfinished" />
+        <translation>Avkryssede tilfeller kjøres; hver sti i et tilfelle multipliseres med samme trinnfaktor</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="417" />
-        <source>Thesis LC1–LC5</source>
-        <translation type="unfinished" />
+        <source>Any model parameter path, e.g. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</source>
+        <translation>Hvilken som helst parametersti i modellen, f.eks. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="419" />
-        <source>Factors on the nominal value, separated by commas</source>
-        <translation type="unfinished" />
+        <source>Add case</source>
+        <translation>Legg til tilfelle</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="420" />
+        <source>Remove case</source>
+        <translation>Fjern tilfelle</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="421" />
-        <source>Selected log (1x at its measured speed)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="422" />
-        <source>Thesis digest, 20 Hz run (1200 rpm)</source>
-        <translation type="unfinished" />
+        <source>Thesis LC1–LC5</source>
+        <translation>Avhandlingens LC1–LC5</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="423" />
-        <source>None (amplitudes only, at the speed below)</source>
-        <translation type="unfinished" />
+        <source>Factors on the nominal value, separated by commas</source>
+        <translation>Faktorer på nominell verdi, atskilt med komma</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="425" />
+        <source>Selected log (1x at its measured speed)</source>
+        <translation>Valgt logg (1x ved målt turtall)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="426" />
+        <source>Thesis digest, 20 Hz run (1200 rpm)</source>
+        <translation>Avhandlingssammendraget, 20 Hz-kjøring (1200 o/min)</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="427" />
+        <source>None (amplitudes only, at the speed below)</source>
+        <translation>Ingen (bare amplituder, ved turtallet nedenfor)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="431" />
         <source> rpm</source>
         <translation> o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="430" />
-        <source>&amp;Run study</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="431" />
-        <source>Export CSV...</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="434" />
+        <source>&amp;Run study</source>
+        <translation>&amp;Kjør studie</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="435" />
+        <source>Export CSV...</source>
+        <translation>Eksporter CSV...</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="438" />
         <source>largest change (any probe)</source>
-        <translation type="unfinished" />
+        <translation>største endring (hvilken som helst probe)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="448" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="452" />
         <source>Increments:</source>
-        <translation type="unfinished" />
+        <translation>Trinnfaktorer:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="449" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="453" />
         <source>Measured run:</source>
-        <translation type="unfinished" />
+        <translation>Målt kjøring:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="450" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="454" />
         <source>Speed:</source>
-        <translation type="unfinished" />
+        <translation>Turtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="455" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="459" />
         <source>Tornado for:</source>
-        <translation type="unfinished" />
+        <translation>Tornadodiagram for:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="483" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="487" />
         <source>Case %1</source>
-        <translation type="unfinished" />
+        <translation>Tilfelle %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="499" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="503" />
         <source>Export load-case table</source>
-        <translation type="unfinished" />
+        <translation>Eksporter lasttilfelletabell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="499" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="503" />
         <source>CSV table (*.csv)</source>
-        <translation type="unfinished" />
+        <translation>CSV-tabell (*.csv)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="508" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="512" />
         <source>Table written to %1.</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="523" />
-        <source>Checked parameters are fitted (log-parametrised, so they stay positive)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="526" />
-        <source>another parameter path, e.g. disks/*/mass_kg</source>
-        <translation type="unfinished" />
+        <translation>Tabellen er skrevet til %1.</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="527" />
+        <source>Checked parameters are fitted (log-parametrised, so they stay positive)</source>
+        <translation>Avkryssede parametere tilpasses (logaritmisk parametrisert, så de forblir positive)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="530" />
+        <source>another parameter path, e.g. disks/*/mass_kg</source>
+        <translation>en annen parametersti, f.eks. disks/*/mass_kg</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="531" />
         <source>Add</source>
         <translation>Legg til</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="529" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="533" />
         <source>Target</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="529" />
-        <source>Value</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="529" />
-        <source>Weight</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="532" />
-        <source>&amp;Run update</source>
-        <translation type="unfinished" />
+        <translation>Mål</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="533" />
+        <source>Value</source>
+        <translation>Verdi</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="533" />
+        <source>Weight</source>
+        <translation>Vekt</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="536" />
+        <source>&amp;Run update</source>
+        <translation>&amp;Kjør oppdatering</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="537" />
         <source>Apply to model</source>
-        <translation type="unfinished" />
+        <translation>Bruk på modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="535" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="539" />
         <source>One undoable model edit (Ctrl+Z restores the model)</source>
-        <translation type="unfinished" />
+        <translation>Én modellendring som kan angres (Ctrl+Z gjenoppretter modellen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="548" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="552" />
         <source>Parameters:</source>
-        <translation type="unfinished" />
+        <translation>Parametere:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="557" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="561" />
         <source>Targets (identified modes, measured 1x vectors):</source>
-        <translation type="unfinished" />
+        <translation>Mål (identifiserte moder, målte 1x-vektorer):</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="567" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="571" />
         <source>Parameters</source>
-        <translation type="unfinished" />
+        <translation>Parametere</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="568" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="572" />
         <source>Correlation</source>
-        <translation type="unfinished" />
+        <translation>Korrelasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="569" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="573" />
         <source>Residuals</source>
-        <translation type="unfinished" />
+        <translation>Residualer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="611" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="615" />
         <source>1x as an unbalance</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="613" />
-        <source>2x as</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="616" />
-        <source>force (e.g. misalignment)</source>
-        <translation type="unfinished" />
+        <translation>1x som ubalanse</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="617" />
+        <source>2x as</source>
+        <translation>2x som</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="620" />
+        <source>force (e.g. misalignment)</source>
+        <translation>kraft (f.eks. feilinnretting)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="621" />
         <source>force and moment</source>
-        <translation type="unfinished" />
+        <translation>kraft og moment</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="618" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="622" />
         <source>Monte Carlo baseline (thesis), samples per node:</source>
-        <translation type="unfinished" />
+        <translation>Monte Carlo-referanse (avhandlingen), trekk per node:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="624" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="628" />
         <source>&amp;Identify</source>
         <translation>&amp;Identifiser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="661" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="665" />
         <source> % of the twin (at least 2 µm)</source>
-        <translation type="unfinished" />
+        <translation> % av tvillingen (minst 2 µm)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="662" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="666" />
         <source>&amp;Diagnose</source>
-        <translation type="unfinished" />
+        <translation>&amp;Diagnostiser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="669" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="673" />
         <source>Residual threshold:</source>
-        <translation type="unfinished" />
+        <translation>Residualterskel:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="679" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="683" />
         <source>Findings (residual monitor and spectral rules):</source>
-        <translation type="unfinished" />
+        <translation>Funn (residualovervåking og spektralregler):</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="697" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="701" />
         <source>A run produced by the twin itself, not a measurement</source>
-        <translation type="unfinished" />
+        <translation>En kjøring laget av tvillingen selv, ikke en måling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="797" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="810" />
         <source>Natural frequency (%1)</source>
-        <translation type="unfinished" />
+        <translation>Egenfrekvens (%1)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="798" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="811" />
         <source>%1 Hz</source>
-        <translation type="unfinished" />
+        <translation>%1 Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="804" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="817" />
         <source>Damping ratio of the %1 Hz mode (%2)</source>
-        <translation type="unfinished" />
+        <translation>Dempingsforhold for %1 Hz-moden (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="814" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="827" />
         <source>1x vector at %1 (selected log)</source>
-        <translation type="unfinished" />
+        <translation>1x-vektor ved %1 (valgt logg)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="815" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="828" />
         <source>from the log</source>
-        <translation type="unfinished" />
+        <translation>fra loggen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="899" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="914" />
         <source>Running %1 ...</source>
         <translation>Kjører %1 ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="962" />
-        <source>Cancelling: the optimiser ends its current run, then the result is discarded ...</source>
-        <translation type="unfinished" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="977" />
+        <source>Cancelling: the optimiser stops at its next model evaluation; the previous result stays ...</source>
+        <translation>Avbryter: optimeringen stopper ved neste modellevaluering; forrige resultat beholdes ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="964" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="979" />
         <source>Cancelling ...</source>
         <translation>Avbryter ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="977" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="994" />
+        <source>iteration %1 of at most %2</source>
+        <translation>iterasjon %1 av høyst %2</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="996" />
+        <source>Running model update: iteration %1 (at most %2), cost %3 (start %4) ...</source>
+        <translation>Kjører modelloppdatering: iterasjon %1 (høyst %2), kostnad %3 (start %4) ...</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1016" />
+        <source>Cancelled: %1 after %2 iteration(s); the previous result stays.</source>
+        <translation>Avbrutt: %1 etter %2 iterasjon(er); forrige resultat beholdes.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1020" />
         <source>Cancelled: %1; nothing was changed.</source>
-        <translation type="unfinished" />
+        <translation>Avbrutt: %1; ingenting ble endret.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="982" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1025" />
         <source>Failed: %1 (the message is shown on its page).</source>
-        <translation type="unfinished" />
+        <translation>Mislyktes: %1 (meldingen vises på studiens side).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="988" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1031" />
         <source>Done: %1 in %2 ms (CPU %3 ms).</source>
-        <translation type="unfinished" />
+        <translation>Ferdig: %1 på %2 ms (CPU %3 ms).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1047" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1090" />
         <source>The model has no probes: the study reports the 1x amplitude at each probe (add probes in the Model panel).</source>
-        <translation type="unfinished" />
+        <translation>Modellen har ingen prober: studien rapporterer 1x-amplituden ved hver probe (legg til prober i Modell-panelet).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1052" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1095" />
         <source>The model has no unbalance: the study scales the model's unbalance response (add one in the Model panel).</source>
-        <translation type="unfinished" />
+        <translation>Modellen har ingen ubalanse: studien skalerer modellens ubalanserespons (legg til en i Modell-panelet).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1071" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1114" />
         <source>Case '%1' has no parameter path.</source>
-        <translation type="unfinished" />
+        <translation>Tilfellet «%1» har ingen parametersti.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1075" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1118" />
         <source>No load case is checked.</source>
-        <translation type="unfinished" />
+        <translation>Ingen lasttilfeller er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1083" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1126" />
         <source>Increment '%1' is not a positive number.</source>
-        <translation type="unfinished" />
+        <translation>Trinnfaktoren «%1» er ikke et positivt tall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1088" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1131" />
         <source>No increment given (e.g. 1.05, 1.10, ... 1.30).</source>
-        <translation type="unfinished" />
+        <translation>Ingen trinnfaktor oppgitt (f.eks. 1.05, 1.10, ... 1.30).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1117" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1160" />
         <source>load-case study</source>
-        <translation type="unfinished" />
+        <translation>lasttilfellestudie</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1165" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1208" />
         <source>Factor</source>
-        <translation type="unfinished" />
+        <translation>Faktor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1169" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1212" />
         <source>%1 [µm]</source>
-        <translation type="unfinished" />
+        <translation>%1 [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1171" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1214" />
         <source>%1 error [%]</source>
-        <translation type="unfinished" />
+        <translation>%1 feil [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1181" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1224" />
         <source>baseline</source>
-        <translation type="unfinished" />
+        <translation>referanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1226" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1269" />
         <source>Change of 1x amplitude</source>
-        <translation type="unfinished" />
+        <translation>Endring i 1x-amplitude</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1227" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1270" />
         <source>Sensitivity at %1 rpm (probe with the largest change)</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1229" />
-        <source>Sensitivity at %1 rpm, probe %2</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1265" />
-        <source>No load-case result to export: run the study first.</source>
-        <translation type="unfinished" />
+        <translation>Følsomhet ved %1 o/min (proben med størst endring)</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="1272" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1279" />
+        <source>Sensitivity at %1 rpm, probe %2</source>
+        <translation>Følsomhet ved %1 o/min, probe %2</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1308" />
+        <source>No load-case result to export: run the study first.</source>
+        <translation>Ingen lasttilfelleresultater å eksportere: kjør studien først.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1315" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1322" />
         <source>Cannot write %1: %2</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1298" />
-        <source>No parameter is checked.</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1313" />
-        <source>The weight of '%1' is not a positive number.</source>
-        <translation type="unfinished" />
+        <translation>Kan ikke skrive %1: %2</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="1341" />
+        <source>No parameter is checked.</source>
+        <translation>Ingen parameter er avkrysset.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1356" />
+        <source>The weight of '%1' is not a positive number.</source>
+        <translation>Vekten for «%1» er ikke et positivt tall.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1384" />
         <source>No target is checked.</source>
-        <translation type="unfinished" />
+        <translation>Ingen mål er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1350" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1393" />
         <source>The model has no unbalance: 1x vector targets compare the model's unbalance response with the log (add one, or uncheck them).</source>
-        <translation type="unfinished" />
+        <translation>Modellen har ingen ubalanse: 1x-vektormål sammenligner modellens ubalanserespons med loggen (legg til en, eller fjern avkryssingen for dem).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1358" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1402" />
         <source>model update</source>
-        <translation type="unfinished" />
+        <translation>modelloppdatering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1406" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1472" />
         <source>%1 µm ∠%2° at %3 rpm</source>
-        <translation type="unfinished" />
+        <translation>%1 µm ∠%2° ved %3 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1423" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1489" />
         <source>Parameter</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1424" />
-        <source>Initial</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1425" />
-        <source>Updated</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1426" />
-        <source>Change [%]</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1427" />
-        <source>Std dev</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1428" />
-        <source>Std dev [%]</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1429" />
-        <source>Identifiable</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1444" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1896" />
-        <source>yes</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1444" />
-        <source>NO</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1477" />
-        <source>Residual</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1477" />
-        <source>Before</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1477" />
-        <source>After</source>
-        <translation type="unfinished" />
+        <translation>Parameter</translation>
     </message>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="1490" />
+        <source>Initial</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1491" />
+        <source>Updated</source>
+        <translation>Oppdatert</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1492" />
+        <source>Change [%]</source>
+        <translation>Endring [%]</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1493" />
+        <source>Std dev</source>
+        <translation>Std.avvik</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1494" />
+        <source>Std dev [%]</source>
+        <translation>Std.avvik [%]</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1495" />
+        <source>Identifiable</source>
+        <translation>Identifiserbar</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1510" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1962" />
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1510" />
+        <source>NO</source>
+        <translation>NEI</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1543" />
+        <source>Residual</source>
+        <translation>Residual</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1543" />
+        <source>Before</source>
+        <translation>Før</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1543" />
+        <source>After</source>
+        <translation>Etter</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1556" />
         <source>cost |r|²</source>
-        <translation type="unfinished" />
+        <translation>kostnad |r|²</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1496" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1562" />
         <source>%1 after %2 iterations; cost %3 → %4.</source>
-        <translation type="unfinished" />
+        <translation>%1 etter %2 iterasjoner; kostnad %3 → %4.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1497" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1563" />
         <source>Converged</source>
-        <translation type="unfinished" />
+        <translation>Konvergert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1497" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1563" />
         <source>Not converged</source>
-        <translation type="unfinished" />
+        <translation>Ikke konvergert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1502" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1568" />
         <source>Warning: %1</source>
-        <translation type="unfinished" />
+        <translation>Advarsel: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1515" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1581" />
         <source>The model changed after the update ran; run the update again before applying it.</source>
-        <translation type="unfinished" />
+        <translation>Modellen er endret etter at oppdateringen ble kjørt; kjør oppdateringen på nytt før du bruker den.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1522" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1588" />
         <source>Model updating: %1</source>
-        <translation type="unfinished" />
+        <translation>Modelloppdatering: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1531" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1597" />
         <source>The updated model is not valid; nothing was changed:
 %1</source>
-        <translation type="unfinished" />
+        <translation>Den oppdaterte modellen er ugyldig; ingenting ble endret:
+%1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1534" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1600" />
         <source>Applied to the model (Edit &gt; Undo restores it).</source>
-        <translation type="unfinished" />
+        <translation>Brukt på modellen (Rediger &gt; Angre gjenoppretter den).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1555" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1621" />
         <source>Check 1x, 2x or both.</source>
-        <translation type="unfinished" />
+        <translation>Kryss av for 1x, 2x eller begge.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1564" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1630" />
         <source>fault identification</source>
-        <translation type="unfinished" />
+        <translation>feilidentifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1633" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1879" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1699" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1945" />
         <source>Order</source>
-        <translation type="unfinished" />
+        <translation>Orden</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1634" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1700" />
         <source>Method</source>
         <translation>Metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1635" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1701" />
         <source>Load</source>
-        <translation type="unfinished" />
+        <translation>Last</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1636" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1702" />
         <source>Best z [mm]</source>
-        <translation type="unfinished" />
+        <translation>Beste z [mm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1637" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1703" />
         <source>At</source>
-        <translation type="unfinished" />
+        <translation>Ved</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1638" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1704" />
         <source>Magnitude</source>
-        <translation type="unfinished" />
+        <translation>Størrelse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1639" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1705" />
         <source>Angle / phase [deg]</source>
-        <translation type="unfinished" />
+        <translation>Vinkel / fase [grader]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1640" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1706" />
         <source>Relative residual</source>
-        <translation type="unfinished" />
+        <translation>Relativ residual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1641" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1707" />
         <source>Equations / evaluations</source>
-        <translation type="unfinished" />
+        <translation>Ligninger / evalueringer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1644" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1710" />
         <source>Residual map at %1 rpm (%2)</source>
-        <translation type="unfinished" />
+        <translation>Residualkart ved %1 o/min (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1658" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1724" />
         <source>Monte Carlo (thesis)</source>
-        <translation type="unfinished" />
+        <translation>Monte Carlo (avhandlingen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1658" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1724" />
         <source>least squares</source>
-        <translation type="unfinished" />
+        <translation>minste kvadraters metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1674" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1740" />
         <source>%1x Monte Carlo (thesis)</source>
-        <translation type="unfinished" />
+        <translation>%1x Monte Carlo (avhandlingen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1675" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1741" />
         <source>%1x least squares (%2)</source>
-        <translation type="unfinished" />
+        <translation>%1x minste kvadrater (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1684" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1750" />
         <source> MC</source>
-        <translation type="unfinished" />
+        <translation> MC</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1714" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1780" />
         <source>diagnosis</source>
-        <translation type="unfinished" />
+        <translation>diagnose</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1851" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
         <source>Finding</source>
-        <translation type="unfinished" />
+        <translation>Funn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1851" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
         <source>Confidence</source>
-        <translation type="unfinished" />
+        <translation>Konfidens</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1851" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1851" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
         <source>Source</source>
-        <translation type="unfinished" />
+        <translation>Kilde</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1851" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
         <source>Evidence</source>
-        <translation type="unfinished" />
+        <translation>Grunnlag</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1869" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1935" />
         <source>No finding at %1 rpm: the log agrees with the twin within the thresholds and no spectral rule fired.</source>
-        <translation type="unfinished" />
+        <translation>Ingen funn ved %1 o/min: loggen stemmer med tvillingen innenfor tersklene, og ingen spektralregel slo til.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1878" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1944" />
         <source>Probe</source>
         <translation>Probe</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1880" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1946" />
         <source>Measured [µm]</source>
-        <translation type="unfinished" />
+        <translation>Målt [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1881" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1947" />
         <source>Twin [µm]</source>
-        <translation type="unfinished" />
+        <translation>Tvilling [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1882" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1948" />
         <source>Residual [µm]</source>
-        <translation type="unfinished" />
+        <translation>Residual [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1883" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1949" />
         <source>Threshold [µm]</source>
-        <translation type="unfinished" />
+        <translation>Terskel [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1884" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1950" />
         <source>Exceeded</source>
-        <translation type="unfinished" />
+        <translation>Overskredet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1896" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1962" />
         <source>no</source>
-        <translation type="unfinished" />
+        <translation>nei</translation>
     </message>
 </context>
 <context>
@@ -1999,432 +2446,442 @@
 <context>
     <name>rotortwin::workbench::MainWindow</name>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="193" />
+        <location filename="../src/workbench/MainWindow.cpp" line="196" />
         <source>&lt;model as opened&gt;</source>
         <translation>&lt;modellen som åpnet&gt;</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="389" />
+        <location filename="../src/workbench/MainWindow.cpp" line="421" />
         <source>About RotorTwin</source>
         <translation>Om RotorTwin</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="390" />
+        <location filename="../src/workbench/MainWindow.cpp" line="422" />
         <source>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital-twin workbench for rotor test rigs (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</source>
         <translation>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital tvilling-arbeidsbenk for rotorrigger (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="416" />
+        <location filename="../src/workbench/MainWindow.cpp" line="448" />
         <source>&amp;File</source>
         <translation>&amp;Fil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="417" />
+        <location filename="../src/workbench/MainWindow.cpp" line="449" />
         <source>&amp;Edit</source>
         <translation>R&amp;ediger</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="418" />
+        <location filename="../src/workbench/MainWindow.cpp" line="450" />
         <source>&amp;View</source>
         <translation>&amp;Vis</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="419" />
+        <location filename="../src/workbench/MainWindow.cpp" line="451" />
         <source>&amp;Analysis</source>
         <translation>&amp;Analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="420" />
+        <location filename="../src/workbench/MainWindow.cpp" line="452" />
         <source>&amp;Help</source>
         <translation>&amp;Hjelp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="421" />
+        <location filename="../src/workbench/MainWindow.cpp" line="453" />
         <source>Open &amp;recent</source>
         <translation>Åpne &amp;nylige</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="422" />
+        <location filename="../src/workbench/MainWindow.cpp" line="454" />
         <source>Time traces</source>
         <translation>Tidsforløp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="422" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1246" />
+        <location filename="../src/workbench/MainWindow.cpp" line="454" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1282" />
         <source>Orbits</source>
         <translation>Baner</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="422" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1247" />
+        <location filename="../src/workbench/MainWindow.cpp" line="454" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1283" />
         <source>Spectrum</source>
         <translation>Spektrum</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="423" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1245" />
+        <location filename="../src/workbench/MainWindow.cpp" line="455" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1281" />
         <source>Bode</source>
         <translation>Bode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="423" />
+        <location filename="../src/workbench/MainWindow.cpp" line="455" />
         <source>Polar</source>
         <translation>Polar</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="423" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1248" />
+        <location filename="../src/workbench/MainWindow.cpp" line="455" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1284" />
         <source>Campbell</source>
         <translation>Campbell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="424" />
+        <location filename="../src/workbench/MainWindow.cpp" line="456" />
         <source>Waterfall</source>
         <translation>Fossefall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="424" />
+        <location filename="../src/workbench/MainWindow.cpp" line="456" />
         <source>Mode shapes</source>
         <translation>Modeformer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="424" />
+        <location filename="../src/workbench/MainWindow.cpp" line="456" />
         <source>3D shaft</source>
         <translation>3D-aksling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="427" />
+        <location filename="../src/workbench/MainWindow.cpp" line="459" />
         <source>Import</source>
         <translation>Import</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="427" />
+        <location filename="../src/workbench/MainWindow.cpp" line="459" />
         <source>Modal identification</source>
         <translation>Modal identifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="428" />
+        <location filename="../src/workbench/MainWindow.cpp" line="460" />
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="428" />
+        <location filename="../src/workbench/MainWindow.cpp" line="460" />
         <source>Simulation</source>
         <translation>Simulering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="429" />
+        <location filename="../src/workbench/MainWindow.cpp" line="461" />
         <source>Compare</source>
         <translation>Sammenlign</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="429" />
+        <location filename="../src/workbench/MainWindow.cpp" line="461" />
         <source>History</source>
         <translation>Historikk</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="433" />
+        <location filename="../src/workbench/MainWindow.cpp" line="462" />
+        <source>Faults</source>
+        <translation>Feil</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="466" />
         <source>&amp;Open model...</source>
         <translation>Åpne &amp;modell...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="434" />
+        <location filename="../src/workbench/MainWindow.cpp" line="467" />
         <source>&amp;Open project or model...</source>
         <translation>&amp;Åpne prosjekt eller modell...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="435" />
+        <location filename="../src/workbench/MainWindow.cpp" line="468" />
         <source>&amp;Import log...</source>
         <translation>&amp;Importer logg...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="436" />
+        <location filename="../src/workbench/MainWindow.cpp" line="469" />
         <source>&amp;Save project</source>
         <translation>&amp;Lagre prosjekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="437" />
+        <location filename="../src/workbench/MainWindow.cpp" line="470" />
         <source>Save project &amp;as...</source>
         <translation>Lagre prosjekt &amp;som...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="438" />
+        <location filename="../src/workbench/MainWindow.cpp" line="471" />
         <source>Export &amp;report (HTML/PDF)...</source>
         <translation>Eksporter &amp;rapport (HTML/PDF)...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="439" />
+        <location filename="../src/workbench/MainWindow.cpp" line="472" />
         <source>&amp;Export current view (PNG/SVG/CSV)...</source>
         <translation>&amp;Eksporter gjeldende visning (PNG/SVG/CSV)...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="440" />
+        <location filename="../src/workbench/MainWindow.cpp" line="473" />
         <source>&amp;Quit</source>
         <translation>&amp;Avslutt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="441" />
+        <location filename="../src/workbench/MainWindow.cpp" line="474" />
         <source>&amp;Settings...</source>
         <translation>&amp;Innstillinger...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="442" />
+        <location filename="../src/workbench/MainWindow.cpp" line="475" />
         <source>&amp;Run analysis</source>
         <translation>&amp;Kjør analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="443" />
+        <location filename="../src/workbench/MainWindow.cpp" line="476" />
         <source>&amp;Cancel analysis</source>
         <translation>&amp;Avbryt analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="444" />
+        <location filename="../src/workbench/MainWindow.cpp" line="477" />
+        <source>&amp;Fault studies...</source>
+        <translation>&amp;Feilstudier...</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="478" />
         <source>&amp;About RotorTwin</source>
         <translation>&amp;Om RotorTwin</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="451" />
+        <location filename="../src/workbench/MainWindow.cpp" line="485" />
         <source>Show %1</source>
         <translation>Vis %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="455" />
+        <location filename="../src/workbench/MainWindow.cpp" line="489" />
         <source>Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m</source>
         <translation>Enheter: forskyvning %1 pk, turtall o/min, frekvens Hz, stivhet N/m, demping N s/m</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="473" />
+        <location filename="../src/workbench/MainWindow.cpp" line="507" />
         <source>untitled</source>
         <translation>uten navn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="478" />
+        <location filename="../src/workbench/MainWindow.cpp" line="512" />
         <source>Model: %1, L = %2 m, %3 disks, %4 bearings, %5 probes</source>
         <translation>Modell: %1, L = %2 m, %3 skiver, %4 lagre, %5 prober</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="529" />
+        <location filename="../src/workbench/MainWindow.cpp" line="563" />
         <source>Cannot open model</source>
         <translation>Kan ikke åpne modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="555" />
+        <location filename="../src/workbench/MainWindow.cpp" line="589" />
         <source>Logs not found: %1</source>
         <translation>Fant ikke logger: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="569" />
+        <location filename="../src/workbench/MainWindow.cpp" line="603" />
         <source>Cannot open project</source>
         <translation>Kan ikke åpne prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="599" />
+        <location filename="../src/workbench/MainWindow.cpp" line="633" />
         <source>Cannot save project</source>
         <translation>Kan ikke lagre prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="606" />
+        <location filename="../src/workbench/MainWindow.cpp" line="640" />
         <source>Saved %1</source>
         <translation>Lagret %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="626" />
+        <location filename="../src/workbench/MainWindow.cpp" line="660" />
         <source>Cannot import log</source>
         <translation>Kan ikke importere loggen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="642" />
+        <location filename="../src/workbench/MainWindow.cpp" line="676" />
         <source>Recover unsaved work?</source>
         <translation>Gjenopprette ulagret arbeid?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="643" />
+        <location filename="../src/workbench/MainWindow.cpp" line="677" />
         <source>RotorTwin did not close normally. Recover the project as it was at the last autosave (%1)?</source>
         <translation>RotorTwin ble ikke avsluttet normalt. Gjenopprette prosjektet slik det var ved siste autolagring (%1)?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="662" />
+        <location filename="../src/workbench/MainWindow.cpp" line="696" />
         <source>Recovered the autosaved project</source>
         <translation>Gjenopprettet det autolagrede prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="666" />
+        <location filename="../src/workbench/MainWindow.cpp" line="700" />
         <source>Recovery failed</source>
         <translation>Gjenoppretting mislyktes</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="711" />
+        <location filename="../src/workbench/MainWindow.cpp" line="747" />
         <source>Model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="713" />
+        <location filename="../src/workbench/MainWindow.cpp" line="749" />
         <source>Model response %1 ms</source>
         <translation>Modellrespons %1 ms</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="726" />
+        <location filename="../src/workbench/MainWindow.cpp" line="762" />
         <source>Signal</source>
         <translation>Signal</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="733" />
+        <location filename="../src/workbench/MainWindow.cpp" line="769" />
         <source> (simulated)</source>
         <translation> (simulert)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="782" />
+        <location filename="../src/workbench/MainWindow.cpp" line="818" />
         <source>%1 measured%2</source>
         <translation>%1 målt%2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="821" />
+        <location filename="../src/workbench/MainWindow.cpp" line="857" />
         <source>%1/%2 measured%3</source>
         <translation>%1/%2 målt%3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="872" />
+        <location filename="../src/workbench/MainWindow.cpp" line="908" />
         <source>shaft speed</source>
         <translation>akselturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="873" />
+        <location filename="../src/workbench/MainWindow.cpp" line="909" />
         <source>reference speed</source>
         <translation>referanseturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="926" />
+        <location filename="../src/workbench/MainWindow.cpp" line="962" />
         <source>%1 model (live)</source>
         <translation>%1 modell (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="968" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1004" />
         <source>%1 measured</source>
         <translation>%1 målt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="992" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1028" />
         <source>%1/%2 model 1x (live)</source>
         <translation>%1/%2 modell 1x (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1029" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1065" />
         <source>Operating deflection at %1 rpm</source>
         <translation>Driftsutbøyning ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1035" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1071" />
         <source>1x unbalance response</source>
         <translation>1x ubalanserespons</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1051" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1087" />
         <source>normalised</source>
         <translation>normalisert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1053" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1089" />
         <source>Modes at %1 rpm</source>
         <translation>Moder ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1064" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1100" />
         <source>mode %1: %2 Hz %3</source>
         <translation>mode %1: %2 Hz %3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1095" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1131" />
         <source>1x operating deflection at %1 rpm</source>
         <translation>1x driftsutbøyning ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1152" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1188" />
         <source>mode %1 %2 (live)</source>
         <translation>mode %1 %2 (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1183" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1219" />
         <source>Unsaved changes</source>
         <translation>Ulagrede endringer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1184" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1220" />
         <source>The project has unsaved changes. Save them?</source>
         <translation>Prosjektet har ulagrede endringer. Lagre dem?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1205" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1241" />
         <source>Open a rotor model</source>
         <translation>Åpne en rotormodell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1207" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1243" />
         <source>Rotor models (*.rotor.json)</source>
         <translation>Rotormodeller (*.rotor.json)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1218" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1254" />
         <source>Open</source>
         <translation>Åpne</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1220" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1256" />
         <source>Projects and models (*.rotortwin.json *.rotor.json);;All files (*)</source>
         <translation>Prosjekter og modeller (*.rotortwin.json *.rotor.json);;Alle filer (*)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1228" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1264" />
         <source>Save project</source>
         <translation>Lagre prosjekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1228" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1264" />
         <source>RotorTwin projects (*.rotortwin.json)</source>
         <translation>RotorTwin-prosjekter (*.rotortwin.json)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1255" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1291" />
         <source>Export report</source>
         <translation>Eksporter rapport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1255" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1291" />
         <source>PDF (*.pdf);;HTML (*.html)</source>
         <translation>PDF (*.pdf);;HTML (*.html)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1260" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1296" />
         <source>Report</source>
         <translation>Rapport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1262" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1298" />
         <source>Report written to %1</source>
         <translation>Rapport skrevet til %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1272" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1308" />
         <source>Export 3D view</source>
         <translation>Eksporter 3D-visning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1272" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1308" />
         <source>PNG image (*.png)</source>
         <translation>PNG-bilde (*.png)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1274" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1295" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1310" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1331" />
         <source>Export</source>
         <translation>Eksport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1282" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1318" />
         <source>Export view</source>
         <translation>Eksporter visning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1284" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1320" />
         <source>PNG image (*.png);;SVG image (*.svg);;CSV data (*.csv)</source>
         <translation>PNG-bilde (*.png);;SVG-bilde (*.svg);;CSV-data (*.csv)</translation>
     </message>
@@ -2507,98 +2964,98 @@
         <translation>Inn i lager:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="119" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="124" />
         <source>(project only)</source>
         <translation>(bare prosjektet)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="163" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="168" />
         <source>Import a hammer-test log first.</source>
         <translation>Importer en hammertest-logg først.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="197" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="202" />
         <source>Decay</source>
         <translation>Utsvingning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="232" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="237" />
         <source>peak + half power</source>
         <translation>topp + halv effekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="246" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="251" />
         <source>log decrement</source>
         <translation>logaritmisk dekrement</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="250" />
-        <location filename="../src/workbench/ModalPanel.cpp" line="282" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="255" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="287" />
         <source>Stabilisation diagram (LSCF)</source>
         <translation>Stabiliseringsdiagram (LSCF)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="257" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="262" />
         <source>stable</source>
         <translation>stabil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="261" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="266" />
         <source>not stable</source>
         <translation>ikke stabil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="271" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="276" />
         <source>Frequency [Hz]</source>
         <translation>Frekvens [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="274" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="279" />
         <source>Model order</source>
         <translation>Modellorden</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="284" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="289" />
         <source>LSCF stable pole</source>
         <translation>stabil LSCF-pol</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="287" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="292" />
         <source>Stabilisation diagram: needs complex data (a decay or an FRF); this spectrum is magnitude only</source>
         <translation>Stabiliseringsdiagram: trenger komplekse data (en utsvingning eller en FRF); dette spekteret har bare amplitude</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="296" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="301" />
         <source>Identification failed: %1</source>
         <translation>Identifikasjon mislyktes: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="301" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="306" />
         <source>No peak found in the band.</source>
         <translation>Ingen topp funnet i båndet.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../src/workbench/ModalPanel.cpp" line="302" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="307" />
         <source>%n result(s); select one and accept it.</source>
         <translation><numerusform>%n resultat; velg det og godta det.</numerusform><numerusform>%n resultater; velg ett og godta det.</numerusform></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="344" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="349" />
         <source>Select a result to accept.</source>
         <translation>Velg et resultat å godta.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="384" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="389" />
         <source>Identified %1 = %2 N/m into %3</source>
         <translation>Identifisert %1 = %2 N/m inn i %3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="390" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="395" />
         <source>Rejected: %1</source>
         <translation>Avvist: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="394" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="399" />
         <source>Accepted fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</source>
         <translation>Godtok fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</translation>
     </message>

@@ -23,8 +23,13 @@ rotortwin_target_defaults(rotortwin_workbench)
 
 # English (source strings, plural forms) and Norwegian bokmal; lrelease runs at build time and
 # the .qm files are embedded under :/i18n. Update the .ts files with the
-# rotortwin_workbench_lupdate target.
+# rotortwin_workbench_lupdate target. lupdate scans the workbench sources and forms and also
+# src/views (its tr() strings are shown through the same translator); SOURCES only tells lupdate
+# what to read and adds nothing to the library.
+file(GLOB_RECURSE workbench_view_sources CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/views/*.cpp ${PROJECT_SOURCE_DIR}/src/views/*.h)
 qt_add_translations(rotortwin_workbench
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/rotortwin_en.ts
     ${PROJECT_SOURCE_DIR}/translations/rotortwin_nb.ts
+  SOURCES ${workbench_sources} ${workbench_forms} ${workbench_view_sources}
   RESOURCE_PREFIX /i18n)
