@@ -1,5 +1,7 @@
 #include "sim/CriticalSpeeds.h"
 
+#include "sim/IllinoisRoot.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -78,26 +80,19 @@ std::vector<CriticalSpeed> findCriticalSpeeds(const ModalAnalysis& analysis,
         double root = gb == 0.0 ? b : a;
         if (ga != 0.0 && gb != 0.0)
         {
-          // Illinois regula falsi on g(s) = 60 f_d(s) - n s [rpm].
-          for (int k = 0; k < 200 && std::abs(b - a) > o.toleranceRpm; ++k)
-          {
-            const double c = (a * gb - b * ga) / (gb - ga);
-            const ComplexMode m = trackedModeAt(analysis, c, reference, candidates, false);
-            const double gc = 60.0 * m.dampedFrequencyHz - n * c;
-            reference = m.coordinates;
-            if (gc * gb < 0)
-            {
-              a = b;
-              ga = gb;
-            }
-            else
-              ga *= 0.5;
-            b = c;
-            gb = gc;
-            if (gc == 0.0)
-              break;
-          }
-          root = b;
+          // g(s) = 60 f_d(s) - n s [rpm], the mode tracked from each point to the next.
+          root = illinoisRoot(a,
+                              b,
+                              ga,
+                              gb,
+                              o.toleranceRpm,
+                              [&](double c)
+                              {
+                                const ComplexMode m =
+                                  trackedModeAt(analysis, c, reference, candidates, false);
+                                reference = m.coordinates;
+                                return 60.0 * m.dampedFrequencyHz - n * c;
+                              });
         }
         ComplexMode mode = trackedModeAt(analysis, root, reference, candidates, true);
         CriticalSpeed cs;

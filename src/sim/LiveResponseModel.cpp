@@ -1,5 +1,7 @@
 #include "sim/LiveResponseModel.h"
 
+#include "sim/IllinoisRoot.h"
+
 #include "sim/BearingElement.h"
 #include "sim/HarmonicLoad.h"
 #include "sim/MacTracking.h"
@@ -800,25 +802,17 @@ void LiveResponseModel::computeCriticalSpeeds(const LiveResponseRequest& request
           mode = { lambdaOf(track.points[i]), track.coordinates[i] };
         if (ga != 0.0 && gb != 0.0)
         {
-          // Illinois regula falsi on g(s) = 60 f_d(s) - n s [rpm].
-          for (int k = 0; k < 200 && std::abs(b - a) > request.criticalToleranceRpm; ++k)
-          {
-            const double c = (a * gb - b * ga) / (gb - ga);
-            mode = modeAt(c, mode);
-            const double gc = 60.0 * mode.lambda.imag() / kTwoPi - n * c;
-            if (gc * gb < 0)
-            {
-              a = b;
-              ga = gb;
-            }
-            else
-              ga *= 0.5;
-            b = c;
-            gb = gc;
-            if (gc == 0.0)
-              break;
-          }
-          root = b;
+          // g(s) = 60 f_d(s) - n s [rpm], the mode followed from each point to the next.
+          root = illinoisRoot(a,
+                              b,
+                              ga,
+                              gb,
+                              request.criticalToleranceRpm,
+                              [&](double c)
+                              {
+                                mode = modeAt(c, mode);
+                                return 60.0 * mode.lambda.imag() / kTwoPi - n * c;
+                              });
         }
         CriticalSpeed cs;
         cs.order = n;
