@@ -87,6 +87,17 @@ void Args::rejectUnknown(const std::vector<std::string>& flags) const
       throw UsageError("unknown option --" + f);
 }
 
+std::vector<std::string> splitList(const std::string& text)
+{
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty())
+      out.push_back(item);
+  return out;
+}
+
 double parseNumber(const std::string& text, const std::string& what)
 {
   std::istringstream in(text);

@@ -49,6 +49,8 @@ private:
 double parseNumber(const std::string& text, const std::string& what);
 /// Parse "A:B:N" (N values from A to B inclusive; N >= 1, N = 1 means A only).
 std::vector<double> parseRange(const std::string& text, const std::string& what);
+/// The non-empty items of a comma-separated list ("X1,Y1,,X2" gives X1, Y1, X2).
+std::vector<std::string> splitList(const std::string& text);
 
 struct Command
 {

@@ -71,17 +71,6 @@ void writeText(const std::string& path, const std::string& text)
   std::filesystem::rename(tmp, path);
 }
 
-std::vector<std::string> splitComma(const std::string& text)
-{
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty())
-      out.push_back(item);
-  return out;
-}
-
 Shard shardOf(const Args& args)
 {
   try
@@ -145,7 +134,7 @@ std::vector<LoadCase> casesOf(const std::string& spec, const model::Rotor& rotor
   std::vector<LoadCase> out;
   if (spec.rfind("LC", 0) == 0)
   {
-    for (const auto& name : splitComma(spec))
+    for (const auto& name : splitList(spec))
       out.push_back(thesisLoadCase(rotor, name));
     return out;
   }
@@ -178,7 +167,7 @@ int runSweep(const std::vector<std::string>& argv)
   if (auto inc = args.value("increments"))
   {
     config.increments.clear();
-    for (const auto& t : splitComma(*inc))
+    for (const auto& t : splitList(*inc))
       config.increments.push_back(parseNumber(t, "--increments"));
   }
   std::optional<MeasuredAmplitudes> measured;
@@ -338,7 +327,7 @@ int runUpdate(const std::vector<std::string>& argv)
   const model::Rotor rotor = model::readModelFile(modelPath);
   const std::string targetsPath = args.required("targets");
   const auto targets = sim::updating::parseUpdateTargets(readText(targetsPath), targetsPath);
-  const auto params = splitComma(args.required("params"));
+  const auto params = splitList(args.required("params"));
   sim::updating::UpdateOptions o;
   o.maxIterations = static_cast<int>(args.number("max-iterations", 50));
   if (auto out = args.value("out"))

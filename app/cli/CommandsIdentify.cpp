@@ -40,17 +40,6 @@ std::string fmt(const char* format, double v)
   return buffer;
 }
 
-std::vector<std::string> splitList(const std::string& text)
-{
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty())
-      out.push_back(item);
-  return out;
-}
-
 enum class InputKind
 {
   Impact,

@@ -75,17 +75,6 @@ const io::Channel& channelOf(const io::RigLog& log, const std::string& name)
   return *c;
 }
 
-std::vector<std::string> splitList(const std::string& text)
-{
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty())
-      out.push_back(item);
-  return out;
-}
-
 std::vector<int> parseOrders(const std::string& text)
 {
   std::vector<int> orders;
