@@ -102,16 +102,17 @@ std::pair<double, double> bandAround(const std::vector<SpectralPeak>& peaks, std
   return { lo, hi };
 }
 
+/// Peaks this far below the tallest are ripple to dropSkirtPeaks (-30 dB).
+constexpr double kFloorBelowTallest = 0.0316;
+
 /// Drops peaks that lie under the skirt of a taller neighbour: far from its resonance a mode of
 /// damping zeta at f_q falls as |H_q| zeta f_q / |f - f_q| (single-degree-of-freedom
 /// receptance, |f - f_q| >> zeta f_q), and window side lobes and ripple sit below that skirt
 /// while a second mode stands above it. A factor of 2 (6 dB) keeps the rule on the safe side of
 /// leakage. zeta from the half-power points, or 1.5 line spacings when they are not resolved.
 /// Peaks more than 30 dB below the tallest are dropped as well. Needed when velocity or
-/// acceleration data are ranked by displacement (keepStrongest): the 1/f^2 weighting would
+/// acceleration data are ranked towards displacement (selectPeaks): the 1/f^2 weighting would
 /// otherwise promote the ripple below the first mode.
-constexpr double kFloorBelowTallest = 0.0316; // -30 dB
-
 std::vector<SpectralPeak> dropSkirtPeaks(const std::vector<double>& frequencyHz,
                                          const std::vector<double>& magnitude,
                                          const std::vector<SpectralPeak>& peaks)

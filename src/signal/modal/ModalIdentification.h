@@ -46,7 +46,9 @@ struct IdentificationOptions
   /// Band searched; maxFrequencyHz 0 means up to the last line (or fs / 2).
   double minFrequencyHz = 0.0;
   double maxFrequencyHz = 0.0;
-  /// At most this many modes, the strongest by peak (or modal peak) height divided by
+  /// At most this many modes, the strongest. Peak and half-power: the most prominent peaks, and
+  /// for velocity or acceleration data their prominence in dB less 20 rankingDerivativeOrder
+  /// log10(2 pi f). LSCF and the time-domain methods: modal peak height divided by
   /// (2 pi f)^rankingDerivativeOrder.
   std::size_t maxModes = 8;
   /// How many times the measured quantity is a time derivative of displacement: 0 for a
