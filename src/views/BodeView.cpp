@@ -1,5 +1,7 @@
 #include "views/BodeView.h"
 
+#include "views/AxisTicks.h"
+
 #include <QChart>
 #include <QLineSeries>
 #include <QTextStream>
@@ -97,12 +99,8 @@ void BodeView::setData(VectorResponseData data)
   setHomeRange(1, AxisRange{ sMin, sMax, pMin, pMax });
   if (auto* py = qobject_cast<QValueAxis*>(yAxis(1)))
   {
-    // Phase ticks every 90 degrees, whatever the zoom.
-    py->setProperty("rotortwinFixedTicks", true);
-    py->setTickType(QValueAxis::TicksDynamic);
-    py->setTickAnchor(0.0);
-    py->setTickInterval(90.0);
-    py->setLabelFormat(QStringLiteral("%.0f"));
+    // Phase ticks every 90 degrees (multiples of 90 when zoomed far out).
+    py->setProperty(AxisTicks::kPreferredIntervalProperty, 90.0);
   }
   resetZoom();
 }

@@ -1,5 +1,6 @@
 #include "views/ChartViewBase.h"
 
+#include "views/AxisTicks.h"
 #include "views/ChartPane.h"
 
 #include <QAbstractAxis>
@@ -55,15 +56,8 @@ void linearRange(const QAbstractAxis* axis, double& lo, double& hi)
   }
 }
 
-void setLinearRange(QAbstractAxis* axis, double lo, double hi)
-{
-  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi))
-    return;
-  if (auto* v = qobject_cast<QValueAxis*>(axis))
-    v->setRange(lo, hi);
-  else if (auto* l = qobject_cast<QLogValueAxis*>(axis))
-    l->setRange(std::pow(10.0, lo), std::pow(10.0, hi));
-}
+/// Widest range a log axis may show (decades): Qt Charts draws a tick per decade.
+constexpr double kMaxLogDecades = 60.0;
 
 double toLinear(const QAbstractAxis* axis, double value)
 {
@@ -206,7 +200,7 @@ void ChartViewBase::zoomAt(int pane, QPointF centrePx, double factor, bool xOnly
   linearRange(ay, y0, y1);
   if (zoomsRadiusOnly(pane))
   {
-    setLinearRange(ay, y0, y0 + (y1 - y0) * factor);
+    setAxisRange(pane, ay, y0, y0 + (y1 - y0) * factor);
     notifyRangeChanged(pane);
     return;
   }
@@ -218,12 +212,12 @@ void ChartViewBase::zoomAt(int pane, QPointF centrePx, double factor, bool xOnly
   if (!yOnly)
   {
     const double c = x0 + fx * (x1 - x0);
-    setLinearRange(ax, c - (c - x0) * factor, c + (x1 - c) * factor);
+    setAxisRange(pane, ax, c - (c - x0) * factor, c + (x1 - c) * factor);
   }
   if (!xOnly)
   {
     const double c = y0 + fy * (y1 - y0);
-    setLinearRange(ay, c - (c - y0) * factor, c + (y1 - c) * factor);
+    setAxisRange(pane, ay, c - (c - y0) * factor, c + (y1 - c) * factor);
   }
   syncLinkedX(pane);
   notifyRangeChanged(pane);
@@ -247,8 +241,8 @@ void ChartViewBase::zoomToRect(int pane, const QRectF& rectPx)
   const QPointF b = valueAt(pane, rectPx.topRight());
   QAbstractAxis* ax = xAxis(pane);
   QAbstractAxis* ay = yAxis(pane);
-  setLinearRange(ax, toLinear(ax, a.x()), toLinear(ax, b.x()));
-  setLinearRange(ay, toLinear(ay, a.y()), toLinear(ay, b.y()));
+  setAxisRange(pane, ax, toLinear(ax, a.x()), toLinear(ax, b.x()));
+  setAxisRange(pane, ay, toLinear(ay, a.y()), toLinear(ay, b.y()));
   syncLinkedX(pane);
   notifyRangeChanged(pane);
 }
@@ -265,8 +259,8 @@ void ChartViewBase::panBy(int pane, QPointF deltaPx)
   linearRange(ay, y0, y1);
   const double dx = -deltaPx.x() / std::max(area.width(), 1.0) * (x1 - x0);
   const double dy = deltaPx.y() / std::max(area.height(), 1.0) * (y1 - y0);
-  setLinearRange(ax, x0 + dx, x1 + dx);
-  setLinearRange(ay, y0 + dy, y1 + dy);
+  setAxisRange(pane, ax, x0 + dx, x1 + dx);
+  setAxisRange(pane, ay, y0 + dy, y1 + dy);
   syncLinkedX(pane);
   notifyRangeChanged(pane);
 }
@@ -280,7 +274,7 @@ void ChartViewBase::syncLinkedX(int sourcePane)
   for (int p = 0; p < paneCount(); ++p)
     if (p != sourcePane)
     {
-      setLinearRange(xAxis(p), x0, x1);
+      setAxisRange(p, xAxis(p), x0, x1);
       notifyRangeChanged(p);
     }
 }
@@ -463,8 +457,33 @@ void ChartViewBase::setVisibleRange(int pane, const AxisRange& range)
 {
   QAbstractAxis* ax = xAxis(pane);
   QAbstractAxis* ay = yAxis(pane);
-  setLinearRange(ax, toLinear(ax, range.xMin), toLinear(ax, range.xMax));
-  setLinearRange(ay, toLinear(ay, range.yMin), toLinear(ay, range.yMax));
+  setAxisRange(pane, ax, toLinear(ax, range.xMin), toLinear(ax, range.xMax));
+  setAxisRange(pane, ay, toLinear(ay, range.yMin), toLinear(ay, range.yMax));
+}
+
+double ChartViewBase::axisLengthPx(int pane, const QAbstractAxis* axis) const
+{
+  const QRectF area = plotAreaPx(pane);
+  return axis && axis->orientation() == Qt::Vertical ? area.height() : area.width();
+}
+
+void ChartViewBase::setAxisRange(int pane, QAbstractAxis* axis, double lo, double hi)
+{
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi))
+    return;
+  if (auto* v = qobject_cast<QValueAxis*>(axis))
+    AxisTicks::setRange(v, lo, hi, axisLengthPx(pane, axis));
+  else if (auto* l = qobject_cast<QLogValueAxis*>(axis))
+  {
+    if (hi - lo > kMaxLogDecades)
+    {
+      // Zoomed out beyond the budget: keep the centre, show the widest allowed range.
+      const double c = 0.5 * (lo + hi);
+      lo = c - 0.5 * kMaxLogDecades;
+      hi = c + 0.5 * kMaxLogDecades;
+    }
+    l->setRange(std::pow(10.0, lo), std::pow(10.0, hi));
+  }
 }
 
 void ChartViewBase::setLinkedX(bool linked)
@@ -485,28 +504,12 @@ bool ChartViewBase::zoomsRadiusOnly(int) const
 
 namespace
 {
-/// Tick spacing of 1, 2 or 5 times a power of ten giving about `target` intervals.
-double niceInterval(double span, int target)
-{
-  const double raw = span / target;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  const double m = raw / p;
-  return (m < 1.5 ? 1.0 : m < 3.5 ? 2.0 : m < 7.5 ? 5.0 : 10.0) * p;
-}
-
 void applyNiceTicks(QAbstractAxis* axis, double lengthPx)
 {
   auto* v = qobject_cast<QValueAxis*>(axis);
   if (!v || v->property("rotortwinFixedTicks").toBool())
     return;
-  const double span = v->max() - v->min();
-  if (!(span > 0.0) || !std::isfinite(span))
-    return;
-  const int target = std::clamp(static_cast<int>(lengthPx / 110.0), 2, 10);
-  v->setTickType(QValueAxis::TicksDynamic);
-  v->setTickAnchor(0.0);
-  v->setTickInterval(niceInterval(span, target));
-  v->setLabelFormat(QStringLiteral("%.4g"));
+  AxisTicks::fit(v, lengthPx);
 }
 } // namespace
 

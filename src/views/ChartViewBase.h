@@ -104,6 +104,10 @@ protected:
   AxisRange homeRange(int pane) const;
   /// Apply a range to a pane's axes (log axes get positive limits).
   void setVisibleRange(int pane, const AxisRange& range);
+  /// Set one axis of a pane to [lo, hi] in its linear drawing domain (log10 for log axes).
+  /// Every range change goes through here: value axes change their tick interval with the
+  /// range (AxisTicks::setRange), so Qt Charts never builds more ticks than the axis can show.
+  void setAxisRange(int pane, QAbstractAxis* axis, double lo, double hi);
   /// Zoom and pan of one pane also set the x range of the other panes (Bode).
   void setLinkedX(bool linked);
 
@@ -125,6 +129,8 @@ private:
   friend class ChartPane;
   void showContextMenu(int pane, QPoint globalPos);
   void syncLinkedX(int sourcePane);
+  /// Length of an axis of a pane in widget pixels (plot width or height).
+  double axisLengthPx(int pane, const QAbstractAxis* axis) const;
 
   QVBoxLayout* m_layout = nullptr;
   std::vector<ChartPane*> m_panes;

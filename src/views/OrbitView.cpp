@@ -190,13 +190,13 @@ void OrbitView::enforceEqualAspect()
   {
     const double c = 0.5 * (m_x->min() + m_x->max());
     const double half = 0.5 * uy * area.width();
-    m_x->setRange(c - half, c + half);
+    setAxisRange(0, m_x, c - half, c + half);
   }
   else if (uy < ux)
   {
     const double c = 0.5 * (m_y->min() + m_y->max());
     const double half = 0.5 * ux * area.height();
-    m_y->setRange(c - half, c + half);
+    setAxisRange(0, m_y, c - half, c + half);
   }
 }
 

@@ -17,6 +17,7 @@
 #include "views/WaterfallView.h"
 
 #include "TestSupport.h"
+#include "TickBudgetProbe.h"
 
 #include <QApplication>
 #include <QChart>
@@ -588,6 +589,111 @@ private Q_SLOTS:
     QVERIFY2(error.contains(bad), qPrintable(error));
     QVERIFY(!view.exportPng(QStringLiteral("/nonexistent-dir/x.png"), &error));
     QVERIFY(!view.exportSvg(QStringLiteral("/nonexistent-dir/x.svg"), &error));
+  }
+
+  void axesNeverBuildMoreTicksThanPixels()
+  {
+    // Issue 9: Qt Charts builds one item per tick inside QValueAxis::setRange(). A view whose
+    // axis showed 0..1 (empty data, a tick every 0.1 or 0.2) and is then given a 0..6000 Hz
+    // spectrum or a 0..6000 rpm sweep must change the tick spacing with the range, not after
+    // it; otherwise tens of thousands of ticks are built (the minutes-long freezes). The probe
+    // counts ticks by Qt's own rule at every axis change; the budget is the chart's pixels.
+    using rotortwin::test::TickBudgetProbe;
+    auto expectWithinBudget = [](const TickBudgetProbe& probe, const char* step)
+    {
+      QVERIFY2(probe.violations().isEmpty(),
+               qPrintable(QStringLiteral("%1: %2").arg(
+                 QLatin1String(step), probe.violations().join(QLatin1String("; ")))));
+    };
+
+    // Spectrum: empty (axes 0..1), then a 12 kHz log's half spectrum up to 6 kHz (the CWRU
+    // IR007 case: content up to 5 kHz), then empty again, then on a log amplitude axis.
+    SpectrumView spectrum;
+    showAndShoot(spectrum, QStringLiteral("ticks-spectrum-empty"));
+    TickBudgetProbe spectrumProbe(&spectrum);
+    SpectrumData wide;
+    SpectrumCurve de;
+    de.name = QStringLiteral("DE");
+    for (int k = 0; k <= 7500; ++k)
+    {
+      const double f = 0.8 * k;
+      de.frequencyHz.push_back(f);
+      de.amplitude.push_back(0.01 + std::exp(-std::pow((f - 5000.0) / 20.0, 2)));
+    }
+    wide.curves = { de };
+    spectrum.setData(wide);
+    spectrumProbe.attach();
+    QVERIFY(axisMax(spectrum.xAxis()) > 5000.0);
+    expectWithinBudget(spectrumProbe, "empty spectrum, then 0..6 kHz");
+    spectrum.setData(SpectrumData{});
+    spectrumProbe.attach();
+    QCOMPARE(axisMax(spectrum.xAxis()), 1.0);
+    expectWithinBudget(spectrumProbe, "0..6 kHz spectrum, then empty");
+    spectrum.setLogAmplitude(true);
+    spectrum.setData(wide);
+    spectrumProbe.attach();
+    expectWithinBudget(spectrumProbe, "log amplitude");
+    // Zoomed far out with the wheel (60 notches, a factor 0.8^-60 = 6.5e5 in each direction).
+    for (int k = 0; k < 60; ++k)
+      wheelAt(spectrum.chartView(), spectrum.plotAreaPx().center().toPoint(), -1);
+    expectWithinBudget(spectrumProbe, "spectrum zoomed out");
+    // Zoomed far in on a rubber band of 6 x 6 pixels, ten times.
+    for (int k = 0; k < 10; ++k)
+    {
+      const QPoint c = spectrum.plotAreaPx().center().toPoint();
+      QTest::mousePress(spectrum.chartView()->viewport(), Qt::LeftButton, {}, c);
+      QTest::mouseMove(spectrum.chartView()->viewport(), c + QPoint(6, 6));
+      QTest::mouseRelease(spectrum.chartView()->viewport(), Qt::LeftButton, {}, c + QPoint(6, 6));
+    }
+    expectWithinBudget(spectrumProbe, "spectrum zoomed in");
+    QVERIFY(spectrumProbe.worstRatio() > 0.0); // the probe saw the axes
+
+    // Bode: empty, then a 50..6000 rpm sweep; the phase axis keeps 90 degree ticks until that
+    // would be too many, so zooming its pane out (Ctrl: y only) by 40 notches stays bounded.
+    BodeView bode;
+    showAndShoot(bode, QStringLiteral("ticks-bode-empty"), QSize(900, 700));
+    TickBudgetProbe bodeProbe(&bode);
+    VectorResponseData vectors;
+    vectors.curves = { sdofCurve(2800.0, 0.05, 12.0, CurveOrigin::Measured) };
+    bode.setData(vectors);
+    bodeProbe.attach();
+    expectWithinBudget(bodeProbe, "empty Bode, then 50..6000 rpm");
+    if (auto* phase = qobject_cast<QValueAxis*>(bode.yAxis(1)))
+    {
+      QCOMPARE(phase->tickType(), QValueAxis::TicksDynamic);
+      QCOMPARE(phase->tickInterval(), 90.0);
+    }
+    for (int k = 0; k < 40; ++k)
+      wheelAt(bode.chartView(1), bode.plotAreaPx(1).center().toPoint(), -1, Qt::ControlModifier);
+    QVERIFY(axisMax(bode.yAxis(1)) - axisMin(bode.yAxis(1)) > 1e6);
+    expectWithinBudget(bodeProbe, "Bode phase zoomed out");
+
+    // Campbell: empty, then 0..6000 rpm and 0..60 Hz.
+    CampbellView campbell;
+    showAndShoot(campbell, QStringLiteral("ticks-campbell-empty"));
+    TickBudgetProbe campbellProbe(&campbell);
+    CampbellData modes;
+    CampbellCurve fw;
+    fw.name = QStringLiteral("mode 1 FW");
+    fw.whirl = WhirlDirection::Forward;
+    for (int k = 0; k <= 60; ++k)
+    {
+      fw.speedRpm.push_back(100.0 * k);
+      fw.frequencyHz.push_back(45.0 + 0.002 * 100.0 * k);
+    }
+    modes.curves = { fw };
+    modes.orders = { 1.0 };
+    campbell.setData(modes);
+    campbellProbe.attach();
+    expectWithinBudget(campbellProbe, "empty Campbell, then 0..6000 rpm");
+
+    // Time trace: empty, then 60 s of six channels, then a double click (reset) after a zoom.
+    TimeTraceView trace;
+    showAndShoot(trace, QStringLiteral("ticks-trace-empty"));
+    TickBudgetProbe traceProbe(&trace);
+    trace.setData(sixChannelLog(60.0, 1000.0));
+    traceProbe.attach();
+    expectWithinBudget(traceProbe, "empty trace, then 60 s");
   }
 
   void emptyAndBadDataDoNotCrash()
