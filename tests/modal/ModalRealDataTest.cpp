@@ -95,7 +95,7 @@ void ModalRealDataTest::plexiLscf()
   // 0 < zeta < 5 % (Plexiglas is lightly damped, a few tenths to a few percent).
   for (double nominal : { 144.0, 333.0, 517.0 })
   {
-    const SpectralPeak* peak = nullptr;
+    const ProminentPeak* peak = nullptr;
     for (const auto& p : peaks)
       if (std::abs(p.frequencyHz - nominal) < 0.03 * nominal)
         peak = &p;

@@ -91,7 +91,7 @@ void keepStrongest(std::vector<ModeEstimate>& modes, std::size_t maxModes, int d
 
 /// Band around peak i for time-domain isolation: +-30 % of its frequency, but not past the
 /// midpoints to its neighbours.
-std::pair<double, double> bandAround(const std::vector<SpectralPeak>& peaks, std::size_t i)
+std::pair<double, double> bandAround(const std::vector<ProminentPeak>& peaks, std::size_t i)
 {
   const double f = peaks[i].frequencyHz;
   double lo = 0.7 * f, hi = 1.3 * f;
@@ -113,9 +113,9 @@ constexpr double kFloorBelowTallest = 0.0316;
 /// Peaks more than 30 dB below the tallest are dropped as well. Needed when velocity or
 /// acceleration data are ranked towards displacement (selectPeaks): the 1/f^2 weighting would
 /// otherwise promote the ripple below the first mode.
-std::vector<SpectralPeak> dropSkirtPeaks(const std::vector<double>& frequencyHz,
-                                         const std::vector<double>& magnitude,
-                                         const std::vector<SpectralPeak>& peaks)
+std::vector<ProminentPeak> dropSkirtPeaks(const std::vector<double>& frequencyHz,
+                                          const std::vector<double>& magnitude,
+                                          const std::vector<ProminentPeak>& peaks)
 {
   std::vector<double> halfWidthHz(peaks.size());
   for (std::size_t i = 0; i < peaks.size(); ++i)
@@ -130,7 +130,7 @@ std::vector<SpectralPeak> dropSkirtPeaks(const std::vector<double>& frequencyHz,
   double tallest = 0.0;
   for (const auto& p : peaks)
     tallest = std::max(tallest, p.magnitude);
-  std::vector<SpectralPeak> kept;
+  std::vector<ProminentPeak> kept;
   for (std::size_t i = 0; i < peaks.size(); ++i)
   {
     bool masked = peaks[i].magnitude < kFloorBelowTallest * tallest;
@@ -154,10 +154,10 @@ std::vector<SpectralPeak> dropSkirtPeaks(const std::vector<double>& frequencyHz,
 /// clear peak wins over ripple, and of two clear peaks the one contributing more displacement
 /// wins (the first modes of an accelerometer hammer test, not its loudest high ones).
 /// Frequency order.
-std::vector<SpectralPeak> selectPeaks(const std::vector<double>& frequencyHz,
-                                      const std::vector<double>& magnitude,
-                                      PeakPickingOptions ppo,
-                                      const IdentificationOptions& options)
+std::vector<ProminentPeak> selectPeaks(const std::vector<double>& frequencyHz,
+                                       const std::vector<double>& magnitude,
+                                       PeakPickingOptions ppo,
+                                       const IdentificationOptions& options)
 {
   if (options.rankingDerivativeOrder == 0)
     return pickPeaks(frequencyHz, magnitude, ppo);
@@ -165,19 +165,19 @@ std::vector<SpectralPeak> selectPeaks(const std::vector<double>& frequencyHz,
   auto peaks = dropSkirtPeaks(frequencyHz, magnitude, pickPeaks(frequencyHz, magnitude, ppo));
   if (peaks.size() > options.maxModes)
   {
-    const auto score = [&options](const SpectralPeak& p)
+    const auto score = [&options](const ProminentPeak& p)
     {
       const double w = 2.0 * std::numbers::pi * std::max(p.frequencyHz, 1e-12);
       return p.prominenceDb - 20.0 * options.rankingDerivativeOrder * std::log10(w);
     };
     std::sort(peaks.begin(),
               peaks.end(),
-              [&score](const SpectralPeak& a, const SpectralPeak& b)
+              [&score](const ProminentPeak& a, const ProminentPeak& b)
               { return score(a) > score(b); });
     peaks.resize(options.maxModes);
     std::sort(peaks.begin(),
               peaks.end(),
-              [](const SpectralPeak& a, const SpectralPeak& b)
+              [](const ProminentPeak& a, const ProminentPeak& b)
               { return a.frequencyHz < b.frequencyHz; });
   }
   return peaks;

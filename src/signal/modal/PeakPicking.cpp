@@ -16,9 +16,9 @@ std::vector<double> fromDecibel(const std::vector<double>& dB)
   return out;
 }
 
-std::vector<SpectralPeak> pickPeaks(const std::vector<double>& frequencyHz,
-                                    const std::vector<double>& magnitude,
-                                    const PeakPickingOptions& options)
+std::vector<ProminentPeak> pickPeaks(const std::vector<double>& frequencyHz,
+                                     const std::vector<double>& magnitude,
+                                     const PeakPickingOptions& options)
 {
   if (frequencyHz.size() != magnitude.size())
     throw std::invalid_argument("peak picking: " + std::to_string(frequencyHz.size()) +
@@ -40,7 +40,7 @@ std::vector<SpectralPeak> pickPeaks(const std::vector<double>& frequencyHz,
   for (std::size_t i = lo; i < hi; ++i)
     db[i - lo] = 20.0 * std::log10(std::max(magnitude[i], 1e-300));
 
-  std::vector<SpectralPeak> peaks;
+  std::vector<ProminentPeak> peaks;
   const std::size_t m = db.size();
   for (std::size_t i = 1; i + 1 < m; ++i)
   {
@@ -58,7 +58,7 @@ std::vector<SpectralPeak> pickPeaks(const std::vector<double>& frequencyHz,
     const double prominence = db[i] - std::max(leftMin, rightMin);
     if (prominence < options.minProminenceDb)
       continue;
-    SpectralPeak p;
+    ProminentPeak p;
     p.index = i + lo;
     p.prominenceDb = prominence;
     // Parabola through (-1, a), (0, b), (1, c) in dB: vertex at d = (a - c) / (2 (a - 2b + c)).
@@ -75,9 +75,9 @@ std::vector<SpectralPeak> pickPeaks(const std::vector<double>& frequencyHz,
   }
   std::sort(peaks.begin(),
             peaks.end(),
-            [](const SpectralPeak& x, const SpectralPeak& y)
+            [](const ProminentPeak& x, const ProminentPeak& y)
             { return x.prominenceDb > y.prominenceDb; });
-  std::vector<SpectralPeak> kept;
+  std::vector<ProminentPeak> kept;
   for (const auto& p : peaks)
   {
     if (kept.size() >= options.maxPeaks)
@@ -92,7 +92,7 @@ std::vector<SpectralPeak> pickPeaks(const std::vector<double>& frequencyHz,
   }
   std::sort(kept.begin(),
             kept.end(),
-            [](const SpectralPeak& x, const SpectralPeak& y)
+            [](const ProminentPeak& x, const ProminentPeak& y)
             { return x.frequencyHz < y.frequencyHz; });
   return kept;
 }

@@ -25,7 +25,9 @@ struct PeakPickingOptions
   double minSeparationHz = 0.0;
 };
 
-struct SpectralPeak
+/// A peak found by prominence (not signal::SpectralPeak of Spectrum.h, which is a different
+/// record: one name for two layouts broke the one-definition rule and corrupted memory).
+struct ProminentPeak
 {
   std::size_t index = 0;
   /// Interpolated frequency and magnitude (linear units of the input).
@@ -36,9 +38,9 @@ struct SpectralPeak
 
 /// Peaks of `magnitude` (linear, >= 0) over `frequencyHz` (ascending, uniformly or not).
 /// Throws std::invalid_argument on mismatched sizes or non-finite values (naming the line).
-std::vector<SpectralPeak> pickPeaks(const std::vector<double>& frequencyHz,
-                                    const std::vector<double>& magnitude,
-                                    const PeakPickingOptions& options = {});
+std::vector<ProminentPeak> pickPeaks(const std::vector<double>& frequencyHz,
+                                     const std::vector<double>& magnitude,
+                                     const PeakPickingOptions& options = {});
 
 /// Converts dB values (20 log10 of an amplitude) to linear amplitudes.
 std::vector<double> fromDecibel(const std::vector<double>& dB);
