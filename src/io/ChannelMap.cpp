@@ -1,10 +1,18 @@
+// The JSON library's type and range errors carry the JSON pointer of the value at fault, which
+// model::plainJsonError puts into words. The library keeps this variant in its own ABI-tagged
+// namespace, so this file links beside files built without it.
+#define JSON_DIAGNOSTICS 1
+
 #include "io/ChannelMap.h"
 
+#include "io/AtomicFile.h"
 #include "io/RigLogError.h"
+#include "model/JsonErrorText.h"
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -111,27 +119,9 @@ std::string text(const nlohmann::json& value, const std::string& file, const std
   throw RigLogError(file, field + ": expected text, got " + value.dump());
 }
 
-} // namespace
-
-bool ChannelMapEntry::matches(const std::string& channelName) const
+/// The channel map of a parsed document (the library's own exceptions pass through).
+ChannelMap channelMapFromDocument(const nlohmann::json& doc, const std::string& sourceName)
 {
-  return channel.find('*') == std::string::npos ? channel == channelName
-                                                : globMatch(channel, channelName);
-}
-
-ChannelMap ChannelMap::fromJson(std::string_view jsonText, const std::string& sourceName)
-{
-  nlohmann::json doc;
-  try
-  {
-    doc = nlohmann::json::parse(jsonText.begin(), jsonText.end());
-  }
-  catch (const nlohmann::json::parse_error& e)
-  {
-    RigLogError::Location where;
-    where.byteOffset = static_cast<std::int64_t>(e.byte);
-    throw RigLogError(sourceName, std::string("malformed JSON: ") + e.what(), where);
-  }
   if (!doc.is_object())
     throw RigLogError(sourceName, "a channel map is a JSON object with a \"channels\" list");
 
@@ -238,8 +228,47 @@ ChannelMap ChannelMap::fromJson(std::string_view jsonText, const std::string& so
   return map;
 }
 
+} // namespace
+
+bool ChannelMapEntry::matches(const std::string& channelName) const
+{
+  return channel.find('*') == std::string::npos ? channel == channelName
+                                                : globMatch(channel, channelName);
+}
+
+ChannelMap ChannelMap::fromJson(std::string_view jsonText, const std::string& sourceName)
+{
+  nlohmann::json doc;
+  try
+  {
+    doc = nlohmann::json::parse(jsonText.begin(), jsonText.end());
+  }
+  catch (const nlohmann::json::parse_error& e)
+  {
+    RigLogError::Location where;
+    where.byteOffset = static_cast<std::int64_t>(e.byte);
+    throw RigLogError(sourceName, model::plainJsonError(e.what(), jsonText), where);
+  }
+  catch (const nlohmann::json::exception& e)
+  {
+    // A number too large for a double ({"channels": 1e400}) and the like.
+    throw RigLogError(sourceName, model::plainJsonError(e.what(), jsonText));
+  }
+  try
+  {
+    return channelMapFromDocument(doc, sourceName);
+  }
+  catch (const nlohmann::json::exception& e)
+  {
+    throw RigLogError(sourceName, model::plainJsonError(e.what(), jsonText));
+  }
+}
+
 ChannelMap ChannelMap::load(const std::string& path)
 {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw RigLogError(path, "is a folder, not a channel map");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw RigLogError(path, "cannot open channel map");
@@ -284,17 +313,19 @@ std::string ChannelMap::toJson() const
       j["offset"] = e.offset;
     doc["channels"].push_back(std::move(j));
   }
-  return doc.dump(2) + "\n";
+  return doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 void ChannelMap::save(const std::string& path) const
 {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out)
-    throw RigLogError(path, "cannot write channel map");
-  out << toJson();
-  if (!out)
-    throw RigLogError(path, "write failed");
+  try
+  {
+    writeFileAtomically(path, toJson());
+  }
+  catch (const FileWriteError& e)
+  {
+    throw RigLogError(path, e.reason());
+  }
 }
 
 const ChannelMapEntry* ChannelMap::entryFor(const std::string& channelName) const

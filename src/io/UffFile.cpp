@@ -1,4 +1,5 @@
 #include "io/UffFile.h"
+#include "io/AtomicFile.h"
 
 #include "io/FileText.h"
 #include "io/TextNumbers.h"
@@ -609,12 +610,14 @@ std::string formatUff(const UffFile& file, bool binary)
 void writeUffFile(const std::string& path, const UffFile& file, bool binary)
 {
   const std::string bytes = formatUff(file, binary);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out)
-    throw RigLogError(path, "cannot write file");
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out)
-    throw RigLogError(path, "write failed");
+  try
+  {
+    writeFileAtomically(path, bytes);
+  }
+  catch (const FileWriteError& e)
+  {
+    throw RigLogError(path, e.reason());
+  }
 }
 
 RigLog uffToRigLog(const UffFile& file, const std::string& sourceName)

@@ -1,9 +1,12 @@
 #include "model/Mesh.h"
+#include "model/MeshLimits.h"
 
 #include "model/ModelFile.h"
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -36,6 +39,52 @@ std::size_t Mesh::nodeAt(double positionM) const
   return static_cast<std::size_t>(it - nodePositionsM.begin());
 }
 
+namespace
+{
+
+/// "737 TB", "2.1 GB", "512 MB".
+std::string bytesText(double bytes)
+{
+  const char* units[] = { "bytes", "KB", "MB", "GB", "TB", "PB", "EB" };
+  std::size_t u = 0;
+  while (bytes >= 1000.0 && u + 1 < std::size(units))
+  {
+    bytes /= 1000.0;
+    ++u;
+  }
+  std::ostringstream s;
+  s << std::setprecision(bytes < 10.0 ? 2 : 3) << bytes << ' ' << units[u];
+  if (u + 1 == std::size(units) && bytes >= 1000.0)
+    return "more than 1000 EB";
+  return s.str();
+}
+
+std::string numberText(double v)
+{
+  std::ostringstream s;
+  s << std::setprecision(6) << v;
+  return s.str();
+}
+
+} // namespace
+
+std::optional<std::string> meshSizeProblem(double shaftLengthM, double maxElementLengthM)
+{
+  if (!(shaftLengthM > 0.0) || !(maxElementLengthM > 0.0) || !std::isfinite(shaftLengthM))
+    return std::nullopt; // validated elsewhere
+  // In double: a length of 1e-300 m would overflow any integer count.
+  const double elements = std::ceil(shaftLengthM / maxElementLengthM - 1e-9);
+  if (elements <= static_cast<double>(kMaxMeshElements))
+    return std::nullopt;
+  const double dofs = 4.0 * (elements + 1.0);
+  const double matrixBytes = 4.0 * dofs * dofs * 8.0;
+  return numberText(maxElementLengthM) + " m on a " + numberText(shaftLengthM) + " m shaft gives " +
+         numberText(elements) + " elements, more than the " + std::to_string(kMaxMeshElements) +
+         " the solvers hold (the full model's matrices alone would need " + bytesText(matrixBytes) +
+         "); use at least " + numberText(shaftLengthM / static_cast<double>(kMaxMeshElements)) +
+         " m";
+}
+
 Mesh buildMesh(const Rotor& rotor, double maxElementLengthM)
 {
   const double maxLength = maxElementLengthM > 0.0 ? maxElementLengthM : rotor.maxElementLengthM;
@@ -50,6 +99,8 @@ Mesh buildMesh(const Rotor& rotor, double maxElementLengthM)
   for (const auto& s : rotor.sections)
     boundaries.push_back(boundaries.back() + s.lengthM);
   const double length = boundaries.back();
+  if (const auto problem = meshSizeProblem(length, maxLength))
+    throw ModelError("<rotor>", { { "/max_element_length_m", *problem } });
 
   // Every position that must carry a node. Positions are clamped into [0, L] (validate() accepts
   // them within the tolerance of the shaft) and a position within the tolerance of a section

@@ -1,5 +1,7 @@
 #include "model/ModelFile.h"
 
+#include "model/MeshLimits.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -125,6 +128,9 @@ public:
     materials();
     sections();
     m_length = m_rotor.shaftLengthM();
+    if (m_lengthValid)
+      if (const auto problem = meshSizeProblem(m_length, m_rotor.maxElementLengthM))
+        add("/max_element_length_m", *problem);
     disks();
     bearings();
     probes();
@@ -481,8 +487,10 @@ public:
                  const std::string& path,
                  std::initializer_list<const char*> allowed)
   {
-    for (const auto& [key, value] : obj.items())
+    for (const auto& item : obj.items())
     {
+      // (Not a structured binding: clang 14 cannot capture one in a lambda.)
+      const std::string& key = item.key();
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
       {
         std::string list;
@@ -807,8 +815,9 @@ private:
     std::vector<const char*> allowed{ "name", "position_m", "speeds_rpm" };
     for (const auto& key : kCoefficientKeys)
       allowed.push_back(key.key);
-    for (const auto& [key, value] : j.items())
-      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
+    for (const auto& item : j.items())
+      if (const std::string& key = item.key();
+          std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
         add(p + "/" + escapeToken(key),
             "unknown key '" + key +
               "' (expected name, position_m, speeds_rpm and coefficients such as kxx_n_per_m, "
@@ -902,40 +911,54 @@ std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::siz
   return { line, column };
 }
 
-/// Tracks the JSON path during parsing to report duplicate keys (which nlohmann::json would
-/// otherwise resolve silently by keeping the last).
+/// Nesting depth the model reader accepts. A model needs four or five levels (root, list,
+/// entry, coefficient table, row); anything far deeper is not a model, and refusing it early
+/// keeps the reader's memory linear in the file size.
+constexpr int kMaxModelNestingDepth = 64;
+
+/// Thrown by the first reading pass when the nesting exceeds kMaxModelNestingDepth.
+struct TooDeeplyNested
+{
+  std::string path;
+};
+
+/// A first, DOM-free pass over the text (a SAX handler of the JSON library) that reports
+/// duplicate keys (which nlohmann::json would otherwise resolve silently by keeping the last)
+/// and refuses nesting deeper than kMaxModelNestingDepth. Each open object or array keeps only
+/// its own token and keys, and the full path is built only for a report, so time and memory
+/// are linear in the file size. (The library's callback parser, used before, scans the whole
+/// parent array at the end of every object: 160000 probes took 6.5 s.)
 class DuplicateKeyFinder
 {
 public:
+  using string_t = Json::string_t;
+
   std::vector<ModelIssue> issues;
 
-  bool operator()(int, Json::parse_event_t event, Json& parsed)
+  bool null() { return value(); }
+  bool boolean(bool) { return value(); }
+  bool number_integer(Json::number_integer_t) { return value(); }
+  bool number_unsigned(Json::number_unsigned_t) { return value(); }
+  bool number_float(Json::number_float_t, const string_t&) { return value(); }
+  bool string(string_t&) { return value(); }
+  bool binary(Json::binary_t&) { return value(); }
+  bool start_object(std::size_t) { return open(false); }
+  bool start_array(std::size_t) { return open(true); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(string_t& k)
   {
-    using E = Json::parse_event_t;
-    switch (event)
-    {
-      case E::object_start:
-      case E::array_start:
-        m_frames.push_back({ event == E::array_start, 0, {}, {}, path() + childToken() });
-        break;
-      case E::key:
-      {
-        auto& top = m_frames.back();
-        top.key = parsed.get<std::string>();
-        if (!top.keys.insert(top.key).second)
-          issues.push_back(
-            { top.path + "/" + escapeToken(top.key), "duplicate key '" + top.key + "'" });
-        break;
-      }
-      case E::value:
-        childToken();
-        break;
-      case E::object_end:
-      case E::array_end:
-        m_frames.pop_back();
-        break;
-    }
+    auto& top = m_frames.back();
+    top.key = k;
+    if (!top.keys.insert(top.key).second)
+      issues.push_back({ path() + "/" + escapeToken(top.key), "duplicate key '" + top.key + "'" });
     return true;
+  }
+  /// Rethrows the library's own exception with its type (parse_error, out_of_range).
+  template<class Exception>
+  bool parse_error(std::size_t, const std::string&, const Exception& ex)
+  {
+    throw ex;
   }
 
 private:
@@ -945,10 +968,36 @@ private:
     std::size_t next = 0;
     std::string key;
     std::set<std::string> keys;
-    std::string path;
+    /// This container's token in its parent ("/probes", "/3"; empty for the root).
+    std::string token;
   };
 
-  std::string path() const { return m_frames.empty() ? std::string() : m_frames.back().path; }
+  bool value()
+  {
+    childToken();
+    return true;
+  }
+  bool open(bool array)
+  {
+    std::string token = childToken();
+    if (m_frames.size() >= static_cast<std::size_t>(kMaxModelNestingDepth))
+      throw TooDeeplyNested{ path() + token };
+    m_frames.push_back({ array, 0, {}, {}, std::move(token) });
+    return true;
+  }
+  bool close()
+  {
+    m_frames.pop_back();
+    return true;
+  }
+  /// JSON pointer of the innermost open container.
+  std::string path() const
+  {
+    std::string p;
+    for (const auto& f : m_frames)
+      p += f.token;
+    return p;
+  }
   /// The token of the next value in the innermost container (advances an array's index).
   std::string childToken()
   {
@@ -1027,12 +1076,16 @@ Rotor readModelJson(const std::string& jsonText, const std::string& fileName)
   Json root;
   try
   {
-    root = Json::parse(
-      jsonText,
-      [&duplicates](int depth, Json::parse_event_t event, Json& parsed)
-      { return duplicates(depth, event, parsed); },
-      true,
-      false);
+    // Two linear passes: keys and depth first (nothing deep is ever built), then the DOM.
+    Json::sax_parse(jsonText, &duplicates, Json::input_format_t::json, true, false);
+    root = Json::parse(jsonText, nullptr, true, false);
+  }
+  catch (const TooDeeplyNested& e)
+  {
+    throw ModelError(fileName,
+                     { { e.path,
+                         "nested more than " + std::to_string(kMaxModelNestingDepth) +
+                           " levels deep (a model needs four or five): not a RotorTwin model" } });
   }
   catch (const Json::parse_error& e)
   {
@@ -1104,6 +1157,10 @@ Rotor readModelJson(const std::string& jsonText, const std::string& fileName)
 
 Rotor readModelFile(const std::string& path)
 {
+  // An ifstream opens a directory and then reads nothing, which would read as malformed JSON.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ModelError(path, { { "", "is a folder, not a model file" } });
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw ModelError(path, { { "", std::string("cannot open: ") + std::strerror(errno) } });

@@ -1,12 +1,16 @@
 #include "signal/Fft.h"
+#include "signal/FftPlanCache.h"
 
 #include <fftw3.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <type_traits>
+#include <vector>
 
 namespace rotortwin::signal
 {
@@ -22,23 +26,108 @@ enum class PlanKind
   ComplexInverse
 };
 
-/// FFTW planning is not thread-safe; execution of an existing plan on new arrays is. Plans
-/// are made with FFTW_ESTIMATE on scratch arrays of the right alignment and cached for life.
+/// FFTW planning and plan destruction are not thread-safe; execution of an existing plan on
+/// new arrays is. Plans are made with FFTW_ESTIMATE on scratch arrays of the right alignment
+/// and kept in a cache bounded to kMaxPlans lengths (least recently used first out). A caller
+/// holds a shared handle while it executes, so evicting a plan never frees one in use. At exit
+/// the cache destroys its plans and returns FFTW's own tables (fftw_cleanup), so a leak checker
+/// sees nothing of it.
 class PlanCache
 {
 public:
+  /// Distinct (kind, length) plans kept; an FFTW_ESTIMATE plan costs a few KB to a few hundred
+  /// KB of twiddle tables, and re-planning an evicted length costs microseconds to milliseconds.
+  static constexpr std::size_t kMaxPlans = kMaxCachedFftPlans;
+
+  using Plan = std::shared_ptr<std::remove_pointer_t<fftw_plan>>;
+
   static PlanCache& instance()
   {
     static PlanCache cache;
     return cache;
   }
 
-  fftw_plan get(PlanKind kind, std::size_t n)
+  /// Makes the planner state first, so that it is destroyed after the cache at exit.
+  PlanCache() { planner(); }
+  PlanCache(const PlanCache&) = delete;
+  PlanCache& operator=(const PlanCache&) = delete;
+
+  ~PlanCache()
   {
-    std::lock_guard<std::mutex> lock(m_mutex);
+    std::vector<Plan> released;
+    {
+      std::lock_guard<std::mutex> lock(planner().mutex);
+      for (auto& entry : m_plans)
+        released.push_back(std::move(entry.second.plan));
+      m_plans.clear();
+    }
+    released.clear(); // destroys every plan no caller still holds
+    std::lock_guard<std::mutex> lock(planner().mutex);
+    if (planner().livePlans == 0)
+      fftw_cleanup();
+  }
+
+  Plan get(PlanKind kind, std::size_t n)
+  {
+    Plan evicted; // released after the lock below (its deleter takes the same lock)
+    std::lock_guard<std::mutex> lock(planner().mutex);
     const auto key = std::make_pair(kind, n);
+    ++m_clock;
     if (const auto it = m_plans.find(key); it != m_plans.end())
-      return it->second;
+    {
+      it->second.lastUse = m_clock;
+      return it->second.plan;
+    }
+    if (m_plans.size() >= kMaxPlans)
+    {
+      auto oldest = m_plans.begin();
+      for (auto it = m_plans.begin(); it != m_plans.end(); ++it)
+        if (it->second.lastUse < oldest->second.lastUse)
+          oldest = it;
+      evicted = std::move(oldest->second.plan);
+      m_plans.erase(oldest);
+    }
+    Plan plan(makePlan(kind, n),
+              [](fftw_plan p)
+              {
+                std::lock_guard<std::mutex> destroyLock(planner().mutex);
+                fftw_destroy_plan(p);
+                --planner().livePlans;
+              });
+    ++planner().livePlans;
+    m_plans.emplace(key, Entry{ plan, m_clock });
+    return plan;
+  }
+
+  /// Plans now cached (for tests of the bound).
+  std::size_t size()
+  {
+    std::lock_guard<std::mutex> lock(planner().mutex);
+    return m_plans.size();
+  }
+
+private:
+  struct Entry
+  {
+    Plan plan;
+    std::uint64_t lastUse = 0;
+  };
+
+  /// The lock around FFTW's planner and the count of plans alive; outlives the cache, since a
+  /// caller may drop its handle after the cache is gone.
+  struct Planner
+  {
+    std::mutex mutex;
+    std::size_t livePlans = 0;
+  };
+  static Planner& planner()
+  {
+    static Planner state;
+    return state;
+  }
+
+  static fftw_plan makePlan(PlanKind kind, std::size_t n)
+  {
     const int len = static_cast<int>(n);
     // Scratch arrays from fftw_malloc have the SIMD alignment; plans made on them work for
     // any array with the same alignment, and the execute calls below check it.
@@ -66,13 +155,12 @@ public:
     fftw_free(c2);
     if (!plan)
       throw std::runtime_error("FFTW could not plan a transform of length " + std::to_string(n));
-    m_plans.emplace(key, plan);
     return plan;
   }
 
-private:
-  std::mutex m_mutex;
-  std::map<std::pair<PlanKind, std::size_t>, fftw_plan> m_plans;
+  std::map<std::pair<PlanKind, std::size_t>, Entry> m_plans;
+  std::uint64_t m_clock = 0;
+  std::size_t m_livePlans = 0;
 };
 
 fftw_complex* asFftw(std::complex<double>* p)
@@ -82,6 +170,11 @@ fftw_complex* asFftw(std::complex<double>* p)
 
 } // namespace
 
+std::size_t cachedFftPlanCount()
+{
+  return PlanCache::instance().size();
+}
+
 void realFft(const double* x, std::size_t n, std::vector<std::complex<double>>& out)
 {
   if (n == 0)
@@ -89,7 +182,7 @@ void realFft(const double* x, std::size_t n, std::vector<std::complex<double>>& 
   out.resize(n / 2 + 1);
   // An out-of-place r2c plan preserves its input (FFTW_PRESERVE_INPUT is the default for r2c),
   // so the const_cast does not let FFTW write to x.
-  fftw_execute_dft_r2c(PlanCache::instance().get(PlanKind::RealForward, n),
+  fftw_execute_dft_r2c(PlanCache::instance().get(PlanKind::RealForward, n).get(),
                        const_cast<double*>(x),
                        asFftw(out.data()));
 }
@@ -108,7 +201,7 @@ std::vector<double> inverseRealFft(const std::vector<std::complex<double>>& spec
   std::vector<std::complex<double>> in = spectrum; // c2r destroys its input
   std::vector<double> out(n);
   fftw_execute_dft_c2r(
-    PlanCache::instance().get(PlanKind::RealInverse, n), asFftw(in.data()), out.data());
+    PlanCache::instance().get(PlanKind::RealInverse, n).get(), asFftw(in.data()), out.data());
   const double scale = 1.0 / static_cast<double>(n);
   for (auto& v : out)
     v *= scale;
@@ -120,7 +213,7 @@ std::vector<std::complex<double>> complexFft(const std::vector<std::complex<doub
   if (x.empty())
     throw std::invalid_argument("complexFft: empty input");
   std::vector<std::complex<double>> in = x, out(x.size());
-  fftw_execute_dft(PlanCache::instance().get(PlanKind::ComplexForward, x.size()),
+  fftw_execute_dft(PlanCache::instance().get(PlanKind::ComplexForward, x.size()).get(),
                    asFftw(in.data()),
                    asFftw(out.data()));
   return out;
@@ -131,7 +224,7 @@ std::vector<std::complex<double>> inverseComplexFft(const std::vector<std::compl
   if (x.empty())
     throw std::invalid_argument("inverseComplexFft: empty input");
   std::vector<std::complex<double>> in = x, out(x.size());
-  fftw_execute_dft(PlanCache::instance().get(PlanKind::ComplexInverse, x.size()),
+  fftw_execute_dft(PlanCache::instance().get(PlanKind::ComplexInverse, x.size()).get(),
                    asFftw(in.data()),
                    asFftw(out.data()));
   const double scale = 1.0 / static_cast<double>(x.size());
@@ -147,10 +240,11 @@ void complexFftInPlace(std::complex<double>* data, std::size_t n, bool inverse)
   // The cached plans are out-of-place; FFTW's new-array execute requires the same in-place-ness
   // as the plan, so go through a scratch buffer.
   std::vector<std::complex<double>> out(n);
-  fftw_execute_dft(
-    PlanCache::instance().get(inverse ? PlanKind::ComplexInverse : PlanKind::ComplexForward, n),
-    asFftw(data),
-    asFftw(out.data()));
+  fftw_execute_dft(PlanCache::instance()
+                     .get(inverse ? PlanKind::ComplexInverse : PlanKind::ComplexForward, n)
+                     .get(),
+                   asFftw(data),
+                   asFftw(out.data()));
   if (inverse)
   {
     const double scale = 1.0 / static_cast<double>(n);

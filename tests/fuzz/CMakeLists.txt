@@ -1,6 +1,7 @@
 # libFuzzer targets, one per parser (ROTORTWIN_BUILD_FUZZERS=ON, preset `fuzz`, clang):
 #   cmake --preset fuzz && cmake --build --preset fuzz
 #   build/fuzz/tests/fuzz/fuzz_csv -max_total_time=60 tests/fuzz/corpus/csv
+# scripts/fuzz.sh builds and runs every target for a bounded time (CI runs it).
 # The io sources are compiled again here with the fuzzer and address/undefined sanitizers, so
 # the parsers are instrumented while the rest of the tree is not. The corpus in corpus/<parser>
 # is replayed by the ordinary test io_fuzz_corpus_test.
@@ -8,7 +9,8 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "the fuzz targets need clang (libFuzzer): use the `fuzz` preset")
 endif()
 get_filename_component(RT_ROOT ${CMAKE_CURRENT_LIST_DIR}/../.. ABSOLUTE)
-file(GLOB io_sources CONFIGURE_DEPENDS ${RT_ROOT}/src/io/*.cpp)
+# The model layer too: the model reader has its own target, and io's JSON errors use it.
+file(GLOB io_sources CONFIGURE_DEPENDS ${RT_ROOT}/src/io/*.cpp ${RT_ROOT}/src/model/*.cpp)
 add_library(rotortwin_io_fuzz STATIC ${io_sources})
 target_include_directories(rotortwin_io_fuzz PUBLIC ${RT_ROOT}/src ${CMAKE_CURRENT_LIST_DIR})
 target_compile_features(rotortwin_io_fuzz PUBLIC cxx_std_20)
@@ -18,7 +20,7 @@ target_compile_options(rotortwin_io_fuzz PUBLIC ${fuzz_flags})
 target_link_options(rotortwin_io_fuzz PUBLIC -fsanitize=address,undefined)
 target_link_libraries(rotortwin_io_fuzz PUBLIC PkgConfig::MATIO PkgConfig::SNDFILE
   nlohmann_json::nlohmann_json Threads::Threads)
-foreach(parser Csv Lvm Uff ChannelMap)
+foreach(parser Csv Lvm Uff ChannelMap Model Mat Wav)
   string(TOLOWER ${parser} lower)
   add_executable(fuzz_${lower} ${CMAKE_CURRENT_LIST_DIR}/Fuzz${parser}.cpp)
   target_link_libraries(fuzz_${lower} PRIVATE rotortwin_io_fuzz)

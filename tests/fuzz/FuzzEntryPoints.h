@@ -7,12 +7,19 @@
 #include "io/ChannelMap.h"
 #include "io/CsvReader.h"
 #include "io/LvmReader.h"
+#include "io/MatReader.h"
 #include "io/RigLogError.h"
 #include "io/UffFile.h"
+#include "io/WavReader.h"
+#include "model/Mesh.h"
+#include "model/ModelFile.h"
 
 #include <cstddef>
 #include <cstdint>
+#include <fstream>
+#include <string>
 #include <string_view>
+#include <unistd.h>
 
 namespace rotortwin::fuzz
 {
@@ -76,6 +83,65 @@ inline void fuzzChannelMap(const std::uint8_t* data, std::size_t size)
     io::ChannelMap::fromJson(map.toJson(), "fuzz-rewritten.json");
   }
   catch (const io::RigLogError&)
+  {
+  }
+}
+
+/// The readers of binary formats (matio, libsndfile) read from a path: the input goes to a file
+/// of this process in the temporary folder first.
+inline std::string inputFile(const std::uint8_t* data, std::size_t size, const char* extension)
+{
+  const std::string path =
+    "/tmp/rotortwin-fuzz-" + std::to_string(::getpid()) + "." + std::string(extension);
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+    .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  return path;
+}
+
+/// MAT v5 and v7.3 (HDF5) files through matio.
+inline void fuzzMat(const std::uint8_t* data, std::size_t size)
+{
+  io::ReadOptions options;
+  // Half the inputs (by length, so a mutation keeps most of them where they were) with a rate.
+  options.sampleRateHz = size % 2 == 0 ? 12000.0 : 0.0;
+  const std::string path = inputFile(data, size, "mat");
+  try
+  {
+    io::readMat(path, options);
+  }
+  catch (const io::RigLogError&)
+  {
+  }
+  ::unlink(path.c_str());
+}
+
+/// WAV files through libsndfile; what was read must write and read back.
+inline void fuzzWav(const std::uint8_t* data, std::size_t size)
+{
+  const std::string path = inputFile(data, size, "wav");
+  try
+  {
+    const io::RigLog log = io::readWav(path);
+    io::writeWav(path, log);
+    io::readWav(path);
+  }
+  catch (const io::RigLogError&)
+  {
+  }
+  ::unlink(path.c_str());
+}
+
+/// The model reader: a model that reads must also mesh (or be refused by the mesher with a
+/// ModelError) and write back to text that reads again.
+inline void fuzzModel(const std::uint8_t* data, std::size_t size)
+{
+  try
+  {
+    const model::Rotor rotor = model::readModelJson(std::string(asText(data, size)), "fuzz.json");
+    model::buildMesh(rotor);
+    model::readModelJson(model::writeModelJson(rotor), "fuzz-rewritten.json");
+  }
+  catch (const model::ModelError&)
   {
   }
 }

@@ -10,5 +10,7 @@ rotortwin_add_test(NAME io_wav_test SOURCES WavReaderTest.cpp
   LIBS rotortwin_io PkgConfig::SNDFILE LABELS unit)
 rotortwin_add_test(NAME io_channelmap_test SOURCES ChannelMapTest.cpp LIBS rotortwin_io
   LABELS unit)
-rotortwin_add_test(NAME io_fuzz_corpus_test SOURCES FuzzCorpusReplayTest.cpp LIBS rotortwin_io
+rotortwin_add_test(NAME io_fuzz_corpus_test SOURCES FuzzCorpusReplayTest.cpp LIBS rotortwin_io rotortwin_model
+  LABELS unit)
+rotortwin_add_test(NAME io_atomic_file_test SOURCES AtomicFileTest.cpp LIBS rotortwin_io
   LABELS unit)

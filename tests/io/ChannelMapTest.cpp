@@ -141,6 +141,11 @@ private slots:
     QTest::newRow("two keyphasors")
       << R"({"channels": [{"channel": "a", "keyphasor": true}, {"channel": "b", "keyphasor": true}]})"
       << "second keyphasor";
+    // Found by fuzz_channelmap (issue 13): the library's out_of_range escaped fromJson.
+    QTest::newRow("number overflow") << R"({"channels": 1e400})"
+                                     << "line 1, column 14: the number 1e400 is too large";
+    QTest::newRow("overflow in an entry") << R"({"channels": [{"channel": "a", "scale": -1e999}]})"
+                                          << "-1e999 is too large";
   }
 
   void badMaps()
@@ -156,6 +161,22 @@ private slots:
     {
       QCOMPARE(e.file(), std::string("bad.json"));
       QVERIFY2(QString(e.what()).contains(needle), e.what());
+      QVERIFY2(!QString(e.what()).contains("json.exception"), e.what());
+    }
+  }
+
+  // Found by hand-made bad inputs: a folder given as a map read as malformed JSON.
+  void folderIsNotAMap()
+  {
+    QTemporaryDir dir;
+    try
+    {
+      io::ChannelMap::load(dir.path().toStdString());
+      QFAIL("expected RigLogError");
+    }
+    catch (const io::RigLogError& e)
+    {
+      QVERIFY2(QString(e.what()).contains("is a folder"), e.what());
     }
   }
 

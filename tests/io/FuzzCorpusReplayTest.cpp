@@ -24,7 +24,7 @@ private slots:
     const std::filesystem::path root =
       std::filesystem::path(ROTORTWIN_SOURCE_DIR) / "tests" / "fuzz" / "corpus";
     int rows = 0;
-    for (const char* parser : { "csv", "lvm", "uff", "channelmap" })
+    for (const char* parser : { "csv", "lvm", "uff", "channelmap", "model", "mat", "wav" })
     {
       std::vector<std::filesystem::path> files;
       for (const auto& e : std::filesystem::directory_iterator(root / parser))
@@ -58,8 +58,14 @@ private slots:
         fuzz::fuzzLvm(data, bytes.size());
       else if (parser == "uff")
         fuzz::fuzzUff(data, bytes.size());
-      else
+      else if (parser == "channelmap")
         fuzz::fuzzChannelMap(data, bytes.size());
+      else if (parser == "mat")
+        fuzz::fuzzMat(data, bytes.size());
+      else if (parser == "wav")
+        fuzz::fuzzWav(data, bytes.size());
+      else
+        fuzz::fuzzModel(data, bytes.size());
     }
     catch (const std::exception& e)
     {

@@ -260,6 +260,25 @@ private Q_SLOTS:
     QCOMPARE(files, std::size_t(1));
   }
 
+  /// Found by hand-made bad inputs: a folder given as a model read as "malformed JSON".
+  void folderIsNotAModel()
+  {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    try
+    {
+      readModelFile(dir.path().toStdString());
+      QFAIL("expected ModelError");
+    }
+    catch (const ModelError& e)
+    {
+      const std::string what = e.what();
+      QVERIFY2(what.find("is a folder, not a model file") != std::string::npos, e.what());
+      QVERIFY2(what.find("malformed") == std::string::npos, e.what());
+      QCOMPARE(e.fileName(), dir.path().toStdString());
+    }
+  }
+
   /// A missing file is a ModelError naming the file.
   void missingFile()
   {

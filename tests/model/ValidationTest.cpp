@@ -1,13 +1,18 @@
 /// Every validation rule of the model format: each row of validationRules_data() applies a JSON
 /// Patch (RFC 6902) that breaks one field of a valid model and names the JSON path and a
 /// fragment of the message the error must contain, as "FILE: /json/path: message".
+#include "model/JsonErrorText.h"
+#include "model/Mesh.h"
+#include "model/MeshLimits.h"
 #include "model/ModelFile.h"
 
 #include <nlohmann/json.hpp>
 
 #include <QtTest>
 
+#include <chrono>
 #include <cmath>
+#include <string>
 
 using namespace rotortwin::model;
 
@@ -420,6 +425,155 @@ private Q_SLOTS:
   }
 
   /// validate() on a rotor built in memory (as the GUI edits it) names the same paths.
+  /// Found by hand-made bad inputs (issue 13): 1e-300 validated as "1 nodes, 0 elements" (the
+  /// element count overflowed a size_t cast), 1e-6 asked for 49 TB and ended in a bare
+  /// std::bad_alloc, 1e-12 grew until the machine ran out. Each is now refused by the reader
+  /// and by the mesher, before anything is allocated, naming the field, the element count and
+  /// the smallest length that fits. Expected counts: ceil(0.72 m / length).
+  void tooFineAMeshIsRefusedBeforeAllocating_data()
+  {
+    QTest::addColumn<double>("lengthM");
+    QTest::addColumn<QString>("count");
+    QTest::newRow("1e-300") << 1e-300 << QStringLiteral("7.2e+299 elements");
+    QTest::newRow("1e-12") << 1e-12 << QStringLiteral("7.2e+11 elements");
+    QTest::newRow("1e-6") << 1e-6 << QStringLiteral("720000 elements");
+    QTest::newRow("0.0003") << 3e-4 << QStringLiteral("2400 elements");
+  }
+
+  void tooFineAMeshIsRefusedBeforeAllocating()
+  {
+    QFETCH(double, lengthM);
+    QFETCH(QString, count);
+    nlohmann::json j = nlohmann::json::parse(kBase);
+    j["max_element_length_m"] = lengthM;
+    const std::string message = errorOf(j.dump());
+    QVERIFY2(message.find("/max_element_length_m") != std::string::npos, message.c_str());
+    QVERIFY2(message.find(count.toStdString()) != std::string::npos, message.c_str());
+    // 0.72 m / 2000 elements.
+    QVERIFY2(message.find("use at least 0.00036 m") != std::string::npos, message.c_str());
+
+    // The mesher refuses the same length given as an override, without reading a file.
+    const Rotor r = readModelJson(kBase, kFile);
+    try
+    {
+      buildMesh(r, lengthM);
+      QFAIL("expected a ModelError");
+    }
+    catch (const ModelError& e)
+    {
+      QVERIFY2(std::string(e.what()).find(count.toStdString()) != std::string::npos, e.what());
+    }
+  }
+
+  void theFinestMeshThatFitsIsBuilt()
+  {
+    // 0.72 m / 0.00036 m = 2000 elements, the limit; key points add a few nodes.
+    const Rotor r = readModelJson(kBase, kFile);
+    const Mesh mesh = buildMesh(r, 0.72 / static_cast<double>(kMaxMeshElements));
+    QVERIFY(mesh.elements.size() >= kMaxMeshElements);
+    QVERIFY(mesh.elements.size() < kMaxMeshElements + 10);
+  }
+
+  /// Found by hand-made bad inputs: a 200 KB file nesting 100000 arrays cost 10 GB (every
+  /// parse frame stored its full path). Now refused at depth 64 with the place.
+  void deepNestingIsRefused()
+  {
+    const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+    const std::string message = errorOf(deep);
+    QVERIFY2(message.find("nested more than 64 levels") != std::string::npos, message.c_str());
+    QVERIFY2(message.find("/0/0/0") != std::string::npos, message.c_str());
+    // Inside a real model too: the pointer names the field.
+    nlohmann::json j = nlohmann::json::parse(kBase);
+    nlohmann::json nest = nlohmann::json::array();
+    for (int i = 0; i < 70; ++i)
+      nest = nlohmann::json::array({ nest });
+    j["notes"] = nest;
+    const std::string inModel = errorOf(j.dump());
+    QVERIFY2(inModel.find("/notes/0/0") != std::string::npos, inModel.c_str());
+  }
+
+  /// Found by hand-made bad inputs: 160000 probes took 6.5 s to validate (the JSON library's
+  /// callback parser scans the parent array at the end of every object). The reader must be
+  /// linear: 8x the probes may take at most 20x the time (n log n: about 9x; quadratic: 64x;
+  /// before the fix 4x the probes took 9x). A ratio, not a timed assertion; each run is
+  /// repeated and the fastest kept against scheduling noise.
+  void manyProbesReadInLinearTime()
+  {
+    auto modelWith = [](int probes)
+    {
+      nlohmann::json j = nlohmann::json::parse(kBase);
+      j["probes"] = nlohmann::json::array();
+      for (int i = 0; i < probes; ++i)
+        j["probes"].push_back(
+          { { "name", "P" + std::to_string(i) }, { "position_m", 0.3 }, { "angle_deg", 45 } });
+      return j.dump();
+    };
+    auto fastest = [](const std::string& text)
+    {
+      double best = 1e300;
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto t0 = std::chrono::steady_clock::now();
+        const Rotor r = readModelJson(text, kFile);
+        buildMesh(r);
+        best = std::min(
+          best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
+      return best;
+    };
+    const double small = fastest(modelWith(5000));
+    const double large = fastest(modelWith(40000));
+    qInfo("5000 probes %.4f s, 40000 probes %.4f s, ratio %.2f", small, large, large / small);
+    QVERIFY2(large < 20.0 * small, qPrintable(QString::number(large / small)));
+  }
+
+  /// The JSON library's own messages in plain words, with the JSON pointer (the library is
+  /// built with JSON_DIAGNOSTICS). Inputs are the library's what() texts of version 3.11.2.
+  void jsonLibraryErrorsInPlainWords_data()
+  {
+    QTest::addColumn<QString>("what");
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<QString>("plain");
+    QTest::newRow("overflow") << "[json.exception.out_of_range.406] number overflow parsing '1e400'"
+                              << "{\n \"channels\": 1e400}"
+                              << "line 2, column 14: the number 1e400 is too large for a double "
+                                 "(numbers must be finite)";
+    QTest::newRow("type") << "[json.exception.type_error.302] (/parameters/0/sigma) type must be "
+                             "number, but is string"
+                          << ""
+                          << "/parameters/0/sigma: must be a number, not a string";
+    QTest::newRow("missing key") << "[json.exception.out_of_range.403] (/cases/1) key 'paths' not "
+                                    "found"
+                                 << ""
+                                 << "/cases/1: missing key \"paths\"";
+    QTest::newRow("missing top key") << "[json.exception.out_of_range.403] key 'speeds_rpm' not "
+                                        "found"
+                                     << ""
+                                     << "missing key \"speeds_rpm\" at the top level";
+    QTest::newRow("syntax") << "[json.exception.parse_error.101] parse error at line 1, column 11: "
+                               "syntax error while parsing value - unexpected '}'"
+                            << ""
+                            << "line 1, column 11: malformed JSON: syntax error while parsing "
+                               "value - unexpected '}'";
+    QTest::newRow("index") << "[json.exception.out_of_range.401] (/a/b) array index 5 is out of "
+                              "range"
+                           << ""
+                           << "/a/b: has no element 5";
+    QTest::newRow("container") << "[json.exception.type_error.306] (/vectors) cannot use value() "
+                                  "with array"
+                               << ""
+                               << "/vectors: is an array, which does not fit here";
+  }
+
+  void jsonLibraryErrorsInPlainWords()
+  {
+    QFETCH(QString, what);
+    QFETCH(QString, text);
+    QFETCH(QString, plain);
+    QCOMPARE(QString::fromStdString(plainJsonError(what.toStdString(), text.toStdString())), plain);
+    QVERIFY(!plain.contains(QStringLiteral("json.exception")));
+  }
+
   void validateInMemory()
   {
     Rotor r = readModelJson(kBase, kFile);

@@ -2,7 +2,12 @@
 /// noise, peak hold, zero padding and peak interpolation, against closed-form answers.
 #include "TestSupport.h"
 
+#include "signal/Fft.h"
+#include "signal/FftPlanCache.h"
 #include "signal/Spectrum.h"
+
+#include <atomic>
+#include <thread>
 
 #include <cmath>
 #include <numbers>
@@ -199,6 +204,40 @@ private Q_SLOTS:
     QCOMPARE(s.fftLength, std::size_t(4000));
     RT_COMPARE_REL(s.binSpacingHz, 0.25, 1e-12);
     RT_COMPARE_REL(s.values[s.binOf(100.25)], 0.8, 1e-6);
+  }
+
+  void fftPlanCacheIsBoundedAndStaysExact()
+  {
+    // 4 threads transform cos(2 pi n / N) for 150 lengths each (600 plans requested, far
+    // over the bound), so plans are evicted while other threads execute theirs. Closed form:
+    // X[1] = N / 2, every other bin 0 (N >= 3). Tolerance 1e-9 N (double rounding).
+    std::atomic<int> wrong{ 0 };
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t)
+      threads.emplace_back(
+        [t, &wrong]
+        {
+          for (std::size_t n = 3 + 150 * t; n < 153 + 150 * t; ++n)
+          {
+            std::vector<double> x(n);
+            for (std::size_t i = 0; i < n; ++i)
+              x[i] =
+                std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n));
+            const auto spectrum = realFft(x);
+            for (std::size_t k = 0; k < spectrum.size(); ++k)
+            {
+              const double expected = k == 1 ? static_cast<double>(n) / 2.0 : 0.0;
+              if (std::abs(spectrum[k] - expected) > 1e-9 * static_cast<double>(n))
+                ++wrong;
+            }
+          }
+        });
+    for (auto& thread : threads)
+      thread.join();
+    QCOMPARE(wrong.load(), 0);
+    QVERIFY(cachedFftPlanCount() > 0);
+    QVERIFY2(cachedFftPlanCount() <= kMaxCachedFftPlans,
+             qPrintable(QString::number(cachedFftPlanCount())));
   }
 
   void badInputIsAnError()
