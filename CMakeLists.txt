@@ -22,6 +22,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+# zlib (a dependency of libmatio-dev): the MAT layout check inflates compressed variables.
+find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
 # Qt is needed by the tests (QtTest) even without the GUI.

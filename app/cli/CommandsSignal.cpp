@@ -52,7 +52,12 @@ io::RigLog loadLog(const Args& args)
   if (options.sampleRateHz < 0.0)
     throw UsageError("--rate must be positive");
   options.skipUnsupported = true;
-  return io::readRigLog(args.positional(0, "LOG"), options);
+  io::RigLog log = io::readRigLog(args.positional(0, "LOG"), options);
+  // What the reader noticed (a last line without a line break, variables skipped) goes to
+  // stderr, so that stdout stays the table or the JSON document.
+  for (const auto& w : log.warnings)
+    std::cerr << "rotortwin-cli: warning: " << w << "\n";
+  return log;
 }
 
 std::string channelList(const io::RigLog& log)

@@ -1,5 +1,6 @@
 /// rotortwin-cli: the headless front end. Every subcommand lives in a Commands*.cpp module.
 #include "CommandRegistry.h"
+#include "io/RigLogError.h"
 
 #include <algorithm>
 #include <exception>
@@ -16,6 +17,24 @@ void printUsage(std::ostream& out)
   out << "usage: rotortwin-cli COMMAND [ARGS...] [--json]\n\ncommands:\n";
   for (const auto& [name, command] : CommandRegistry::instance().all())
     out << "  " << command.synopsis << "\n      " << command.summary << "\n";
+}
+/// What the user can do about a rig-log error, in terms of this program's options (the io
+/// message itself names the file and what is wrong, never an option).
+std::string rigLogHint(const rotortwin::io::RigLogError& e, const std::string& command)
+{
+  using rotortwin::io::RigLogProblem;
+  switch (e.problem())
+  {
+    case RigLogProblem::SampleRateMissing:
+      return "; give it with --rate HZ";
+    case RigLogProblem::UnsupportedContent:
+      return command == "info" ? "; --skip-unsupported skips such variables" : "";
+    case RigLogProblem::Truncated:
+      return "; nothing was read";
+    case RigLogProblem::General:
+      break;
+  }
+  return "";
 }
 } // namespace
 
@@ -57,6 +76,11 @@ int main(int argc, char** argv)
     std::cerr << "rotortwin-cli " << name << ": " << e.what() << "\nusage: " << command->synopsis
               << "\n";
     return 2;
+  }
+  catch (const rotortwin::io::RigLogError& e)
+  {
+    std::cerr << "rotortwin-cli " << name << ": " << e.what() << rigLogHint(e, name) << "\n";
+    return 1;
   }
   catch (const std::exception& e)
   {

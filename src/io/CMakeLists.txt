@@ -1,4 +1,6 @@
-# Rig-log readers and writers: libmatio, libsndfile, nlohmann-json (channel maps); no Qt, no VTK.
+# Rig-log readers and writers: libmatio, libsndfile, zlib (MAT layout check), nlohmann-json
+# (channel maps); no Qt, no VTK.
 rotortwin_add_layer(rotortwin_io
-  PRIVATE_LIBS rotortwin_model PkgConfig::MATIO PkgConfig::SNDFILE nlohmann_json::nlohmann_json
+  PRIVATE_LIBS rotortwin_model PkgConfig::MATIO PkgConfig::SNDFILE ZLIB::ZLIB
+    nlohmann_json::nlohmann_json
   Threads::Threads)

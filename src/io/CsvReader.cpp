@@ -228,12 +228,19 @@ Sniffed sniff(std::string_view head, const ReadOptions& options, const std::stri
     delim = 0;
     // The first candidate that splits the first line into more than one field and gives
     // the same count on most sampled lines (a ragged row must not change the dialect).
+    // When none agrees, a tab, semicolon or comma that splits the first line still wins: the
+    // lines that do not match are then ragged rows (an error with their line), not the fields
+    // of a one-column file (a file cut inside its first data row must not read as one column
+    // named after the whole header).
+    char firstSplitting = 0;
     for (char c : candidates)
     {
       splitFields(lines[0], c, fields);
       const std::size_t count = fields.size();
       if (count < 2)
         continue;
+      if (firstSplitting == 0 && c != ' ')
+        firstSplitting = c;
       std::size_t agree = 0;
       for (const auto& l : lines)
       {
@@ -246,6 +253,8 @@ Sniffed sniff(std::string_view head, const ReadOptions& options, const std::stri
         break;
       }
     }
+    if (delim == 0)
+      delim = firstSplitting;
   }
   s.dialect.delimiter = delim;
 
@@ -446,7 +455,12 @@ public:
       const char* lineEnd = nl ? nl : end;
       ++m_lineNo;
       if (m_lineNo > m_dialect.headerLines)
+      {
+        const std::size_t rowsBefore = m_rows;
         parseLine(p, lineEnd);
+        if (!nl && m_rows > rowsBefore)
+          m_unterminatedLastRow = m_lineNo;
+      }
       p = nl ? nl + 1 : end;
     }
     return static_cast<std::size_t>(p - data);
@@ -479,9 +493,8 @@ public:
       rate = *m_commentRate;
     else
       throw RigLogError(m_source,
-                        "no time column and no sample rate: give the rate "
-                        "(ReadOptions::sampleRateHz, CLI --rate HZ) or add a time "
-                        "column");
+                        "the file has no time column and states no sample rate",
+                        RigLogProblem::SampleRateMissing);
     for (std::size_t c = 0; c < m_ncol; ++c)
     {
       if (static_cast<long>(c) == m_timeColumn)
@@ -499,6 +512,10 @@ public:
     }
     if (log.channels.empty())
       throw RigLogError(m_source, "only a time column, no channels");
+    if (m_unterminatedLastRow > 0)
+      log.warnings.push_back(m_source + ":" + std::to_string(m_unterminatedLastRow) +
+                             ": the last line has no line break at its end; if the file was "
+                             "cut short, the last value of that line may have lost digits");
     return log;
   }
 
@@ -663,6 +680,8 @@ private:
   std::vector<double> m_row;
   std::size_t m_lineNo = 0;
   std::size_t m_rows = 0;
+  /// Line number of a last data row that ended without '\n' (0: none).
+  std::size_t m_unterminatedLastRow = 0;
   double m_t0 = 0, m_tLast = 0, m_dt = 0;
 };
 

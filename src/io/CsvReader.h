@@ -16,6 +16,9 @@
 /// ReadOptions::sampleRateHz or a comment; when there is none the error says so.
 /// Bad input (text in a number column, NaN/Inf, an empty field, ragged or truncated rows,
 /// duplicate column names, an empty file) is a RigLogError with the line and column.
+/// A last line without a line break is read (hand-written files often end so) with a warning
+/// in RigLog::warnings naming the line: if the file was cut short, its last value may have lost
+/// digits. Nothing is ever filled in: a cut inside a row leaves it ragged, which is an error.
 ///
 /// Streaming: the file is read in 4 MiB blocks and parsed in place with std::from_chars; the
 /// columns are reserved from the file size over the mean line length, so memory stays close

@@ -103,9 +103,12 @@ public:
   }
 
 private:
-  [[noreturn]] void fail(const std::string& what, std::size_t column = 0)
+  [[noreturn]] void fail(const std::string& what,
+                         std::size_t column = 0,
+                         RigLogProblem problem = RigLogProblem::General)
   {
-    throw RigLogError(m_source, what, RigLogError::Location{ m_cursor.lineNumber(), column });
+    throw RigLogError(
+      m_source, what, RigLogError::Location{ m_cursor.lineNumber(), column }, problem);
   }
 
   void readFileHeader()
@@ -143,7 +146,7 @@ private:
       else if (key == "Time")
         m_time = v;
     }
-    fail("file header has no ***End_of_Header*** (truncated file?)");
+    fail("file header has no ***End_of_Header*** (truncated file?)", 0, RigLogProblem::Truncated);
   }
 
   SegmentHeader readSegmentHeader()
@@ -192,7 +195,8 @@ private:
       else if (key == "Time")
         h.time = values.empty() ? "" : values[0];
     }
-    fail("segment header has no ***End_of_Header*** (truncated file?)");
+    fail(
+      "segment header has no ***End_of_Header*** (truncated file?)", 0, RigLogProblem::Truncated);
   }
 
   double headerNumber(const std::vector<std::string>& values,
@@ -268,6 +272,13 @@ private:
         m_cursor.unread();
         break;
       }
+      // LabVIEW ends every row with a line break: a last row without one was cut inside, and
+      // its last number may have lost digits.
+      if (!m_cursor.lastLineTerminated())
+        fail("the last data row has no line break at its end: the file was cut short inside "
+             "it",
+             0,
+             RigLogProblem::Truncated);
       if (fields.size() < used)
         fail("row has " + std::to_string(fields.size()) + " fields, the title line (line " +
                std::to_string(titleLine) + ") has " + std::to_string(used) +
@@ -314,8 +325,10 @@ private:
         const double stated = headerNumber(h.samples, k, "Samples", 0.0);
         if (stated != static_cast<double>(n))
           fail("segment " + std::to_string(m_segment) + " header states " + h.samples[k] +
-               " samples for \"" + ys[k].title + "\", the data has " + std::to_string(n) +
-               " (truncated file?)");
+                 " samples for \"" + ys[k].title + "\", the data has " + std::to_string(n) +
+                 " (truncated file?)",
+               0,
+               RigLogProblem::Truncated);
       }
       const double x0 = headerNumber(h.x0, k, "X0", haveX ? xValues.front() : 0.0);
       double dx = headerNumber(h.deltaX, k, "Delta_X", 0.0);

@@ -15,6 +15,10 @@
 /// Y_Unit_Label unit, and `decibel` set when the label or title says dB or when any magnitude
 /// is negative (a linear magnitude cannot be: LabVIEW's "FFT - (RMS)" export in dB, like
 /// tests/data/real/cantilever-impulse-fft/FFT_data.lvm, carries no dB label).
+///
+/// Cut files: LabVIEW ends every row with a line break, so a last data row without one was cut
+/// inside (its last number may have lost digits) and is an error (RigLogProblem::Truncated), as
+/// is a segment with fewer rows than its Samples field states.
 
 #include "io/RigLogReader.h"
 

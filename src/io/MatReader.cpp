@@ -1,5 +1,7 @@
 #include "io/MatReader.h"
 
+#include "io/MatFileLayout.h"
+
 #include <matio.h>
 
 #include <algorithm>
@@ -178,6 +180,9 @@ RigLog readMat(const std::string& path, const ReadOptions& options)
   t_lastMatioMessage.clear();
   if (!std::filesystem::exists(path))
     throw RigLogError(path, "no such file");
+  // matio reads a variable that the file cuts short as if it were whole (zeros or stale memory
+  // in place of the missing samples): refuse such a file before matio sees it.
+  checkMatFileLayout(path);
   MatPtr mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
   if (!mat)
     throw RigLogError(path,
@@ -216,7 +221,7 @@ RigLog readMat(const std::string& path, const ReadOptions& options)
       const std::string what = std::string("variable \"") + inf.name + "\" is a " +
                                className(inf.cls) + ", which cannot be a channel";
       if (!options.skipUnsupported)
-        throw RigLogError(path, what + " (set skipUnsupported to skip it)");
+        throw RigLogError(path, what, RigLogProblem::UnsupportedContent);
       log.warnings.push_back(path + ": " + what + "; skipped");
       continue;
     }
@@ -231,7 +236,7 @@ RigLog readMat(const std::string& path, const ReadOptions& options)
       const std::string what = "variable \"" + inf.name + "\" has " + std::to_string(v->rank) +
                                " dimensions; only vectors and matrices become channels";
       if (!options.skipUnsupported)
-        throw RigLogError(path, what);
+        throw RigLogError(path, what, RigLogProblem::UnsupportedContent);
       log.warnings.push_back(path + ": " + what + "; skipped");
       continue;
     }
@@ -264,7 +269,13 @@ RigLog readMat(const std::string& path, const ReadOptions& options)
     {
       log.scalars[v.name] = v.re[0];
       if (isRateName(v.name))
+      {
+        if (!(v.re[0] > 0.0) || !std::isfinite(v.re[0]))
+          throw RigLogError(path,
+                            "variable \"" + v.name + "\" states a sample rate of " +
+                              std::to_string(v.re[0]) + " Hz; a rate must be a positive number");
         fileRate = v.re[0];
+      }
     }
 
   // Frequency vectors: real vectors with a frequency name.
@@ -288,9 +299,24 @@ RigLog readMat(const std::string& path, const ReadOptions& options)
                                  " x " + std::to_string(v.cols) +
                                  ") has no frequency vector of its length (f, freq, ...)";
         if (!options.skipUnsupported)
-          throw RigLogError(path, what);
+          throw RigLogError(path, what, RigLogProblem::UnsupportedContent);
         log.warnings.push_back(path + ": " + what + "; skipped");
         continue;
+      }
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        if (!std::isfinite(v.re[i]) || !std::isfinite(v.im[i]))
+          throw RigLogError(path,
+                            "variable \"" + v.name +
+                              "\" has a non-finite value (NaN or Inf) at "
+                              "element " +
+                              std::to_string(i + 1));
+        if (!std::isfinite(freq->re[i]) || (i > 0 && !(freq->re[i] > freq->re[i - 1])))
+          throw RigLogError(path,
+                            "frequency vector \"" + freq->name +
+                              "\" does not increase at "
+                              "element " +
+                              std::to_string(i + 1) + " (" + std::to_string(freq->re[i]) + " Hz)");
       }
       SpectrumChannel s;
       s.name = v.name;
@@ -348,9 +374,8 @@ RigLog readMat(const std::string& path, const ReadOptions& options)
       if (auto known = knownDatasetSampleRateHz(path, names))
         rate = *known;
     if (!(rate > 0.0) || !std::isfinite(rate))
-      throw RigLogError(path,
-                        "the sample rate is not in this file and no known-dataset rule "
-                        "applies: give it (ReadOptions::sampleRateHz, CLI --rate HZ)");
+      throw RigLogError(
+        path, "the sample rate is not stored in this file", RigLogProblem::SampleRateMissing);
     for (auto& c : log.channels)
       c.sampleRateHz = rate;
   }

@@ -13,6 +13,8 @@
 /// Sample rate: ReadOptions::sampleRateHz, else a scalar named fs, Fs, FS, fsHz, sampleRate,
 /// sample_rate or SampleRate in the file, else knownDatasetSampleRateHz(); when none applies
 /// and the file holds channels, RigLogError says that the rate is missing and how to give it.
+/// Cut or inconsistent files: the layout is checked against the headers before matio reads
+/// anything (MatFileLayout.h), because matio fills a cut variable with zeros or stale memory.
 /// Units: CWRU acceleration channels (`XnnnDE_time`, `XnnnFE_time`, `XnnnBA_time`) are in g
 /// by that dataset's convention; other channels have no unit.
 

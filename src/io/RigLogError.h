@@ -19,16 +19,42 @@ struct FileLocation
   std::int64_t byteOffset = -1;
 };
 
+/// What kind of problem an error is, so that each front end can add its own hint on how to
+/// fix it (the CLI names its option, the GUI the field of its Import panel). The message itself
+/// stays neutral: it says what is wrong with the file, in the user's words, never how the code
+/// or a front end is driven.
+enum class RigLogProblem
+{
+  /// Bad or unreadable content; the message says everything.
+  General,
+  /// The file stores no sample rate and none was given.
+  SampleRateMissing,
+  /// A variable or dataset cannot become a channel (struct, cell, text, ...); readers can skip
+  /// such variables on request.
+  UnsupportedContent,
+  /// The file ends before the data its own header promises (cut short, or still being
+  /// written).
+  Truncated,
+};
+
 class RigLogError : public std::runtime_error
 {
 public:
   using Location = FileLocation;
 
-  RigLogError(std::string file, const std::string& what, Location where = Location{})
+  RigLogError(std::string file,
+              const std::string& what,
+              Location where = Location{},
+              RigLogProblem problem = RigLogProblem::General)
     : std::runtime_error(format(file, what, where))
     , m_file(std::move(file))
     , m_where(where)
     , m_reason(what)
+    , m_problem(problem)
+  {
+  }
+  RigLogError(std::string file, const std::string& what, RigLogProblem problem)
+    : RigLogError(std::move(file), what, Location{}, problem)
   {
   }
 
@@ -38,6 +64,7 @@ public:
   std::int64_t byteOffset() const { return m_where.byteOffset; }
   /// The message without the location prefix.
   const std::string& reason() const { return m_reason; }
+  RigLogProblem problem() const { return m_problem; }
 
 private:
   static std::string format(const std::string& file, const std::string& what, Location where)
@@ -66,6 +93,7 @@ private:
   std::string m_file;
   Location m_where;
   std::string m_reason;
+  RigLogProblem m_problem = RigLogProblem::General;
 };
 
 /// Thrown when the user cancelled an import (progress callback returned false or the cancel

@@ -107,6 +107,18 @@ RigLog readRigLog(const std::string& path, const ReadOptions& options)
   if (log.channels.empty() && log.spectra.empty())
     throw RigLogError(path, "no channels or spectra in the file");
   log.sourcePath = path;
+  // Channels of one rate but unequal length are kept as they are (never padded or cut to one
+  // length), and the user is told.
+  for (std::size_t i = 1; i < log.channels.size(); ++i)
+  {
+    const Channel& a = log.channels.front();
+    const Channel& b = log.channels[i];
+    if (a.sampleRateHz == b.sampleRateHz && a.samples.size() != b.samples.size())
+      log.warnings.push_back(path + ": channels differ in length (\"" + a.name + "\" " +
+                             std::to_string(a.samples.size()) + " samples, \"" + b.name + "\" " +
+                             std::to_string(b.samples.size()) +
+                             "); each is kept as it is, none is padded");
+  }
   if (options.channelMap)
     options.channelMap->apply(log);
   return log;

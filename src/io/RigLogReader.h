@@ -13,7 +13,11 @@
 ///   .uff .unv .uf        Universal File datasets 58/58b with 151 and 164 (UffFile.h)
 ///   .wav (and other libsndfile formats: .flac .aiff)  (WavReader.h)
 /// Every reader throws RigLogError (RigLogError.h) naming the file, line or byte offset and
-/// column for bad input; ImportCancelled when cancelled.
+/// column for bad input; ImportCancelled when cancelled. A file that ends before the data its
+/// header promises (a .mat variable, a WAV data chunk, an LVM segment, a UFF dataset) is refused
+/// (RigLogProblem::Truncated), never completed with zeros or stale memory; messages name what is
+/// wrong in the file and leave the hint on how to fix it (an option, a field) to the front end,
+/// by RigLogError::problem(). tests/io/TruncationTest.cpp cuts every real file at many offsets.
 
 #include "io/ChannelMap.h"
 #include "io/RigLog.h"

@@ -81,6 +81,7 @@ public:
     if (!line.empty() && line.back() == '\r')
       line.remove_suffix(1);
     m_lineStart = m_pos;
+    m_lastTerminated = nl != std::string_view::npos;
     m_pos = nl == std::string_view::npos ? m_text.size() : nl + 1;
     ++m_line;
     return true;
@@ -92,6 +93,8 @@ public:
     --m_line;
   }
   std::size_t lineNumber() const { return m_line; }
+  /// Whether the line last returned ended in '\n' (false for a last line cut short).
+  bool lastLineTerminated() const { return m_lastTerminated; }
   /// Byte offset just past the last line returned.
   std::size_t position() const { return m_pos; }
   void seek(std::size_t pos) { m_pos = pos; }
@@ -102,6 +105,7 @@ private:
   std::size_t m_pos = 0;
   std::size_t m_lineStart = 0;
   std::size_t m_line = 0;
+  bool m_lastTerminated = true;
 };
 
 } // namespace rotortwin::io::text

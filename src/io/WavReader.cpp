@@ -1,5 +1,7 @@
 #include "io/WavReader.h"
 
+#include "io/WavFileLayout.h"
+
 #include <sndfile.h>
 
 #include <cmath>
@@ -19,6 +21,9 @@ struct SndCloser
 
 RigLog readWav(const std::string& path, const ReadOptions& options)
 {
+  // libsndfile reads a data chunk that the file cuts short as a shorter whole file: check the
+  // layout against the header first.
+  const WavLayout layout = checkWavFileLayout(path);
   SF_INFO info{};
   std::unique_ptr<SNDFILE, SndCloser> f(sf_open(path.c_str(), SFM_READ, &info));
   if (!f)
@@ -63,8 +68,19 @@ RigLog readWav(const std::string& path, const ReadOptions& options)
   }
   if (done < info.frames)
     throw RigLogError(path,
-                      "sound data ends after " + std::to_string(done) + " of " +
-                        std::to_string(info.frames) + " frames (truncated file?)");
+                      "the sound data ends after " + std::to_string(done) + " of " +
+                        std::to_string(info.frames) + " frames (the file was cut short)",
+                      RigLogProblem::Truncated);
+  if (layout.checked && !layout.lengthUnstated && static_cast<std::uint64_t>(done) != layout.frames)
+    throw RigLogError(path,
+                      "the header promises " + std::to_string(layout.frames) +
+                        " frames of sound, " + std::to_string(done) + " could be read",
+                      RigLogProblem::Truncated);
+  if (layout.lengthUnstated)
+    log.warnings.push_back(path +
+                           ": the header does not state the length of the sound data "
+                           "(a recording that was not closed properly); the " +
+                           std::to_string(done) + " whole frames present were read");
   return log;
 }
 

@@ -87,6 +87,23 @@ private slots:
     QCOMPARE(log.channels.front().sampleRateHz, 4.0);
   }
 
+  // A last line without a line break may be a line cut short: it is read, and a warning with
+  // its line number says that its last value may have lost digits. A file ending in a line
+  // break gets no warning.
+  void unterminatedLastLineWarns()
+  {
+    io::ReadOptions o;
+    o.sampleRateHz = 10.0;
+    const io::RigLog cut = io::parseCsv("a,b\n1,2\n3,4", "cut.csv", o);
+    QCOMPARE(cut.channels.front().samples.size(), std::size_t(2));
+    QCOMPARE(cut.warnings.size(), std::size_t(1));
+    QVERIFY2(cut.warnings.front().find("cut.csv:3:") == 0, cut.warnings.front().c_str());
+    QVERIFY2(cut.warnings.front().find("line break") != std::string::npos,
+             cut.warnings.front().c_str());
+    const io::RigLog whole = io::parseCsv("a,b\n1,2\n3,4\n", "whole.csv", o);
+    QVERIFY(whole.warnings.empty());
+  }
+
   void badInput_data()
   {
     QTest::addColumn<QString>("text");

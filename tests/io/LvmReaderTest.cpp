@@ -136,6 +136,10 @@ private slots:
                                  << 22 << "backwards";
     QTest::newRow("truncated (fewer rows than Samples)")
       << QString::fromStdString(ok + "0.000\t1.0\t-1.0\n") << 0 << "truncated";
+    // Cut inside the last number ("-2.5" lost its ".5"): the row count still matches Samples,
+    // but the row has no line break, which LabVIEW always writes.
+    QTest::newRow("cut inside the last row")
+      << QString::fromStdString(ok + "0.000\t1.0\t-1.0\n0.001\t2.0\t-2") << 22 << "cut short";
     QTest::newRow("truncated header")
       << QString::fromStdString(std::string(kFileHeader).substr(0, 60)) << 0 << "End_of_Header";
     QTest::newRow("duplicate channel names")

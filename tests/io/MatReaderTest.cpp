@@ -194,7 +194,9 @@ private slots:
     QCOMPARE(log.warnings.size(), std::size_t(1));
   }
 
-  // A time vector without any rate: the message says the rate is missing and how to give it.
+  // A time vector without any rate: the error says the rate is missing and is marked as such,
+  // so that each front end can say how to give it (the CLI --rate, the GUI its Import field;
+  // the io message itself names no option of either).
   void missingSampleRate()
   {
     QTemporaryDir dir;
@@ -211,7 +213,87 @@ private slots:
     catch (const io::RigLogError& e)
     {
       QVERIFY2(std::string(e.what()).find("sample rate") != std::string::npos, e.what());
-      QVERIFY2(std::string(e.what()).find("--rate") != std::string::npos, e.what());
+      QVERIFY(e.problem() == io::RigLogProblem::SampleRateMissing);
+      const std::string what = e.what();
+      for (const char* codeName : { "--rate", "ReadOptions", "sampleRateHz", "CLI", "::" })
+        QVERIFY2(what.find(codeName) == std::string::npos, e.what());
+    }
+  }
+
+  // The case of issue 9: the CWRU 12 kHz file cut at 1 000 000 bytes. Its layout (read with
+  // od from the file: variables at bytes 128, 970320, 1940512, 2910704, each 121265 doubles
+  // behind a 64-byte head) leaves (1000000 - 970392) / 8 = 3701 values of X105_FE_time. matio
+  // alone read 121265 per channel. Now: an error naming the variable, 3701 of 121265, the
+  // byte offset of the variable, and nothing read. Same for CWRU 97 cut at 3864310 bytes
+  // (issue 13): its fan-end variable is cut.
+  void truncatedCwruIsRefused()
+  {
+    QTemporaryDir dir;
+    struct Case
+    {
+      const char* file;
+      std::uintmax_t keep;
+      const char* variable;
+      const char* counts;
+      std::int64_t offset;
+    };
+    const Case cases[] = {
+      { "12k_Drive_End_IR007_0_105.mat", 1000000, "X105_FE_time", "3701 of its 121265", 970320 },
+      { "normal_0_97.mat", 3864310, "X097_FE_time", "239066 of its 243938", 1951704 },
+    };
+    for (const Case& c : cases)
+    {
+      const std::string src = test::dataPath(std::string("real/cwru-bearing/") + c.file);
+      const std::string cut = dir.filePath(c.file).toStdString();
+      std::filesystem::copy_file(src, cut);
+      std::filesystem::resize_file(cut, c.keep);
+      io::ReadOptions o;
+      o.sampleRateHz = 12000.0;
+      try
+      {
+        io::readRigLog(cut, o);
+        QFAIL("a cut .mat file must be refused");
+      }
+      catch (const io::RigLogError& e)
+      {
+        QCOMPARE(e.file(), cut);
+        QVERIFY(e.problem() == io::RigLogProblem::Truncated);
+        QCOMPARE(e.byteOffset(), c.offset);
+        QVERIFY2(e.reason().find(c.variable) != std::string::npos, e.what());
+        QVERIFY2(e.reason().find(c.counts) != std::string::npos, e.what());
+      }
+    }
+  }
+
+  // A header that promises more than its variable holds: the real-part byte count of an
+  // uncompressed variable patched from 8 x 3 to 8 x 2 bytes (dimensions still 3 x 1).
+  void inconsistentHeaderIsRefused()
+  {
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("bad.mat").toStdString();
+    mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5);
+    QVERIFY(mat);
+    writeReal(mat, "acc", { 1.0, 2.0, 3.0 });
+    Mat_Close(mat);
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    std::vector<char> bytes((std::istreambuf_iterator<char>(f)), {});
+    // Layout: 128 header, 8 matrix tag, 16 flags, 16 dims, 8 name (small element), then the
+    // real part's tag (miDOUBLE = 9, 24 bytes).
+    const std::size_t realTag = 128 + 8 + 16 + 16 + 8;
+    QCOMPARE(static_cast<int>(bytes[realTag]), 9);
+    QCOMPARE(static_cast<int>(bytes[realTag + 4]), 24);
+    f.seekp(static_cast<std::streamoff>(realTag + 4));
+    f.put(16);
+    f.close();
+    try
+    {
+      io::readRigLog(path, io::ReadOptions{ 100.0 });
+      QFAIL("an inconsistent header must be refused");
+    }
+    catch (const io::RigLogError& e)
+    {
+      QVERIFY2(e.reason().find("acc") != std::string::npos, e.what());
+      QVERIFY2(e.reason().find("3 values") != std::string::npos, e.what());
     }
   }
 
