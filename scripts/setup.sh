@@ -15,6 +15,8 @@ packages=(
   qt6-tools-dev-tools qt6-l10n-tools libvtk9-dev libgl1-mesa-dev
   # headless GUI tests and screenshots
   xvfb xauth libgl1-mesa-dri poppler-utils
+  # the first-paint guard: a window manager, window search and screenshots
+  openbox xdotool imagemagick
 )
 
 missing=()

@@ -16,24 +16,29 @@ int main(int argc, char** argv)
 
   rotortwin::workbench::MainWindow window;
   window.show();
-  window.offerRecovery();
-  const QStringList args = app.arguments().mid(1);
-  bool haveLog = false;
-  for (const QString& arg : args)
-  {
-    if (arg.endsWith(QLatin1String(".json")))
-      window.openFile(arg);
-    else
-      haveLog = window.importLogDirect(arg) || haveLog;
-  }
-  if (!haveLog && !args.isEmpty() && args.first().endsWith(QLatin1String(".rotor.json")))
-  {
-    // models/NAME.rotor.json -> models/NAME-simulated-sample.csv
-    const QFileInfo model(args.first());
-    const QString base = model.fileName().chopped(int(QStringLiteral(".rotor.json").size()));
-    const QString sample = model.dir().filePath(base + QStringLiteral("-simulated-sample.csv"));
-    if (QFileInfo::exists(sample))
-      window.importLogDirect(sample);
-  }
+  // Recovery, the model and the logs open once the window has painted: the user sees a window
+  // within a second, and the views fill in as the files are read.
+  window.afterFirstPaint(
+    [&window, args = app.arguments().mid(1)]
+    {
+      window.offerRecovery();
+      bool haveLog = false;
+      for (const QString& arg : args)
+      {
+        if (arg.endsWith(QLatin1String(".json")))
+          window.openFile(arg);
+        else
+          haveLog = window.importLogDirect(arg) || haveLog;
+      }
+      if (!haveLog && !args.isEmpty() && args.first().endsWith(QLatin1String(".rotor.json")))
+      {
+        // models/NAME.rotor.json -> models/NAME-simulated-sample.csv
+        const QFileInfo model(args.first());
+        const QString base = model.fileName().chopped(int(QStringLiteral(".rotor.json").size()));
+        const QString sample = model.dir().filePath(base + QStringLiteral("-simulated-sample.csv"));
+        if (QFileInfo::exists(sample))
+          window.importLogDirect(sample);
+      }
+    });
   return app.exec();
 }

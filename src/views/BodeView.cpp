@@ -31,11 +31,21 @@ BodeView::BodeView(QWidget* parent)
 
 void BodeView::setData(VectorResponseData data)
 {
+  // The same curves with new values (live tuning): the series stay and only their points are
+  // replaced, so the legend and the series' graphics items are not rebuilt at every step.
+  bool sameCurves =
+    data.curves.size() == m_data.curves.size() && m_amplitude.size() == data.curves.size();
+  for (std::size_t i = 0; sameCurves && i < data.curves.size(); ++i)
+    sameCurves = data.curves[i].name == m_data.curves[i].name &&
+                 data.curves[i].origin == m_data.curves[i].origin;
   m_data = std::move(data);
-  clearSeries(0);
-  clearSeries(1);
-  m_amplitude.clear();
-  m_phase.clear();
+  if (!sameCurves)
+  {
+    clearSeries(0);
+    clearSeries(1);
+    m_amplitude.clear();
+    m_phase.clear();
+  }
   yAxis(0)->setTitleText(tr("Amplitude [%1 0-pk]").arg(m_data.unit));
   yAxis(1)->setTitleText(tr("Phase lag [deg]"));
 
@@ -45,12 +55,15 @@ void BodeView::setData(VectorResponseData data)
   for (std::size_t i = 0; i < m_data.curves.size(); ++i)
   {
     const VectorCurve& c = m_data.curves[i];
-    auto* amp = new QLineSeries;
-    auto* ph = new QLineSeries;
-    amp->setName(c.name);
-    ph->setName(c.name);
-    amp->setPen(curvePen(static_cast<int>(i), c.origin, 1.8));
-    ph->setPen(curvePen(static_cast<int>(i), c.origin, 1.8));
+    QLineSeries* amp = sameCurves ? m_amplitude[i] : new QLineSeries;
+    QLineSeries* ph = sameCurves ? m_phase[i] : new QLineSeries;
+    if (!sameCurves)
+    {
+      amp->setName(c.name);
+      ph->setName(c.name);
+      amp->setPen(curvePen(static_cast<int>(i), c.origin, 1.8));
+      ph->setPen(curvePen(static_cast<int>(i), c.origin, 1.8));
+    }
     QList<QPointF> a, p;
     const std::size_t n = std::min(c.speedRpm.size(), c.amplitude.size());
     for (std::size_t k = 0; k < n; ++k)
@@ -78,10 +91,13 @@ void BodeView::setData(VectorResponseData data)
     }
     amp->replace(a);
     ph->replace(p);
-    addSeries(0, amp);
-    addSeries(1, ph);
-    m_amplitude.push_back(amp);
-    m_phase.push_back(ph);
+    if (!sameCurves)
+    {
+      addSeries(0, amp);
+      addSeries(1, ph);
+      m_amplitude.push_back(amp);
+      m_phase.push_back(ph);
+    }
   }
   if (!std::isfinite(sMin) || !(sMax > sMin))
   {

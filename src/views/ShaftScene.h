@@ -24,6 +24,8 @@ struct ShaftTubeSection
   double zEndM = 0.0;
   double outerDiameterStartM = 0.0;
   double outerDiameterEndM = 0.0;
+
+  bool operator==(const ShaftTubeSection&) const = default;
 };
 
 struct ShaftDiskShape
@@ -32,12 +34,16 @@ struct ShaftDiskShape
   double positionM = 0.0;
   double outerDiameterM = 0.0;
   double widthM = 0.0;
+
+  bool operator==(const ShaftDiskShape&) const = default;
 };
 
 struct ShaftBearingShape
 {
   QString name;
   double positionM = 0.0;
+
+  bool operator==(const ShaftBearingShape&) const = default;
 };
 
 struct ShaftProbeShape
@@ -46,6 +52,8 @@ struct ShaftProbeShape
   double positionM = 0.0;
   /// Measuring direction, degrees from +x towards +y.
   double angleDeg = 0.0;
+
+  bool operator==(const ShaftProbeShape&) const = default;
 };
 
 struct ShaftGeometry
@@ -63,6 +71,8 @@ struct ShaftGeometry
   /// The geometry of a rotor and its mesh. A disk given by mass only (no geometry) is drawn as a
   /// steel disk (7850 kg/m^3) 25 mm wide of the diameter that mass needs.
   static ShaftGeometry fromRotor(const model::Rotor& rotor, const model::Mesh& mesh);
+
+  bool operator==(const ShaftGeometry&) const = default;
 };
 
 /// The motion to animate, per node of ShaftGeometry::nodePositionsM.

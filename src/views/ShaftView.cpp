@@ -124,6 +124,10 @@ ShaftView::~ShaftView() = default;
 
 void ShaftView::setShaft(const ShaftGeometry& geometry)
 {
+  // A model edit that leaves the geometry as it was (live tuning of a bearing) keeps the
+  // actors and the user's camera.
+  if (geometry == m_geometry && !geometry.sections.empty())
+    return;
   m_geometry = geometry;
   m_actors->build(m_geometry);
   m_actors->setTrailsVisible(m_trails);

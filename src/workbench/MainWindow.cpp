@@ -25,6 +25,7 @@
 #include "workbench/ReportWriter.h"
 #include "workbench/SettingsDialog.h"
 #include "workbench/SimulationPanel.h"
+#include "workbench/ViewUpdateQueue.h"
 
 #include <QAction>
 #include <QApplication>
@@ -34,6 +35,7 @@
 #include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QJsonArray>
 #include <QLabel>
 #include <QLineEdit>
@@ -43,10 +45,12 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QTimer>
 #include <QToolBar>
 #include <QUndoView>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
 
@@ -76,6 +80,120 @@ qint64 nowNs()
   }();
   return clock.nsecsElapsed();
 }
+/// What the views show of a log: its summary (keyphasor, 1x vectors), traces and spectra in the
+/// display unit, run-up maps and the orbits at the model's probe stations. Pure computation on
+/// an immutable log: runs on a worker thread.
+MeasuredViews computeMeasuredViews(const LoadedLog& logRef,
+                                   const model::Rotor& rotor,
+                                   const DisplayUnit& unit)
+{
+  MeasuredViews out;
+  out.trace.quantity = MainWindow::tr("Signal");
+  const LoadedLog* log = &logRef;
+  out.summary = summariseMeasurement(*log);
+  const QString simulatedTag =
+    log->reference.simulated ? MainWindow::tr(" (simulated)") : QString();
+  const io::Channel* keyphasor =
+    log->log->keyphasorChannel ? &log->log->channels[*log->log->keyphasorChannel] : nullptr;
+  const signal::SpeedProfile profile =
+    out.summary.hasKeyphasor ? signal::speedProfile(out.summary.pulses) : signal::SpeedProfile{};
+  // Length channels are shown in the display unit, like the model's.
+  auto factorOf = [&unit](const std::string& u)
+  {
+    const double toM = metresPerUnit(u);
+    return toM > 0 ? toM * unit.perMetre : 1.0;
+  };
+  auto unitOf = [&unit](const std::string& u)
+  { return metresPerUnit(u) > 0 ? unit.symbol : QString::fromStdString(u); };
+  for (const auto& c : log->log->channels)
+  {
+    const double f = factorOf(c.unit);
+    views::TraceChannel tc;
+    tc.name = QString::fromStdString(c.name) + simulatedTag;
+    tc.unit = unitOf(c.unit);
+    tc.sampleRateHz = c.sampleRateHz;
+    tc.startOffsetS = c.startOffsetS;
+    tc.samples = c.samples;
+    for (double& v : tc.samples)
+      v *= f;
+    out.trace.channels.push_back(std::move(tc));
+    if (keyphasor && keyphasor->name == c.name)
+      continue;
+    try
+    {
+      signal::SpectrumOptions opt;
+      opt.averages = c.samples.size() > 8192 ? 8 : 1;
+      const auto s = signal::amplitudeSpectrum(c.samples, c.sampleRateHz, opt, c.unit);
+      views::SpectrumCurve curve;
+      curve.name = QString::fromStdString(c.name) + simulatedTag;
+      curve.frequencyHz = s.frequencyHz;
+      curve.amplitude = s.values;
+      for (double& v : curve.amplitude)
+        v *= f;
+      out.spectrum.unit = unitOf(c.unit);
+      out.spectrum.curves.push_back(std::move(curve));
+      if (out.maps.size() < 8)
+      {
+        std::vector<double> scaled = c.samples;
+        for (double& v : scaled)
+          v *= f;
+        out.maps.push_back(runUpMap(
+          scaled,
+          c.sampleRateHz,
+          out.summary.hasKeyphasor ? &profile : nullptr,
+          MainWindow::tr("%1 measured%2").arg(QString::fromStdString(c.name), simulatedTag),
+          unitOf(c.unit)));
+      }
+    }
+    catch (const std::exception& e)
+    {
+      qWarning("%s: %s", c.name.c_str(), e.what());
+    }
+  }
+  if (out.summary.hasKeyphasor)
+  {
+    out.spectrum.runningSpeedHz = out.summary.speedRpm / 60.0;
+    out.spectrum.harmonicCount = 4;
+  }
+  // Measured orbits at each probe station of the model whose two probes are in the log.
+  for (const ProbeStation& st : probeStations(rotor))
+  {
+    const io::Channel* a = log->log->find(st.first);
+    const io::Channel* b = log->log->find(st.second);
+    if (!a || !b || a->samples.size() != b->samples.size() || a->sampleRateHz != b->sampleRateHz ||
+        metresPerUnit(a->unit) <= 0 || metresPerUnit(b->unit) <= 0)
+      continue;
+    std::vector<double> x = a->samples, y = b->samples;
+    for (double& v : x)
+      v *= factorOf(a->unit);
+    for (double& v : y)
+      v *= factorOf(b->unit);
+    // Keyphasor dots only when the pulses share the probes' sample clock.
+    const bool sameClock =
+      out.summary.hasKeyphasor && keyphasor && keyphasor->sampleRateHz == a->sampleRateHz &&
+      std::abs(keyphasor->startOffsetS - a->startOffsetS) < 0.5 / a->sampleRateHz;
+    try
+    {
+      for (auto& c : stationOrbits(st,
+                                   x,
+                                   y,
+                                   a->sampleRateHz,
+                                   sameClock ? &out.summary.pulses : nullptr,
+                                   MainWindow::tr("%1/%2 measured%3")
+                                     .arg(QString::fromStdString(st.first),
+                                          QString::fromStdString(st.second),
+                                          simulatedTag),
+                                   views::CurveOrigin::Measured))
+        out.orbits.push_back(std::move(c));
+    }
+    catch (const std::exception& e)
+    {
+      qWarning("orbit at %s: %s", qPrintable(st.label()), e.what());
+    }
+  }
+  return out;
+}
+
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -182,6 +300,7 @@ void MainWindow::createViews()
                                                      m_shaft })
     m_tabs->addTab(w, QString());
   setCentralWidget(m_tabs);
+  m_viewUpdates = new ViewUpdateQueue(m_tabs, this);
 }
 
 void MainWindow::createDocks()
@@ -265,6 +384,41 @@ void MainWindow::showEvent(QShowEvent* event)
     // After the first layout pass: resizeDocks before it works from provisional sizes.
     QTimer::singleShot(0, this, &MainWindow::fitDocks);
   }
+}
+
+void MainWindow::afterFirstPaint(std::function<void()> job)
+{
+  if (m_painted)
+  {
+    QTimer::singleShot(0, this, std::move(job));
+    return;
+  }
+  m_afterFirstPaint.push_back(std::move(job));
+  if (m_afterFirstPaint.size() == 1)
+  {
+    m_tabs->tabBar()->installEventFilter(this);
+    // No paint (minimised, an offscreen platform): run anyway.
+    QTimer::singleShot(kFirstPaintWaitMs, this, &MainWindow::firstPaintDone);
+  }
+}
+
+void MainWindow::firstPaintDone()
+{
+  if (m_painted)
+    return;
+  m_painted = true;
+  m_tabs->tabBar()->removeEventFilter(this);
+  // Queued: the jobs run after this paint has reached the screen.
+  for (auto& job : m_afterFirstPaint)
+    QTimer::singleShot(0, this, std::move(job));
+  m_afterFirstPaint.clear();
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+  if (watched == m_tabs->tabBar() && event->type() == QEvent::Paint)
+    firstPaintDone();
+  return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::resizeEvent(QResizeEvent* event)
@@ -719,8 +873,45 @@ void MainWindow::setActiveLog(const QString& name)
   requestLive();
 }
 
+void MainWindow::flushViewUpdates(QWidget* view) const
+{
+  // Readers of a view (tests, export, report) get it as the data already asked for make it.
+  const_cast<MainWindow*>(this)->settleMeasuredViews();
+  m_viewUpdates->flush(view);
+}
+
+views::BodeView* MainWindow::bodeView() const
+{
+  flushViewUpdates(m_bode);
+  return m_bode;
+}
+
+views::OrbitView* MainWindow::orbitView() const
+{
+  flushViewUpdates(m_orbit);
+  return m_orbit;
+}
+
+views::CampbellView* MainWindow::campbellView() const
+{
+  flushViewUpdates(m_campbell);
+  return m_campbell;
+}
+
+views::ShaftView* MainWindow::shaftView() const
+{
+  flushViewUpdates(m_shaft);
+  return m_shaft;
+}
+
+bool MainWindow::viewUpdatesPending() const
+{
+  return m_viewUpdates->isPending();
+}
+
 views::ChartViewBase* MainWindow::chartView(ViewTab tab) const
 {
+  flushViewUpdates(m_tabs->widget(tab));
   return qobject_cast<views::ChartViewBase*>(m_tabs->widget(tab));
 }
 
@@ -755,121 +946,63 @@ void MainWindow::showLive(const SteadyStateResult& result)
 
 void MainWindow::refreshMeasuredViews()
 {
+  // The log's spectra, maps and orbits are computed on a worker (a 48 kHz log takes seconds);
+  // the views are refreshed when they arrive. A newer request makes an older result stale.
   const LoadedLog* log = m_document->findLog(m_activeLog);
-  const DisplayUnit unit = AppSettings::displacementDisplayUnit();
-  m_measured = {};
-  m_measuredTrace = {};
-  m_measuredTrace.quantity = tr("Signal");
-  m_measuredSpectrum = {};
-  m_measuredOrbits.clear();
-  m_measuredMaps.clear();
-  if (log)
+  if (!log)
   {
-    m_measured = summariseMeasurement(*log);
-    const QString simulatedTag = log->reference.simulated ? tr(" (simulated)") : QString();
-    const io::Channel* keyphasor =
-      log->log->keyphasorChannel ? &log->log->channels[*log->log->keyphasorChannel] : nullptr;
-    const signal::SpeedProfile profile =
-      m_measured.hasKeyphasor ? signal::speedProfile(m_measured.pulses) : signal::SpeedProfile{};
-    // Length channels are shown in the display unit, like the model's.
-    auto factorOf = [&unit](const std::string& u)
-    {
-      const double toM = metresPerUnit(u);
-      return toM > 0 ? toM * unit.perMetre : 1.0;
-    };
-    auto unitOf = [&unit](const std::string& u)
-    { return metresPerUnit(u) > 0 ? unit.symbol : QString::fromStdString(u); };
-    for (const auto& c : log->log->channels)
-    {
-      const double f = factorOf(c.unit);
-      views::TraceChannel tc;
-      tc.name = QString::fromStdString(c.name) + simulatedTag;
-      tc.unit = unitOf(c.unit);
-      tc.sampleRateHz = c.sampleRateHz;
-      tc.startOffsetS = c.startOffsetS;
-      tc.samples = c.samples;
-      for (double& v : tc.samples)
-        v *= f;
-      m_measuredTrace.channels.push_back(std::move(tc));
-      if (keyphasor && keyphasor->name == c.name)
-        continue;
-      try
-      {
-        signal::SpectrumOptions opt;
-        opt.averages = c.samples.size() > 8192 ? 8 : 1;
-        const auto s = signal::amplitudeSpectrum(c.samples, c.sampleRateHz, opt, c.unit);
-        views::SpectrumCurve curve;
-        curve.name = QString::fromStdString(c.name) + simulatedTag;
-        curve.frequencyHz = s.frequencyHz;
-        curve.amplitude = s.values;
-        for (double& v : curve.amplitude)
-          v *= f;
-        m_measuredSpectrum.unit = unitOf(c.unit);
-        m_measuredSpectrum.curves.push_back(std::move(curve));
-        if (m_measuredMaps.size() < 8)
-        {
-          std::vector<double> scaled = c.samples;
-          for (double& v : scaled)
-            v *= f;
-          m_measuredMaps.push_back(
-            runUpMap(scaled,
-                     c.sampleRateHz,
-                     m_measured.hasKeyphasor ? &profile : nullptr,
-                     tr("%1 measured%2").arg(QString::fromStdString(c.name), simulatedTag),
-                     unitOf(c.unit)));
-        }
-      }
-      catch (const std::exception& e)
-      {
-        qWarning("%s: %s", c.name.c_str(), e.what());
-      }
-    }
-    if (m_measured.hasKeyphasor)
-    {
-      m_measuredSpectrum.runningSpeedHz = m_measured.speedRpm / 60.0;
-      m_measuredSpectrum.harmonicCount = 4;
-    }
-    // Measured orbits at each probe station of the model whose two probes are in the log.
-    for (const ProbeStation& st : probeStations(m_document->rotor()))
-    {
-      const io::Channel* a = log->log->find(st.first);
-      const io::Channel* b = log->log->find(st.second);
-      if (!a || !b || a->samples.size() != b->samples.size() ||
-          a->sampleRateHz != b->sampleRateHz || metresPerUnit(a->unit) <= 0 ||
-          metresPerUnit(b->unit) <= 0)
-        continue;
-      std::vector<double> x = a->samples, y = b->samples;
-      for (double& v : x)
-        v *= factorOf(a->unit);
-      for (double& v : y)
-        v *= factorOf(b->unit);
-      // Keyphasor dots only when the pulses share the probes' sample clock.
-      const bool sameClock =
-        m_measured.hasKeyphasor && keyphasor && keyphasor->sampleRateHz == a->sampleRateHz &&
-        std::abs(keyphasor->startOffsetS - a->startOffsetS) < 0.5 / a->sampleRateHz;
-      try
-      {
-        for (auto& c : stationOrbits(st,
-                                     x,
-                                     y,
-                                     a->sampleRateHz,
-                                     sameClock ? &m_measured.pulses : nullptr,
-                                     tr("%1/%2 measured%3")
-                                       .arg(QString::fromStdString(st.first),
-                                            QString::fromStdString(st.second),
-                                            simulatedTag),
-                                     views::CurveOrigin::Measured))
-          m_measuredOrbits.push_back(std::move(c));
-      }
-      catch (const std::exception& e)
-      {
-        qWarning("orbit at %s: %s", qPrintable(st.label()), e.what());
-      }
-    }
+    if (m_measuredWatcher)
+      m_measuredWatcher->deleteLater();
+    m_measuredWatcher = nullptr;
+    applyMeasuredViews(MeasuredViews{});
+    return;
   }
+  auto* watcher = new QFutureWatcher<MeasuredViews>(this);
+  connect(watcher,
+          &QFutureWatcher<MeasuredViews>::finished,
+          this,
+          [this, watcher] { measuredViewsFinished(watcher); });
+  if (m_measuredWatcher)
+    m_measuredWatcher->deleteLater(); // stale: its result is never shown
+  m_measuredWatcher = watcher;
+  watcher->setFuture(QtConcurrent::run(
+    [log = *log, rotor = m_document->rotor(), unit = AppSettings::displacementDisplayUnit()]
+    { return computeMeasuredViews(log, rotor, unit); }));
+}
+
+void MainWindow::measuredViewsFinished(QFutureWatcher<MeasuredViews>* watcher)
+{
+  if (watcher != m_measuredWatcher)
+    return; // stale, or already applied by settleMeasuredViews()
+  m_measuredWatcher = nullptr;
+  watcher->deleteLater();
+  applyMeasuredViews(watcher->result());
+  requestLive(); // the operating speed may come from the log's keyphasor
+}
+
+void MainWindow::settleMeasuredViews()
+{
+  if (!m_measuredWatcher)
+    return;
+  m_measuredWatcher->waitForFinished();
+  measuredViewsFinished(m_measuredWatcher);
+}
+
+void MainWindow::applyMeasuredViews(MeasuredViews views)
+{
+  m_measured = std::move(views.summary);
+  m_measuredTrace = std::move(views.trace);
+  m_measuredSpectrum = std::move(views.spectrum);
+  m_measuredOrbits = std::move(views.orbits);
+  m_measuredMaps = std::move(views.maps);
   refreshSignalViews();
   refreshModelViews();
   refreshCompare();
+}
+
+bool MainWindow::measuredViewsPending() const
+{
+  return m_measuredWatcher != nullptr;
 }
 
 void MainWindow::refreshSignalViews()
@@ -939,9 +1072,11 @@ void MainWindow::refreshSignalViews()
       maps.push_back(std::move(w));
     }
   }
-  m_time->setData(std::move(trace));
-  m_spectrum->setData(std::move(spectrum));
-  m_waterfall->setDataSets(std::move(maps));
+  m_viewUpdates->post(m_time, [this, trace = std::move(trace)] { m_time->setData(trace); });
+  m_viewUpdates->post(m_spectrum,
+                      [this, spectrum = std::move(spectrum)] { m_spectrum->setData(spectrum); });
+  m_viewUpdates->post(m_waterfall,
+                      [this, maps = std::move(maps)] { m_waterfall->setDataSets(maps); });
 }
 
 void MainWindow::refreshModelViews()
@@ -1008,8 +1143,8 @@ void MainWindow::refreshModelViews()
       c.phaseLagDeg = { lag(p.oneX) };
       vectors.curves.push_back(std::move(c));
     }
-  m_bode->setData(vectors);
-  m_polar->setData(vectors);
+  m_viewUpdates->post(m_bode, [this, vectors] { m_bode->setData(vectors); });
+  m_viewUpdates->post(m_polar, [this, vectors] { m_polar->setData(vectors); });
 
   // Orbits at each probe station: the model's 1x orbit (x, y phasors at the probe's node) and
   // the measured direct orbit from the station's two probes.
@@ -1058,7 +1193,7 @@ void MainWindow::refreshModelViews()
       orbits.curves.push_back(std::move(c));
     }
   }
-  m_orbit->setData(std::move(orbits));
+  m_viewUpdates->post(m_orbit, [this, orbits = std::move(orbits)] { m_orbit->setData(orbits); });
 
   // Mode shapes view and 3D: the operating deflection shape at the operating speed.
   views::ModeShapeData shape;
@@ -1117,27 +1252,33 @@ void MainWindow::refreshModelViews()
     shape.markers.push_back({ QString::fromStdString(b.name), b.positionM });
   for (const auto& d : rotor.disks)
     shape.markers.push_back({ QString::fromStdString(d.name), d.positionM });
-  m_modeShape->setData(std::move(shape));
+  m_viewUpdates->post(m_modeShape,
+                      [this, shape = std::move(shape)] { m_modeShape->setData(shape); });
 
-  try
-  {
-    const model::Mesh mesh = model::buildMesh(rotor);
-    m_shaft->setShaft(views::ShaftGeometry::fromRotor(rotor, mesh));
-    views::ShaftMotion motion;
-    if (m_live.error.empty() && m_live.nodeX.size() == mesh.nodeCount())
+  m_viewUpdates->post(
+    m_shaft,
+    [this, rotor, live = m_live]
     {
-      motion.kind = views::ShaftMotion::Kind::Harmonic;
-      motion.label =
-        tr("1x operating deflection at %1 rpm").arg(m_live.operatingSpeedRpm, 0, 'f', 0);
-      motion.frequencyHz = m_live.operatingSpeedRpm / 60.0;
-      motion.x = m_live.nodeX;
-      motion.y = m_live.nodeY;
-    }
-    m_shaft->setMotion(motion);
-  }
-  catch (const std::exception&)
-  {
-  }
+      try
+      {
+        const model::Mesh mesh = model::buildMesh(rotor);
+        m_shaft->setShaft(views::ShaftGeometry::fromRotor(rotor, mesh));
+        views::ShaftMotion motion;
+        if (live.error.empty() && live.nodeX.size() == mesh.nodeCount())
+        {
+          motion.kind = views::ShaftMotion::Kind::Harmonic;
+          motion.label =
+            tr("1x operating deflection at %1 rpm").arg(live.operatingSpeedRpm, 0, 'f', 0);
+          motion.frequencyHz = live.operatingSpeedRpm / 60.0;
+          motion.x = live.nodeX;
+          motion.y = live.nodeY;
+        }
+        m_shaft->setMotion(motion);
+      }
+      catch (const std::exception&)
+      {
+      }
+    });
   refreshCampbell();
 }
 
@@ -1201,7 +1342,7 @@ void MainWindow::refreshCampbell()
   const auto params = m_simulation->parameters();
   data.minSpeedRpm = params.speedFromRpm;
   data.maxSpeedRpm = params.speedToRpm;
-  m_campbell->setData(std::move(data));
+  m_viewUpdates->post(m_campbell, [this, data = std::move(data)] { m_campbell->setData(data); });
 }
 
 void MainWindow::refreshCompare()
@@ -1277,6 +1418,7 @@ bool MainWindow::exportReport(const QString& path, QString* error)
   input.live = &m_live;
   input.activeLog = m_activeLog;
   input.log = m_document->findLog(m_activeLog);
+  flushViewUpdates(nullptr);
   input.comparison = m_compare->rows();
   input.charts = { { tr("Bode"), m_bode },
                    { tr("Orbits"), m_orbit },

@@ -11,9 +11,11 @@
 #include "workbench/ProjectDocument.h"
 #include "workbench/SteadyStateModel.h"
 
+#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QTranslator>
 
+#include <functional>
 #include <optional>
 
 class QComboBox;
@@ -46,6 +48,17 @@ class SimulationPanel;
 class ComparePanel;
 class FaultsPanel;
 class LiveTuner;
+class ViewUpdateQueue;
+
+/// What the views show of the active log (MainWindow::refreshMeasuredViews, on a worker).
+struct MeasuredViews
+{
+  MeasurementSummary summary;
+  views::TimeTraceData trace;
+  views::SpectrumData spectrum;
+  std::vector<views::OrbitCurve> orbits;
+  std::vector<views::WaterfallData> maps;
+};
 
 class MainWindow : public QMainWindow
 {
@@ -83,10 +96,15 @@ public:
 
   QTabWidget* viewTabs() const { return m_tabs; }
   views::ChartViewBase* chartView(ViewTab tab) const;
-  views::BodeView* bodeView() const { return m_bode; }
-  views::OrbitView* orbitView() const { return m_orbit; }
-  views::CampbellView* campbellView() const { return m_campbell; }
-  views::ShaftView* shaftView() const { return m_shaft; }
+  /// The views, brought up to date first (a hidden view gets its data late, ViewUpdateQueue).
+  views::BodeView* bodeView() const;
+  views::OrbitView* orbitView() const;
+  views::CampbellView* campbellView() const;
+  views::ShaftView* shaftView() const;
+  /// Whether a hidden view still waits for data posted to it.
+  bool viewUpdatesPending() const;
+  /// Whether the active log's spectra, maps and orbits are still being computed.
+  bool measuredViewsPending() const;
   ImportPanel* importPanel() const { return m_import; }
   ModelEditorPanel* modelEditor() const { return m_editor; }
   SimulationPanel* simulationPanel() const { return m_simulation; }
@@ -101,6 +119,12 @@ public:
   QString activeLogName() const;
   void setActiveLog(const QString& name);
 
+  /// Run `job` once, in the event loop, right after the window's first paint (at the latest
+  /// kFirstPaintWaitMs after this call): what is slow to open waits until the user sees a
+  /// window.
+  void afterFirstPaint(std::function<void()> job);
+  static constexpr int kFirstPaintWaitMs = 2000;
+
   /// Export the report (HTML or PDF by extension) with the current views.
   bool exportReport(const QString& path, QString* error = nullptr);
 
@@ -109,6 +133,7 @@ Q_SIGNALS:
   void liveViewsUpdated();
 
 protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
@@ -117,6 +142,14 @@ protected:
   void resizeEvent(QResizeEvent* event) override;
 
 private:
+  template<class View>
+  View* upToDate(View* view) const
+  {
+    flushViewUpdates(view);
+    return view;
+  }
+  void flushViewUpdates(QWidget* view) const;
+  void firstPaintDone();
   void createViews();
   void createDocks();
   /// Sizes the docks in proportion to the window (until the user arranges them).
@@ -128,6 +161,10 @@ private:
   void requestLive();
   void showLive(const SteadyStateResult& result);
   void refreshMeasuredViews();
+  void applyMeasuredViews(MeasuredViews views);
+  void measuredViewsFinished(QFutureWatcher<MeasuredViews>* watcher);
+  /// Wait for the computation in flight and show its result now.
+  void settleMeasuredViews();
   /// Time traces, spectra and run-up maps: the active log's and those of the checked
   /// speed-control runs.
   void refreshSignalViews();
@@ -147,6 +184,7 @@ private:
   LiveTuner* m_tuner;
   QTranslator m_translator;
   QTabWidget* m_tabs = nullptr;
+  ViewUpdateQueue* m_viewUpdates = nullptr;
   views::TimeTraceView* m_time = nullptr;
   views::OrbitView* m_orbit = nullptr;
   views::SpectrumView* m_spectrum = nullptr;
@@ -184,6 +222,10 @@ private:
   std::vector<views::WaterfallData> m_measuredMaps;
   QString m_activeLog;
   qint64 m_liveRequestedNs = 0;
+  std::vector<std::function<void()>> m_afterFirstPaint;
+  bool m_painted = false;
+  /// The computation of the active log's views in flight (nullptr: none).
+  QFutureWatcher<MeasuredViews>* m_measuredWatcher = nullptr;
   bool m_fitDocksOnShow = false;
   bool m_userArrangedDocks = false;
 };

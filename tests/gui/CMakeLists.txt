@@ -6,3 +6,11 @@ rotortwin_add_test(NAME WorkbenchUnitTest SOURCES WorkbenchUnitTest.cpp
   LIBS rotortwin_workbench LABELS gui)
 set_tests_properties(WorkbenchUnitTest PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 include(faults.cmake)
+
+# The first-paint guard starts its own Xvfb and openbox (a person's desktop, not xvfb-run's bare
+# server) and the real rotortwin program on each shipped model.
+rotortwin_add_test(NAME FirstPaintGuardTest SOURCES FirstPaintGuardTest.cpp LABELS gui
+  TIMEOUT 300)
+target_compile_definitions(FirstPaintGuardTest PRIVATE
+  ROTORTWIN_GUI_BINARY="$<TARGET_FILE:rotortwin>")
+add_dependencies(FirstPaintGuardTest rotortwin)

@@ -5,12 +5,16 @@
 /// of every panel and view there (for a person to look at).
 ///
 /// Repaint time after a slider move is logged with qInfo, never asserted (speed goals are
-/// measured in rotortwin-bench).
+/// measured in rotortwin-bench). So is the longest event-loop stall of each test function
+/// (StallProbe: "stall probe: <test>: longest event-loop gap ... ms").
+#include "StallProbe.h"
 #include "TestSupport.h"
+#include "TickBudgetProbe.h"
 
 #include "views/BodeView.h"
 #include "views/OrbitView.h"
 #include "views/ShaftView.h"
+#include "views/SpectrumView.h"
 #include "views/TimeTraceView.h"
 #include "views/ViewData.h"
 #include "views/WaterfallView.h"
@@ -70,7 +74,9 @@ bool waitLive(MainWindow& w, int timeoutMs = 60000)
   while (t.elapsed() < timeoutMs)
   {
     QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    if (!w.liveTuner()->isBusy() &&
+    // The active log's spectra and orbits are computed on a worker too; the live model's
+    // operating speed follows them.
+    if (!w.measuredViewsPending() && !w.liveTuner()->isBusy() &&
         (!w.liveResult().speedsRpm.empty() || !w.liveResult().error.empty()))
       return true;
   }
@@ -85,6 +91,7 @@ class WorkbenchGuiTest : public QObject
 private:
   std::unique_ptr<MainWindow> m_window;
   QTemporaryDir m_dir;
+  rotortwin::test::StallProbe m_stall;
 
   void screenshot(const QString& name, QWidget* widget)
   {
@@ -125,6 +132,9 @@ private:
   }
 
 private Q_SLOTS:
+  void init() { m_stall.start(); }
+  void cleanup() { m_stall.stop(QString::fromLatin1(QTest::currentTestFunction())); }
+
   void initTestCase()
   {
     QStandardPaths::setTestModeEnabled(true);
@@ -707,6 +717,47 @@ private Q_SLOTS:
     screenshot(QStringLiteral("window-1280x800"), m_window.get());
     m_window->resize(1600, 1000);
     QTest::qWait(200);
+  }
+
+  void spectrumThenBearingLogBuildsNoTickPerSample()
+  {
+    // Issue 9: import the cantilever's LabVIEW spectrum, open the Spectrum view while it is
+    // empty (axes 0..1), then import the CWRU IR007 log (12 kHz, spectrum to 6 kHz): the GUI
+    // thread was busy for 257 s building axis ticks. Now no axis of any view is asked for more
+    // ticks than its chart has pixels (TickBudgetProbe counts them by Qt's rule), and the
+    // longest event-loop gap of each step is logged.
+    rotortwin::test::TickBudgetProbe probe(m_window.get());
+    m_window->importLogDirect(
+      QStringLiteral(ROTORTWIN_TEST_DATA_DIR "/real/cantilever-impulse-fft/FFT_data.lvm"), true);
+    probe.attach();
+    m_window->viewTabs()->setCurrentIndex(MainWindow::SpectrumTab);
+    QTest::qWait(100);
+    probe.attach();
+    QElapsedTimer timer;
+    timer.start();
+    QVERIFY(m_window->importLogDirect(kRealLog, true));
+    QVERIFY(m_window->activeLogName().contains(QStringLiteral("IR007")));
+    auto* spectrum =
+      qobject_cast<views::SpectrumView*>(m_window->chartView(MainWindow::SpectrumTab));
+    QVERIFY(spectrum);
+    QTest::qWait(100);
+    probe.attach();
+    qInfo("CWRU import with the Spectrum view open: %.0f ms", timer.nsecsElapsed() * 1e-6);
+    // The 12 kHz log's spectrum reaches 6 kHz: the view's x axis spans kHz, not 0..1.
+    QVERIFY(spectrum->curveSeries(0)->count() > 100);
+    QVERIFY(spectrum->visibleRange(0).xMax > 100.0);
+    // Every tab once with the new log (tab switches bring hidden views up to date).
+    for (int i = 0; i < m_window->viewTabs()->count(); ++i)
+    {
+      m_window->viewTabs()->setCurrentIndex(i);
+      QTest::qWait(50);
+      probe.attach();
+    }
+    qInfo("worst ticks per pixel over all axes: %.3f", probe.worstRatio());
+    QVERIFY2(probe.violations().isEmpty(),
+             qPrintable(probe.violations().join(QStringLiteral("; "))));
+    screenshot(QStringLiteral("cwru-after-lvm-spectrum"), m_window.get());
+    m_window->viewTabs()->setCurrentIndex(MainWindow::OrbitTab);
   }
 
   void cleanupTestCase()

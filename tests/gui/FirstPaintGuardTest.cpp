@@ -1,0 +1,212 @@
+/// A guard, not a benchmark: started as a person starts it (its own X server with a window
+/// manager: Xvfb + openbox, as ../shared/tools/first-minute.sh does), the rotortwin window shows
+/// content within 10 s on each shipped model in models/. Issue 9 measured 45-60 s of black
+/// window (axis ticks built per sample before the first paint); the goal is 1 s, and the real
+/// figures go in the note. 10 s leaves room for a loaded 2-core CI machine while a return to
+/// tens of seconds fails.
+///
+/// "Content" is judged from outside the process, as first-minute.sh does: a screenshot of each
+/// visible window of the process (xdotool search --onlyvisible --pid, ImageMagick import) with
+/// more than 200 distinct colours (identify %k); a black or blank window has a handful.
+///
+/// Each start uses a fresh HOME and XDG folders, so no saved layout or recovery file of another
+/// run changes what the program does.
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QThread>
+#include <QtTest>
+
+#include <algorithm>
+
+namespace
+{
+constexpr double kFirstPaintLimitS = 10.0;
+constexpr int kContentColours = 200;
+
+/// Run a tool to its end (at most timeoutMs), return its standard output ("" on failure).
+QByteArray runTool(const QString& program,
+                   const QStringList& args,
+                   const QProcessEnvironment& env,
+                   int timeoutMs = 10000)
+{
+  QProcess p;
+  p.setProcessEnvironment(env);
+  p.start(program, args);
+  if (!p.waitForFinished(timeoutMs))
+  {
+    p.kill();
+    p.waitForFinished();
+    return {};
+  }
+  return p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0 ? p.readAllStandardOutput()
+                                                                     : QByteArray();
+}
+} // namespace
+
+class FirstPaintGuardTest : public QObject
+{
+  Q_OBJECT
+
+  QProcess m_xvfb;
+  QProcess m_openbox;
+  QString m_display;
+  QProcessEnvironment m_env;
+
+private Q_SLOTS:
+  void initTestCase()
+  {
+    for (const char* tool : { "Xvfb", "openbox", "xdotool", "import", "identify" })
+      QVERIFY2(!QStandardPaths::findExecutable(QString::fromLatin1(tool)).isEmpty(),
+               qPrintable(QStringLiteral("%1 is not installed (scripts/setup.sh installs it)")
+                            .arg(QLatin1String(tool))));
+    // A display number nobody uses: no lock file, and the server stays up.
+    for (int n = 140; n < 200 && m_display.isEmpty(); ++n)
+    {
+      if (QFileInfo::exists(QStringLiteral("/tmp/.X%1-lock").arg(n)) ||
+          QFileInfo::exists(QStringLiteral("/tmp/.X11-unix/X%1").arg(n)))
+        continue;
+      m_xvfb.start(QStringLiteral("Xvfb"),
+                   { QStringLiteral(":%1").arg(n),
+                     QStringLiteral("-screen"),
+                     QStringLiteral("0"),
+                     QStringLiteral("1600x1000x24"),
+                     QStringLiteral("-nolisten"),
+                     QStringLiteral("tcp") });
+      if (!m_xvfb.waitForStarted(10000))
+        continue;
+      QElapsedTimer t;
+      t.start();
+      while (t.elapsed() < 10000 && m_xvfb.state() == QProcess::Running &&
+             !QFileInfo::exists(QStringLiteral("/tmp/.X11-unix/X%1").arg(n)))
+        QThread::msleep(50);
+      if (m_xvfb.state() == QProcess::Running &&
+          QFileInfo::exists(QStringLiteral("/tmp/.X11-unix/X%1").arg(n)))
+        m_display = QStringLiteral(":%1").arg(n);
+      else
+      {
+        m_xvfb.kill(); // ours, by its process handle
+        m_xvfb.waitForFinished(2000);
+      }
+    }
+    QVERIFY2(!m_display.isEmpty(), "could not start Xvfb on a free display");
+    m_env = QProcessEnvironment::systemEnvironment();
+    m_env.insert(QStringLiteral("DISPLAY"), m_display);
+    m_env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    m_openbox.setProcessEnvironment(m_env);
+    m_openbox.start(QStringLiteral("openbox"), {});
+    QVERIFY(m_openbox.waitForStarted(10000));
+    QThread::msleep(1000); // the window manager takes over the screen
+    QVERIFY2(m_openbox.state() == QProcess::Running, m_openbox.readAllStandardError().constData());
+  }
+
+  void windowPaintsWithinTenSeconds_data()
+  {
+    QTest::addColumn<QString>("model");
+    const QStringList models =
+      QDir(QStringLiteral(ROTORTWIN_MODELS_DIR))
+        .entryList({ QStringLiteral("*.rotor.json") }, QDir::Files, QDir::Name);
+    QVERIFY(!models.isEmpty());
+    for (const QString& m : models)
+      QTest::newRow(qPrintable(m)) << QDir(QStringLiteral(ROTORTWIN_MODELS_DIR)).filePath(m);
+  }
+
+  void windowPaintsWithinTenSeconds()
+  {
+    QFETCH(QString, model);
+    QTemporaryDir home;
+    QVERIFY(home.isValid());
+    QProcessEnvironment env = m_env;
+    env.insert(QStringLiteral("HOME"), home.path());
+    for (const char* xdg : { "XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME" })
+      env.insert(QString::fromLatin1(xdg), home.filePath(QString::fromLatin1(xdg)));
+    env.insert(QStringLiteral("XDG_RUNTIME_DIR"), home.path());
+
+    QProcess app;
+    app.setProcessEnvironment(env);
+    app.setProcessChannelMode(QProcess::MergedChannels);
+    QElapsedTimer clock;
+    clock.start();
+    app.start(QStringLiteral(ROTORTWIN_GUI_BINARY), { model });
+    QVERIFY2(app.waitForStarted(10000), qPrintable(app.errorString()));
+    const QString pid = QString::number(app.processId());
+    const QString shot = home.filePath(QStringLiteral("poll.png"));
+    double paintedAfterS = -1.0;
+    int colours = 0;
+    while (clock.elapsed() < 1000 * (kFirstPaintLimitS + 20.0) && paintedAfterS < 0.0)
+    {
+      QThread::msleep(200);
+      QVERIFY2(
+        app.state() == QProcess::Running,
+        qPrintable(
+          QStringLiteral("rotortwin exited: %1").arg(QString::fromLocal8Bit(app.readAll()))));
+      const QStringList windows = QString::fromLatin1(runTool(QStringLiteral("xdotool"),
+                                                              { QStringLiteral("search"),
+                                                                QStringLiteral("--onlyvisible"),
+                                                                QStringLiteral("--pid"),
+                                                                pid },
+                                                              env))
+                                    .split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+      const double now = clock.nsecsElapsed() * 1e-9;
+      for (const QString& w : windows)
+      {
+        QFile::remove(shot);
+        runTool(QStringLiteral("import"), { QStringLiteral("-window"), w, shot }, env);
+        if (!QFileInfo::exists(shot))
+          continue;
+        colours = std::max(colours,
+                           runTool(QStringLiteral("identify"),
+                                   { QStringLiteral("-format"), QStringLiteral("%k"), shot },
+                                   env)
+                             .trimmed()
+                             .toInt());
+        if (colours > kContentColours)
+        {
+          // The poll started before the screenshot: the paint was at most this late.
+          paintedAfterS = now;
+          break;
+        }
+      }
+    }
+    if (paintedAfterS >= 0.0)
+      QFile::copy(shot,
+                  QStringLiteral(ROTORTWIN_BINARY_DIR "/first-paint-%1.png")
+                    .arg(QFileInfo(model).completeBaseName()));
+    app.kill(); // the program we started, by its process handle
+    app.waitForFinished(5000);
+    qInfo("%s: first paint after %.2f s (%d colours)",
+          qPrintable(QFileInfo(model).fileName()),
+          paintedAfterS,
+          colours);
+    QVERIFY2(paintedAfterS >= 0.0,
+             qPrintable(QStringLiteral("no window content within %1 s (%2 colours at most)")
+                          .arg(kFirstPaintLimitS + 20.0)
+                          .arg(colours)));
+    QVERIFY2(paintedAfterS <= kFirstPaintLimitS,
+             qPrintable(QStringLiteral("first paint after %1 s, limit %2 s")
+                          .arg(paintedAfterS, 0, 'f', 2)
+                          .arg(kFirstPaintLimitS)));
+  }
+
+  void cleanupTestCase()
+  {
+    for (QProcess* p : { &m_openbox, &m_xvfb })
+      if (p->state() != QProcess::NotRunning)
+      {
+        p->terminate();
+        if (!p->waitForFinished(5000))
+        {
+          p->kill();
+          p->waitForFinished(2000);
+        }
+      }
+  }
+};
+
+QTEST_GUILESS_MAIN(FirstPaintGuardTest)
+
+#include "FirstPaintGuardTest.moc"
