@@ -50,6 +50,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QUndoView>
+#include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
@@ -288,7 +289,12 @@ void MainWindow::createViews()
   m_campbell = new views::CampbellView(m_tabs);
   m_waterfall = new views::WaterfallView(m_tabs);
   m_modeShape = new views::ModeShapeView(m_tabs);
-  m_shaft = new views::ShaftView(m_tabs);
+  // The 3D view is made when its tab is first shown: an OpenGL widget anywhere in the window
+  // turns on OpenGL composition of the whole window, which with a software renderer (Xvfb, VMs)
+  // costs seconds before the first paint and a texture upload at every repaint of any widget.
+  m_shaftPage = new QWidget(m_tabs);
+  auto* shaftLayout = new QVBoxLayout(m_shaftPage);
+  shaftLayout->setContentsMargins(0, 0, 0, 0);
   for (QWidget* w : std::initializer_list<QWidget*>{ m_time,
                                                      m_orbit,
                                                      m_spectrum,
@@ -297,10 +303,18 @@ void MainWindow::createViews()
                                                      m_campbell,
                                                      m_waterfall,
                                                      m_modeShape,
-                                                     m_shaft })
+                                                     m_shaftPage })
     m_tabs->addTab(w, QString());
   setCentralWidget(m_tabs);
   m_viewUpdates = new ViewUpdateQueue(m_tabs, this);
+  connect(m_tabs,
+          &QTabWidget::currentChanged,
+          this,
+          [this](int index)
+          {
+            if (m_tabs->widget(index) == m_shaftPage)
+              ensureShaftView();
+          });
 }
 
 void MainWindow::createDocks()
@@ -900,7 +914,17 @@ views::CampbellView* MainWindow::campbellView() const
 
 views::ShaftView* MainWindow::shaftView() const
 {
-  flushViewUpdates(m_shaft);
+  flushViewUpdates(m_shaftPage);
+  return const_cast<MainWindow*>(this)->ensureShaftView();
+}
+
+views::ShaftView* MainWindow::ensureShaftView()
+{
+  if (!m_shaft)
+  {
+    m_shaft = new views::ShaftView(m_shaftPage);
+    m_shaftPage->layout()->addWidget(m_shaft);
+  }
   return m_shaft;
 }
 
@@ -1256,13 +1280,13 @@ void MainWindow::refreshModelViews()
                       [this, shape = std::move(shape)] { m_modeShape->setData(shape); });
 
   m_viewUpdates->post(
-    m_shaft,
+    m_shaftPage,
     [this, rotor, live = m_live]
     {
       try
       {
         const model::Mesh mesh = model::buildMesh(rotor);
-        m_shaft->setShaft(views::ShaftGeometry::fromRotor(rotor, mesh));
+        ensureShaftView()->setShaft(views::ShaftGeometry::fromRotor(rotor, mesh));
         views::ShaftMotion motion;
         if (live.error.empty() && live.nodeX.size() == mesh.nodeCount())
         {
@@ -1448,7 +1472,7 @@ void MainWindow::exportChartDialog()
   {
     const QString path =
       QFileDialog::getSaveFileName(this, tr("Export 3D view"), QString(), tr("PNG image (*.png)"));
-    if (!path.isEmpty() && !m_shaft->exportPng(path, &error))
+    if (!path.isEmpty() && !ensureShaftView()->exportPng(path, &error))
       QMessageBox::warning(this, tr("Export"), error);
     return;
   }

@@ -150,6 +150,7 @@ private:
   }
   void flushViewUpdates(QWidget* view) const;
   void firstPaintDone();
+  views::ShaftView* ensureShaftView();
   void createViews();
   void createDocks();
   /// Sizes the docks in proportion to the window (until the user arranges them).
@@ -193,6 +194,8 @@ private:
   views::CampbellView* m_campbell = nullptr;
   views::WaterfallView* m_waterfall = nullptr;
   views::ModeShapeView* m_modeShape = nullptr;
+  /// The 3D tab's page; its ShaftView is made on first use (ensureShaftView).
+  QWidget* m_shaftPage = nullptr;
   views::ShaftView* m_shaft = nullptr;
   ImportPanel* m_import = nullptr;
   ModalPanel* m_modal = nullptr;
