@@ -1,3 +1,8 @@
+// The JSON library's type and range errors carry the JSON pointer of the value at fault, which
+// model::plainJsonError puts into words. The library keeps this variant in its own ABI-tagged
+// namespace, so this file links beside files built without it.
+#define JSON_DIAGNOSTICS 1
+
 /// Fault studies on a model file (src/sim/faults, src/sim/updating):
 ///   sweep MODEL --case LC1..LC5|all|FILE [--increments 1.05,...] [--speed-rpm R]
 ///         [--measured FILE|digest] [--shard K/N] [--out FILE] [--csv FILE] [--json]
@@ -12,6 +17,8 @@
 /// Amplitudes are zero-to-peak [m] in JSON, mm in the text tables. Findings use the signal
 /// layer's Finding entries (kind, evidence, confidence, channel, frequency_hz).
 #include "CommandRegistry.h"
+#include "io/AtomicFile.h"
+#include "model/JsonErrorText.h"
 
 #include "io/RigLogReader.h"
 #include "model/ModelFile.h"
@@ -49,6 +56,9 @@ using namespace rotortwin::sim::faults;
 
 std::string readText(const std::string& path)
 {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::runtime_error(path + ": is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw std::runtime_error(path + ": cannot open file");
@@ -59,16 +69,7 @@ std::string readText(const std::string& path)
 
 void writeText(const std::string& path, const std::string& text)
 {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out)
-      throw std::runtime_error(path + ": cannot write file");
-    out << text;
-    if (!out)
-      throw std::runtime_error(path + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
+  io::writeFileAtomically(path, text);
 }
 
 Shard shardOf(const Args& args)
@@ -118,7 +119,7 @@ MeasuredAmplitudes readMeasured(const std::string& path)
   }
   catch (const nlohmann::json::exception& e)
   {
-    throw std::runtime_error(path + ": " + e.what());
+    throw std::runtime_error(path + ": " + model::plainJsonError(e.what()));
   }
   catch (const std::invalid_argument& e)
   {
@@ -148,7 +149,7 @@ std::vector<LoadCase> casesOf(const std::string& spec, const model::Rotor& rotor
   }
   catch (const nlohmann::json::exception& e)
   {
-    throw std::runtime_error(spec + ": " + e.what());
+    throw std::runtime_error(spec + ": " + model::plainJsonError(e.what()));
   }
   if (out.empty())
     throw std::runtime_error(spec + ": no load cases");
@@ -304,7 +305,7 @@ int runMerge(const std::vector<std::string>& argv)
   }
   catch (const nlohmann::json::exception& e)
   {
-    throw std::runtime_error(names.front() + ": " + e.what());
+    throw std::runtime_error(names.front() + ": " + model::plainJsonError(e.what()));
   }
   std::string doc;
   if (kind == "sweep-shard")
@@ -411,7 +412,7 @@ std::vector<HarmonicMeasurement> readVectors(const std::string& path, const mode
   }
   catch (const nlohmann::json::exception& e)
   {
-    throw std::runtime_error(path + ": " + e.what());
+    throw std::runtime_error(path + ": " + model::plainJsonError(e.what()));
   }
   catch (const std::invalid_argument& e)
   {
@@ -626,7 +627,7 @@ int runIdentify(const std::vector<std::string>& argv)
                      { "channel", f.channel },
                      { "frequency_hz", nullptr } });
     j["findings"] = fj;
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   for (const auto& id : ids)
@@ -869,7 +870,7 @@ int runDiagnoseTwin(const std::vector<std::string>& argv)
       fj.push_back(e);
     }
     j["findings"] = fj;
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::cout << logPath << " against the twin " << rotor.name << " at " << fmt("%.1f", rpm)

@@ -132,7 +132,9 @@ int runValidate(const std::vector<std::string>& argv)
     const Rotor rotor = model::readModelFile(path);
     const model::Mesh mesh = model::buildMesh(rotor);
     if (json)
-      std::cout << summaryJson(path, rotor, mesh).dump(2) << "\n";
+      std::cout << summaryJson(path, rotor, mesh)
+                     .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+                << "\n";
     else
       printSummary(std::cout, path, rotor, mesh);
     return 0;
@@ -146,7 +148,7 @@ int runValidate(const std::vector<std::string>& argv)
       out["valid"] = false;
       out["file"] = path;
       out["issues"] = issuesJson(e.issues());
-      std::cout << out.dump(2) << "\n";
+      std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     }
     else
       std::cerr << path << ": invalid (" << e.issues().size() << " issue"

@@ -19,6 +19,8 @@
 /// Amplitudes are zero-to-peak in metres, phases are lags in degrees 0..360 from the keyphasor
 /// (shaft angle zero at t = 0) to the next positive peak of the 1x signal (sim/HarmonicLoad.h).
 #include "CommandRegistry.h"
+#include "MemoryBudget.h"
+#include "io/AtomicFile.h"
 
 #include "model/ModelFile.h"
 #include "sim/HarmonicLoad.h"
@@ -31,6 +33,8 @@
 
 #include "io/RigLogReader.h"
 
+#include <algorithm>
+#include <cctype>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -162,7 +166,7 @@ int runUnbalance(const std::vector<std::string>& argv)
       orders.push_back(o);
     }
     out["orders"] = orders;
-    std::cout << out.dump(2) << "\n";
+    std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
 
@@ -196,36 +200,6 @@ int runUnbalance(const std::vector<std::string>& argv)
                 << " deg\n";
   }
   return 0;
-}
-
-/// Write text to path atomically (temporary file beside it, then rename).
-void writeAtomically(const std::string& path, const std::string& text)
-{
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  fs::path tmp = target;
-  tmp += ".tmp-rotortwin";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw std::runtime_error(path + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out)
-    {
-      out.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error(path + ": write failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec)
-  {
-    fs::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot replace the file: " + ec.message());
-  }
 }
 
 /// The 1x phasor of a signal over the last whole revolutions of its second half (shaft angle
@@ -374,6 +348,16 @@ int runSimulate(const std::vector<std::string>& argv)
     throw UsageError("--duration x --rate gives more than 5e7 samples");
   if (outPath.empty())
     throw UsageError("--out needs a file name");
+  {
+    // The run is written as CSV; any other extension would be a CSV file under a wrong name
+    // (simulate --out x.wav once wrote CSV text into x.wav).
+    std::string ext = std::filesystem::path(outPath).extension().string();
+    std::transform(
+      ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext != ".csv")
+      throw UsageError("--out " + outPath +
+                       ": simulate writes CSV; give a file name ending in .csv");
+  }
   const int modes = modeOption(args);
   const std::string method = args.value("method").value_or("state-space");
   if (method != "state-space" && method != "newmark")
@@ -414,6 +398,18 @@ int runSimulate(const std::vector<std::string>& argv)
   const model::Rotor rotor = model::readModelFile(path);
   if (rotor.probes.empty())
     throw std::runtime_error(path + ": the model has no probes (/probes is empty)");
+  {
+    // Per sample and value (the time, each probe, one extra column): the trace (8 bytes), the
+    // integrator's own copy (8), the CSV text built in memory (16) and the string it is copied
+    // to for writing (16). 5e7 samples of 4 probes: 14 GB (12.8 GB measured, issue 13).
+    const double values = static_cast<double>(rotor.probes.size()) + 2.0;
+    const double bytes = duration * rate * values * (8.0 + 8.0 + 16.0 + 16.0);
+    if (const std::string problem = memoryProblem(bytes); !problem.empty())
+      throw UsageError("--duration " + args.required("duration") + " x --rate " +
+                       args.required("rate") + " gives " + fmt("%.3g", duration * rate) +
+                       " samples of " + std::to_string(rotor.probes.size()) + " probes, which " +
+                       problem);
+  }
 
   std::vector<std::string> names;
   sim::TimeSignals traces;
@@ -586,7 +582,7 @@ int runSimulate(const std::vector<std::string>& argv)
     }
     csv << "\n";
   }
-  writeAtomically(outPath, csv.str());
+  io::writeFileAtomically(outPath, csv.str());
 
   summary["samples"] = traces.timeS.size();
   auto probes = nlohmann::ordered_json::array();
@@ -606,7 +602,7 @@ int runSimulate(const std::vector<std::string>& argv)
   }
   summary["probes"] = probes;
   if (json)
-    std::cout << summary.dump(2) << "\n";
+    std::cout << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   else
   {
     std::cout << "wrote " << outPath << ": " << traces.timeS.size() << " samples of "

@@ -8,6 +8,8 @@
 #include "sim/RotorAssembler.h"
 #include "sim/faults/ProbeReceptance.h"
 
+#include <QDir>
+#include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
 
@@ -75,6 +77,70 @@ private Q_SLOTS:
     r = cli({ "merge", shards[0], shards[1], "--out", dir.filePath("bad.json") });
     QVERIFY(r.exitCode != 0);
     QVERIFY(r.err.contains("missing"));
+  }
+
+  /// Found by hand-made bad inputs (issue 13): the side files (--vectors, --spec, --case,
+  /// --measured) printed the JSON library's raw "[json.exception...]" text. Each error now
+  /// names the file and the JSON pointer in plain words.
+  void sideFileErrorsNameTheFileAndThePointer_data()
+  {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("vectors: text for a number")
+      << QStringList{ "identify-faults", kModel, "--vectors", "@" }
+      << R"({"vectors": [{"speed_rpm": "fast", "probe": "X1", "amplitude_m": 1e-5}]})"
+      << "/vectors/0/speed_rpm: must be a number, not a string";
+    QTest::newRow("vectors: number overflow")
+      << QStringList{ "identify-faults", kModel, "--vectors", "@" } << R"({"vectors": 1e400})"
+      << "the number 1e400 is too large";
+    QTest::newRow("spec: missing key")
+      << QStringList{ "montecarlo", kModel, "--spec", "@", "--samples", "2" } << R"({})"
+      << "missing key \"speeds_rpm\" at the top level";
+    QTest::newRow("case: missing paths")
+      << QStringList{ "sweep", kModel, "--case", "@", "--measured", "digest" }
+      << R"({"cases": [{"name": "a"}]})"
+      << "/cases/0: missing key \"paths\"";
+    QTest::newRow("measured: wrong type")
+      << QStringList{ "sweep", kModel, "--case", "LC1", "--measured", "@" }
+      << R"({"speed_rpm": true, "amplitudes_m": {}})"
+      << "/speed_rpm: must be a number, not true or false";
+  }
+
+  void sideFileErrorsNameTheFileAndThePointer()
+  {
+    QFETCH(QStringList, args);
+    QFETCH(QString, text);
+    QFETCH(QString, expected);
+    QTemporaryDir dir;
+    const QString file = dir.filePath("side.json");
+    std::ofstream(file.toStdString()) << text.toStdString();
+    args.replaceInStrings(QStringLiteral("@"), file);
+    const Run r = cli(args);
+    QVERIFY(r.exitCode != 0);
+    QVERIFY2(r.err.contains(file.toUtf8()), r.err.constData());
+    QVERIFY2(r.err.contains(expected.toUtf8()), r.err.constData());
+    QVERIFY2(!r.err.contains("json.exception"), r.err.constData());
+  }
+
+  /// Found by hand-made bad inputs: a failed write printed "cannot replace the file: Success" and
+  /// left a temporary file. Now the system's reason, and nothing left beside the target.
+  void failedWriteGivesTheReasonAndLeavesNothing()
+  {
+    QTemporaryDir dir;
+    const QString blocked = dir.filePath("out.json");
+    QVERIFY(QDir(dir.path()).mkdir("out.json"));
+    QFile inside(blocked + "/keep.txt");
+    QVERIFY(inside.open(QIODevice::WriteOnly));
+    inside.write("keep\n");
+    inside.close();
+    const Run r =
+      cli({ "sweep", kModel, "--case", "LC1", "--measured", "digest", "--out", blocked });
+    QVERIFY(r.exitCode != 0);
+    QVERIFY2(r.err.contains("cannot replace the file: Is a directory"), r.err.constData());
+    QVERIFY2(!r.err.contains("Success"), r.err.constData());
+    QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden),
+             QStringList{ "out.json" });
   }
 
   void identifyFaultsFindsTheUnbalance()

@@ -2,6 +2,7 @@
 /// and a broken one (exit 1, each issue with its JSON path on stderr, valid=false in JSON).
 #include "TestSupport.h"
 
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -124,6 +125,42 @@ private Q_SLOTS:
                       QStringLiteral("--bogus") })
                .exitCode,
              2);
+  }
+
+  /// Found by hand-made bad inputs (issue 13): a folder given as a model read as "malformed
+  /// JSON".
+  void folderAsModel()
+  {
+    QTemporaryDir dir;
+    const Result r = runCli({ QStringLiteral("validate"), dir.path() });
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains(QStringLiteral("is a folder, not a model file")), qPrintable(r.err));
+    QVERIFY2(!r.err.contains(QStringLiteral("malformed")), qPrintable(r.err));
+  }
+
+  /// Found by hand-made bad inputs (issue 13): a file name that is not valid UTF-8 (byte 0xFF)
+  /// broke every --json command with the JSON library's type_error.316. The name goes through a
+  /// shell (printf makes the byte; QProcess would re-encode it); the output must be JSON with
+  /// the invalid byte replaced by U+FFFD.
+  void nonUtf8FileNameInJsonOutput()
+  {
+    QTemporaryDir dir;
+    QVERIFY(QFile::copy(modelPath("rk4-two-disk.rotor.json"), dir.filePath("plain.rotor.json")));
+    QProcess p;
+    p.setWorkingDirectory(dir.path());
+    p.start(QStringLiteral("/bin/sh"),
+            { QStringLiteral("-c"),
+              QStringLiteral("n=$(printf 'm\\377.rotor.json') && cp plain.rotor.json \"$n\" && "
+                             "exec \"$0\" validate \"$n\" --json"),
+              QStringLiteral(ROTORTWIN_CLI_PATH) });
+    QVERIFY(p.waitForFinished(60000));
+    const QByteArray out = p.readAllStandardOutput();
+    QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+    QJsonParseError error;
+    const QJsonObject o = QJsonDocument::fromJson(out, &error).object();
+    QVERIFY2(error.error == QJsonParseError::NoError, out.constData());
+    QVERIFY2(o.value(QStringLiteral("valid")).toBool(), out.constData());
+    QVERIFY2(out.contains("m\xEF\xBF\xBD.rotor.json"), out.constData());
   }
 };
 

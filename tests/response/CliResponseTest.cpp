@@ -5,6 +5,8 @@
 #include "sim/RotorAssembler.h"
 #include "sim/UnbalanceResponse.h"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QProcess>
 #include <QTemporaryDir>
 
@@ -171,6 +173,28 @@ private Q_SLOTS:
     const auto j = nlohmann::json::parse(r.out.toStdString());
     QVERIFY(j["speed_control"]["kp_nms_per_rad"].get<double>() > 0);
     QVERIFY(std::abs(j["speed_control"]["final_speed_rpm"].get<double>() - 1500.0) < 50.0);
+  }
+
+  /// Found by hand-made bad inputs (issue 13): simulate --out x.wav wrote CSV text into x.wav.
+  /// A name that does not end in .csv is now refused before the run, and nothing is written.
+  void simulateRefusesAnOutputThatIsNotCsv()
+  {
+    QTemporaryDir dir;
+    const QString wav = dir.filePath("x.wav");
+    const Run r = cli({ "simulate",
+                        modelArg("rk4-two-disk.rotor.json"),
+                        "--speed-rpm",
+                        "600",
+                        "--duration",
+                        "0.1",
+                        "--rate",
+                        "1000",
+                        "--out",
+                        wav });
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("x.wav") && r.err.contains(".csv"), qPrintable(r.err));
+    QVERIFY(!QFileInfo::exists(wav));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 0);
   }
 
   /// Errors: stderr and a non-zero exit; an existing output file survives a failed run.

@@ -1,4 +1,10 @@
+// The JSON library's type and range errors carry the JSON pointer of the value at fault, which
+// model::plainJsonError puts into words. The library keeps this variant in its own ABI-tagged
+// namespace, so this file links beside files built without it.
+#define JSON_DIAGNOSTICS 1
+
 #include "sim/faults/LoadCaseStudy.h"
+#include "model/JsonErrorText.h"
 
 #include "sim/BearingElement.h"
 #include "sim/HarmonicLoad.h"
@@ -370,7 +376,7 @@ std::string sweepShardJson(const SweepConfig& config,
   for (const SweepItem& item : items)
     arr.push_back(itemJson(item));
   doc["items"] = arr;
-  return doc.dump(1);
+  return doc.dump(1, ' ', false, json::error_handler_t::replace);
 }
 
 std::string sweepResultJson(const SweepResult& r)
@@ -399,7 +405,7 @@ std::string sweepResultJson(const SweepResult& r)
                         { "high_change_percent", t.highChangePercent },
                         { "swing_percent", t.swingPercent } });
   doc["tornado"] = tornado;
-  return doc.dump(1);
+  return doc.dump(1, ' ', false, json::error_handler_t::replace);
 }
 
 std::string sweepResultCsv(const SweepResult& r)
@@ -466,7 +472,7 @@ SweepResult mergeSweepShards(const std::vector<std::string>& texts,
     }
     catch (const json::exception& e)
     {
-      throw std::invalid_argument(name + ": " + e.what());
+      throw std::invalid_argument(name + ": " + model::plainJsonError(e.what(), texts[f]));
     }
     catch (const std::invalid_argument& e)
     {

@@ -1,4 +1,10 @@
+// The JSON library's type and range errors carry the JSON pointer of the value at fault, which
+// model::plainJsonError puts into words. The library keeps this variant in its own ABI-tagged
+// namespace, so this file links beside files built without it.
+#define JSON_DIAGNOSTICS 1
+
 #include "sim/faults/MonteCarloStudy.h"
+#include "model/JsonErrorText.h"
 
 #include "sim/RotorAssembler.h"
 #include "sim/faults/ProbeReceptance.h"
@@ -62,7 +68,7 @@ MonteCarloSpec parseMonteCarloSpec(const std::string& text, const std::string& f
   }
   catch (const json::exception& e)
   {
-    throw std::invalid_argument(fileName + ": " + e.what());
+    throw std::invalid_argument(fileName + ": " + model::plainJsonError(e.what(), text));
   }
   catch (const std::invalid_argument& e)
   {
@@ -269,7 +275,7 @@ std::string monteCarloShardJson(const MonteCarloSpec& spec,
             { "spec", specJson(spec) },
             { "probes", probes },
             { "samples", arr } };
-  return doc.dump(1);
+  return doc.dump(1, ' ', false, json::error_handler_t::replace);
 }
 
 std::string monteCarloResultJson(const MonteCarloResult& r)
@@ -287,7 +293,7 @@ std::string monteCarloResultJson(const MonteCarloResult& r)
             { "amplitude_kind", "zero_to_peak" },
             { "envelope", env },
             { "samples", arr } };
-  return doc.dump(1);
+  return doc.dump(1, ' ', false, json::error_handler_t::replace);
 }
 
 MonteCarloResult mergeMonteCarloShards(const std::vector<std::string>& texts,
@@ -320,7 +326,7 @@ MonteCarloResult mergeMonteCarloShards(const std::vector<std::string>& texts,
     }
     catch (const json::exception& e)
     {
-      throw std::invalid_argument(name + ": " + e.what());
+      throw std::invalid_argument(name + ": " + model::plainJsonError(e.what(), texts[f]));
     }
     catch (const std::invalid_argument& e)
     {

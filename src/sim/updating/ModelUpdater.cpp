@@ -1,4 +1,10 @@
+// The JSON library's type and range errors carry the JSON pointer of the value at fault, which
+// model::plainJsonError puts into words. The library keeps this variant in its own ABI-tagged
+// namespace, so this file links beside files built without it.
+#define JSON_DIAGNOSTICS 1
+
 #include "sim/updating/ModelUpdater.h"
+#include "model/JsonErrorText.h"
 
 #include "sim/ModalAnalysis.h"
 #include "sim/RotorAssembler.h"
@@ -98,7 +104,7 @@ std::vector<UpdateTarget> parseUpdateTargets(const std::string& text, const std:
   }
   catch (const json::exception& e)
   {
-    throw std::invalid_argument(fileName + ": " + e.what());
+    throw std::invalid_argument(fileName + ": " + model::plainJsonError(e.what(), text));
   }
   catch (const std::invalid_argument& e)
   {
