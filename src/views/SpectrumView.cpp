@@ -73,9 +73,14 @@ void SpectrumView::rebuild()
     delete p.item;
   m_peaks.clear();
 
+  const bool dB = m_data.decibel;
+  const bool logAxis = m_log && !dB;
   double fMin = std::numeric_limits<double>::infinity();
   double fMax = -fMin;
   double aMax = 0.0;
+  // Levels in dB: their range (they may be negative).
+  double dbMin = std::numeric_limits<double>::infinity();
+  double dbMax = -dbMin;
   for (const SpectrumCurve& c : m_data.curves)
     for (std::size_t k = 0; k < std::min(c.frequencyHz.size(), c.amplitude.size()); ++k)
       if (std::isfinite(c.frequencyHz[k]) && std::isfinite(c.amplitude[k]))
@@ -83,6 +88,8 @@ void SpectrumView::rebuild()
         fMin = std::min(fMin, c.frequencyHz[k]);
         fMax = std::max(fMax, c.frequencyHz[k]);
         aMax = std::max(aMax, std::abs(c.amplitude[k]));
+        dbMin = std::min(dbMin, c.amplitude[k]);
+        dbMax = std::max(dbMax, c.amplitude[k]);
       }
   if (!std::isfinite(fMin) || !(fMax > fMin))
   {
@@ -102,8 +109,10 @@ void SpectrumView::rebuild()
   const double floor = std::max(aMax * kLogFloorRelative, 0.5 * aMinPositive);
 
   QAbstractAxis* y = nullptr;
-  const QString yTitle = tr("Amplitude [%1 0-pk]").arg(m_data.unit);
-  if (m_log)
+  const QString yTitle = !m_data.amplitudeTitle.isEmpty() ? m_data.amplitudeTitle
+                         : dB ? tr("Level [dB re 1 %1]").arg(m_data.unit)
+                              : tr("Amplitude [%1 0-pk]").arg(m_data.unit);
+  if (logAxis)
   {
     auto* axis = new QLogValueAxis;
     axis->setBase(10.0);
@@ -132,10 +141,10 @@ void SpectrumView::rebuild()
     pts.reserve(static_cast<qsizetype>(n));
     for (std::size_t k = 0; k < n; ++k)
     {
-      double a = std::abs(c.amplitude[k]);
+      double a = dB ? c.amplitude[k] : std::abs(c.amplitude[k]);
       if (!std::isfinite(a) || !std::isfinite(c.frequencyHz[k]))
         continue;
-      if (m_log)
+      if (logAxis)
         a = std::max(a, floor);
       pts.append(QPointF(c.frequencyHz[k], a));
     }
@@ -160,16 +169,20 @@ void SpectrumView::rebuild()
       item->setText(QStringLiteral("%1 Hz: %2 %3")
                       .arg(c.frequencyHz[k], 0, 'f', 2)
                       .arg(c.amplitude[k], 0, 'g', 3)
-                      .arg(m_data.unit));
+                      .arg(dB ? QStringLiteral("dB") : m_data.unit));
       item->setBrush(curveColour(static_cast<int>(i)).darker(150));
       item->setZValue(10);
-      m_peaks.push_back(
-        Peak{ c.frequencyHz[k], std::abs(c.amplitude[k]), item, static_cast<int>(i) });
+      m_peaks.push_back(Peak{ c.frequencyHz[k],
+                              dB ? c.amplitude[k] : std::abs(c.amplitude[k]),
+                              item,
+                              static_cast<int>(i) });
     }
   }
 
-  const double yLo = m_log ? floor : 0.0;
-  const double yHi = m_log ? aMax * 3.0 : aMax * 1.15;
+  const bool dbRange = dB && std::isfinite(dbMin);
+  const double dbPad = dbRange ? std::max(0.05 * (dbMax - dbMin), 1.0) : 0.0;
+  const double yLo = dbRange ? dbMin - dbPad : logAxis ? floor : 0.0;
+  const double yHi = dbRange ? dbMax + 2.0 * dbPad : logAxis ? aMax * 3.0 : aMax * 1.15;
   if (m_data.runningSpeedHz > 0.0)
   {
     for (int n = 1; n <= m_data.harmonicCount; ++n)
@@ -202,7 +215,8 @@ void SpectrumView::rebuild()
   double content = 0.0;
   for (const SpectrumCurve& c : m_data.curves)
     for (std::size_t k = 0; k < std::min(c.frequencyHz.size(), c.amplitude.size()); ++k)
-      if (std::isfinite(c.amplitude[k]) && std::abs(c.amplitude[k]) >= 0.01 * aMax)
+      if (std::isfinite(c.amplitude[k]) &&
+          (dB ? c.amplitude[k] >= dbMax - 40.0 : std::abs(c.amplitude[k]) >= 0.01 * aMax))
         content = std::max(content, std::abs(c.frequencyHz[k]));
   if (m_data.runningSpeedHz > 0.0)
     content = std::max(content, (m_data.harmonicCount + 0.5) * m_data.runningSpeedHz);
@@ -245,7 +259,8 @@ void SpectrumView::addContextActions(QMenu* menu)
 {
   QAction* log = menu->addAction(tr("Log amplitude"));
   log->setCheckable(true);
-  log->setChecked(m_log);
+  log->setChecked(m_log && !m_data.decibel);
+  log->setEnabled(!m_data.decibel); // levels in dB are already logarithmic
   connect(log, &QAction::toggled, this, [this](bool on) { setLogAmplitude(on); });
 }
 
@@ -253,7 +268,10 @@ QString SpectrumView::csvText() const
 {
   QString out;
   QTextStream ts(&out);
-  ts << "curve,origin,frequency [Hz],amplitude [" << m_data.unit << " 0-pk]\n";
+  if (m_data.decibel)
+    ts << "curve,origin,frequency [Hz],level [dB re 1 " << m_data.unit << "]\n";
+  else
+    ts << "curve,origin,frequency [Hz],amplitude [" << m_data.unit << " 0-pk]\n";
   for (const SpectrumCurve& c : m_data.curves)
     for (std::size_t k = 0; k < std::min(c.frequencyHz.size(), c.amplitude.size()); ++k)
       ts << csvField(c.name) << ',' << (c.origin == CurveOrigin::Model ? "model" : "measured")

@@ -3,6 +3,7 @@
 #include "views/MinMaxDecimator.h"
 
 #include <QChart>
+#include <QFont>
 #include <QGraphicsRectItem>
 #include <QGraphicsSimpleTextItem>
 #include <QLineSeries>
@@ -49,6 +50,27 @@ TimeTraceView::TimeTraceView(QWidget* parent)
   m_readout = new QGraphicsSimpleTextItem(chart());
   m_readout->setZValue(20);
   m_readout->setBrush(QColor(30, 30, 30));
+  m_emptyNote = new QGraphicsSimpleTextItem(chart());
+  m_emptyNote->setZValue(21);
+  m_emptyNote->setBrush(QColor(60, 60, 60));
+  QFont noteFont = m_emptyNote->font();
+  if (noteFont.pointSizeF() > 0.0)
+    noteFont.setPointSizeF(noteFont.pointSizeF() * 1.15);
+  m_emptyNote->setFont(noteFont);
+  m_emptyNote->setVisible(false);
+  connect(chart(), &QChart::plotAreaChanged, this, [this](const QRectF&) { placeEmptyNote(); });
+}
+
+QString TimeTraceView::emptyNoteShown() const
+{
+  return m_emptyNote->isVisible() ? m_emptyNote->text() : QString();
+}
+
+void TimeTraceView::placeEmptyNote()
+{
+  const QRectF area = chart()->plotArea();
+  const QRectF box = m_emptyNote->boundingRect();
+  m_emptyNote->setPos(area.center().x() - box.width() / 2, area.center().y() - box.height() / 2);
 }
 
 TimeTraceView::~TimeTraceView() = default;
@@ -140,6 +162,9 @@ void TimeTraceView::setData(TimeTraceData data)
   }
   setHomeRange(0, home);
   m_cursorT = {};
+  m_emptyNote->setText(m_data.channels.empty() ? m_data.emptyNote : QString());
+  m_emptyNote->setVisible(!m_emptyNote->text().isEmpty());
+  placeEmptyNote();
   resetZoom();
 }
 

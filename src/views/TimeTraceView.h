@@ -41,6 +41,9 @@ public:
   /// The raw sample of a channel nearest to t, or nullopt outside the channel.
   std::optional<double> sampleAt(int channel, double timeS) const;
   QString cursorReadout() const;
+  /// The note shown in place of the traces (TimeTraceData::emptyNote when there are no
+  /// channels), or empty when none is shown.
+  QString emptyNoteShown() const;
 
   QString csvText() const override;
 
@@ -54,6 +57,7 @@ protected:
 private:
   void redecimate();
   void updateCursors();
+  void placeEmptyNote();
 
   TimeTraceData m_data;
   QValueAxis* m_x = nullptr;
@@ -64,6 +68,7 @@ private:
   std::array<std::optional<double>, 2> m_cursorT;
   QGraphicsSimpleTextItem* m_readout = nullptr;
   QGraphicsRectItem* m_readoutBox = nullptr;
+  QGraphicsSimpleTextItem* m_emptyNote = nullptr;
 };
 
 } // namespace rotortwin::views

@@ -40,6 +40,9 @@ struct TimeTraceData
   /// The quantity on the value axis, e.g. "Displacement"; the unit comes from the channels.
   QString quantity = QStringLiteral("Signal");
   std::vector<TraceChannel> channels;
+  /// Said in the middle of the chart when there are no channels (e.g. "This log holds no time
+  /// series ..." for a log of spectra), so that an empty chart is never left unexplained.
+  QString emptyNote;
 };
 
 /// One orbit: the shaft centre's path x(t), y(t) at one probe station (x horizontal, y vertical,
@@ -84,6 +87,11 @@ struct SpectrumData
   int harmonicCount = 0;
   /// How many of the highest local maxima of each curve get a label with frequency and value.
   int peakLabelCount = 3;
+  /// Amplitudes are levels in dB (re 1 `unit`), as analysers export them: drawn as they are on
+  /// a linear axis (negative values included), never on the log axis.
+  bool decibel = false;
+  /// Title of the amplitude axis; empty: "Amplitude [unit 0-pk]" (or "Level [dB re 1 unit]").
+  QString amplitudeTitle;
 };
 
 /// A 1x (or nx) vector against speed: amplitude zero-to-peak and phase lag in degrees (Bently

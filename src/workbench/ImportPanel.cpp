@@ -114,13 +114,16 @@ bool ImportPanel::preview(const QString& path)
   }
   catch (const std::exception& e)
   {
-    showError(QString::fromStdString(e.what()));
+    showError(logErrorText(e, LogErrorPlace::ImportPanel));
     return false;
   }
   showError({});
   fillTable();
   QStringList notes;
-  notes << tr("%n channel(s)", nullptr, static_cast<int>(m_raw->channels.size()));
+  if (m_raw->channels.empty())
+    notes << tr("no time series");
+  else
+    notes << tr("%n channel(s)", nullptr, static_cast<int>(m_raw->channels.size()));
   if (!m_raw->spectra.empty())
     notes << tr(
       "%n spectrum/spectra (frequency data)", nullptr, static_cast<int>(m_raw->spectra.size()));
@@ -232,7 +235,7 @@ bool ImportPanel::importPreviewed()
   }
   catch (const std::exception& e)
   {
-    showError(QString::fromStdString(e.what()));
+    showError(logErrorText(e, LogErrorPlace::ImportPanel));
     return false;
   }
   showError({});

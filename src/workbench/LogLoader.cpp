@@ -48,6 +48,31 @@ LoadedLog loadLog(const LogReference& reference)
   return mapLog(readRawLog(reference.path, reference.sampleRateHz), reference);
 }
 
+QString logErrorText(const std::exception& error, LogErrorPlace place)
+{
+  const auto* rigError = dynamic_cast<const io::RigLogError*>(&error);
+  QString text = QString::fromStdString(error.what());
+  if (!rigError)
+    return text;
+  switch (rigError->problem())
+  {
+    case io::RigLogProblem::SampleRateMissing:
+      text += place == LogErrorPlace::ImportPanel
+                ? QObject::tr(". Enter the sample rate in the Sample rate field above.")
+                : QObject::tr(". Import the file through the Import panel and enter its sample "
+                              "rate there.");
+      break;
+    case io::RigLogProblem::Truncated:
+      text += QObject::tr(". Nothing was imported; copy the file again from where it was "
+                          "recorded.");
+      break;
+    case io::RigLogProblem::UnsupportedContent:
+    case io::RigLogProblem::General:
+      break;
+  }
+  return text;
+}
+
 QStringList mappingProblems(const LogReference& reference, const model::Rotor& rotor)
 {
   QStringList problems;

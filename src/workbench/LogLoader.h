@@ -10,6 +10,8 @@
 
 #include <QString>
 
+#include <exception>
+
 namespace rotortwin::workbench
 {
 
@@ -31,6 +33,20 @@ LoadedLog loadLog(const LogReference& reference);
 /// is used twice, at most one keyphasor, scales finite and non-zero. Returns one message per
 /// problem, naming the channel (empty when the mapping is fine).
 QStringList mappingProblems(const LogReference& reference, const model::Rotor& rotor);
+
+/// Where a log-reading error is shown, so that the hint on how to fix it names what the user
+/// can do there.
+enum class LogErrorPlace
+{
+  /// The Import panel, which has a sample-rate field.
+  ImportPanel,
+  /// Anywhere else (a log given on the command line, a project reopened).
+  Elsewhere,
+};
+
+/// The text to show for an error from reading or mapping a log: the io message (file, place,
+/// what is wrong) and, by its kind, what to do about it in the window, in the user's words.
+QString logErrorText(const std::exception& error, LogErrorPlace place);
 
 /// A default mapping for a raw log: channels whose name equals a probe name map to it, a
 /// channel named like a keyphasor ("KP", "Keyphasor", "key*", "tach*") to the keyphasor.

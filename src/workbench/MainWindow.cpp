@@ -16,6 +16,7 @@
 #include "workbench/AppSettings.h"
 #include "workbench/ComparePanel.h"
 #include "workbench/FaultsPanel.h"
+#include "workbench/FileSpectra.h"
 #include "workbench/ImportPanel.h"
 #include "workbench/LiveTuner.h"
 #include "workbench/LogLoader.h"
@@ -150,6 +151,17 @@ MeasuredViews computeMeasuredViews(const LoadedLog& logRef,
     {
       qWarning("%s: %s", c.name.c_str(), e.what());
     }
+  }
+  // A log of spectra (an analyser's export, FRFs): the Spectrum view shows the file's own
+  // spectra, and the Time traces view says that there is no time series.
+  if (log->log->channels.empty() && !log->log->spectra.empty())
+  {
+    QStringList omitted;
+    out.spectrum = fileSpectra(*log->log, simulatedTag, &omitted);
+    out.trace.emptyNote = noTimeSeriesNote(*log->log);
+    if (!omitted.isEmpty())
+      qWarning("Spectrum view: %s not shown (another unit or kind than the first spectrum)",
+               qPrintable(omitted.join(QStringLiteral(", "))));
   }
   if (out.summary.hasKeyphasor)
   {
@@ -750,11 +762,11 @@ void MainWindow::reloadLogs(const Project& project)
     }
     catch (const std::exception& e)
     {
-      failed << QString::fromStdString(e.what());
+      failed << logErrorText(e, LogErrorPlace::Elsewhere);
     }
   }
   if (!failed.isEmpty())
-    statusBar()->showMessage(tr("Logs not found: %1").arg(failed.join(QStringLiteral("; "))),
+    statusBar()->showMessage(tr("Logs not loaded: %1").arg(failed.join(QStringLiteral("; "))),
                              15000);
 }
 
@@ -825,7 +837,8 @@ bool MainWindow::importLogDirect(const QString& path, bool quiet)
   catch (const std::exception& e)
   {
     if (!quiet)
-      QMessageBox::warning(this, tr("Cannot import log"), QString::fromStdString(e.what()));
+      QMessageBox::warning(
+        this, tr("Cannot import log"), logErrorText(e, LogErrorPlace::Elsewhere));
     else
       qWarning("%s", e.what());
     return false;
@@ -1074,7 +1087,11 @@ void MainWindow::refreshSignalViews()
       tc.samples = samples(d.value(key), 1.0);
       trace.channels.push_back(std::move(tc));
     }
-    for (const auto& sv : d.value(QStringLiteral("spectra")).toArray())
+    // A file's own spectra (dB levels, FRF magnitudes) do not share an axis with a run's
+    // displacement spectra: those show when the active log is a time-domain one.
+    const bool fileSpectraShown = spectrum.decibel || !spectrum.amplitudeTitle.isEmpty();
+    for (const auto& sv :
+         fileSpectraShown ? QJsonArray() : d.value(QStringLiteral("spectra")).toArray())
     {
       const QJsonObject so = sv.toObject();
       views::SpectrumCurve c;

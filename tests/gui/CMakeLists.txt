@@ -5,6 +5,9 @@ rotortwin_add_test(NAME WorkbenchGuiTest SOURCES WorkbenchGuiTest.cpp
 rotortwin_add_test(NAME WorkbenchUnitTest SOURCES WorkbenchUnitTest.cpp
   LIBS rotortwin_workbench LABELS gui)
 set_tests_properties(WorkbenchUnitTest PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+# Importing cut, rate-less and frequency-domain logs through the Import panel (real files).
+rotortwin_add_test(NAME LogImportGuiTest SOURCES LogImportGuiTest.cpp
+  LIBS rotortwin_workbench LABELS gui data TIMEOUT 300)
 include(faults.cmake)
 
 # The first-paint guard starts its own Xvfb and openbox (a person's desktop, not xvfb-run's bare
