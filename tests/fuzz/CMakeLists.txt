@@ -18,7 +18,7 @@ set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover
   -fno-omit-frame-pointer -g)
 target_compile_options(rotortwin_io_fuzz PUBLIC ${fuzz_flags})
 target_link_options(rotortwin_io_fuzz PUBLIC -fsanitize=address,undefined)
-target_link_libraries(rotortwin_io_fuzz PUBLIC PkgConfig::MATIO PkgConfig::SNDFILE
+target_link_libraries(rotortwin_io_fuzz PUBLIC PkgConfig::MATIO PkgConfig::SNDFILE ZLIB::ZLIB
   nlohmann_json::nlohmann_json Threads::Threads)
 foreach(parser Csv Lvm Uff ChannelMap Model Mat Wav)
   string(TOLOWER ${parser} lower)
