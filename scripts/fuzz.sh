@@ -23,9 +23,11 @@ for t in "${targets[@]}"; do
   rm -rf "$scratch"
   mkdir -p "$scratch" "$crashes"
   log="build/fuzz/$t.log"
-  # -rss_limit_mb: a reader that tries to allocate gigabytes is a finding too.
+  # -rss_limit_mb: a reader that tries to allocate gigabytes is a finding too. -seed=1: CI replays
+  # the same input sequence that was run before landing, so a finding is a change in the code,
+  # not a lucky draw; run with another seed by hand to search further.
   if build/fuzz/tests/fuzz/fuzz_"$t" -max_total_time="$seconds" -rss_limit_mb=2048 \
-    -timeout=60 -print_final_stats=1 -artifact_prefix="$crashes/" \
+    -seed=1 -timeout=60 -print_final_stats=1 -artifact_prefix="$crashes/" \
     "$scratch" "tests/fuzz/corpus/$t" >"$log" 2>&1; then
     passed=$((passed + 1))
     result=ok
