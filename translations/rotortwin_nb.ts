@@ -3,72 +3,72 @@
 <context>
     <name>AnalysisJobs</name>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="396" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="398" />
         <source>The model has no drive (/drive: motor inertia and coupling): a time response with speed control needs one. Add it in the model file.</source>
         <translation>Modellen har ingen drivlinje (/drive: motortreghet og kobling): en tidsrespons med turtallsregulering trenger en. Legg den til i modellfilen.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="401" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="403" />
         <source>Kp must be zero or positive (it is %1 N m s/rad).</source>
         <translation>Kp må være null eller positiv (den er %1 N m s/rad).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="405" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="407" />
         <source>Ki must be zero or positive (it is %1 N m/rad).</source>
         <translation>Ki må være null eller positiv (den er %1 N m/rad).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="409" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="411" />
         <source>Duration must be above 0 s (it is %1 s).</source>
         <translation>Varighet må være over 0 s (den er %1 s).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="412" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="414" />
         <source>Sample rate must be above 0 Hz (it is %1 Hz).</source>
         <translation>Samplingsrate må være over 0 Hz (den er %1 Hz).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="416" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="418" />
         <source>Duration times sample rate gives %1 samples; at most 2000000 are kept.</source>
         <translation>Varighet ganger samplingsrate gir %1 sampler; høyst 2000000 beholdes.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="423" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="425" />
         <source>Ramp time must be above 0 s (it is %1 s).</source>
         <translation>Rampetid må være over 0 s (den er %1 s).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="427" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="429" />
         <source>Ramp from and Ramp to must be zero or positive speeds.</source>
         <translation>Rampe fra og Rampe til må være null eller positive turtall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="431" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="433" />
         <source>Reference speed must be zero or positive.</source>
         <translation>Referanseturtall må være null eller positivt.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="439" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="441" />
         <source>Unbalance response sweep</source>
         <translation>Ubalanserespons over turtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="442" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="444" />
         <source>Time response with speed control</source>
         <translation>Tidsrespons med turtallsregulering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="445" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="447" />
         <source>Modes at the operating speed</source>
         <translation>Moder ved driftsturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="448" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="450" />
         <source>Campbell diagram</source>
         <translation>Campbell-diagram</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="451" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="453" />
         <source>Critical speeds</source>
         <translation>Kritiske turtall</translation>
     </message>
@@ -923,57 +923,82 @@
         <translation>%1 g mm</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1057" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1141" />
         <source>The model has no probes: add the rig's probes in the Model panel (the measured vectors are compared probe by probe).</source>
         <translation>Modellen har ingen prober: legg til riggens prober i Modell-panelet (de målte vektorene sammenlignes probe for probe).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1060" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1144" />
         <source>No log loaded: import a run with probe channels and a keyphasor (File &gt; Import log).</source>
         <translation>Ingen logg er lastet: importer en kjøring med probekanaler og en keyphasor (Fil &gt; Importer logg).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1064" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1148" />
         <source>Log '%1' is no longer loaded.</source>
         <translation>Loggen «%1» er ikke lenger lastet.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1066" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1150" />
         <source>Log '%1' has no keyphasor channel: map one in the Import panel (the 1x and 2x vectors need the shaft angle).</source>
         <translation>Loggen «%1» har ingen keyphasor-kanal: koble en i Import-panelet (1x- og 2x-vektorene trenger akslingsvinkelen).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1073" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1157" />
         <source>Log '%1' has no channel mapped to a model probe: map the probe channels in the Import panel.</source>
         <translation>Loggen «%1» har ingen kanal koblet til en probe i modellen: koble probekanalene i Import-panelet.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1658" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1742" />
         <source>The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 µm): the 2x fit describes noise, not a fault.</source>
         <translation>Målt 2x (høyst %1 µm) er under 1 % av 1x (%2 µm): 2x-tilpasningen beskriver støy, ikke en feil.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1820" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1876" />
+        <source>bearing envelope</source>
+        <translation>lager, omhyllingsspekter</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1884" />
+        <source>%1: envelope band %2-%3 Hz</source>
+        <translation>%1: omhyllingsbånd %2-%3 Hz</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2011" />
+        <source>No residual monitor: it compares the 1x and 2x vectors with the twin's and needs a keyphasor; the spectral and bearing rules ran at %1 rpm (%2).</source>
+        <translation>Ingen residualovervåking: den sammenligner 1x- og 2x-vektorene med tvillingens og trenger en keyphasor; spektral- og lagerreglene kjørte ved %1 o/min (%2).</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2020" />
+        <source>Bearing defect frequencies at %1 rpm: FTF %2, BPFO %3, BPFI %4, 2x BSF %5 Hz.</source>
+        <translation>Lagerfeilfrekvenser ved %1 o/min: FTF %2, BPFO %3, BPFI %4, 2x BSF %5 Hz.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2049" />
+        <source>keyphasor</source>
+        <translation>keyphasor</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2083" />
         <source>Residual monitor: every probe and order within its threshold (the log agrees with the twin at %1 rpm).</source>
         <translation>Residualovervåking: alle prober og ordener innenfor terskelen (loggen stemmer med tvillingen ved %1 o/min).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1825" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2088" />
         <source>twin residual</source>
         <translation>tvillingresidual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1847" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1877" />
         <source>spectrum</source>
         <translation>spektrum</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1849" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1879" />
         <source>%1: ISO 10816-1 zone %2 (%3 mm/s RMS)</source>
         <translation>%1: ISO 10816-1 sone %2 (%3 mm/s RMS)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1883" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2136" />
         <source>orbit / full spectrum</source>
         <translation>banekurve / fullt spektrum</translation>
     </message>
@@ -1104,17 +1129,17 @@
 <context>
     <name>rotortwin::views::BodeView</name>
     <message>
-        <location filename="../src/views/BodeView.cpp" line="23" />
+        <location filename="../src/views/BodeView.cpp" line="25" />
         <source>Speed [rpm]</source>
         <translation>Turtall [o/min]</translation>
     </message>
     <message>
-        <location filename="../src/views/BodeView.cpp" line="37" />
+        <location filename="../src/views/BodeView.cpp" line="49" />
         <source>Amplitude [%1 0-pk]</source>
         <translation>Amplitude [%1 0-pk]</translation>
     </message>
     <message>
-        <location filename="../src/views/BodeView.cpp" line="38" />
+        <location filename="../src/views/BodeView.cpp" line="50" />
         <source>Phase lag [deg]</source>
         <translation>Faseforsinkelse [grader]</translation>
     </message>
@@ -1171,62 +1196,62 @@
 <context>
     <name>rotortwin::views::ChartViewBase</name>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="293" />
-        <location filename="../src/views/ChartViewBase.cpp" line="297" />
-        <location filename="../src/views/ChartViewBase.cpp" line="305" />
-        <location filename="../src/views/ChartViewBase.cpp" line="320" />
-        <location filename="../src/views/ChartViewBase.cpp" line="328" />
-        <location filename="../src/views/ChartViewBase.cpp" line="331" />
+        <location filename="../src/views/ChartViewBase.cpp" line="287" />
+        <location filename="../src/views/ChartViewBase.cpp" line="291" />
+        <location filename="../src/views/ChartViewBase.cpp" line="299" />
+        <location filename="../src/views/ChartViewBase.cpp" line="314" />
+        <location filename="../src/views/ChartViewBase.cpp" line="322" />
+        <location filename="../src/views/ChartViewBase.cpp" line="325" />
         <source>Cannot write %1: %2</source>
         <translation>Kan ikke skrive %1: %2</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="295" />
+        <location filename="../src/views/ChartViewBase.cpp" line="289" />
         <source>Cannot encode the PNG image %1</source>
         <translation>Kan ikke kode PNG-bildet %1</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="550" />
+        <location filename="../src/views/ChartViewBase.cpp" line="553" />
         <source>Reset zoom</source>
         <translation>Tilbakestill zoom</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="555" />
+        <location filename="../src/views/ChartViewBase.cpp" line="558" />
         <source>Export chart</source>
         <translation>Eksporter diagram</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="562" />
+        <location filename="../src/views/ChartViewBase.cpp" line="565" />
         <source>Export failed</source>
         <translation>Eksporten mislyktes</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="565" />
+        <location filename="../src/views/ChartViewBase.cpp" line="568" />
         <source>Export PNG...</source>
         <translation>Eksporter PNG...</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="567" />
+        <location filename="../src/views/ChartViewBase.cpp" line="570" />
         <source>PNG image (*.png)</source>
         <translation>PNG-bilde (*.png)</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="569" />
+        <location filename="../src/views/ChartViewBase.cpp" line="572" />
         <source>Export SVG...</source>
         <translation>Eksporter SVG...</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="571" />
+        <location filename="../src/views/ChartViewBase.cpp" line="574" />
         <source>SVG image (*.svg)</source>
         <translation>SVG-bilde (*.svg)</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="573" />
+        <location filename="../src/views/ChartViewBase.cpp" line="576" />
         <source>Export data as CSV...</source>
         <translation>Eksporter data som CSV...</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="575" />
+        <location filename="../src/views/ChartViewBase.cpp" line="578" />
         <source>CSV table (*.csv)</source>
         <translation>CSV-tabell (*.csv)</translation>
     </message>
@@ -1357,7 +1382,7 @@
     <name>rotortwin::views::ShaftView</name>
     <message>
         <location filename="../src/views/ShaftView.cpp" line="74" />
-        <location filename="../src/views/ShaftView.cpp" line="334" />
+        <location filename="../src/views/ShaftView.cpp" line="338" />
         <source>Play</source>
         <translation>Spill av</translation>
     </message>
@@ -1392,32 +1417,32 @@
         <translation>Skala</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="241" />
+        <location filename="../src/views/ShaftView.cpp" line="245" />
         <source>The 3D view has no image to export (no OpenGL context?)</source>
         <translation>3D-visningen har ikke noe bilde å eksportere (ingen OpenGL-kontekst?)</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="242" />
+        <location filename="../src/views/ShaftView.cpp" line="246" />
         <source>Cannot write %1: %2</source>
         <translation>Kan ikke skrive %1: %2</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="286" />
+        <location filename="../src/views/ShaftView.cpp" line="290" />
         <source>   phase %1°</source>
         <translation>   fase %1°</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="317" />
+        <location filename="../src/views/ShaftView.cpp" line="321" />
         <source>   t = %1 s</source>
         <translation>   t = %1 s</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="320" />
+        <location filename="../src/views/ShaftView.cpp" line="324" />
         <source>   scale x%1</source>
         <translation>   skala x%1</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="334" />
+        <location filename="../src/views/ShaftView.cpp" line="338" />
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -1592,6 +1617,59 @@
     </message>
 </context>
 <context>
+    <name>rotortwin::workbench::CriticalSpeedTable</name>
+    <message>
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="97" />
+        <source>Speed [rpm]</source>
+        <translation>Turtall [o/min]</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="98" />
+        <source>Order</source>
+        <translation>Orden</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="99" />
+        <source>Mode</source>
+        <translation>Mode</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="100" />
+        <source>Whirl</source>
+        <translation>Virvling</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="101" />
+        <source>Damping ratio ζ</source>
+        <translation>Dempningsforhold ζ</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="102" />
+        <source>Frequency [Hz]</source>
+        <translation>Frekvens [Hz]</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="103" />
+        <source>From</source>
+        <translation>Fra</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="106" />
+        <source>&amp;Copy (tab-separated)</source>
+        <translation>&amp;Kopier (tabulatorseparert)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="107" />
+        <source>Click a header to sort; Ctrl+C copies the selected rows (all when none is selected)</source>
+        <translation>Klikk på en overskrift for å sortere; Ctrl+C kopierer de valgte radene (alle når ingen er valgt)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="142" />
+        <source>mode %1</source>
+        <translation>mode %1</translation>
+    </message>
+</context>
+<context>
     <name>rotortwin::workbench::FaultsPanel</name>
     <message>
         <location filename="../src/workbench/FaultsPanel.cpp" line="346" />
@@ -1629,693 +1707,804 @@
         <translation>Målt logg:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="405" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1208" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="414" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1292" />
         <source>Case</source>
         <translation>Tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="405" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="414" />
         <source>Parameter paths (comma-separated, scaled together)</source>
         <translation>Parameterstier (kommaseparert, skaleres sammen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="405" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="414" />
         <source>Description</source>
         <translation>Beskrivelse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="412" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="421" />
         <source>Checked cases are run; every path of a case is multiplied by the same increment</source>
         <translation>Avkryssede tilfeller kjøres; hver sti i et tilfelle multipliseres med samme trinnfaktor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="417" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="426" />
         <source>Any model parameter path, e.g. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</source>
         <translation>Hvilken som helst parametersti i modellen, f.eks. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="419" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="428" />
         <source>Add case</source>
         <translation>Legg til tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="420" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="429" />
         <source>Remove case</source>
         <translation>Fjern tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="421" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="430" />
         <source>Thesis LC1–LC5</source>
         <translation>Avhandlingens LC1–LC5</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="423" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="432" />
         <source>Factors on the nominal value, separated by commas</source>
         <translation>Faktorer på nominell verdi, atskilt med komma</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="425" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="434" />
         <source>Selected log (1x at its measured speed)</source>
         <translation>Valgt logg (1x ved målt turtall)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="426" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="435" />
         <source>Thesis digest, 20 Hz run (1200 rpm)</source>
         <translation>Avhandlingssammendraget, 20 Hz-kjøring (1200 o/min)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="427" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="436" />
         <source>None (amplitudes only, at the speed below)</source>
         <translation>Ingen (bare amplituder, ved turtallet nedenfor)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="431" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="440" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="725" />
         <source> rpm</source>
         <translation> o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="434" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="443" />
         <source>&amp;Run study</source>
         <translation>&amp;Kjør studie</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="435" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="444" />
         <source>Export CSV...</source>
         <translation>Eksporter CSV...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="438" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="447" />
         <source>largest change (any probe)</source>
         <translation>største endring (hvilken som helst probe)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="452" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="461" />
         <source>Increments:</source>
         <translation>Trinnfaktorer:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="453" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="462" />
         <source>Measured run:</source>
         <translation>Målt kjøring:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="454" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="463" />
         <source>Speed:</source>
         <translation>Turtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="459" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="468" />
         <source>Tornado for:</source>
         <translation>Tornadodiagram for:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="487" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="496" />
         <source>Case %1</source>
         <translation>Tilfelle %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="503" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="512" />
         <source>Export load-case table</source>
         <translation>Eksporter lasttilfelletabell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="503" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="512" />
         <source>CSV table (*.csv)</source>
         <translation>CSV-tabell (*.csv)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="512" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="521" />
         <source>Table written to %1.</source>
         <translation>Tabellen er skrevet til %1.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="527" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="536" />
         <source>Checked parameters are fitted (log-parametrised, so they stay positive)</source>
         <translation>Avkryssede parametere tilpasses (logaritmisk parametrisert, så de forblir positive)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="530" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="539" />
         <source>another parameter path, e.g. disks/*/mass_kg</source>
         <translation>en annen parametersti, f.eks. disks/*/mass_kg</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="531" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="540" />
         <source>Add</source>
         <translation>Legg til</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="533" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="542" />
         <source>Target</source>
         <translation>Mål</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="533" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="542" />
         <source>Value</source>
         <translation>Verdi</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="533" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="542" />
         <source>Weight</source>
         <translation>Vekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="536" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="545" />
         <source>&amp;Run update</source>
         <translation>&amp;Kjør oppdatering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="537" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="546" />
         <source>Apply to model</source>
         <translation>Bruk på modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="539" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="548" />
         <source>One undoable model edit (Ctrl+Z restores the model)</source>
         <translation>Én modellendring som kan angres (Ctrl+Z gjenoppretter modellen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="552" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="561" />
         <source>Parameters:</source>
         <translation>Parametere:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="561" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="570" />
         <source>Targets (identified modes, measured 1x vectors):</source>
         <translation>Mål (identifiserte moder, målte 1x-vektorer):</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="571" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="580" />
         <source>Parameters</source>
         <translation>Parametere</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="572" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="581" />
         <source>Correlation</source>
         <translation>Korrelasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="573" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="582" />
         <source>Residuals</source>
         <translation>Residualer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="615" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="624" />
         <source>1x as an unbalance</source>
         <translation>1x som ubalanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="617" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="626" />
         <source>2x as</source>
         <translation>2x som</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="620" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="629" />
         <source>force (e.g. misalignment)</source>
         <translation>kraft (f.eks. feilinnretting)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="621" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="630" />
         <source>force and moment</source>
         <translation>kraft og moment</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="622" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="631" />
         <source>Monte Carlo baseline (thesis), samples per node:</source>
         <translation>Monte Carlo-referanse (avhandlingen), trekk per node:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="628" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="637" />
         <source>&amp;Identify</source>
         <translation>&amp;Identifiser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="665" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="674" />
         <source> % of the twin (at least 2 µm)</source>
         <translation> % av tvillingen (minst 2 µm)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="666" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="675" />
         <source>&amp;Diagnose</source>
         <translation>&amp;Diagnostiser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="673" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="688" />
+        <source>Bearing defects (envelope analysis)</source>
+        <translation>Lagerfeil (omhyllingsanalyse)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="692" />
+        <source>Checked: the spectral rules also look for outer-race, inner-race, ball and cage defect lines of this bearing</source>
+        <translation>Avkrysset: spektralreglene ser også etter linjer fra feil i ytterring, innerring, kule og bur i dette lageret</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="705" />
+        <source>Any length unit, the same for the element and the pitch diameter</source>
+        <translation>Hvilken som helst lengdeenhet, den samme for rulleelement- og delesirkeldiameteren</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="716" />
+        <source>Rolling elements:</source>
+        <translation>Rulleelementer:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="717" />
+        <source>Element diameter:</source>
+        <translation>Elementdiameter:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="718" />
+        <source>Pitch diameter:</source>
+        <translation>Delesirkeldiameter:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="719" />
+        <source>Contact angle:</source>
+        <translation>Kontaktvinkel:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="726" />
+        <source>from the keyphasor or the file</source>
+        <translation>fra keyphasor eller filen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="728" />
+        <source>Shaft speed for the spectral and bearing rules of a log without a keyphasor</source>
+        <translation>Akselturtall for spektral- og lagerreglene for en logg uten keyphasor</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="734" />
         <source>Residual threshold:</source>
         <translation>Residualterskel:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="683" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="735" />
+        <source>Shaft speed:</source>
+        <translation>Akselturtall:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="736" />
+        <source>Spectral rules on:</source>
+        <translation>Spektralregler på:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="748" />
         <source>Findings (residual monitor and spectral rules):</source>
         <translation>Funn (residualovervåking og spektralregler):</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="701" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="766" />
         <source>A run produced by the twin itself, not a measurement</source>
         <translation>En kjøring laget av tvillingen selv, ikke en måling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="810" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="781" />
+        <source>every channel</source>
+        <translation>alle kanaler</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="894" />
         <source>Natural frequency (%1)</source>
         <translation>Egenfrekvens (%1)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="811" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="895" />
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="817" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="901" />
         <source>Damping ratio of the %1 Hz mode (%2)</source>
         <translation>Dempingsforhold for %1 Hz-moden (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="827" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="911" />
         <source>1x vector at %1 (selected log)</source>
         <translation>1x-vektor ved %1 (valgt logg)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="828" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="912" />
         <source>from the log</source>
         <translation>fra loggen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="914" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="998" />
         <source>Running %1 ...</source>
         <translation>Kjører %1 ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="977" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1061" />
         <source>Cancelling: the optimiser stops at its next model evaluation; the previous result stays ...</source>
         <translation>Avbryter: optimeringen stopper ved neste modellevaluering; forrige resultat beholdes ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="979" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1063" />
         <source>Cancelling ...</source>
         <translation>Avbryter ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="994" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1078" />
         <source>iteration %1 of at most %2</source>
         <translation>iterasjon %1 av høyst %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="996" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1080" />
         <source>Running model update: iteration %1 (at most %2), cost %3 (start %4) ...</source>
         <translation>Kjører modelloppdatering: iterasjon %1 (høyst %2), kostnad %3 (start %4) ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1016" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1100" />
         <source>Cancelled: %1 after %2 iteration(s); the previous result stays.</source>
         <translation>Avbrutt: %1 etter %2 iterasjon(er); forrige resultat beholdes.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1020" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1104" />
         <source>Cancelled: %1; nothing was changed.</source>
         <translation>Avbrutt: %1; ingenting ble endret.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1025" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1109" />
         <source>Failed: %1 (the message is shown on its page).</source>
         <translation>Mislyktes: %1 (meldingen vises på studiens side).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1031" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1115" />
         <source>Done: %1 in %2 ms (CPU %3 ms).</source>
         <translation>Ferdig: %1 på %2 ms (CPU %3 ms).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1090" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1174" />
         <source>The model has no probes: the study reports the 1x amplitude at each probe (add probes in the Model panel).</source>
         <translation>Modellen har ingen prober: studien rapporterer 1x-amplituden ved hver probe (legg til prober i Modell-panelet).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1095" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1179" />
         <source>The model has no unbalance: the study scales the model's unbalance response (add one in the Model panel).</source>
         <translation>Modellen har ingen ubalanse: studien skalerer modellens ubalanserespons (legg til en i Modell-panelet).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1114" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1198" />
         <source>Case '%1' has no parameter path.</source>
         <translation>Tilfellet «%1» har ingen parametersti.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1118" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1202" />
         <source>No load case is checked.</source>
         <translation>Ingen lasttilfeller er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1126" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1210" />
         <source>Increment '%1' is not a positive number.</source>
         <translation>Trinnfaktoren «%1» er ikke et positivt tall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1131" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1215" />
         <source>No increment given (e.g. 1.05, 1.10, ... 1.30).</source>
         <translation>Ingen trinnfaktor oppgitt (f.eks. 1.05, 1.10, ... 1.30).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1160" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1244" />
         <source>load-case study</source>
         <translation>lasttilfellestudie</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1208" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1292" />
         <source>Factor</source>
         <translation>Faktor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1212" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1296" />
         <source>%1 [µm]</source>
         <translation>%1 [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1214" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1298" />
         <source>%1 error [%]</source>
         <translation>%1 feil [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1224" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1308" />
         <source>baseline</source>
         <translation>referanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1269" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1353" />
         <source>Change of 1x amplitude</source>
         <translation>Endring i 1x-amplitude</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1270" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1354" />
         <source>Sensitivity at %1 rpm (probe with the largest change)</source>
         <translation>Følsomhet ved %1 o/min (proben med størst endring)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1272" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1356" />
         <source>Sensitivity at %1 rpm, probe %2</source>
         <translation>Følsomhet ved %1 o/min, probe %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1308" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1392" />
         <source>No load-case result to export: run the study first.</source>
         <translation>Ingen lasttilfelleresultater å eksportere: kjør studien først.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1315" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1322" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1399" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1406" />
         <source>Cannot write %1: %2</source>
         <translation>Kan ikke skrive %1: %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1341" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1425" />
         <source>No parameter is checked.</source>
         <translation>Ingen parameter er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1356" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1440" />
         <source>The weight of '%1' is not a positive number.</source>
         <translation>Vekten for «%1» er ikke et positivt tall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1384" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1468" />
         <source>No target is checked.</source>
         <translation>Ingen mål er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1393" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1477" />
         <source>The model has no unbalance: 1x vector targets compare the model's unbalance response with the log (add one, or uncheck them).</source>
         <translation>Modellen har ingen ubalanse: 1x-vektormål sammenligner modellens ubalanserespons med loggen (legg til en, eller fjern avkryssingen for dem).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1402" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1486" />
         <source>model update</source>
         <translation>modelloppdatering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1472" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1556" />
         <source>%1 µm ∠%2° at %3 rpm</source>
         <translation>%1 µm ∠%2° ved %3 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1489" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1573" />
         <source>Parameter</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1490" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1574" />
         <source>Initial</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1491" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1575" />
         <source>Updated</source>
         <translation>Oppdatert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1492" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1576" />
         <source>Change [%]</source>
         <translation>Endring [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1493" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1577" />
         <source>Std dev</source>
         <translation>Std.avvik</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1494" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1578" />
         <source>Std dev [%]</source>
         <translation>Std.avvik [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1495" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1579" />
         <source>Identifiable</source>
         <translation>Identifiserbar</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1510" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1962" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1594" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2250" />
         <source>yes</source>
         <translation>ja</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1510" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1594" />
         <source>NO</source>
         <translation>NEI</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1543" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1627" />
         <source>Residual</source>
         <translation>Residual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1543" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1627" />
         <source>Before</source>
         <translation>Før</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1543" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1627" />
         <source>After</source>
         <translation>Etter</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1556" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1640" />
         <source>cost |r|²</source>
         <translation>kostnad |r|²</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1562" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1646" />
         <source>%1 after %2 iterations; cost %3 → %4.</source>
         <translation>%1 etter %2 iterasjoner; kostnad %3 → %4.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1563" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1647" />
         <source>Converged</source>
         <translation>Konvergert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1563" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1647" />
         <source>Not converged</source>
         <translation>Ikke konvergert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1568" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1652" />
         <source>Warning: %1</source>
         <translation>Advarsel: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1581" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1665" />
         <source>The model changed after the update ran; run the update again before applying it.</source>
         <translation>Modellen er endret etter at oppdateringen ble kjørt; kjør oppdateringen på nytt før du bruker den.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1588" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1672" />
         <source>Model updating: %1</source>
         <translation>Modelloppdatering: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1597" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1681" />
         <source>The updated model is not valid; nothing was changed:
 %1</source>
         <translation>Den oppdaterte modellen er ugyldig; ingenting ble endret:
 %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1600" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1684" />
         <source>Applied to the model (Edit &gt; Undo restores it).</source>
         <translation>Brukt på modellen (Rediger &gt; Angre gjenoppretter den).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1621" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1705" />
         <source>Check 1x, 2x or both.</source>
         <translation>Kryss av for 1x, 2x eller begge.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1630" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1714" />
         <source>fault identification</source>
         <translation>feilidentifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1699" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1945" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1783" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2233" />
         <source>Order</source>
         <translation>Orden</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1700" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1784" />
         <source>Method</source>
         <translation>Metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1701" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1785" />
         <source>Load</source>
         <translation>Last</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1702" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1786" />
         <source>Best z [mm]</source>
         <translation>Beste z [mm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1703" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1787" />
         <source>At</source>
         <translation>Ved</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1704" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1788" />
         <source>Magnitude</source>
         <translation>Størrelse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1705" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1789" />
         <source>Angle / phase [deg]</source>
         <translation>Vinkel / fase [grader]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1706" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1790" />
         <source>Relative residual</source>
         <translation>Relativ residual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1707" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1791" />
         <source>Equations / evaluations</source>
         <translation>Ligninger / evalueringer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1710" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1794" />
         <source>Residual map at %1 rpm (%2)</source>
         <translation>Residualkart ved %1 o/min (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1724" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1808" />
         <source>Monte Carlo (thesis)</source>
         <translation>Monte Carlo (avhandlingen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1724" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1808" />
         <source>least squares</source>
         <translation>minste kvadraters metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1740" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1824" />
         <source>%1x Monte Carlo (thesis)</source>
         <translation>%1x Monte Carlo (avhandlingen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1741" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1825" />
         <source>%1x least squares (%2)</source>
         <translation>%1x minste kvadrater (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1750" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1834" />
         <source> MC</source>
         <translation> MC</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1780" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1950" />
+        <source>Bearing defects: %1 (enter the geometry from the bearing's table, or uncheck the group).</source>
+        <translation>Lagerfeil: %1 (skriv inn geometrien fra lagerets tabell, eller fjern avkryssingen).</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1970" />
+        <source>Without a keyphasor a bearing diagnosis still runs: check "Bearing defects", enter the bearing's geometry and the shaft speed, then Diagnose.</source>
+        <translation>Uten keyphasor kan en lagerdiagnose likevel kjøres: kryss av for «Lagerfeil», skriv inn lagerets geometri og akselturtallet, og velg Diagnostiser.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1975" />
+        <source>entered</source>
+        <translation>skrevet inn</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1980" />
+        <source>file variable %1</source>
+        <translation>filvariabel %1</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1984" />
+        <source>Shaft speed: log '%1' has no keyphasor and states no speed; enter the shaft speed in rpm.</source>
+        <translation>Akselturtall: loggen «%1» har ingen keyphasor og oppgir ikke turtallet; skriv inn akselturtallet i o/min.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2000" />
+        <source>Log '%1' has no sampled channel to diagnose.</source>
+        <translation>Loggen «%1» har ingen samplet kanal å diagnostisere.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2004" />
+        <source>bearing diagnosis</source>
+        <translation>lagerdiagnose</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2041" />
         <source>diagnosis</source>
         <translation>diagnose</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2156" />
+        <source>The diagnosis of '%1' finished after the log was changed to '%2'; it is not shown. Diagnose again.</source>
+        <translation>Diagnosen av «%1» ble ferdig etter at loggen ble byttet til «%2»; den vises ikke. Diagnostiser på nytt.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2190" />
+        <source>Diagnosis of '%1' at %2 rpm (speed: %3):</source>
+        <translation>Diagnose av «%1» ved %2 o/min (turtall: %3):</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2196" />
         <source>Finding</source>
         <translation>Funn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2197" />
         <source>Confidence</source>
         <translation>Konfidens</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2198" />
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2199" />
+        <source>Frequency [Hz]</source>
+        <translation>Frekvens [Hz]</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2200" />
         <source>Source</source>
         <translation>Kilde</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1917" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2201" />
         <source>Evidence</source>
         <translation>Grunnlag</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1935" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2223" />
         <source>No finding at %1 rpm: the log agrees with the twin within the thresholds and no spectral rule fired.</source>
         <translation>Ingen funn ved %1 o/min: loggen stemmer med tvillingen innenfor tersklene, og ingen spektralregel slo til.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1944" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2232" />
         <source>Probe</source>
         <translation>Probe</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1946" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2234" />
         <source>Measured [µm]</source>
         <translation>Målt [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1947" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2235" />
         <source>Twin [µm]</source>
         <translation>Tvilling [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1948" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2236" />
         <source>Residual [µm]</source>
         <translation>Residual [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1949" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2237" />
         <source>Threshold [µm]</source>
         <translation>Terskel [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1950" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2238" />
         <source>Exceeded</source>
         <translation>Overskredet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1962" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2250" />
         <source>no</source>
         <translation>nei</translation>
     </message>
@@ -2446,442 +2635,447 @@
 <context>
     <name>rotortwin::workbench::MainWindow</name>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="196" />
+        <location filename="../src/workbench/MainWindow.cpp" line="346" />
         <source>&lt;model as opened&gt;</source>
         <translation>&lt;modellen som åpnet&gt;</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="421" />
+        <location filename="../src/workbench/MainWindow.cpp" line="615" />
         <source>About RotorTwin</source>
         <translation>Om RotorTwin</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="422" />
+        <location filename="../src/workbench/MainWindow.cpp" line="616" />
         <source>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital-twin workbench for rotor test rigs (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</source>
         <translation>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital tvilling-arbeidsbenk for rotorrigger (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="448" />
+        <location filename="../src/workbench/MainWindow.cpp" line="642" />
         <source>&amp;File</source>
         <translation>&amp;Fil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="449" />
+        <location filename="../src/workbench/MainWindow.cpp" line="643" />
         <source>&amp;Edit</source>
         <translation>R&amp;ediger</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="450" />
+        <location filename="../src/workbench/MainWindow.cpp" line="644" />
         <source>&amp;View</source>
         <translation>&amp;Vis</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="451" />
+        <location filename="../src/workbench/MainWindow.cpp" line="645" />
         <source>&amp;Analysis</source>
         <translation>&amp;Analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="452" />
+        <location filename="../src/workbench/MainWindow.cpp" line="646" />
         <source>&amp;Help</source>
         <translation>&amp;Hjelp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="453" />
+        <location filename="../src/workbench/MainWindow.cpp" line="647" />
         <source>Open &amp;recent</source>
         <translation>Åpne &amp;nylige</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="454" />
+        <location filename="../src/workbench/MainWindow.cpp" line="648" />
         <source>Time traces</source>
         <translation>Tidsforløp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="454" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1282" />
+        <location filename="../src/workbench/MainWindow.cpp" line="648" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1554" />
         <source>Orbits</source>
         <translation>Baner</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="454" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1283" />
+        <location filename="../src/workbench/MainWindow.cpp" line="648" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1555" />
         <source>Spectrum</source>
         <translation>Spektrum</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="455" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1281" />
+        <location filename="../src/workbench/MainWindow.cpp" line="649" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1553" />
         <source>Bode</source>
         <translation>Bode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="455" />
+        <location filename="../src/workbench/MainWindow.cpp" line="649" />
         <source>Polar</source>
         <translation>Polar</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="455" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1284" />
+        <location filename="../src/workbench/MainWindow.cpp" line="649" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1556" />
         <source>Campbell</source>
         <translation>Campbell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="456" />
+        <location filename="../src/workbench/MainWindow.cpp" line="650" />
         <source>Waterfall</source>
-        <translation>Fossefall</translation>
+        <translation>Fossefallsdiagram</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="456" />
+        <location filename="../src/workbench/MainWindow.cpp" line="650" />
         <source>Mode shapes</source>
-        <translation>Modeformer</translation>
+        <translation>Svingeformer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="456" />
+        <location filename="../src/workbench/MainWindow.cpp" line="650" />
         <source>3D shaft</source>
         <translation>3D-aksling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="459" />
+        <location filename="../src/workbench/MainWindow.cpp" line="653" />
         <source>Import</source>
         <translation>Import</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="459" />
+        <location filename="../src/workbench/MainWindow.cpp" line="653" />
         <source>Modal identification</source>
-        <translation>Modal identifikasjon</translation>
+        <translation>Modalidentifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="460" />
+        <location filename="../src/workbench/MainWindow.cpp" line="654" />
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="460" />
+        <location filename="../src/workbench/MainWindow.cpp" line="654" />
         <source>Simulation</source>
         <translation>Simulering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="461" />
+        <location filename="../src/workbench/MainWindow.cpp" line="655" />
         <source>Compare</source>
-        <translation>Sammenlign</translation>
+        <translation>Sammenligning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="461" />
+        <location filename="../src/workbench/MainWindow.cpp" line="655" />
         <source>History</source>
         <translation>Historikk</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="462" />
+        <location filename="../src/workbench/MainWindow.cpp" line="656" />
         <source>Faults</source>
-        <translation>Feil</translation>
+        <translation>Feilstudier</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="466" />
+        <location filename="../src/workbench/MainWindow.cpp" line="660" />
         <source>&amp;Open model...</source>
         <translation>Åpne &amp;modell...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="467" />
+        <location filename="../src/workbench/MainWindow.cpp" line="661" />
         <source>&amp;Open project or model...</source>
         <translation>&amp;Åpne prosjekt eller modell...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="468" />
+        <location filename="../src/workbench/MainWindow.cpp" line="662" />
         <source>&amp;Import log...</source>
         <translation>&amp;Importer logg...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="469" />
+        <location filename="../src/workbench/MainWindow.cpp" line="663" />
         <source>&amp;Save project</source>
         <translation>&amp;Lagre prosjekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="470" />
+        <location filename="../src/workbench/MainWindow.cpp" line="664" />
         <source>Save project &amp;as...</source>
         <translation>Lagre prosjekt &amp;som...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="471" />
+        <location filename="../src/workbench/MainWindow.cpp" line="665" />
         <source>Export &amp;report (HTML/PDF)...</source>
         <translation>Eksporter &amp;rapport (HTML/PDF)...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="472" />
+        <location filename="../src/workbench/MainWindow.cpp" line="666" />
         <source>&amp;Export current view (PNG/SVG/CSV)...</source>
         <translation>&amp;Eksporter gjeldende visning (PNG/SVG/CSV)...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="473" />
+        <location filename="../src/workbench/MainWindow.cpp" line="667" />
         <source>&amp;Quit</source>
         <translation>&amp;Avslutt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="474" />
+        <location filename="../src/workbench/MainWindow.cpp" line="668" />
         <source>&amp;Settings...</source>
         <translation>&amp;Innstillinger...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="475" />
+        <location filename="../src/workbench/MainWindow.cpp" line="669" />
         <source>&amp;Run analysis</source>
         <translation>&amp;Kjør analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="476" />
+        <location filename="../src/workbench/MainWindow.cpp" line="670" />
         <source>&amp;Cancel analysis</source>
         <translation>&amp;Avbryt analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="477" />
+        <location filename="../src/workbench/MainWindow.cpp" line="671" />
         <source>&amp;Fault studies...</source>
         <translation>&amp;Feilstudier...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="478" />
+        <location filename="../src/workbench/MainWindow.cpp" line="672" />
         <source>&amp;About RotorTwin</source>
         <translation>&amp;Om RotorTwin</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="485" />
+        <location filename="../src/workbench/MainWindow.cpp" line="679" />
         <source>Show %1</source>
         <translation>Vis %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="489" />
+        <location filename="../src/workbench/MainWindow.cpp" line="683" />
         <source>Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m</source>
         <translation>Enheter: forskyvning %1 pk, turtall o/min, frekvens Hz, stivhet N/m, demping N s/m</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="507" />
+        <location filename="../src/workbench/MainWindow.cpp" line="701" />
         <source>untitled</source>
         <translation>uten navn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="512" />
+        <location filename="../src/workbench/MainWindow.cpp" line="706" />
         <source>Model: %1, L = %2 m, %3 disks, %4 bearings, %5 probes</source>
         <translation>Modell: %1, L = %2 m, %3 skiver, %4 lagre, %5 prober</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="563" />
+        <location filename="../src/workbench/MainWindow.cpp" line="757" />
         <source>Cannot open model</source>
         <translation>Kan ikke åpne modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="589" />
+        <location filename="../src/workbench/MainWindow.cpp" line="783" />
         <source>Logs not found: %1</source>
         <translation>Fant ikke logger: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="603" />
+        <location filename="../src/workbench/MainWindow.cpp" line="797" />
         <source>Cannot open project</source>
         <translation>Kan ikke åpne prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="633" />
+        <location filename="../src/workbench/MainWindow.cpp" line="827" />
         <source>Cannot save project</source>
         <translation>Kan ikke lagre prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="640" />
+        <location filename="../src/workbench/MainWindow.cpp" line="834" />
         <source>Saved %1</source>
         <translation>Lagret %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="660" />
+        <location filename="../src/workbench/MainWindow.cpp" line="854" />
         <source>Cannot import log</source>
         <translation>Kan ikke importere loggen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="676" />
+        <location filename="../src/workbench/MainWindow.cpp" line="870" />
         <source>Recover unsaved work?</source>
         <translation>Gjenopprette ulagret arbeid?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="677" />
+        <location filename="../src/workbench/MainWindow.cpp" line="871" />
         <source>RotorTwin did not close normally. Recover the project as it was at the last autosave (%1)?</source>
         <translation>RotorTwin ble ikke avsluttet normalt. Gjenopprette prosjektet slik det var ved siste autolagring (%1)?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="696" />
+        <location filename="../src/workbench/MainWindow.cpp" line="890" />
         <source>Recovered the autosaved project</source>
         <translation>Gjenopprettet det autolagrede prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="700" />
+        <location filename="../src/workbench/MainWindow.cpp" line="894" />
         <source>Recovery failed</source>
         <translation>Gjenoppretting mislyktes</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="747" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1045" />
         <source>Model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="749" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1047" />
         <source>Model response %1 ms</source>
         <translation>Modellrespons %1 ms</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="762" />
+        <location filename="../src/workbench/MainWindow.cpp" line="96" />
         <source>Signal</source>
         <translation>Signal</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="769" />
+        <location filename="../src/workbench/MainWindow.cpp" line="100" />
         <source> (simulated)</source>
         <translation> (simulert)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="818" />
+        <location filename="../src/workbench/MainWindow.cpp" line="149" />
         <source>%1 measured%2</source>
         <translation>%1 målt%2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="857" />
+        <location filename="../src/workbench/MainWindow.cpp" line="187" />
         <source>%1/%2 measured%3</source>
         <translation>%1/%2 målt%3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="908" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1148" />
         <source>shaft speed</source>
         <translation>akselturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="909" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1149" />
         <source>reference speed</source>
         <translation>referanseturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="962" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1204" />
         <source>%1 model (live)</source>
         <translation>%1 modell (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1004" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1246" />
         <source>%1 measured</source>
         <translation>%1 målt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1028" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1270" />
         <source>%1/%2 model 1x (live)</source>
         <translation>%1/%2 modell 1x (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1065" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1307" />
         <source>Operating deflection at %1 rpm</source>
         <translation>Driftsutbøyning ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1071" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1313" />
         <source>1x unbalance response</source>
         <translation>1x ubalanserespons</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1087" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1329" />
         <source>normalised</source>
         <translation>normalisert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1089" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1331" />
         <source>Modes at %1 rpm</source>
         <translation>Moder ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1100" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1342" />
         <source>mode %1: %2 Hz %3</source>
         <translation>mode %1: %2 Hz %3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1131" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1378" />
         <source>1x operating deflection at %1 rpm</source>
         <translation>1x driftsutbøyning ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1188" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1436" />
         <source>mode %1 %2 (live)</source>
         <translation>mode %1 %2 (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1219" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1462" />
+        <source>live model</source>
+        <translation>direkte modell</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1490" />
         <source>Unsaved changes</source>
         <translation>Ulagrede endringer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1220" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1491" />
         <source>The project has unsaved changes. Save them?</source>
         <translation>Prosjektet har ulagrede endringer. Lagre dem?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1241" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1512" />
         <source>Open a rotor model</source>
         <translation>Åpne en rotormodell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1243" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1514" />
         <source>Rotor models (*.rotor.json)</source>
         <translation>Rotormodeller (*.rotor.json)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1254" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1525" />
         <source>Open</source>
         <translation>Åpne</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1256" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1527" />
         <source>Projects and models (*.rotortwin.json *.rotor.json);;All files (*)</source>
         <translation>Prosjekter og modeller (*.rotortwin.json *.rotor.json);;Alle filer (*)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1264" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1535" />
         <source>Save project</source>
         <translation>Lagre prosjekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1264" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1535" />
         <source>RotorTwin projects (*.rotortwin.json)</source>
         <translation>RotorTwin-prosjekter (*.rotortwin.json)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1291" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1563" />
         <source>Export report</source>
         <translation>Eksporter rapport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1291" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1563" />
         <source>PDF (*.pdf);;HTML (*.html)</source>
         <translation>PDF (*.pdf);;HTML (*.html)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1296" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1568" />
         <source>Report</source>
         <translation>Rapport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1298" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1570" />
         <source>Report written to %1</source>
         <translation>Rapport skrevet til %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1308" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1580" />
         <source>Export 3D view</source>
         <translation>Eksporter 3D-visning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1308" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1580" />
         <source>PNG image (*.png)</source>
         <translation>PNG-bilde (*.png)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1310" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1331" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1582" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1603" />
         <source>Export</source>
         <translation>Eksport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1318" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1590" />
         <source>Export view</source>
         <translation>Eksporter visning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1320" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1592" />
         <source>PNG image (*.png);;SVG image (*.svg);;CSV data (*.csv)</source>
         <translation>PNG-bilde (*.png);;SVG-bilde (*.svg);;CSV-data (*.csv)</translation>
     </message>
@@ -2889,173 +3083,198 @@
 <context>
     <name>rotortwin::workbench::ModalPanel</name>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="48" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="50" />
+        <source>also damping</source>
+        <translation>også demping</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="51" />
         <source>&amp;Identify</source>
         <translation>&amp;Identifiser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="49" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="52" />
         <source>&amp;Accept into model</source>
         <translation>&amp;Godta i modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="61" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="64" />
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="69" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="72" />
         <source> kg</source>
         <translation> kg</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="70" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="73" />
         <source>Mass for k = (2π fn)² m and c = 2 m ζ (2π fn); an equivalent value</source>
         <translation>Masse for k = (2π fn)² m og c = 2 m ζ (2π fn); en ekvivalent verdi</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="74" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="83" />
+        <source>Checked: the bearing's damping c = 2 m ζ ωn is set too; unchecked: only its stiffness k = m ωn²</source>
+        <translation>Avkrysset: lagerets demping c = 2 m ζ ωn settes også; ikke avkrysset: bare stivheten k = m ωn²</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="86" />
         <source>Method</source>
         <translation>Metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="74" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="86" />
         <source>fn [Hz]</source>
         <translation>fn [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="74" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="86" />
         <source>ζ</source>
         <translation>ζ</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="74" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="86" />
         <source>k [N/m]</source>
         <translation>k [N/m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="74" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="86" />
         <source>c [N s/m]</source>
         <translation>c [N s/m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="85" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="97" />
         <source>Hammer test log:</source>
         <translation>Hammertest-logg:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="98" />
         <source>Channel:</source>
         <translation>Kanal:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="91" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="103" />
         <source>Band:</source>
         <translation>Bånd:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="92" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="104" />
         <source>Mass:</source>
         <translation>Masse:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="96" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="109" />
         <source>Into bearing:</source>
         <translation>Inn i lager:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="124" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="149" />
         <source>(project only)</source>
         <translation>(bare prosjektet)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="168" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="193" />
         <source>Import a hammer-test log first.</source>
         <translation>Importer en hammertest-logg først.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="202" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="227" />
         <source>Decay</source>
         <translation>Utsvingning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="237" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="262" />
         <source>peak + half power</source>
         <translation>topp + halv effekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="251" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="276" />
         <source>log decrement</source>
         <translation>logaritmisk dekrement</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="255" />
-        <location filename="../src/workbench/ModalPanel.cpp" line="287" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="280" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="312" />
         <source>Stabilisation diagram (LSCF)</source>
         <translation>Stabiliseringsdiagram (LSCF)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="262" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="287" />
         <source>stable</source>
         <translation>stabil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="266" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="291" />
         <source>not stable</source>
         <translation>ikke stabil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="276" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="301" />
         <source>Frequency [Hz]</source>
         <translation>Frekvens [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="279" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="304" />
         <source>Model order</source>
         <translation>Modellorden</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="289" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="314" />
         <source>LSCF stable pole</source>
         <translation>stabil LSCF-pol</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="292" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="317" />
         <source>Stabilisation diagram: needs complex data (a decay or an FRF); this spectrum is magnitude only</source>
         <translation>Stabiliseringsdiagram: trenger komplekse data (en utsvingning eller en FRF); dette spekteret har bare amplitude</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="301" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="326" />
         <source>Identification failed: %1</source>
         <translation>Identifikasjon mislyktes: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="306" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="331" />
         <source>No peak found in the band.</source>
         <translation>Ingen topp funnet i båndet.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../src/workbench/ModalPanel.cpp" line="307" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="332" />
         <source>%n result(s); select one and accept it.</source>
         <translation><numerusform>%n resultat; velg det og godta det.</numerusform><numerusform>%n resultater; velg ett og godta det.</numerusform></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="349" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="374" />
         <source>Select a result to accept.</source>
         <translation>Velg et resultat å godta.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="389" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="418" />
+        <source>Identified %1 = %2 N/m and %3 = %4 N s/m into %5</source>
+        <translation>Identifisert %1 = %2 N/m og %3 = %4 N s/m i %5</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="424" />
         <source>Identified %1 = %2 N/m into %3</source>
         <translation>Identifisert %1 = %2 N/m inn i %3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="395" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="431" />
         <source>Rejected: %1</source>
         <translation>Avvist: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="399" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="436" />
+        <source> This result has no damping ratio: the damping was left as it was.</source>
+        <translation> Dette resultatet har ikke noe dempningsforhold: dempingen ble stående som den var.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="438" />
+        <source> The damping was left as it was.</source>
+        <translation> Dempingen ble stående som den var.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="440" />
         <source>Accepted fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</source>
         <translation>Godtok fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</translation>
     </message>

@@ -155,6 +155,8 @@ QJsonArray criticalSpeedArray(const sim::ModalAnalysis& analysis, const Analysis
                             { QStringLiteral("speed_rpm"), c.speedRpm },
                             { QStringLiteral("frequency_hz"), c.frequencyHz },
                             { QStringLiteral("order"), c.order },
+                            // 1-based Campbell track of the mode (sim::CriticalSpeed::track)
+                            { QStringLiteral("mode"), static_cast<int>(c.track) + 1 },
                             { QStringLiteral("whirl"), whirlName(c.whirl) },
                             { QStringLiteral("damping_ratio"), c.dampingRatio } });
   return out;

@@ -381,6 +381,15 @@ FaultsPanel::FaultsPanel(ProjectDocument* document, QWidget* parent)
 
   connect(m_cancel, &QPushButton::clicked, this, &FaultsPanel::cancel);
   connect(&m_watcher, &QFutureWatcher<FaultsJobOutcome>::finished, this, &FaultsPanel::jobDone);
+  // The diagnosis shown belongs to one log: choosing another one clears it.
+  connect(m_logCombo,
+          &QComboBox::currentIndexChanged,
+          this,
+          [this]
+          {
+            clearDiagnosis();
+            refreshDiagnosisChannels();
+          });
   connect(m_document, &ProjectDocument::logsChanged, this, &FaultsPanel::refreshLogs);
   connect(m_document, &ProjectDocument::rotorChanged, this, &FaultsPanel::refreshModelChoices);
   connect(m_document, &ProjectDocument::modesChanged, this, &FaultsPanel::refreshTargets);
@@ -669,17 +678,73 @@ QWidget* FaultsPanel::buildDiagnosisPage()
   m_findingsTable->setWordWrap(true);
   m_monitorTable = new QTableWidget(page);
   m_monitorTable->verticalHeader()->hide();
+  m_diagnosisFor = new QLabel(page);
+  m_diagnosisFor->setObjectName(QStringLiteral("diagnosisSubject"));
+  m_diagnosisFor->setWordWrap(true);
+
+  // Rolling-element bearing defects (envelope analysis, signal::diagnoseBearing): the geometry
+  // is the user's (a bearing table, e.g. SKF 6205: 9 balls, 0.3126 in on 1.537 in pitch); no
+  // field has a default, nothing is assumed.
+  m_bearingGroup = new QGroupBox(tr("Bearing defects (envelope analysis)"), page);
+  m_bearingGroup->setObjectName(QStringLiteral("diagnosisBearing"));
+  m_bearingGroup->setCheckable(true);
+  m_bearingGroup->setChecked(false);
+  m_bearingGroup->setToolTip(tr("Checked: the spectral rules also look for outer-race, "
+                                "inner-race, ball and cage defect lines of this bearing"));
+  m_bearingElements = new QSpinBox(m_bearingGroup);
+  m_bearingElements->setObjectName(QStringLiteral("bearingElements"));
+  m_bearingElements->setRange(0, 200);
+  m_bearingElements->setValue(0);
+  auto length = [this](const char* name)
+  {
+    auto* s = new QDoubleSpinBox(m_bearingGroup);
+    s->setObjectName(QLatin1String(name));
+    s->setRange(0.0, 1e4);
+    s->setDecimals(4);
+    s->setValue(0.0);
+    s->setToolTip(tr("Any length unit, the same for the element and the pitch diameter"));
+    return s;
+  };
+  m_bearingElementDiameter = length("bearingElementDiameter");
+  m_bearingPitchDiameter = length("bearingPitchDiameter");
+  m_bearingContactAngle = new QDoubleSpinBox(m_bearingGroup);
+  m_bearingContactAngle->setObjectName(QStringLiteral("bearingContactAngle"));
+  m_bearingContactAngle->setRange(0.0, 89.9);
+  m_bearingContactAngle->setDecimals(1);
+  m_bearingContactAngle->setSuffix(QStringLiteral(" °"));
+  auto* geometry = new QFormLayout(m_bearingGroup);
+  geometry->addRow(tr("Rolling elements:"), m_bearingElements);
+  geometry->addRow(tr("Element diameter:"), m_bearingElementDiameter);
+  geometry->addRow(tr("Pitch diameter:"), m_bearingPitchDiameter);
+  geometry->addRow(tr("Contact angle:"), m_bearingContactAngle);
+
+  m_diagnosisSpeed = new QDoubleSpinBox(page);
+  m_diagnosisSpeed->setObjectName(QStringLiteral("diagnosisSpeed"));
+  m_diagnosisSpeed->setRange(0.0, 1e6);
+  m_diagnosisSpeed->setDecimals(1);
+  m_diagnosisSpeed->setSuffix(tr(" rpm"));
+  m_diagnosisSpeed->setSpecialValueText(tr("from the keyphasor or the file"));
+  m_diagnosisSpeed->setToolTip(
+    tr("Shaft speed for the spectral and bearing rules of a log without a keyphasor"));
+  m_diagnosisChannel = new QComboBox(page);
+  m_diagnosisChannel->setObjectName(QStringLiteral("diagnosisChannel"));
+  m_diagnosisChannel->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  m_diagnosisChannel->setMinimumContentsLength(12);
+  auto* inputs = new QFormLayout;
+  inputs->addRow(tr("Residual threshold:"), m_threshold);
+  inputs->addRow(tr("Shaft speed:"), m_diagnosisSpeed);
+  inputs->addRow(tr("Spectral rules on:"), m_diagnosisChannel);
   auto* row = new QHBoxLayout;
-  row->addWidget(new QLabel(tr("Residual threshold:"), page));
-  row->addWidget(m_threshold);
-  row->addStretch(1);
-  row->addWidget(m_runDiagnosis);
+  row->addLayout(inputs, 1);
+  row->addWidget(m_bearingGroup, 1);
+  row->addWidget(m_runDiagnosis, 0, Qt::AlignBottom);
   auto* splitter = new QSplitter(Qt::Vertical, page);
   splitter->addWidget(m_findingsTable);
   splitter->addWidget(m_monitorTable);
   auto* layout = new QVBoxLayout(page);
   layout->addLayout(row);
   layout->addWidget(m_messages[DiagnosisPage]);
+  layout->addWidget(m_diagnosisFor);
   layout->addWidget(new QLabel(tr("Findings (residual monitor and spectral rules):"), page));
   layout->addWidget(splitter, 1);
   connect(m_runDiagnosis, &QPushButton::clicked, this, &FaultsPanel::runDiagnosis);
@@ -704,6 +769,25 @@ void FaultsPanel::refreshLogs()
   const int i = m_logCombo->findText(current);
   m_logCombo->setCurrentIndex(i >= 0 ? i : m_logCombo->count() - 1);
   m_logCombo->blockSignals(false);
+  if (m_logCombo->currentText() != current)
+    clearDiagnosis();
+  refreshDiagnosisChannels();
+}
+
+void FaultsPanel::refreshDiagnosisChannels()
+{
+  const QString current = m_diagnosisChannel->currentData().toString();
+  m_diagnosisChannel->clear();
+  m_diagnosisChannel->addItem(tr("every channel"), QString());
+  if (const LoadedLog* log = m_document->findLog(m_logCombo->currentText()); log && log->log)
+    for (std::size_t c = 0; c < log->log->channels.size(); ++c)
+      if (!log->log->keyphasorChannel || *log->log->keyphasorChannel != c)
+      {
+        const QString name = QString::fromStdString(log->log->channels[c].name);
+        m_diagnosisChannel->addItem(name, name);
+      }
+  const int i = m_diagnosisChannel->findData(current);
+  m_diagnosisChannel->setCurrentIndex(i >= 0 ? i : 0);
 }
 
 void FaultsPanel::setActiveLog(const QString& name)
@@ -1763,27 +1847,206 @@ void FaultsPanel::showIdentification()
 
 // --- diagnosis -------------------------------------------------------------------------------
 
+namespace
+{
+using SourcedFindings = std::vector<std::pair<signal::Finding, QString>>;
+
+/// The signal layer's spectral rules (signal::diagnoseChannel; with o.bearing also the
+/// envelope analysis of that bearing's defect lines) on each channel, in order. A channel the
+/// rules cannot take is named in the notes and left out.
+void spectralFindings(const std::vector<const io::Channel*>& channels,
+                      signal::DiagnosisOptions o,
+                      const AnalysisContext& ctx,
+                      double progressFrom,
+                      double progressTo,
+                      SourcedFindings& all,
+                      QStringList& notes)
+{
+  for (std::size_t i = 0; i < channels.size(); ++i)
+  {
+    ctx.check();
+    const io::Channel* c = channels[i];
+    o.channel = c->name;
+    o.unit = c->unit;
+    try
+    {
+      const signal::ChannelDiagnosis d = signal::diagnoseChannel(c->samples, c->sampleRateHz, o);
+      for (const auto& f : d.findings)
+        all.emplace_back(f,
+                         f.kind.rfind("bearing_", 0) == 0 ? QObject::tr("bearing envelope")
+                                                          : QObject::tr("spectrum"));
+      if (d.zone && d.rmsVelocityMmPerS)
+        notes << QObject::tr("%1: ISO 10816-1 zone %2 (%3 mm/s RMS)")
+                   .arg(QString::fromStdString(c->name),
+                        QString::fromStdString(signal::toString(*d.zone)))
+                   .arg(*d.rmsVelocityMmPerS, 0, 'f', 2);
+      if (d.bearing)
+        notes << QObject::tr("%1: envelope band %2-%3 Hz")
+                   .arg(QString::fromStdString(c->name))
+                   .arg(d.bearing->band.lowHz, 0, 'f', 0)
+                   .arg(d.bearing->band.highHz, 0, 'f', 0);
+    }
+    catch (const std::exception& e)
+    {
+      notes << QStringLiteral("%1: %2").arg(QString::fromStdString(c->name),
+                                            QString::fromStdString(e.what()));
+    }
+    if (ctx.progress)
+      ctx.progress(progressFrom +
+                   (progressTo - progressFrom) * double(i + 1) / double(channels.size()));
+  }
+}
+
+/// Most confident first; equal confidences keep their order (as the CLI's sortByConfidence).
+void sortInto(SourcedFindings& all, FaultDiagnosisRun& run)
+{
+  std::stable_sort(all.begin(),
+                   all.end(),
+                   [](const auto& x, const auto& y)
+                   { return x.first.confidence > y.first.confidence; });
+  for (auto& [f, s] : all)
+  {
+    run.findings.push_back(f);
+    run.sources.push_back(s);
+  }
+}
+
+/// The shaft speed a file states (a scalar named ...RPM, as the CWRU files' X105RPM), with its
+/// name; 0 when none.
+std::pair<double, QString> statedSpeedRpm(const io::RigLog& log)
+{
+  for (const auto& [name, value] : log.scalars)
+    if (name.size() >= 3 && name.compare(name.size() - 3, 3, "RPM") == 0 && value > 0.0 &&
+        std::isfinite(value))
+      return { value, QString::fromStdString(name) };
+  return { 0.0, QString() };
+}
+} // namespace
+
 void FaultsPanel::runDiagnosis()
 {
   if (isRunning())
     return;
+  // Whatever was shown belonged to the run before: an error from here on must not sit beside
+  // another log's findings.
+  clearDiagnosis();
   setPageMessage(DiagnosisPage, QString(), false);
-  const QString missing = missingForMeasured(*m_document, m_logCombo->currentText());
+  const QString logName = m_logCombo->currentText();
+  std::optional<signal::BearingGeometry> bearing;
+  if (m_bearingGroup->isChecked())
+  {
+    const signal::BearingGeometry g{ m_bearingElements->value(),
+                                     m_bearingElementDiameter->value(),
+                                     m_bearingPitchDiameter->value(),
+                                     m_bearingContactAngle->value() };
+    try
+    {
+      signal::defectOrders(g);
+      bearing = g;
+    }
+    catch (const std::exception& e)
+    {
+      return setPageMessage(DiagnosisPage,
+                            tr("Bearing defects: %1 (enter the geometry from the bearing's "
+                               "table, or uncheck the group).")
+                              .arg(QString::fromStdString(e.what())),
+                            true);
+    }
+  }
+  const QString missing = missingForMeasured(*m_document, logName);
+  const LoadedLog* found = m_document->findLog(logName);
+  const QString channelChoice = m_diagnosisChannel->currentData().toString();
+  const double enteredRpm = m_diagnosisSpeed->value();
+
   if (!missing.isEmpty())
-    return setPageMessage(DiagnosisPage, missing, true);
+  {
+    // No keyphasor (or no probe mapped): the twin's residual monitor cannot run, the spectral
+    // and bearing rules can, at a speed the user enters or the file states.
+    if (!found || !found->log || !bearing)
+      return setPageMessage(
+        DiagnosisPage,
+        found && found->log
+          ? missing + QLatin1Char('\n') +
+              tr("Without a keyphasor a bearing diagnosis still runs: check \"Bearing defects\", "
+                 "enter the bearing's geometry and the shaft speed, then Diagnose.")
+          : missing,
+        true);
+    double rpm = enteredRpm;
+    QString source = tr("entered");
+    if (!(rpm > 0.0))
+    {
+      const auto [stated, name] = statedSpeedRpm(*found->log);
+      rpm = stated;
+      source = tr("file variable %1").arg(name);
+    }
+    if (!(rpm > 0.0))
+      return setPageMessage(DiagnosisPage,
+                            tr("Shaft speed: log '%1' has no keyphasor and states no speed; "
+                               "enter the shaft speed in rpm.")
+                              .arg(logName),
+                            true);
+    std::vector<const io::Channel*> channels;
+    for (std::size_t c = 0; c < found->log->channels.size(); ++c)
+    {
+      const io::Channel& ch = found->log->channels[c];
+      if ((found->log->keyphasorChannel && *found->log->keyphasorChannel == c) ||
+          ch.samples.size() < 2 || !(ch.sampleRateHz > 0.0))
+        continue;
+      if (channelChoice.isEmpty() || QString::fromStdString(ch.name) == channelChoice)
+        channels.push_back(&ch);
+    }
+    if (channels.empty())
+      return setPageMessage(
+        DiagnosisPage, tr("Log '%1' has no sampled channel to diagnose.").arg(logName), true);
+    const std::shared_ptr<const io::RigLog> rig = found->log;
+    startJob(
+      DiagnosisPage,
+      tr("bearing diagnosis"),
+      [rig, channels, rpm, source, logName, bearing](const AnalysisContext& ctx) -> std::any
+      {
+        DiagnosisJob job;
+        job.run.logName = logName;
+        job.run.speedRpm = rpm;
+        job.run.speedSource = source;
+        job.notes << QObject::tr("No residual monitor: it compares the 1x and 2x vectors with "
+                                 "the twin's and needs a keyphasor; the spectral and bearing "
+                                 "rules ran at %1 rpm (%2).")
+                       .arg(rpm, 0, 'f', 1)
+                       .arg(source);
+        signal::DiagnosisOptions o;
+        o.shaftHz = rpm / 60.0;
+        o.bearing = bearing;
+        const signal::DefectOrders d = signal::defectOrders(*bearing);
+        job.notes << QObject::tr("Bearing defect frequencies at %1 rpm: FTF %2, BPFO %3, BPFI %4, "
+                                 "2x BSF %5 Hz.")
+                       .arg(rpm, 0, 'f', 1)
+                       .arg(d.ftf * o.shaftHz, 0, 'f', 2)
+                       .arg(d.bpfo * o.shaftHz, 0, 'f', 2)
+                       .arg(d.bpfi * o.shaftHz, 0, 'f', 2)
+                       .arg(d.ballDefect * o.shaftHz, 0, 'f', 2);
+        SourcedFindings all;
+        spectralFindings(channels, o, ctx, 0.05, 0.95, all, job.notes);
+        sortInto(all, job.run);
+        return job;
+      },
+      [this](const std::any& v) { showDiagnosisJob(v); });
+    return;
+  }
   const model::Rotor rotor = m_document->rotor();
-  const LoadedLog log = *m_document->findLog(m_logCombo->currentText());
+  const LoadedLog log = *found;
   const double fraction = m_threshold->value() / 100.0;
 
   startJob(
     DiagnosisPage,
     tr("diagnosis"),
-    [rotor, log, fraction](const AnalysisContext& ctx) -> std::any
+    [rotor, log, fraction, bearing, channelChoice](const AnalysisContext& ctx) -> std::any
     {
       DiagnosisJob job;
       const MeasuredVectors v = measuredVectors(log, rotor);
       job.notes = v.notes;
+      job.run.logName = log.reference.name;
       job.run.speedRpm = v.speedRpm;
+      job.run.speedSource = QObject::tr("keyphasor");
       ctx.progress(0.2);
       ctx.check();
 
@@ -1820,44 +2083,34 @@ void FaultsPanel::runDiagnosis()
         job.notes << QObject::tr("Residual monitor: every probe and order within its threshold "
                                  "(the log agrees with the twin at %1 rpm).")
                        .arg(v.speedRpm, 0, 'f', 0);
-      std::vector<std::pair<signal::Finding, QString>> all;
+      SourcedFindings all;
       for (auto& f : sim::faults::residualFindings(job.run.residuals, v.speedRpm))
         all.emplace_back(f, QObject::tr("twin residual"));
       ctx.progress(0.4);
 
-      // Spectral rules on each probe channel, and the probe pairs (x and y at one station).
+      // Spectral rules on each probe channel (or the one chosen), and the probe pairs (x and y
+      // at one station).
       const io::RigLog& rig = *log.log;
       signal::DiagnosisOptions o;
       o.shaftHz = v.speedRpm / 60.0;
+      o.bearing = bearing;
       std::vector<const io::Channel*> channels(rotor.probes.size(), nullptr);
+      std::vector<const io::Channel*> ruled;
       for (std::size_t p = 0; p < rotor.probes.size(); ++p)
       {
-        ctx.check();
         const io::Channel* c = rig.find(rotor.probes[p].name);
         if (!c || c->samples.size() < 2 || !(c->sampleRateHz > 0.0))
           continue;
         channels[p] = c;
-        o.channel = c->name;
-        o.unit = c->unit;
-        try
-        {
-          const signal::ChannelDiagnosis d =
-            signal::diagnoseChannel(c->samples, c->sampleRateHz, o);
-          for (const auto& f : d.findings)
-            all.emplace_back(f, QObject::tr("spectrum"));
-          if (d.zone && d.rmsVelocityMmPerS)
-            job.notes << QObject::tr("%1: ISO 10816-1 zone %2 (%3 mm/s RMS)")
-                           .arg(QString::fromStdString(c->name),
-                                QString::fromStdString(signal::toString(*d.zone)))
-                           .arg(*d.rmsVelocityMmPerS, 0, 'f', 2);
-        }
-        catch (const std::exception& e)
-        {
-          job.notes << QStringLiteral("%1: %2").arg(QString::fromStdString(c->name),
-                                                    QString::fromStdString(e.what()));
-        }
-        ctx.progress(0.4 + 0.4 * double(p + 1) / double(rotor.probes.size()));
+        if (channelChoice.isEmpty())
+          ruled.push_back(c);
       }
+      if (!channelChoice.isEmpty())
+        if (const io::Channel* c = rig.find(channelChoice.toStdString());
+            c && c->samples.size() >= 2 && c->sampleRateHz > 0.0)
+          ruled.push_back(c);
+      spectralFindings(ruled, o, ctx, 0.4, 0.8, all, job.notes);
+      o.bearing.reset(); // the probe pairs' rules are whirl and orbit shape, not bearing lines
       for (std::size_t a = 0; a < rotor.probes.size(); ++a)
         for (std::size_t b = 0; b < rotor.probes.size(); ++b)
         {
@@ -1888,24 +2141,45 @@ void FaultsPanel::runDiagnosis()
                                                       QString::fromStdString(e.what()));
           }
         }
-      std::stable_sort(all.begin(),
-                       all.end(),
-                       [](const auto& x, const auto& y)
-                       { return x.first.confidence > y.first.confidence; });
-      for (auto& [f, s] : all)
-      {
-        job.run.findings.push_back(f);
-        job.run.sources.push_back(s);
-      }
+      sortInto(all, job.run);
       return job;
     },
-    [this](const std::any& v)
-    {
-      const auto& job = std::any_cast<const DiagnosisJob&>(v);
-      m_diagnosis = job.run;
-      setPageMessage(DiagnosisPage, job.notes.join(QLatin1Char('\n')), false);
-      showDiagnosis();
-    });
+    [this](const std::any& v) { showDiagnosisJob(v); });
+}
+
+void FaultsPanel::showDiagnosisJob(const std::any& v)
+{
+  const auto& job = std::any_cast<const DiagnosisJob&>(v);
+  // A result for a log that is no longer the chosen one is not shown under the new name.
+  if (job.run.logName != m_logCombo->currentText())
+    return setPageMessage(DiagnosisPage,
+                          tr("The diagnosis of '%1' finished after the log was changed to '%2'; "
+                             "it is not shown. Diagnose again.")
+                            .arg(job.run.logName, m_logCombo->currentText()),
+                          false);
+  m_diagnosis = job.run;
+  setPageMessage(DiagnosisPage, job.notes.join(QLatin1Char('\n')), false);
+  showDiagnosis();
+}
+
+void FaultsPanel::clearDiagnosis()
+{
+  m_diagnosis.reset();
+  for (QTableWidget* t : { m_findingsTable, m_monitorTable })
+  {
+    t->clear();
+    t->setRowCount(0);
+    t->setColumnCount(0);
+  }
+  m_diagnosisFor->clear();
+  m_diagnosisFor->hide();
+  if (!isRunning() || m_runningPage != DiagnosisPage)
+    setPageMessage(DiagnosisPage, QString(), false);
+}
+
+QString FaultsPanel::diagnosisSubject() const
+{
+  return m_diagnosisFor->text();
 }
 
 void FaultsPanel::showDiagnosis()
@@ -1913,8 +2187,18 @@ void FaultsPanel::showDiagnosis()
   if (!m_diagnosis)
     return;
   const FaultDiagnosisRun& run = *m_diagnosis;
+  m_diagnosisFor->setText(tr("Diagnosis of '%1' at %2 rpm (speed: %3):")
+                            .arg(run.logName)
+                            .arg(run.speedRpm, 0, 'f', 1)
+                            .arg(run.speedSource));
+  m_diagnosisFor->show();
   prepareTable(m_findingsTable,
-               { tr("Finding"), tr("Confidence"), tr("Channel"), tr("Source"), tr("Evidence") });
+               { tr("Finding"),
+                 tr("Confidence"),
+                 tr("Channel"),
+                 tr("Frequency [Hz]"),
+                 tr("Source"),
+                 tr("Evidence") });
   m_findingsTable->setRowCount(static_cast<int>(run.findings.size()));
   for (std::size_t i = 0; i < run.findings.size(); ++i)
   {
@@ -1923,10 +2207,14 @@ void FaultsPanel::showDiagnosis()
     m_findingsTable->setItem(row, 0, cell(QString::fromStdString(f.kind)));
     m_findingsTable->setItem(row, 1, cell(QString::number(f.confidence, 'f', 2), true));
     m_findingsTable->setItem(row, 2, cell(QString::fromStdString(f.channel)));
-    m_findingsTable->setItem(row, 3, cell(i < run.sources.size() ? run.sources[i] : QString()));
+    m_findingsTable->setItem(
+      row,
+      3,
+      cell(f.frequencyHz ? QString::number(*f.frequencyHz, 'f', 2) : QStringLiteral("-"), true));
+    m_findingsTable->setItem(row, 4, cell(i < run.sources.size() ? run.sources[i] : QString()));
     auto* evidence = cell(QString::fromStdString(f.evidence));
     evidence->setToolTip(evidence->text());
-    m_findingsTable->setItem(row, 4, evidence);
+    m_findingsTable->setItem(row, 5, evidence);
   }
   m_findingsTable->resizeColumnsToContents();
   m_findingsTable->horizontalHeader()->setStretchLastSection(true);

@@ -14,7 +14,11 @@
 ///                   the residual map along the shaft, and the thesis' Monte Carlo search beside
 ///                   it; the best fit in physical terms (g mm at an angle, N at a phase)
 ///   Diagnosis       the residual monitor (measured against twin per probe and order) and the
-///                   signal layer's spectral rules as a list of findings
+///                   signal layer's spectral rules as a list of findings; with a bearing
+///                   geometry, the envelope analysis of rolling-element bearing defects too. A
+///                   log without a keyphasor gets the spectral and bearing rules only, at the
+///                   shaft speed the user enters (or the one the file states). Results belong
+///                   to one log: a new log, or an error, clears them
 /// Measured vectors come from MeasurementSummary (keyphasor, Bently phase lag), the same as the
 /// compare panel's; phasors are A e^{-i phi} with A zero-to-peak in metres.
 
@@ -38,6 +42,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QListWidget;
@@ -80,7 +85,9 @@ struct FaultIdentificationRun
 /// Results of one diagnosis run.
 struct FaultDiagnosisRun
 {
+  QString logName;
   double speedRpm = 0.0;
+  QString speedSource; ///< "keyphasor", "entered", or the file variable it came from
   std::vector<sim::faults::ProbeOrderResidual> residuals;
   std::vector<signal::Finding> findings; ///< most confident first
   std::vector<QString> sources;          ///< per finding: "twin residual" or "spectrum"
@@ -136,6 +143,18 @@ public:
   QPushButton* diagnosisRunButton() const { return m_runDiagnosis; }
   QTableWidget* findingsTable() const { return m_findingsTable; }
   QTableWidget* monitorTable() const { return m_monitorTable; }
+  /// Bearing defect diagnosis: checkable group of the geometry (rolling elements, element and
+  /// pitch diameter in one length unit, contact angle), the shaft speed (0: from the keyphasor
+  /// or the file) and the channel the spectral rules look at (index 0: every channel).
+  QGroupBox* bearingGroup() const { return m_bearingGroup; }
+  QSpinBox* bearingElementsSpin() const { return m_bearingElements; }
+  QDoubleSpinBox* bearingElementDiameterSpin() const { return m_bearingElementDiameter; }
+  QDoubleSpinBox* bearingPitchDiameterSpin() const { return m_bearingPitchDiameter; }
+  QDoubleSpinBox* bearingContactAngleSpin() const { return m_bearingContactAngle; }
+  QDoubleSpinBox* diagnosisSpeedSpin() const { return m_diagnosisSpeed; }
+  QComboBox* diagnosisChannelCombo() const { return m_diagnosisChannel; }
+  /// Which log and speed the shown diagnosis belongs to (empty when none is shown).
+  QString diagnosisSubject() const;
 
   bool isRunning() const { return m_watcher.isRunning(); }
   /// The last Levenberg-Marquardt iteration a running update reported (0: start point done),
@@ -199,6 +218,11 @@ private:
                           double fraction);
   void showIdentification();
   void showDiagnosis();
+  /// Forgets the shown diagnosis (tables, subject line): on a new log and before each run.
+  void clearDiagnosis();
+  /// The done step of a diagnosis job: shown only when its log is still the chosen one.
+  void showDiagnosisJob(const std::any& value);
+  void refreshDiagnosisChannels();
 
   ProjectDocument* m_document;
   QTabWidget* m_pages = nullptr;
@@ -246,6 +270,14 @@ private:
   QPushButton* m_runDiagnosis = nullptr;
   QTableWidget* m_findingsTable = nullptr;
   QTableWidget* m_monitorTable = nullptr;
+  QLabel* m_diagnosisFor = nullptr;
+  QGroupBox* m_bearingGroup = nullptr;
+  QSpinBox* m_bearingElements = nullptr;
+  QDoubleSpinBox* m_bearingElementDiameter = nullptr;
+  QDoubleSpinBox* m_bearingPitchDiameter = nullptr;
+  QDoubleSpinBox* m_bearingContactAngle = nullptr;
+  QDoubleSpinBox* m_diagnosisSpeed = nullptr;
+  QComboBox* m_diagnosisChannel = nullptr;
 
   QFutureWatcher<FaultsJobOutcome> m_watcher;
   std::shared_ptr<std::atomic<bool>> m_cancelFlag;

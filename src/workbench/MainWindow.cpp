@@ -15,6 +15,7 @@
 #include "views/WaterfallView.h"
 #include "workbench/AppSettings.h"
 #include "workbench/ComparePanel.h"
+#include "workbench/CriticalSpeedTable.h"
 #include "workbench/FaultsPanel.h"
 #include "workbench/FileSpectra.h"
 #include "workbench/ImportPanel.h"
@@ -43,8 +44,10 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QTabBar>
 #include <QTabWidget>
@@ -54,6 +57,7 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rotortwin::workbench
@@ -269,6 +273,7 @@ MainWindow::MainWindow(QWidget* parent)
           });
   connect(
     m_import, &ImportPanel::imported, this, [this](const QString& name) { setActiveLog(name); });
+  connect(m_simulation, &SimulationPanel::runFinished, this, &MainWindow::showRun);
 
   QSettings settings;
   restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
@@ -307,12 +312,24 @@ void MainWindow::createViews()
   m_shaftPage = new QWidget(m_tabs);
   auto* shaftLayout = new QVBoxLayout(m_shaftPage);
   shaftLayout->setContentsMargins(0, 0, 0, 0);
+  // The Campbell tab: the diagram over the table of its critical speeds (the chart's labels
+  // pile up where modes cross the lines close together; the table gives every number).
+  auto* campbellTab = new QSplitter(Qt::Vertical, m_tabs);
+  m_campbellPage = campbellTab;
+  campbellTab->setObjectName(QStringLiteral("campbellTab"));
+  campbellTab->addWidget(m_campbell);
+  m_criticalSpeeds = new CriticalSpeedTable(campbellTab);
+  m_criticalSpeeds->setMinimumHeight(110);
+  campbellTab->addWidget(m_criticalSpeeds);
+  campbellTab->setStretchFactor(0, 2);
+  campbellTab->setStretchFactor(1, 1);
+  campbellTab->setChildrenCollapsible(false);
   for (QWidget* w : std::initializer_list<QWidget*>{ m_time,
                                                      m_orbit,
                                                      m_spectrum,
                                                      m_bode,
                                                      m_polar,
-                                                     m_campbell,
+                                                     campbellTab,
                                                      m_waterfall,
                                                      m_modeShape,
                                                      m_shaftPage })
@@ -583,9 +600,18 @@ void MainWindow::createActions()
         if (m_faultsDock->isHidden() && !m_faultsDock->property("placed").toBool())
         {
           m_faultsDock->setFloating(true);
-          const QSize size(std::min(1300, width() - 40), std::min(760, height() - 60));
+          // Within the window and within the screen (a 1280 x 800 one leaves about 770 px
+          // below the title bar); the pages scroll when they want more.
+          const QRect screen =
+            this->screen() ? this->screen()->availableGeometry() : QRect(0, 0, 1280, 800);
+          const QSize size(std::min({ 1300, width() - 40, screen.width() - 40 }),
+                           std::min({ 760, height() - 60, screen.height() - 90 }));
           m_faultsDock->resize(size);
-          m_faultsDock->move(geometry().center() - QPoint(size.width() / 2, size.height() / 2));
+          QRect placed(geometry().center() - QPoint(size.width() / 2, size.height() / 2), size);
+          placed.moveLeft(std::clamp(placed.left(), screen.left(), screen.right() - size.width()));
+          placed.moveTop(
+            std::clamp(placed.top(), screen.top() + 30, screen.bottom() - size.height()));
+          m_faultsDock->move(placed.topLeft());
           m_faultsDock->setProperty("placed", true);
         }
         m_faultsDock->show();
@@ -921,7 +947,7 @@ views::OrbitView* MainWindow::orbitView() const
 
 views::CampbellView* MainWindow::campbellView() const
 {
-  flushViewUpdates(m_campbell);
+  flushViewUpdates(m_campbellPage);
   return m_campbell;
 }
 
@@ -941,6 +967,12 @@ views::ShaftView* MainWindow::ensureShaftView()
   return m_shaft;
 }
 
+CriticalSpeedTable* MainWindow::criticalSpeedTable() const
+{
+  flushViewUpdates(m_campbellPage);
+  return m_criticalSpeeds;
+}
+
 bool MainWindow::viewUpdatesPending() const
 {
   return m_viewUpdates->isPending();
@@ -948,8 +980,59 @@ bool MainWindow::viewUpdatesPending() const
 
 views::ChartViewBase* MainWindow::chartView(ViewTab tab) const
 {
+  if (tab == CampbellTab)
+  {
+    flushViewUpdates(m_campbellPage);
+    return m_campbell; // the tab holds the diagram and its critical-speed table
+  }
   flushViewUpdates(m_tabs->widget(tab));
   return qobject_cast<views::ChartViewBase*>(m_tabs->widget(tab));
+}
+
+void MainWindow::showRun(int runIndex)
+{
+  const auto& runs = m_document->project().runs;
+  if (runIndex < 0 || runIndex >= runs.size())
+    return;
+  const RunRecord& run = runs[runIndex];
+  // New runs are listed checked (SimulationPanel::refreshRuns), so the views already hold it;
+  // the view of its kind comes to the front, and where a view shows one of several data sets,
+  // it shows this run's.
+  if (run.analysis == QLatin1String("unbalance"))
+    m_tabs->setCurrentIndex(BodeTab);
+  else if (run.analysis == QLatin1String("modes"))
+    m_tabs->setCurrentIndex(ModeShapeTab);
+  else if (run.analysis == QLatin1String("campbell") ||
+           run.analysis == QLatin1String("critical-speeds"))
+  {
+    m_tabs->setCurrentIndex(CampbellTab);
+    flushViewUpdates(m_campbellPage);
+    m_criticalSpeeds->clearSelection();
+    const QItemSelectionModel::SelectionFlags flags =
+      QItemSelectionModel::Select | QItemSelectionModel::Rows;
+    QTableWidgetItem* first = nullptr;
+    for (int r = 0; r < m_criticalSpeeds->rowCount(); ++r)
+      if (auto* item = m_criticalSpeeds->item(r, CriticalSpeedTable::ColSource);
+          item && item->text() == run.name)
+      {
+        m_criticalSpeeds->selectionModel()->select(m_criticalSpeeds->model()->index(r, 0), flags);
+        first = first ? first : item;
+      }
+    if (first)
+      m_criticalSpeeds->scrollToItem(first, QAbstractItemView::PositionAtTop);
+  }
+  else if (run.analysis == QLatin1String("speed-control"))
+  {
+    m_tabs->setCurrentIndex(TimeTab);
+    flushViewUpdates(m_waterfall); // the chooser must list this run's maps first
+    const auto& maps = m_waterfall->dataSets();
+    for (std::size_t i = 0; i < maps.size(); ++i)
+      if (maps[i].name.endsWith(QLatin1Char(' ') + run.name))
+      {
+        m_waterfall->showDataSet(static_cast<int>(i));
+        break;
+      }
+  }
 }
 
 void MainWindow::requestLive()
@@ -1379,11 +1462,34 @@ void MainWindow::refreshCampbell()
       data.criticalSpeeds.push_back(
         { QStringLiteral("1x"), m_live.criticalSpeedsRpm[c], m_live.criticalFrequenciesHz[c] });
   }
+  // The same critical speeds as rows: the runs' with mode, whirl and damping, the live
+  // model's with only what it computes (speed and frequency).
+  std::vector<CriticalSpeedRow> rows;
+  for (int index : m_simulation->checkedRuns())
+    if (index < runs.size())
+      for (auto& r : criticalSpeedRows(runs[index].data, runs[index].name))
+        rows.push_back(std::move(r));
+  if (m_live.error.empty())
+    for (std::size_t c = 0; c < m_live.criticalSpeedsRpm.size(); ++c)
+    {
+      CriticalSpeedRow r;
+      r.speedRpm = m_live.criticalSpeedsRpm[c];
+      r.frequencyHz = m_live.criticalFrequenciesHz[c];
+      r.dampingRatio = std::nan("");
+      r.source = tr("live model");
+      rows.push_back(std::move(r));
+    }
   data.orders = { 1.0, 2.0 };
   const auto params = m_simulation->parameters();
   data.minSpeedRpm = params.speedFromRpm;
   data.maxSpeedRpm = params.speedToRpm;
-  m_viewUpdates->post(m_campbell, [this, data = std::move(data)] { m_campbell->setData(data); });
+  // One update for the tab's page: the diagram and its table change together.
+  m_viewUpdates->post(m_campbellPage,
+                      [this, data = std::move(data), rows = std::move(rows)]
+                      {
+                        m_campbell->setData(data);
+                        m_criticalSpeeds->setRows(rows);
+                      });
 }
 
 void MainWindow::refreshCompare()

@@ -46,6 +46,7 @@ class ModalPanel;
 class ModelEditorPanel;
 class SimulationPanel;
 class ComparePanel;
+class CriticalSpeedTable;
 class FaultsPanel;
 class LiveTuner;
 class ViewUpdateQueue;
@@ -105,6 +106,8 @@ public:
   bool viewUpdatesPending() const;
   /// Whether the active log's spectra, maps and orbits are still being computed.
   bool measuredViewsPending() const;
+  /// The critical speeds of the checked runs and the live model, below the Campbell diagram.
+  CriticalSpeedTable* criticalSpeedTable() const;
   ImportPanel* importPanel() const { return m_import; }
   ModelEditorPanel* modelEditor() const { return m_editor; }
   SimulationPanel* simulationPanel() const { return m_simulation; }
@@ -171,6 +174,10 @@ private:
   void refreshSignalViews();
   void refreshModelViews();
   void refreshCampbell();
+  /// A run has finished: its view comes to the front showing it (Bode for an unbalance sweep,
+  /// time traces and its run-up map for a time response, mode shapes, Campbell with its
+  /// critical speeds selected in the table).
+  void showRun(int runIndex);
   void refreshCompare();
   bool maybeSave();
   void newFromModel();
@@ -197,6 +204,9 @@ private:
   /// The 3D tab's page; its ShaftView is made on first use (ensureShaftView).
   QWidget* m_shaftPage = nullptr;
   views::ShaftView* m_shaft = nullptr;
+  CriticalSpeedTable* m_criticalSpeeds = nullptr;
+  /// The Campbell tab's page: the diagram over its critical-speed table.
+  QWidget* m_campbellPage = nullptr;
   ImportPanel* m_import = nullptr;
   ModalPanel* m_modal = nullptr;
   ModelEditorPanel* m_editor = nullptr;

@@ -13,6 +13,7 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -21,6 +22,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QScatterSeries>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -45,6 +47,7 @@ ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
   , m_mass(new QDoubleSpinBox(this))
   , m_bearing(new QComboBox(this))
   , m_direction(new QComboBox(this))
+  , m_applyDamping(new QCheckBox(tr("also damping"), this))
   , m_identify(new QPushButton(QIcon(QStringLiteral(":/icons/modal.svg")), tr("&Identify"), this))
   , m_accept(new QPushButton(tr("&Accept into model"), this))
   , m_decay(new views::TimeTraceView(this))
@@ -70,6 +73,15 @@ ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
   m_mass->setToolTip(tr("Mass for k = (2π fn)² m and c = 2 m ζ (2π fn); an equivalent value"));
   m_direction->addItem(QStringLiteral("x"));
   m_direction->addItem(QStringLiteral("y"));
+  m_direction->setObjectName(QStringLiteral("modalDirection"));
+  m_bearing->setObjectName(QStringLiteral("modalBearing"));
+  m_accept->setObjectName(QStringLiteral("modalAccept"));
+  // Stiffness only unless asked: the equivalent damping of a hammer test on the rig's base is
+  // rarely the bearing's own (the thesis kept its bearing damping from elsewhere).
+  m_applyDamping->setObjectName(QStringLiteral("modalApplyDamping"));
+  m_applyDamping->setChecked(false);
+  m_applyDamping->setToolTip(tr("Checked: the bearing's damping c = 2 m ζ ωn is set too; "
+                                "unchecked: only its stiffness k = m ωn²"));
   m_results->setHorizontalHeaderLabels(
     { tr("Method"), tr("fn [Hz]"), tr("ζ"), tr("k [N/m]"), tr("c [N s/m]") });
   m_results->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
@@ -77,9 +89,9 @@ ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
   m_results->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_results->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_message->setWordWrap(true);
-  m_stabilisation->setMinimumHeight(150);
-  m_decay->setMinimumHeight(150);
-  m_spectrum->setMinimumHeight(150);
+  m_stabilisation->setMinimumHeight(120);
+  m_decay->setMinimumHeight(120);
+  m_spectrum->setMinimumHeight(120);
 
   auto* form = new QFormLayout;
   form->addRow(tr("Hammer test log:"), m_log);
@@ -93,6 +105,7 @@ ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
   auto* target = new QHBoxLayout;
   target->addWidget(m_bearing, 1);
   target->addWidget(m_direction);
+  target->addWidget(m_applyDamping);
   form->addRow(tr("Into bearing:"), target);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(m_identify);
@@ -107,11 +120,23 @@ ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
   split->setStretchFactor(1, 3);
   split->setStretchFactor(2, 2);
   split->setStretchFactor(3, 1);
-  auto* layout = new QVBoxLayout(this);
+  // The three charts, the form and the table want about 700 px: in a scroll area, so that the
+  // panel does not set the window's minimum height above a 1280 x 800 screen.
+  auto* content = new QWidget(this);
+  auto* layout = new QVBoxLayout(content);
   layout->addLayout(form);
   layout->addLayout(buttons);
   layout->addWidget(m_message);
   layout->addWidget(split, 1);
+  auto* scroll = new QScrollArea(this);
+  scroll->setObjectName(QStringLiteral("modalScroll"));
+  scroll->setWidget(content);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  outer->addWidget(scroll);
 
   connect(m_document, &ProjectDocument::logsChanged, this, &ModalPanel::refreshLogs);
   connect(m_document,
@@ -371,6 +396,7 @@ bool ModalPanel::acceptSelected()
   mode.dampingNsPerM = e.dampingNsPerM;
   m_document->addMode(mode);
   const int bearing = m_bearing->currentIndex() - 1;
+  QString applied;
   if (bearing >= 0 && bearing < static_cast<int>(m_document->rotor().bearings.size()))
   {
     model::Rotor edited = m_document->rotor();
@@ -378,29 +404,45 @@ bool ModalPanel::acceptSelected()
     if (b.coefficients.empty())
       b.coefficients.emplace_back();
     const bool x = m_direction->currentIndex() == 0;
+    const QString kName = x ? QStringLiteral("kxx") : QStringLiteral("kyy");
+    const QString cName = x ? QStringLiteral("cxx") : QStringLiteral("cyy");
+    // Damping only when asked for and identified; the history text names exactly what is set.
+    const bool setDamping = m_applyDamping->isChecked() && !std::isnan(p.dampingRatio);
     for (auto& c : b.coefficients)
     {
       (x ? c.kxxNPerM : c.kyyNPerM) = e.stiffnessNPerM;
-      if (!std::isnan(p.dampingRatio))
+      if (setDamping)
         (x ? c.cxxNsPerM : c.cyyNsPerM) = e.dampingNsPerM;
     }
-    const auto issues =
-      m_document->editRotor(edited,
-                            tr("Identified %1 = %2 N/m into %3")
-                              .arg(x ? QStringLiteral("kxx") : QStringLiteral("kyy"))
-                              .arg(e.stiffnessNPerM, 0, 'g', 5)
-                              .arg(QString::fromStdString(b.name)));
+    const QString bearingName = QString::fromStdString(b.name);
+    const QString text = setDamping ? tr("Identified %1 = %2 N/m and %3 = %4 N s/m into %5")
+                                        .arg(kName)
+                                        .arg(e.stiffnessNPerM, 0, 'g', 5)
+                                        .arg(cName)
+                                        .arg(e.dampingNsPerM, 0, 'g', 4)
+                                        .arg(bearingName)
+                                    : tr("Identified %1 = %2 N/m into %3")
+                                        .arg(kName)
+                                        .arg(e.stiffnessNPerM, 0, 'g', 5)
+                                        .arg(bearingName);
+    const auto issues = m_document->editRotor(edited, text);
     if (!issues.empty())
     {
       m_message->setText(tr("Rejected: %1").arg(QString::fromStdString(issues.front().message)));
       return false;
     }
+    applied = QStringLiteral(" ") + text + QLatin1Char('.');
+    if (m_applyDamping->isChecked() && !setDamping)
+      applied += tr(" This result has no damping ratio: the damping was left as it was.");
+    else if (!setDamping)
+      applied += tr(" The damping was left as it was.");
   }
   m_message->setText(tr("Accepted fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.")
                        .arg(p.frequencyHz, 0, 'f', 3)
                        .arg(zeta, 0, 'f', 4)
                        .arg(e.stiffnessNPerM, 0, 'g', 5)
-                       .arg(m_mass->value()));
+                       .arg(m_mass->value()) +
+                     applied);
   return true;
 }
 

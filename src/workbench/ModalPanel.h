@@ -9,6 +9,7 @@
 
 #include <vector>
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -45,7 +46,8 @@ public:
   /// the channel gives no result.
   bool identify();
   /// Accept the selected row: into the project and, when a bearing is chosen, into its
-  /// stiffness and damping in the chosen direction (an undoable model edit).
+  /// stiffness in the chosen direction, and its damping too when "also damping" is checked
+  /// (one undoable model edit whose history text names every coefficient it sets).
   bool acceptSelected();
 
   QComboBox* logCombo() const { return m_log; }
@@ -54,6 +56,11 @@ public:
   QDoubleSpinBox* bandLowSpin() const { return m_low; }
   QDoubleSpinBox* bandHighSpin() const { return m_high; }
   QPushButton* identifyButton() const { return m_identify; }
+  QPushButton* acceptButton() const { return m_accept; }
+  QComboBox* bearingCombo() const { return m_bearing; }
+  QComboBox* directionCombo() const { return m_direction; }
+  /// Checked: accepting sets the bearing's damping (c = 2 m ζ ωn) as well as its stiffness.
+  QCheckBox* applyDampingCheck() const { return m_applyDamping; }
   QTableWidget* resultTable() const { return m_results; }
   const std::vector<IdentifiedPeak>& peaks() const { return m_peaks; }
   QString messageText() const;
@@ -71,6 +78,7 @@ private:
   QDoubleSpinBox* m_mass;
   QComboBox* m_bearing;
   QComboBox* m_direction;
+  QCheckBox* m_applyDamping;
   QPushButton* m_identify;
   QPushButton* m_accept;
   views::TimeTraceView* m_decay;

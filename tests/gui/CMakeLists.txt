@@ -17,3 +17,4 @@ rotortwin_add_test(NAME FirstPaintGuardTest SOURCES FirstPaintGuardTest.cpp LABE
 target_compile_definitions(FirstPaintGuardTest PRIVATE
   ROTORTWIN_GUI_BINARY="$<TARGET_FILE:rotortwin>")
 add_dependencies(FirstPaintGuardTest rotortwin)
+include(panels.cmake)
