@@ -14,6 +14,7 @@ option(ROTORTWIN_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 set(ROTORTWIN_SANITIZER "" CACHE STRING "Sanitizers for the dev build, e.g. address,undefined")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(RotorTwinTarget)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -49,6 +50,7 @@ if(ROTORTWIN_BUILD_GUI)
   endforeach()
 endif()
 add_subdirectory(app)
+include(RotorTwinPackaging)
 
 if(ROTORTWIN_BUILD_TESTS)
   enable_testing()

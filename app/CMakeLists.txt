@@ -6,14 +6,20 @@ add_executable(rotortwin-cli ${cli_sources})
 target_link_libraries(rotortwin-cli PRIVATE rotortwin_model rotortwin_sim rotortwin_signal
   rotortwin_io nlohmann_json::nlohmann_json)
 rotortwin_target_defaults(rotortwin-cli)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cli/HelpText.cpp PROPERTIES
+  COMPILE_DEFINITIONS ROTORTWIN_VERSION="${PROJECT_VERSION}")
 
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.h)
 add_executable(rotortwin-bench ${bench_sources})
 target_link_libraries(rotortwin-bench PRIVATE rotortwin_model rotortwin_sim rotortwin_signal
   rotortwin_io nlohmann_json::nlohmann_json)
+# The shipped models are read from share/rotortwin when installed (relative to bin/), else from
+# the source tree.
+file(RELATIVE_PATH rotortwin_bin_to_data /prefix/${CMAKE_INSTALL_BINDIR}
+  /prefix/${CMAKE_INSTALL_DATADIR}/rotortwin)
 target_compile_definitions(rotortwin-bench PRIVATE
-  ROTORTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  ROTORTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROTORTWIN_BIN_TO_DATA="${rotortwin_bin_to_data}")
 rotortwin_target_defaults(rotortwin-bench)
 
 if(ROTORTWIN_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)

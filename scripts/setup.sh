@@ -17,6 +17,9 @@ packages=(
   xvfb xauth libgl1-mesa-dri poppler-utils
   # the first-paint guard: a window manager, window search and screenshots
   openbox xdotool imagemagick
+  # the Debian package and its test (tests/package): dpkg-shlibdeps, checks of the menu entry,
+  # file types and man pages, a look at the installed window
+  dpkg-dev desktop-file-utils shared-mime-info man-db lintian x11-utils
 )
 
 missing=()

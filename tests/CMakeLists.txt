@@ -30,7 +30,7 @@ endfunction()
 # One folder per layer or feature; each owns its CMakeLists.txt.
 set(test_dirs arch model sim response io signal modal faults cli)
 if(ROTORTWIN_BUILD_GUI)
-  list(APPEND test_dirs views gui)
+  list(APPEND test_dirs views gui package)
 endif()
 foreach(dir ${test_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -43,9 +44,19 @@ double bestOfMs(int repeats, F&& f)
   return best;
 }
 
-/// Absolute path of a file in the source tree (models/, tests/data/).
+/// Absolute path of a shipped file (models/...): below the installation's share/rotortwin when
+/// this program runs installed (ROTORTWIN_BIN_TO_DATA from its own folder, so an unpacked
+/// package works anywhere), else in the source tree (models/, tests/data/).
 inline std::string sourcePath(const std::string& relative)
 {
+  std::error_code error;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error)
+  {
+    const auto installed = exe.parent_path() / ROTORTWIN_BIN_TO_DATA / relative;
+    if (std::filesystem::exists(installed, error))
+      return installed.lexically_normal().string();
+  }
   return std::string(ROTORTWIN_SOURCE_DIR) + "/" + relative;
 }
 

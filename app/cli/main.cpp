@@ -1,5 +1,7 @@
-/// rotortwin-cli: the headless front end. Every subcommand lives in a Commands*.cpp module.
+/// rotortwin-cli: the headless front end. Every subcommand lives in a Commands*.cpp module;
+/// every form of the help (text, man pages, bash completion) comes from HelpText.
 #include "CommandRegistry.h"
+#include "HelpText.h"
 #include "io/RigLogError.h"
 
 #include <algorithm>
@@ -14,10 +16,66 @@ namespace
 {
 void printUsage(std::ostream& out)
 {
-  out << "usage: rotortwin-cli COMMAND [ARGS...] [--json]\n\ncommands:\n";
-  for (const auto& [name, command] : CommandRegistry::instance().all())
-    out << "  " << command.synopsis << "\n      " << command.summary << "\n";
+  out << rotortwin::cli::usageText();
 }
+
+/// The options that print help instead of running a command: --help, --version, and for the
+/// build --man [COMMAND], --list-commands and --bash-completion. Returns the exit code, or -1
+/// when `name` is none of them.
+int runHelpOption(const std::string& name, const std::vector<std::string>& args)
+{
+  using namespace rotortwin::cli;
+  if (name == "--help" || name == "-h" || name == "help")
+  {
+    if (!args.empty())
+    {
+      const auto* command = CommandRegistry::instance().find(args.front());
+      if (!command)
+      {
+        std::cerr << "rotortwin-cli: unknown command '" << args.front() << "'\n";
+        return 2;
+      }
+      std::cout << commandHelpText(*command);
+      return 0;
+    }
+    printUsage(std::cout);
+    return 0;
+  }
+  if (name == "--version")
+  {
+    std::cout << versionText();
+    return 0;
+  }
+  if (name == "--list-commands")
+  {
+    for (const auto& [commandName, command] : CommandRegistry::instance().all())
+      std::cout << commandName << "\n";
+    return 0;
+  }
+  if (name == "--bash-completion")
+  {
+    std::cout << bashCompletionScript();
+    return 0;
+  }
+  if (name == "--man")
+  {
+    if (args.empty())
+    {
+      std::cout << overviewManPage();
+      return 0;
+    }
+    const auto* command = CommandRegistry::instance().find(args.front());
+    if (!command)
+    {
+      std::cerr << "rotortwin-cli: unknown command '" << args.front() << "'\n";
+      return 2;
+    }
+    std::cout << commandManPage(*command);
+    return 0;
+  }
+  return -1;
+}
+
 /// What the user can do about a rig-log error, in terms of this program's options (the io
 /// message itself names the file and what is wrong, never an option).
 std::string rigLogHint(const rotortwin::io::RigLogError& e, const std::string& command)
@@ -55,17 +113,20 @@ int main(int argc, char** argv)
                 [](const std::string& a) { return a == "--model" || a.rfind("--model=", 0) == 0; });
   if (name == "diagnose" && withModel && CommandRegistry::instance().find("diagnose-twin"))
     name = "diagnose-twin";
-  if (name == "--help" || name == "-h" || name == "help")
-  {
-    printUsage(std::cout);
-    return 0;
-  }
+  if (const int code = runHelpOption(name, args); code >= 0)
+    return code;
   const auto* command = CommandRegistry::instance().find(name);
   if (!command)
   {
     std::cerr << "rotortwin-cli: unknown command '" << name << "'\n";
     printUsage(std::cerr);
     return 2;
+  }
+  if (std::find(args.begin(), args.end(), "--help") != args.end() ||
+      std::find(args.begin(), args.end(), "-h") != args.end())
+  {
+    std::cout << rotortwin::cli::commandHelpText(*command);
+    return 0;
   }
   try
   {

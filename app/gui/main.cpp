@@ -1,12 +1,33 @@
 // rotortwin: the desktop workbench. Usage: rotortwin [MODEL.rotor.json | PROJECT.rotortwin.json]
 // [LOG ...]. With a model and no log, the model's simulated sample log is loaded beside it (when
 // one ships next to the model) so model and measurement show side by side from the start.
+// The file manager starts it with one file (rotortwin.desktop: Exec=rotortwin %f), a model or a
+// project; file:// URLs are taken as well.
 #include "workbench/MainWindow.h"
 #include "workbench/WorkbenchApplication.h"
 
 #include <QApplication>
+#include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
+#include <QUrl>
+
+namespace
+{
+/// A model or project opens in the window; everything else is imported as a rig log.
+bool isModelOrProject(const QString& path)
+{
+  return path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive) ||
+         path.endsWith(QLatin1String(".rtproj"), Qt::CaseInsensitive);
+}
+
+QString localPath(const QString& arg)
+{
+  if (arg.startsWith(QLatin1String("file:")))
+    return QUrl(arg).toLocalFile();
+  return arg;
+}
+} // namespace
 
 int main(int argc, char** argv)
 {
@@ -14,18 +35,33 @@ int main(int argc, char** argv)
   QApplication app(argc, argv);
   rotortwin::workbench::initialiseApplication(app);
 
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+    QStringLiteral("RotorTwin, the digital-twin workbench for rotor test rigs."));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument(
+    QStringLiteral("files"),
+    QStringLiteral("A rotor model (*.rotor.json) or a project (*.rotortwin.json) to open, and rig "
+                   "logs (.csv .tsv .mat .lvm .uff .unv .wav) to import."),
+    QStringLiteral("[MODEL|PROJECT] [LOG...]"));
+  parser.process(app);
+
   rotortwin::workbench::MainWindow window;
   window.show();
   // Recovery, the model and the logs open once the window has painted: the user sees a window
   // within a second, and the views fill in as the files are read.
+  QStringList args;
+  for (const QString& arg : parser.positionalArguments())
+    args << localPath(arg);
   window.afterFirstPaint(
-    [&window, args = app.arguments().mid(1)]
+    [&window, args]
     {
       window.offerRecovery();
       bool haveLog = false;
       for (const QString& arg : args)
       {
-        if (arg.endsWith(QLatin1String(".json")))
+        if (isModelOrProject(arg))
           window.openFile(arg);
         else
           haveLog = window.importLogDirect(arg) || haveLog;

@@ -1,4 +1,5 @@
 #include "workbench/AppSettings.h"
+#include "workbench/InstallLocations.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -90,7 +91,10 @@ bool AppSettings::installTranslator(QTranslator* translator, const QString& code
   const QString file = (lang == QLatin1String("no") || lang == QLatin1String("nb"))
                          ? QStringLiteral("rotortwin_nb")
                          : QStringLiteral("rotortwin_") + lang;
-  if (!translator->load(file, QStringLiteral(":/i18n")))
+  // The installed .qm files first (share/rotortwin/translations), else the embedded copies.
+  const QString installed = InstallLocations::translationsDirectory();
+  if (!(!installed.isEmpty() && translator->load(file, installed)) &&
+      !translator->load(file, QStringLiteral(":/i18n")))
     return false;
   QCoreApplication::installTranslator(translator);
   return true;

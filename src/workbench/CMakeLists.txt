@@ -20,6 +20,12 @@ set_target_properties(rotortwin_workbench PROPERTIES
 target_compile_definitions(rotortwin_workbench PUBLIC QT_NO_KEYWORDS
   PRIVATE ROTORTWIN_MODELS_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/models")
 rotortwin_target_defaults(rotortwin_workbench)
+# Where the installed executable finds share/rotortwin (models, translations), relative to its
+# own folder; set on the one file that uses it so the rest of the library keeps its flags.
+file(RELATIVE_PATH rotortwin_bin_to_data /prefix/${CMAKE_INSTALL_BINDIR}
+  /prefix/${CMAKE_INSTALL_DATADIR}/rotortwin)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/InstallLocations.cpp PROPERTIES
+  COMPILE_DEFINITIONS ROTORTWIN_BIN_TO_DATA="${rotortwin_bin_to_data}")
 
 # English (source strings, plural forms) and Norwegian bokmal; lrelease runs at build time and
 # the .qm files are embedded under :/i18n. Update the .ts files with the
@@ -33,3 +39,6 @@ qt_add_translations(rotortwin_workbench
     ${PROJECT_SOURCE_DIR}/translations/rotortwin_nb.ts
   SOURCES ${workbench_sources} ${workbench_forms} ${workbench_view_sources}
   RESOURCE_PREFIX /i18n)
+# The same .qm files installed (AppSettings loads them before the embedded copies).
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotortwin_en.qm ${CMAKE_CURRENT_BINARY_DIR}/rotortwin_nb.qm
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/rotortwin/translations)

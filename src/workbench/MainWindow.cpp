@@ -19,6 +19,7 @@
 #include "workbench/FaultsPanel.h"
 #include "workbench/FileSpectra.h"
 #include "workbench/ImportPanel.h"
+#include "workbench/InstallLocations.h"
 #include "workbench/LiveTuner.h"
 #include "workbench/LogLoader.h"
 #include "workbench/ModalPanel.h"
@@ -1527,7 +1528,7 @@ void MainWindow::newFromModel()
     return;
   const QString path = QFileDialog::getOpenFileName(this,
                                                     tr("Open a rotor model"),
-                                                    QStringLiteral(ROTORTWIN_MODELS_DIR_DEFAULT),
+                                                    InstallLocations::modelsDirectory(),
                                                     tr("Rotor models (*.rotor.json)"));
   if (!path.isEmpty())
     openModel(path);

@@ -25,6 +25,9 @@ void initialiseApplication(QApplication& app)
   QApplication::setOrganizationName(QStringLiteral("RotorTwin"));
   QApplication::setApplicationName(QStringLiteral("RotorTwin"));
   QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  // The installed menu entry is rotortwin.desktop (packaging/): window managers match the
+  // window to it for its icon and name.
+  QGuiApplication::setDesktopFileName(QStringLiteral("rotortwin"));
   app.setWindowIcon(QIcon(QStringLiteral(":/icons/rotortwin.svg")));
 }
 
