@@ -123,7 +123,9 @@ std::string manHeader(const std::string& title)
                  upper.end(),
                  upper.begin(),
                  [](unsigned char c) { return char(std::toupper(c)); });
-  return ".TH " + roff(upper) + " 1 \"\" \"RotorTwin " ROTORTWIN_VERSION "\" \"User Commands\"\n";
+  // Left-aligned and without hyphenation: option names must not be split across lines.
+  return ".TH " + roff(upper) +
+         " 1 \"\" \"RotorTwin " ROTORTWIN_VERSION "\" \"User Commands\"\n.ad l\n.nh\n";
 }
 
 /// Command names in the order --help lists them.
@@ -234,7 +236,7 @@ std::string overviewManPage()
   for (const Command* command : commands())
     out << ".TP\n"
         << roffSynopsis(command->synopsis) << "\n"
-        << roff(command->summary) << " See \\fB" << roff(kProgram) << "\\-" << roff(command->name)
+        << roff(command->summary) << ". See \\fB" << roff(kProgram) << "\\-" << roff(command->name)
         << "\\fR(1).\n";
   out << ".SH EXIT STATUS\n"
       << roff(kExitStatus) << "\n"
@@ -262,12 +264,17 @@ std::string commandManPage(const Command& command)
   const auto options = synopsisOptions(command);
   if (!options.empty())
   {
-    out << ".SH OPTIONS\n";
+    // The options as the synopsis gives them, one a line (the help has no text per option).
+    out << ".SH OPTIONS\n.PP\n";
+    bool first = true;
     for (const SynopsisOption& o : options)
     {
-      out << ".TP\n.B " << roff(o.name) << "\n";
+      out << (first ? "" : ".br\n") << "\\fB" << roff(o.name) << "\\fR";
       if (o.takesValue)
-        out << ".I " << roff(o.placeholder) << "\n";
+        out << " " << (isChoiceList(o.placeholder) ? "\\fB" : "\\fI") << roff(o.placeholder)
+            << "\\fR";
+      out << "\n";
+      first = false;
     }
   }
   out << ".SH EXIT STATUS\n"

@@ -200,8 +200,9 @@ else
     if [ -n "${ROTORTWIN_PACKAGE_SCREENSHOT:-}" ]; then cp "$work/gui.png" "$ROTORTWIN_PACKAGE_SCREENSHOT"; fi
   fi
   # Quit with Ctrl+Q as a user does; closing saves the settings.
-  xdotool windowfocus --sync "$window" 2>/dev/null || true
-  xdotool key --window "$window" ctrl+q 2>/dev/null || true
+  xdotool windowfocus "$window" 2>/dev/null || true
+  sleep 0.5
+  xdotool key ctrl+q 2>/dev/null || true
   for _ in $(seq 1 20); do
     kill -0 "$gui" 2>/dev/null || break
     sleep 0.5
