@@ -38,7 +38,7 @@ install(FILES ${rotortwin_generated}/completion/rotortwin-cli
   DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/copyright ${rotortwin_generated}/doc/changelog.gz
   ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/model-format.md
-  DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/rotortwin)
 
 if(TARGET rotortwin)
   install(FILES ${PROJECT_SOURCE_DIR}/packaging/rotortwin.desktop
@@ -60,17 +60,18 @@ set(CPACK_PACKAGE_VENDOR "RotorTwin developers")
 set(CPACK_PACKAGE_CONTACT ${ROTORTWIN_PACKAGE_CONTACT})
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "digital-twin workbench for rotor test rigs")
+# The long description; CPack puts the summary above it and indents it (an empty line becomes
+# the " ." paragraph break).
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-  "digital-twin workbench for rotor test rigs
- RotorTwin imports rig logs (CSV/TSV, MATLAB .mat, LabVIEW .lvm, UFF 58,
- WAV), identifies modes from hammer tests, builds a Timoshenko finite-element
- rotor model, simulates it (modes, Campbell diagram, critical speeds,
- unbalance response, time response with speed control), compares it with the
- measurement, fits it, and finds and explains faults.
- .
- The package holds the desktop workbench (rotortwin), the command line
- (rotortwin-cli), the speed benchmarks (rotortwin-bench) and models of the
- Bently Nevada RK 4 rotor kit.")
+  "RotorTwin imports rig logs (CSV/TSV, MATLAB .mat, LabVIEW .lvm, UFF 58,
+WAV), identifies modes from hammer tests, builds a Timoshenko finite-element
+rotor model, simulates it (modes, Campbell diagram, critical speeds,
+unbalance response, time response with speed control), compares it with the
+measurement, fits it, and finds and explains faults.
+
+The package holds the desktop workbench (rotortwin), the command line
+(rotortwin-cli), the speed benchmarks (rotortwin-bench) and models of the
+Bently Nevada RK 4 rotor kit.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)

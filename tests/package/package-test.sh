@@ -24,6 +24,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/rotortwin-package.XXXXXX")
 gui=""
 cleanup() {
   [ -n "$gui" ] && kill "$gui" 2>/dev/null || true
+  [ -n "${wm:-}" ] && kill "$wm" 2>/dev/null || true
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -44,7 +45,7 @@ echo "package $(basename "$deb"): $(stat -c %s "$deb") bytes, built in $(($(date
 dpkg-deb -f "$deb" Package Version Architecture Installed-Size Depends
 depends=$(dpkg-deb -f "$deb" Depends)
 for lib in libc6 libstdc++6 libqt6core6 libqt6gui6 libqt6widgets6 libqt6charts6 libqt6svg6 \
-  libqt6opengl6 libvtk9.1 libfftw3-double3 libmatio11 libsndfile1; do
+  libqt6openglwidgets6 libvtk9.1 libfftw3-double3 libmatio11 libsndfile1; do
   if [[ ",$depends" == *", $lib"* || ",$depends" == *",$lib"* ]]; then ok "depends on $lib"
   else fail "Depends lacks $lib: $depends"; fi
 done
@@ -107,7 +108,7 @@ fi
 if command -v update-mime-database >/dev/null; then
   mkdir -p "$work/mime/packages"
   cp "$share/mime/packages/rotortwin.xml" "$work/mime/packages/"
-  update-mime-database "$work/mime"
+  update-mime-database "$work/mime" >/dev/null 2>&1
   grep -q ':application/x-rotortwin-model:\*\.rotor\.json' "$work/mime/globs2" &&
     grep -q ':application/x-rotortwin-project:\*\.rotortwin\.json' "$work/mime/globs2" &&
     ok "MIME globs for models and projects" || fail "MIME globs: $(cat "$work/mime/globs2")"
@@ -157,7 +158,7 @@ else
   fail "rotortwin-bench modal_one_speed_cold: $(cat "$work/bench.json")"
 fi
 model2=$share/rotortwin/models/rk4-two-disk.rotor.json
-cp "$model2" "$work/model2.saved"
+cp -p "$model2" "$work/model2.saved"
 echo '{"broken":' >"$model2"
 if "$bin/rotortwin-bench" modal_one_speed_cold >"$work/bench-broken.json" 2>&1; then
   fail "rotortwin-bench did not read the installed model (a broken copy still passed)"
@@ -168,8 +169,17 @@ cp -p "$work/model2.saved" "$model2"
 touch -r "$work/model2.saved" "$model2"
 
 # --- the installed GUI -------------------------------------------------------------------
+# As on a desktop: a window manager (openbox) when there is one, for focus and the keyboard.
+wm=""
+if command -v openbox >/dev/null; then
+  openbox >/dev/null 2>&1 &
+  wm=$!
+  sleep 1
+fi
+# The two-disk model has no sample log beside it: the project stays unmodified, so Ctrl+Q
+# quits without asking to save (and the settings are written).
 "$bin/rotortwin" --version
-"$bin/rotortwin" "$share/rotortwin/models/rk4-thesis.rotor.json" >"$work/gui.log" 2>&1 &
+"$bin/rotortwin" "$share/rotortwin/models/rk4-two-disk.rotor.json" >"$work/gui.log" 2>&1 &
 gui=$!
 window=""
 for _ in $(seq 1 120); do
@@ -181,7 +191,6 @@ done
 if [ -z "$window" ]; then
   fail "the installed GUI showed no window within 60 s: $(cat "$work/gui.log")"
 else
-  sleep 3
   info=$(xwininfo -id "$window")
   width=$(awk '/Width:/ {print $2}' <<<"$info")
   height=$(awk '/Height:/ {print $2}' <<<"$info")
@@ -190,17 +199,25 @@ else
   grep -q 'Map State: IsViewable' <<<"$info" && [ "$width" -ge 800 ] && [ "$height" -ge 500 ] &&
     ok "installed GUI window is viewable, ${width}x${height}" || fail "window state: $info"
   # The title names the model's rotor (its "name" field), so the file argument was opened.
-  [[ $name == *"RK 4 rig"* ]] && ok "window title names the opened model" ||
+  [[ $name == *"RK 4 two-disk"* ]] && ok "window title names the opened model" ||
     fail "window title '$name' does not name the model"
   if command -v import >/dev/null; then
-    import -window "$window" "$work/gui.png" 2>/dev/null || true
-    colours=$(identify -format %k "$work/gui.png" 2>/dev/null || echo 0)
+    # Painted: the window shows more than a few flat colours (charts, text, the 3D view).
+    colours=0
+    # The screen inside the window's frame (a GL-composited window reads back empty by itself).
+    eval "$(xdotool getwindowgeometry --shell "$window")"
+    for _ in $(seq 1 60); do
+      import -window root -crop "${WIDTH}x${HEIGHT}+${X}+${Y}" "$work/gui.png" 2>/dev/null || true
+      colours=$(identify -format %k "$work/gui.png" 2>/dev/null || echo 0)
+      [ "${colours:-0}" -gt 200 ] && break
+      sleep 1
+    done
     [ "${colours:-0}" -gt 200 ] && ok "the window is painted ($colours colours)" ||
       fail "the window looks empty ($colours colours)"
     if [ -n "${ROTORTWIN_PACKAGE_SCREENSHOT:-}" ]; then cp "$work/gui.png" "$ROTORTWIN_PACKAGE_SCREENSHOT"; fi
   fi
   # Quit with Ctrl+Q as a user does; closing saves the settings.
-  xdotool windowfocus "$window" 2>/dev/null || true
+  xdotool windowactivate "$window" 2>/dev/null || xdotool windowfocus "$window" 2>/dev/null || true
   sleep 0.5
   xdotool key ctrl+q 2>/dev/null || true
   for _ in $(seq 1 20); do
@@ -229,7 +246,7 @@ echo "written in the home: $(cd "$HOME" && find . -type f | tr '\n' ' ')"
 
 # --- lintian -----------------------------------------------------------------------------
 if command -v lintian >/dev/null; then
-  lintian --display-info --no-tag-display-limit "$deb" >"$work/lintian.txt" 2>&1 || true
+  lintian --display-info --tag-display-limit 0 "$deb" >"$work/lintian.txt" 2>&1 || true
   echo "lintian findings: $(wc -l <"$work/lintian.txt")"
   cat "$work/lintian.txt"
   grep -q '^E:' "$work/lintian.txt" && fail "lintian reports errors" || ok "lintian: no error"
