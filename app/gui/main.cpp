@@ -3,6 +3,7 @@
 // one ships next to the model) so model and measurement show side by side from the start.
 // The file manager starts it with one file (rotortwin.desktop: Exec=rotortwin %f), a model or a
 // project; file:// URLs are taken as well.
+#include "TestControl.h"
 #include "workbench/MainWindow.h"
 #include "workbench/WorkbenchApplication.h"
 
@@ -10,7 +11,10 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
+#include <QStatusBar>
 #include <QUrl>
+
+#include <memory>
 
 namespace
 {
@@ -45,19 +49,40 @@ int main(int argc, char** argv)
     QStringLiteral("A rotor model (*.rotor.json) or a project (*.rotortwin.json) to open, and rig "
                    "logs (.csv .tsv .mat .lvm .uff .unv .wav) to import."),
     QStringLiteral("[MODEL|PROJECT] [LOG...]"));
+  // For tests that start the real program and kill it (TestControl.h); not in --help.
+  QCommandLineOption testControl(QStringLiteral("test-control"),
+                                 QStringLiteral("Read test commands on standard input."));
+  testControl.setFlags(QCommandLineOption::HiddenFromHelp);
+  parser.addOption(testControl);
   parser.process(app);
 
   rotortwin::workbench::MainWindow window;
   window.show();
+  std::unique_ptr<TestControl> control;
+  if (parser.isSet(testControl))
+    control = std::make_unique<TestControl>(&window);
   // Recovery, the model and the logs open once the window has painted: the user sees a window
   // within a second, and the views fill in as the files are read.
   QStringList args;
   for (const QString& arg : parser.positionalArguments())
     args << localPath(arg);
   window.afterFirstPaint(
-    [&window, args]
+    [&window, &control, args]
     {
-      window.offerRecovery();
+      // A crashed session's work comes first; when it is recovered, what the command line
+      // names is not opened over it (the user opens it from the File menu when wanted).
+      if (window.offerRecovery())
+      {
+        if (!args.isEmpty())
+          window.statusBar()->showMessage(
+            QCoreApplication::translate(
+              "main", "Recovered the autosaved project; %1 was not opened over it")
+              .arg(args.join(QStringLiteral(", "))),
+            20000);
+        if (control)
+          control->setStarted();
+        return;
+      }
       bool haveLog = false;
       for (const QString& arg : args)
       {
@@ -72,9 +97,14 @@ int main(int argc, char** argv)
         const QFileInfo model(args.first());
         const QString base = model.fileName().chopped(int(QStringLiteral(".rotor.json").size()));
         const QString sample = model.dir().filePath(base + QStringLiteral("-simulated-sample.csv"));
-        if (QFileInfo::exists(sample))
-          window.importLogDirect(sample);
+        // Shown beside the model without being an edit of the user's: the session stays
+        // unmodified.
+        const bool wasModified = window.document()->isModified();
+        if (QFileInfo::exists(sample) && window.importLogDirect(sample) && !wasModified)
+          window.document()->markSaved();
       }
+      if (control)
+        control->setStarted();
     });
   return app.exec();
 }

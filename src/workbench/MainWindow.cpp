@@ -25,6 +25,7 @@
 #include "workbench/ModalPanel.h"
 #include "workbench/ModelEditorPanel.h"
 #include "workbench/ProbeStations.h"
+#include "workbench/RecoveryFiles.h"
 #include "workbench/ReportWriter.h"
 #include "workbench/SettingsDialog.h"
 #include "workbench/SimulationPanel.h"
@@ -36,15 +37,18 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QJsonArray>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressDialog>
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
@@ -59,7 +63,9 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <memory>
 
 namespace rotortwin::workbench
 {
@@ -557,7 +563,9 @@ void MainWindow::createActions()
   undo->setObjectName(QStringLiteral("actUndo"));
   QAction* redo = m_document->undoStack()->createRedoAction(this);
   redo->setIcon(QIcon(QStringLiteral(":/icons/redo.svg")));
-  redo->setShortcut(QKeySequence::Redo);
+  // Both usual redo keys on every platform (QKeySequence::Redo is only Ctrl+Shift+Z on X11).
+  redo->setShortcuts(
+    { QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z) });
   redo->setObjectName(QStringLiteral("actRedo"));
   m_editMenu->addAction(undo);
   m_editMenu->addAction(redo);
@@ -584,11 +592,16 @@ void MainWindow::createActions()
                      QStringLiteral(":/icons/run.svg"),
                      QKeySequence(Qt::Key_F5),
                      [this] { m_simulation->run(); });
-  add(m_analysisMenu,
-      QStringLiteral("actCancel"),
-      QStringLiteral(":/icons/cancel.svg"),
-      QKeySequence(Qt::Key_Escape),
-      [this] { m_simulation->cancel(); });
+  // Escape is not the action's shortcut (a window shortcut would take the key from drop-downs,
+  // cell editors and line edits): keyPressEvent gets the Escape no widget used, and the action
+  // is enabled only while a run is going.
+  auto* cancelAct = add(m_analysisMenu,
+                        QStringLiteral("actCancel"),
+                        QStringLiteral(":/icons/cancel.svg"),
+                        QKeySequence(),
+                        [this] { m_simulation->cancel(); });
+  cancelAct->setEnabled(false);
+  connect(m_simulation, &SimulationPanel::runningChanged, cancelAct, &QAction::setEnabled);
   add(m_analysisMenu,
       QStringLiteral("actFaults"),
       QString(),
@@ -687,6 +700,10 @@ void MainWindow::retranslate()
   for (auto* a : findChildren<QAction*>())
     if (texts.contains(a->objectName()))
       a->setText(texts.value(a->objectName()));
+  // The menu shows Escape beside Cancel (text after a tab is drawn as the shortcut).
+  if (auto* a = findChild<QAction*>(QStringLiteral("actCancel")))
+    a->setText(a->text() + QStringLiteral("\t") +
+               QKeySequence(Qt::Key_Escape).toString(QKeySequence::NativeText));
   for (int i = 0; i < m_tabs->count(); ++i)
     if (auto* a = findChild<QAction*>(QStringLiteral("actView%1").arg(i)))
       a->setText(tr("Show %1").arg(tabNames.value(i)));
@@ -873,40 +890,121 @@ bool MainWindow::importLogDirect(const QString& path, bool quiet)
   return true;
 }
 
-void MainWindow::offerRecovery(std::optional<bool> accept)
+namespace
 {
-  const QString path = ProjectDocument::recoveryFilePath();
-  if (!QFileInfo::exists(path))
-    return;
+/// A recovery set read back on a worker, with its logs read and mapped.
+struct RecoveredSession
+{
+  RecoveryFiles::Recovered files;
+  std::vector<LoadedLog> logs;
+  QStringList logProblems;
+  QString error;
+};
+
+RecoveredSession readRecoveredSession(const std::function<void(double)>& progress)
+{
+  RecoveredSession out;
+  try
+  {
+    // Runs' data first (half of the bar), then the logs.
+    out.files = RecoveryFiles::read([&progress](double f) { progress(0.5 * f); });
+    const auto& refs = out.files.project.logs;
+    for (int i = 0; i < refs.size(); ++i)
+    {
+      try
+      {
+        out.logs.push_back(loadLog(refs[i]));
+      }
+      catch (const std::exception& e)
+      {
+        out.logProblems << QString::fromStdString(e.what());
+      }
+      progress(0.5 + 0.5 * (i + 1) / refs.size());
+    }
+  }
+  catch (const std::exception& e)
+  {
+    out.error = QString::fromStdString(e.what());
+  }
+  return out;
+}
+} // namespace
+
+bool MainWindow::offerRecovery(std::optional<bool> accept)
+{
+  if (!RecoveryFiles::exists())
+    return false;
   bool yes = accept.value_or(false);
   if (!accept)
     yes = QMessageBox::question(this,
                                 tr("Recover unsaved work?"),
                                 tr("RotorTwin did not close normally. Recover the project as it "
                                    "was at the last autosave (%1)?")
-                                  .arg(QFileInfo(path).lastModified().toString()),
+                                  .arg(RecoveryFiles::lastWritten().toString()),
                                 QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes;
   if (!yes)
   {
     ProjectDocument::discardRecovery();
-    return;
+    return false;
   }
-  try
+  // Read on a worker while the window keeps painting; the progress dialog is modal so that
+  // nothing else is opened meanwhile.
+  QProgressDialog progress(tr("Reading the autosaved project ..."), tr("Cancel"), 0, 1000, this);
+  progress.setObjectName(QStringLiteral("recoveryProgress"));
+  progress.setWindowModality(Qt::ApplicationModal);
+  progress.setMinimumDuration(300);
+  progress.setValue(0);
+  // The worker only stores its progress; the GUI thread shows it (the worker may outlive this
+  // function when the user cancels).
+  auto fraction = std::make_shared<std::atomic<int>>(0);
+  QTimer poll;
+  poll.setInterval(100);
+  connect(
+    &poll, &QTimer::timeout, &progress, [&progress, fraction] { progress.setValue(*fraction); });
+  poll.start();
+  QFutureWatcher<RecoveredSession> watcher;
+  QEventLoop loop;
+  connect(&watcher, &QFutureWatcher<RecoveredSession>::finished, &loop, &QEventLoop::quit);
+  connect(&progress, &QProgressDialog::canceled, &loop, &QEventLoop::quit);
+  watcher.setFuture(QtConcurrent::run(
+    [fraction]
+    {
+      return readRecoveredSession([fraction](double f)
+                                  { fraction->store(static_cast<int>(f * 999)); });
+    }));
+  if (!watcher.isFinished())
+    loop.exec();
+  if (!watcher.isFinished())
   {
-    Project p = readProjectFile(path);
-    const QString original = p.viewSettings.value(QStringLiteral("recovered_from")).toString();
-    p.viewSettings.remove(QStringLiteral("recovered_from"));
-    const Project copy = p;
-    m_document->resetToProject(std::move(p), original);
-    reloadLogs(copy);
-    // The recovered state is unsaved work: keep it marked modified.
-    m_document->setViewSetting(QStringLiteral("recovered"), true);
+    // Cancelled: the recovery set stays for the next start; the worker ends on its own.
+    statusBar()->showMessage(tr("Recovery cancelled; it is offered again at the next start"),
+                             10000);
+    return false;
+  }
+  poll.stop();
+  progress.reset();
+  RecoveredSession session = watcher.result();
+  if (!session.error.isEmpty())
+  {
+    QMessageBox::warning(this, tr("Recovery failed"), session.error);
+    return false;
+  }
+  const QJsonObject view = session.files.project.viewSettings;
+  m_document->resetToProject(std::move(session.files.project), session.files.originalPath);
+  for (auto& log : session.logs)
+    m_document->addLog(std::move(log));
+  // The recovered state is unsaved work: it stays marked modified (and autosaved).
+  m_document->markUnsaved();
+  const QString active = view.value(QStringLiteral("active_log")).toString();
+  if (!active.isEmpty())
+    setActiveLog(active);
+  if (!session.logProblems.isEmpty())
+    statusBar()->showMessage(
+      tr("Logs not found: %1").arg(session.logProblems.join(QStringLiteral("; "))), 15000);
+  else
     statusBar()->showMessage(tr("Recovered the autosaved project"), 10000);
-  }
-  catch (const std::exception& e)
-  {
-    QMessageBox::warning(this, tr("Recovery failed"), QString::fromStdString(e.what()));
-  }
+  updateTitle();
+  return true;
 }
 
 QString MainWindow::activeLogName() const
@@ -1644,6 +1742,20 @@ void MainWindow::closeEvent(QCloseEvent* event)
   settings.setValue(QStringLiteral("window/state"), saveState(kStateVersion));
   m_document->discardRecovery();
   event->accept();
+}
+
+void MainWindow::keyPressEvent(QKeyEvent* event)
+{
+  // Reaches the window only when the focused widget did not use the key (an open drop-down
+  // or a cell editor closes on Escape and keeps it).
+  if (event->key() == Qt::Key_Escape && event->modifiers() == Qt::NoModifier &&
+      m_simulation->isRunning())
+  {
+    m_simulation->cancel();
+    event->accept();
+    return;
+  }
+  QMainWindow::keyPressEvent(event);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event)

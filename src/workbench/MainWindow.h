@@ -92,8 +92,10 @@ public:
   bool saveProject(const QString& path, bool quiet = false);
   /// Import a log with the mapping guessed from channel names (first-minute sample, tests).
   bool importLogDirect(const QString& path, bool quiet = false);
-  /// Offer the recovery file of a crashed session, if any (a dialog unless `accept` is given).
-  void offerRecovery(std::optional<bool> accept = std::nullopt);
+  /// Offer the recovery file of a crashed session, if any (a dialog unless `accept` is given),
+  /// and read it on a worker with a progress dialog. Returns true when the recovered project is
+  /// now open (then nothing else should be opened over it).
+  bool offerRecovery(std::optional<bool> accept = std::nullopt);
 
   QTabWidget* viewTabs() const { return m_tabs; }
   views::ChartViewBase* chartView(ViewTab tab) const;
@@ -138,6 +140,8 @@ Q_SIGNALS:
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
+  /// Escape cancels a running simulation when no widget took the key.
+  void keyPressEvent(QKeyEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
   void changeEvent(QEvent* event) override;

@@ -70,6 +70,9 @@ struct RunRecord
   QString createdUtc;
   QJsonObject parameters;
   QJsonObject data;
+  /// Names the run's data file in the recovery folder while a session lasts (RecoveryFiles);
+  /// not part of the project file.
+  QString storageKey;
 };
 
 struct Project

@@ -1,10 +1,10 @@
 #include "workbench/ProjectDocument.h"
 
+#include "workbench/RecoveryFiles.h"
 #include "workbench/RotorEditCommand.h"
 
-#include <QDir>
-#include <QFile>
-#include <QStandardPaths>
+#include <QUuid>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <utility>
 
@@ -21,7 +21,25 @@ ProjectDocument::ProjectDocument(QObject* parent)
           &QUndoStack::cleanChanged,
           this,
           [this](bool) { Q_EMIT modifiedChanged(isModified()); });
+  connect(
+    &m_recoveryWriter, &QFutureWatcher<QString>::finished, this, &ProjectDocument::recoveryWritten);
 }
+
+ProjectDocument::~ProjectDocument()
+{
+  waitForRecovery();
+}
+
+namespace
+{
+/// Gives every run without one a key for its recovery data file.
+void assignStorageKeys(QVector<RunRecord>& runs)
+{
+  for (RunRecord& run : runs)
+    if (run.storageKey.isEmpty())
+      run.storageKey = QUuid::createUuid().toString(QUuid::Id128);
+}
+} // namespace
 
 void ProjectDocument::resetToModel(const model::Rotor& rotor, const QString& modelPath)
 {
@@ -35,6 +53,7 @@ void ProjectDocument::resetToProject(Project project, const QString& projectPath
 {
   m_undo.clear();
   m_project = std::move(project);
+  assignStorageKeys(m_project.runs);
   m_logs.clear();
   m_filePath = projectPath;
   m_dataModified = false;
@@ -68,19 +87,26 @@ void ProjectDocument::addLog(LoadedLog log)
 {
   if (log.reference.name.isEmpty())
     log.reference.name = QStringLiteral("log %1").arg(m_logs.size() + 1);
-  bool replaced = false;
-  for (std::size_t i = 0; i < m_logs.size(); ++i)
-    if (m_logs[i].reference.name == log.reference.name)
+  // One reference per name in the project: a project just opened already lists the logs its
+  // caller re-reads (and keeps listing those that could not be read).
+  bool listed = false;
+  for (auto& ref : m_project.logs)
+    if (ref.name == log.reference.name)
     {
-      m_logs[i] = log;
-      m_project.logs[static_cast<int>(i)] = log.reference;
+      ref = log.reference;
+      listed = true;
+    }
+  if (!listed)
+    m_project.logs.append(log.reference);
+  bool replaced = false;
+  for (auto& loaded : m_logs)
+    if (loaded.reference.name == log.reference.name)
+    {
+      loaded = log;
       replaced = true;
     }
   if (!replaced)
-  {
-    m_project.logs.append(log.reference);
     m_logs.push_back(std::move(log));
-  }
   markDataModified();
   Q_EMIT logsChanged();
 }
@@ -89,8 +115,9 @@ void ProjectDocument::removeLog(int index)
 {
   if (index < 0 || index >= static_cast<int>(m_logs.size()))
     return;
+  const QString name = m_logs[index].reference.name;
   m_logs.erase(m_logs.begin() + index);
-  m_project.logs.removeAt(index);
+  m_project.logs.removeIf([&name](const LogReference& ref) { return ref.name == name; });
   markDataModified();
   Q_EMIT logsChanged();
 }
@@ -120,6 +147,7 @@ void ProjectDocument::clearModes()
 void ProjectDocument::addRun(const RunRecord& run)
 {
   m_project.runs.append(run);
+  assignStorageKeys(m_project.runs);
   markDataModified();
   Q_EMIT runsChanged();
 }
@@ -168,33 +196,76 @@ void ProjectDocument::markSaved()
   Q_EMIT modifiedChanged(false);
 }
 
+void ProjectDocument::markUnsaved()
+{
+  markDataModified();
+}
+
 QString ProjectDocument::recoveryFilePath()
 {
-  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation);
-  return QDir(dir).filePath(QStringLiteral("recovery.rotortwin.json"));
+  return RecoveryFiles::projectFilePath();
 }
 
 void ProjectDocument::writeRecovery()
 {
   if (!isModified())
+  {
+    // Undone back to the saved state: the copy would recover something that is not there.
+    if (m_wroteRecovery && !m_recoveryWriter.isRunning())
+    {
+      discardRecovery();
+      m_wroteRecovery = false;
+    }
     return;
-  Project copy = m_project;
-  // Remember where the project lives so a recovered project saves back to the same file.
-  copy.viewSettings[QStringLiteral("recovered_from")] = m_filePath;
-  QDir().mkpath(QFileInfo(recoveryFilePath()).absolutePath());
-  try
-  {
-    writeProjectFile(copy, recoveryFilePath());
   }
-  catch (const ProjectError& e)
+  if (m_recoveryWriter.isRunning())
   {
-    qWarning("autosave failed: %s", e.what());
+    m_recoveryPending = true;
+    return;
   }
+  // The snapshot: the project's containers and JSON trees are implicitly shared, so this copies
+  // the rotor and a few pointers; the worker serialises it.
+  Project snapshot = m_project;
+  const QString originalPath = m_filePath;
+  const quint64 generation = RecoveryFiles::generation();
+  m_recoveryWriter.setFuture(QtConcurrent::run(
+    [snapshot = std::move(snapshot), originalPath, generation]() -> QString
+    {
+      try
+      {
+        RecoveryFiles::write(snapshot, originalPath, generation);
+        return {};
+      }
+      catch (const std::exception& e)
+      {
+        return QString::fromStdString(e.what());
+      }
+    }));
+}
+
+void ProjectDocument::recoveryWritten()
+{
+  const QString error = m_recoveryWriter.result();
+  if (!error.isEmpty())
+    qWarning("autosave failed: %s", qPrintable(error));
+  else
+    m_wroteRecovery = true;
+  if (m_recoveryPending)
+  {
+    m_recoveryPending = false;
+    writeRecovery();
+  }
+}
+
+void ProjectDocument::waitForRecovery()
+{
+  m_recoveryPending = false;
+  m_recoveryWriter.waitForFinished();
 }
 
 void ProjectDocument::discardRecovery()
 {
-  QFile::remove(recoveryFilePath());
+  RecoveryFiles::discard();
 }
 
 void ProjectDocument::markDataModified()

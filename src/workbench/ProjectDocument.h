@@ -1,6 +1,8 @@
 #pragma once
 /// The open project of a workbench window: the Project data, the loaded logs, the undo stack of
-/// model edits, the file it was saved to, and the recovery copy written while it is modified.
+/// model edits, the file it was saved to, and the recovery copy written while it is modified
+/// (RecoveryFiles: a snapshot taken on the GUI thread, which shares the data by reference,
+/// written by a worker).
 /// Panels read from it and change it only through its methods, so every change is announced by
 /// one of its signals and every model edit is undoable.
 
@@ -8,6 +10,7 @@
 #include "model/ModelFile.h"
 #include "workbench/Project.h"
 
+#include <QFutureWatcher>
 #include <QObject>
 #include <QTimer>
 #include <QUndoStack>
@@ -32,6 +35,8 @@ class ProjectDocument : public QObject
 
 public:
   explicit ProjectDocument(QObject* parent = nullptr);
+  /// Waits for an autosave in progress.
+  ~ProjectDocument() override;
 
   const Project& project() const { return m_project; }
   const model::Rotor& rotor() const { return m_project.rotor; }
@@ -68,13 +73,21 @@ public:
 
   /// Declare the current state saved (after re-reading the logs of a project just opened).
   void markSaved();
+  /// Declare the current state unsaved work (a recovered project: it is not in its file).
+  void markUnsaved();
   /// Save to `path` atomically and make it the document's file. Throws ProjectError.
   void save(const QString& path);
 
   /// The recovery file written while the project has unsaved changes (removed on save/close).
   static QString recoveryFilePath();
-  /// Write the recovery copy now if modified (called by the autosave timer).
+  /// Autosave (called by the timer): when modified, snapshot the project and have a worker
+  /// write the recovery copy; returns at once. When the project is back to its saved state,
+  /// removes the copy this document wrote. A call while a write is going runs after it.
   void writeRecovery();
+  /// Waits until no autosave is being written (tests, closing).
+  void waitForRecovery();
+  /// A worker is writing the recovery copy.
+  bool isWritingRecovery() const { return m_recoveryWriter.isRunning(); }
   static void discardRecovery();
   /// Autosave interval (default 30 s; tests shorten it).
   void setAutosaveIntervalMs(int ms) { m_autosave.setInterval(ms); }
@@ -89,6 +102,7 @@ Q_SIGNALS:
 
 private:
   void markDataModified();
+  void recoveryWritten();
 
   Project m_project;
   std::vector<LoadedLog> m_logs;
@@ -96,6 +110,10 @@ private:
   QString m_filePath;
   bool m_dataModified = false;
   QTimer m_autosave;
+  /// The worker's answer: empty, or why the copy could not be written.
+  QFutureWatcher<QString> m_recoveryWriter;
+  bool m_recoveryPending = false;
+  bool m_wroteRecovery = false;
 };
 
 } // namespace rotortwin::workbench

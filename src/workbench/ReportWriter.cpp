@@ -245,15 +245,27 @@ bool writeReport(const ReportInput& input, const QString& path, QString* error)
       doc.addResource(
         QTextDocument::ImageResource, QUrl(QStringLiteral("plot%1.png").arg(i)), images[i]);
     doc.setHtml(reportHtml(input, QStringLiteral("plot")));
-    QPdfWriter writer(path);
-    writer.setPageSize(QPageSize(QPageSize::A4));
-    writer.setResolution(150);
-    writer.setTitle(QStringLiteral("RotorTwin report"));
-    writer.setCreator(QStringLiteral("RotorTwin"));
-    doc.setPageSize(QSizeF(writer.width(), writer.height()));
-    doc.print(&writer);
-    if (!QFileInfo(path).exists() || QFileInfo(path).size() == 0)
+    // Through a temporary file renamed on commit: a failed or killed export leaves the previous
+    // report whole.
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
     {
+      if (error)
+        *error = QObject::tr("%1: cannot write: %2").arg(path, file.errorString());
+      return false;
+    }
+    {
+      QPdfWriter writer(&file);
+      writer.setPageSize(QPageSize(QPageSize::A4));
+      writer.setResolution(150);
+      writer.setTitle(QStringLiteral("RotorTwin report"));
+      writer.setCreator(QStringLiteral("RotorTwin"));
+      doc.setPageSize(QSizeF(writer.width(), writer.height()));
+      doc.print(&writer);
+    }
+    if (file.size() == 0 || !file.commit())
+    {
+      file.cancelWriting();
       if (error)
         *error = QObject::tr("%1: the PDF could not be written").arg(path);
       return false;
@@ -263,8 +275,16 @@ bool writeReport(const ReportInput& input, const QString& path, QString* error)
   const QString dirName = info.completeBaseName() + QStringLiteral("_files");
   QDir(info.absolutePath()).mkpath(dirName);
   for (int i = 0; i < images.size(); ++i)
-    images[i].save(
+  {
+    QSaveFile image(
       QDir(info.absolutePath()).filePath(dirName + QStringLiteral("/plot%1.png").arg(i)));
+    if (!image.open(QIODevice::WriteOnly) || !images[i].save(&image, "PNG") || !image.commit())
+    {
+      if (error)
+        *error = QObject::tr("%1: cannot write: %2").arg(image.fileName(), image.errorString());
+      return false;
+    }
+  }
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly))
   {

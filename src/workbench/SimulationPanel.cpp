@@ -45,6 +45,9 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   , m_runs(new QListWidget(this))
 {
   setObjectName(QStringLiteral("SimulationPanel"));
+  m_analysis->setObjectName(QStringLiteral("simAnalysis"));
+  m_run->setObjectName(QStringLiteral("simRun"));
+  m_cancel->setObjectName(QStringLiteral("simCancel"));
   for (const auto& k : analysisKinds())
     m_analysis->addItem(k.name, k.id);
   // The longest analysis name must not set the dock's minimum width.
@@ -275,10 +278,13 @@ void SimulationPanel::run()
         return { { QStringLiteral("error"), QString::fromStdString(e.what()) } };
       }
     }));
+  Q_EMIT runningChanged(true);
 }
 
 void SimulationPanel::cancel()
 {
+  if (!m_watcher.isRunning())
+    return;
   if (m_cancelFlag)
     m_cancelFlag->store(true);
   m_status->setText(tr("Cancelling ..."));
@@ -288,6 +294,7 @@ void SimulationPanel::finished()
 {
   m_run->setEnabled(true);
   m_cancel->setEnabled(false);
+  Q_EMIT runningChanged(false);
   const QJsonObject data = m_watcher.result();
   if (data.value(QStringLiteral("cancelled")).toBool() || (m_cancelFlag && m_cancelFlag->load()))
   {

@@ -53,10 +53,13 @@ public:
 
 public Q_SLOTS:
   void run();
+  /// Asks the running job to stop; does nothing (status unchanged) when none is running.
   void cancel();
 
 Q_SIGNALS:
   void runFinished(int runIndex);
+  /// A job started (true) or ended (false): the window's Cancel action follows it.
+  void runningChanged(bool running);
   void checkedRunsChanged();
 
 private:

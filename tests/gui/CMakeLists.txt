@@ -18,3 +18,4 @@ target_compile_definitions(FirstPaintGuardTest PRIVATE
   ROTORTWIN_GUI_BINARY="$<TARGET_FILE:rotortwin>")
 add_dependencies(FirstPaintGuardTest rotortwin)
 include(panels.cmake)
+include(recovery.cmake)

@@ -517,6 +517,7 @@ private Q_SLOTS:
     rotor.disks[0].massKg = 0.9;
     QVERIFY(m_window->document()->editRotor(rotor, QStringLiteral("unsaved")).empty());
     m_window->document()->writeRecovery();
+    m_window->document()->waitForRecovery(); // written by a worker
     QVERIFY(QFileInfo::exists(ProjectDocument::recoveryFilePath()));
     MainWindow other;
     other.offerRecovery(true);

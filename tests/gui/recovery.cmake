@@ -1,0 +1,11 @@
+# Never losing work (issues 9 and 13): autosave, recovery, redo keys and Escape in the window
+# (RecoveryGuiTest), and the real program killed during save, autosave, export and a long run
+# (KillTest, which starts build/app/gui/rotortwin with --test-control). Both need a display.
+rotortwin_add_test(NAME RecoveryGuiTest SOURCES RecoveryGuiTest.cpp
+  LIBS rotortwin_workbench LABELS gui TIMEOUT 1200)
+# The window redraws its views after each step; on a loaded 2-core machine one test function
+# can take longer than QtTest's 300 s default.
+set_tests_properties(RecoveryGuiTest PROPERTIES ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1100000")
+rotortwin_add_test(NAME KillTest SOURCES KillTest.cpp
+  LIBS rotortwin_workbench LABELS gui TIMEOUT 1500)
+add_dependencies(KillTest rotortwin)
