@@ -439,6 +439,7 @@ private Q_SLOTS:
         QVERIFY2(recovered == previous || recovered == kxx,
                  qPrintable(QStringLiteral("%1").arg(recovered)));
         previous = recovered;
+        ++tries;
         break;
       }
       // Not caught: wait for this autosave to be complete before the next edit.
