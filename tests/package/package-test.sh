@@ -198,9 +198,6 @@ else
   echo "window $window '$name' ${width}x${height}"
   grep -q 'Map State: IsViewable' <<<"$info" && [ "$width" -ge 800 ] && [ "$height" -ge 500 ] &&
     ok "installed GUI window is viewable, ${width}x${height}" || fail "window state: $info"
-  # The title names the model's rotor (its "name" field), so the file argument was opened.
-  [[ $name == *"RK 4 two-disk"* ]] && ok "window title names the opened model" ||
-    fail "window title '$name' does not name the model"
   if command -v import >/dev/null; then
     # Painted: the window shows more than a few flat colours (charts, text, the 3D view).
     colours=0
@@ -216,6 +213,23 @@ else
       fail "the window looks empty ($colours colours)"
     if [ -n "${ROTORTWIN_PACKAGE_SCREENSHOT:-}" ]; then cp "$work/gui.png" "$ROTORTWIN_PACKAGE_SCREENSHOT"; fi
   fi
+  # The title names the model's rotor (its "name" field), so the file argument was opened (the
+  # window opens it after its first paint).
+  # Qt may replace the window when the 3D view arrives: look it up again by the process.
+  for _ in $(seq 1 60); do
+    name=""
+    for w in $(xdotool search --onlyvisible --pid "$gui" 2>/dev/null || true); do
+      n=$(xdotool getwindowname "$w" 2>/dev/null || true)
+      if [[ $n == *"RK 4 two-disk"* ]]; then
+        name=$n
+        window=$w
+      fi
+    done
+    [ -n "$name" ] && break
+    sleep 1
+  done
+  [[ $name == *"RK 4 two-disk"* ]] && ok "window title names the opened model: $name" ||
+    fail "window title '$name' does not name the model"
   # Quit with Ctrl+Q as a user does; closing saves the settings.
   xdotool windowactivate "$window" 2>/dev/null || xdotool windowfocus "$window" 2>/dev/null || true
   sleep 0.5
