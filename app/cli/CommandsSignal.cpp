@@ -2,6 +2,7 @@
 /// log with io::readRigLog, hands plain sample vectors to src/signal and prints a table, or
 /// with --json one JSON document on stdout.
 #include "CommandRegistry.h"
+#include "CommandsVectors.h"
 
 #include "io/RigLogReader.h"
 #include "signal/Diagnosis.h"
@@ -348,8 +349,11 @@ int runOrbit(const std::vector<std::string>& argv)
 // ---------------------------------------------------------------------------------------------
 int runVectors(const std::vector<std::string>& argv)
 {
+  if (isVectorTableCall(argv))
+    return runVectorTable(argv);
   const Args args(argv,
-                  { "keyphasor",
+                  { "out",
+                    "keyphasor",
                     "orders",
                     "channels",
                     "samples-per-rev",
@@ -377,6 +381,21 @@ int runVectors(const std::vector<std::string>& argv)
   const signal::SpeedProfile speed = signal::speedProfile(pulses);
   const double slowRoll = args.number("slow-roll-rpm", 0.0);
   const bool perRev = args.flag("per-revolution");
+  // --out: the vectors as a RotorTwin vector table (per revolution or the means), run = file.
+  io::VectorTable out;
+  out.sourcePath = log.sourcePath;
+  out.keyphasor = "channel " + kp.name;
+  out.rowRuns.push_back(log.sourcePath);
+  out.rowAttributes.emplace_back();
+  auto addOut = [&](const io::Channel& c, int order, double rpm, std::complex<double> phasor)
+  {
+    io::MeasuredVector v;
+    v.speedRpm = rpm;
+    v.probe = c.name;
+    v.order = order;
+    v.phasorM = phasor * io::metresPer(displacementUnitOf(c.name, c.unit));
+    out.vectors.push_back(v);
+  };
 
   ordered_json channels = ordered_json::array();
   std::ostringstream table;
@@ -409,6 +428,14 @@ int runVectors(const std::vector<std::string>& argv)
       ordered_json vj = vectorJson(v, c.unit, speed.meanRpm() / 60.0);
       vj["amplitude_spread"] = track.amplitudeSpread(n);
       vj["phase_spread_deg"] = track.phaseSpreadDeg(n);
+      if (args.value("out"))
+      {
+        if (perRev)
+          for (std::size_t r = 0; r < track.revolutions(); ++r)
+            addOut(c, n, track.speedRpm[r], track.phasors[track.indexOf(n)][r]);
+        else
+          addOut(c, n, speed.meanRpm(), v.phasor());
+      }
       if (perRev)
       {
         std::vector<double> a, p;
@@ -431,6 +458,8 @@ int runVectors(const std::vector<std::string>& argv)
     cj["vectors"] = oj;
     channels.push_back(cj);
   }
+  if (auto path = args.value("out"))
+    io::writeVectorTable(out, *path);
   if (args.flag("json"))
   {
     ordered_json j;
@@ -671,8 +700,10 @@ const CommandRegistrar kVectors{
   { "vectors",
     "vectors LOG --keyphasor C --orders 1,2,3 [--channels A,B] [--samples-per-rev N] "
     "[--slow-roll-rpm R] [--per-revolution] [--polarity auto|positive|negative] [--rate HZ] "
-    "[--json]",
-    "nx vectors (amplitude, Bently phase lag) per channel from a keyphasor",
+    "[--out TABLE.csv] [--json]  |  vectors TABLE.csv [--mapping NAME|FILE.json] [--probe P] "
+    "[--order N] [--rows] [--out TABLE.csv] [--json]",
+    "nx vectors (amplitude, Bently phase lag) per channel from a keyphasor, or a processed "
+    "vector table (1X/nX per speed and probe) read and written",
     &runVectors }
 };
 const CommandRegistrar kDiagnose{

@@ -25,3 +25,5 @@ if(TARGET rotortwin-cli)
   target_compile_definitions(io_cli_test PRIVATE ROTORTWIN_CLI="$<TARGET_FILE:rotortwin-cli>")
   add_dependencies(io_cli_test rotortwin-cli)
 endif()
+rotortwin_add_test(NAME io_vector_table_test SOURCES VectorTableTest.cpp LIBS rotortwin_io
+  LABELS unit data)
