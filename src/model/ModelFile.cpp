@@ -125,6 +125,10 @@ public:
             " is not a shear coefficient (0 < kappa <= 1, or 0 for Cowper's value; 10/9 is the "
             "inverse, the form factor)");
     positive("/max_element_length_m", m_rotor.maxElementLengthM, "m");
+    if (!std::isfinite(m_rotor.modalDampingRatio) || m_rotor.modalDampingRatio < 0.0 ||
+        m_rotor.modalDampingRatio >= 1.0)
+      add("/modal_damping_ratio",
+          num(m_rotor.modalDampingRatio) + " is not a damping ratio (0 <= zeta < 1)");
     materials();
     sections();
     m_length = m_rotor.shaftLengthM();
@@ -204,6 +208,16 @@ private:
       uniqueName(p + "/name", m.name, seen, "material");
       positive(p + "/youngs_modulus_pa", m.youngsModulusPa, "Pa");
       positive(p + "/density_kg_per_m3", m.densityKgPerM3, "kg/m3");
+      nonNegative(p + "/rayleigh_alpha_per_s", m.rayleighAlphaPerS, "1/s");
+      nonNegative(p + "/rayleigh_beta_s", m.rayleighBetaS, "s");
+      nonNegative(p + "/loss_factor", m.lossFactor, "");
+      if (m.lossFactor > 0.0 &&
+          !(std::isfinite(m.lossFactorFrequencyHz) && m.lossFactorFrequencyHz > 0.0))
+        add(p + "/loss_factor_frequency_hz",
+            "a loss factor needs the whirl frequency it holds at (> 0 Hz; e.g. the first "
+            "critical speed in Hz)");
+      else if (m.lossFactor == 0.0 && m.lossFactorFrequencyHz != 0.0)
+        nonNegative(p + "/loss_factor_frequency_hz", m.lossFactorFrequencyHz, "Hz");
       // G follows from E when the file gave a Poisson ratio, so G is judged only with a valid E.
       if (!(std::isfinite(m.youngsModulusPa) && m.youngsModulusPa > 0.0))
         continue;
@@ -582,6 +596,7 @@ public:
                 "notes",
                 "shear_coefficient",
                 "max_element_length_m",
+                "modal_damping_ratio",
                 "materials",
                 "sections",
                 "disks",
@@ -600,6 +615,7 @@ public:
       }
     r.shearCoefficient = number(root, "", "shear_coefficient", false, 0.0);
     r.maxElementLengthM = number(root, "", "max_element_length_m", false, r.maxElementLengthM);
+    r.modalDampingRatio = number(root, "", "modal_damping_ratio", false, 0.0);
     each(root,
          "materials",
          true,
@@ -682,11 +698,23 @@ private:
     checkKeys(
       j,
       p,
-      { "name", "youngs_modulus_pa", "shear_modulus_pa", "poisson_ratio", "density_kg_per_m3" });
+      { "name",
+        "youngs_modulus_pa",
+        "shear_modulus_pa",
+        "poisson_ratio",
+        "density_kg_per_m3",
+        "rayleigh_alpha_per_s",
+        "rayleigh_beta_s",
+        "loss_factor",
+        "loss_factor_frequency_hz" });
     Material m;
     m.name = string(j, p, "name", true);
     m.youngsModulusPa = number(j, p, "youngs_modulus_pa", true);
     m.densityKgPerM3 = number(j, p, "density_kg_per_m3", true);
+    m.rayleighAlphaPerS = number(j, p, "rayleigh_alpha_per_s", false, 0.0);
+    m.rayleighBetaS = number(j, p, "rayleigh_beta_s", false, 0.0);
+    m.lossFactor = number(j, p, "loss_factor", false, 0.0);
+    m.lossFactorFrequencyHz = number(j, p, "loss_factor_frequency_hz", false, 0.0);
     const bool hasG = j.contains("shear_modulus_pa");
     const bool hasNu = j.contains("poisson_ratio");
     if (hasG)
@@ -1180,6 +1208,8 @@ std::string writeModelJson(const Rotor& rotor)
   out["notes"] = rotor.notes;
   out["shear_coefficient"] = rotor.shearCoefficient;
   out["max_element_length_m"] = rotor.maxElementLengthM;
+  if (rotor.modalDampingRatio != 0.0)
+    out["modal_damping_ratio"] = rotor.modalDampingRatio;
 
   out["materials"] = OrderedJson::array();
   for (const auto& m : rotor.materials)
@@ -1192,6 +1222,15 @@ std::string writeModelJson(const Rotor& rotor)
     else
       j["shear_modulus_pa"] = m.shearModulusPa;
     j["density_kg_per_m3"] = m.densityKgPerM3;
+    if (m.rayleighAlphaPerS != 0.0)
+      j["rayleigh_alpha_per_s"] = m.rayleighAlphaPerS;
+    if (m.rayleighBetaS != 0.0)
+      j["rayleigh_beta_s"] = m.rayleighBetaS;
+    if (m.lossFactor != 0.0 || m.lossFactorFrequencyHz != 0.0)
+    {
+      j["loss_factor"] = m.lossFactor;
+      j["loss_factor_frequency_hz"] = m.lossFactorFrequencyHz;
+    }
     out["materials"].push_back(j);
   }
 

@@ -17,12 +17,26 @@ namespace rotortwin::model
 
 /// Isotropic linear-elastic material. Either the shear modulus or Poisson's ratio is given in
 /// the file; the other follows from G = E / (2 (1 + nu)).
+///
+/// Damping of the shaft elements made of it (docs/model-format.md, "Damping"):
+///  - Rayleigh (proportional, non-rotating, as ROSS's shaft element alpha and beta):
+///    C_e = alpha M_e + beta K_e, acting in the fixed frame like a bearing damper;
+///  - hysteretic loss factor eta (rotating, or internal, damping of the material): it turns with
+///    the shaft. It is modelled as the equivalent viscous rotating damping that dissipates per
+///    cycle what eta does at the rotating-frame whirl frequency f_eta (lossFactorFrequencyHz):
+///    C_r = eta / (2 pi f_eta) K_e. Seen from the fixed frame it adds C_r to C and the
+///    circulatory stiffness Omega K_c, K_c = -C_r S (S turns (x, y) and (thetaX, thetaY) by
+///    +90 deg), which destabilises forward whirl above the critical speed.
 struct Material
 {
   std::string name;
   double youngsModulusPa = 0.0;
   double shearModulusPa = 0.0;
   double densityKgPerM3 = 0.0;
+  double rayleighAlphaPerS = 0.0; ///< mass-proportional damping [1/s]
+  double rayleighBetaS = 0.0;     ///< stiffness-proportional damping [s]
+  double lossFactor = 0.0;        ///< hysteretic rotating damping eta [-]
+  double lossFactorFrequencyHz = 0.0; ///< f_eta: where eta is made equivalent viscous [Hz]
 
   double poissonRatio() const { return youngsModulusPa / (2.0 * shearModulusPa) - 1.0; }
 
@@ -159,6 +173,10 @@ struct Rotor
   double shearCoefficient = 0.0;
   /// Longest shaft element the mesher may produce [m].
   double maxElementLengthM = 0.02;
+  /// Modal damping ratio zeta_m added to every undamped mode of the standing rotor (bearing
+  /// stiffness at 0 rpm): C += M Phi diag(2 zeta_m omega_r) Phi^T M, Phi mass-normalised. At a
+  /// mode's resonance it alone limits the response to 1 / (2 zeta_m) times the static value.
+  double modalDampingRatio = 0.0;
 
   /// Total shaft length: the sum of the section lengths.
   double shaftLengthM() const;

@@ -69,7 +69,10 @@ ModalAnalysis::ModalAnalysis(const RotorAssembler& assembler,
   : m_assembler(assembler)
   , m_solver(solver)
 {
-  if (solver == ModalSolver::Reduced)
+  // The reduced basis carries no circulatory term: rotating damping is solved on the full model.
+  if (assembler.hasRotatingDamping())
+    m_solver = ModalSolver::Full;
+  if (m_solver == ModalSolver::Reduced)
   {
     m_basis = std::make_unique<ModalBasis>(assembler, basisOptions);
     // Whirl index numerator -2 Im(u_x^H u_y) = -2 Im(v^H X^T Y v) with u = Phi v; only the
@@ -119,6 +122,8 @@ std::vector<ComplexMode> ModalAnalysis::modesWith(double speedRpm,
   {
     full = m_assembler.speedIndependent();
     addStamps(full, bearings);
+    if (m_assembler.hasRotatingDamping())
+      full.K += omega * m_assembler.circulatoryPerRadPerS();
     n = full.M.rows();
     const Eigen::LLT<Eigen::MatrixXd> llt(full.M);
     if (llt.info() != Eigen::Success)
@@ -292,6 +297,8 @@ ComplexMode refineWithFullModel(const RotorAssembler& assembler,
   SystemMatrices m = assembler.speedIndependent();
   addStamps(m, bearings);
   const double omega = rpmToRadPerS(speedRpm);
+  if (assembler.hasRotatingDamping())
+    m.K += omega * assembler.circulatoryPerRadPerS();
   const Eigen::MatrixXcd D = (m.C + omega * m.G).cast<std::complex<double>>();
   const Eigen::MatrixXcd M = m.M.cast<std::complex<double>>();
   const Eigen::MatrixXcd K = m.K.cast<std::complex<double>>();

@@ -74,10 +74,34 @@ ResponseSystem ResponseSystem::fromAssembler(const RotorAssembler& assembler)
     K.push_back(std::move(m.K));
     C.push_back(std::move(m.C));
   }
-  return ResponseSystem(first.M, first.G, std::move(breaks), std::move(K), std::move(C));
+  // assembler.at() includes Omega K_c at each breakpoint; the family adds it itself instead.
+  const bool circulatory = assembler.hasRotatingDamping();
+  if (circulatory)
+    for (std::size_t i = 0; i < K.size(); ++i)
+      K[i] -= breaks[i] * assembler.circulatoryPerRadPerS();
+  ResponseSystem system(first.M, first.G, std::move(breaks), std::move(K), std::move(C));
+  if (circulatory)
+    system.setCirculatory(assembler.circulatoryPerRadPerS());
+  return system;
+}
+
+void ResponseSystem::setCirculatory(Eigen::MatrixXd circulatoryPerRadPerS)
+{
+  if (circulatoryPerRadPerS.size() != 0 &&
+      (circulatoryPerRadPerS.rows() != size() || circulatoryPerRadPerS.cols() != size() ||
+       !circulatoryPerRadPerS.allFinite()))
+    throw std::invalid_argument("ResponseSystem: circulatory matrix has the wrong size");
+  m_Kc = std::move(circulatoryPerRadPerS);
 }
 
 void ResponseSystem::stiffnessDampingAt(double omega, Eigen::MatrixXd& K, Eigen::MatrixXd& C) const
+{
+  interpolatedAt(omega, K, C);
+  if (m_Kc.size() != 0)
+    K += omega * m_Kc;
+}
+
+void ResponseSystem::interpolatedAt(double omega, Eigen::MatrixXd& K, Eigen::MatrixXd& C) const
 {
   if (m_K.size() == 1 || omega <= m_breaks.front())
   {
@@ -119,7 +143,10 @@ ResponseSystem ResponseSystem::projected(const Eigen::MatrixXd& basis) const
     K.push_back(project(m_K[i]));
     C.push_back(project(m_C[i]));
   }
-  return ResponseSystem(project(m_M), project(m_G), m_breaks, std::move(K), std::move(C));
+  ResponseSystem r(project(m_M), project(m_G), m_breaks, std::move(K), std::move(C));
+  if (m_Kc.size() != 0)
+    r.setCirculatory(project(m_Kc));
+  return r;
 }
 
 ResponseSystem ResponseSystem::restricted(const std::vector<Eigen::Index>& dofs) const
@@ -134,7 +161,10 @@ ResponseSystem ResponseSystem::restricted(const std::vector<Eigen::Index>& dofs)
     K.push_back(pick(m_K[i]));
     C.push_back(pick(m_C[i]));
   }
-  return ResponseSystem(pick(m_M), pick(m_G), m_breaks, std::move(K), std::move(C));
+  ResponseSystem r(pick(m_M), pick(m_G), m_breaks, std::move(K), std::move(C));
+  if (m_Kc.size() != 0)
+    r.setCirculatory(pick(m_Kc));
+  return r;
 }
 
 } // namespace rotortwin::sim

@@ -36,8 +36,13 @@ public:
                  std::vector<double> breakpointsRadPerS,
                  std::vector<Eigen::MatrixXd> K,
                  std::vector<Eigen::MatrixXd> C);
-  /// The assembled rotor: breakpoints are the union of the bearings' table speeds.
+  /// The assembled rotor: breakpoints are the union of the bearings' table speeds; the
+  /// circulatory term of rotating damping is included (K(Omega) += Omega K_c).
   static ResponseSystem fromAssembler(const RotorAssembler& assembler);
+  /// K_c, the stiffness per unit speed [rad/s] that K(Omega) adds (rotating damping):
+  /// K(Omega) = K_interpolated(Omega) + Omega K_c. Empty (zero) by default.
+  void setCirculatory(Eigen::MatrixXd circulatoryPerRadPerS);
+  const Eigen::MatrixXd& circulatory() const { return m_Kc; }
 
   Eigen::Index size() const { return m_M.rows(); }
   const Eigen::MatrixXd& mass() const { return m_M; }
@@ -56,9 +61,12 @@ public:
   ResponseSystem restricted(const std::vector<Eigen::Index>& dofs) const;
 
 private:
+  void interpolatedAt(double omegaRadPerS, Eigen::MatrixXd& K, Eigen::MatrixXd& C) const;
+
   Eigen::MatrixXd m_M, m_G;
   std::vector<double> m_breaks;
   std::vector<Eigen::MatrixXd> m_K, m_C;
+  Eigen::MatrixXd m_Kc; ///< empty when there is no circulatory term
 };
 
 } // namespace rotortwin::sim

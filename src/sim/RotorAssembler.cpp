@@ -18,6 +18,11 @@ namespace rotortwin::sim
 ///                      coupling node, coupling stiffness/damping between them:
 ///                      K += kc [1 -1; -1 1], C += cc [1 -1; -1 1] on (phiZ_coupling, motor)
 ///   bearings        -> K, C per speed (BearingElement.h), not stored in the base matrices.
+///   shaft damping   -> Rayleigh C_e = alpha M_e + beta K_e into C (fixed frame); rotating
+///                      damping C_r = eta / (2 pi f_eta) K_e (lateral) into C and
+///                      K_c = -C_r S into the circulatory matrix (model/Rotor.h Material);
+///   modal damping   -> C += M Phi diag(2 zeta omega_r) Phi^T M over the undamped modes of
+///                      the standing rotor with its bearing stiffness at 0 rpm.
 struct RotorAssembler::Impl
 {
   model::Rotor rotor;
@@ -25,6 +30,8 @@ struct RotorAssembler::Impl
   AssemblyOptions options;
   DofLayout layout;
   SystemMatrices base; ///< speed-independent part
+  Eigen::MatrixXd circulatory; ///< K_c, per rad/s
+  bool rotatingDamping = false;
   std::vector<std::size_t> bearingNodes;
 
   std::size_t nodeAt(double positionM) const
@@ -37,6 +44,7 @@ struct RotorAssembler::Impl
   }
 
   void assemble();
+  void addModalDamping();
 };
 
 namespace
@@ -62,6 +70,8 @@ void RotorAssembler::Impl::assemble()
   base.G = Eigen::MatrixXd::Zero(n, n);
   base.K = Eigen::MatrixXd::Zero(n, n);
   base.C = Eigen::MatrixXd::Zero(n, n);
+  circulatory = Eigen::MatrixXd::Zero(n, n);
+  rotatingDamping = false;
 
   for (std::size_t e = 0; e < mesh.elements.size(); ++e)
   {
@@ -83,18 +93,48 @@ void RotorAssembler::Impl::assemble()
     requireFinite(s.shearModulusPa, "material '" + el.material->name + "' G", true);
     requireFinite(s.densityKgPerM3, "material '" + el.material->name + "' density", true);
     const TimoshenkoBeamElement beam(s);
+    const model::Material& mat = *el.material;
+    requireFinite(mat.rayleighAlphaPerS, "material '" + mat.name + "' Rayleigh alpha", true, true);
+    requireFinite(mat.rayleighBetaS, "material '" + mat.name + "' Rayleigh beta", true, true);
+    requireFinite(mat.lossFactor, "material '" + mat.name + "' loss factor", true, true);
+    if (mat.lossFactor > 0.0)
+      requireFinite(mat.lossFactorFrequencyHz,
+                    "material '" + mat.name + "' loss factor frequency",
+                    true);
+    // Equivalent viscous rotating damping per unit stiffness [s]: eta / (2 pi f_eta).
+    const double rotatingBetaS =
+      mat.lossFactor > 0.0 ? mat.lossFactor / (2.0 * std::acos(-1.0) * mat.lossFactorFrequencyHz)
+                           : 0.0;
+    if (rotatingBetaS > 0.0)
+      rotatingDamping = true;
     // Element DOF k (0..7) -> global: node first + k / 4, lateral DOF k % 4.
     auto global = [&](int k)
     {
       return static_cast<Eigen::Index>(
         layout.index(el.first + static_cast<std::size_t>(k / 4), static_cast<Dof>(k % 4)));
     };
+    // S turns each node's (x, y) and (thetaX, thetaY) by +90 deg about +z: S (a, b) = (-b, a).
+    // Rotating damping in the fixed frame: f = -C_r q' + Omega C_r S q (the damper sees the
+    // velocity relative to the spinning shaft), so K_c = -C_r S. C_r commutes with S: the
+    // element's strain energy does not change when the deformed shaft is turned about z.
+    Eigen::Matrix<double, 8, 8> S = Eigen::Matrix<double, 8, 8>::Zero();
+    for (int k = 0; k < 8; k += 2)
+    {
+      S(k, k + 1) = -1.0;
+      S(k + 1, k) = 1.0;
+    }
+    const Eigen::Matrix<double, 8, 8> Cr = rotatingBetaS * beam.stiffness();
+    const Eigen::Matrix<double, 8, 8> Kc = -Cr * S;
+    const Eigen::Matrix<double, 8, 8> Ce =
+      mat.rayleighAlphaPerS * beam.mass() + mat.rayleighBetaS * beam.stiffness() + Cr;
     for (int i = 0; i < 8; ++i)
       for (int j = 0; j < 8; ++j)
       {
         base.M(global(i), global(j)) += beam.mass()(i, j);
         base.K(global(i), global(j)) += beam.stiffness()(i, j);
         base.G(global(i), global(j)) += beam.gyroscopic()(i, j);
+        base.C(global(i), global(j)) += Ce(i, j);
+        circulatory(global(i), global(j)) += Kc(i, j);
       }
     if (layout.torsion)
     {
@@ -106,6 +146,8 @@ void RotorAssembler::Impl::assemble()
         {
           base.M(t[i], t[j]) += beam.torsionalMass()(i, j);
           base.K(t[i], t[j]) += beam.torsionalStiffness()(i, j);
+          base.C(t[i], t[j]) += mat.rayleighAlphaPerS * beam.torsionalMass()(i, j) +
+                                mat.rayleighBetaS * beam.torsionalStiffness()(i, j);
         }
     }
   }
@@ -158,6 +200,38 @@ void RotorAssembler::Impl::assemble()
       throw std::invalid_argument("bearing '" + b.name + "' has no coefficients");
     bearingNodes.push_back(nodeAt(b.positionM));
   }
+  addModalDamping();
+}
+
+void RotorAssembler::Impl::addModalDamping()
+{
+  const double zeta = rotor.modalDampingRatio;
+  if (zeta == 0.0)
+    return;
+  if (!std::isfinite(zeta) || zeta < 0.0 || zeta >= 1.0)
+    throw std::invalid_argument("modal damping ratio = " + std::to_string(zeta) +
+                                " is not within 0 .. 1");
+  // Undamped modes of the standing rotor: K0 = shaft + bearings at 0 rpm (symmetric part; the
+  // cross-coupled terms are not an elastic potential), K0 Phi = M Phi Omega^2, Phi^T M Phi = I.
+  // C_modal = M Phi diag(2 zeta omega_r) Phi^T M gives Phi^T C_modal Phi = diag(2 zeta omega_r):
+  // each mode alone is a 1-DOF oscillator with damping ratio zeta.
+  Eigen::MatrixXd K0 = base.K;
+  for (std::size_t b = 0; b < rotor.bearings.size(); ++b)
+  {
+    const BearingElement element{ rotor.bearings[b].at(0.0) };
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        K0(static_cast<Eigen::Index>(layout.index(bearingNodes[b], static_cast<Dof>(i))),
+           static_cast<Eigen::Index>(layout.index(bearingNodes[b], static_cast<Dof>(j)))) +=
+          element.stiffness()(i, j);
+  }
+  K0 = (0.5 * (K0 + K0.transpose())).eval();
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K0, base.M);
+  if (es.info() != Eigen::Success)
+    throw std::runtime_error("modal damping: the undamped eigenproblem did not converge");
+  const Eigen::VectorXd omega = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  const Eigen::MatrixXd MPhi = base.M * es.eigenvectors();
+  base.C += MPhi * (2.0 * zeta * omega).asDiagonal() * MPhi.transpose();
 }
 
 RotorAssembler::RotorAssembler(const model::Rotor& rotor,
@@ -223,9 +297,21 @@ std::vector<BearingStamp> RotorAssembler::bearingStamps(double speedRpm) const
   return stamps;
 }
 
+const Eigen::MatrixXd& RotorAssembler::circulatoryPerRadPerS() const
+{
+  return m_impl->circulatory;
+}
+
+bool RotorAssembler::hasRotatingDamping() const
+{
+  return m_impl->rotatingDamping;
+}
+
 SystemMatrices RotorAssembler::at(double speedRpm) const
 {
   SystemMatrices m = m_impl->base;
+  if (m_impl->rotatingDamping)
+    m.K += (speedRpm * std::acos(-1.0) / 30.0) * m_impl->circulatory;
   for (const auto& s : bearingStamps(speedRpm))
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j)

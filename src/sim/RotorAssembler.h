@@ -44,8 +44,15 @@ public:
   const model::Mesh& mesh() const;
   const DofLayout& layout() const;
 
-  /// The matrices with bearing coefficients evaluated at speedRpm.
+  /// The matrices with bearing coefficients evaluated at speedRpm, and K including the
+  /// circulatory term Omega K_c of rotating damping.
   SystemMatrices at(double speedRpm) const;
+  /// K_c [N/m per rad/s]: the circulatory stiffness of rotating (internal) shaft damping per
+  /// unit spin speed, K(Omega) = K + Omega K_c (model/Rotor.h Material). Zero without it. Not
+  /// part of speedIndependent(): analyses that assemble from the parts add it themselves.
+  const Eigen::MatrixXd& circulatoryPerRadPerS() const;
+  /// True when any material has rotating damping (then K_c is not zero).
+  bool hasRotatingDamping() const;
   /// The speed-independent part: shaft, disks, drive (M, G, and K, C without the bearings).
   const SystemMatrices& speedIndependent() const;
   /// The bearings at speedRpm, to be added to speedIndependent() K and C.

@@ -8,3 +8,5 @@ if(TARGET rotortwin-cli)
   target_compile_definitions(test_sim_cli PRIVATE ROTORTWIN_CLI_PATH="$<TARGET_FILE:rotortwin-cli>")
   add_dependencies(test_sim_cli rotortwin-cli)
 endif()
+rotortwin_add_test(NAME test_sim_damping SOURCES DampingModelsTest.cpp
+  LIBS rotortwin_sim LABELS unit)

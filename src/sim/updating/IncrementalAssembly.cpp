@@ -7,6 +7,8 @@
 
 #include <stdexcept>
 
+#include <cmath>
+
 namespace rotortwin::sim::updating
 {
 
@@ -85,6 +87,16 @@ faults::SparseSystem IncrementalAssembly::at(const model::Rotor& rotor, double s
         if (cb(i, j) != 0.0)
           tc.emplace_back(r, c, cb(i, j));
       }
+  }
+  if (m_assembler->hasRotatingDamping())
+  {
+    // the circulatory term of rotating damping, K += Omega K_c (RotorAssembler.h)
+    const double omega = speedRpm * std::acos(-1.0) / 30.0;
+    const Eigen::MatrixXd& kc = m_assembler->circulatoryPerRadPerS();
+    for (Eigen::Index c = 0; c < kc.cols(); ++c)
+      for (Eigen::Index r = 0; r < kc.rows(); ++r)
+        if (kc(r, c) != 0.0)
+          tk.emplace_back(static_cast<int>(r), static_cast<int>(c), omega * kc(r, c));
   }
   auto plus = [n](const faults::SparseMatrixD& base, const std::vector<Eigen::Triplet<double>>& t)
   {

@@ -159,6 +159,12 @@ double* ParameterPath::locate(model::Rotor& r, const Address& a, std::size_t ent
       return &m.youngsModulusPa;
     if (a.key == "density_kg_per_m3")
       return &m.densityKgPerM3;
+    if (a.key == "rayleigh_alpha_per_s")
+      return &m.rayleighAlphaPerS;
+    if (a.key == "rayleigh_beta_s")
+      return &m.rayleighBetaS;
+    if (a.key == "loss_factor")
+      return &m.lossFactor;
     return nullptr;
   }
   return nullptr;

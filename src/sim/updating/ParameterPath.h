@@ -6,7 +6,8 @@
 ///              c_rot_x_n_m_s_per_rad, c_rot_y_n_m_s_per_rad
 ///   disks/I/mass_kg, polar_inertia_kg_m2, diametral_inertia_kg_m2, position_m
 ///   unbalances/I/magnitude_kg_m, phase_deg, position_m
-///   materials/I/youngs_modulus_pa, density_kg_per_m3
+///   materials/I/youngs_modulus_pa, density_kg_per_m3, rayleigh_alpha_per_s, rayleigh_beta_s,
+///              loss_factor
 ///
 /// I is an index or "*" (every entry). For a bearing tabulated over speed, reading a path gives
 /// the first table entry and scaling multiplies every entry (the shape of the table is kept).
