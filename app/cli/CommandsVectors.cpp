@@ -145,9 +145,10 @@ int runVectorTable(const std::vector<std::string>& argv)
   std::vector<Group> groups;
   for (const auto& v : table.vectors)
   {
-    auto it = std::find_if(groups.begin(),
-                           groups.end(),
-                           [&](const Group& g) { return g.probe == v.probe && g.order == v.order; });
+    auto it =
+      std::find_if(groups.begin(),
+                   groups.end(),
+                   [&](const Group& g) { return g.probe == v.probe && g.order == v.order; });
     if (it == groups.end())
     {
       groups.push_back({ v.probe, v.order });
@@ -207,20 +208,18 @@ int runVectorTable(const std::vector<std::string>& argv)
               << fmt("%3.0f", g.order) << "x  " << fmt("%7.0f", static_cast<double>(g.count))
               << "   " << fmt("%7.1f", g.minRpm) << " .. " << fmt("%7.1f", g.maxRpm) << "  "
               << fmt("%12.4f", g.largest->amplitudeM() / 1e-6) << "  "
-              << fmt("%7.1f", g.largest->speedRpm) << "  "
-              << fmt("%7.1f", g.largest->phaseLagDeg()) << "\n";
+              << fmt("%7.1f", g.largest->speedRpm) << "  " << fmt("%7.1f", g.largest->phaseLagDeg())
+              << "\n";
   if (args.flag("rows"))
   {
     std::cout << "  line  run                 speed_rpm  probe  order  amplitude_um_pk  lag_deg\n";
     for (const auto& v : table.vectors)
-      std::cout << "  " << fmt("%5.0f", static_cast<double>(v.line)) << "  "
-                << table.rowRuns[v.row]
-                << std::string(table.rowRuns[v.row].size() < 18 ? 18 - table.rowRuns[v.row].size()
-                                                                : 1,
-                               ' ')
-                << fmt("%10.2f", v.speedRpm) << "  " << v.probe << "  "
-                << fmt("%4.0f", v.order) << "x  " << fmt("%14.5f", v.amplitudeM() / 1e-6)
-                << "  " << fmt("%7.2f", v.phaseLagDeg()) << "\n";
+      std::cout << "  " << fmt("%5.0f", static_cast<double>(v.line)) << "  " << table.rowRuns[v.row]
+                << std::string(
+                     table.rowRuns[v.row].size() < 18 ? 18 - table.rowRuns[v.row].size() : 1, ' ')
+                << fmt("%10.2f", v.speedRpm) << "  " << v.probe << "  " << fmt("%4.0f", v.order)
+                << "x  " << fmt("%14.5f", v.amplitudeM() / 1e-6) << "  "
+                << fmt("%7.2f", v.phaseLagDeg()) << "\n";
   }
   if (auto out = args.value("out"))
     std::cout << "wrote " << *out << "\n";

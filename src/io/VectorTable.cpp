@@ -249,9 +249,9 @@ VectorColumnMapping parseVectorMapping(std::string_view jsonText, const std::str
   }
   if (!j.is_object())
     mappingError(file, "a vector mapping must be a JSON object");
-  static const std::vector<std::string> known = { "name",       "keyphasor",         "speed_column",
-                                                  "unit",       "scale",             "phase",
-                                                  "conjugated", "run_columns",       "attribute_columns",
+  static const std::vector<std::string> known = { "name",       "keyphasor",   "speed_column",
+                                                  "unit",       "scale",       "phase",
+                                                  "conjugated", "run_columns", "attribute_columns",
                                                   "vectors",    "notes" };
   for (const auto& [key, value] : j.items())
     if (std::find(known.begin(), known.end(), key) == known.end())
@@ -295,7 +295,7 @@ VectorColumnMapping parseVectorMapping(std::string_view jsonText, const std::str
   if (!j.contains("vectors") || !j["vectors"].is_array() || j["vectors"].empty())
     mappingError(file, "/vectors: a list of at least one vector is needed");
   static const std::vector<std::string> knownVector = {
-    "probe", "probe_column", "order", "order_column", "amplitude", "phase",
+    "probe", "probe_column", "order", "order_column", "amplitude",   "phase",
     "real",  "imag",         "unit",  "scale",        "phase_sense", "conjugated"
   };
   for (std::size_t i = 0; i < j["vectors"].size(); ++i)
@@ -465,9 +465,8 @@ VectorTable parseVectorTable(std::string_view text,
   else if (auto found = detectVectorMapping(header))
     mapping = *found;
   else
-    throw RigLogError(source,
-                      "the header matches no known vector table; give a column mapping",
-                      { headerLine, 0 });
+    throw RigLogError(
+      source, "the header matches no known vector table; give a column mapping", { headerLine, 0 });
   table.mappingName = mapping.name;
   table.keyphasor = !mapping.keyphasor.empty() ? mapping.keyphasor : commentKeyphasor;
   table.notes = mapping.notes;
@@ -595,8 +594,7 @@ VectorTable parseVectorTable(std::string_view text,
         const double amplitude = number(r.a, "amplitude");
         if (amplitude < 0.0)
           throw RigLogError(source,
-                            "column '" + header[r.a] + "': amplitude " + f[r.a] +
-                              " is negative",
+                            "column '" + header[r.a] + "': amplitude " + f[r.a] + " is negative",
                             { lineNo, r.a + 1 });
         const double phase = number(r.b, "phase, degrees") * std::numbers::pi / 180.0;
         p = std::polar(amplitude * r.factor, r.sense == PhaseSense::Lag ? -phase : phase);

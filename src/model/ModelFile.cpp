@@ -695,18 +695,17 @@ private:
 
   Material material(const Json& j, const std::string& p)
   {
-    checkKeys(
-      j,
-      p,
-      { "name",
-        "youngs_modulus_pa",
-        "shear_modulus_pa",
-        "poisson_ratio",
-        "density_kg_per_m3",
-        "rayleigh_alpha_per_s",
-        "rayleigh_beta_s",
-        "loss_factor",
-        "loss_factor_frequency_hz" });
+    checkKeys(j,
+              p,
+              { "name",
+                "youngs_modulus_pa",
+                "shear_modulus_pa",
+                "poisson_ratio",
+                "density_kg_per_m3",
+                "rayleigh_alpha_per_s",
+                "rayleigh_beta_s",
+                "loss_factor",
+                "loss_factor_frequency_hz" });
     Material m;
     m.name = string(j, p, "name", true);
     m.youngsModulusPa = number(j, p, "youngs_modulus_pa", true);

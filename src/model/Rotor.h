@@ -33,9 +33,9 @@ struct Material
   double youngsModulusPa = 0.0;
   double shearModulusPa = 0.0;
   double densityKgPerM3 = 0.0;
-  double rayleighAlphaPerS = 0.0; ///< mass-proportional damping [1/s]
-  double rayleighBetaS = 0.0;     ///< stiffness-proportional damping [s]
-  double lossFactor = 0.0;        ///< hysteretic rotating damping eta [-]
+  double rayleighAlphaPerS = 0.0;     ///< mass-proportional damping [1/s]
+  double rayleighBetaS = 0.0;         ///< stiffness-proportional damping [s]
+  double lossFactor = 0.0;            ///< hysteretic rotating damping eta [-]
   double lossFactorFrequencyHz = 0.0; ///< f_eta: where eta is made equivalent viscous [Hz]
 
   double poissonRatio() const { return youngsModulusPa / (2.0 * shearModulusPa) - 1.0; }

@@ -29,7 +29,7 @@ struct RotorAssembler::Impl
   model::Mesh mesh;
   AssemblyOptions options;
   DofLayout layout;
-  SystemMatrices base; ///< speed-independent part
+  SystemMatrices base;         ///< speed-independent part
   Eigen::MatrixXd circulatory; ///< K_c, per rad/s
   bool rotatingDamping = false;
   std::vector<std::size_t> bearingNodes;
@@ -98,9 +98,8 @@ void RotorAssembler::Impl::assemble()
     requireFinite(mat.rayleighBetaS, "material '" + mat.name + "' Rayleigh beta", true, true);
     requireFinite(mat.lossFactor, "material '" + mat.name + "' loss factor", true, true);
     if (mat.lossFactor > 0.0)
-      requireFinite(mat.lossFactorFrequencyHz,
-                    "material '" + mat.name + "' loss factor frequency",
-                    true);
+      requireFinite(
+        mat.lossFactorFrequencyHz, "material '" + mat.name + "' loss factor frequency", true);
     // Equivalent viscous rotating damping per unit stiffness [s]: eta / (2 pi f_eta).
     const double rotatingBetaS =
       mat.lossFactor > 0.0 ? mat.lossFactor / (2.0 * std::acos(-1.0) * mat.lossFactorFrequencyHz)

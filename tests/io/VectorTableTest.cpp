@@ -141,11 +141,21 @@ private slots:
     QTest::addColumn<bool>("conjugated");
     QTest::addColumn<double>("amplitudeM"); // of the value 2 in the file
     QTest::addColumn<double>("lagDeg");     // of the phase 30 in the file
-    QTest::newRow("mil pk lag") << "mil" << "pk" << "lag" << false << 50.8e-6 << 30.0;
-    QTest::newRow("um pk-pk lag") << "um" << "pk-pk" << "lag" << false << 1e-6 << 30.0;
-    QTest::newRow("mm pk lead") << "mm" << "pk" << "lead" << false << 2e-3 << 330.0;
-    QTest::newRow("m pk-pk lead conj") << "m" << "pk-pk" << "lead" << true << 1.0 << 30.0;
-    QTest::newRow("m pk lag conj") << "m" << "pk" << "lag" << true << 2.0 << 330.0;
+    QTest::newRow("mil pk lag") << "mil"
+                                << "pk"
+                                << "lag" << false << 50.8e-6 << 30.0;
+    QTest::newRow("um pk-pk lag") << "um"
+                                  << "pk-pk"
+                                  << "lag" << false << 1e-6 << 30.0;
+    QTest::newRow("mm pk lead") << "mm"
+                                << "pk"
+                                << "lead" << false << 2e-3 << 330.0;
+    QTest::newRow("m pk-pk lead conj") << "m"
+                                       << "pk-pk"
+                                       << "lead" << true << 1.0 << 30.0;
+    QTest::newRow("m pk lag conj") << "m"
+                                   << "pk"
+                                   << "lag" << true << 2.0 << 330.0;
   }
   void unitsScalesAndConventions()
   {
@@ -157,8 +167,8 @@ private slots:
     QFETCH(double, lagDeg);
     const std::string mapping = "{\"speed_column\": \"n\", \"unit\": \"" + unit.toStdString() +
                                 "\", \"scale\": \"" + scale.toStdString() + "\", \"phase\": \"" +
-                                phase.toStdString() + "\", \"conjugated\": " +
-                                (conjugated ? "true" : "false") +
+                                phase.toStdString() +
+                                "\", \"conjugated\": " + (conjugated ? "true" : "false") +
                                 ", \"vectors\": [{\"probe\": \"X\", \"amplitude\": \"a\", "
                                 "\"phase\": \"p\"}]}";
     const auto m = io::parseVectorMapping(mapping, "map.json");

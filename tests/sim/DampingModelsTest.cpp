@@ -71,9 +71,12 @@ sim::ComplexMode firstForward(const model::Rotor& rotor, double speedRpm)
 {
   const sim::RotorAssembler a(rotor);
   const sim::ModalAnalysis modal(a, sim::ModalSolver::Full);
-  // stiffness-proportional damping makes the high shaft modes overdamped: skip those
-  for (const auto& m : modal.modesAt(speedRpm, 6, true))
-    if (!m.overdamped && (speedRpm == 0.0 || m.whirl == sim::Whirl::Forward))
+  // Stiffness-proportional damping makes the high shaft modes (zeta = beta w / 2 >> 1)
+  // overdamped; their nearly real eigenvalue pairs come out with damped frequencies near zero
+  // and zeta near 1. The disk's mode is the lightly damped one (zeta < 0.5 in every case here).
+  for (const auto& m : modal.modesAt(speedRpm, 0, true))
+    if (!m.overdamped && std::abs(m.dampingRatio) < 0.5 &&
+        (speedRpm == 0.0 || m.whirl == sim::Whirl::Forward))
       return m;
   throw std::runtime_error("no forward mode");
 }

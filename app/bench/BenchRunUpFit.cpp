@@ -1,0 +1,48 @@
+/// Benchmark of the run-up fit (issue 11): the shipped RK 4 two-disk model fitted to the
+/// measured raw 1X run-up of the RK 4 unbalance campaign, 1037-2610 rpm (210 vectors; bearing
+/// stiffness per direction, modal damping, two disk positions, residual unbalance per disk and
+/// the runout vector), the settings of tests/faults/RunUpFitTest.cpp.    goal < 2 s
+#include "BenchRegistry.h"
+
+#include "io/VectorTable.h"
+#include "model/ModelFile.h"
+#include "sim/updating/RunUpFit.h"
+
+namespace rotortwin::bench
+{
+namespace
+{
+using namespace rotortwin::sim::updating;
+
+nlohmann::json benchRunUpFit()
+{
+  const model::Rotor nominal = model::readModelFile(sourcePath("models/rk4-two-disk.rotor.json"));
+  const io::VectorTable table =
+    io::readVectorTable(sourcePath("tests/data/real/rk4-unbalance-campaign/runup_bode.csv"));
+  std::vector<RunUpSample> samples;
+  for (const auto& v : table.select("X1", 1))
+    if (v.speedRpm >= 1037 && v.speedRpm <= 2610)
+      samples.push_back({ v.speedRpm, v.phasorM });
+  RunUpFitSettings s;
+  s.paths = { "bearings/*/kxx_n_per_m", "bearings/*/kyy_n_per_m" };
+  s.fitModalDamping = true;
+  s.diskPositionToleranceM = 0.02;
+  RunUpFitResult result;
+  const double ms = bestOfMs(2,
+                             [&]
+                             {
+                               const RunUpFit fit(nominal, samples, s);
+                               result = fit.run();
+                             });
+  return { { "milliseconds", ms },
+           { "goal_ms", 2000 },
+           { "vectors", samples.size() },
+           { "parameters", result.values.size() },
+           { "iterations", result.iterations },
+           { "model_evaluations", result.evaluations },
+           { "cost_after", result.costAfter } };
+}
+
+const BenchRegistrar kRunUpFit{ { "runup_fit", &benchRunUpFit } };
+} // namespace
+} // namespace rotortwin::bench

@@ -1,0 +1,192 @@
+/// `fit-runup MODEL TABLE`: fit the twin to a measured 1X run-up (sim/updating/RunUpFit.h) and
+/// print every fitted value with its standard deviation and the figures it is judged by
+/// (first critical and damping ratio, second peak, amplitude and phase rms); --out writes the
+/// fitted model with all of it in its notes.
+#include "CommandRegistry.h"
+
+#include "io/VectorTable.h"
+#include "model/ModelFile.h"
+#include "sim/updating/RunUpFit.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace rotortwin::cli
+{
+
+namespace
+{
+using nlohmann::ordered_json;
+using sim::updating::RunUpComparison;
+using sim::updating::RunUpFitResult;
+
+std::string fmt(const char* format, double v)
+{
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, format, v);
+  return buffer;
+}
+
+std::optional<io::VectorColumnMapping> mappingArg(const Args& args)
+{
+  const auto m = args.value("mapping");
+  if (!m)
+    return std::nullopt;
+  for (const auto& n : io::shippedVectorMappingNames())
+    if (n == *m)
+      return io::shippedVectorMapping(n);
+  std::ifstream in(*m, std::ios::binary);
+  if (!in)
+    throw UsageError("--mapping: '" + *m + "' is neither a mapping file nor a shipped mapping");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return io::parseVectorMapping(text.str(), *m);
+}
+
+std::string valueLine(const sim::updating::FittedValue& v)
+{
+  return v.name + " = " + fmt("%.6g", v.value) + (v.unit.empty() ? "" : " " + v.unit) + " (std " +
+         fmt("%.3g", v.standardDeviation) + (v.unit.empty() ? "" : " " + v.unit) +
+         (v.initial != 0.0 ? ", start " + fmt("%.6g", v.initial) : std::string()) + ")" +
+         (v.atBound ? " at its bound" : "");
+}
+} // namespace
+
+namespace
+{
+int runFitRunUp(const std::vector<std::string>& argv)
+{
+  const Args args(argv,
+                  { "probe",
+                    "mapping",
+                    "from-rpm",
+                    "to-rpm",
+                    "disk-tolerance-m",
+                    "channel-angle-deg",
+                    "paths",
+                    "out",
+                    "iterations",
+                    "name" });
+  args.rejectUnknown({ "json", "fit-channel-angle", "no-runout", "no-modal-damping" });
+  const std::string modelPath = args.positional(0, "MODEL");
+  const std::string tablePath = args.positional(1, "TABLE");
+  model::Rotor rotor = model::readModelFile(modelPath);
+  const io::VectorTable table = io::readVectorTable(tablePath, mappingArg(args));
+  sim::updating::RunUpFitSettings s;
+  s.probe = args.value("probe").value_or("X1");
+  const double from = args.number("from-rpm", 0.0), to = args.number("to-rpm", 1e9);
+  std::vector<sim::updating::RunUpSample> samples;
+  for (const auto& v : table.select(s.probe, 1))
+    if (v.speedRpm >= from && v.speedRpm <= to)
+      samples.push_back({ v.speedRpm, v.phasorM });
+  if (samples.empty())
+    throw UsageError("no 1X vectors of probe '" + s.probe + "' between the given speeds in " +
+                     tablePath);
+  s.diskPositionToleranceM = args.number("disk-tolerance-m", 0.0);
+  s.channelAngleDeg = args.number("channel-angle-deg", std::nan(""));
+  s.fitChannelAngle = args.flag("fit-channel-angle");
+  s.fitRunout = !args.flag("no-runout");
+  s.fitModalDamping = !args.flag("no-modal-damping");
+  s.maxIterations = static_cast<int>(args.number("iterations", 40));
+  if (auto p = args.value("paths"))
+    s.paths = splitList(*p);
+  const auto t0 = std::chrono::steady_clock::now();
+  const sim::updating::RunUpFit fit(rotor, samples, s);
+  const RunUpFitResult r = fit.run();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const RunUpComparison c = sim::updating::compareRunUp(r, samples, s.probe);
+  if (auto out = args.value("out"))
+  {
+    model::Rotor fitted = r.fitted;
+    fitted.name = args.value("name").value_or(rotor.name + " (fitted to a run-up)");
+    for (const auto& n : sim::updating::runUpFitNotes(r, c, tablePath, s.probe, s.fitChannelAngle))
+      fitted.notes.push_back(n);
+    model::writeModelFile(fitted, *out);
+  }
+  if (args.flag("json"))
+  {
+    ordered_json j;
+    j["model"] = modelPath;
+    j["table"] = tablePath;
+    j["probe"] = s.probe;
+    j["samples"] = samples.size();
+    j["iterations"] = r.iterations;
+    j["evaluations"] = r.evaluations;
+    j["converged"] = r.converged;
+    j["seconds"] = seconds;
+    j["cost_before"] = r.costBefore;
+    j["cost_after"] = r.costAfter;
+    auto vj = ordered_json::array();
+    for (const auto& v : r.values)
+      vj.push_back({ { "name", v.name },
+                     { "unit", v.unit },
+                     { "initial", v.initial },
+                     { "value", v.value },
+                     { "at_bound", v.atBound },
+                     { "std",
+                       std::isfinite(v.standardDeviation) ? ordered_json(v.standardDeviation)
+                                                          : ordered_json(nullptr) } });
+    j["values"] = vj;
+    auto fig = [](const sim::updating::ResonanceFigures& f)
+    {
+      return ordered_json{ { "peak_rpm", f.peakRpm },
+                           { "peak_amplitude_m", f.peakAmplitude },
+                           { "lower_half_power_rpm", f.lowerHalfPowerRpm },
+                           { "upper_half_power_rpm", f.upperHalfPowerRpm },
+                           { "damping_ratio", f.dampingRatio } };
+    };
+    j["measured_first"] = fig(c.measuredFirst);
+    j["model_first"] = fig(c.modelFirst);
+    j["model_first_unsmoothed"] = fig(c.modelFirstRaw);
+    j["measured_second"] = fig(c.measuredSecond);
+    j["model_second"] = fig(c.modelSecond);
+    j["amplitude_rms_relative"] = c.amplitudeRmsRelative;
+    j["phase_rms_deg"] = c.phaseRmsDeg;
+    j["amplitude_rms_relative_smoothed"] = c.amplitudeRmsRelativeSmoothed;
+    j["phase_rms_deg_smoothed"] = c.phaseRmsDegSmoothed;
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+  std::cout << "fit of " << modelPath << " to " << tablePath << " (" << s.probe << ", "
+            << samples.size() << " vectors, " << fmt("%.0f", samples.front().speedRpm) << ".."
+            << fmt("%.0f", samples.back().speedRpm) << " rpm): " << r.iterations << " iterations, "
+            << r.evaluations << " model evaluations, " << fmt("%.2f", seconds) << " s, cost "
+            << fmt("%.4g", r.costBefore) << " -> " << fmt("%.4g", r.costAfter)
+            << (r.converged ? "" : " (not converged)") << "\n";
+  for (const auto& v : r.values)
+    std::cout << "  " << valueLine(v) << "\n";
+  std::cout << "  first critical " << fmt("%.1f", c.modelFirst.peakRpm) << " rpm (measured "
+            << fmt("%.1f", c.measuredFirst.peakRpm) << "), damping ratio "
+            << fmt("%.4f", c.modelFirst.dampingRatio) << " (measured "
+            << fmt("%.4f", c.measuredFirst.dampingRatio) << "); unsmoothed model peak "
+            << fmt("%.1f", c.modelFirstRaw.peakRpm) << " rpm, zeta "
+            << fmt("%.4f", c.modelFirstRaw.dampingRatio) << "\n"
+            << "  second peak " << fmt("%.1f", c.modelSecond.peakRpm) << " rpm (measured "
+            << fmt("%.1f", c.measuredSecond.peakRpm) << ")\n"
+            << "  amplitude rms " << fmt("%.1f", 100 * c.amplitudeRmsRelative) << " %, phase rms "
+            << fmt("%.1f", c.phaseRmsDeg) << " deg (against the 15-point moving average: "
+            << fmt("%.1f", 100 * c.amplitudeRmsRelativeSmoothed) << " %, "
+            << fmt("%.1f", c.phaseRmsDegSmoothed) << " deg)\n";
+  return 0;
+}
+
+const CommandRegistrar kFitRunUp{
+  { "fit-runup",
+    "fit-runup MODEL TABLE [--probe X1] [--mapping NAME|FILE] [--from-rpm R] [--to-rpm R] "
+    "[--paths P1,P2] [--disk-tolerance-m D] [--channel-angle-deg A] [--fit-channel-angle] "
+    "[--no-runout] [--no-modal-damping] [--iterations N] [--out FITTED.rotor.json] [--name N] "
+    "[--json]",
+    "fit the twin to a measured 1X run-up (bearing stiffness, damping, disk positions, residual "
+    "unbalance, runout) and judge it by its critical speeds and the 1X error",
+    &runFitRunUp }
+};
+} // namespace
+
+} // namespace rotortwin::cli

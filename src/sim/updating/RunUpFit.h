@@ -1,0 +1,207 @@
+#pragma once
+/// Fitting the twin to a measured 1X run-up (Bode/polar data of one probe channel).
+///
+/// The measured 1X vector at speed Omega_k (project phasor convention, HarmonicLoad.h) is
+/// modelled as
+///     P_k = sum_d U_d h_d(Omega_k) + r,
+///     h_d = cos(a) h_d,x + sin(a) h_d,y,
+/// with U_d = m e exp(i phi) the residual unbalance of disk d (complex, kg m, phase from +x
+/// towards +y at the keyphasor pulse; model/Rotor.h), h_d the response at the probe's node to a
+/// unit forward unbalance at the disk, a the channel's direction (degrees from +x towards +y),
+/// and r the 1X runout vector of a raw, not runout-compensated channel (constant in amplitude
+/// and phase: the probe track's mechanical and electrical runout turns with the shaft).
+///
+/// The structural parameters theta (bearing coefficients by ParameterPath, log-scaled; the
+/// modal damping ratio, log-scaled; disk positions within a tolerance; optionally the channel
+/// direction) enter nonlinearly; U_d and r enter linearly. The fit is a separable
+/// (variable projection) least squares (Golub and Pereyra, SIAM J. Numer. Anal. 10, 1973): for
+/// each theta the linear parameters are the weighted complex least-squares solution, and
+/// Levenberg-Marquardt (Marquardt 1963; steps as in ModelUpdater.h) moves theta on the
+/// projected residual, within the box of each parameter.
+/// Residual k: w_k (P_k - model_k), real and imaginary part, with w_k = 1 / sqrt(|P_k|^2 +
+/// floor^2): relative near the peaks, absolute (per floor) where the signal is at the noise.
+/// Uncertainty at the optimum: cov = s^2 (J^T J)^-1 over all parameters (theta and the real
+/// and imaginary parts of U_d and r, J at fixed linear parameters), s^2 = |r|^2 / (m - n);
+/// standard deviations by the delta method (log-scaled: value * std(p); magnitudes and phases
+/// of complex parameters from their 2 x 2 covariance).
+///
+/// The response is solved on a reduced basis (ResponseBasis: the undamped modes below 3 times
+/// the highest speed, at least 8, plus static corrections for the disk loads and the bearings).
+
+#include "model/Rotor.h"
+
+#include <Eigen/Dense>
+
+#include <complex>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace rotortwin::sim::updating
+{
+
+/// One measured 1X vector of a run-up.
+struct RunUpSample
+{
+  double speedRpm = 0.0;
+  std::complex<double> phasorM; ///< project convention, metres zero-to-peak
+};
+
+struct RunUpFitSettings
+{
+  /// The model probe at the channel's plane; its position is where the model is read.
+  std::string probe = "X1";
+  /// Channel direction [deg from +x towards +y]; NaN: the probe's angle in the model.
+  double channelAngleDeg = std::numeric_limits<double>::quiet_NaN();
+  /// Fit the channel direction within +- channelAngleBoundDeg of its start.
+  bool fitChannelAngle = false;
+  double channelAngleBoundDeg = 45.0;
+  /// Fit the 1X runout vector (a raw channel); false: the data are runout-compensated.
+  bool fitRunout = true;
+  /// Log-scaled parameter paths (ParameterPath.h), each within start e^{+-logBound}.
+  std::vector<std::string> paths = { "bearings/*/kxx_n_per_m", "bearings/*/kyy_n_per_m" };
+  double logBound = 2.302585092994046; ///< ln 10
+  /// Fit the modal damping ratio (log-scaled, from modalDampingStart when the model has none).
+  bool fitModalDamping = true;
+  double modalDampingStart = 0.01;
+  /// Disk positions move within +- this [m] of the model's; 0 holds them.
+  double diskPositionToleranceM = 0.0;
+  /// Amplitude floor of the weights [m].
+  double amplitudeFloorM = 0.5e-6;
+  int maxIterations = 40;
+  /// Called after each accepted iteration with (iteration, cost); may be empty.
+  std::function<void(int, double)> progress;
+};
+
+struct FittedValue
+{
+  std::string name;
+  std::string unit;
+  double initial = 0.0;
+  double value = 0.0;
+  double standardDeviation = 0.0; ///< NaN when not available
+  /// The value ended on its bound (the data pull it further; its deviation is then local).
+  bool atBound = false;
+};
+
+struct RunUpFitResult
+{
+  /// The nominal rotor with the fitted structural values, the residual unbalances as its
+  /// unbalances (one per disk, at the disk), the channel direction on the fitted probe.
+  model::Rotor fitted;
+  std::vector<FittedValue> values; ///< structural parameters, then U_d and r (magnitude, phase)
+  std::vector<std::complex<double>> unbalancesKgM; ///< per disk
+  std::complex<double> runoutM;
+  double channelAngleDeg = 0.0;
+  std::vector<std::complex<double>> modelAtSamples;
+  double costBefore = 0.0, costAfter = 0.0;
+  int iterations = 0;
+  int evaluations = 0;
+  bool converged = false;
+  Eigen::MatrixXd correlation; ///< over all real parameters, in the order of `values` parts
+};
+
+class RunUpFit
+{
+public:
+  /// Throws std::invalid_argument for no samples, a probe the model lacks, a model without
+  /// disks, or a bad path.
+  RunUpFit(model::Rotor nominal, std::vector<RunUpSample> samples, RunUpFitSettings settings);
+  ~RunUpFit();
+  RunUpFit(const RunUpFit&) = delete;
+  RunUpFit& operator=(const RunUpFit&) = delete;
+
+  RunUpFitResult run() const;
+
+  /// Responses at a probe's position to a unit forward unbalance (1 kg m, phase 0) at each disk:
+  /// x and y displacement phasors, speeds x disks. The model's modal damping ratio is applied
+  /// to the kept modes of the reduced basis (the static corrections get none).
+  struct DiskResponses
+  {
+    Eigen::MatrixXcd x, y;
+  };
+  static DiskResponses diskResponses(const model::Rotor& rotor,
+                                     double positionM,
+                                     const std::vector<double>& speedsRpm);
+  /// The fitted model's 1X at the channel over speeds (sum of U_d h_d plus the runout).
+  static std::vector<std::complex<double>> predict(const RunUpFitResult& result,
+                                                   const std::string& probe,
+                                                   const std::vector<double>& speedsRpm);
+
+private:
+  struct Evaluation;
+  Evaluation evaluate(const Eigen::VectorXd& p, const Eigen::VectorXcd* fixedLinear) const;
+  model::Rotor rotorAt(const Eigen::VectorXd& p) const;
+  double angleAt(const Eigen::VectorXd& p) const;
+
+  model::Rotor m_nominal;
+  std::vector<RunUpSample> m_samples;
+  RunUpFitSettings m_settings;
+  struct Parameter;
+  std::vector<Parameter> m_parameters;
+  double m_probePositionM = 0.0;
+  double m_angleStartDeg = 0.0;
+};
+
+/// A resonance read from an amplitude curve as the README of the RK 4 campaign does it: the
+/// largest amplitude within [fromRpm, toRpm], and the half-power points where the curve falls
+/// to peak / sqrt 2 on either side (linear interpolation between samples);
+/// dampingRatio = (upper - lower) / (2 peak speed). Half-power values are NaN when the curve
+/// does not fall that far inside the data.
+struct ResonanceFigures
+{
+  double peakRpm = 0.0;
+  double peakAmplitude = 0.0;
+  double lowerHalfPowerRpm = 0.0;
+  double upperHalfPowerRpm = 0.0;
+  double dampingRatio = 0.0;
+};
+ResonanceFigures resonanceFigures(const std::vector<double>& speedsRpm,
+                                  const std::vector<double>& amplitudes,
+                                  double fromRpm,
+                                  double toRpm);
+
+/// Centred moving average of a scalar series over `points` samples (fewer at the ends).
+std::vector<double> movingAverage(const std::vector<double>& v, int points);
+
+/// The figures a run-up fit is judged by, model against measurement.
+///  - first: the resonance of the 15-point moving average of the amplitude at the samples'
+///    speeds (how the campaign's README derives 1648 rpm and 0.040), the model's amplitude at
+///    the same speeds treated the same way;
+///  - second: the largest raw amplitude in the second window (measured per revolution; the
+///    model on a 1 rpm grid);
+///  - amplitude: rms of (|model| - |measured|) / |measured| over the samples; phase: rms of the
+///    wrapped phase difference (deg); both against the raw per-revolution vectors and against
+///    the 15-point moving vector average.
+struct RunUpComparison
+{
+  ResonanceFigures measuredFirst, modelFirst;
+  ResonanceFigures measuredSecond, modelSecond;
+  ResonanceFigures modelFirstRaw; ///< the model's unsmoothed curve on a 1 rpm grid
+  double amplitudeRmsRelative = 0.0, phaseRmsDeg = 0.0;
+  double amplitudeRmsRelativeSmoothed = 0.0, phaseRmsDegSmoothed = 0.0;
+  std::size_t samples = 0;
+};
+RunUpComparison compareRunUp(const RunUpFitResult& result,
+                             const std::vector<RunUpSample>& samples,
+                             const std::string& probe,
+                             double firstFromRpm = 1500,
+                             double firstToRpm = 1740,
+                             double secondFromRpm = 1740,
+                             double secondToRpm = 1800,
+                             int smoothingPoints = 15);
+
+/// The notes a fitted model carries: what was fitted to what (`source` names the measurement),
+/// every fitted value with its standard deviation, the stated assumptions, and the figures.
+std::vector<std::string> runUpFitNotes(const RunUpFitResult& result,
+                                       const RunUpComparison& comparison,
+                                       const std::string& source,
+                                       const std::string& probe,
+                                       bool fittedChannelAngle);
+
+/// Centred moving vector average over `points` samples (odd; fewer at the ends).
+std::vector<std::complex<double>> movingVectorAverage(const std::vector<std::complex<double>>& v,
+                                                      int points);
+
+} // namespace rotortwin::sim::updating
