@@ -158,7 +158,11 @@ private slots:
                  "physics: a stiffer second-mode path (tilt stiffness of the bushings and the "
                  "motor coupling, not in the model) and a damping per mode.",
                  Continue);
-    RT_COMPARE_REL(c.modelSecond.peakRpm, 1770.0, 0.02);
+    // A peak is a local maximum inside the 1740-1800 rpm window, not the window's edge on the
+    // first resonance's flank.
+    const bool secondIsPeak = c.modelSecond.peakRpm > 1741 && c.modelSecond.peakRpm < 1799;
+    QVERIFY2(secondIsPeak && std::abs(c.modelSecond.peakRpm - 1770.0) <= 0.02 * 1770.0,
+             qPrintable(QString("second peak %1 rpm").arg(c.modelSecond.peakRpm)));
     QEXPECT_FAIL("",
                  "1X amplitude rms against the 15-point average is about 22 %: the misfit sits "
                  "in the split-peak region (dip 1731, second peak 1770, notch 1806 rpm) the "
