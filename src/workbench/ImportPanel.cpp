@@ -1,6 +1,7 @@
 #include "workbench/ImportPanel.h"
 
 #include "workbench/LogLoader.h"
+#include "workbench/LogReadJob.h"
 #include "workbench/ProjectDocument.h"
 
 #include <QComboBox>
@@ -14,6 +15,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QMimeData>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -32,6 +34,9 @@ ImportPanel::ImportPanel(ProjectDocument* document, QWidget* parent)
   , m_error(new QLabel(this))
   , m_summary(new QLabel(this))
   , m_import(new QPushButton(QIcon(QStringLiteral(":/icons/import.svg")), tr("&Import"), this))
+  , m_cancel(new QPushButton(tr("Cancel"), this))
+  , m_progress(new QProgressBar(this))
+  , m_readJob(new LogReadJob(LogErrorPlace::ImportPanel, this))
 {
   setObjectName(QStringLiteral("ImportPanel"));
   setAcceptDrops(true);
@@ -67,25 +72,37 @@ ImportPanel::ImportPanel(ProjectDocument* document, QWidget* parent)
   m_error->hide();
   m_summary->setWordWrap(true);
   m_import->setEnabled(false);
+  m_progress->setRange(0, 1000);
+  m_progress->setTextVisible(false);
+  m_progress->hide();
+  m_cancel->setToolTip(tr("Stop reading the file; nothing is imported"));
+  m_cancel->hide();
+  auto* progressRow = new QHBoxLayout;
+  progressRow->addWidget(m_progress, 1);
+  progressRow->addWidget(m_cancel);
 
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
   layout->addWidget(m_table, 1);
   layout->addWidget(m_summary);
   layout->addWidget(m_error);
+  layout->addLayout(progressRow);
   layout->addWidget(m_import, 0, Qt::AlignRight);
 
   connect(browse, &QPushButton::clicked, this, &ImportPanel::browse);
-  connect(m_path, &QLineEdit::returnPressed, this, [this] { preview(m_path->text()); });
+  connect(m_path, &QLineEdit::returnPressed, this, [this] { startPreview(m_path->text()); });
   connect(m_rate,
           &QDoubleSpinBox::editingFinished,
           this,
           [this]
           {
             if (!m_path->text().isEmpty())
-              preview(m_path->text());
+              startPreview(m_path->text());
           });
   connect(m_import, &QPushButton::clicked, this, &ImportPanel::importPreviewed);
+  connect(m_cancel, &QPushButton::clicked, this, &ImportPanel::cancel);
+  connect(m_readJob, &LogReadJob::progress, m_progress, &QProgressBar::setValue);
+  connect(m_readJob, &LogReadJob::finished, this, &ImportPanel::readFinished);
   connect(m_document, &ProjectDocument::rotorChanged, this, &ImportPanel::refreshProbeChoices);
 }
 
@@ -97,26 +114,94 @@ void ImportPanel::browse()
     QFileInfo(m_path->text()).absolutePath(),
     tr("Rig logs (*.csv *.tsv *.txt *.dat *.mat *.lvm *.uff *.unv *.wav *.flac);;All files (*)"));
   if (!path.isEmpty())
-    preview(path);
+    startPreview(path);
+}
+
+void ImportPanel::startPreview(const QString& path)
+{
+  m_path->setText(path);
+  m_raw.reset();
+  m_rawPath.clear();
+  m_table->setRowCount(0);
+  m_summary->clear();
+  showError({});
+  m_readPath = path;
+  const double rateHz = m_rate->value();
+  m_readJob->start([path, rateHz](const io::ReadOptions& streaming)
+                   { return std::make_shared<io::RigLog>(readRawLog(path, rateHz, streaming)); });
+  updateBusy();
 }
 
 bool ImportPanel::preview(const QString& path)
 {
-  m_path->setText(path);
-  m_raw.reset();
-  m_table->setRowCount(0);
-  m_import->setEnabled(false);
-  m_summary->clear();
-  try
+  startPreview(path);
+  m_readJob->waitInEventLoop();
+  return m_raw && m_rawPath == path;
+}
+
+bool ImportPanel::isBusy() const
+{
+  return m_readJob->isRunning() || !m_importJobs.isEmpty();
+}
+
+void ImportPanel::cancel()
+{
+  m_readJob->cancel();
+  for (LogReadJob* job : QList<LogReadJob*>(m_importJobs))
+    job->cancel();
+}
+
+void ImportPanel::updateBusy()
+{
+  const bool busy = isBusy();
+  if (!busy)
+    m_progress->setValue(0);
+  // A mapping reports no bytes: the bar runs as busy indicator while only imports are left.
+  m_progress->setMaximum(m_readJob->isRunning() || !busy ? 1000 : 0);
+  m_progress->setVisible(busy);
+  m_cancel->setVisible(busy);
+  m_import->setEnabled(!m_readJob->isRunning() && m_raw != nullptr);
+}
+
+void ImportPanel::readFinished(const LogReadOutcome& outcome)
+{
+  if (outcome.log)
+    previewRead(outcome.log);
+  else if (outcome.cancelled)
+    showError(
+      tr("Reading %1 was cancelled; nothing was imported.").arg(QFileInfo(m_readPath).fileName()));
+  else
+    showError(outcome.error);
+  updateBusy();
+}
+
+void ImportPanel::importFinished(LogReadJob* job,
+                                 const LogReference& reference,
+                                 const LogReadOutcome& outcome)
+{
+  m_importJobs.removeAll(job);
+  job->deleteLater();
+  updateBusy();
+  if (outcome.cancelled)
   {
-    m_raw = readRawLog(path, m_rate->value());
-    m_rawPath = path;
+    showError(tr("Import of %1 cancelled; nothing was imported.").arg(reference.name));
+    return;
   }
-  catch (const std::exception& e)
+  if (!outcome.error.isEmpty())
   {
-    showError(logErrorText(e, LogErrorPlace::ImportPanel));
-    return false;
+    showError(outcome.error);
+    return;
   }
+  // The one GUI-thread step of an import: the mapped log joins the project.
+  showError({});
+  m_document->addLog(LoadedLog{ reference, outcome.log });
+  Q_EMIT imported(reference.name);
+}
+
+void ImportPanel::previewRead(std::shared_ptr<const io::RigLog> raw)
+{
+  m_raw = std::move(raw);
+  m_rawPath = m_readPath;
   showError({});
   fillTable();
   QStringList notes;
@@ -130,8 +215,6 @@ bool ImportPanel::preview(const QString& path)
   for (const auto& w : m_raw->warnings)
     notes << QString::fromStdString(w);
   m_summary->setText(notes.join(QStringLiteral("; ")));
-  m_import->setEnabled(true);
-  return true;
 }
 
 void ImportPanel::fillTable()
@@ -228,19 +311,15 @@ bool ImportPanel::importPreviewed()
     showError(problems.join(QLatin1Char('\n')));
     return false;
   }
-  LoadedLog loaded;
-  try
-  {
-    loaded = mapLog(*m_raw, ref);
-  }
-  catch (const std::exception& e)
-  {
-    showError(logErrorText(e, LogErrorPlace::ImportPanel));
-    return false;
-  }
   showError({});
-  m_document->addLog(std::move(loaded));
-  Q_EMIT imported(ref.name);
+  auto* job = new LogReadJob(LogErrorPlace::ImportPanel, this);
+  m_importJobs.append(job);
+  connect(job,
+          &LogReadJob::finished,
+          this,
+          [this, job, ref](const LogReadOutcome& outcome) { importFinished(job, ref, outcome); });
+  job->start([raw = m_raw, ref](const io::ReadOptions&) { return mapLog(*raw, ref).log; });
+  updateBusy();
   return true;
 }
 
@@ -266,7 +345,7 @@ void ImportPanel::dropEvent(QDropEvent* event)
   const auto urls = event->mimeData()->urls();
   if (!urls.isEmpty() && urls.first().isLocalFile())
   {
-    preview(urls.first().toLocalFile());
+    startPreview(urls.first().toLocalFile());
     event->acceptProposedAction();
   }
 }

@@ -30,7 +30,14 @@ io::ChannelMap channelMapFor(const LogReference& reference)
 
 io::RigLog readRawLog(const QString& path, double sampleRateHz)
 {
+  return readRawLog(path, sampleRateHz, io::ReadOptions{});
+}
+
+io::RigLog readRawLog(const QString& path, double sampleRateHz, const io::ReadOptions& streaming)
+{
   io::ReadOptions options;
+  options.progress = streaming.progress;
+  options.cancel = streaming.cancel;
   options.sampleRateHz = sampleRateHz;
   options.skipUnsupported = true;
   return io::readRigLog(path.toStdString(), options);

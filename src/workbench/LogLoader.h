@@ -6,6 +6,7 @@
 
 #include "io/ChannelMap.h"
 #include "io/RigLog.h"
+#include "io/RigLogReader.h"
 #include "workbench/ProjectDocument.h"
 
 #include <QString>
@@ -21,6 +22,8 @@ io::ChannelMap channelMapFor(const LogReference& reference);
 
 /// Read the raw file (no mapping), for the import preview. Throws io::RigLogError.
 io::RigLog readRawLog(const QString& path, double sampleRateHz = 0.0);
+/// The same with the progress callback and cancel flag of `streaming` (LogReadJob's worker).
+io::RigLog readRawLog(const QString& path, double sampleRateHz, const io::ReadOptions& streaming);
 
 /// Apply a reference's mapping to a raw log already read (throws io::RigLogError when the
 /// mapping does not fit, e.g. two channels mapped to one probe).

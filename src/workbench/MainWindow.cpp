@@ -22,6 +22,7 @@
 #include "workbench/InstallLocations.h"
 #include "workbench/LiveTuner.h"
 #include "workbench/LogLoader.h"
+#include "workbench/LogReadJob.h"
 #include "workbench/ModalPanel.h"
 #include "workbench/ModelEditorPanel.h"
 #include "workbench/ProbeStations.h"
@@ -41,6 +42,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
+#include <QHBoxLayout>
 #include <QJsonArray>
 #include <QKeyEvent>
 #include <QLabel>
@@ -48,7 +50,9 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressBar>
 #include <QProgressDialog>
+#include <QPushButton>
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
@@ -771,7 +775,8 @@ bool MainWindow::openFile(const QString& path, bool quiet)
       d->show();
       d->raise();
     }
-  return m_import->preview(path);
+  m_import->startPreview(path);
+  return true;
 }
 
 bool MainWindow::openModel(const QString& path, bool quiet)
@@ -867,26 +872,60 @@ bool MainWindow::saveProject(const QString& path, bool quiet)
 
 bool MainWindow::importLogDirect(const QString& path, bool quiet)
 {
-  try
+  // Read, guess the mapping and map on a worker; the window stays live meanwhile (a local
+  // event loop waits here), with a progress bar and Cancel in the status bar. Each call has its
+  // own job, so two imports run side by side and neither waits for the other.
+  LogReference ref;
+  ref.path = QFileInfo(path).absoluteFilePath();
+  ref.name = QFileInfo(path).fileName();
+  ref.simulated = ref.name.contains(QLatin1String("simulated"), Qt::CaseInsensitive);
+  auto mapping = std::make_shared<QVector<ChannelMapping>>();
+  LogReadJob job(LogErrorPlace::Elsewhere);
+  auto* progressRow = new QWidget(statusBar());
+  auto* rowLayout = new QHBoxLayout(progressRow);
+  rowLayout->setContentsMargins(0, 0, 0, 0);
+  rowLayout->addWidget(new QLabel(tr("Reading %1").arg(ref.name), progressRow));
+  auto* bar = new QProgressBar(progressRow);
+  bar->setRange(0, 1000);
+  bar->setMaximumWidth(160);
+  bar->setTextVisible(false);
+  rowLayout->addWidget(bar);
+  auto* cancel = new QPushButton(tr("Cancel"), progressRow);
+  cancel->setObjectName(QStringLiteral("cancelLogRead"));
+  rowLayout->addWidget(cancel);
+  statusBar()->addPermanentWidget(progressRow);
+  connect(&job, &LogReadJob::progress, bar, &QProgressBar::setValue);
+  connect(cancel, &QPushButton::clicked, &job, &LogReadJob::cancel);
+  LogReadOutcome outcome;
+  connect(&job, &LogReadJob::finished, this, [&outcome](const LogReadOutcome& o) { outcome = o; });
+  job.start(
+    [path, ref, mapping, rotor = m_document->rotor()](const io::ReadOptions& streaming)
+    {
+      auto log = std::make_shared<io::RigLog>(readRawLog(path, 0.0, streaming));
+      LogReference guessed = ref;
+      guessed.channels = guessMapping(*log, rotor);
+      channelMapFor(guessed).apply(*log);
+      *mapping = guessed.channels;
+      return std::shared_ptr<const io::RigLog>(std::move(log));
+    });
+  job.waitInEventLoop();
+  delete progressRow;
+  if (!outcome.log)
   {
-    const io::RigLog raw = readRawLog(path);
-    LogReference ref;
-    ref.path = QFileInfo(path).absoluteFilePath();
-    ref.name = QFileInfo(path).fileName();
-    ref.simulated = ref.name.contains(QLatin1String("simulated"), Qt::CaseInsensitive);
-    ref.channels = guessMapping(raw, m_document->rotor());
-    m_document->addLog(mapLog(raw, ref));
-    setActiveLog(ref.name);
-  }
-  catch (const std::exception& e)
-  {
-    if (!quiet)
-      QMessageBox::warning(
-        this, tr("Cannot import log"), logErrorText(e, LogErrorPlace::Elsewhere));
+    const QString text = outcome.cancelled
+                           ? tr("Reading %1 was cancelled; nothing was imported.").arg(ref.name)
+                           : outcome.error;
+    if (outcome.cancelled)
+      statusBar()->showMessage(text, 5000);
+    else if (!quiet)
+      QMessageBox::warning(this, tr("Cannot import log"), text);
     else
-      qWarning("%s", e.what());
+      qWarning("%s", qPrintable(text));
     return false;
   }
+  ref.channels = *mapping;
+  m_document->addLog(LoadedLog{ ref, outcome.log });
+  setActiveLog(ref.name);
   return true;
 }
 

@@ -85,12 +85,15 @@ public:
 
   ProjectDocument* document() { return m_document; }
   /// Open a model (.rotor.json), a project (.rotortwin.json) or a log (anything else: shown in
-  /// the import panel). Returns false with a message box (unless quiet) on failure.
+  /// the import panel, read there on a worker; true once the read has started). Returns false
+  /// with a message box (unless quiet) on failure.
   bool openFile(const QString& path, bool quiet = false);
   bool openModel(const QString& path, bool quiet = false);
   bool openProject(const QString& path, bool quiet = false);
   bool saveProject(const QString& path, bool quiet = false);
-  /// Import a log with the mapping guessed from channel names (first-minute sample, tests).
+  /// Import a log with the mapping guessed from channel names (command line, first-minute
+  /// sample, tests). The file is read and mapped on a worker with progress and Cancel in the
+  /// status bar while a local event loop keeps the window live; returns whether it was added.
   bool importLogDirect(const QString& path, bool quiet = false);
   /// Offer the recovery file of a crashed session, if any (a dialog unless `accept` is given),
   /// and read it on a worker with a progress dialog. Returns true when the recovered project is

@@ -8,6 +8,10 @@ set_tests_properties(WorkbenchUnitTest PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=o
 # Importing cut, rate-less and frequency-domain logs through the Import panel (real files).
 rotortwin_add_test(NAME LogImportGuiTest SOURCES LogImportGuiTest.cpp
   LIBS rotortwin_workbench LABELS gui data TIMEOUT 300)
+# Issue 9: a 140 MB CSV read on the Import panel's worker with progress and Cancel (written in
+# the test's temporary folder).
+rotortwin_add_test(NAME LogImportWorkerGuiTest SOURCES LogImportWorkerGuiTest.cpp
+  LIBS rotortwin_workbench LABELS gui TIMEOUT 600)
 include(faults.cmake)
 
 # The first-paint guard starts its own Xvfb and openbox (a person's desktop, not xvfb-run's bare

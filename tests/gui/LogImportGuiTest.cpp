@@ -102,7 +102,8 @@ private:
     return nullptr;
   }
 
-  /// Types a path into the Import panel's file field and presses Return, as a user does.
+  /// Types a path into the Import panel's file field and presses Return, as a user does, and
+  /// waits until the panel has read the file on its worker.
   void typePath(ImportPanel* panel, const QString& path)
   {
     panel->pathEdit()->setFocus();
@@ -110,6 +111,7 @@ private:
     QTest::keyClick(panel->pathEdit(), Qt::Key_Backspace);
     QTest::keyClicks(panel->pathEdit(), path);
     QTest::keyClick(panel->pathEdit(), Qt::Key_Return);
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy(), 60000);
   }
 
   /// Types a rate into the panel's sample-rate field and presses Return.
@@ -122,6 +124,7 @@ private:
     QTest::keyClicks(rate, rate->locale().toString(rateHz, 'f', rate->decimals()));
     QTest::keyClick(rate, Qt::Key_Return);
     QCOMPARE(rate->value(), rateHz);
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy(), 60000);
   }
 
   /// Clicks a view tab with the mouse.
@@ -231,6 +234,7 @@ private Q_SLOTS:
     QVERIFY2(panel->errorText().isEmpty(), qPrintable(panel->errorText()));
     QVERIFY(panel->importButton()->isEnabled());
     QTest::mouseClick(panel->importButton(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy(), 60000);
     QCOMPARE(m_window->activeLogName(), QStringLiteral("FFT_data.lvm"));
 
     auto* spectrum =

@@ -176,6 +176,7 @@ private Q_SLOTS:
     panel->pathEdit()->clear();
     QTest::keyClicks(panel->pathEdit(), kRealLog);
     QTest::keyClick(panel->pathEdit(), Qt::Key_Return);
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy(), 60000); // read on the panel's worker
     QVERIFY2(panel->errorText().isEmpty(), qPrintable(panel->errorText()));
     QVERIFY(panel->channelTable()->rowCount() >= 2);
     // A wrong scale is refused in place, naming the channel; nothing is imported.
@@ -188,6 +189,7 @@ private Q_SLOTS:
     // Scale 1/9.80665 turns g into ... just a scale: check it is applied to the samples.
     scale->setText(QStringLiteral("2"));
     QTest::mouseClick(panel->importButton(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy(), 60000); // mapped on a worker
     QVERIFY2(panel->errorText().isEmpty(), qPrintable(panel->errorText()));
     QCOMPARE(m_window->document()->logs().size(), std::size_t(1));
     const auto& log = *m_window->document()->logs()[0].log;
