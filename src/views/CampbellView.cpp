@@ -1,5 +1,7 @@
 #include "views/CampbellView.h"
 
+#include "views/LabelLayout.h"
+
 #include <QChart>
 #include <QGraphicsSimpleTextItem>
 #include <QLineSeries>
@@ -167,15 +169,51 @@ void CampbellView::placeLabels()
     return;
   const QRectF area = chart()->plotArea();
   const AxisRange r = visibleRange(0);
+  // Critical-speed markers are kept clear, their labels placed first (beside the marker, then
+  // stacked away from it), then the order names where their lines leave the plot. A label
+  // that finds no free place is left out rather than drawn over another.
+  LabelLayout layout(area.adjusted(-2, -2, 2, 2));
+  constexpr double kMarkerHalfPx = 6.0;
   for (auto* label : m_labels)
-  {
     if (label->data(1).isValid())
     {
       const QPointF pos = chart()->mapToPosition(label->data(1).toPointF(), m_criticals);
-      label->setPos(pos.x() + 7, pos.y() - label->boundingRect().height() - 3);
-      label->setVisible(area.contains(pos));
-      continue;
+      if (area.contains(pos))
+        layout.reserve(QRectF(pos - QPointF(kMarkerHalfPx, kMarkerHalfPx),
+                              QSizeF(2 * kMarkerHalfPx, 2 * kMarkerHalfPx)));
     }
+  for (auto* label : m_labels)
+  {
+    if (!label->data(1).isValid())
+      continue;
+    const QPointF pos = chart()->mapToPosition(label->data(1).toPointF(), m_criticals);
+    const QSizeF box = label->boundingRect().size();
+    std::optional<QRectF> at;
+    if (area.contains(pos))
+    {
+      const double h = box.height();
+      std::vector<QRectF> candidates;
+      for (const QPointF& start : { QPointF(pos.x() + 7, pos.y() - h - 3),
+                                    QPointF(pos.x() + 7, pos.y() + 3),
+                                    QPointF(pos.x() - box.width() - 7, pos.y() - h - 3),
+                                    QPointF(pos.x() - box.width() - 7, pos.y() + 3) })
+        candidates.push_back(QRectF(start, box));
+      for (const QRectF& c :
+           LabelLayout::stacked(QPointF(pos.x() + 7, pos.y() - 2 * h - 3), box, QPointF(0, -h), 4))
+        candidates.push_back(c);
+      for (const QRectF& c :
+           LabelLayout::stacked(QPointF(pos.x() + 7, pos.y() + h + 3), box, QPointF(0, h), 4))
+        candidates.push_back(c);
+      at = layout.place(candidates);
+    }
+    label->setVisible(at.has_value());
+    if (at)
+      label->setPos(at->topLeft());
+  }
+  for (auto* label : m_labels)
+  {
+    if (label->data(1).isValid())
+      continue;
     // Order label where the line leaves the visible area (top or right edge).
     const double order = label->data(0).toDouble();
     double s = r.xMax;
@@ -186,9 +224,16 @@ void CampbellView::placeLabels()
       s = 60.0 * f / order;
     }
     const QPointF pos = chart()->mapToPosition(QPointF(s, f), m_criticals);
-    const QRectF box = label->boundingRect();
-    label->setPos(pos.x() - box.width() - 4, pos.y() + 2);
-    label->setVisible(s >= r.xMin && area.adjusted(-1, -1, 1, 1).contains(pos));
+    const QSizeF box = label->boundingRect().size();
+    std::optional<QRectF> at;
+    if (s >= r.xMin && area.adjusted(-1, -1, 1, 1).contains(pos))
+      at = layout.place(LabelLayout::stacked(QPointF(pos.x() - box.width() - 4, pos.y() + 2),
+                                             box,
+                                             QPointF(-box.width() / 2, box.height()),
+                                             4));
+    label->setVisible(at.has_value());
+    if (at)
+      label->setPos(at->topLeft());
   }
 }
 

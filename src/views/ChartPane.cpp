@@ -43,8 +43,17 @@ void ChartPane::resizeEvent(QResizeEvent* event)
   QChartView::resizeEvent(event);
   // A chart in a dock or a small window: smaller legend, title and axis fonts and margins, so
   // the plot area keeps most of the pane.
-  const QSize s = event->size();
-  const int compact = s.width() < 560 || s.height() < 320 ? 1 : 0;
+  applyFontsFor(event->size());
+}
+
+bool ChartPane::isCompactSize(QSize size)
+{
+  return size.width() < 560 || size.height() < 320;
+}
+
+void ChartPane::applyFontsFor(QSize size)
+{
+  const int compact = isCompactSize(size) ? 1 : 0;
   if (compact == m_compact)
     return;
   m_compact = compact;

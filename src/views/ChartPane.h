@@ -19,6 +19,11 @@ public:
   /// Applies the fonts of the current size class to the chart's legend, title and axes (after a
   /// resize, and when the view adds or replaces an axis).
   void applyFonts();
+  /// The fonts of the size class of a chart of `size` pixels (an export at another size);
+  /// applyFontsFor(viewport()->size()) goes back to the screen's.
+  void applyFontsFor(QSize size);
+  /// Small fonts and margins for a chart narrower than 560 or lower than 320 pixels.
+  static bool isCompactSize(QSize size);
 
 protected:
   void mousePressEvent(QMouseEvent* event) override;

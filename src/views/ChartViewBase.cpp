@@ -8,6 +8,10 @@
 #include <QChart>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFont>
+#include <QGraphicsLayout>
+#include <QGraphicsScene>
+#include <QGraphicsTextItem>
 #include <QGuiApplication>
 #include <QImageWriter>
 #include <QLegend>
@@ -15,7 +19,9 @@
 #include <QLogValueAxis>
 #include <QMenu>
 #include <QMessageBox>
+#include <QPageSize>
 #include <QPainter>
+#include <QPdfWriter>
 #include <QPolarChart>
 #include <QSaveFile>
 #include <QSvgGenerator>
@@ -33,6 +39,10 @@ namespace
 
 /// Property set on series added with inLegend = false.
 constexpr const char* kHiddenInLegend = "rotortwinHiddenInLegend";
+/// Legend font and place as shown, kept on the legend while an export lays it out otherwise.
+constexpr const char* kSavedLegendFont = "rotortwinSavedLegendFont";
+constexpr const char* kSavedLegendAlignment = "rotortwinSavedLegendAlignment";
+constexpr const char* kSavedChartSize = "rotortwinSavedChartSize";
 
 bool isLog(const QAbstractAxis* axis)
 {
@@ -281,11 +291,11 @@ void ChartViewBase::syncLinkedX(int sourcePane)
 
 bool ChartViewBase::exportPng(const QString& path, QString* error) const
 {
-  const QPixmap pixmap = const_cast<ChartViewBase*>(this)->grab();
+  const QImage image = const_cast<ChartViewBase*>(this)->renderChartsImage();
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly))
     return failWith(error, tr("Cannot write %1: %2").arg(path, file.errorString()));
-  if (!pixmap.save(&file, "PNG"))
+  if (!image.save(&file, "PNG"))
     return failWith(error, tr("Cannot encode the PNG image %1").arg(path));
   if (!file.commit())
     return failWith(error, tr("Cannot write %1: %2").arg(path, file.errorString()));
@@ -298,21 +308,97 @@ bool ChartViewBase::exportSvg(const QString& path, QString* error) const
   if (!file.open(QIODevice::WriteOnly))
     return failWith(error, tr("Cannot write %1: %2").arg(path, file.errorString()));
   {
+    const QSize size = chartsSize();
     QSvgGenerator svg;
     svg.setOutputDevice(&file);
-    svg.setSize(size());
-    svg.setViewBox(QRect(QPoint(0, 0), size()));
+    svg.setSize(size);
+    svg.setViewBox(QRect(QPoint(0, 0), size));
     svg.setResolution(logicalDpiX());
     svg.setTitle(windowTitle().isEmpty() ? QStringLiteral("RotorTwin chart") : windowTitle());
     svg.setDescription(QStringLiteral("Exported by RotorTwin"));
     QPainter painter(&svg);
     painter.setRenderHint(QPainter::Antialiasing);
-    for (ChartPane* pane : m_panes)
-      pane->render(&painter, QRectF(pane->geometry()), pane->viewport()->rect());
+    const_cast<ChartViewBase*>(this)->renderCharts(&painter, QRectF(QPointF(0, 0), size));
   }
   if (!file.commit())
     return failWith(error, tr("Cannot write %1: %2").arg(path, file.errorString()));
   return true;
+}
+
+bool ChartViewBase::exportPdf(const QString& path, QString* error) const
+{
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly))
+    return failWith(error, tr("Cannot write %1: %2").arg(path, file.errorString()));
+  {
+    // One point per logical pixel: the page is the charts' size at 72 dpi.
+    const QSize size = chartsSize();
+    QPdfWriter pdf(&file);
+    pdf.setResolution(72);
+    pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+    pdf.setPageSize(QPageSize(QSizeF(size), QPageSize::Point, QString(), QPageSize::ExactMatch));
+    pdf.setTitle(windowTitle().isEmpty() ? QStringLiteral("RotorTwin chart") : windowTitle());
+    pdf.setCreator(QStringLiteral("RotorTwin"));
+    QPainter painter(&pdf);
+    painter.setRenderHint(QPainter::Antialiasing);
+    const_cast<ChartViewBase*>(this)->renderCharts(&painter, QRectF(QPointF(0, 0), size));
+  }
+  if (!file.commit())
+    return failWith(error, tr("Cannot write %1: %2").arg(path, file.errorString()));
+  return true;
+}
+
+QSize ChartViewBase::chartsSize() const
+{
+  int height = 0;
+  for (ChartPane* pane : m_panes)
+    if (!pane->isHidden())
+      height += pane->height();
+  return { width(), std::max(height, 1) };
+}
+
+void ChartViewBase::renderCharts(QPainter* painter, const QRectF& target)
+{
+  // Each shown pane gets the share of the target height it has on screen (equal shares while
+  // the view was never laid out).
+  double total = 0.0;
+  int shown = 0;
+  for (ChartPane* pane : m_panes)
+    if (!pane->isHidden())
+    {
+      total += pane->height();
+      ++shown;
+    }
+  double top = target.top();
+  for (int p = 0; p < paneCount(); ++p)
+  {
+    ChartPane* pane = m_panes[p];
+    if (pane->isHidden())
+      continue;
+    const double share = total > shown ? pane->height() / total : 1.0 / shown;
+    const QRectF rect(target.left(), top, target.width(), target.height() * share);
+    top = rect.bottom();
+    layoutChartFor(p, rect.size());
+    QGraphicsScene* scene = chart(p)->scene();
+    scene->render(painter, rect, QRectF(chart(p)->pos(), rect.size()), Qt::IgnoreAspectRatio);
+    restoreChartLayout(p);
+  }
+}
+
+QImage ChartViewBase::renderChartsImage(QSize size, qreal devicePixelRatio)
+{
+  if (size.isEmpty())
+    size = chartsSize();
+  if (!(devicePixelRatio > 0.0))
+    devicePixelRatio = devicePixelRatioF();
+  QImage image(size * devicePixelRatio, QImage::Format_ARGB32_Premultiplied);
+  image.setDevicePixelRatio(devicePixelRatio);
+  image.fill(Qt::white);
+  QPainter painter(&image);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setRenderHint(QPainter::TextAntialiasing);
+  renderCharts(&painter, QRectF(QPointF(0, 0), QSizeF(size)));
+  return image;
 }
 
 bool ChartViewBase::exportCsv(const QString& path, QString* error) const
@@ -529,6 +615,122 @@ void ChartViewBase::notifyRangeChanged(int pane)
   Q_EMIT viewRangeChanged(pane);
 }
 
+namespace
+{
+void collectTextItems(QGraphicsItem* item, std::vector<QGraphicsTextItem*>& out)
+{
+  for (QGraphicsItem* child : item->childItems())
+  {
+    if (auto* text = dynamic_cast<QGraphicsTextItem*>(child))
+      out.push_back(text);
+    collectTextItems(child, out);
+  }
+}
+
+/// Lay a chart out now for its current geometry (Qt Charts otherwise does it at the next
+/// event loop pass, after a paint or grab would have drawn the old layout).
+void activateLayout(QChart* chart)
+{
+  for (QGraphicsWidget* widget :
+       { static_cast<QGraphicsWidget*>(chart->legend()), static_cast<QGraphicsWidget*>(chart) })
+    if (QGraphicsLayout* layout = widget->layout())
+    {
+      layout->invalidate();
+      layout->activate();
+    }
+}
+} // namespace
+
+bool ChartViewBase::legendReadsInFull(int pane) const
+{
+  QChart* c = chart(pane);
+  QLegend* legend = c->legend();
+  if (!legend->isVisible())
+    return true;
+  QStringList names;
+  for (QLegendMarker* m : legend->markers())
+    if (m->isVisible() && !(m->series() && m->series()->property(kHiddenInLegend).toBool()))
+      names << m->label();
+  std::vector<QGraphicsTextItem*> texts;
+  collectTextItems(legend, texts);
+  const QRectF chartRect = c->rect().adjusted(-0.5, -0.5, 0.5, 0.5);
+  const QRectF legendRect = legend->geometry().adjusted(-0.5, -0.5, 0.5, 0.5);
+  int found = 0;
+  for (QGraphicsTextItem* text : texts)
+  {
+    if (!text->isVisible())
+      continue;
+    const QString shown = text->toPlainText();
+    if (shown.isEmpty())
+      continue;
+    if (!names.contains(shown))
+      return false; // elided ("X1 m...") or wrapped
+    const QRectF r = text->mapRectToItem(c, text->boundingRect());
+    if (!chartRect.contains(r) || !legendRect.contains(r))
+      return false;
+    ++found;
+  }
+  return found >= names.size();
+}
+
+void ChartViewBase::layoutChartFor(int pane, QSizeF size)
+{
+  QChart* c = chart(pane);
+  QLegend* legend = c->legend();
+  legend->setProperty(kSavedLegendFont, legend->font());
+  legend->setProperty(kSavedLegendAlignment, static_cast<int>(legend->alignment()));
+  c->setProperty(kSavedChartSize, c->size());
+  m_panes.at(pane)->applyFontsFor(size.toSize());
+  c->resize(size);
+  activateLayout(c);
+  // Tick spacing for the new plot area (two passes: the tick labels change the plot area).
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    if (!qobject_cast<QPolarChart*>(c))
+    {
+      applyNiceTicks(xAxis(pane), c->plotArea().width());
+      applyNiceTicks(yAxis(pane), c->plotArea().height());
+    }
+    activateLayout(c);
+  }
+  // A legend whose names do not read in full at this size: try the other places, then
+  // smaller type.
+  if (!legendReadsInFull(pane))
+  {
+    const QFont font = legend->font();
+    bool fits = false;
+    for (double shrink : { 0.0, 1.0, 2.0 })
+    {
+      QFont f = font;
+      f.setPointSizeF(std::max(6.0, font.pointSizeF() - shrink));
+      legend->setFont(f);
+      for (Qt::Alignment a : { Qt::AlignRight, Qt::AlignTop, Qt::AlignBottom })
+      {
+        legend->setAlignment(a);
+        activateLayout(c);
+        if ((fits = legendReadsInFull(pane)))
+          break;
+      }
+      if (fits)
+        break;
+    }
+  }
+  onViewRangeChanged(pane);
+}
+
+void ChartViewBase::restoreChartLayout(int pane)
+{
+  ChartPane* view = m_panes.at(pane);
+  QChart* c = chart(pane);
+  view->applyFontsFor(view->viewport()->size());
+  QLegend* legend = c->legend();
+  legend->setFont(legend->property(kSavedLegendFont).value<QFont>());
+  legend->setAlignment(static_cast<Qt::Alignment>(legend->property(kSavedLegendAlignment).toInt()));
+  c->resize(c->property(kSavedChartSize).toSizeF());
+  activateLayout(c);
+  notifyRangeChanged(pane);
+}
+
 QString ChartViewBase::csvField(const QString& text)
 {
   if (!text.contains(QLatin1Char(',')) && !text.contains(QLatin1Char('"')) &&
@@ -572,6 +774,11 @@ void ChartViewBase::showContextMenu(int pane, QPoint globalPos)
     tr("Export SVG..."),
     this,
     [=] { exportTo(tr("SVG image (*.svg)"), QStringLiteral(".svg"), &ChartViewBase::exportSvg); });
+  menu.addAction(
+    tr("Export PDF..."),
+    this,
+    [=]
+    { exportTo(tr("PDF document (*.pdf)"), QStringLiteral(".pdf"), &ChartViewBase::exportPdf); });
   menu.addAction(
     tr("Export data as CSV..."),
     this,

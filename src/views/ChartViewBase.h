@@ -67,12 +67,28 @@ public:
   /// Pan a pane by a distance in pixels (content follows the mouse: dx > 0 shows earlier x).
   void panBy(int pane, QPointF deltaPx);
 
-  /// Export the chart as a PNG (device pixels of the widget) / SVG (vector), or the data behind
-  /// it as CSV (written atomically through QSaveFile). Return false with a message naming the
-  /// file on failure.
+  /// Export the chart as a PNG (device pixels of the charts) / SVG (vector), or the data behind
+  /// it as CSV (written atomically through QSaveFile). Images hold the charts only, not the
+  /// control row above them, with every legend entry readable in full. Return false with a
+  /// message naming the file on failure.
   bool exportPng(const QString& path, QString* error = nullptr) const;
   bool exportSvg(const QString& path, QString* error = nullptr) const;
+  /// A one-page PDF of the charts (vector), the page the size of the charts on screen.
+  bool exportPdf(const QString& path, QString* error = nullptr) const;
   bool exportCsv(const QString& path, QString* error = nullptr) const;
+
+  /// Logical size of the charts as shown (the view less its control row).
+  QSize chartsSize() const;
+  /// The charts drawn into `target` (logical pixels), each laid out for its share of the
+  /// target (axis ticks, fonts, labels, legend placed so its entries read in full) and put back
+  /// as shown afterwards. Works on a hidden view too (the report).
+  void renderCharts(QPainter* painter, const QRectF& target);
+  /// The charts as an image of `size` logical pixels (empty: chartsSize()) at a pixel ratio
+  /// (0: the widget's).
+  QImage renderChartsImage(QSize size = QSize(), qreal devicePixelRatio = 0.0);
+  /// Whether every visible legend entry of a pane shows its series' whole name, inside the
+  /// legend and the chart (not elided, not scrolled or clipped away).
+  bool legendReadsInFull(int pane) const;
 
   /// The data behind the chart as CSV text (header row with units, '.' decimal separator).
   virtual QString csvText() const = 0;
@@ -128,6 +144,11 @@ protected:
 private:
   friend class ChartPane;
   void showContextMenu(int pane, QPoint globalPos);
+  /// Lay a pane's chart out for `size` now (not at the next event loop pass): fonts, ticks,
+  /// the view's labels, and a legend placement whose entries read in full.
+  void layoutChartFor(int pane, QSizeF size);
+  /// Back to the on-screen layout after layoutChartFor.
+  void restoreChartLayout(int pane);
   void syncLinkedX(int sourcePane);
   /// Length of an axis of a pane in widget pixels (plot width or height).
   double axisLengthPx(int pane, const QAbstractAxis* axis) const;

@@ -7,6 +7,7 @@
 #include <vtkCylinderSource.h>
 #include <vtkDoubleArray.h>
 #include <vtkLineSource.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -342,18 +343,107 @@ void ShaftActors::setLabel(const QString& text)
     m_impl->label->SetInput(text.toUtf8().constData());
 }
 
-void ShaftActors::resetCamera()
+namespace
+{
+using Vec3 = std::array<double, 3>;
+
+Vec3 cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+
+double dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+Vec3 normalized(const Vec3& a)
+{
+  const double n = std::sqrt(dot(a, a));
+  return n > 0.0 ? Vec3{ a[0] / n, a[1] / n, a[2] / n } : a;
+}
+
+/// The eight corners of a VTK bounds array (xmin, xmax, ymin, ymax, zmin, zmax).
+std::array<Vec3, 8> corners(const double b[6])
+{
+  std::array<Vec3, 8> out;
+  for (int i = 0; i < 8; ++i)
+    out[i] = { b[(i & 1) ? 1 : 0], b[(i & 2) ? 3 : 2], b[(i & 4) ? 5 : 4] };
+  return out;
+}
+} // namespace
+
+void ShaftActors::resetCamera(double aspect, double extraRadiusM)
 {
   Impl& d = *m_impl;
   vtkCamera* camera = d.renderer->GetActiveCamera();
   const double l = std::max(d.geometry.lengthM(), 1e-3);
-  // A 3/4 view from the front right and above: x to the right-front, y up, z across.
-  camera->SetFocalPoint(0.0, 0.0, 0.5 * l);
-  camera->SetPosition(1.1 * l, 0.55 * l, 1.25 * l);
+  double b[6];
+  d.renderer->ComputeVisiblePropBounds(b);
+  if (!(b[1] >= b[0]) || !(b[3] >= b[2]) || !(b[5] >= b[4]))
+  {
+    b[0] = b[2] = -0.1 * l;
+    b[1] = b[3] = 0.1 * l;
+    b[4] = 0.0;
+    b[5] = l;
+  }
+  b[0] -= extraRadiusM;
+  b[1] += extraRadiusM;
+  b[2] -= extraRadiusM;
+  b[3] += extraRadiusM;
+  if (!(aspect > 0.0) || !std::isfinite(aspect))
+    aspect = 1.0;
+  // A 3/4 view from the front right and above: x to the right-front, y up, z (the shaft axis)
+  // across. Perspective camera looking along -u at the centre of the bounds; a corner at
+  // offset q from the centre has right, up and toward-camera coordinates (q.r, q.v, q.u) and
+  // is inside the frame when |q.r| <= (D - q.u) tan(h/2) and |q.v| <= (D - q.u) tan(a/2), with
+  // D the camera distance, a the vertical view angle and tan(h/2) = aspect tan(a/2). The
+  // smallest D meeting this for all corners, with 10 % of the frame left free, fits the rotor.
+  const Vec3 centre{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const Vec3 u = normalized({ 1.1, 0.55, 0.75 });
+  const Vec3 r = normalized(cross({ 0.0, 1.0, 0.0 }, u));
+  const Vec3 v = cross(u, r);
+  constexpr double kFillFraction = 0.9;
+  const double tanV = std::tan(0.5 * camera->GetViewAngle() * std::numbers::pi / 180.0);
+  const double tanH = aspect * tanV;
+  double distance = 0.0;
+  for (const Vec3& c : corners(b))
+  {
+    const Vec3 q{ c[0] - centre[0], c[1] - centre[1], c[2] - centre[2] };
+    distance = std::max({ distance,
+                          dot(q, u) + std::abs(dot(q, r)) / (kFillFraction * tanH),
+                          dot(q, u) + std::abs(dot(q, v)) / (kFillFraction * tanV) });
+  }
+  distance = std::max(distance, 1e-3);
+  camera->SetFocalPoint(centre[0], centre[1], centre[2]);
+  camera->SetPosition(
+    centre[0] + distance * u[0], centre[1] + distance * u[1], centre[2] + distance * u[2]);
   camera->SetViewUp(0.0, 1.0, 0.0);
-  d.renderer->ResetCamera();
-  camera->Zoom(1.6);
+  camera->OrthogonalizeViewUp();
   d.renderer->ResetCameraClippingRange();
+}
+
+std::array<double, 4> ShaftActors::projectedBounds(double aspect) const
+{
+  Impl& d = *m_impl;
+  double b[6];
+  d.renderer->ComputeVisiblePropBounds(b);
+  vtkMatrix4x4* m =
+    d.renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0);
+  std::array<double, 4> out{ 1e300, 1e300, -1e300, -1e300 };
+  for (const Vec3& c : corners(b))
+  {
+    const double in[4] = { c[0], c[1], c[2], 1.0 };
+    double p[4];
+    m->MultiplyPoint(in, p);
+    const double x = 0.5 * (p[0] / p[3] + 1.0);
+    const double y = 0.5 * (p[1] / p[3] + 1.0);
+    out[0] = std::min(out[0], x);
+    out[1] = std::min(out[1], y);
+    out[2] = std::max(out[2], x);
+    out[3] = std::max(out[3], y);
+  }
+  return out;
 }
 
 } // namespace rotortwin::views

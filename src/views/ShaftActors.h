@@ -28,8 +28,13 @@ public:
   void setTrails(const std::vector<std::vector<std::array<double, 2>>>& trails);
   void setTrailsVisible(bool visible);
   void setLabel(const QString& text);
-  /// Put the camera at a 3/4 view of the shaft.
-  void resetCamera();
+  /// Put the camera at a 3/4 view of the whole rotor: every visible part (shaft ends, disks,
+  /// bearing blocks, probes), widened radially by `extraRadiusM` for the animated deflection,
+  /// fits inside the central 90 % of a viewport of width / height `aspect`.
+  void resetCamera(double aspect, double extraRadiusM = 0.0);
+  /// The visible parts' bounding box corners projected to normalized viewport coordinates
+  /// (0..1, origin bottom left) for the renderer's current camera and a viewport aspect.
+  std::array<double, 4> projectedBounds(double aspect) const;
 
 private:
   struct Impl;

@@ -6,6 +6,7 @@
 #include <QCheckBox>
 #include <QDateTime>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QImageWriter>
 #include <QLabel>
@@ -115,6 +116,7 @@ ShaftView::ShaftView(QWidget* parent)
   bar->addWidget(m_label, 1);
   layout->addLayout(bar);
   layout->addWidget(m_render, 1);
+  m_render->installEventFilter(this);
 
   m_timer->setInterval(kFrameIntervalMs);
   connect(m_timer, &QTimer::timeout, this, [this] { advance(); });
@@ -224,10 +226,47 @@ void ShaftView::setAnimationPhase(double phase)
   updateScene();
 }
 
+double ShaftView::viewAspect() const
+{
+  return m_render->height() > 0 ? double(m_render->width()) / m_render->height() : 1.0;
+}
+
 void ShaftView::resetCamera()
 {
-  m_actors->resetCamera();
+  // Room for the deflection drawn at the automatic scale (the largest displacement is drawn
+  // at kAutoScaleFraction of the shaft length), whether or not a motion is shown yet.
+  const double extra = kAutoScaleFraction * std::max(m_geometry.lengthM(), 0.0);
+  m_actors->resetCamera(viewAspect(), extra);
+  m_cameraAtHome = true;
   m_render->update();
+}
+
+QRectF ShaftView::projectedRotorBounds() const
+{
+  const auto b = m_actors->projectedBounds(viewAspect());
+  return QRectF(QPointF(b[0], b[1]), QPointF(b[2], b[3]));
+}
+
+bool ShaftView::eventFilter(QObject* watched, QEvent* event)
+{
+  if (watched == m_render)
+  {
+    switch (event->type())
+    {
+      case QEvent::MouseButtonPress:
+      case QEvent::Wheel:
+        m_cameraAtHome = false;
+        break;
+      case QEvent::Resize:
+        // The home view follows the window's shape until the user moves the camera.
+        if (m_cameraAtHome)
+          resetCamera();
+        break;
+      default:
+        break;
+    }
+  }
+  return QWidget::eventFilter(watched, event);
 }
 
 QImage ShaftView::renderImage()

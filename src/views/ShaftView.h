@@ -58,8 +58,12 @@ public:
   void setAnimationPhase(double phase);
   double animationPhase() const { return m_phase; }
 
-  /// Camera: a 3/4 view of the whole shaft.
+  /// Camera: a 3/4 view of the whole rotor (shaft ends, disks, bearings, probes) fitted to the
+  /// view's width / height. Until the user turns or zooms, the fit follows the view's size.
   void resetCamera();
+  /// The visible parts' bounding box projected into the 3D view, in fractions of its width and
+  /// height (0..1 is inside; y up).
+  QRectF projectedRotorBounds() const;
 
   /// The rendered 3D image (grabFramebuffer), and its export as PNG.
   QImage renderImage();
@@ -69,7 +73,11 @@ public:
 
   static constexpr double kAutoScaleFraction = 0.08;
 
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
+  double viewAspect() const;
   void advance();
   void updateScene();
   void updateControls();
@@ -88,6 +96,7 @@ private:
   double m_scale = 1.0;
   bool m_autoScale = true;
   bool m_trails = true;
+  bool m_cameraAtHome = true; ///< not turned or zoomed since the last reset
   double m_phase = 0.0;
   qint64 m_lastTickMs = 0;
 };

@@ -1,5 +1,7 @@
 #include "views/SpectrumView.h"
 
+#include "views/LabelLayout.h"
+
 #include <QAction>
 #include <QChart>
 #include <QGraphicsSimpleTextItem>
@@ -237,21 +239,58 @@ void SpectrumView::placeLabels()
   if (m_curves.empty())
     return;
   const QRectF area = chart()->plotArea();
-  for (const Peak& p : m_peaks)
-  {
-    const QPointF pos = chart()->mapToPosition(QPointF(p.frequencyHz, p.amplitude), m_curves[0]);
-    const QRectF box = p.item->boundingRect();
-    // Labels of later curves sit one line higher, so close peaks of measured and model curves
-    // do not overwrite each other.
-    p.item->setPos(pos.x() - box.width() / 2, pos.y() - (p.curve + 1) * box.height() - 2);
-    p.item->setVisible(area.contains(pos));
-  }
+  // Harmonic names along the top edge first (short, one per line), then the peak values from
+  // the highest peak down; a label that finds no free place within a few lines is left out
+  // rather than drawn over another.
+  LabelLayout layout(area.adjusted(-2, -2, 2, 2));
   for (auto* label : m_harmonicLabels)
   {
     const double f = label->data(0).toDouble();
     const QPointF pos = chart()->mapToPosition(QPointF(f, 1.0), m_curves[0]);
-    label->setPos(pos.x() + 2, area.top() + 2);
-    label->setVisible(pos.x() >= area.left() && pos.x() <= area.right());
+    const QRectF box = label->boundingRect();
+    std::optional<QRectF> at;
+    if (pos.x() >= area.left() && pos.x() <= area.right())
+      at = layout.place(LabelLayout::stacked(
+        QPointF(pos.x() + 2, area.top() + 2), box.size(), QPointF(0, box.height()), 2));
+    label->setVisible(at.has_value());
+    if (at)
+      label->setPos(at->topLeft());
+  }
+  std::vector<const Peak*> byHeight;
+  for (const Peak& p : m_peaks)
+    byHeight.push_back(&p);
+  std::stable_sort(byHeight.begin(),
+                   byHeight.end(),
+                   [](const Peak* a, const Peak* b) { return a->amplitude > b->amplitude; });
+  for (const Peak* p : byHeight)
+  {
+    const QPointF pos = chart()->mapToPosition(QPointF(p->frequencyHz, p->amplitude), m_curves[0]);
+    const QRectF box = p->item->boundingRect();
+    std::optional<QRectF> at;
+    if (area.contains(pos))
+    {
+      // Centred above the peak, then further up, then beside it to the right and the left.
+      std::vector<QRectF> candidates =
+        LabelLayout::stacked(QPointF(pos.x() - box.width() / 2, pos.y() - box.height() - 2),
+                             box.size(),
+                             QPointF(0, -box.height()),
+                             3);
+      for (const QRectF& c : LabelLayout::stacked(QPointF(pos.x() + 4, pos.y() - box.height() / 2),
+                                                  box.size(),
+                                                  QPointF(0, box.height()),
+                                                  2))
+        candidates.push_back(c);
+      for (const QRectF& c :
+           LabelLayout::stacked(QPointF(pos.x() - box.width() - 4, pos.y() - box.height() / 2),
+                                box.size(),
+                                QPointF(0, box.height()),
+                                2))
+        candidates.push_back(c);
+      at = layout.place(candidates);
+    }
+    p->item->setVisible(at.has_value());
+    if (at)
+      p->item->setPos(at->topLeft());
   }
 }
 

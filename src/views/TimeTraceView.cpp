@@ -3,6 +3,7 @@
 #include "views/MinMaxDecimator.h"
 
 #include <QChart>
+#include <QChartView>
 #include <QFont>
 #include <QGraphicsRectItem>
 #include <QGraphicsSimpleTextItem>
@@ -17,6 +18,36 @@
 namespace rotortwin::views
 {
 
+namespace
+{
+/// Cursor lines A and B for a pane: always in the chart (an unset cursor has no points), never
+/// in the legend; toggling a series' visibility would bring its hidden legend marker back.
+std::array<QLineSeries*, 2> makeCursorSeries()
+{
+  std::array<QLineSeries*, 2> out{};
+  for (int k = 0; k < 2; ++k)
+  {
+    auto* s = new QLineSeries;
+    s->setName(k == 0 ? TimeTraceView::tr("Cursor A") : TimeTraceView::tr("Cursor B"));
+    QPen pen(k == 0 ? QColor(40, 40, 40) : QColor(120, 120, 120));
+    pen.setStyle(Qt::DashDotLine);
+    pen.setWidthF(1.0);
+    s->setPen(pen);
+    out[k] = s;
+  }
+  return out;
+}
+
+/// Metres per unit of the length units a probe channel comes in (0: not a length).
+bool isLengthUnit(const QString& unit)
+{
+  static const QStringList kLength = { QStringLiteral("m"),   QStringLiteral("mm"),
+                                       QStringLiteral("µm"),  QStringLiteral("um"),
+                                       QStringLiteral("mil"), QStringLiteral("nm") };
+  return kLength.contains(unit);
+}
+} // namespace
+
 TimeTraceView::TimeTraceView(QWidget* parent)
   : ChartViewBase(parent)
 {
@@ -29,19 +60,11 @@ TimeTraceView::TimeTraceView(QWidget* parent)
   m_yRight = new QValueAxis;
   chart()->addAxis(m_yRight, Qt::AlignRight);
   m_yRight->setVisible(false);
-  for (int k = 0; k < 2; ++k)
-  {
-    auto* s = new QLineSeries;
-    s->setName(k == 0 ? tr("Cursor A") : tr("Cursor B"));
-    QPen pen(k == 0 ? QColor(40, 40, 40) : QColor(120, 120, 120));
-    pen.setStyle(Qt::DashDotLine);
-    pen.setWidthF(1.0);
-    s->setPen(pen);
-    // Always visible (an unset cursor has no points): toggling a series' visibility would
-    // bring its hidden legend marker back.
+  m_cursorSeries.push_back(makeCursorSeries());
+  for (QLineSeries* s : m_cursorSeries[0])
     addSeries(0, s, false);
-    m_cursorSeries[k] = s;
-  }
+  // Zoom and pan in time move every unit's chart together.
+  setLinkedX(true);
   m_readoutBox = new QGraphicsRectItem(chart());
   m_readoutBox->setZValue(19);
   m_readoutBox->setBrush(QColor(255, 255, 255, 215));
@@ -73,6 +96,41 @@ void TimeTraceView::placeEmptyNote()
   m_emptyNote->setPos(area.center().x() - box.width() / 2, area.center().y() - box.height() / 2);
 }
 
+QString TimeTraceView::axisTitle(const QString& unit, const QString& fallback)
+{
+  QString quantity = fallback;
+  if (isLengthUnit(unit))
+    quantity = tr("Displacement");
+  else if (unit == QLatin1String("V") || unit == QLatin1String("mV"))
+    quantity = tr("Voltage");
+  else if (unit == QLatin1String("g") || unit == QLatin1String("m/s²") ||
+           unit == QLatin1String("m/s^2"))
+    quantity = tr("Acceleration");
+  else if (unit == QLatin1String("mm/s") || unit == QLatin1String("m/s") ||
+           unit == QLatin1String("in/s"))
+    quantity = tr("Velocity");
+  else if (unit == QLatin1String("rpm"))
+    quantity = tr("Speed");
+  else if (unit == QLatin1String("N"))
+    quantity = tr("Force");
+  return unit.isEmpty() ? quantity : QStringLiteral("%1 [%2]").arg(quantity, unit);
+}
+
+int TimeTraceView::paneForUnitIndex(int n)
+{
+  while (paneCount() <= n)
+  {
+    const int pane = addPane();
+    auto* x = new QValueAxis;
+    auto* y = new QValueAxis;
+    setAxes(pane, x, y);
+    m_cursorSeries.push_back(makeCursorSeries());
+    for (QLineSeries* s : m_cursorSeries[pane])
+      addSeries(pane, s, false);
+  }
+  return n;
+}
+
 TimeTraceView::~TimeTraceView() = default;
 
 void TimeTraceView::setData(TimeTraceData data)
@@ -80,34 +138,36 @@ void TimeTraceView::setData(TimeTraceData data)
   m_data = std::move(data);
   for (QLineSeries* s : m_series)
   {
-    chart()->removeSeries(s);
+    s->chart()->removeSeries(s);
     delete s;
   }
   m_series.clear();
+  m_channelPane.clear();
 
-  QString unit;
-  bool sameUnit = true;
-  bool firstLeft = true;
+  // One chart per unit of the left-axis channels, in the order the units first appear.
+  QStringList units;
+  for (const TraceChannel& ch : m_data.channels)
+    if (!ch.rightAxis && !units.contains(ch.unit))
+      units << ch.unit;
+  const int unitCount = std::max<int>(1, units.size());
+  for (int n = 0; n < unitCount; ++n)
+    paneForUnitIndex(n);
+  m_shownPanes = unitCount;
+  for (int p = 0; p < paneCount(); ++p)
+    chartView(p)->setVisible(p < unitCount);
+
   double tMin = std::numeric_limits<double>::infinity();
   double tMax = -tMin;
-  double vMin = tMin, vMax = -tMin;
+  std::vector<double> vMin(unitCount, tMin), vMax(unitCount, -tMin);
   double rMin = tMin, rMax = -tMin;
   QString rightTitle;
   for (std::size_t i = 0; i < m_data.channels.size(); ++i)
   {
     const TraceChannel& ch = m_data.channels[i];
-    if (!ch.rightAxis)
-    {
-      if (firstLeft)
-        unit = ch.unit;
-      else if (ch.unit != unit)
-        sameUnit = false;
-      firstLeft = false;
-    }
-    else if (rightTitle.isEmpty())
-      rightTitle = ch.unit == QLatin1String("rpm") ? tr("Speed [rpm]")
-                   : ch.unit.isEmpty()             ? ch.name
-                                                   : QStringLiteral("[%1]").arg(ch.unit);
+    const int unitIndex = ch.rightAxis ? 0 : static_cast<int>(units.indexOf(ch.unit));
+    const int pane = unitIndex;
+    if (ch.rightAxis && rightTitle.isEmpty())
+      rightTitle = ch.unit.isEmpty() ? ch.name : axisTitle(ch.unit, tr("Signal"));
     auto* s = new QLineSeries;
     s->setName(ch.unit.isEmpty() ? ch.name : QStringLiteral("%1 [%2]").arg(ch.name, ch.unit));
     s->setPen(curvePen(static_cast<int>(i), ch.origin, ch.rightAxis ? 2.0 : 1.0));
@@ -118,14 +178,15 @@ void TimeTraceView::setData(TimeTraceData data)
       s->attachAxis(m_yRight);
     }
     else
-      addSeries(0, s);
+      addSeries(pane, s);
     m_series.push_back(s);
+    m_channelPane.push_back(pane);
     if (ch.samples.empty() || !(ch.sampleRateHz > 0.0))
       continue;
     tMin = std::min(tMin, ch.startOffsetS);
     tMax = std::max(tMax, ch.startOffsetS + (ch.samples.size() - 1) / ch.sampleRateHz);
-    double& lo = ch.rightAxis ? rMin : vMin;
-    double& hi = ch.rightAxis ? rMax : vMax;
+    double& lo = ch.rightAxis ? rMin : vMin[unitIndex];
+    double& hi = ch.rightAxis ? rMax : vMax[unitIndex];
     for (double v : ch.samples)
       if (std::isfinite(v))
       {
@@ -141,26 +202,29 @@ void TimeTraceView::setData(TimeTraceData data)
     m_yRight->applyNiceNumbers();
     m_yRight->setTitleText(rightTitle);
   }
-  arrangeLegend(0);
-  QString title = m_data.quantity;
-  if (!m_data.channels.empty())
-    title += sameUnit ? (unit.isEmpty() ? QString() : QStringLiteral(" [%1]").arg(unit))
-                      : tr(" [see legend]");
-  m_y->setTitleText(title);
 
-  AxisRange home;
-  if (std::isfinite(tMin) && tMax > tMin)
+  for (int p = 0; p < unitCount; ++p)
   {
-    home.xMin = tMin;
-    home.xMax = tMax;
+    arrangeLegend(p);
+    yAxis(p)->setTitleText(units.isEmpty() ? m_data.quantity
+                                           : axisTitle(units[p], m_data.quantity));
+    // The time title once, under the lowest chart.
+    xAxis(p)->setTitleText(p == unitCount - 1 ? tr("Time [s]") : QString());
+    AxisRange home;
+    if (std::isfinite(tMin) && tMax > tMin)
+    {
+      home.xMin = tMin;
+      home.xMax = tMax;
+    }
+    if (std::isfinite(vMin[p]) && vMax[p] >= vMin[p])
+    {
+      const double pad =
+        vMax[p] > vMin[p] ? 0.05 * (vMax[p] - vMin[p]) : std::max(std::abs(vMax[p]), 1.0) * 0.1;
+      home.yMin = vMin[p] - pad;
+      home.yMax = vMax[p] + pad;
+    }
+    setHomeRange(p, home);
   }
-  if (std::isfinite(vMin) && vMax >= vMin)
-  {
-    const double pad = vMax > vMin ? 0.05 * (vMax - vMin) : std::max(std::abs(vMax), 1.0) * 0.1;
-    home.yMin = vMin - pad;
-    home.yMax = vMax + pad;
-  }
-  setHomeRange(0, home);
   m_cursorT = {};
   m_emptyNote->setText(m_data.channels.empty() ? m_data.emptyNote : QString());
   m_emptyNote->setVisible(!m_emptyNote->text().isEmpty());
@@ -173,19 +237,22 @@ QLineSeries* TimeTraceView::channelSeries(int channel) const
   return m_series.at(channel);
 }
 
-void TimeTraceView::onViewRangeChanged(int)
+void TimeTraceView::onViewRangeChanged(int pane)
 {
-  redecimate();
+  redecimate(pane);
   updateCursors();
 }
 
-void TimeTraceView::redecimate()
+void TimeTraceView::redecimate(int pane)
 {
-  const int columns = std::max(16, static_cast<int>(std::lround(plotAreaPx(0).width())));
-  const double t0 = m_x->min();
-  const double t1 = m_x->max();
+  const int columns = std::max(16, static_cast<int>(std::lround(plotAreaPx(pane).width())));
+  const AxisRange r = visibleRange(pane);
+  const double t0 = r.xMin;
+  const double t1 = r.xMax;
   for (std::size_t i = 0; i < m_series.size(); ++i)
   {
+    if (m_channelPane[i] != pane)
+      continue;
     const TraceChannel& ch = m_data.channels[i];
     const auto pts =
       MinMaxDecimator::decimate(ch.samples, ch.sampleRateHz, ch.startOffsetS, t0, t1, columns);
@@ -270,17 +337,19 @@ QString TimeTraceView::cursorReadout() const
 
 void TimeTraceView::updateCursors()
 {
-  const double y0 = m_y->min();
-  const double y1 = m_y->max();
-  for (int k = 0; k < 2; ++k)
+  for (int p = 0; p < static_cast<int>(m_cursorSeries.size()); ++p)
   {
-    QLineSeries* s = m_cursorSeries[k];
-    if (!m_cursorT[k])
+    const AxisRange r = visibleRange(p);
+    for (int k = 0; k < 2; ++k)
     {
-      s->clear();
-      continue;
+      QLineSeries* s = m_cursorSeries[p][k];
+      if (!m_cursorT[k])
+      {
+        s->clear();
+        continue;
+      }
+      s->replace(QList<QPointF>{ QPointF(*m_cursorT[k], r.yMin), QPointF(*m_cursorT[k], r.yMax) });
     }
-    s->replace(QList<QPointF>{ QPointF(*m_cursorT[k], y0), QPointF(*m_cursorT[k], y1) });
   }
   m_readout->setText(cursorReadout());
   const QRectF area = chart()->plotArea();

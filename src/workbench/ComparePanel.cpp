@@ -100,6 +100,19 @@ ComparePanel::ComparePanel(QWidget* parent)
   layout->addWidget(m_notes);
 }
 
+void ComparePanel::clearComparison(const QString& reason)
+{
+  m_rows.clear();
+  m_logName.clear();
+  m_speedRpm = 0.0;
+  m_title->setText(reason);
+  m_table->setRowCount(0);
+  m_notes->clear();
+  QChart* old = m_chart->chart();
+  m_chart->setChart(new QChart);
+  delete old;
+}
+
 void ComparePanel::setComparison(const QString& logName,
                                  const MeasurementSummary& measured,
                                  const SteadyStateResult& model)
@@ -110,6 +123,8 @@ void ComparePanel::setComparison(const QString& logName,
   if (!model.error.empty())
     notes << tr("Model: %1").arg(QString::fromStdString(model.error));
   m_rows = compareProbes(measured, model, &notes);
+  m_logName = logName;
+  m_speedRpm = measured.speedRpm;
   const DisplayUnit unit = AppSettings::displacementDisplayUnit();
   m_title->setText(tr("%1 at %2 rpm (%3 revolutions) against the model at the same speed")
                      .arg(logName)

@@ -58,7 +58,13 @@ public:
   void setComparison(const QString& logName,
                      const MeasurementSummary& measured,
                      const SteadyStateResult& model);
+  /// Nothing to compare (the active log has no keyphasor or no probe): the table empties, so
+  /// no other log's numbers stay under the new log's name.
+  void clearComparison(const QString& reason);
   const QVector<ComparisonRow>& rows() const { return m_rows; }
+  /// The log and its speed that rows() were computed from (empty while there are no rows).
+  const QString& logName() const { return m_logName; }
+  double speedRpm() const { return m_speedRpm; }
   QTableWidget* table() const { return m_table; }
   QChartView* residualChart() const { return m_chart; }
 
@@ -68,6 +74,8 @@ private:
   QChartView* m_chart;
   QLabel* m_notes;
   QVector<ComparisonRow> m_rows;
+  QString m_logName;
+  double m_speedRpm = 0.0;
 };
 
 } // namespace rotortwin::workbench

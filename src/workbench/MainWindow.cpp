@@ -1634,6 +1634,10 @@ void MainWindow::refreshCompare()
 {
   if (m_measured.hasKeyphasor)
     m_compare->setComparison(m_activeLog, m_measured, m_live);
+  else
+    m_compare->clearComparison(
+      tr("%1 has no keyphasor: import a log with a keyphasor and probe channels to compare.")
+        .arg(m_activeLog.isEmpty() ? tr("No log") : m_activeLog));
 }
 
 bool MainWindow::maybeSave()
@@ -1704,7 +1708,11 @@ bool MainWindow::exportReport(const QString& path, QString* error)
   input.activeLog = m_activeLog;
   input.log = m_document->findLog(m_activeLog);
   flushViewUpdates(nullptr);
+  // The comparison names the log its numbers were computed from (the active log may be
+  // another one, without a keyphasor).
   input.comparison = m_compare->rows();
+  input.comparisonLog = m_compare->logName();
+  input.comparisonSpeedRpm = m_compare->speedRpm();
   input.charts = { { tr("Bode"), m_bode },
                    { tr("Orbits"), m_orbit },
                    { tr("Spectrum"), m_spectrum },
@@ -1740,16 +1748,18 @@ void MainWindow::exportChartDialog()
   auto* chart = chartView(static_cast<ViewTab>(tab));
   if (!chart)
     return;
-  const QString path =
-    QFileDialog::getSaveFileName(this,
-                                 tr("Export view"),
-                                 QString(),
-                                 tr("PNG image (*.png);;SVG image (*.svg);;CSV data (*.csv)"));
+  const QString path = QFileDialog::getSaveFileName(
+    this,
+    tr("Export view"),
+    QString(),
+    tr("PNG image (*.png);;SVG image (*.svg);;PDF document (*.pdf);;CSV data (*.csv)"));
   if (path.isEmpty())
     return;
   bool ok = false;
   if (path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive))
     ok = chart->exportSvg(path, &error);
+  else if (path.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive))
+    ok = chart->exportPdf(path, &error);
   else if (path.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive))
     ok = chart->exportCsv(path, &error);
   else

@@ -2,6 +2,7 @@
 
 #include "signal/IsoZones.h"
 #include "signal/OverallValues.h"
+#include "views/ChartViewBase.h"
 #include "workbench/ProjectDocument.h"
 
 #include <QDateTime>
@@ -14,6 +15,8 @@
 #include <QTextDocument>
 #include <QUrl>
 #include <QWidget>
+
+#include <algorithm>
 
 namespace rotortwin::workbench
 {
@@ -50,7 +53,11 @@ QString table(const QStringList& headers, const QVector<QStringList>& rows)
 
 QImage renderWidget(QWidget* w)
 {
-  // Render at a fixed size so reports look the same whatever the window size.
+  // Render at a fixed size so reports look the same whatever the window size. A chart view
+  // gives its charts only (not the source or station chooser above them), laid out for that
+  // size: ticks, fonts and legend as they would be on a window of it.
+  if (auto* chart = qobject_cast<views::ChartViewBase*>(w))
+    return chart->renderChartsImage(QSize(900, 300 + 160 * std::max(1, chart->paneCount())), 2.0);
   const QSize old = w->size();
   const bool wasHidden = !w->isVisible();
   if (wasHidden || old.width() < 600)
@@ -170,8 +177,8 @@ QString reportHtml(const ReportInput& in, const QString& imagePrefix)
   {
     h += QStringLiteral("<p>Log %1 at %2 rpm. Error = (X_model - X_meas)/X_meas; "
                         "χ = X_true/X_model.</p>")
-           .arg(esc(in.activeLog))
-           .arg(in.measured ? in.measured->speedRpm : 0.0, 0, 'f', 0);
+           .arg(esc(in.comparisonLog))
+           .arg(in.comparisonSpeedRpm, 0, 'f', 0);
     rows.clear();
     for (const auto& c : in.comparison)
       rows.append({ c.probe,

@@ -27,7 +27,10 @@ struct ReportInput
   QString activeLog;
   /// The measured log itself (for the ISO zones); may be null.
   const LoadedLog* log = nullptr;
+  /// Model against measurement, with the log and speed these rows were computed from.
   QVector<ComparisonRow> comparison;
+  QString comparisonLog;
+  double comparisonSpeedRpm = 0.0;
   /// Plots to include: title and the widget to render.
   QVector<QPair<QString, QWidget*>> charts;
 };

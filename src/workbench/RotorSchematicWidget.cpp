@@ -2,7 +2,9 @@
 
 #include "model/Mesh.h"
 #include "model/ModelFile.h"
+#include "views/LabelLayout.h"
 
+#include <QFontMetricsF>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -109,6 +111,64 @@ ComponentRef RotorSchematicWidget::componentAt(const QPointF& p) const
   return {};
 }
 
+double RotorSchematicWidget::diskHalfHeightPx(const model::Disk& d) const
+{
+  return std::max(8.0, diskDiameterM(d) / 2 * radiusScale());
+}
+
+std::vector<RotorSchematicWidget::Label> RotorSchematicWidget::labels() const
+{
+  std::vector<Label> out;
+  if (m_rotor.sections.empty())
+    return out;
+  const QFontMetricsF metrics(font());
+  const double h = metrics.height();
+  const double yc = yCentre();
+  // The axis and its node count at the bottom stay clear.
+  views::LabelLayout layout(QRectF(0, 0, width(), height() - 18));
+  auto add = [&](const std::string& name, const std::vector<QRectF>& candidates)
+  {
+    if (const auto at = layout.place(candidates))
+      out.push_back({ QString::fromStdString(name), *at });
+  };
+  auto sizeOf = [&](const std::string& name)
+  { return QSizeF(metrics.horizontalAdvance(QString::fromStdString(name)) + 1, h); };
+  // Bearings: centred under the ground line, then one line lower.
+  for (const auto& b : m_rotor.bearings)
+  {
+    const QSizeF size = sizeOf(b.name);
+    const double x = xForPosition(b.positionM);
+    const double bottom = yc + 0.55 * yc;
+    add(b.name,
+        views::LabelLayout::stacked(
+          QPointF(x - size.width() / 2, bottom + 2), size, QPointF(0, h), 2));
+  }
+  // Disks: centred above the disk, then further up, then beside it.
+  for (const auto& d : m_rotor.disks)
+  {
+    const QSizeF size = sizeOf(d.name);
+    const double x = xForPosition(d.positionM);
+    const double top = yc - diskHalfHeightPx(d);
+    auto candidates = views::LabelLayout::stacked(
+      QPointF(x - size.width() / 2, top - h - 2), size, QPointF(0, -h), 2);
+    candidates.push_back(QRectF(QPointF(x + 8, top), size));
+    candidates.push_back(QRectF(QPointF(x - 8 - size.width(), top), size));
+    add(d.name, candidates);
+  }
+  // Probes: along the top, right of the arrow, in as many rows as the arrows need.
+  for (const auto& p : m_rotor.probes)
+  {
+    const QSizeF size = sizeOf(p.name);
+    const double x = xForPosition(p.positionM);
+    auto candidates = views::LabelLayout::stacked(QPointF(x + 3, 1), size, QPointF(0, h), 3);
+    for (const QRectF& c :
+         views::LabelLayout::stacked(QPointF(x - 3 - size.width(), 1), size, QPointF(0, h), 3))
+      candidates.push_back(c);
+    add(p.name, candidates);
+  }
+  return out;
+}
+
 void RotorSchematicWidget::paintEvent(QPaintEvent*)
 {
   QPainter painter(this);
@@ -161,8 +221,6 @@ void RotorSchematicWidget::paintEvent(QPaintEvent*)
     painter.setPen(QPen(sel ? kSelected : ink, sel ? 2 : 1));
     painter.setBrush(sel ? kSelected.lighter(150) : QColor(70, 110, 170));
     painter.drawRect(QRectF(x - w / 2, yc - r, w, 2 * r));
-    painter.setPen(ink);
-    painter.drawText(QPointF(x - 20, yc - r - 4), QString::fromStdString(d.name));
   }
 
   // Bearings: a triangle under the shaft standing on ground hatching.
@@ -178,8 +236,6 @@ void RotorSchematicWidget::paintEvent(QPaintEvent*)
     painter.drawPolygon(
       QPolygonF({ QPointF(x, top), QPointF(x - 10, bottom), QPointF(x + 10, bottom) }));
     painter.drawLine(QPointF(x - 14, bottom), QPointF(x + 14, bottom));
-    painter.setPen(ink);
-    painter.drawText(QPointF(x - 20, bottom + 14), QString::fromStdString(b.name));
   }
 
   // Probes: an arrow from above pointing at the shaft, with its angle.
@@ -193,8 +249,6 @@ void RotorSchematicWidget::paintEvent(QPaintEvent*)
     painter.drawLine(QPointF(x, 16), QPointF(x, tip));
     painter.drawLine(QPointF(x, tip), QPointF(x - 4, tip - 6));
     painter.drawLine(QPointF(x, tip), QPointF(x + 4, tip - 6));
-    painter.setPen(ink);
-    painter.drawText(QPointF(x + 3, 12 + 12 * (i % 2)), QString::fromStdString(pr.name));
   }
 
   // Unbalances: a dot under the shaft.
@@ -206,6 +260,11 @@ void RotorSchematicWidget::paintEvent(QPaintEvent*)
     painter.setBrush(sel ? kSelected : QColor(200, 150, 0));
     painter.drawEllipse(QPointF(x, yc + 0.8 * yc), 5, 5);
   }
+
+  // Names of bearings, disks and probes, none over another.
+  painter.setPen(ink);
+  for (const Label& label : labels())
+    painter.drawText(label.rect, Qt::AlignLeft | Qt::AlignTop, label.text);
 
   // Mesh nodes as ticks on the axis below.
   const double axisY = height() - 16;

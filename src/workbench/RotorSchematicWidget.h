@@ -7,6 +7,7 @@
 
 #include "model/Rotor.h"
 
+#include <QRectF>
 #include <QWidget>
 
 #include <vector>
@@ -48,6 +49,17 @@ public:
   double xForPosition(double positionM) const;
   const std::vector<double>& nodePositionsM() const { return m_nodes; }
 
+  /// A component name as drawn: its text and widget rectangle.
+  struct Label
+  {
+    QString text;
+    QRectF rect;
+  };
+  /// The names that are drawn at the current size, laid out so that no two overlap (bearings,
+  /// then disks, then probes; a name with no free place is left out, its component keeps its
+  /// tooltip and the model editor's table).
+  std::vector<Label> labels() const;
+
   QSize sizeHint() const override { return { 600, 180 }; }
   QSize minimumSizeHint() const override { return { 300, 140 }; }
 
@@ -61,6 +73,7 @@ protected:
 private:
   double yCentre() const;
   double radiusScale() const;
+  double diskHalfHeightPx(const model::Disk& disk) const;
 
   model::Rotor m_rotor;
   std::vector<double> m_nodes;

@@ -1,5 +1,7 @@
 #include "workbench/SimulationPanel.h"
 
+#include "workbench/RunNaming.h"
+
 #include "workbench/ProjectDocument.h"
 
 #include <QComboBox>
@@ -241,6 +243,7 @@ void SimulationPanel::run()
   }
   m_runningKind = kind->id;
   m_runningParameters = p;
+  m_runningInputs = runInputs(m_document->rotor(), parametersToJson(p));
   m_error.clear();
   m_cancelFlag = std::make_shared<std::atomic<bool>>(false);
   m_progress->setValue(0);
@@ -312,12 +315,12 @@ void SimulationPanel::finished()
   RunRecord record;
   record.analysis = m_runningKind;
   record.parameters = parametersToJson(m_runningParameters);
+  record.parameters[QLatin1String(kRunInputsKey)] = m_runningInputs;
   record.data = data;
-  record.createdUtc = QDateTime::currentDateTimeUtc().toString(Qt::ISODate);
-  const AnalysisKind* kind = findAnalysis(m_runningKind);
-  record.name = QStringLiteral("%1 #%2")
-                  .arg(kind ? kind->name : m_runningKind)
-                  .arg(m_document->project().runs.size() + 1);
+  const QDateTime now = QDateTime::currentDateTime();
+  record.createdUtc = now.toUTC().toString(Qt::ISODate);
+  // Told apart from the other runs of its kind by number, what differs and the time.
+  record.name = distinctRunName(m_document->project().runs, m_runningKind, m_runningInputs, now);
   m_document->addRun(record);
   m_status->setText(
     tr("Done in %1 ms.").arg(data.value(QStringLiteral("compute_ms")).toDouble(), 0, 'f', 0));

@@ -6,6 +6,7 @@
 #include "workbench/AnalysisJobs.h"
 
 #include <QFutureWatcher>
+#include <QJsonObject>
 #include <QWidget>
 
 #include <atomic>
@@ -94,6 +95,7 @@ private:
   std::shared_ptr<std::atomic<bool>> m_cancelFlag;
   QString m_runningKind;
   AnalysisParameters m_runningParameters;
+  QJsonObject m_runningInputs; ///< model and settings of the running run (for its name)
   QString m_error;
   bool m_refreshing = false;
 };

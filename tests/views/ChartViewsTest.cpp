@@ -8,6 +8,7 @@
 /// Each test also saves a screenshot to <build>/views-screenshots/ for a person to look at.
 #include "views/BodeView.h"
 #include "views/CampbellView.h"
+#include "views/LabelLayout.h"
 #include "views/MinMaxDecimator.h"
 #include "views/ModeShapeView.h"
 #include "views/OrbitView.h"
@@ -24,12 +25,20 @@
 #include <QChartView>
 #include <QDir>
 #include <QFile>
+#include <QGraphicsSimpleTextItem>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QLogValueAxis>
+#include <QPainter>
+#include <QRegularExpression>
 #include <QScatterSeries>
+#include <QSvgGenerator>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
+#include <QTransform>
 #include <QValueAxis>
+#include <QXmlStreamReader>
 #include <QtTest>
 
 #include <cmath>
@@ -140,6 +149,99 @@ TimeTraceData sixChannelLog(double durationS, double fs)
     d.channels.push_back(std::move(ch));
   }
   return d;
+}
+
+/// The text runs of an SVG file with their position in the file's user space (the enclosing
+/// groups' transform matrices applied; QSvgGenerator writes one matrix per group).
+struct SvgText
+{
+  QString text;
+  QPointF at;
+};
+
+std::vector<SvgText> svgTexts(const QString& path)
+{
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly))
+    return {};
+  QXmlStreamReader xml(&f);
+  std::vector<QTransform> stack{ QTransform() };
+  std::vector<SvgText> out;
+  while (!xml.atEnd())
+  {
+    xml.readNext();
+    if (xml.isStartElement())
+    {
+      QTransform t = stack.back();
+      const QString m = xml.attributes().value(QStringLiteral("transform")).toString();
+      if (m.startsWith(QStringLiteral("matrix(")))
+      {
+        const QStringList v =
+          m.mid(7, m.size() - 8)
+            .split(QRegularExpression(QStringLiteral("[ ,]+")), Qt::SkipEmptyParts);
+        if (v.size() == 6)
+          t = QTransform(v[0].toDouble(),
+                         v[1].toDouble(),
+                         v[2].toDouble(),
+                         v[3].toDouble(),
+                         v[4].toDouble(),
+                         v[5].toDouble()) *
+              stack.back();
+      }
+      if (xml.name() == QLatin1String("text"))
+      {
+        const QPointF local(xml.attributes().value(QStringLiteral("x")).toDouble(),
+                            xml.attributes().value(QStringLiteral("y")).toDouble());
+        const QString text = xml.readElementText(QXmlStreamReader::IncludeChildElements);
+        out.push_back({ text.trimmed(), t.map(local) });
+        continue; // readElementText consumed the end element
+      }
+      stack.push_back(t);
+    }
+    else if (xml.isEndElement())
+    {
+      if (stack.size() > 1)
+        stack.pop_back();
+    }
+  }
+  return out;
+}
+
+/// Whether any pixel of the image's outermost pixel frame differs from its background (white):
+/// a legend or label cut by the image edge leaves ink there.
+bool inkOnBorder(const QImage& image)
+{
+  const QImage im = image.convertToFormat(QImage::Format_RGB32);
+  auto ink = [&](int x, int y) { return qGray(im.pixel(x, y)) < 200; };
+  for (int x = 0; x < im.width(); ++x)
+    if (ink(x, 0) || ink(x, im.height() - 1))
+      return true;
+  for (int y = 0; y < im.height(); ++y)
+    if (ink(0, y) || ink(im.width() - 1, y))
+      return true;
+  return false;
+}
+
+/// The visible free text labels of a chart (peak values, order names, critical speeds), as
+/// scene rectangles.
+std::vector<std::pair<QString, QRectF>> visibleLabels(QChart* chart)
+{
+  std::vector<std::pair<QString, QRectF>> out;
+  for (QGraphicsItem* item : chart->childItems())
+    if (auto* text = dynamic_cast<QGraphicsSimpleTextItem*>(item))
+      if (text->isVisible() && !text->text().isEmpty())
+        out.emplace_back(text->text(), text->sceneBoundingRect());
+  return out;
+}
+
+/// Names of the series a chart lists in its legend.
+QStringList legendNames(QChart* chart)
+{
+  QStringList out;
+  for (QLegendMarker* m : chart->legend()->markers())
+    if (m->isVisible())
+      out << m->label();
+  return out;
 }
 } // namespace
 
@@ -694,6 +796,253 @@ private Q_SLOTS:
     trace.setData(sixChannelLog(60.0, 1000.0));
     traceProbe.attach();
     expectWithinBudget(traceProbe, "empty trace, then 60 s");
+  }
+
+  void exportsHoldTheWholeLegendAndOnlyTheCharts()
+  {
+    // As found: a Bode of four probes from two runs whose names are long (the run names carry
+    // what differs), exported from a window of ordinary size; then an orbit view, whose PNG
+    // held the station chooser above the chart. Every legend name must be in the SVG in full
+    // (not "X1 m..."), inside the picture, and the PNG must have no ink on its border (a cut
+    // legend leaves some).
+    QTemporaryDir dir;
+    BodeView bode;
+    VectorResponseData d;
+    for (int run = 0; run < 2; ++run)
+      for (const char* probe : { "X1 inboard", "Y1 inboard", "X2 outboard", "Y2 outboard" })
+      {
+        VectorCurve c = sdofCurve(2800.0 + 100 * run, 0.05, 12.0, CurveOrigin::Model);
+        c.name = QStringLiteral("%1 Unbalance #%2 (B1 outboard kxx 2.5e+06 N/m, 20:41:0%3)")
+                   .arg(QLatin1String(probe))
+                   .arg(run + 1)
+                   .arg(run);
+        d.curves.push_back(c);
+      }
+    bode.setData(d);
+    showAndShoot(bode, QStringLiteral("bode-long-legend"), QSize(1000, 620));
+    QString error;
+    std::vector<QSizeF> shown;
+    for (int p = 0; p < bode.paneCount(); ++p)
+      shown.push_back(bode.chart(p)->size());
+    const QString svg = dir.filePath(QStringLiteral("bode.svg"));
+    QVERIFY2(bode.exportSvg(svg, &error), qPrintable(error));
+    const auto texts = svgTexts(svg);
+    QVERIFY(!texts.empty());
+    const QSizeF box = QSvgRenderer(svg).viewBoxF().size();
+    for (const VectorCurve& c : d.curves)
+    {
+      const auto it = std::find_if(
+        texts.begin(), texts.end(), [&](const SvgText& t) { return t.text == c.name; });
+      QVERIFY2(it != texts.end(),
+               qPrintable(QStringLiteral("%1 not in the SVG in full").arg(c.name)));
+      QVERIFY2(it->at.x() >= 0 && it->at.y() >= 0 && it->at.x() < box.width() &&
+                 it->at.y() <= box.height(),
+               qPrintable(c.name));
+    }
+    for (const SvgText& t : texts)
+      QVERIFY2(!t.text.endsWith(QStringLiteral("...")) && !t.text.contains(QChar(0x2026)),
+               qPrintable(t.text));
+    const QString png = dir.filePath(QStringLiteral("bode.png"));
+    QVERIFY2(bode.exportPng(png, &error), qPrintable(error));
+    const QImage image(png);
+    QCOMPARE(image.size(), bode.size() * bode.devicePixelRatioF());
+    QVERIFY(!inkOnBorder(image));
+    QVERIFY(image.save(shotDir() + QStringLiteral("/bode-long-legend-export.png")));
+    const QString pdf = shotDir() + QStringLiteral("/bode-long-legend-export.pdf");
+    QVERIFY2(bode.exportPdf(pdf, &error), qPrintable(error));
+    QFile pdfFile(pdf);
+    QVERIFY(pdfFile.open(QIODevice::ReadOnly));
+    QVERIFY(pdfFile.read(5) == "%PDF-");
+    // The view on screen is as it was before the export.
+    for (int p = 0; p < bode.paneCount(); ++p)
+      QCOMPARE(bode.chart(p)->size(), shown[p]);
+
+    // The orbit view's PNG is its chart only: the height of the chart, not of the view with its
+    // station chooser.
+    OrbitView orbit;
+    OrbitData od;
+    for (int s = 0; s < 3; ++s)
+    {
+      OrbitCurve c;
+      c.name = QStringLiteral("station %1 1x").arg(s + 1);
+      c.group = QStringLiteral("z = 0.%1 m").arg(s + 1);
+      c.filtered = true;
+      for (int k = 0; k <= 180; ++k)
+      {
+        c.x.push_back(40 * std::cos(2 * kPi * k / 180.0));
+        c.y.push_back(25 * std::sin(2 * kPi * k / 180.0));
+      }
+      od.curves.push_back(c);
+    }
+    orbit.setData(od);
+    showAndShoot(orbit, QStringLiteral("orbit-export-view"), QSize(800, 600));
+    const QString opng = dir.filePath(QStringLiteral("orbit.png"));
+    QVERIFY2(orbit.exportPng(opng, &error), qPrintable(error));
+    const QImage oimage(opng);
+    QVERIFY(orbit.chartView()->height() < orbit.height());
+    QCOMPARE(oimage.height(), qRound(orbit.chartView()->height() * orbit.devicePixelRatioF()));
+    QVERIFY(!inkOnBorder(oimage));
+    QVERIFY(oimage.save(shotDir() + QStringLiteral("/orbit-export.png")));
+  }
+
+  void hiddenChartRendersWithWholeAxisLabels()
+  {
+    // As found in the report: the Campbell view on a tab never shown, rendered at the report's
+    // size. Its speed labels read "200 / 0" (wrapped in two) for 2000 rpm. Each tick label must
+    // be one text run of the whole number.
+    CampbellView view;
+    CampbellData d;
+    d.minSpeedRpm = 0.0;
+    d.maxSpeedRpm = 6000.0;
+    CampbellCurve c;
+    c.whirl = WhirlDirection::Forward;
+    for (int k = 0; k <= 60; ++k)
+    {
+      c.speedRpm.push_back(100.0 * k);
+      c.frequencyHz.push_back(27.0 + 0.001 * 100.0 * k);
+    }
+    d.curves = { c };
+    d.orders = { 1.0, 2.0 };
+    view.setData(d);
+    view.resize(300, 200); // as a page of a tab widget that was never shown
+    QTemporaryDir dir;
+    const QString svg = dir.filePath(QStringLiteral("campbell.svg"));
+    {
+      QSvgGenerator gen;
+      gen.setFileName(svg);
+      gen.setSize(QSize(900, 460));
+      gen.setViewBox(QRect(0, 0, 900, 460));
+      QPainter painter(&gen);
+      view.renderCharts(&painter, QRectF(0, 0, 900, 460));
+    }
+    QStringList texts;
+    for (const SvgText& t : svgTexts(svg))
+      texts << t.text;
+    QVERIFY2(texts.contains(QStringLiteral("2000")), qPrintable(texts.join(QLatin1Char('|'))));
+    QVERIFY2(texts.contains(QStringLiteral("4000")), qPrintable(texts.join(QLatin1Char('|'))));
+    QVERIFY2(!texts.contains(QStringLiteral("200")), qPrintable(texts.join(QLatin1Char('|'))));
+    const QImage image = view.renderChartsImage(QSize(900, 460), 1.0);
+    QVERIFY(image.save(shotDir() + QStringLiteral("/campbell-report-size.png")));
+  }
+
+  void peakAndCampbellLabelsDoNotOverlap()
+  {
+    // As found: spectra of a measured probe and its model (the model 0.95 of the measured) with
+    // peaks 0.5 Hz apart, and Campbell critical speeds 20 rpm apart: the labels were drawn on
+    // top of each other. No two visible labels may overlap; the highest peak keeps its label.
+    SpectrumView spectrum;
+    SpectrumData sd;
+    sd.runningSpeedHz = 20.0;
+    sd.harmonicCount = 6;
+    sd.peakLabelCount = 6;
+    for (int curve = 0; curve < 2; ++curve)
+    {
+      SpectrumCurve c;
+      c.name = curve == 0 ? QStringLiteral("X1") : QStringLiteral("X1 model");
+      c.origin = curve == 0 ? CurveOrigin::Measured : CurveOrigin::Model;
+      for (int k = 0; k <= 1600; ++k)
+      {
+        const double f = 0.125 * k;
+        double a = 0.05;
+        for (auto [fp, ap] : { std::pair{ 20.0, 30.0 },
+                               { 20.5, 28.0 },
+                               { 40.0, 9.0 },
+                               { 41.0, 8.0 },
+                               { 60.0, 3.0 } })
+          a += ap * std::exp(-std::pow((f - fp) / 0.2, 2));
+        c.frequencyHz.push_back(f);
+        c.amplitude.push_back((curve == 0 ? 1.0 : 0.95) * a);
+      }
+      sd.curves.push_back(c);
+    }
+    spectrum.setData(sd);
+    showAndShoot(spectrum, QStringLiteral("spectrum-labels"), QSize(700, 420));
+    QTest::qWait(30);
+    auto labels = visibleLabels(spectrum.chart());
+    QVERIFY(labels.size() >= 3);
+    const QString highest = QStringLiteral("%1 Hz").arg(20.0, 0, 'f', 2);
+    QVERIFY(std::any_of(
+      labels.begin(), labels.end(), [&](const auto& l) { return l.first.startsWith(highest); }));
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      for (std::size_t j = i + 1; j < labels.size(); ++j)
+        QVERIFY2(!labels[i].second.intersects(labels[j].second),
+                 qPrintable(labels[i].first + QStringLiteral(" over ") + labels[j].first));
+    // Zoomed in, the labels are laid out again, still apart.
+    wheelAt(spectrum.chartView(), spectrum.plotAreaPx().center().toPoint(), 2, Qt::ShiftModifier);
+    QCoreApplication::processEvents();
+    labels = visibleLabels(spectrum.chart());
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      for (std::size_t j = i + 1; j < labels.size(); ++j)
+        QVERIFY2(!labels[i].second.intersects(labels[j].second),
+                 qPrintable(labels[i].first + QStringLiteral(" over ") + labels[j].first));
+    QVERIFY(spectrum.grab().save(shotDir() + QStringLiteral("/spectrum-labels-zoomed.png")));
+
+    CampbellView campbell;
+    CampbellData cd;
+    cd.minSpeedRpm = 0.0;
+    cd.maxSpeedRpm = 6000.0;
+    for (int m = 0; m < 2; ++m)
+    {
+      CampbellCurve c;
+      c.whirl = m == 0 ? WhirlDirection::Backward : WhirlDirection::Forward;
+      for (int k = 0; k <= 60; ++k)
+      {
+        c.speedRpm.push_back(100.0 * k);
+        c.frequencyHz.push_back(27.0 + (m == 0 ? -1.0 : 1.0) * 0.0002 * 100.0 * k);
+      }
+      cd.curves.push_back(c);
+    }
+    cd.orders = { 1.0, 2.0 };
+    for (double rpm : { 1600.0, 1620.0, 1640.0, 1660.0, 1680.0, 830.0, 840.0 })
+      cd.criticalSpeeds.push_back({ QStringLiteral("1x"), rpm, rpm / 60.0 });
+    campbell.setData(cd);
+    showAndShoot(campbell, QStringLiteral("campbell-labels"), QSize(700, 420));
+    QTest::qWait(30);
+    const auto clabels = visibleLabels(campbell.chart());
+    QVERIFY(clabels.size() >= 2);
+    for (std::size_t i = 0; i < clabels.size(); ++i)
+      for (std::size_t j = i + 1; j < clabels.size(); ++j)
+        QVERIFY2(!clabels[i].second.intersects(clabels[j].second),
+                 qPrintable(clabels[i].first + QStringLiteral(" over ") + clabels[j].first));
+  }
+
+  void timeTraceHasOneAxisPerUnit()
+  {
+    // As found: probe displacements in µm and the keyphasor in V on one axis titled
+    // "Signal [see legend]". Each unit gets its chart, titled with its quantity and unit, on
+    // one time axis.
+    TimeTraceView view;
+    TimeTraceData d = sixChannelLog(2.0, 1000.0);
+    d.quantity = QStringLiteral("Signal");
+    TraceChannel kp;
+    kp.name = QStringLiteral("keyphasor");
+    kp.unit = QStringLiteral("V");
+    kp.sampleRateHz = 1000.0;
+    for (int k = 0; k < 2000; ++k)
+      kp.samples.push_back(k % 41 < 3 ? -8.0 : -1.0);
+    d.channels.push_back(kp);
+    view.setData(d);
+    showAndShoot(view, QStringLiteral("time-trace-units"), QSize(900, 620));
+    QCOMPARE(view.shownPaneCount(), 2);
+    QCOMPARE(view.yAxis(0)->titleText(), QStringLiteral("Displacement [µm]"));
+    QCOMPARE(view.yAxis(1)->titleText(), QStringLiteral("Voltage [V]"));
+    QCOMPARE(view.paneOfChannel(6), 1);
+    QCOMPARE(legendNames(view.chart(1)), QStringList{ QStringLiteral("keyphasor [V]") });
+    QVERIFY(!legendNames(view.chart(0)).contains(QStringLiteral("keyphasor [V]")));
+    for (int p = 0; p < 2; ++p)
+      QVERIFY(!view.yAxis(p)->titleText().contains(QStringLiteral("see legend")));
+    // The home range of each axis spans its own unit's samples (-8..-1 V with 5 % padding).
+    RT_COMPARE_REL(axisMin(view.yAxis(1)), -8.0 - 0.35, 1e-9);
+    RT_COMPARE_REL(axisMax(view.yAxis(1)), -1.0 + 0.35, 1e-9);
+    // A wheel notch in the lower chart zooms time in both.
+    wheelAt(view.chartView(1), view.plotAreaPx(1).center().toPoint(), 1, Qt::ShiftModifier);
+    QCOMPARE(axisMin(view.xAxis(0)), axisMin(view.xAxis(1)));
+    QCOMPARE(axisMax(view.xAxis(0)), axisMax(view.xAxis(1)));
+    QVERIFY(axisMax(view.xAxis(0)) - axisMin(view.xAxis(0)) < 1.9);
+    // One unit again: the second chart goes away.
+    view.setData(sixChannelLog(1.0, 1000.0));
+    QCOMPARE(view.shownPaneCount(), 1);
+    QVERIFY(view.chartView(1)->isHidden());
   }
 
   void emptyAndBadDataDoNotCrash()

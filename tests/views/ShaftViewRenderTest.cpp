@@ -16,6 +16,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QMouseEvent>
+#include <QToolButton>
 #include <QtTest>
 
 #include <cmath>
@@ -203,6 +204,57 @@ private Q_SLOTS:
     QCOMPARE(view.animationPhase(), stopped);
     view.setTrailsVisible(false);
     QVERIFY(!view.trailsVisible());
+  }
+
+  void resetViewFitsTheWholeRotor()
+  {
+    // As found: in the main window at 1600x1000 and 1280x800 the 3D view, and Reset view after
+    // turning it, cut off both shaft ends and the outboard bearing. After Reset, the projected
+    // bounding box of every visible part (VTK's own projection of the props' bounds) must lie
+    // inside the view, at the 3D tab's sizes in those two windows and at a tall narrow one, and
+    // fill at least 60 % of it in one direction (not merely far away).
+    const ShaftGeometry g = rk4Geometry();
+    for (const QSize size : { QSize(1180, 780), QSize(860, 580), QSize(420, 640) })
+    {
+      ShaftView view;
+      view.resize(size);
+      view.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&view));
+      view.setShaft(g);
+      view.setMotion(firstModeForward(g));
+      QCoreApplication::processEvents();
+      const QString tag = QStringLiteral("%1x%2").arg(size.width()).arg(size.height());
+      auto check = [&](const char* when)
+      {
+        const QRectF b = view.projectedRotorBounds();
+        const QString what = QStringLiteral("%1 at %2: x %3..%4, y %5..%6")
+                               .arg(QLatin1String(when), tag)
+                               .arg(b.left())
+                               .arg(b.right())
+                               .arg(b.top())
+                               .arg(b.bottom());
+        QVERIFY2(b.left() >= 0.0 && b.right() <= 1.0 && b.top() >= 0.0 && b.bottom() <= 1.0,
+                 qPrintable(what));
+        QVERIFY2(b.width() >= 0.6 || b.height() >= 0.6, qPrintable(what));
+      };
+      check("first view");
+      // Turn the view with a left drag, then press Reset view.
+      QWidget* gl = view.renderWidget();
+      const QPoint c(gl->width() / 2, gl->height() / 2);
+      sendMouse(gl, QEvent::MouseButtonPress, c, Qt::LeftButton, Qt::LeftButton);
+      sendMouse(gl, QEvent::MouseMove, c + QPoint(160, 60), Qt::NoButton, Qt::LeftButton);
+      sendMouse(gl, QEvent::MouseButtonRelease, c + QPoint(160, 60), Qt::LeftButton, Qt::NoButton);
+      QToolButton* reset = nullptr;
+      for (QToolButton* b : view.findChildren<QToolButton*>())
+        if (b->text() == QStringLiteral("Reset view"))
+          reset = b;
+      QVERIFY(reset);
+      QTest::mouseClick(reset, Qt::LeftButton);
+      QCoreApplication::processEvents();
+      check("after Reset view");
+      QVERIFY(view.renderImage().save(QStringLiteral(ROTORTWIN_BINARY_DIR "/views-shaft-reset-") +
+                                      tag + QStringLiteral(".png")));
+    }
   }
 
   void timeSampleMotionPlays()
