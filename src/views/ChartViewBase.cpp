@@ -9,6 +9,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFont>
+#include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
 #include <QGraphicsTextItem>
@@ -43,6 +44,7 @@ constexpr const char* kHiddenInLegend = "rotortwinHiddenInLegend";
 constexpr const char* kSavedLegendFont = "rotortwinSavedLegendFont";
 constexpr const char* kSavedLegendAlignment = "rotortwinSavedLegendAlignment";
 constexpr const char* kSavedChartSize = "rotortwinSavedChartSize";
+constexpr const char* kSavedLegendVisible = "rotortwinSavedLegendVisible";
 
 bool isLog(const QAbstractAxis* axis)
 {
@@ -357,6 +359,62 @@ QSize ChartViewBase::chartsSize() const
   return { width(), std::max(height, 1) };
 }
 
+namespace
+{
+/// A legend entry as an export draws it when Qt's legend cannot show every name in full.
+struct LegendEntry
+{
+  QString name;
+  QPen pen;
+  QBrush brush;
+};
+
+constexpr double kLegendPadPx = 6.0;
+constexpr double kLegendMarkPx = 10.0;
+
+/// Columns of equal width across the chart, as many as the longest name allows, in rows.
+QSizeF legendBlockSize(const std::vector<LegendEntry>& entries, double width, const QFont& font)
+{
+  const QFontMetricsF fm(font);
+  double longest = 0.0;
+  for (const LegendEntry& e : entries)
+    longest = std::max(longest, fm.horizontalAdvance(e.name));
+  const double column = kLegendMarkPx + 2 * kLegendPadPx + longest;
+  const int columns = std::max(1, static_cast<int>((width - 2 * kLegendPadPx) / column));
+  const int rows = static_cast<int>((entries.size() + columns - 1) / columns);
+  return { width, rows * (fm.height() + 2) + 2 * kLegendPadPx };
+}
+
+void drawLegendBlock(QPainter* painter,
+                     const QRectF& rect,
+                     const std::vector<LegendEntry>& entries,
+                     const QFont& font)
+{
+  const QFontMetricsF fm(font);
+  double longest = 0.0;
+  for (const LegendEntry& e : entries)
+    longest = std::max(longest, fm.horizontalAdvance(e.name));
+  const double column = kLegendMarkPx + 2 * kLegendPadPx + longest;
+  const int columns = std::max(1, static_cast<int>((rect.width() - 2 * kLegendPadPx) / column));
+  const double line = fm.height() + 2;
+  painter->save();
+  painter->setFont(font);
+  for (std::size_t i = 0; i < entries.size(); ++i)
+  {
+    const double x = rect.left() + kLegendPadPx + (i % columns) * column;
+    const double y = rect.top() + kLegendPadPx + (i / columns) * line;
+    painter->setPen(entries[i].pen);
+    painter->setBrush(entries[i].brush);
+    painter->drawRect(QRectF(x, y + (line - kLegendMarkPx) / 2, kLegendMarkPx, kLegendMarkPx));
+    painter->setPen(QColor(40, 40, 40));
+    painter->drawText(QRectF(x + kLegendMarkPx + kLegendPadPx, y, longest + 2, line),
+                      Qt::AlignLeft | Qt::AlignVCenter,
+                      entries[i].name);
+  }
+  painter->restore();
+}
+} // namespace
+
 void ChartViewBase::renderCharts(QPainter* painter, const QRectF& target)
 {
   // Each shown pane gets the share of the target height it has on screen (equal shares while
@@ -379,8 +437,34 @@ void ChartViewBase::renderCharts(QPainter* painter, const QRectF& target)
     const QRectF rect(target.left(), top, target.width(), target.height() * share);
     top = rect.bottom();
     layoutChartFor(p, rect.size());
+    QRectF chartRect = rect;
+    std::vector<LegendEntry> entries;
+    QFont legendFont;
+    QRectF block;
+    if (!legendReadsInFull(p))
+    {
+      // No place of Qt's legend shows every name in full (it elides them): the chart is drawn
+      // without it and the names are listed in full below the chart.
+      QLegend* legend = chart(p)->legend();
+      legendFont = legend->font();
+      for (QLegendMarker* m : legend->markers())
+        if (!(m->series() && m->series()->property(kHiddenInLegend).toBool()))
+          entries.push_back({ m->label(), m->pen(), m->brush() });
+      restoreChartLayout(p);
+      const QSizeF size = legendBlockSize(entries, rect.width(), legendFont);
+      chartRect.setHeight(std::max(rect.height() * 0.4, rect.height() - size.height()));
+      block =
+        QRectF(rect.left(), chartRect.bottom(), rect.width(), rect.bottom() - chartRect.bottom());
+      layoutChartFor(p, chartRect.size(), true);
+    }
     QGraphicsScene* scene = chart(p)->scene();
-    scene->render(painter, rect, QRectF(chart(p)->pos(), rect.size()), Qt::IgnoreAspectRatio);
+    scene->render(
+      painter, chartRect, QRectF(chart(p)->pos(), chartRect.size()), Qt::IgnoreAspectRatio);
+    if (!entries.empty())
+    {
+      painter->fillRect(block, Qt::white);
+      drawLegendBlock(painter, block, entries, legendFont);
+    }
     restoreChartLayout(p);
   }
 }
@@ -649,7 +733,7 @@ bool ChartViewBase::legendReadsInFull(int pane) const
     return true;
   QStringList names;
   for (QLegendMarker* m : legend->markers())
-    if (m->isVisible() && !(m->series() && m->series()->property(kHiddenInLegend).toBool()))
+    if (!(m->series() && m->series()->property(kHiddenInLegend).toBool()))
       names << m->label();
   std::vector<QGraphicsTextItem*> texts;
   collectTextItems(legend, texts);
@@ -673,12 +757,15 @@ bool ChartViewBase::legendReadsInFull(int pane) const
   return found >= names.size();
 }
 
-void ChartViewBase::layoutChartFor(int pane, QSizeF size)
+void ChartViewBase::layoutChartFor(int pane, QSizeF size, bool hideLegend)
 {
   QChart* c = chart(pane);
   QLegend* legend = c->legend();
   legend->setProperty(kSavedLegendFont, legend->font());
   legend->setProperty(kSavedLegendAlignment, static_cast<int>(legend->alignment()));
+  legend->setProperty(kSavedLegendVisible, legend->isVisible());
+  if (hideLegend)
+    legend->setVisible(false);
   c->setProperty(kSavedChartSize, c->size());
   m_panes.at(pane)->applyFontsFor(size.toSize());
   c->resize(size);
@@ -695,7 +782,7 @@ void ChartViewBase::layoutChartFor(int pane, QSizeF size)
   }
   // A legend whose names do not read in full at this size: try the other places, then
   // smaller type.
-  if (!legendReadsInFull(pane))
+  if (!hideLegend && !legendReadsInFull(pane))
   {
     const QFont font = legend->font();
     bool fits = false;
@@ -724,6 +811,7 @@ void ChartViewBase::restoreChartLayout(int pane)
   QChart* c = chart(pane);
   view->applyFontsFor(view->viewport()->size());
   QLegend* legend = c->legend();
+  legend->setVisible(legend->property(kSavedLegendVisible).toBool());
   legend->setFont(legend->property(kSavedLegendFont).value<QFont>());
   legend->setAlignment(static_cast<Qt::Alignment>(legend->property(kSavedLegendAlignment).toInt()));
   c->resize(c->property(kSavedChartSize).toSizeF());

@@ -144,9 +144,10 @@ protected:
 private:
   friend class ChartPane;
   void showContextMenu(int pane, QPoint globalPos);
-  /// Lay a pane's chart out for `size` now (not at the next event loop pass): fonts, ticks,
+  /// Lay a pane's chart out for `size` now (hideLegend: without its legend, which the export
+  /// then draws below the chart) (not at the next event loop pass): fonts, ticks,
   /// the view's labels, and a legend placement whose entries read in full.
-  void layoutChartFor(int pane, QSizeF size);
+  void layoutChartFor(int pane, QSizeF size, bool hideLegend = false);
   /// Back to the on-screen layout after layoutChartFor.
   void restoreChartLayout(int pane);
   void syncLinkedX(int sourcePane);

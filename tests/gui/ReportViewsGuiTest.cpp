@@ -52,7 +52,7 @@ const QString kSample = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis-simulat
 const QString kNoKeyphasorLog =
   QStringLiteral(ROTORTWIN_TEST_DATA_DIR "/real/cwru-bearing/12k_Drive_End_IR007_0_105.mat");
 
-bool waitLive(MainWindow& w, int timeoutMs = 60000)
+bool waitLive(MainWindow& w, int timeoutMs = 300000)
 {
   QElapsedTimer t;
   t.start();

@@ -819,7 +819,10 @@ private Q_SLOTS:
         d.curves.push_back(c);
       }
     bode.setData(d);
-    showAndShoot(bode, QStringLiteral("bode-long-legend"), QSize(1000, 620));
+    showAndShoot(bode, QStringLiteral("bode-long-legend"), QSize(760, 460));
+    QTest::qWait(30);
+    qInfo("on screen, the amplitude legend reads in full: %s",
+          bode.legendReadsInFull(0) ? "yes" : "no");
     QString error;
     std::vector<QSizeF> shown;
     for (int p = 0; p < bode.paneCount(); ++p)
@@ -853,9 +856,14 @@ private Q_SLOTS:
     QFile pdfFile(pdf);
     QVERIFY(pdfFile.open(QIODevice::ReadOnly));
     QVERIFY(pdfFile.read(5) == "%PDF-");
-    // The view on screen is as it was before the export.
+    // The view on screen is as it was before the export: same chart sizes, legend shown, and a
+    // second export gives the same picture.
     for (int p = 0; p < bode.paneCount(); ++p)
       QCOMPARE(bode.chart(p)->size(), shown[p]);
+    QVERIFY(bode.chart(0)->legend()->isVisible());
+    const QString again = dir.filePath(QStringLiteral("bode-again.png"));
+    QVERIFY2(bode.exportPng(again, &error), qPrintable(error));
+    QVERIFY(QImage(again) == image);
 
     // The orbit view's PNG is its chart only: the height of the chart, not of the view with its
     // station chooser.
