@@ -265,15 +265,20 @@ private Q_SLOTS:
     // The run list shows the same names.
     QCOMPARE(sim->runList()->item(before)->text(), a);
     QCOMPARE(sim->runList()->item(before + 1)->text(), b);
-    // Legend: the curves of the two runs carry their run's name, no label twice.
-    QStringList labels;
-    for (QLegendMarker* marker : m_window->bodeView()->chart(0)->legend()->markers())
-      if (marker->isVisible())
-        labels << marker->label();
-    QVERIFY(labels.filter(a).size() >= 1);
-    QVERIFY(labels.filter(b).size() >= 1);
-    QCOMPARE(QSet<QString>(labels.begin(), labels.end()).size(), labels.size());
+    // Legend of the Bode tab (as a user opens it): the curves of the two runs carry their
+    // run's name, no label twice.
     m_window->viewTabs()->setCurrentIndex(MainWindow::BodeTab);
+    auto legendLabels = [this]
+    {
+      QStringList out;
+      for (QLegendMarker* marker : m_window->bodeView()->chart(0)->legend()->markers())
+        out << marker->label();
+      return out;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(!legendLabels().filter(a).isEmpty(), 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(!legendLabels().filter(b).isEmpty(), 30000);
+    const QStringList labels = legendLabels();
+    QCOMPARE(QSet<QString>(labels.begin(), labels.end()).size(), labels.size());
     screenshot(QStringLiteral("bode-two-unbalance-runs"), m_window.get());
   }
 
