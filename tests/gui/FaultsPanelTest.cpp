@@ -431,6 +431,12 @@ private Q_SLOTS:
              qPrintable(m_panel->progressBar()->text()));
     QVERIFY2(m_panel->statusText().contains(QStringLiteral("iteration %1").arg(seen)),
              qPrintable(m_panel->statusText()));
+    // QTRY polls every 50 ms, so several iterations may have been reported since `seen`: take
+    // the reports already queued before the click, so the bound below measures the cancel, not
+    // the poll interval.
+    QCoreApplication::processEvents();
+    QVERIFY2(m_panel->isRunning(), qPrintable(m_panel->statusText()));
+    const int seenAtClick = m_panel->updateIteration();
     QTest::mouseClick(m_panel->cancelButton(), Qt::LeftButton);
     QVERIFY(waitIdle(*m_panel, 60000));
     const QString status = m_panel->statusText();
@@ -439,8 +445,9 @@ private Q_SLOTS:
     const QRegularExpression after(QStringLiteral("after (\\d+) iteration"));
     const QRegularExpressionMatch match = after.match(status);
     QVERIFY2(match.hasMatch(), qPrintable(status));
-    QVERIFY2(match.captured(1).toInt() <= seen + 1,
-             qPrintable(QStringLiteral("clicked at iteration %1: %2").arg(seen).arg(status)));
+    QVERIFY2(
+      match.captured(1).toInt() <= seenAtClick + 1,
+      qPrintable(QStringLiteral("clicked at iteration %1: %2").arg(seenAtClick).arg(status)));
     QVERIFY(m_panel->updateResult().has_value());
     QCOMPARE(m_panel->updateResult()->parameters[0].value, before.parameters[0].value);
     QCOMPARE(m_panel->updateResult()->modelAfter, before.modelAfter);
