@@ -10,9 +10,13 @@ packages=(
   libeigen3-dev libspectra-dev libfftw3-dev nlohmann-json3-dev libcli11-dev
   # rig-log formats
   libmatio-dev libsndfile1-dev libhdf5-dev
+  # live streams: MQTT client library and the broker the tests start on loopback
+  libmosquitto-dev mosquitto
   # GUI
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev libqt6svg6-dev qt6-tools-dev
   qt6-tools-dev-tools qt6-l10n-tools libvtk9-dev libgl1-mesa-dev
+  # sound-card input of the Live panel
+  qt6-multimedia-dev
   # headless GUI tests and screenshots
   xvfb xauth libgl1-mesa-dri poppler-utils
   # the first-paint guard: a window manager, window search and screenshots
