@@ -23,6 +23,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+# MQTT client for live sample streams (src/io/MqttStream.h); Debian libmosquitto-dev.
+pkg_check_modules(MOSQUITTO REQUIRED IMPORTED_TARGET libmosquitto)
 # zlib (a dependency of libmatio-dev): the MAT layout check inflates compressed variables.
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)

@@ -170,6 +170,11 @@ void StreamRecorder::write(const SampleBlock& block, bool continuesPrevious)
     m_buffer.push_back('\n');
   }
   m_frames += frames;
+  flushIfDue();
+}
+
+void StreamRecorder::flushIfDue()
+{
   const double sinceFlushS =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - m_lastFlush).count();
   if (sinceFlushS >= m_settings.flushIntervalS)

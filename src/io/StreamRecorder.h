@@ -57,6 +57,8 @@ public:
   void note(const StreamEvent& event);
   /// Write what is buffered (a no-op when nothing is).
   void flush();
+  /// flush() when the flush interval has passed since the last one (call while idle).
+  void flushIfDue();
   /// Flush and close; further writes throw.
   void close();
 
