@@ -572,6 +572,60 @@ Eigen::VectorXcd LiveResponseModel::probePhasorsAt(double speedRpm) const
   return m_impl->probeRows * m_impl->solve(speedRpm);
 }
 
+PlaneInfluence LiveResponseModel::planeInfluenceAt(double speedRpm) const
+{
+  const Impl& m = *m_impl;
+  if (!std::isfinite(speedRpm) || speedRpm < 0 || !covers(speedRpm))
+    throw std::invalid_argument("live response: speed " + std::to_string(speedRpm) +
+                                " rpm is outside 0 .. the model's maximum speed " +
+                                std::to_string(m.settings.maxSpeedRpm) + " rpm");
+  const double w = speedRpm * kRpmToRadPerS;
+  Eigen::MatrixXd K, C;
+  m.stiffnessDamping(speedRpm, K, C);
+  Eigen::MatrixXcd Z(m.r, m.r);
+  Z.real() = K - (w * w) * m.Mr;
+  Z.imag() = w * (C + w * m.Gr);
+  const auto disks = static_cast<Eigen::Index>(m.diskRows.size());
+  // Forward unit unbalance at disk d: F_x = Omega^2, F_y = -i Omega^2 (HarmonicLoad.h).
+  Eigen::MatrixXcd forcing(m.r, disks);
+  const std::complex<double> minusI(0, -1);
+  for (Eigen::Index d = 0; d < disks; ++d)
+    forcing.col(d) =
+      (w * w) *
+      (m.diskRows[static_cast<std::size_t>(d)].row(0).transpose().cast<std::complex<double>>() +
+       minusI *
+         m.diskRows[static_cast<std::size_t>(d)].row(1).transpose().cast<std::complex<double>>());
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(Z);
+  const Eigen::MatrixXcd p = lu.solve(forcing);
+  if (!p.allFinite())
+    throw std::runtime_error("live response: the dynamic stiffness is singular at " +
+                             std::to_string(speedRpm) + " rpm (an undamped resonance?)");
+  PlaneInfluence out;
+  out.speedRpm = speedRpm;
+  out.probes = m.probeRows * p;
+  const auto stations = disks + static_cast<Eigen::Index>(m.bearingRows.size());
+  out.stationX.resize(stations, disks);
+  out.stationY.resize(stations, disks);
+  for (Eigen::Index s = 0; s < stations; ++s)
+  {
+    const Eigen::MatrixXd& rows = s < disks ? m.diskRows[static_cast<std::size_t>(s)]
+                                            : m.bearingRows[static_cast<std::size_t>(s - disks)];
+    out.stationX.row(s) = rows.row(0).cast<std::complex<double>>() * p;
+    out.stationY.row(s) = rows.row(1).cast<std::complex<double>>() * p;
+  }
+  return out;
+}
+
+std::vector<std::string> LiveResponseModel::stationNames() const
+{
+  std::vector<std::string> names;
+  for (const auto& d : m_impl->rotor.disks)
+    names.push_back(d.name);
+  for (const auto& b : m_impl->rotor.bearings)
+    names.push_back(b.name);
+  return names;
+}
+
 void LiveResponseModel::computeSweep(const LiveResponseRequest& request, LiveResponse& out) const
 {
   const Impl& m = *m_impl;

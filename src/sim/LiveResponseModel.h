@@ -95,6 +95,22 @@ struct LivePeak
   double amplitudeM = 0.0;
 };
 
+/// The twin's response to a unit unbalance in each disk plane at one spin speed, from the reduced
+/// model: column d is the 1x phasor response to a forward unbalance of 1 kg m at phase 0 at disk
+/// d (F = Omega^2 (e_x - i e_y) at the disk node, HarmonicLoad.h), so an unbalance m e at phase
+/// phi in every plane, u_d = m e e^{i phi}, gives the probe phasors R = probes * u. The basis
+/// holds static corrections for unit loads at every disk node, so this is as accurate as the
+/// model's own unbalance response.
+struct PlaneInfluence
+{
+  double speedRpm = 0.0;
+  /// probes x disks [m per kg m], reading phasors r(t) = Re(R e^{i Omega t}).
+  Eigen::MatrixXcd probes;
+  /// stations x disks [m per kg m]: x and y phasors at the stations, the disks first (model
+  /// order), then the bearings (model order).
+  Eigen::MatrixXcd stationX, stationY;
+};
+
 struct LiveResponse
 {
   std::vector<double> speedsRpm;
@@ -156,6 +172,12 @@ public:
 
   /// Probe phasors at one spin speed (order 1) [m].
   Eigen::VectorXcd probePhasorsAt(double speedRpm) const;
+  /// Response to a unit unbalance in each disk plane (see PlaneInfluence). Throws
+  /// std::invalid_argument above the maximum speed or for a negative speed, std::runtime_error
+  /// when the dynamic stiffness is singular.
+  PlaneInfluence planeInfluenceAt(double speedRpm) const;
+  /// Station names as in PlaneInfluence: the disks, then the bearings.
+  std::vector<std::string> stationNames() const;
 
 private:
   struct Impl;
