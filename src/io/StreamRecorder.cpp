@@ -41,9 +41,9 @@ void appendNumber(std::string& out, double v)
 
 void appendTime(std::string& out, double t)
 {
-  char b[40];
-  const int n = std::snprintf(b, sizeof b, "%.9f", t);
-  out.append(b, static_cast<std::size_t>(n));
+  char b[64];
+  const auto r = std::to_chars(b, b + sizeof b, t, std::chars_format::fixed, 9);
+  out.append(b, r.ptr);
 }
 } // namespace
 

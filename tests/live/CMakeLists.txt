@@ -9,3 +9,9 @@ rotortwin_add_test(NAME live_stream_test SOURCES LiveStreamTest.cpp
 # saying so, only when the mosquitto program is missing; scripts/setup.sh installs it).
 rotortwin_add_test(NAME live_mqtt_test SOURCES MqttStreamTest.cpp
   LIBS rotortwin_io rotortwin_signal LABELS unit TIMEOUT 120)
+if(TARGET rotortwin-cli)
+  rotortwin_add_test(NAME live_cli_test SOURCES LiveCliTest.cpp
+    LIBS rotortwin_io LABELS unit TIMEOUT 180)
+  target_compile_definitions(live_cli_test PRIVATE ROTORTWIN_CLI_PATH="$<TARGET_FILE:rotortwin-cli>")
+  add_dependencies(live_cli_test rotortwin-cli)
+endif()

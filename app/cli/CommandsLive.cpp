@@ -1,0 +1,384 @@
+/// `rotortwin-cli live`: follow a running rig (an MQTT stream, or a log replayed as one)
+/// revolution by revolution against the twin. Per batch of revolutions one line (one JSON
+/// object with --json): time, speed, and per probe the measured 1X and 2X (vector mean over the
+/// batch), the twin's 1X at the measured speed (unbalance response of the model) and the
+/// residual measured - twin. Every stream event (drops, stalls, rate or channel changes, the
+/// end) is a line of its own. With --record the session is written to disk as it arrives
+/// (docs/live-streaming.md).
+#include "CommandRegistry.h"
+
+#include "io/LiveChannels.h"
+#include "io/MqttStream.h"
+#include "io/ReplaySource.h"
+#include "io/RigLogReader.h"
+#include "io/StreamSession.h"
+#include "model/ModelFile.h"
+#include "signal/OrderTracking.h"
+#include "signal/RevolutionTracker.h"
+#include "sim/HarmonicLoad.h"
+#include "sim/RotorAssembler.h"
+#include "sim/UnbalanceResponse.h"
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+
+namespace rotortwin::cli
+{
+
+namespace
+{
+using nlohmann::ordered_json;
+
+std::atomic<bool> g_interrupted{ false };
+
+extern "C" void onInterrupt(int)
+{
+  g_interrupted = true;
+}
+
+std::string fmt(const char* format, double v)
+{
+  char b[64];
+  std::snprintf(b, sizeof b, format, v);
+  return b;
+}
+
+ordered_json number(double v)
+{
+  return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
+}
+
+/// The twin's 1X at a speed for each model probe, cached per 0.1 rpm (a steady run asks for the
+/// same speed again and again).
+class TwinPrediction
+{
+public:
+  explicit TwinPrediction(const model::Rotor& rotor)
+    : m_assembler(rotor)
+  {
+    for (const auto& p : rotor.probes)
+      m_names.push_back(p.name);
+    auto loads = sim::unbalanceLoads(rotor);
+    if (loads.empty())
+      return;
+    sim::UnbalanceResponseOptions o;
+    o.refine = false;
+    m_response = std::make_unique<sim::UnbalanceResponse>(m_assembler, loads, kMaxSpeedRpm, o);
+  }
+
+  bool available() const { return m_response != nullptr; }
+  static constexpr double kMaxSpeedRpm = 12000.0;
+
+  /// 1X phasor [m] of model probe `name` at speedRpm; NaN when the model has no such probe or
+  /// no unbalance, or the speed is out of range.
+  std::complex<double> oneX(const std::string& name, double speedRpm)
+  {
+    const std::complex<double> none(std::nan(""), std::nan(""));
+    if (!m_response || !(speedRpm > 0.0) || speedRpm > kMaxSpeedRpm)
+      return none;
+    const auto probe = std::find(m_names.begin(), m_names.end(), name);
+    if (probe == m_names.end())
+      return none;
+    const long key = std::lround(speedRpm * 10.0);
+    auto it = m_cache.find(key);
+    if (it == m_cache.end())
+    {
+      const auto sweeps = m_response->sweep({ static_cast<double>(key) / 10.0 });
+      std::vector<std::complex<double>> row(m_names.size(), none);
+      for (const auto& s : sweeps)
+        if (s.order == 1)
+          for (Eigen::Index p = 0; p < s.probePhasors.cols(); ++p)
+            row[static_cast<std::size_t>(p)] = s.probePhasors(0, p);
+      if (m_cache.size() > 100000)
+        m_cache.clear();
+      it = m_cache.emplace(key, std::move(row)).first;
+    }
+    return it->second[static_cast<std::size_t>(probe - m_names.begin())];
+  }
+
+private:
+  sim::RotorAssembler m_assembler;
+  std::vector<std::string> m_names;
+  std::unique_ptr<sim::UnbalanceResponse> m_response;
+  std::map<long, std::vector<std::complex<double>>> m_cache;
+};
+
+std::unique_ptr<io::SampleSource> openSource(const std::string& text)
+{
+  if (text.rfind("replay:", 0) == 0)
+  {
+    io::ReplaySpec spec;
+    try
+    {
+      spec = io::parseReplaySpec(text);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(std::string("--source: ") + e.what());
+    }
+    io::ReadOptions options;
+    options.skipUnsupported = true;
+    io::RigLog log = io::readRigLog(spec.path, options);
+    for (const auto& w : log.warnings)
+      std::cerr << "rotortwin-cli: warning: " << w << "\n";
+    return std::make_unique<io::ReplaySource>(std::move(log), spec.settings);
+  }
+  if (text.rfind("mqtt://", 0) == 0)
+  {
+    io::MqttAddress address;
+    try
+    {
+      address = io::parseMqttAddress(text);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw UsageError(std::string("--source: ") + e.what());
+    }
+    return std::make_unique<io::MqttSource>(address);
+  }
+  throw UsageError("--source: '" + text +
+                   "' is neither replay:FILE[,speed=N] nor mqtt://HOST:PORT/TOPIC");
+}
+
+struct Batch
+{
+  std::vector<signal::RevolutionVectors> revolutions;
+};
+
+void printBatch(const Batch& batch, TwinPrediction& twin, bool json)
+{
+  const auto& revs = batch.revolutions;
+  if (revs.empty())
+    return;
+  double speed = 0.0;
+  for (const auto& r : revs)
+    speed += r.speedRpm;
+  speed /= static_cast<double>(revs.size());
+  const auto& probes = revs.front().probes;
+  ordered_json j;
+  j["type"] = "revolutions";
+  j["time_s"] = revs.front().timeS;
+  j["end_s"] = revs.back().timeS + revs.back().durationS;
+  j["first_revolution"] = revs.front().index;
+  j["revolutions"] = revs.size();
+  j["speed_rpm"] = speed;
+  auto pj = ordered_json::array();
+  std::string text = fmt("t %8.3f s", revs.front().timeS) + fmt("  %7.1f rpm", speed) + "  (" +
+                     std::to_string(revs.size()) + " rev)";
+  for (std::size_t p = 0; p < probes.size(); ++p)
+  {
+    std::complex<double> one(0.0, 0.0), two(0.0, 0.0);
+    for (const auto& r : revs)
+    {
+      one += r.oneX[p];
+      two += r.twoX[p];
+    }
+    one /= static_cast<double>(revs.size());
+    two /= static_cast<double>(revs.size());
+    const std::complex<double> predicted = twin.oneX(probes[p], speed);
+    const std::complex<double> residual = one - predicted;
+    ordered_json o;
+    o["name"] = probes[p];
+    o["amplitude_m"] = std::abs(one);
+    o["phase_deg"] = signal::phaseLagDegOf(one);
+    o["two_x_amplitude_m"] = std::abs(two);
+    o["two_x_phase_deg"] = signal::phaseLagDegOf(two);
+    const bool havePrediction = std::isfinite(predicted.real());
+    o["predicted_amplitude_m"] = havePrediction ? number(std::abs(predicted)) : nullptr;
+    o["predicted_phase_deg"] = havePrediction ? number(signal::phaseLagDegOf(predicted)) : nullptr;
+    o["residual_amplitude_m"] = havePrediction ? number(std::abs(residual)) : nullptr;
+    o["residual_phase_deg"] = havePrediction ? number(signal::phaseLagDegOf(residual)) : nullptr;
+    pj.push_back(o);
+    text += "\n    " + probes[p] + fmt("  1X %9.3f um", std::abs(one) * 1e6) +
+            fmt(" @ %5.1f deg", signal::phaseLagDegOf(one)) +
+            (havePrediction ? fmt("   twin %9.3f um", std::abs(predicted) * 1e6) +
+                                fmt(" @ %5.1f deg", signal::phaseLagDegOf(predicted)) +
+                                fmt("   residual %8.3f um", std::abs(residual) * 1e6)
+                            : std::string("   (no twin probe of this name)")) +
+            fmt("   2X %8.3f um", std::abs(two) * 1e6);
+  }
+  j["probes"] = pj;
+  if (json)
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  else
+    std::cout << text << "\n";
+  std::cout.flush();
+}
+
+void printEvent(const io::StreamEvent& e, bool json)
+{
+  if (json)
+  {
+    ordered_json j;
+    j["type"] = "event";
+    j["kind"] = io::eventKindName(e.kind);
+    j["time_s"] = number(e.streamTimeS);
+    if (e.blocks)
+      j["blocks"] = e.blocks;
+    j["message"] = e.message;
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  }
+  else
+    std::cout << "[" << io::eventKindName(e.kind) << "] " << e.message << "\n";
+  std::cout.flush();
+}
+
+int runLive(const std::vector<std::string>& argv)
+{
+  const Args args(argv,
+                  { "source", "record", "duration", "keyphasor", "probes", "batch", "stall-s" });
+  args.rejectUnknown({ "json" });
+  const std::string modelPath = args.positional(0, "MODEL");
+  if (args.positionals().size() > 1)
+    throw UsageError("unexpected argument '" + args.positionals()[1] + "'");
+  const std::string sourceText = args.required("source");
+  const double duration = args.number("duration", 0.0);
+  if (duration < 0.0)
+    throw UsageError("--duration must be positive (seconds of stream)");
+  const double batchSize = args.number("batch", 10.0);
+  if (batchSize < 1 || batchSize != std::floor(batchSize))
+    throw UsageError("--batch must be a whole number of revolutions >= 1");
+  const double stallS = args.number("stall-s", 1.0);
+  if (!(stallS > 0.0))
+    throw UsageError("--stall-s must be positive");
+  const bool json = args.flag("json");
+  const std::string keyphasor = args.value("keyphasor").value_or("");
+  const std::vector<std::string> probes =
+    args.value("probes") ? splitList(*args.value("probes")) : std::vector<std::string>{};
+
+  const model::Rotor rotor = model::readModelFile(modelPath);
+  TwinPrediction twin(rotor);
+  if (!twin.available())
+    std::cerr << "rotortwin-cli: warning: " << modelPath
+              << " has no unbalance: no twin prediction, residuals left empty\n";
+
+  io::StreamMonitorSettings monitor;
+  monitor.stallAfterS = stallS;
+  io::StreamSession session(openSource(sourceText), args.value("record").value_or(""), monitor);
+
+  g_interrupted = false;
+  auto previousInt = std::signal(SIGINT, onInterrupt);
+  auto previousTerm = std::signal(SIGTERM, onInterrupt);
+
+  std::unique_ptr<signal::RevolutionTracker> tracker;
+  io::LiveChannelRoles roles;
+  std::vector<io::StreamChannel> trackedChannels;
+  Batch batch;
+  std::optional<double> firstTimeS;
+  std::uint64_t revolutions = 0;
+  bool stopping = false;
+  for (;;)
+  {
+    if (g_interrupted && !stopping)
+    {
+      stopping = true;
+      session.stop();
+    }
+    io::StreamPoll p = session.poll(std::chrono::milliseconds(100));
+    if (p.status == io::SourceStatus::Ended)
+    {
+      printBatch(batch, twin, json); // the last revolutions before the end is said
+      batch.revolutions.clear();
+    }
+    for (const auto& e : p.events)
+      printEvent(e, json);
+    if (p.status == io::SourceStatus::Ended)
+      break;
+    if (p.status != io::SourceStatus::Block)
+      continue;
+    const io::SampleBlock& b = p.block;
+    if (!tracker || b.channels != trackedChannels)
+    {
+      printBatch(batch, twin, json);
+      batch.revolutions.clear();
+      roles = io::assignLiveChannels(b.channels, keyphasor, probes);
+      trackedChannels = b.channels;
+      signal::RevolutionTrackerSettings ts;
+      ts.keepWaveforms = false;
+      tracker =
+        std::make_unique<signal::RevolutionTracker>(roles.probeNames, roles.metresPerUnit, ts);
+    }
+    std::vector<std::span<const double>> spans;
+    for (std::size_t c : roles.probes)
+      spans.emplace_back(b.samples[c]);
+    for (auto& r : tracker->push(b.firstSampleTimeS,
+                                 b.sampleRateHz,
+                                 b.samples[roles.keyphasor],
+                                 spans,
+                                 p.continuesPrevious))
+    {
+      if (!r.vectors.contiguous && !batch.revolutions.empty())
+      {
+        printBatch(batch, twin, json);
+        batch.revolutions.clear();
+      }
+      batch.revolutions.push_back(std::move(r.vectors));
+      ++revolutions;
+      if (batch.revolutions.size() >= static_cast<std::size_t>(batchSize))
+      {
+        printBatch(batch, twin, json);
+        batch.revolutions.clear();
+      }
+    }
+    if (!firstTimeS)
+      firstTimeS = b.firstSampleTimeS;
+    if (duration > 0.0 && b.endTimeS() - *firstTimeS >= duration - 1e-9 && !stopping)
+    {
+      stopping = true;
+      session.stop();
+    }
+  }
+  printBatch(batch, twin, json);
+  std::signal(SIGINT, previousInt);
+  std::signal(SIGTERM, previousTerm);
+
+  const auto& s = session.monitor().statistics();
+  ordered_json summary;
+  summary["type"] = "summary";
+  summary["source"] = session.source().description();
+  summary["revolutions"] = revolutions;
+  summary["blocks"] = s.blocksTaken;
+  summary["blocks_dropped"] = s.blocksDropped;
+  summary["blocks_late"] = s.blocksLate;
+  summary["blocks_unusable"] = s.blocksBad;
+  summary["stalls"] = s.stalls;
+  summary["resynchronisations"] = s.discontinuities;
+  if (const auto* rec = session.recorder())
+  {
+    summary["recording"] = rec->segments();
+    summary["events_file"] = rec->eventsPath();
+  }
+  if (json)
+    std::cout << summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  else
+  {
+    std::cout << "live: " << revolutions << " revolutions from " << s.blocksTaken << " blocks ("
+              << s.blocksDropped << " lost, " << s.blocksLate << " late, " << s.stalls
+              << " stall(s))\n";
+    if (const auto* rec = session.recorder())
+      for (const auto& seg : rec->segments())
+        std::cout << "  recorded: " << seg << "\n";
+  }
+  return 0;
+}
+
+const CommandRegistrar kLive{
+  { "live",
+    "live MODEL --source SOURCE [--record FILE] [--duration S] [--keyphasor NAME] "
+    "[--probes A,B] [--batch N] [--stall-s S] [--json]",
+    "follow a running rig revolution by revolution against the twin (SOURCE: "
+    "replay:FILE[,speed=N|max] or mqtt://HOST:PORT/TOPIC): 1X/2X per probe, the twin's 1X at "
+    "the measured speed and the residual per batch of N revolutions (vector mean), stream events "
+    "(drops, stalls, changes); --record FILE writes the session as it arrives",
+    &runLive }
+};
+} // namespace
+
+} // namespace rotortwin::cli
