@@ -1,5 +1,6 @@
 # Installation (cmake --install, GNU layout) and the Debian package (cpack -G DEB).
-# Installed: the three programs, the shipped models with their simulated sample log, the
+# Installed: the three programs, the shipped models with their simulated sample log and
+# balancing calibrations, the
 # translations (src/workbench), the menu entry, icons and file types (packaging/), man pages and
 # bash completion generated from the CLI's help, and the Debian copyright and changelog. No
 # static library and no test program is installed. Dependencies come from dpkg-shlibdeps on the
@@ -16,6 +17,7 @@ endif()
 install(TARGETS ${rotortwin_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 file(GLOB rotortwin_models ${PROJECT_SOURCE_DIR}/models/*.rotor.json
+  ${PROJECT_SOURCE_DIR}/models/*.balancing.json
   ${PROJECT_SOURCE_DIR}/models/*-simulated-sample.csv)
 install(FILES ${rotortwin_models} DESTINATION ${rotortwin_share}/models)
 

@@ -164,12 +164,33 @@ const char* kFeaturesMapping = R"json({
   ]
 })json";
 
+const char* kResponseMapping = R"json({
+  "name": "rk4-campaign-response",
+  "keyphasor": "negative pulse, falling edge at -1.0 V, 1 per revolution (RK 4 campaign)",
+  "speed_column": "rpm", "unit": "mil", "scale": "pk", "phase": "lead", "conjugated": true,
+  "run_columns": ["condition_id", "speed_id", "acq_idx"],
+  "attribute_columns": ["condition_id", "block", "config", "speed_id", "acq_idx",
+                        "U1_re", "U1_im", "U2_re", "U2_im"],
+  "vectors": [
+    { "probe": "X1", "order": 1, "real": "plane1_x_resp_re", "imag": "plane1_x_resp_im" },
+    { "probe": "Y1", "order": 1, "real": "plane1_y_resp_re", "imag": "plane1_y_resp_im" },
+    { "probe": "X2", "order": 1, "real": "plane2_x_resp_re", "imag": "plane2_x_resp_im" },
+    { "probe": "Y2", "order": 1, "real": "plane2_y_resp_re", "imag": "plane2_y_resp_im" }
+  ],
+  "notes": [
+    "the response to the added mass: 1X minus the mean 1X of the balanced baseline BASE at the same speed (runout subtracted)",
+    "CONJUGATED in the file (the phase runs in the sense of the probe mounting angle): conjugated back on reading",
+    "U1_*, U2_*: the added unbalance on disk 1 and disk 2 in g mm"
+  ]
+})json";
+
 const std::vector<std::pair<std::string, const char*>>& shipped()
 {
   static const std::vector<std::pair<std::string, const char*>> list = {
     { "rotortwin-vectors", kRotortwinMapping },
     { "rk4-campaign-features", kFeaturesMapping },
     { "rk4-campaign-runup", kRunupMapping },
+    { "rk4-campaign-response", kResponseMapping },
   };
   return list;
 }

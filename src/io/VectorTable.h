@@ -105,6 +105,9 @@ VectorColumnMapping parseVectorMapping(std::string_view jsonText, const std::str
 ///   "rotortwin-vectors"   the table `rotortwin-cli vectors --out` writes (writeVectorTable)
 ///   "rk4-campaign-runup"  runup_bode.csv of the RK 4 unbalance campaign (plane 1 X assumed)
 ///   "rk4-campaign-features" features-train.csv of the same campaign (4 probes, 1X)
+///   "rk4-campaign-response" the same file's response to the added mass (1X minus the mean
+///                         of the balanced baseline at the same speed): what balancing reads;
+///                         never chosen by the header (the 1X mapping above matches first)
 std::vector<std::string> shippedVectorMappingNames();
 /// Throws std::invalid_argument for an unknown name (the message lists the known ones).
 VectorColumnMapping shippedVectorMapping(const std::string& name);

@@ -1,0 +1,563 @@
+/// `rotortwin-cli balance`: where the unbalance is and what to mount (sim/balancing), and
+/// `rotortwin-cli balance-campaign`: the identification of a labelled campaign's known
+/// unbalances by the three methods, scored (the table in docs/balancing.md).
+#include "BalanceInput.h"
+#include "CommandRegistry.h"
+#include "io/AtomicFile.h"
+#include "model/ModelFile.h"
+#include "sim/balancing/BalancingCalibration.h"
+#include "sim/balancing/BalancingPlan.h"
+#include "sim/balancing/CampaignScores.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace rotortwin::cli
+{
+
+namespace
+{
+namespace sb = sim::balancing;
+using nlohmann::ordered_json;
+using Complex = std::complex<double>;
+
+std::string fmt(const char* format, double v)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, v);
+  return buffer;
+}
+
+double lagDeg(Complex projectPhasor)
+{
+  double a = -std::arg(projectPhasor) * 180.0 / std::acos(-1.0);
+  if (a < 0.0)
+    a += 360.0;
+  return a;
+}
+
+std::string readText(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw std::runtime_error(path + ": cannot be read");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::optional<sb::BalancingCalibration> calibrationFor(const std::string& modelPath,
+                                                       const std::optional<std::string>& given)
+{
+  const std::string path = given ? *given : sb::calibrationPathFor(modelPath);
+  if (!given && !std::filesystem::exists(path))
+    return std::nullopt;
+  auto c = sb::readCalibrationJson(readText(path), path);
+  c.source = c.source.empty() ? path : c.source;
+  return c;
+}
+
+std::vector<std::string> planesOf(const Args& args, const model::Rotor& rotor)
+{
+  std::vector<std::string> planes;
+  if (auto p = args.value("planes"))
+    planes = splitList(*p);
+  else
+    for (const auto& d : rotor.disks)
+      planes.push_back(d.name);
+  if (planes.empty())
+    throw UsageError("--planes: name at least one disk to balance on");
+  for (const auto& name : planes)
+    if (std::none_of(rotor.disks.begin(),
+                     rotor.disks.end(),
+                     [&](const model::Disk& d) { return d.name == name; }))
+    {
+      std::string known;
+      for (const auto& d : rotor.disks)
+        known += (known.empty() ? "'" : ", '") + d.name + "'";
+      throw UsageError("--planes: the model has no disk '" + name + "' (its disks: " + known + ")");
+    }
+  return planes;
+}
+
+/// Subtracts the reference run's mean vector at each channel (the same probe within 3 % speed).
+void subtractReference(sb::BalancingRun& run,
+                       const std::vector<sb::BalancingChannel>& channels,
+                       const std::string& referencePath)
+{
+  const io::VectorTable ref = readBalancingTable(referencePath);
+  const sb::BalancingRun r = runOf(ref, channels);
+  for (std::size_t i = 0; i < channels.size(); ++i)
+  {
+    if (run.repeatsM[i].empty())
+      continue;
+    const Complex m = r.meanM(i);
+    if (!std::isfinite(m.real()))
+      throw std::runtime_error(referencePath + ": no vector of probe " + channels[i].probe +
+                               " near " + fmt("%.0f", channels[i].speedRpm) +
+                               " rpm to subtract (the measurement has one)");
+    for (auto& v : run.repeatsM[i])
+      v -= m;
+  }
+}
+
+/// The calibration's matrix restricted to the planes chosen, on the measurement's channels:
+/// channels the calibration lacks are left out (returned in `missing`).
+sb::InfluenceMatrix onChannels(const sb::InfluenceMatrix& cal,
+                               const std::vector<sb::BalancingChannel>& channels,
+                               const std::vector<std::string>& planes,
+                               std::vector<std::size_t>& keep,
+                               std::vector<std::string>& missing)
+{
+  sb::InfluenceMatrix m = cal;
+  m.channels.clear();
+  m.planes = planes;
+  std::vector<Eigen::Index> rows, cols;
+  for (const auto& p : planes)
+  {
+    const auto it = std::find(cal.planes.begin(), cal.planes.end(), p);
+    if (it == cal.planes.end())
+      throw std::runtime_error("the balancing calibration has no plane '" + p + "'");
+    cols.push_back(it - cal.planes.begin());
+  }
+  for (std::size_t i = 0; i < channels.size(); ++i)
+  {
+    const int k = cal.findChannel(channels[i].probe, channels[i].speedRpm);
+    if (k < 0)
+    {
+      missing.push_back(channels[i].probe + " at " + fmt("%.0f", channels[i].speedRpm) + " rpm");
+      continue;
+    }
+    keep.push_back(i);
+    rows.push_back(k);
+    m.channels.push_back(channels[i]);
+  }
+  const auto R = static_cast<Eigen::Index>(rows.size());
+  const auto P = static_cast<Eigen::Index>(cols.size());
+  m.coefficients.resize(R, P);
+  m.referenceM.resize(R);
+  m.sigmaM.resize(R);
+  for (Eigen::Index r = 0; r < R; ++r)
+  {
+    for (Eigen::Index d = 0; d < P; ++d)
+      m.coefficients(r, d) =
+        cal.coefficients(rows[static_cast<std::size_t>(r)], cols[static_cast<std::size_t>(d)]);
+    m.referenceM(r) = cal.referenceM(rows[static_cast<std::size_t>(r)]);
+    m.sigmaM(r) = cal.sigmaM(rows[static_cast<std::size_t>(r)]);
+  }
+  return m;
+}
+
+std::vector<double> screwMassesOf(const Args& args)
+{
+  if (auto s = args.value("screws-g"))
+  {
+    std::vector<double> out;
+    for (const auto& item : splitList(*s))
+    {
+      const double g = parseNumber(item, "--screws-g");
+      if (!(g > 0.0))
+        throw UsageError("--screws-g: a screw mass must be positive grams, not '" + item + "'");
+      out.push_back(g * 1e-3);
+    }
+    return out;
+  }
+  return sb::defaultScrewMassesKg();
+}
+
+int runBalance(const std::vector<std::string>& argv)
+{
+  const Args args(
+    argv,
+    { "reference", "planes", "method", "run", "calibration", "screws-g", "max-holes", "probes" });
+  args.rejectUnknown({ "json" });
+  const std::string modelPath = args.positional(0, "MODEL");
+  const std::string vectorsPath = args.positional(1, "VECTORS");
+  const model::Rotor rotor = model::readModelFile(modelPath);
+  const auto planes = planesOf(args, rotor);
+  const auto calibration = calibrationFor(modelPath, args.value("calibration"));
+
+  std::string method =
+    args.value("method").value_or(calibration ? calibration->defaultMethod : std::string("model"));
+  if (method != "model" && method != "icm" && method != "hybrid")
+    throw UsageError("--method: '" + method + "' is none of model, icm, hybrid");
+  if (method != "model" && !calibration)
+    throw UsageError("--method " + method + ": no balancing calibration beside the model (" +
+                     sb::calibrationPathFor(modelPath) +
+                     "); give one with --calibration or use --method model");
+
+  io::VectorTable table = readBalancingTable(vectorsPath);
+  if (auto probes = args.value("probes"))
+  {
+    const auto keepProbes = splitList(*probes);
+    std::erase_if(
+      table.vectors,
+      [&](const io::MeasuredVector& v)
+      { return std::find(keepProbes.begin(), keepProbes.end(), v.probe) == keepProbes.end(); });
+    if (table.vectors.empty())
+      throw UsageError("--probes: the table has none of the probes " + *probes);
+  }
+  const std::string runPrefix = args.value("run").value_or("");
+  std::vector<sb::BalancingChannel> channels = channelsOf(table);
+  sb::BalancingRun run = runOf(table, channels, runPrefix);
+  if (std::all_of(
+        run.repeatsM.begin(), run.repeatsM.end(), [](const auto& r) { return r.empty(); }))
+    throw UsageError("--run: no row of " + vectorsPath + " has a run name starting with '" +
+                     runPrefix + "'");
+  if (auto ref = args.value("reference"))
+    subtractReference(run, channels, *ref);
+
+  const sb::BalancingFrame frame = calibration ? calibration->frame : sb::BalancingFrame{};
+  sb::InfluenceMatrix matrix;
+  std::vector<std::string> missing;
+  if (method == "model")
+    matrix = sb::twinInfluenceMatrix(rotor, channels, planes, frame);
+  else
+  {
+    const auto it = calibration->matrices.find(method);
+    if (it == calibration->matrices.end())
+      throw UsageError("--method " + method + ": the balancing calibration has no " + method +
+                       " matrix");
+    std::vector<std::size_t> keep;
+    matrix = onChannels(it->second, channels, planes, keep, missing);
+    if (matrix.channels.empty())
+      throw std::runtime_error("no probe and speed of " + vectorsPath +
+                               " is in the balancing calibration (it has " +
+                               std::to_string(it->second.channels.size()) + " channels)");
+    sb::BalancingRun sub;
+    sub.name = run.name;
+    for (auto i : keep)
+      sub.repeatsM.push_back(run.repeatsM[i]);
+    run = sub;
+    channels = matrix.channels;
+  }
+
+  sb::PlanOptions po;
+  // Vectors relative to a reference (the campaign's responses, or --reference): the unbalance
+  // found is the one added since the reference, and the calibration's reference vector applies.
+  po.estimate.subtractReference = true;
+  po.screwMassesKg = screwMassesOf(args);
+  po.maxHolesPerPlane = static_cast<int>(args.number("max-holes", 2));
+  const RotorMass mass = rotorMassOf(rotor);
+  po.rotorMassKg = mass.massKg;
+  po.centreOfMassM = mass.centreOfMassM;
+  for (const auto& p : planes)
+    for (const auto& d : rotor.disks)
+      if (d.name == p)
+        po.planePositionsM.push_back(d.positionM);
+  const sb::BalancingPlan plan = sb::planBalancing(matrix, run, po);
+
+  const std::string senseText = sb::toString(frame.sense);
+  const std::string bookkeeping =
+    "angles on the rig's hole scale, counted " + senseText +
+    " from its 0 deg mark; the 0 deg "
+    "mark is at " +
+    fmt("%.1f", frame.keyphasorOffsetDeg) +
+    " deg from the keyphasor in the model's frame (+x towards +y at the keyphasor pulse)" +
+    (calibration ? ", fitted from the trial conditions of " + calibration->source
+                 : std::string(", assumed (no balancing calibration beside the model)")) +
+    "; the unbalance is the one added since the reference state; the correction is ADDED "
+    "(remove the same mass 180 deg away to drill instead); no trial weight is on the rotor";
+
+  if (args.flag("json"))
+  {
+    ordered_json j;
+    j["model"] = modelPath;
+    j["vectors"] = vectorsPath;
+    j["method"] = method;
+    j["frame"] = { { "angle_sense", senseText },
+                   { "keyphasor_offset_deg", frame.keyphasorOffsetDeg },
+                   { "source", calibration ? calibration->source : std::string("assumed") } };
+    j["bookkeeping"] = bookkeeping;
+    j["condition_number"] = plan.estimate.conditionNumber;
+    j["residual_relative"] = plan.estimate.residualRelative;
+    auto pj = ordered_json::array();
+    for (std::size_t d = 0; d < plan.estimate.planes.size(); ++d)
+    {
+      const auto& e = plan.estimate.planes[d];
+      const auto& c = plan.corrections[d];
+      auto holes = ordered_json::array();
+      for (const auto& s : c.split.screws)
+        holes.push_back(
+          { { "hole", s.hole }, { "angle_deg", s.angleDeg }, { "mass_g", s.massKg * 1e3 } });
+      const auto num = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(); };
+      pj.push_back({ { "name", e.plane },
+                     { "unbalance_g_mm", e.magnitudeGmm() },
+                     { "unbalance_angle_deg", e.angleDeg() },
+                     { "unbalance_g_mm_std", num(e.stdMagnitudeKgM * 1e6) },
+                     { "unbalance_angle_deg_std", num(e.stdAngleDeg) },
+                     { "correction",
+                       { { "g_mm", std::abs(c.correctionKgM) * 1e6 },
+                         { "angle_deg", sb::angleDegOf(c.correctionKgM) },
+                         { "holes", holes },
+                         { "residual_g_mm", c.split.residualKgM * 1e6 } } } });
+    }
+    j["planes"] = pj;
+    auto vj = ordered_json::array();
+    for (const auto& p : plan.predictions)
+      vj.push_back({ { "probe", p.channel.probe },
+                     { "speed_rpm", p.channel.speedRpm },
+                     { "before_um", std::abs(p.beforeM) * 1e6 },
+                     { "before_phase_lag_deg", lagDeg(p.beforeM) },
+                     { "after_um", std::abs(p.afterM) * 1e6 },
+                     { "after_phase_lag_deg", lagDeg(p.afterM) } });
+    j["predicted"] = vj;
+    if (plan.gradeKnown)
+      j["iso_21940_11"] = { { "rotor_mass_kg", po.rotorMassKg },
+                            { "speed_rpm", plan.serviceSpeedRpm },
+                            { "grade_before_mm_s", plan.gradeBefore.gradeMmPerS },
+                            { "equivalent_before_mm_s", plan.gradeBefore.equivalentMmPerS },
+                            { "grade_after_mm_s", plan.gradeAfter.gradeMmPerS },
+                            { "equivalent_after_mm_s", plan.gradeAfter.equivalentMmPerS } };
+    j["channels_without_calibration"] = missing;
+    std::cout << j.dump() << "\n";
+    return 0;
+  }
+
+  std::cout << "Balancing " << vectorsPath << (runPrefix.empty() ? "" : " (run " + runPrefix + ")")
+            << " with the " << method << " influence matrix (" << channels.size()
+            << " probe vectors, condition number " << fmt("%.1f", plan.estimate.conditionNumber)
+            << ")\n";
+  std::cout << "Bookkeeping: " << bookkeeping << "\n";
+  for (std::size_t d = 0; d < plan.estimate.planes.size(); ++d)
+  {
+    const auto& e = plan.estimate.planes[d];
+    const auto& c = plan.corrections[d];
+    std::cout << "  " << e.plane << ": unbalance " << fmt("%.2f", e.magnitudeGmm()) << " g mm ("
+              << fmt("+- %.2f", e.stdMagnitudeKgM * 1e6) << ") at " << fmt("%.1f", e.angleDeg())
+              << " deg (" << fmt("+- %.1f", e.stdAngleDeg) << ")\n";
+    std::cout << "    correction " << fmt("%.2f", std::abs(c.correctionKgM) * 1e6) << " g mm at "
+              << fmt("%.1f", sb::angleDegOf(c.correctionKgM)) << " deg:";
+    if (c.split.screws.empty())
+      std::cout << " nothing to mount";
+    for (const auto& s : c.split.screws)
+      std::cout << " " << fmt("%.2f g", s.massKg * 1e3) << " in hole " << s.hole << " ("
+                << fmt("%.1f deg", s.angleDeg) << ")";
+    std::cout << "; residual " << fmt("%.2f", c.split.residualKgM * 1e6) << " g mm\n";
+  }
+  if (plan.gradeKnown)
+    std::cout << "ISO 21940-11 at " << fmt("%.0f", plan.serviceSpeedRpm) << " rpm, rotor "
+              << fmt("%.2f", po.rotorMassKg) << " kg: G "
+              << fmt("%.3g", plan.gradeBefore.equivalentMmPerS) << " (grade G "
+              << fmt("%g", plan.gradeBefore.gradeMmPerS) << ") before, G "
+              << fmt("%.3g", plan.gradeAfter.equivalentMmPerS) << " (grade G "
+              << fmt("%g", plan.gradeAfter.gradeMmPerS) << ") after\n";
+  std::cout << "Predicted 1X after the correction (um 0-pk at phase lag deg):\n";
+  for (const auto& p : plan.predictions)
+    std::cout << "  " << p.channel.probe << " " << fmt("%6.0f", p.channel.speedRpm)
+              << " rpm: " << fmt("%7.3f", std::abs(p.beforeM) * 1e6) << " at "
+              << fmt("%5.1f", lagDeg(p.beforeM)) << " -> " << fmt("%7.3f", std::abs(p.afterM) * 1e6)
+              << " at " << fmt("%5.1f", lagDeg(p.afterM)) << "\n";
+  if (!missing.empty())
+  {
+    std::cout << "Not in the calibration (left out):";
+    for (const auto& m : missing)
+      std::cout << " " << m << ";";
+    std::cout << "\n";
+  }
+  return 0;
+}
+
+std::string polar(Complex gmm)
+{
+  return fmt("%.1f", std::abs(gmm)) + " @ " + fmt("%.0f", sb::angleDegOf(gmm));
+}
+
+/// The markdown report of a campaign's scores.
+std::string campaignMarkdown(const sb::CampaignScores& s,
+                             const std::vector<sb::MethodSummary>& repeatability,
+                             int resamples,
+                             const std::string& features,
+                             const std::string& modelPath,
+                             double priorStd)
+{
+  std::ostringstream o;
+  o << "Made by `rotortwin-cli balance-campaign " << features << " " << modelPath
+    << " --out <this file>` from the shared files only.\n\n";
+  o << "Rig frame fitted to the " << s.trialConditions
+    << " trial conditions (single-disk weights and the baseline): hole scale counted "
+    << sb::toString(s.frame.frame.sense) << ", keyphasor offset "
+    << fmt("%.1f", s.frame.frame.keyphasorOffsetDeg) << " deg, twin gain "
+    << fmt("%.3f", s.frame.twinGain) << " (measured over modelled response), relative residual "
+    << fmt("%.3f", s.frame.residualRelative)
+    << " (other sense: " << fmt("%.3f", s.frame.otherSenseResidual)
+    << "). ICM condition number over both speeds: " << fmt("%.2f", s.icmConditionNumber)
+    << ". Hybrid prior relative standard deviation " << fmt("%.2f", priorStd) << ".\n\n";
+  o << "| method | RMSE g mm | MAE g mm | magnitude RMSE g mm | phase error deg (U >= 24 g mm) | "
+       "R2 "
+       "| points |\n|---|---|---|---|---|---|---|\n";
+  o << "| author's ICM (published, whole campaign) | 8.81 | 6.46 | | 22.9 | 0.623 | |\n";
+  for (const auto& m : s.summaries)
+    o << "| " << m.method << (m.method == "icm" ? " (leave-one-condition-out)" : "") << " | "
+      << fmt("%.2f", m.rmseGmm) << " | " << fmt("%.2f", m.maeGmm) << " | "
+      << fmt("%.2f", m.magnitudeRmseGmm) << " | " << fmt("%.1f", m.phaseErrorDeg) << " ("
+      << m.phasePoints << ") | " << fmt("%.3f", m.r2) << " | " << m.points << " |\n";
+  if (!repeatability.empty())
+  {
+    o << "\nRepeatability of these figures (standard deviation over " << resamples
+      << " bootstrap resamplings of the repeated acquisitions, seed 12):\n\n| method | RMSE | MAE "
+         "| magnitude RMSE | phase error | R2 |\n|---|---|---|---|---|---|\n";
+    for (const auto& m : repeatability)
+      o << "| " << m.method << " | " << fmt("%.3f", m.rmseGmm) << " | " << fmt("%.3f", m.maeGmm)
+        << " | " << fmt("%.3f", m.magnitudeRmseGmm) << " | " << fmt("%.2f", m.phaseErrorDeg)
+        << " | " << fmt("%.4f", m.r2) << " |\n";
+  }
+  {
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (const auto& c : s.conditions)
+      for (Eigen::Index d = 0; d < c.truthKgM.size(); ++d)
+        if (std::abs(c.truthKgM(d)) > 0.0 && std::isfinite(c.stdMagnitudeKgM[0](d)))
+        {
+          sum += c.stdMagnitudeKgM[0](d) * 1e6;
+          ++n;
+        }
+    if (n)
+      o << "\nMean standard deviation of an ICM estimate's magnitude from the scatter of its "
+           "condition's repeated acquisitions: "
+        << fmt("%.2f", sum / static_cast<double>(n)) << " g mm.\n";
+  }
+  o << "\nPer condition (g mm @ deg on the hole scale; disk 1 / disk 2):\n\n";
+  o << "| condition | config | truth | icm | model | hybrid |\n|---|---|---|---|---|---|\n";
+  for (const auto& c : s.conditions)
+  {
+    o << "| " << c.name << " | " << c.config << " | " << polar(c.truthKgM(0) * 1e6) << " / "
+      << polar(c.truthKgM(1) * 1e6);
+    for (const auto& e : c.estimatesKgM)
+      o << " | " << polar(e(0) * 1e6) << " / " << polar(e(1) * 1e6);
+    o << " |\n";
+  }
+  return o.str();
+}
+
+int runBalanceCampaign(const std::vector<std::string>& argv)
+{
+  const Args args(argv, { "out", "write-calibration", "prior-std", "repeatability" });
+  args.rejectUnknown({ "json" });
+  const std::string features = args.positional(0, "FEATURES");
+  const std::string modelPath = args.positional(1, "MODEL");
+  const model::Rotor rotor = model::readModelFile(modelPath);
+  const io::VectorTable table = readBalancingTable(features);
+  const auto channels = channelsOf(table);
+  const auto conditions = campaignConditions(table, channels);
+  std::vector<std::string> planes;
+  for (const auto& d : rotor.disks)
+    planes.push_back(d.name);
+  if (planes.size() != 2)
+    throw std::runtime_error(modelPath + ": the campaign loads two disks; the model has " +
+                             std::to_string(planes.size()));
+  sb::CampaignScoreOptions so;
+  so.hybridPriorRelativeStd = args.number("prior-std", so.hybridPriorRelativeStd);
+  const Eigen::MatrixXcd h = sb::twinResponses(rotor, channels, planes);
+  const sb::CampaignScores s = sb::scoreCampaign(conditions, h, channels, planes, so);
+  const int resamples = static_cast<int>(args.number("repeatability", 20));
+  const auto repeatability =
+    resamples > 1 ? sb::summaryRepeatability(conditions, h, channels, planes, so, resamples)
+                  : std::vector<sb::MethodSummary>{};
+  const std::string md =
+    campaignMarkdown(s, repeatability, resamples, features, modelPath, so.hybridPriorRelativeStd);
+  if (auto out = args.value("out"))
+    io::writeFileAtomically(*out, md);
+
+  if (auto calPath = args.value("write-calibration"))
+  {
+    std::vector<sb::BalancingRun> trials;
+    for (const auto& c : conditions)
+      if (c.isTrial)
+        trials.push_back(c.run);
+    sb::BalancingCalibration cal;
+    cal.source = std::filesystem::path(features).filename().string() + " (RK 4 campaign, " +
+                 std::to_string(trials.size()) + " trial conditions)";
+    cal.frame = s.frame.frame;
+    const auto best =
+      std::min_element(s.summaries.begin(),
+                       s.summaries.end(),
+                       [](const auto& a, const auto& b) { return a.rmseGmm < b.rmseGmm; });
+    cal.defaultMethod = best->method;
+    cal.notes = { "Trained by rotortwin-cli balance-campaign on every trial condition (single-disk "
+                  "weights D1, D2 and the baseline) of the shared campaign; the default method "
+                  "scored the lowest RMSE leave-one-condition-out (docs/balancing.md).",
+                  "Coefficients in work phasors (docs/balancing.md): metres per kg m." };
+    cal.matrices["icm"] = sb::fitInfluenceMatrix(trials, channels, planes, cal.frame);
+    sb::HybridOptions ho;
+    ho.priorRelativeStd = so.hybridPriorRelativeStd;
+    cal.matrices["hybrid"] = sb::hybridInfluenceMatrix(
+      sb::twinInfluenceMatrix(h, channels, planes, cal.frame), trials, ho);
+    io::writeFileAtomically(*calPath, sb::writeCalibrationJson(cal));
+  }
+
+  if (args.flag("json"))
+  {
+    ordered_json j;
+    j["features"] = features;
+    j["model"] = modelPath;
+    j["frame"] = { { "angle_sense", sb::toString(s.frame.frame.sense) },
+                   { "keyphasor_offset_deg", s.frame.frame.keyphasorOffsetDeg },
+                   { "twin_gain", s.frame.twinGain } };
+    j["icm_condition_number"] = s.icmConditionNumber;
+    auto sj = ordered_json::array();
+    for (const auto& m : s.summaries)
+      sj.push_back({ { "method", m.method },
+                     { "rmse_g_mm", m.rmseGmm },
+                     { "mae_g_mm", m.maeGmm },
+                     { "magnitude_rmse_g_mm", m.magnitudeRmseGmm },
+                     { "phase_error_deg", m.phaseErrorDeg },
+                     { "r2", m.r2 },
+                     { "points", m.points },
+                     { "phase_points", m.phasePoints } });
+    j["summary"] = sj;
+    auto rj = ordered_json::array();
+    for (const auto& m : repeatability)
+      rj.push_back({ { "method", m.method },
+                     { "rmse_g_mm", m.rmseGmm },
+                     { "mae_g_mm", m.maeGmm },
+                     { "magnitude_rmse_g_mm", m.magnitudeRmseGmm },
+                     { "phase_error_deg", m.phaseErrorDeg },
+                     { "r2", m.r2 } });
+    j["repeatability_std"] = rj;
+    j["repeatability_resamples"] = resamples;
+    auto cj = ordered_json::array();
+    for (const auto& c : s.conditions)
+    {
+      ordered_json e = ordered_json::object();
+      for (std::size_t k = 0; k < s.methods.size(); ++k)
+        e[s.methods[k]] = { { "disk1_g_mm", std::abs(c.estimatesKgM[k](0)) * 1e6 },
+                            { "disk1_angle_deg", sb::angleDegOf(c.estimatesKgM[k](0)) },
+                            { "disk2_g_mm", std::abs(c.estimatesKgM[k](1)) * 1e6 },
+                            { "disk2_angle_deg", sb::angleDegOf(c.estimatesKgM[k](1)) } };
+      cj.push_back({ { "condition", c.name }, { "config", c.config }, { "estimates", e } });
+    }
+    j["conditions"] = cj;
+    std::cout << j.dump() << "\n";
+  }
+  else
+  {
+    std::cout << md;
+  }
+  return 0;
+}
+
+const CommandRegistrar balanceCommand{
+  { "balance",
+    "balance MODEL VECTORS [--reference VECTORS] [--planes NAME,NAME] [--method model|icm|hybrid] "
+    "[--run PREFIX] [--probes P,P] [--calibration FILE] [--screws-g G,G,...] [--max-holes N] "
+    "[--json]",
+    "the unbalance per plane from 1X vectors and the screws to mount in the disk holes",
+    &runBalance }
+};
+const CommandRegistrar balanceCampaignCommand{
+  { "balance-campaign",
+    "balance-campaign FEATURES MODEL [--out FILE.md] [--write-calibration FILE] [--prior-std S] "
+    "[--repeatability N] [--json]",
+    "identify a labelled campaign's known unbalances by ICM, twin and hybrid, scored",
+    &runBalanceCampaign }
+};
+
+} // namespace
+} // namespace rotortwin::cli
