@@ -1,0 +1,238 @@
+/// The unbalance step test end to end over MQTT: the simulated run of TrackingFilterTest (RK 4
+/// two-disk kit, full finite-element model, 30 g mm at 90 deg added on disk 2 at 5 s, 1206 rpm)
+/// turned into 12.8 kHz probe and keyphasor samples, published in 0.1 s float32 blocks through a
+/// real mosquitto broker on the loopback address (live/LoopbackBroker.h), with 5 % of the
+/// blocks never published (one of them right at the step), received by io::MqttSource through
+/// io::StreamSession (recorded to disk), cut into revolutions by signal::RevolutionTracker and
+/// followed by the tracking twin. Expected, as in TrackingFilterTest (the figures): no
+/// finding before the step, one unbalance_change finding at disk 2 within 2 s of it, the change
+/// estimated within 10 % and 10 deg 2 s after the step.
+///
+/// The samples: probe p reads Re(P1_k e^{i theta}) + Re(P2 e^{2 i theta}) + white noise, P1_k the
+/// full model's 1x phasor for revolution k's unbalance, P2 a fixed 2x of 1 um; the keyphasor is
+/// a -10 V notch (5 % of a turn) on -2 V whose leading edge is theta = 0. Noise 5.8 um per sample
+/// gives about the campaign's 0.46 um per revolution on the 1x phasor (4 sigma^2 / N with
+/// N = 637 samples per revolution; the filter learns the actual level).
+#include "SimulatedRun.h"
+#include "TestSupport.h"
+#include "live/LoopbackBroker.h"
+
+#include "io/MqttStream.h"
+#include "io/StreamSession.h"
+#include "signal/RevolutionTracker.h"
+#include "sim/estimation/UnbalanceTracker.h"
+
+#include <QTemporaryDir>
+
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <span>
+#include <thread>
+
+using namespace rotortwin;
+
+namespace
+{
+constexpr double kPi = std::numbers::pi;
+constexpr double kRateHz = 12800.0;
+constexpr std::size_t kFrames = 1280;
+constexpr double kSpeedRpm = 1206.0;
+constexpr double kEdgeOffsetS = 0.013;
+
+/// The run's samples, block by block.
+class SampledRun
+{
+public:
+  explicit SampledRun(const test::FullModelResponse& model)
+    : m_model(model)
+    , m_rng(1414)
+    , m_noise(0.0, 5.8e-6)
+  {
+  }
+
+  static Eigen::VectorXcd unbalanceAt(double t)
+  {
+    Eigen::VectorXcd u(2);
+    u << test::unbalanceGmm(12.0, 45.0), test::unbalanceGmm(20.0, 200.0);
+    if (t >= 5.0)
+      u(1) += test::unbalanceGmm(30.0, 90.0);
+    return u;
+  }
+
+  io::SampleBlock block(std::uint64_t b)
+  {
+    const std::vector<std::string> names{ "X1", "Y1", "X2", "Y2" };
+    io::SampleBlock out;
+    out.sequence = b;
+    out.sampleRateHz = kRateHz;
+    out.firstSampleTimeS = static_cast<double>(b * kFrames) / kRateHz;
+    for (const auto& n : names)
+      out.channels.push_back({ n, "m" });
+    out.channels.push_back({ "KP", "V" });
+    out.samples.assign(names.size() + 1, std::vector<double>(kFrames));
+    const double period = 60.0 / kSpeedRpm;
+    for (std::size_t k = 0; k < kFrames; ++k)
+    {
+      const double t = out.firstSampleTimeS + static_cast<double>(k) / kRateHz;
+      const double turns = (t - kEdgeOffsetS) / period;
+      const double rev = std::floor(turns);
+      const double frac = turns - rev;
+      const Eigen::VectorXcd& p1 = phasorsOfRevolution(rev * period + kEdgeOffsetS);
+      const std::complex<double> e1 = std::polar(1.0, 2 * kPi * frac);
+      for (std::size_t c = 0; c < names.size(); ++c)
+        out.samples[c][k] = (p1(static_cast<Eigen::Index>(c)) * e1).real() +
+                            (std::complex<double>(1e-6, 0) * e1 * e1).real() + m_noise(m_rng);
+      out.samples[names.size()][k] = frac < 0.05 ? -10.0 : -2.0;
+    }
+    return out;
+  }
+
+private:
+  const Eigen::VectorXcd& phasorsOfRevolution(double startS)
+  {
+    const bool stepped = startS >= 5.0;
+    Eigen::VectorXcd& cached = stepped ? m_after : m_before;
+    if (cached.size() == 0)
+    {
+      Eigen::VectorXcd sx, sy;
+      m_model.at(kSpeedRpm, unbalanceAt(stepped ? 6.0 : 0.0), cached, sx, sy);
+    }
+    return cached;
+  }
+
+  const test::FullModelResponse& m_model;
+  std::mt19937 m_rng;
+  std::normal_distribution<double> m_noise;
+  Eigen::VectorXcd m_before, m_after;
+};
+
+std::unique_ptr<io::MqttSource> subscribedSource(int port, const std::string& topic)
+{
+  auto source = std::make_unique<io::MqttSource>(
+    io::parseMqttAddress("mqtt://127.0.0.1:" + std::to_string(port) + "/" + topic));
+  for (int i = 0; i < 200 && !source->subscribed(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  return source;
+}
+
+double angleDiffDeg(std::complex<double> a, std::complex<double> b)
+{
+  return std::abs(std::arg(a / b)) * 180.0 / kPi;
+}
+} // namespace
+
+class TrackingMqttTest : public QObject
+{
+  Q_OBJECT
+
+private Q_SLOTS:
+  void unbalanceStepOverMqtt()
+  {
+    test::LoopbackBroker broker;
+    RT_START_BROKER(broker);
+    const model::Rotor rotor = model::readModelFile(test::modelPath("rk4-two-disk.rotor.json"));
+    const test::FullModelResponse full(rotor);
+    QTemporaryDir dir;
+    auto source = subscribedSource(broker.port(), "rig/rk4-two-disk");
+    QVERIFY(source->subscribed());
+    io::StreamSession session(std::move(source), dir.filePath("run.csv").toStdString());
+
+    // 12 s in 120 blocks; 6 of them (5 %) never published, block 50 (5.0-5.1 s) among them.
+    const std::uint64_t blocks = 120;
+    const std::set<std::uint64_t> dropped{ 7, 27, 50, 67, 87, 107 };
+    std::thread publisherThread(
+      [&]
+      {
+        SampledRun run(full);
+        io::MqttPublisher publisher(io::parseMqttAddress(
+          "mqtt://127.0.0.1:" + std::to_string(broker.port()) + "/rig/rk4-two-disk"));
+        for (std::uint64_t b = 0; b < blocks; ++b)
+        {
+          const io::SampleBlock block = run.block(b);
+          if (!dropped.count(b))
+            publisher.publish(block);
+        }
+        publisher.waitForDelivery(20000);
+      });
+
+    sim::estimation::UnbalanceTrackerSettings settings;
+    settings.maxSpeedRpm = 2500.0;
+    settings.learningS = 3.0;
+    sim::estimation::UnbalanceTracker twin(rotor, settings);
+    const auto& probes = twin.probeNames();
+    signal::RevolutionTracker revolutions(probes, std::vector<double>(probes.size(), 1.0));
+    std::vector<sim::estimation::TrackingFinding> findings;
+    std::complex<double> beforeStep, twoSecondsAfter;
+    std::size_t received = 0, tracked = 0;
+    for (int i = 0; i < 2000 && received < blocks - dropped.size(); ++i)
+    {
+      const auto poll = session.poll(std::chrono::milliseconds(50));
+      if (poll.status != io::SourceStatus::Block)
+        continue;
+      ++received;
+      const auto& block = poll.block;
+      std::vector<std::span<const double>> probeSamples;
+      for (const auto& name : probes)
+        probeSamples.emplace_back(block.samples[*block.channelIndex(name)]);
+      for (const auto& rev : revolutions.push(block.firstSampleTimeS,
+                                              block.sampleRateHz,
+                                              block.samples[*block.channelIndex("KP")],
+                                              probeSamples,
+                                              poll.continuesPrevious))
+      {
+        const auto& v = rev.vectors;
+        Eigen::VectorXcd oneX(4), twoX(4);
+        for (std::size_t p = 0; p < 4; ++p)
+        {
+          QCOMPARE(v.probes[p], probes[p]);
+          oneX(static_cast<Eigen::Index>(p)) = v.oneX[p];
+          twoX(static_cast<Eigen::Index>(p)) = v.twoX[p];
+        }
+        const auto step = twin.add(v.timeS, v.speedRpm, oneX, twoX);
+        ++tracked;
+        for (const auto& f : step.findings)
+          findings.push_back(f);
+        if (v.timeS < 5.0)
+          beforeStep = step.planes[1].unbalanceKgM;
+        if (v.timeS <= 7.0)
+          twoSecondsAfter = step.planes[1].unbalanceKgM;
+      }
+    }
+    publisherThread.join();
+    session.stop();
+    while (session.poll(std::chrono::milliseconds(10)).status != io::SourceStatus::Ended)
+    {
+    }
+    QCOMPARE(received, std::size_t(blocks - dropped.size()));
+    QCOMPARE(session.monitor().statistics().blocksDropped, std::uint64_t(dropped.size()));
+    QVERIFY2(tracked > 200, qPrintable(QStringLiteral("%1 revolutions tracked").arg(tracked)));
+    QVERIFY(twin.learned());
+    const double learnedNoiseUm = std::sqrt(twin.noiseVarianceM2()(0)) * 1e6;
+    QVERIFY2(learnedNoiseUm > 0.2 && learnedNoiseUm < 1.0,
+             qPrintable(QStringLiteral("learned 1x noise %1 um").arg(learnedNoiseUm)));
+
+    QCOMPARE(findings.size(), std::size_t(1));
+    const auto& f = findings.front();
+    QCOMPARE(f.kind, std::string("unbalance_change"));
+    QCOMPARE(f.location, std::string("disk 2"));
+    QVERIFY2(f.timeS >= 5.0 && f.timeS <= 7.0,
+             qPrintable(QStringLiteral("detected at %1 s").arg(f.timeS)));
+    const std::complex<double> stepTruth = test::unbalanceGmm(30.0, 90.0);
+    const std::complex<double> change = twoSecondsAfter - beforeStep;
+    qInfo("over MQTT: %zu revolutions, learned noise %.3f um; step found at %.3f s in %s; change "
+          "at 7 s %.2f g mm at %.1f deg",
+          tracked,
+          learnedNoiseUm,
+          f.timeS,
+          f.location.c_str(),
+          std::abs(change) * 1e6,
+          std::arg(change) * 180 / kPi);
+    RT_COMPARE_REL(std::abs(change), std::abs(stepTruth), 0.10);
+    QVERIFY2(angleDiffDeg(change, stepTruth) <= 10.0,
+             qPrintable(QStringLiteral("change at %1 deg").arg(std::arg(change) * 180 / kPi)));
+  }
+};
+
+QTEST_GUILESS_MAIN(TrackingMqttTest)
+#include "TrackingMqttTest.moc"
