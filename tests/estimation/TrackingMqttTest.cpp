@@ -4,9 +4,9 @@
 /// real mosquitto broker on the loopback address (live/LoopbackBroker.h), with 5 % of the
 /// blocks never published (one of them right at the step), received by io::MqttSource through
 /// io::StreamSession (recorded to disk), cut into revolutions by signal::RevolutionTracker and
-/// followed by the tracking twin. Expected, as in TrackingFilterTest (the figures): no
-/// finding before the step, one unbalance_change finding at disk 2 within 2 s of it, the change
-/// estimated within 10 % and 10 deg 2 s after the step.
+/// followed by the live twin (twin::LiveTwin). Expected, as in TrackingFilterTest (the issue's
+/// figures): no finding before the step, one unbalance_change finding at disk 2 within 2 s of it,
+/// the change estimated within 10 % and 10 deg 2 s after the step.
 ///
 /// The samples: probe p reads Re(P1_k e^{i theta}) + Re(P2 e^{2 i theta}) + white noise, P1_k the
 /// full model's 1x phasor for revolution k's unbalance, P2 a fixed 2x of 1 um; the keyphasor is
@@ -20,7 +20,7 @@
 #include "io/MqttStream.h"
 #include "io/StreamSession.h"
 #include "signal/RevolutionTracker.h"
-#include "sim/estimation/UnbalanceTracker.h"
+#include "twin/LiveTwin.h"
 
 #include <QTemporaryDir>
 
@@ -156,10 +156,10 @@ private Q_SLOTS:
         publisher.waitForDelivery(20000);
       });
 
-    sim::estimation::UnbalanceTrackerSettings settings;
-    settings.maxSpeedRpm = 2500.0;
-    settings.learningS = 3.0;
-    sim::estimation::UnbalanceTracker twin(rotor, settings);
+    twin::LiveTwinOptions options;
+    options.maxSpeedRpm = 2500.0;
+    options.learningS = 3.0;
+    twin::LiveTwin twin(rotor, options);
     const auto& probes = twin.probeNames();
     signal::RevolutionTracker revolutions(probes, std::vector<double>(probes.size(), 1.0));
     std::vector<sim::estimation::TrackingFinding> findings;
@@ -182,14 +182,9 @@ private Q_SLOTS:
                                               poll.continuesPrevious))
       {
         const auto& v = rev.vectors;
-        Eigen::VectorXcd oneX(4), twoX(4);
         for (std::size_t p = 0; p < 4; ++p)
-        {
           QCOMPARE(v.probes[p], probes[p]);
-          oneX(static_cast<Eigen::Index>(p)) = v.oneX[p];
-          twoX(static_cast<Eigen::Index>(p)) = v.twoX[p];
-        }
-        const auto step = twin.add(v.timeS, v.speedRpm, oneX, twoX);
+        const auto step = twin.add(v);
         ++tracked;
         for (const auto& f : step.findings)
           findings.push_back(f);
@@ -208,7 +203,7 @@ private Q_SLOTS:
     QCOMPARE(session.monitor().statistics().blocksDropped, std::uint64_t(dropped.size()));
     QVERIFY2(tracked > 200, qPrintable(QStringLiteral("%1 revolutions tracked").arg(tracked)));
     QVERIFY(twin.learned());
-    const double learnedNoiseUm = std::sqrt(twin.noiseVarianceM2()(0)) * 1e6;
+    const double learnedNoiseUm = std::sqrt(twin.tracker().noiseVarianceM2()(0)) * 1e6;
     QVERIFY2(learnedNoiseUm > 0.2 && learnedNoiseUm < 1.0,
              qPrintable(QStringLiteral("learned 1x noise %1 um").arg(learnedNoiseUm)));
 
