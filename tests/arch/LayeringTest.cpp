@@ -1,4 +1,4 @@
-/// The model, signal, sim and io layers must not include any Qt or VTK header: they are plain
+/// The model, signal, sim, io and twin layers must not include any Qt or VTK header: they are plain
 /// C++ libraries usable from the CLI, a batch job or another front end. This test reads every
 /// source file of those layers and fails on the first such #include.
 #include <QDirIterator>
@@ -22,7 +22,7 @@ private Q_SLOTS:
   void nonGuiLayersIncludeNoQtOrVtk_data()
   {
     QTest::addColumn<QString>("layer");
-    for (const char* layer : { "model", "signal", "sim", "io" })
+    for (const char* layer : { "model", "signal", "sim", "io", "twin" })
       QTest::newRow(layer) << QString::fromLatin1(layer);
   }
 
