@@ -5,6 +5,13 @@
 /// residual measured - twin. Every stream event (drops, stalls, rate or channel changes, the
 /// end) is a line of its own. With --record the session is written to disk as it arrives
 /// (docs/live-streaming.md).
+/// The tracking twin (twin::LiveTwin, docs/tracking-filter.md) follows every revolution: each
+/// batch line adds its state after the batch ("tracking": learning or not, the estimated
+/// unbalance per disk plane with its standard deviation, the deflection at the disks and
+/// bearings) and per probe the healthy twin's 1X at the measured speed, the residual of the
+/// batch's mean 1X and 2X against it, the per-revolution threshold learned from the first
+/// --learn-s seconds, and whether any revolution of the batch exceeded it. A finding (an
+/// unbalance change, a 2X change) is a line of its own as it occurs.
 #include "CommandRegistry.h"
 
 #include "io/LiveChannels.h"
@@ -18,6 +25,7 @@
 #include "sim/HarmonicLoad.h"
 #include "sim/RotorAssembler.h"
 #include "sim/UnbalanceResponse.h"
+#include "twin/LiveTwin.h"
 
 #include <nlohmann/json.hpp>
 
@@ -28,6 +36,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <numbers>
 
 namespace rotortwin::cli
 {
@@ -150,7 +159,90 @@ std::unique_ptr<io::SampleSource> openSource(const std::string& text)
 struct Batch
 {
   std::vector<signal::RevolutionVectors> revolutions;
+  /// The tracking twin's result for each revolution (empty without a tracking twin).
+  std::vector<twin::LiveTwinRevolution> tracked;
+
+  void clear()
+  {
+    revolutions.clear();
+    tracked.clear();
+  }
 };
+
+/// The tracking twin's part of a batch line: its state after the last revolution.
+ordered_json trackingJson(const twin::LiveTwinRevolution& last)
+{
+  ordered_json t;
+  t["learning"] = last.learning;
+  t["updated"] = last.updated;
+  if (!last.note.empty())
+    t["note"] = last.note;
+  t["innovation_chi_square"] = number(last.innovationChiSquare);
+  t["cusum"] = number(last.cusum);
+  auto planes = ordered_json::array();
+  for (const auto& e : last.planes)
+  {
+    ordered_json o;
+    o["name"] = e.plane;
+    o["position_m"] = e.positionM;
+    o["unbalance_g_mm"] = e.magnitudeKgM * 1e6;
+    o["angle_deg"] = e.angleDeg;
+    o["std_g_mm"] = e.stdKgM * 1e6;
+    o["angle_std_deg"] = number(e.angleStdDeg);
+    planes.push_back(o);
+  }
+  t["planes"] = planes;
+  auto stations = ordered_json::array();
+  for (const auto& d : last.stations)
+  {
+    ordered_json o;
+    o["name"] = d.station;
+    o["position_m"] = d.positionM;
+    o["x_amplitude_m"] = std::abs(d.x);
+    o["x_phase_deg"] = signal::phaseLagDegOf(d.x);
+    o["x_std_m"] = d.xStdM;
+    o["y_amplitude_m"] = std::abs(d.y);
+    o["y_phase_deg"] = signal::phaseLagDegOf(d.y);
+    o["y_std_m"] = d.yStdM;
+    stations.push_back(o);
+  }
+  t["stations"] = stations;
+  return t;
+}
+
+void printFinding(const sim::estimation::TrackingFinding& f, bool json)
+{
+  if (json)
+  {
+    ordered_json j;
+    j["type"] = "finding";
+    j["kind"] = f.kind;
+    j["time_s"] = f.timeS;
+    j["onset_s"] = f.onsetTimeS;
+    j["location"] = f.location;
+    j["position_m"] = f.positionM;
+    if (f.kind == "unbalance_change")
+    {
+      j["change_g_mm"] = std::abs(f.change) * 1e6;
+      // The step's angle like the model file's unbalance phase: from +x towards +y, 0..360.
+      j["change_angle_deg"] =
+        std::fmod(std::arg(f.change) * 180.0 / std::numbers::pi + 360.0, 360.0);
+      j["change_std_g_mm"] = f.changeStd * 1e6;
+    }
+    else
+    {
+      j["change_m"] = std::abs(f.change);
+      j["change_phase_deg"] = signal::phaseLagDegOf(f.change);
+    }
+    j["confidence"] = f.confidence;
+    j["evidence"] = f.evidence;
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  }
+  else
+    std::cout << "[finding] " << f.kind << " at " << f.location << fmt(", t %.3f s: ", f.timeS)
+              << f.evidence << "\n";
+  std::cout.flush();
+}
 
 void printBatch(const Batch& batch, TwinPrediction& twin, bool json)
 {
@@ -195,6 +287,39 @@ void printBatch(const Batch& batch, TwinPrediction& twin, bool json)
     o["predicted_phase_deg"] = havePrediction ? number(signal::phaseLagDegOf(predicted)) : nullptr;
     o["residual_amplitude_m"] = havePrediction ? number(std::abs(residual)) : nullptr;
     o["residual_phase_deg"] = havePrediction ? number(signal::phaseLagDegOf(residual)) : nullptr;
+    // The tracking twin: the healthy twin at the measured speed and the residuals against it.
+    if (!batch.tracked.empty())
+    {
+      const auto& names = batch.tracked.front().probes;
+      const auto it =
+        std::find_if(names.begin(),
+                     names.end(),
+                     [&](const twin::LiveProbeResult& r) { return r.probe == probes[p]; });
+      if (it != names.end())
+      {
+        const auto k = static_cast<std::size_t>(it - names.begin());
+        std::complex<double> healthy(0.0, 0.0), healthy2(0.0, 0.0);
+        bool exceeded = false, exceeded2 = false;
+        for (const auto& t : batch.tracked)
+        {
+          healthy += t.probes[k].twinOneXM;
+          healthy2 += t.probes[k].twinTwoXM;
+          exceeded = exceeded || t.probes[k].oneXExceeded;
+          exceeded2 = exceeded2 || t.probes[k].twoXExceeded;
+        }
+        healthy /= static_cast<double>(batch.tracked.size());
+        healthy2 /= static_cast<double>(batch.tracked.size());
+        const auto& last = batch.tracked.back().probes[k];
+        o["healthy_twin_amplitude_m"] = number(std::abs(healthy));
+        o["healthy_twin_phase_deg"] = number(signal::phaseLagDegOf(healthy));
+        o["healthy_residual_m"] = number(std::abs(one - healthy));
+        o["threshold_m"] = number(last.oneXThresholdM);
+        o["exceeded"] = exceeded;
+        o["two_x_residual_m"] = number(std::abs(two - healthy2));
+        o["two_x_threshold_m"] = number(last.twoXThresholdM);
+        o["two_x_exceeded"] = exceeded2;
+      }
+    }
     pj.push_back(o);
     text += "\n    " + probes[p] + fmt("  1X %9.3f um", std::abs(one) * 1e6) +
             fmt(" @ %5.1f deg", signal::phaseLagDegOf(one)) +
@@ -205,6 +330,15 @@ void printBatch(const Batch& batch, TwinPrediction& twin, bool json)
             fmt("   2X %8.3f um", std::abs(two) * 1e6);
   }
   j["probes"] = pj;
+  if (!batch.tracked.empty())
+  {
+    const auto& last = batch.tracked.back();
+    j["tracking"] = trackingJson(last);
+    text += last.learning ? std::string("\n    twin: learning the healthy run") : std::string();
+    for (const auto& e : last.planes)
+      text += "\n    unbalance " + e.plane + fmt("  %7.2f", e.magnitudeKgM * 1e6) +
+              fmt(" +- %.2f g mm", e.stdKgM * 1e6) + fmt(" @ %5.1f deg", e.angleDeg);
+  }
   if (json)
     std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   else
@@ -233,7 +367,15 @@ void printEvent(const io::StreamEvent& e, bool json)
 int runLive(const std::vector<std::string>& argv)
 {
   const Args args(argv,
-                  { "source", "record", "duration", "keyphasor", "probes", "batch", "stall-s" });
+                  { "source",
+                    "record",
+                    "duration",
+                    "keyphasor",
+                    "probes",
+                    "batch",
+                    "stall-s",
+                    "learn-s",
+                    "max-rpm" });
   args.rejectUnknown({ "json" });
   const std::string modelPath = args.positional(0, "MODEL");
   if (args.positionals().size() > 1)
@@ -255,6 +397,18 @@ int runLive(const std::vector<std::string>& argv)
 
   const model::Rotor rotor = model::readModelFile(modelPath);
   TwinPrediction twin(rotor);
+  twin::LiveTwinOptions trackingOptions;
+  trackingOptions.learningS = args.number("learn-s", trackingOptions.learningS);
+  trackingOptions.maxSpeedRpm = args.number("max-rpm", trackingOptions.maxSpeedRpm);
+  try
+  {
+    twin::checkLiveTwinOptions(trackingOptions);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw UsageError(std::string(e.what()) + " (--learn-s, --max-rpm)");
+  }
+  std::size_t notesSaid = 0, findings = 0;
   if (!twin.available())
     std::cerr << "rotortwin-cli: warning: " << modelPath
               << " has no unbalance: no twin prediction, residuals left empty\n";
@@ -262,6 +416,13 @@ int runLive(const std::vector<std::string>& argv)
   io::StreamMonitorSettings monitor;
   monitor.stallAfterS = stallS;
   io::StreamSession session(openSource(sourceText), args.value("record").value_or(""), monitor);
+  // Built after the source is open, so that an MQTT stream queues while the twin is built.
+  std::unique_ptr<twin::LiveTwin> tracking;
+  if (rotor.disks.empty())
+    std::cerr << "rotortwin-cli: warning: " << modelPath
+              << " has no disk: no tracking twin (it estimates the unbalance per disk plane)\n";
+  else
+    tracking = std::make_unique<twin::LiveTwin>(rotor, trackingOptions);
 
   g_interrupted = false;
   auto previousInt = std::signal(SIGINT, onInterrupt);
@@ -285,7 +446,7 @@ int runLive(const std::vector<std::string>& argv)
     if (p.status == io::SourceStatus::Ended)
     {
       printBatch(batch, twin, json); // the last revolutions before the end is said
-      batch.revolutions.clear();
+      batch.clear();
     }
     for (const auto& e : p.events)
       printEvent(e, json);
@@ -297,7 +458,7 @@ int runLive(const std::vector<std::string>& argv)
     if (!tracker || b.channels != trackedChannels)
     {
       printBatch(batch, twin, json);
-      batch.revolutions.clear();
+      batch.clear();
       roles = io::assignLiveChannels(b.channels, keyphasor, probes);
       trackedChannels = b.channels;
       signal::RevolutionTrackerSettings ts;
@@ -317,14 +478,34 @@ int runLive(const std::vector<std::string>& argv)
       if (!r.vectors.contiguous && !batch.revolutions.empty())
       {
         printBatch(batch, twin, json);
-        batch.revolutions.clear();
+        batch.clear();
+      }
+      if (tracking)
+      {
+        try
+        {
+          batch.tracked.push_back(tracking->add(r.vectors));
+          for (const auto& f : batch.tracked.back().findings)
+          {
+            printFinding(f, json);
+            ++findings;
+          }
+        }
+        catch (const std::invalid_argument& e)
+        {
+          std::cerr << "rotortwin-cli: warning: " << e.what() << "; tracking stopped\n";
+          tracking.reset();
+          batch.tracked.clear();
+        }
+        for (; tracking && notesSaid < tracking->notes().size(); ++notesSaid)
+          std::cerr << "rotortwin-cli: note: " << tracking->notes()[notesSaid] << "\n";
       }
       batch.revolutions.push_back(std::move(r.vectors));
       ++revolutions;
       if (batch.revolutions.size() >= static_cast<std::size_t>(batchSize))
       {
         printBatch(batch, twin, json);
-        batch.revolutions.clear();
+        batch.clear();
       }
     }
     if (!firstTimeS)
@@ -344,6 +525,7 @@ int runLive(const std::vector<std::string>& argv)
   summary["type"] = "summary";
   summary["source"] = session.source().description();
   summary["revolutions"] = revolutions;
+  summary["findings"] = findings;
   summary["blocks"] = s.blocksTaken;
   summary["blocks_dropped"] = s.blocksDropped;
   summary["blocks_late"] = s.blocksLate;
@@ -372,11 +554,14 @@ int runLive(const std::vector<std::string>& argv)
 const CommandRegistrar kLive{
   { "live",
     "live MODEL --source SOURCE [--record FILE] [--duration S] [--keyphasor NAME] "
-    "[--probes A,B] [--batch N] [--stall-s S] [--json]",
+    "[--probes A,B] [--batch N] [--stall-s S] [--learn-s S] [--max-rpm RPM] [--json]",
     "follow a running rig revolution by revolution against the twin (SOURCE: "
     "replay:FILE[,speed=N|max] or mqtt://HOST:PORT/TOPIC): 1X/2X per probe, the twin's 1X at "
     "the measured speed and the residual per batch of N revolutions (vector mean), stream events "
-    "(drops, stalls, changes); --record FILE writes the session as it arrives",
+    "(drops, stalls, changes); the tracking twin's unbalance per disk plane with its standard "
+    "deviation, deflection at disks and bearings, residuals against the healthy twin learned "
+    "over the first --learn-s seconds (default 60), findings with time, location and evidence; "
+    "--record FILE writes the session as it arrives",
     &runLive }
 };
 } // namespace

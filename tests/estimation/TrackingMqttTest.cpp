@@ -7,13 +7,8 @@
 /// followed by the live twin (twin::LiveTwin). Expected, as in TrackingFilterTest (the issue's
 /// figures): no finding before the step, one unbalance_change finding at disk 2 within 2 s of it,
 /// the change estimated within 10 % and 10 deg 2 s after the step.
-///
-/// The samples: probe p reads Re(P1_k e^{i theta}) + Re(P2 e^{2 i theta}) + white noise, P1_k the
-/// full model's 1x phasor for revolution k's unbalance, P2 a fixed 2x of 1 um; the keyphasor is
-/// a -10 V notch (5 % of a turn) on -2 V whose leading edge is theta = 0. Noise 5.8 um per sample
-/// gives about the campaign's 0.46 um per revolution on the 1x phasor (4 sigma^2 / N with
-/// N = 637 samples per revolution; the filter learns the actual level).
-#include "SimulatedRun.h"
+/// The samples: SampledStepRun.h.
+#include "SampledStepRun.h"
 #include "TestSupport.h"
 #include "live/LoopbackBroker.h"
 
@@ -35,78 +30,6 @@ using namespace rotortwin;
 namespace
 {
 constexpr double kPi = std::numbers::pi;
-constexpr double kRateHz = 12800.0;
-constexpr std::size_t kFrames = 1280;
-constexpr double kSpeedRpm = 1206.0;
-constexpr double kEdgeOffsetS = 0.013;
-
-/// The run's samples, block by block.
-class SampledRun
-{
-public:
-  explicit SampledRun(const test::FullModelResponse& model)
-    : m_model(model)
-    , m_rng(1414)
-    , m_noise(0.0, 5.8e-6)
-  {
-  }
-
-  static Eigen::VectorXcd unbalanceAt(double t)
-  {
-    Eigen::VectorXcd u(2);
-    u << test::unbalanceGmm(12.0, 45.0), test::unbalanceGmm(20.0, 200.0);
-    if (t >= 5.0)
-      u(1) += test::unbalanceGmm(30.0, 90.0);
-    return u;
-  }
-
-  io::SampleBlock block(std::uint64_t b)
-  {
-    const std::vector<std::string> names{ "X1", "Y1", "X2", "Y2" };
-    io::SampleBlock out;
-    out.sequence = b;
-    out.sampleRateHz = kRateHz;
-    out.firstSampleTimeS = static_cast<double>(b * kFrames) / kRateHz;
-    for (const auto& n : names)
-      out.channels.push_back({ n, "m" });
-    out.channels.push_back({ "KP", "V" });
-    out.samples.assign(names.size() + 1, std::vector<double>(kFrames));
-    const double period = 60.0 / kSpeedRpm;
-    for (std::size_t k = 0; k < kFrames; ++k)
-    {
-      const double t = out.firstSampleTimeS + static_cast<double>(k) / kRateHz;
-      const double turns = (t - kEdgeOffsetS) / period;
-      const double rev = std::floor(turns);
-      const double frac = turns - rev;
-      const Eigen::VectorXcd& p1 = phasorsOfRevolution(rev * period + kEdgeOffsetS);
-      const std::complex<double> e1 = std::polar(1.0, 2 * kPi * frac);
-      for (std::size_t c = 0; c < names.size(); ++c)
-        out.samples[c][k] = (p1(static_cast<Eigen::Index>(c)) * e1).real() +
-                            (std::complex<double>(1e-6, 0) * e1 * e1).real() + m_noise(m_rng);
-      out.samples[names.size()][k] = frac < 0.05 ? -10.0 : -2.0;
-    }
-    return out;
-  }
-
-private:
-  const Eigen::VectorXcd& phasorsOfRevolution(double startS)
-  {
-    const bool stepped = startS >= 5.0;
-    Eigen::VectorXcd& cached = stepped ? m_after : m_before;
-    if (cached.size() == 0)
-    {
-      Eigen::VectorXcd sx, sy;
-      m_model.at(kSpeedRpm, unbalanceAt(stepped ? 6.0 : 0.0), cached, sx, sy);
-    }
-    return cached;
-  }
-
-  const test::FullModelResponse& m_model;
-  std::mt19937 m_rng;
-  std::normal_distribution<double> m_noise;
-  Eigen::VectorXcd m_before, m_after;
-};
-
 std::unique_ptr<io::MqttSource> subscribedSource(int port, const std::string& topic)
 {
   auto source = std::make_unique<io::MqttSource>(
@@ -144,7 +67,7 @@ private Q_SLOTS:
     std::thread publisherThread(
       [&]
       {
-        SampledRun run(full);
+        test::SampledStepRun run(full, 12800.0, 1280);
         io::MqttPublisher publisher(io::parseMqttAddress(
           "mqtt://127.0.0.1:" + std::to_string(broker.port()) + "/rig/rk4-two-disk"));
         for (std::uint64_t b = 0; b < blocks; ++b)
