@@ -10,7 +10,7 @@
 ///     (u - u*) is chi-square with 2 x planes = 4 degrees of freedom, so 95 % of runs fall below
 ///     9.488 (chi-square table); over 200 runs the binomial 3-sigma band is 0.95 +- 0.046;
 ///   - speeds: the campaign's dwell speeds N1 1005 and N2 1206 rpm, and a slow run through
-///     1000-1400 rpm.
+///     1000-1400 rpm; the step also on the three-disk thesis model (rk4-thesis.rotor.json).
 #include "SimulatedRun.h"
 #include "TestSupport.h"
 
@@ -240,6 +240,95 @@ private Q_SLOTS:
         QStringLiteral("disk 2 error %1 g mm, std %2 g mm").arg(err * 1e6).arg(stdAfter * 1e6)));
     QVERIFY(!f.evidence.empty());
     qInfo("evidence: %s", f.evidence.c_str());
+  }
+
+  void unbalanceStepThreeDisks_data()
+  {
+    QTest::addColumn<int>("plane");
+    QTest::newRow("D1") << 0;
+    QTest::newRow("D2") << 1;
+    QTest::newRow("D3") << 2;
+  }
+
+  /// The same step on the three-disk thesis model (models/rk4-thesis.rotor.json, 6 probes) at
+  /// 1206 rpm, in each plane in turn; the influence's condition number is 60 there (disks 2 and
+  /// 3 are 110 mm apart, docs/tracking-filter.md), yet the step is placed in the right plane
+  /// and estimated within the 10 % and 10 deg 2 s later.
+  void unbalanceStepThreeDisks()
+  {
+    QFETCH(int, plane);
+    const model::Rotor rotor = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
+    const test::FullModelResponse full(rotor);
+    const std::complex<double> step = test::unbalanceGmm(30.0, 90.0);
+    test::SimulatedRunSpec spec;
+    spec.durationS = 8.0;
+    spec.unbalance = [&](double t)
+    {
+      Eigen::VectorXcd u(3);
+      u << test::unbalanceGmm(12.0, 45.0), test::unbalanceGmm(20.0, 200.0),
+        test::unbalanceGmm(8.0, 300.0);
+      if (t >= 5.0)
+        u(plane) += step;
+      return u;
+    };
+    UnbalanceTracker tracker(rotor, testSettings());
+    std::vector<sim::estimation::TrackingFinding> findings;
+    std::complex<double> before, after;
+    for (const auto& r : test::simulateRun(full, spec))
+    {
+      const auto result = tracker.add(r.timeS, r.speedRpm, r.oneX, r.twoX);
+      for (const auto& f : result.findings)
+        findings.push_back(f);
+      if (r.timeS < 5.0)
+        before = result.planes[static_cast<std::size_t>(plane)].unbalanceKgM;
+      if (r.timeS <= 7.0)
+        after = result.planes[static_cast<std::size_t>(plane)].unbalanceKgM;
+    }
+    QCOMPARE(findings.size(), std::size_t(1));
+    QCOMPARE(findings[0].location, rotor.disks[static_cast<std::size_t>(plane)].name);
+    QVERIFY(findings[0].timeS >= 5.0 && findings[0].timeS <= 7.0);
+    RT_COMPARE_REL(std::abs(after - before), std::abs(step), 0.10);
+    QVERIFY(angleDiffDeg(after - before, step) <= 10.0);
+  }
+
+  void healthyRunRaisesNothing_data()
+  {
+    QTest::addColumn<double>("startRpm");
+    QTest::addColumn<double>("endRpm");
+    QTest::addColumn<double>("durationS");
+    QTest::newRow("120 s at 1206 rpm") << 1206.0 << 1206.0 << 120.0;
+    QTest::newRow("30 s run-up 800-2400 rpm through both criticals") << 800.0 << 2400.0 << 30.0;
+  }
+
+  /// No finding on a healthy run: the detector's false-alarm rate (Wald: one in about 8e6
+  /// revolutions, InnovationCusum.h) also holds where the twin's reduced basis differs most from
+  /// the full model that made the data, through the criticals at 1659 and 1737 rpm.
+  void healthyRunRaisesNothing()
+  {
+    QFETCH(double, startRpm);
+    QFETCH(double, endRpm);
+    QFETCH(double, durationS);
+    const model::Rotor rotor = twoDiskRotor();
+    const test::FullModelResponse full(rotor);
+    test::SimulatedRunSpec spec;
+    spec.durationS = durationS;
+    spec.speedRpm = [=](double t) { return startRpm + (endRpm - startRpm) * t / durationS; };
+    const Eigen::VectorXcd truth = residualUnbalance();
+    spec.unbalance = [&](double) { return truth; };
+    UnbalanceTrackerSettings s = testSettings();
+    s.learningS = 10.0;
+    UnbalanceTracker tracker(rotor, s);
+    std::size_t findings = 0, revolutions = 0;
+    for (const auto& r : test::simulateRun(full, spec))
+    {
+      findings += tracker.add(r.timeS, r.speedRpm, r.oneX, r.twoX).findings.size();
+      ++revolutions;
+    }
+    QVERIFY(tracker.learned());
+    QVERIFY2(
+      findings == 0,
+      qPrintable(
+        QStringLiteral("%1 findings in %2 healthy revolutions").arg(findings).arg(revolutions)));
   }
 
   /// The deflection at the disks and bearings (no probe there) from the estimate against the
