@@ -406,7 +406,8 @@ int runLive(const std::vector<std::string>& argv)
   }
   catch (const std::invalid_argument& e)
   {
-    throw UsageError(std::string(e.what()) + " (--learn-s, --max-rpm)");
+    const std::string what = e.what();
+    throw UsageError((what.rfind("Learning time", 0) == 0 ? "--learn-s: " : "--max-rpm: ") + what);
   }
   std::size_t notesSaid = 0, findings = 0;
   if (!twin.available())

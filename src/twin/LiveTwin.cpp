@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -12,12 +13,19 @@ namespace
 {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+std::string shortNumber(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 void requireRange(double value, double lo, double hi, const char* label, const char* unit)
 {
+  const std::string u = unit[0] ? std::string(" ") + unit : std::string();
   if (!(value >= lo && value <= hi))
-    throw std::invalid_argument(std::string(label) + ": " + std::to_string(value) +
-                                (unit[0] ? std::string(" ") + unit : std::string()) +
-                                " is outside " + std::to_string(lo) + " .. " + std::to_string(hi));
+    throw std::invalid_argument(std::string(label) + ": " + shortNumber(value) + u +
+                                " is outside " + shortNumber(lo) + " .. " + shortNumber(hi) + u);
 }
 
 std::string joined(const std::vector<std::string>& names)
