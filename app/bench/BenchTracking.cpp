@@ -7,8 +7,10 @@
 ///     and the deflection at every disk and bearing with their standard deviations), over 20000
 ///     revolutions of a simulated run (1000-1400 rpm, 0.46 um noise) after the learning window;
 ///     "filter_update_us": the measurement update alone (UnbalanceKalmanFilter::update with H
-///     from the table); "table_build_ms": building the twin and its influence table (once per
-///     model, not per revolution).
+///     from the table); "build_ms": building the twin (its influence table fills lazily: each
+///     grid speed the first time a revolution needs it, counted in "grid_speeds_computed", the
+///     first pass through them included in the step times); "precompute_ms": filling the whole
+///     table for 0-2500 rpm at construction instead.
 #include "BenchRegistry.h"
 
 #include "model/ModelFile.h"
@@ -114,7 +116,15 @@ nlohmann::json benchKalmanStep(const std::string& file)
   out["revolutions"] = revolutions;
   out["planes"] = d;
   out["probes"] = p;
-  out["table_build_ms"] = buildMs;
+  out["build_ms"] = buildMs;
+  out["grid_speeds_computed"] = tracker.influence().computedSpeeds();
+  {
+    sim::estimation::UnbalanceTrackerSettings full = settings;
+    full.influence.precompute = true;
+    const double p0 = nowUs();
+    sim::estimation::UnbalanceTracker precomputed(rotor, full);
+    out["precompute_ms"] = (nowUs() - p0) * 1e-3;
+  }
   out["table_step_rpm"] = tracker.influence().speedStepRpm();
   out["plane1_error_g_mm"] = err * 1e6;
   return out;

@@ -112,9 +112,10 @@ struct LiveTwinRevolution
 class LiveTwin
 {
 public:
-  /// Builds the twin for `rotor` (about a second for 6000 rpm: the reduced model and its
-  /// influence table; run it off the GUI thread). Throws std::invalid_argument for a bad option
-  /// (naming it) or a model without disks or probes, model::ModelError for an invalid model.
+  /// Builds the twin for `rotor` (0.1-0.4 s on the RK 4 models: the reduced model; its influence
+  /// table fills as the run reaches new speeds; run it off the GUI thread). Throws
+  /// std::invalid_argument for a bad option (naming it) or a model without disks or probes,
+  /// model::ModelError for an invalid model.
   explicit LiveTwin(const model::Rotor& rotor, LiveTwinOptions options = {});
   ~LiveTwin();
   LiveTwin(const LiveTwin&) = delete;

@@ -20,32 +20,44 @@ PlaneInfluenceTable::PlaneInfluenceTable(const LiveResponseModel& twin,
   // Grid 0, h, 2h, ... up to the first point at or beyond the maximum, plus one more, so that
   // every speed in 0 .. max has a four-point stencil.
   const auto count = static_cast<Eigen::Index>(std::ceil(m_maxSpeedRpm / m_step)) + 2;
-  for (Eigen::Index i = 0; i < count; ++i)
+  m_twin = &twin;
+  const PlaneInfluence h = twin.planeInfluenceAt(0.0);
+  m_probes = h.probes.rows();
+  m_planes = h.probes.cols();
+  m_stations = h.stationX.rows();
+  m_probeTable.resize(m_probes * m_planes, count);
+  m_stationXTable.resize(m_stations * m_planes, count);
+  m_stationYTable.resize(m_stations * m_planes, count);
+  m_ready.assign(static_cast<std::size_t>(count), false);
+  if (options.precompute)
+    for (Eigen::Index k = 0; k < count; ++k)
+      ensure(k);
+}
+
+void PlaneInfluenceTable::ensure(Eigen::Index i) const
+{
+  if (m_ready[static_cast<std::size_t>(i)])
+    return;
+  const double gridSpeed = static_cast<double>(i) * m_step;
+  if (gridSpeed > m_maxSpeedRpm)
   {
-    const double gridSpeed = static_cast<double>(i) * m_step;
-    if (gridSpeed > m_maxSpeedRpm)
-    {
-      // Beyond what the model covers: linear extrapolation from the last two points (only ever
-      // weighted by the cubic stencil next to the maximum speed).
-      m_probeTable.col(i) = 2.0 * m_probeTable.col(i - 1) - m_probeTable.col(i - 2);
-      m_stationXTable.col(i) = 2.0 * m_stationXTable.col(i - 1) - m_stationXTable.col(i - 2);
-      m_stationYTable.col(i) = 2.0 * m_stationYTable.col(i - 1) - m_stationYTable.col(i - 2);
-      continue;
-    }
-    const PlaneInfluence h = twin.planeInfluenceAt(gridSpeed);
-    if (i == 0)
-    {
-      m_probes = h.probes.rows();
-      m_planes = h.probes.cols();
-      m_stations = h.stationX.rows();
-      m_probeTable.resize(m_probes * m_planes, count);
-      m_stationXTable.resize(m_stations * m_planes, count);
-      m_stationYTable.resize(m_stations * m_planes, count);
-    }
+    // Beyond what the model covers: linear extrapolation from the last two points (only ever
+    // weighted by the cubic stencil next to the maximum speed).
+    ensure(i - 1);
+    ensure(i - 2);
+    m_probeTable.col(i) = 2.0 * m_probeTable.col(i - 1) - m_probeTable.col(i - 2);
+    m_stationXTable.col(i) = 2.0 * m_stationXTable.col(i - 1) - m_stationXTable.col(i - 2);
+    m_stationYTable.col(i) = 2.0 * m_stationYTable.col(i - 1) - m_stationYTable.col(i - 2);
+  }
+  else
+  {
+    const PlaneInfluence h = m_twin->planeInfluenceAt(gridSpeed);
     m_probeTable.col(i) = h.probes.reshaped();
     m_stationXTable.col(i) = h.stationX.reshaped();
     m_stationYTable.col(i) = h.stationY.reshaped();
   }
+  m_ready[static_cast<std::size_t>(i)] = true;
+  ++m_computed;
 }
 
 void PlaneInfluenceTable::stencil(double speedRpm, Eigen::Index& first, double (&w)[4]) const
@@ -72,6 +84,8 @@ void PlaneInfluenceTable::probesAt(double speedRpm, Eigen::MatrixXcd& out) const
   Eigen::Index i0 = 0;
   double w[4];
   stencil(speedRpm, i0, w);
+  for (Eigen::Index k = 0; k < 4; ++k)
+    ensure(i0 + k);
   out.resize(m_probes, m_planes);
   out.reshaped() = w[0] * m_probeTable.col(i0) + w[1] * m_probeTable.col(i0 + 1) +
                    w[2] * m_probeTable.col(i0 + 2) + w[3] * m_probeTable.col(i0 + 3);
@@ -82,6 +96,8 @@ PlaneInfluence PlaneInfluenceTable::at(double speedRpm) const
   Eigen::Index i0 = 0;
   double w[4];
   stencil(speedRpm, i0, w);
+  for (Eigen::Index k = 0; k < 4; ++k)
+    ensure(i0 + k);
   auto blend = [&](const Eigen::MatrixXcd& table, Eigen::Index rows)
   {
     Eigen::MatrixXcd m(rows, m_planes);
