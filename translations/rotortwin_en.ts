@@ -1823,6 +1823,14 @@
 <context>
     <name>rotortwin::workbench::MainWindow</name>
     <message>
+        <source>Balancing</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&amp;Balancing...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
         <location filename="../src/workbench/MainWindow.cpp" line="346" />
         <source>&lt;model as opened&gt;</source>
         <translation type="unfinished" />
@@ -2821,6 +2829,417 @@
     <message>
         <location filename="../src/workbench/SimulationPanel.cpp" line="316" />
         <source>Done in %1 ms.</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::BalancingPanel</name>
+    <message>
+        <source>Balancing</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Method:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Trial runs (influence coefficients)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Twin alone (no trial run)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Twin and trial runs (hybrid)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Calibration shipped with the model</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Steps at the rig</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>1. Reference run</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>2. Trial weight on plane 1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>3. Trial weight on plane 2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>4. State to balance (empty: the reference run)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Vector file</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Run name starts with</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Trial mass</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Radius</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Angle (hole scale)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>vector table (CSV)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>all rows</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> g</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> mm</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source> deg</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>removed, not added</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>left on</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The trial weight stays on the rotor for the next runs and the correction</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Planes and angles</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Plane 1 (disk):</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Plane 2 (disk):</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Single plane (plane 1 only)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>against the rotation</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>with the rotation</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Hole scale counts:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Where the keyphasor sees the hole scale's 0 deg mark, in the model's frame (from +x towards +y at the keyphasor pulse)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Keyphasor offset:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Fit sense and offset from the trial runs</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Probes and speeds used</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Probe</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Speed (rpm)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Use</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Filled from the state's vectors after a run.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Screws and holes</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Screw mass (g)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Add</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Holes per disk:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Hole radius:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Holes per plane at most:</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Compute correction</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Plane</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Unbalance (g mm)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Angle (deg)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Correction</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Screws (hole: mass)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Residual (g mm)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>1X now (um @ lag deg)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>1X after (um @ lag deg)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Open a vector table</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Vector tables (*.csv *.txt);;All files (*)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Plane 1 and plane 2 are the same disk.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Trial %1: the trial mass must be above 0 g.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Probes and speeds, row %1: the weight '%2' is not a number of 0 or more.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Screw masses, row %1: '%2' is not a mass above 0 g.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Screw masses: enter at least one screw mass.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>A computation is running.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Computing...</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Cancelled; nothing changed.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Done: %1 probe vectors, condition number %2.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: %2 g at %3 deg</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 g mm at %2 deg</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>nothing to mount</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1 @ %2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>ISO 21940-11 at %1 rpm, rotor %2 kg: G %3 before (grade G %4), G %5 after the correction (grade G %6). The standard is for rotors with rigid behaviour: here an indication of the residual unbalance.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Bookkeeping: </source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;h2&gt;Balancing&lt;/h2&gt;</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>&lt;p&gt;Method: %1. Frame: hole scale counted %2, keyphasor offset %3 deg (%4).&lt;/p&gt;</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Unbalance (g mm @ deg)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Correction (g mm @ deg)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: no vector file given</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: %2 holds no 1X vector</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>%1: no row of %2 has a run name starting with '%3'</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Choose the plane(s) to balance on.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Reference run</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>State to balance</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Trial on plane 1</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Trial on plane 2</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>as entered</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No balancing calibration beside the model (%1): choose another method.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>from the calibration (%1)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>fitted from the trial runs (twin gain %1)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The calibration has no plane '%1'.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>No probe and speed of the measurement is in the calibration.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Angles are on the disk's hole scale, counted %1 from its 0 deg mark.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The keyphasor sees the 0 deg mark at %1 deg (model frame), %2.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Trial %1 on %2: %3 g at %4 mm, %5 deg, %6, %7.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>added</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>removed</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>left on for the correction</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>taken off after its run</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>The correction is added: screw the masses listed into the holes. To remove material instead, remove the same mass 180 deg away.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <source>Trial weights left on are part of the correction: do not take them off.</source>
         <translation type="unfinished" />
     </message>
 </context>

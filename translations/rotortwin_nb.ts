@@ -2635,6 +2635,14 @@
 <context>
     <name>rotortwin::workbench::MainWindow</name>
     <message>
+        <source>Balancing</source>
+        <translation>Balansering</translation>
+    </message>
+    <message>
+        <source>&amp;Balancing...</source>
+        <translation>&amp;Balansering...</translation>
+    </message>
+    <message>
         <location filename="../src/workbench/MainWindow.cpp" line="346" />
         <source>&lt;model as opened&gt;</source>
         <translation>&lt;modellen som åpnet&gt;</translation>
@@ -3634,6 +3642,417 @@
         <location filename="../src/workbench/SimulationPanel.cpp" line="316" />
         <source>Done in %1 ms.</source>
         <translation>Ferdig på %1 ms.</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::BalancingPanel</name>
+    <message>
+        <source>Balancing</source>
+        <translation>Balansering</translation>
+    </message>
+    <message>
+        <source>Method:</source>
+        <translation>Metode:</translation>
+    </message>
+    <message>
+        <source>Trial runs (influence coefficients)</source>
+        <translation>Prøvekjøringer (influenskoeffisienter)</translation>
+    </message>
+    <message>
+        <source>Twin alone (no trial run)</source>
+        <translation>Tvillingen alene (ingen prøvekjøring)</translation>
+    </message>
+    <message>
+        <source>Twin and trial runs (hybrid)</source>
+        <translation>Tvilling og prøvekjøringer (hybrid)</translation>
+    </message>
+    <message>
+        <source>Calibration shipped with the model</source>
+        <translation>Kalibrering levert med modellen</translation>
+    </message>
+    <message>
+        <source>Steps at the rig</source>
+        <translation>Trinn ved riggen</translation>
+    </message>
+    <message>
+        <source>1. Reference run</source>
+        <translation>1. Referansekjøring</translation>
+    </message>
+    <message>
+        <source>2. Trial weight on plane 1</source>
+        <translation>2. Prøvevekt i plan 1</translation>
+    </message>
+    <message>
+        <source>3. Trial weight on plane 2</source>
+        <translation>3. Prøvevekt i plan 2</translation>
+    </message>
+    <message>
+        <source>4. State to balance (empty: the reference run)</source>
+        <translation>4. Tilstand som skal balanseres (tom: referansekjøringen)</translation>
+    </message>
+    <message>
+        <source>Vector file</source>
+        <translation>Vektorfil</translation>
+    </message>
+    <message>
+        <source>Run name starts with</source>
+        <translation>Kjøringsnavn begynner med</translation>
+    </message>
+    <message>
+        <source>Trial mass</source>
+        <translation>Prøvemasse</translation>
+    </message>
+    <message>
+        <source>Radius</source>
+        <translation>Radius</translation>
+    </message>
+    <message>
+        <source>Angle (hole scale)</source>
+        <translation>Vinkel (hullskala)</translation>
+    </message>
+    <message>
+        <source>vector table (CSV)</source>
+        <translation>vektortabell (CSV)</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Bla gjennom...</translation>
+    </message>
+    <message>
+        <source>all rows</source>
+        <translation>alle rader</translation>
+    </message>
+    <message>
+        <source> g</source>
+        <translation> g</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source> deg</source>
+        <translation> grader</translation>
+    </message>
+    <message>
+        <source>removed, not added</source>
+        <translation>fjernet, ikke lagt til</translation>
+    </message>
+    <message>
+        <source>left on</source>
+        <translation>blir sittende</translation>
+    </message>
+    <message>
+        <source>The trial weight stays on the rotor for the next runs and the correction</source>
+        <translation>Prøvevekten blir sittende på rotoren under de neste kjøringene og korreksjonen</translation>
+    </message>
+    <message>
+        <source>Planes and angles</source>
+        <translation>Plan og vinkler</translation>
+    </message>
+    <message>
+        <source>Plane 1 (disk):</source>
+        <translation>Plan 1 (skive):</translation>
+    </message>
+    <message>
+        <source>Plane 2 (disk):</source>
+        <translation>Plan 2 (skive):</translation>
+    </message>
+    <message>
+        <source>Single plane (plane 1 only)</source>
+        <translation>Ett plan (bare plan 1)</translation>
+    </message>
+    <message>
+        <source>against the rotation</source>
+        <translation>mot rotasjonen</translation>
+    </message>
+    <message>
+        <source>with the rotation</source>
+        <translation>med rotasjonen</translation>
+    </message>
+    <message>
+        <source>Hole scale counts:</source>
+        <translation>Hullskalaen teller:</translation>
+    </message>
+    <message>
+        <source>Where the keyphasor sees the hole scale's 0 deg mark, in the model's frame (from +x towards +y at the keyphasor pulse)</source>
+        <translation>Der keyphasoren ser hullskalaens 0-gradersmerke, i modellens system (fra +x mot +y ved keyphasorpulsen)</translation>
+    </message>
+    <message>
+        <source>Keyphasor offset:</source>
+        <translation>Keyphasor-forskyvning:</translation>
+    </message>
+    <message>
+        <source>Fit sense and offset from the trial runs</source>
+        <translation>Tilpass retning og forskyvning fra prøvekjøringene</translation>
+    </message>
+    <message>
+        <source>Probes and speeds used</source>
+        <translation>Prober og turtall som brukes</translation>
+    </message>
+    <message>
+        <source>Probe</source>
+        <translation>Probe</translation>
+    </message>
+    <message>
+        <source>Speed (rpm)</source>
+        <translation>Turtall (o/min)</translation>
+    </message>
+    <message>
+        <source>Use</source>
+        <translation>Bruk</translation>
+    </message>
+    <message>
+        <source>Weight</source>
+        <translation>Vekt</translation>
+    </message>
+    <message>
+        <source>Filled from the state's vectors after a run.</source>
+        <translation>Fylles fra tilstandens vektorer etter en beregning.</translation>
+    </message>
+    <message>
+        <source>Screws and holes</source>
+        <translation>Skruer og hull</translation>
+    </message>
+    <message>
+        <source>Screw mass (g)</source>
+        <translation>Skruemasse (g)</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Legg til</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Fjern</translation>
+    </message>
+    <message>
+        <source>Holes per disk:</source>
+        <translation>Hull per skive:</translation>
+    </message>
+    <message>
+        <source>Hole radius:</source>
+        <translation>Hullradius:</translation>
+    </message>
+    <message>
+        <source>Holes per plane at most:</source>
+        <translation>Høyst hull per plan:</translation>
+    </message>
+    <message>
+        <source>Compute correction</source>
+        <translation>Beregn korreksjon</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Avbryt</translation>
+    </message>
+    <message>
+        <source>Plane</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Unbalance (g mm)</source>
+        <translation>Ubalanse (g mm)</translation>
+    </message>
+    <message>
+        <source>Angle (deg)</source>
+        <translation>Vinkel (grader)</translation>
+    </message>
+    <message>
+        <source>Correction</source>
+        <translation>Korreksjon</translation>
+    </message>
+    <message>
+        <source>Screws (hole: mass)</source>
+        <translation>Skruer (hull: masse)</translation>
+    </message>
+    <message>
+        <source>Residual (g mm)</source>
+        <translation>Rest (g mm)</translation>
+    </message>
+    <message>
+        <source>1X now (um @ lag deg)</source>
+        <translation>1X nå (um @ etterslep grader)</translation>
+    </message>
+    <message>
+        <source>1X after (um @ lag deg)</source>
+        <translation>1X etter (um @ etterslep grader)</translation>
+    </message>
+    <message>
+        <source>Open a vector table</source>
+        <translation>Åpne en vektortabell</translation>
+    </message>
+    <message>
+        <source>Vector tables (*.csv *.txt);;All files (*)</source>
+        <translation>Vektortabeller (*.csv *.txt);;Alle filer (*)</translation>
+    </message>
+    <message>
+        <source>Plane 1 and plane 2 are the same disk.</source>
+        <translation>Plan 1 og plan 2 er samme skive.</translation>
+    </message>
+    <message>
+        <source>Trial %1: the trial mass must be above 0 g.</source>
+        <translation>Prøve %1: prøvemassen må være over 0 g.</translation>
+    </message>
+    <message>
+        <source>Probes and speeds, row %1: the weight '%2' is not a number of 0 or more.</source>
+        <translation>Prober og turtall, rad %1: vekten '%2' er ikke et tall på 0 eller mer.</translation>
+    </message>
+    <message>
+        <source>Screw masses, row %1: '%2' is not a mass above 0 g.</source>
+        <translation>Skruemasser, rad %1: '%2' er ikke en masse over 0 g.</translation>
+    </message>
+    <message>
+        <source>Screw masses: enter at least one screw mass.</source>
+        <translation>Skruemasser: skriv inn minst én skruemasse.</translation>
+    </message>
+    <message>
+        <source>A computation is running.</source>
+        <translation>En beregning pågår.</translation>
+    </message>
+    <message>
+        <source>Computing...</source>
+        <translation>Beregner...</translation>
+    </message>
+    <message>
+        <source>Cancelled; nothing changed.</source>
+        <translation>Avbrutt; ingenting endret.</translation>
+    </message>
+    <message>
+        <source>Done: %1 probe vectors, condition number %2.</source>
+        <translation>Ferdig: %1 probevektorer, kondisjonstall %2.</translation>
+    </message>
+    <message>
+        <source>%1: %2 g at %3 deg</source>
+        <translation>%1: %2 g ved %3 grader</translation>
+    </message>
+    <message>
+        <source>%1 g mm at %2 deg</source>
+        <translation>%1 g mm ved %2 grader</translation>
+    </message>
+    <message>
+        <source>nothing to mount</source>
+        <translation>ingenting å montere</translation>
+    </message>
+    <message>
+        <source>%1 @ %2</source>
+        <translation>%1 @ %2</translation>
+    </message>
+    <message>
+        <source>ISO 21940-11 at %1 rpm, rotor %2 kg: G %3 before (grade G %4), G %5 after the correction (grade G %6). The standard is for rotors with rigid behaviour: here an indication of the residual unbalance.</source>
+        <translation>ISO 21940-11 ved %1 o/min, rotor %2 kg: G %3 før (klasse G %4), G %5 etter korreksjonen (klasse G %6). Standarden gjelder rotorer med stiv oppførsel: her en indikasjon på restubalansen.</translation>
+    </message>
+    <message>
+        <source>Bookkeeping: </source>
+        <translation>Regnskap: </translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Balancing&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Balansering&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Method: %1. Frame: hole scale counted %2, keyphasor offset %3 deg (%4).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Metode: %1. System: hullskala talt %2, keyphasor-forskyvning %3 grader (%4).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Unbalance (g mm @ deg)</source>
+        <translation>Ubalanse (g mm @ grader)</translation>
+    </message>
+    <message>
+        <source>Correction (g mm @ deg)</source>
+        <translation>Korreksjon (g mm @ grader)</translation>
+    </message>
+    <message>
+        <source>%1: no vector file given</source>
+        <translation>%1: ingen vektorfil oppgitt</translation>
+    </message>
+    <message>
+        <source>%1: %2 holds no 1X vector</source>
+        <translation>%1: %2 har ingen 1X-vektor</translation>
+    </message>
+    <message>
+        <source>%1: no row of %2 has a run name starting with '%3'</source>
+        <translation>%1: ingen rad i %2 har et kjøringsnavn som begynner med '%3'</translation>
+    </message>
+    <message>
+        <source>Choose the plane(s) to balance on.</source>
+        <translation>Velg planet (planene) det skal balanseres i.</translation>
+    </message>
+    <message>
+        <source>Reference run</source>
+        <translation>Referansekjøring</translation>
+    </message>
+    <message>
+        <source>State to balance</source>
+        <translation>Tilstand som skal balanseres</translation>
+    </message>
+    <message>
+        <source>Trial on plane 1</source>
+        <translation>Prøve i plan 1</translation>
+    </message>
+    <message>
+        <source>Trial on plane 2</source>
+        <translation>Prøve i plan 2</translation>
+    </message>
+    <message>
+        <source>as entered</source>
+        <translation>som skrevet inn</translation>
+    </message>
+    <message>
+        <source>No balancing calibration beside the model (%1): choose another method.</source>
+        <translation>Ingen balanseringskalibrering ved siden av modellen (%1): velg en annen metode.</translation>
+    </message>
+    <message>
+        <source>from the calibration (%1)</source>
+        <translation>fra kalibreringen (%1)</translation>
+    </message>
+    <message>
+        <source>fitted from the trial runs (twin gain %1)</source>
+        <translation>tilpasset fra prøvekjøringene (tvillingforsterkning %1)</translation>
+    </message>
+    <message>
+        <source>The calibration has no plane '%1'.</source>
+        <translation>Kalibreringen har ikke planet '%1'.</translation>
+    </message>
+    <message>
+        <source>No probe and speed of the measurement is in the calibration.</source>
+        <translation>Ingen probe og turtall fra målingen finnes i kalibreringen.</translation>
+    </message>
+    <message>
+        <source>Angles are on the disk's hole scale, counted %1 from its 0 deg mark.</source>
+        <translation>Vinkler er på skivens hullskala, talt %1 fra 0-gradersmerket.</translation>
+    </message>
+    <message>
+        <source>The keyphasor sees the 0 deg mark at %1 deg (model frame), %2.</source>
+        <translation>Keyphasoren ser 0-gradersmerket ved %1 grader (modellens system), %2.</translation>
+    </message>
+    <message>
+        <source>Trial %1 on %2: %3 g at %4 mm, %5 deg, %6, %7.</source>
+        <translation>Prøve %1 på %2: %3 g ved %4 mm, %5 grader, %6, %7.</translation>
+    </message>
+    <message>
+        <source>added</source>
+        <translation>lagt til</translation>
+    </message>
+    <message>
+        <source>removed</source>
+        <translation>fjernet</translation>
+    </message>
+    <message>
+        <source>left on for the correction</source>
+        <translation>blir sittende under korreksjonen</translation>
+    </message>
+    <message>
+        <source>taken off after its run</source>
+        <translation>tatt av etter sin kjøring</translation>
+    </message>
+    <message>
+        <source>The correction is added: screw the masses listed into the holes. To remove material instead, remove the same mass 180 deg away.</source>
+        <translation>Korreksjonen legges til: skru massene som er oppført inn i hullene. For å fjerne materiale i stedet, fjern samme masse 180 grader unna.</translation>
+    </message>
+    <message>
+        <source>Trial weights left on are part of the correction: do not take them off.</source>
+        <translation>Prøvevekter som blir sittende er en del av korreksjonen: ikke ta dem av.</translation>
     </message>
 </context>
 </TS>

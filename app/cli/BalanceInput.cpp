@@ -23,59 +23,16 @@ io::VectorTable readBalancingTable(const std::string& path)
   return table;
 }
 
-std::vector<sb::BalancingChannel> channelsOf(const io::VectorTable& table)
+std::vector<sb::VectorRecord> recordsOf(const io::VectorTable& table)
 {
-  std::vector<double> speeds;
+  std::vector<sb::VectorRecord> out;
   for (const auto& v : table.vectors)
-    speeds.push_back(v.speedRpm);
-  std::sort(speeds.begin(), speeds.end());
-  std::vector<double> centres;
-  std::size_t start = 0;
-  for (std::size_t i = 1; i <= speeds.size(); ++i)
-    if (i == speeds.size() || speeds[i] > speeds[i - 1] * 1.02 + 1e-9)
-    {
-      double sum = 0.0;
-      for (std::size_t k = start; k < i; ++k)
-        sum += speeds[k];
-      centres.push_back(sum / static_cast<double>(i - start));
-      start = i;
-    }
-  std::vector<sb::BalancingChannel> channels;
-  for (double s : centres)
-    for (const auto& p : table.probes())
-    {
-      const bool any = std::any_of(table.vectors.begin(),
-                                   table.vectors.end(),
-                                   [&](const io::MeasuredVector& v) {
-                                     return v.probe == p && std::abs(v.speedRpm - s) <= 0.03 * s;
-                                   });
-      if (any)
-        channels.push_back({ p, s });
-    }
-  return channels;
-}
-
-sb::BalancingRun runOf(const io::VectorTable& table,
-                       const std::vector<sb::BalancingChannel>& channels,
-                       const std::string& runPrefix)
-{
-  sb::BalancingRun run;
-  run.name = runPrefix.empty() ? table.sourcePath : runPrefix;
-  run.repeatsM.assign(channels.size(), {});
-  for (const auto& v : table.vectors)
-  {
-    if (!runPrefix.empty() &&
-        (v.row >= table.rowRuns.size() || table.rowRuns[v.row].rfind(runPrefix, 0) != 0))
-      continue;
-    for (std::size_t i = 0; i < channels.size(); ++i)
-      if (channels[i].probe == v.probe &&
-          std::abs(v.speedRpm - channels[i].speedRpm) <= 0.03 * channels[i].speedRpm)
-      {
-        run.repeatsM[i].push_back(v.phasorM);
-        break;
-      }
-  }
-  return run;
+    if (v.order == 1)
+      out.push_back({ v.probe,
+                      v.speedRpm,
+                      v.phasorM,
+                      v.row < table.rowRuns.size() ? table.rowRuns[v.row] : std::string() });
+  return out;
 }
 
 std::vector<sb::LabelledCondition> campaignConditions(const io::VectorTable& table,
@@ -133,31 +90,6 @@ std::vector<sb::LabelledCondition> campaignConditions(const io::VectorTable& tab
   for (const auto& id : order)
     out.push_back(byName.at(id));
   return out;
-}
-
-RotorMass rotorMassOf(const model::Rotor& rotor)
-{
-  double mass = 0.0, moment = 0.0, z = 0.0;
-  for (const auto& s : rotor.sections)
-  {
-    double rho = 0.0;
-    for (const auto& m : rotor.materials)
-      if (m.name == s.material)
-        rho = m.densityKgPerM3;
-    const auto frustum = [&](double d0, double d1)
-    { return std::numbers::pi / 12.0 * s.lengthM * (d0 * d0 + d0 * d1 + d1 * d1); };
-    const double m = rho * (frustum(s.outerDiameterStartM, s.outerDiameterEndM) -
-                            frustum(s.innerDiameterStartM, s.innerDiameterEndM));
-    mass += m;
-    moment += m * (z + 0.5 * s.lengthM);
-    z += s.lengthM;
-  }
-  for (const auto& d : rotor.disks)
-  {
-    mass += d.massKg;
-    moment += d.massKg * d.positionM;
-  }
-  return { mass, mass > 0.0 ? moment / mass : 0.0 };
 }
 
 } // namespace rotortwin::cli

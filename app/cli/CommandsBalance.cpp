@@ -86,27 +86,6 @@ std::vector<std::string> planesOf(const Args& args, const model::Rotor& rotor)
   return planes;
 }
 
-/// Subtracts the reference run's mean vector at each channel (the same probe within 3 % speed).
-void subtractReference(sb::BalancingRun& run,
-                       const std::vector<sb::BalancingChannel>& channels,
-                       const std::string& referencePath)
-{
-  const io::VectorTable ref = readBalancingTable(referencePath);
-  const sb::BalancingRun r = runOf(ref, channels);
-  for (std::size_t i = 0; i < channels.size(); ++i)
-  {
-    if (run.repeatsM[i].empty())
-      continue;
-    const Complex m = r.meanM(i);
-    if (!std::isfinite(m.real()))
-      throw std::runtime_error(referencePath + ": no vector of probe " + channels[i].probe +
-                               " near " + fmt("%.0f", channels[i].speedRpm) +
-                               " rpm to subtract (the measurement has one)");
-    for (auto& v : run.repeatsM[i])
-      v -= m;
-  }
-}
-
 /// The calibration's matrix restricted to the planes chosen, on the measurement's channels:
 /// channels the calibration lacks are left out (returned in `missing`).
 sb::InfluenceMatrix onChannels(const sb::InfluenceMatrix& cal,
@@ -204,14 +183,26 @@ int runBalance(const std::vector<std::string>& argv)
       throw UsageError("--probes: the table has none of the probes " + *probes);
   }
   const std::string runPrefix = args.value("run").value_or("");
-  std::vector<sb::BalancingChannel> channels = channelsOf(table);
-  sb::BalancingRun run = runOf(table, channels, runPrefix);
+  const auto records = recordsOf(table);
+  std::vector<sb::BalancingChannel> channels = sb::channelsOf(records);
+  sb::BalancingRun run = sb::runOf(records, channels, runPrefix);
+  run.name = runPrefix.empty() ? vectorsPath : runPrefix;
   if (std::all_of(
         run.repeatsM.begin(), run.repeatsM.end(), [](const auto& r) { return r.empty(); }))
     throw UsageError("--run: no row of " + vectorsPath + " has a run name starting with '" +
                      runPrefix + "'");
   if (auto ref = args.value("reference"))
-    subtractReference(run, channels, *ref);
+  {
+    try
+    {
+      sb::subtractReference(
+        run, sb::runOf(recordsOf(readBalancingTable(*ref)), channels), channels);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw std::runtime_error(*ref + ": " + e.what());
+    }
+  }
 
   const sb::BalancingFrame frame = calibration ? calibration->frame : sb::BalancingFrame{};
   sb::InfluenceMatrix matrix;
@@ -244,7 +235,7 @@ int runBalance(const std::vector<std::string>& argv)
   po.estimate.subtractReference = true;
   po.screwMassesKg = screwMassesOf(args);
   po.maxHolesPerPlane = static_cast<int>(args.number("max-holes", 2));
-  const RotorMass mass = rotorMassOf(rotor);
+  const sb::RotorMass mass = sb::rotorMassOf(rotor);
   po.rotorMassKg = mass.massKg;
   po.centreOfMassM = mass.centreOfMassM;
   for (const auto& p : planes)
@@ -444,7 +435,7 @@ int runBalanceCampaign(const std::vector<std::string>& argv)
   const std::string modelPath = args.positional(1, "MODEL");
   const model::Rotor rotor = model::readModelFile(modelPath);
   const io::VectorTable table = readBalancingTable(features);
-  const auto channels = channelsOf(table);
+  const auto channels = sb::channelsOf(recordsOf(table));
   const auto conditions = campaignConditions(table, channels);
   std::vector<std::string> planes;
   for (const auto& d : rotor.disks)

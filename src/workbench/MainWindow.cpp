@@ -14,6 +14,7 @@
 #include "views/TimeTraceView.h"
 #include "views/WaterfallView.h"
 #include "workbench/AppSettings.h"
+#include "workbench/BalancingPanel.h"
 #include "workbench/ComparePanel.h"
 #include "workbench/CriticalSpeedTable.h"
 #include "workbench/FaultsPanel.h"
@@ -392,6 +393,15 @@ void MainWindow::createDocks()
   faultsScroll->setFrameShape(QFrame::NoFrame);
   m_faultsDock = dock(faultsScroll, QStringLiteral("dockFaults"), Qt::BottomDockWidgetArea);
   m_faultsDock->hide();
+  // Balancing: hidden until asked for (Analysis > Balancing, Ctrl+Shift+B), a window of its own.
+  m_balancing = new BalancingPanel(m_document, this);
+  auto* balancingScroll = new QScrollArea(this);
+  balancingScroll->setWidget(m_balancing);
+  balancingScroll->setWidgetResizable(true);
+  balancingScroll->setFrameShape(QFrame::NoFrame);
+  m_balancingDock =
+    dock(balancingScroll, QStringLiteral("dockBalancing"), Qt::BottomDockWidgetArea);
+  m_balancingDock->hide();
   tabifyDockWidget(importDock, modalDock);
   tabifyDockWidget(modalDock, editorDock);
   // Simulation, comparison and history share the right column as tabs: stacked, neither reads
@@ -635,6 +645,26 @@ void MainWindow::createActions()
         m_faultsDock->show();
         m_faultsDock->raise();
       });
+  add(m_analysisMenu,
+      QStringLiteral("actBalancing"),
+      QString(),
+      QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B),
+      [this]
+      {
+        if (m_balancingDock->isHidden() && !m_balancingDock->property("placed").toBool())
+        {
+          m_balancingDock->setFloating(true);
+          const QRect screen =
+            this->screen() ? this->screen()->availableGeometry() : QRect(0, 0, 1280, 800);
+          const QSize size(std::min({ 1250, screen.width() - 40 }),
+                           std::min({ 900, screen.height() - 90 }));
+          m_balancingDock->resize(size);
+          m_balancingDock->move(screen.center() - QPoint(size.width() / 2, size.height() / 2));
+          m_balancingDock->setProperty("placed", true);
+        }
+        m_balancingDock->show();
+        m_balancingDock->raise();
+      });
   add(m_helpMenu,
       QStringLiteral("actAbout"),
       QString(),
@@ -683,7 +713,7 @@ void MainWindow::retranslate()
   const QStringList dockNames = { tr("Import"),  tr("Modal identification"),
                                   tr("Model"),   tr("Simulation"),
                                   tr("Compare"), tr("History"),
-                                  tr("Faults") };
+                                  tr("Faults"),  tr("Balancing") };
   for (int i = 0; i < m_docks.size(); ++i)
     m_docks[i]->setWindowTitle(dockNames.value(i));
   const QHash<QString, QString> texts = {
@@ -699,6 +729,7 @@ void MainWindow::retranslate()
     { QStringLiteral("actRun"), tr("&Run analysis") },
     { QStringLiteral("actCancel"), tr("&Cancel analysis") },
     { QStringLiteral("actFaults"), tr("&Fault studies...") },
+    { QStringLiteral("actBalancing"), tr("&Balancing...") },
     { QStringLiteral("actAbout"), tr("&About RotorTwin") },
   };
   for (auto* a : findChildren<QAction*>())

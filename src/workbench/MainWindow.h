@@ -47,6 +47,7 @@ class ModelEditorPanel;
 class SimulationPanel;
 class ComparePanel;
 class CriticalSpeedTable;
+class BalancingPanel;
 class FaultsPanel;
 class LiveTuner;
 class ViewUpdateQueue;
@@ -118,6 +119,7 @@ public:
   SimulationPanel* simulationPanel() const { return m_simulation; }
   ComparePanel* comparePanel() const { return m_compare; }
   FaultsPanel* faultsPanel() const { return m_faults; }
+  BalancingPanel* balancingPanel() const { return m_balancing; }
   QDockWidget* faultsDock() const { return m_faultsDock; }
   ModalPanel* modalPanel() const { return m_modal; }
   LiveTuner* liveTuner() const { return m_tuner; }
@@ -221,6 +223,8 @@ private:
   ComparePanel* m_compare = nullptr;
   FaultsPanel* m_faults = nullptr;
   QDockWidget* m_faultsDock = nullptr;
+  BalancingPanel* m_balancing = nullptr;
+  QDockWidget* m_balancingDock = nullptr;
   QUndoView* m_undoView = nullptr;
   QComboBox* m_logCombo = nullptr;
   QLabel* m_unitsLabel = nullptr;

@@ -202,6 +202,8 @@ QByteArray writeProjectJson(const Project& project)
   root[QStringLiteral("identified_modes")] = modes;
   root[QStringLiteral("runs")] = runs;
   root[QStringLiteral("view_settings")] = project.viewSettings;
+  if (!project.balancing.isEmpty())
+    root[QStringLiteral("balancing")] = project.balancing;
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
@@ -257,6 +259,7 @@ Project readProjectJson(const QByteArray& json, const QString& fileName)
   for (int i = 0; i < runs.size(); ++i)
     p.runs.append(runFromJson(runs.at(i).toObject(), fileName, QStringLiteral("/runs/%1").arg(i)));
   p.viewSettings = root.value(QStringLiteral("view_settings")).toObject();
+  p.balancing = root.value(QStringLiteral("balancing")).toObject();
   return p;
 }
 

@@ -85,6 +85,9 @@ struct Project
   QVector<RunRecord> runs;
   /// Free-form view settings (which tab is open, axis scales, chosen report plots).
   QJsonObject viewSettings;
+  /// The Balancing panel's last session: its steps, trial weights, frame, screws and the
+  /// correction found (BalancingPanel::sessionJson); empty when none.
+  QJsonObject balancing;
 };
 
 /// A project file that cannot be read: what() names the file and the JSON path at fault.

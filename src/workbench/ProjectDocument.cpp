@@ -62,6 +62,7 @@ void ProjectDocument::resetToProject(Project project, const QString& projectPath
   Q_EMIT logsChanged();
   Q_EMIT modesChanged();
   Q_EMIT runsChanged();
+  Q_EMIT balancingChanged();
   Q_EMIT filePathChanged(m_filePath);
   Q_EMIT modifiedChanged(false);
 }
@@ -168,6 +169,14 @@ void ProjectDocument::removeRun(int index)
   m_project.runs.removeAt(index);
   markDataModified();
   Q_EMIT runsChanged();
+}
+
+void ProjectDocument::setBalancing(const QJsonObject& session)
+{
+  if (m_project.balancing == session)
+    return;
+  m_project.balancing = session;
+  markDataModified();
 }
 
 void ProjectDocument::setViewSetting(const QString& key, const QJsonValue& value)

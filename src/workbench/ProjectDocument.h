@@ -67,6 +67,8 @@ public:
   void renameRun(int index, const QString& name);
   void removeRun(int index);
   void setViewSetting(const QString& key, const QJsonValue& value);
+  /// The Balancing panel's session (Project::balancing).
+  void setBalancing(const QJsonObject& session);
 
   const QString& filePath() const { return m_filePath; }
   bool isModified() const { return m_dataModified || !m_undo.isClean(); }
@@ -97,6 +99,8 @@ Q_SIGNALS:
   void logsChanged();
   void modesChanged();
   void runsChanged();
+  /// A project was opened (its balancing session replaces the panel's).
+  void balancingChanged();
   void modifiedChanged(bool modified);
   void filePathChanged(const QString& path);
 

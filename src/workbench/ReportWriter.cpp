@@ -1,5 +1,7 @@
 #include "workbench/ReportWriter.h"
 
+#include "workbench/BalancingPanel.h"
+
 #include "signal/IsoZones.h"
 #include "signal/OverallValues.h"
 #include "views/ChartViewBase.h"
@@ -198,6 +200,7 @@ QString reportHtml(const ReportInput& in, const QString& imagePrefix)
                rows);
   }
 
+  h += balancingReportHtml(in.project->balancing);
   h += QStringLiteral("<h2>Vibration severity (ISO 10816-1, class I)</h2>");
   rows.clear();
   if (in.log && in.log->log)

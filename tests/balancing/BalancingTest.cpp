@@ -15,6 +15,7 @@
 ///  - the standard deviation from repeats equals the scatter of the per-repeat estimates
 ///    (sample standard deviation / sqrt(n), exact for one channel and one plane).
 #include "TestSupport.h"
+#include "balancing/SimulatedRig.h"
 
 #include "model/ModelFile.h"
 #include "sim/RotorAssembler.h"
@@ -33,42 +34,17 @@ using Complex = std::complex<double>;
 
 namespace
 {
-const std::vector<double> kSpeeds = { 1005.0, 1206.0 };
-
 std::vector<sb::BalancingChannel> channelsOf(const model::Rotor& rotor)
 {
-  std::vector<sb::BalancingChannel> ch;
-  for (double s : kSpeeds)
-    for (const auto& p : rotor.probes)
-      ch.push_back({ p.name, s });
-  return ch;
+  return test::simulatedChannels(rotor);
 }
 
-/// The full-FE 1X at every channel of a rotor state: the rotor's own (residual) unbalances plus
-/// `addedKgM` on disks 1 and 2 (rig frame, turned into model phases by `frame`).
 sb::BalancingRun simulate(const model::Rotor& base,
                           const sb::BalancingFrame& frame,
                           const Eigen::VectorXcd& addedKgM,
                           const std::string& name)
 {
-  model::Rotor r = base;
-  for (Eigen::Index d = 0; d < addedKgM.size(); ++d)
-    if (std::abs(addedKgM(d)) > 0.0)
-      r.unbalances.push_back({ "added on " + r.disks[static_cast<std::size_t>(d)].name,
-                               r.disks[static_cast<std::size_t>(d)].positionM,
-                               std::abs(addedKgM(d)),
-                               frame.modelPhaseDeg(sb::angleDegOf(addedKgM(d))) });
-  const sim::RotorAssembler assembler(r);
-  sb::BalancingRun run;
-  run.name = name;
-  run.addedKgM = addedKgM;
-  for (double s : kSpeeds)
-  {
-    const Eigen::VectorXcd p = sim::faults::unbalanceProbePhasors(assembler, s);
-    for (Eigen::Index k = 0; k < p.size(); ++k)
-      run.repeatsM.push_back({ p(k) });
-  }
-  return run;
+  return test::simulateRun(base, frame, addedKgM, name);
 }
 
 double norm1X(const std::vector<Complex>& v)
