@@ -19,6 +19,8 @@ include(RotorTwinTarget)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
+# CLI11 (libcli11-dev, header-only): the command-line parser of rotortwin-cli.
+find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)

@@ -4,7 +4,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h)
 add_executable(rotortwin-cli ${cli_sources})
 target_link_libraries(rotortwin-cli PRIVATE rotortwin_model rotortwin_sim rotortwin_signal
-  rotortwin_io rotortwin_twin nlohmann_json::nlohmann_json)
+  rotortwin_io rotortwin_twin nlohmann_json::nlohmann_json CLI11::CLI11)
 rotortwin_target_defaults(rotortwin-cli)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cli/HelpText.cpp PROPERTIES
   COMPILE_DEFINITIONS ROTORTWIN_VERSION="${PROJECT_VERSION}")

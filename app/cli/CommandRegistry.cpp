@@ -1,5 +1,7 @@
 #include "CommandRegistry.h"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -7,44 +9,13 @@
 namespace rotortwin::cli
 {
 
-Args::Args(const std::vector<std::string>& argv, const std::vector<std::string>& valueOptions)
-  : m_valueOptions(valueOptions)
+Args::Args(std::vector<std::string> positionals,
+           std::map<std::string, std::string> values,
+           std::vector<std::string> flags)
+  : m_positionals(std::move(positionals))
+  , m_values(std::move(values))
+  , m_flags(std::move(flags))
 {
-  for (std::size_t i = 0; i < argv.size(); ++i)
-  {
-    const std::string& a = argv[i];
-    if (a.size() > 2 && a.rfind("--", 0) == 0)
-    {
-      std::string name = a.substr(2);
-      std::optional<std::string> inlineValue;
-      if (const auto eq = name.find('='); eq != std::string::npos)
-      {
-        inlineValue = name.substr(eq + 1);
-        name = name.substr(0, eq);
-      }
-      const bool takesValue =
-        std::find(valueOptions.begin(), valueOptions.end(), name) != valueOptions.end();
-      if (takesValue)
-      {
-        if (inlineValue)
-          m_values[name] = *inlineValue;
-        else if (i + 1 < argv.size())
-          m_values[name] = argv[++i];
-        else
-          throw UsageError("option --" + name + " needs a value");
-      }
-      else
-      {
-        if (inlineValue)
-          throw UsageError("option --" + name + " takes no value");
-        m_flags.push_back(name);
-      }
-    }
-    else
-    {
-      m_positionals.push_back(a);
-    }
-  }
 }
 
 const std::string& Args::positional(std::size_t i, const std::string& what) const
@@ -78,13 +49,6 @@ double Args::number(const std::string& name, double fallback) const
   if (auto v = value(name))
     return parseNumber(*v, "--" + name);
   return fallback;
-}
-
-void Args::rejectUnknown(const std::vector<std::string>& flags) const
-{
-  for (const auto& f : m_flags)
-    if (std::find(flags.begin(), flags.end(), f) == flags.end())
-      throw UsageError("unknown option --" + f);
 }
 
 std::vector<std::string> splitList(const std::string& text)
@@ -127,6 +91,150 @@ std::vector<double> parseRange(const std::string& text, const std::string& what)
                   ? from
                   : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
   return values;
+}
+
+CLI::Option& CommandLine::addValue(const std::string& name,
+                                   const std::string& placeholder,
+                                   const std::string& help)
+{
+  CLI::Option* o = m_app.add_option("--" + name, help);
+  o->type_name(placeholder);
+  // A repeated option keeps its last value (as "--out a --out b" always did).
+  o->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  return *o;
+}
+
+CommandLine& CommandLine::positional(const std::string& name, const std::string& help, Arity arity)
+{
+  CLI::Option* o = m_app.add_option(name, help);
+  o->type_name("");
+  if (arity == Arity::OneOrMore)
+    o->expected(1, CLI::detail::expected_max_vector_size)->allow_extra_args();
+  if (arity != Arity::Optional)
+    o->required();
+  return *this;
+}
+
+CommandLine& CommandLine::value(const std::string& name,
+                                const std::string& placeholder,
+                                const std::string& help)
+{
+  addValue(name, placeholder, help);
+  return *this;
+}
+
+CommandLine& CommandLine::requiredValue(const std::string& name,
+                                        const std::string& placeholder,
+                                        const std::string& help)
+{
+  addValue(name, placeholder, help).required();
+  return *this;
+}
+
+CommandLine& CommandLine::flag(const std::string& name, const std::string& help)
+{
+  m_app.add_flag("--" + name, help);
+  return *this;
+}
+
+CommandLine& CommandLine::json()
+{
+  return flag("json", "print one JSON document on standard output instead of the table");
+}
+
+std::unique_ptr<CLI::App> makeParser(const Command& command)
+{
+  auto app = std::make_unique<CLI::App>(command.summary, command.name);
+  app->set_help_flag("-h,--help", "show this help and exit");
+  // Mistakes are reported by parseArgs in the program's own words.
+  app->allow_extras(false);
+  CommandLine line(*app);
+  if (command.declare)
+    command.declare(line);
+  return app;
+}
+
+namespace
+{
+/// The dashed name of an option, or the name of a positional.
+std::string displayName(const CLI::Option& o)
+{
+  return o.get_positional() ? o.get_name(true, false) : "--" + o.get_lnames().front();
+}
+
+std::string userWordsOf(const CLI::ParseError& e, const CLI::App& app)
+{
+  // An option the command does not have is the mistake to name first, whatever else is
+  // missing (CLI11 checks the required options before the extras).
+  for (const std::string& extra : app.remaining())
+    if (extra.size() > 1 && extra.front() == '-')
+      return "unknown option " + extra.substr(0, extra.find('='));
+  if (dynamic_cast<const CLI::ExtrasError*>(&e))
+  {
+    const auto rest = app.remaining();
+    return rest.empty() ? std::string(e.what()) : "unexpected argument '" + rest.front() + "'";
+  }
+  if (dynamic_cast<const CLI::RequiredError*>(&e))
+    for (const CLI::Option* o : app.get_options())
+      if (o->get_required() && o->count() == 0)
+        return o->get_positional() ? "missing argument " + displayName(*o)
+                                   : "missing required option " + displayName(*o);
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e))
+  {
+    // "--rate: 1 required HZ missing": the option given without its value.
+    const std::string what = e.what();
+    const std::string name = what.substr(0, what.find(':'));
+    if (name.rfind("--", 0) == 0)
+      return "option " + name + " needs a value";
+  }
+  return e.what();
+}
+} // namespace
+
+std::optional<Args> parseArgs(const Command& command, const std::vector<std::string>& argv)
+{
+  const auto app = makeParser(command);
+  // CLI11 takes the arguments in reverse order.
+  std::vector<std::string> reversed(argv.rbegin(), argv.rend());
+  try
+  {
+    app->parse(reversed);
+  }
+  catch (const CLI::CallForHelp&)
+  {
+    return std::nullopt;
+  }
+  catch (const CLI::ParseError& e)
+  {
+    throw UsageError(userWordsOf(e, *app));
+  }
+  std::vector<std::string> positionals, flags;
+  std::map<std::string, std::string> values;
+  for (const CLI::Option* o : app->get_options())
+  {
+    if (o->count() == 0)
+      continue;
+    if (o->get_positional())
+    {
+      for (const std::string& v : o->results())
+        positionals.push_back(v);
+      continue;
+    }
+    const std::string name = o->get_lnames().front();
+    if (o->get_expected_max() == 0)
+    {
+      // A switch: "--json=false" or "--json=1" would silently mean something; refuse a value.
+      for (const std::string& v : o->results())
+        if (v != "true")
+          throw UsageError("option --" + name + " takes no value");
+      flags.push_back(name);
+    }
+    else
+    {
+      values[name] = o->results().back();
+    }
+  }
+  return Args(std::move(positionals), std::move(values), std::move(flags));
 }
 
 CommandRegistry& CommandRegistry::instance()

@@ -156,10 +156,8 @@ std::vector<LoadCase> casesOf(const std::string& spec, const model::Rotor& rotor
   return out;
 }
 
-int runSweep(const std::vector<std::string>& argv)
+int runSweep(const Args& args)
 {
-  Args args(argv, { "case", "increments", "speed-rpm", "measured", "shard", "out", "csv" });
-  args.rejectUnknown({ "json" });
   const std::string modelPath = args.positional(0, "MODEL");
   const model::Rotor rotor = model::readModelFile(modelPath);
   SweepConfig config;
@@ -227,10 +225,8 @@ int runSweep(const std::vector<std::string>& argv)
   return 0;
 }
 
-int runMonteCarlo(const std::vector<std::string>& argv)
+int runMonteCarlo(const Args& args)
 {
-  Args args(argv, { "spec", "samples", "seed", "shard", "out" });
-  args.rejectUnknown({ "json" });
   const model::Rotor rotor = model::readModelFile(args.positional(0, "MODEL"));
   const std::string specPath = args.required("spec");
   MonteCarloSpec spec = parseMonteCarloSpec(readText(specPath), specPath);
@@ -284,10 +280,8 @@ int runMonteCarlo(const std::vector<std::string>& argv)
   return 0;
 }
 
-int runMerge(const std::vector<std::string>& argv)
+int runMerge(const Args& args)
 {
-  Args args(argv, { "out" });
-  args.rejectUnknown({});
   const std::string out = args.required("out");
   std::vector<std::string> texts, names = args.positionals();
   if (names.empty())
@@ -320,10 +314,8 @@ int runMerge(const std::vector<std::string>& argv)
   return 0;
 }
 
-int runUpdate(const std::vector<std::string>& argv)
+int runUpdate(const Args& args)
 {
-  Args args(argv, { "targets", "params", "out", "max-iterations" });
-  args.rejectUnknown({ "json" });
   const std::string modelPath = args.positional(0, "MODEL");
   const model::Rotor rotor = model::readModelFile(modelPath);
   const std::string targetsPath = args.required("targets");
@@ -544,10 +536,8 @@ signal::Finding findingOf(const OrderIdentification& id)
   return f;
 }
 
-int runIdentify(const std::vector<std::string>& argv)
+int runIdentify(const Args& args)
 {
-  Args args(argv, { "vectors", "method", "samples", "seed", "faults", "alpha" });
-  args.rejectUnknown({ "json", "moments" });
   const model::Rotor rotor = model::readModelFile(args.positional(0, "MODEL"));
   const auto data = readVectors(args.required("vectors"), rotor);
   const std::string method = args.value("method").value_or("ls");
@@ -781,10 +771,8 @@ LogVectors vectorsOfLog(const std::string& path,
   return out;
 }
 
-int runDiagnoseTwin(const std::vector<std::string>& argv)
+int runDiagnoseTwin(const Args& args)
 {
-  Args args(argv, { "model", "rpm", "reference", "keyphasor" });
-  args.rejectUnknown({ "json" });
   const std::string logPath = args.positional(0, "LOG");
   const model::Rotor rotor = model::readModelFile(args.required("model"));
   const std::vector<int> orders{ 1, 2, 3 };
@@ -893,42 +881,107 @@ int runDiagnoseTwin(const std::vector<std::string>& argv)
   return 0;
 }
 
+void declareShard(CommandLine& line)
+{
+  line.value("shard", "K/N", "run only the K-th of N equal parts (merge the parts afterwards)");
+}
+
 const CommandRegistrar kSweep{
   { "sweep",
-    "sweep MODEL --case LC1..LC5|all|FILE [--increments 1.05,...] [--speed-rpm R] "
-    "[--measured FILE|digest] [--shard K/N] [--out FILE] [--csv FILE] [--json]",
     "thesis load-case study (bearing stiffness increments) with errors and a tornado table",
+    [](CommandLine& line)
+    {
+      line.positional("MODEL", "the rotor model (*.rotor.json)");
+      line.value("case",
+                 "LC1..LC5|all|FILE",
+                 "the thesis' load cases, all of them, or a load-case file; default all");
+      line.value("increments",
+                 "1.05,...",
+                 "stiffness factors applied in turn; default the thesis' increments");
+      line.value("speed-rpm", "R", "spin speed [rpm]; default the measurement's, else 1200");
+      line.value("measured",
+                 "FILE|digest",
+                 "measured response compared with (a file, or the thesis digest)");
+      declareShard(line);
+      line.value("out", "FILE", "write the result (JSON)");
+      line.value("csv", "FILE", "write the table as CSV");
+      line.json();
+    },
     &runSweep }
 };
 const CommandRegistrar kMonteCarlo{
   { "montecarlo",
-    "montecarlo MODEL --spec FILE --samples N [--seed S] [--shard K/N] [--out FILE] [--json]",
     "Monte Carlo over parameter distributions: 1x response envelopes per speed and probe",
+    [](CommandLine& line)
+    {
+      line.positional("MODEL", "the rotor model (*.rotor.json)");
+      line.requiredValue("spec", "FILE", "the parameter distributions and speeds (JSON)");
+      line.value("samples", "N", "samples drawn; default 100");
+      line.value("seed", "S", "seed of the random numbers; default 1");
+      declareShard(line);
+      line.value("out", "FILE", "write the result (JSON)");
+      line.json();
+    },
     &runMonteCarlo }
 };
 const CommandRegistrar kMerge{ { "merge",
-                                 "merge FILES... --out FILE",
                                  "merge sweep or montecarlo shards into the unsharded result",
+                                 [](CommandLine& line)
+                                 {
+                                   line.positional(
+                                     "FILES",
+                                     "the shard results (--out files of sweep or montecarlo)",
+                                     Arity::OneOrMore);
+                                   line.requiredValue("out", "FILE", "the merged result written");
+                                 },
                                  &runMerge } };
 const CommandRegistrar kUpdate{
   { "update",
-    "update MODEL --targets FILE --params P1,P2,... [--out MODEL2] [--json]",
     "model updating (Levenberg-Marquardt) with parameter standard deviations and correlations",
+    [](CommandLine& line)
+    {
+      line.positional("MODEL", "the rotor model (*.rotor.json)");
+      line.requiredValue("targets", "FILE", "the measured targets (JSON)");
+      line.requiredValue("params", "P1,P2,...", "the model parameters updated (JSON pointers)");
+      line.value("max-iterations", "N", "iterations at most; default 50");
+      line.value("out", "MODEL2", "write the updated model");
+      line.json();
+    },
     &runUpdate }
 };
 const CommandRegistrar kIdentify{
   { "identify-faults",
-    "identify-faults MODEL --vectors FILE [--method ls|montecarlo|both] [--moments] "
-    "[--faults 1|2|auto] [--alpha A] [--samples N] [--seed S] [--json]",
     "equivalent fault forces by complex least squares per node (Bachschmid et al. 2002) or the "
     "thesis' random search",
+    [](CommandLine& line)
+    {
+      line.positional("MODEL", "the rotor model (*.rotor.json)");
+      line.requiredValue("vectors", "FILE", "the measured nx vectors per probe (vector table)");
+      line.value("method",
+                 "ls|montecarlo|both",
+                 "least squares per node, the random search, or both; default ls");
+      line.flag("moments", "fit a moment as well as a force at each node (order 1)");
+      line.value("faults", "1|2|auto", "faults sought at once; default 1");
+      line.value("alpha", "A", "significance level of the test for a second fault; default 0.01");
+      line.value("samples", "N", "random search: samples per node; default 3000");
+      line.value("seed", "S", "random search: seed; default 1");
+      line.json();
+    },
     &runIdentify }
 };
 const CommandRegistrar kDiagnoseTwin{
   { "diagnose-twin",
-    "diagnose-twin LOG --model MODEL [--rpm R] [--keyphasor NAME] [--reference LOG] [--json]",
     "residuals of a measured log against the twin per probe and harmonic (with the phase when "
     "the log has a keyphasor), with findings",
+    [](CommandLine& line)
+    {
+      line.positional("LOG", "the measured rig log");
+      line.requiredValue("model", "MODEL", "the twin (*.rotor.json)");
+      line.value("rpm", "R", "shaft speed [rpm]; default from the keyphasor");
+      line.value("keyphasor", "NAME", "keyphasor channel; default the one the log names");
+      line.value("reference", "LOG", "a healthy log: residuals relative to it");
+      line.json();
+    },
     &runDiagnoseTwin }
 };
 

@@ -147,21 +147,8 @@ Report identifySpectra(const std::vector<io::RigLog>& logs,
   return rep;
 }
 
-int runIdentify(const std::vector<std::string>& argv)
+int runIdentify(const Args& args)
 {
-  const Args args(argv,
-                  { "mass",
-                    "channels",
-                    "force",
-                    "method",
-                    "band",
-                    "modes",
-                    "tau",
-                    "min-force",
-                    "rate",
-                    "record",
-                    "prominence" });
-  args.rejectUnknown({ "json" });
   if (args.positionals().empty())
     throw UsageError("missing argument LOG");
   const bool json = args.flag("json");
@@ -445,11 +432,29 @@ int runIdentify(const std::vector<std::string>& argv)
 
 const CommandRegistrar kIdentify{
   { "identify",
-    "identify LOG... [--mass KG] [--channels A,B] [--force C] "
-    "[--method peak|halfpower|logdec|fit|lscf] [--band LO:HI] [--modes N] [--tau S] "
-    "[--min-force N] [--record S] [--prominence DB] [--rate HZ] [--json]",
     "natural frequencies and damping from hammer tests, decays, FRFs or spectra (mean and "
     "spread over hits; k = wn^2 m and c = 2 m zeta wn with --mass)",
+    [](CommandLine& line)
+    {
+      line.positional("LOG",
+                      "hammer tests, free decays, FRFs or spectra; several logs of one test "
+                      "count as repeated hits",
+                      Arity::OneOrMore);
+      line.value("mass", "KG", "modal mass [kg]: also report k = wn^2 m and c = 2 m zeta wn");
+      line.value("channels", "A,B", "response channels; default every channel but the force");
+      line.value("force", "C", "the hammer's force channel (an impact test)");
+      line.value("method",
+                 "peak|halfpower|logdec|fit|lscf",
+                 "identification method; default what the data supports best");
+      line.value("band", "LO:HI", "frequency band searched [Hz]");
+      line.value("modes", "N", "modes at most, 1 to 100; default 8");
+      line.value("tau", "S", "time constant of an exponential window [s]; default none");
+      line.value("min-force", "N", "smallest force peak that counts as a hit");
+      line.value("record", "S", "record length after each hit [s]; default to the next hit");
+      line.value("prominence", "DB", "how far a peak must stand out [dB]; default 10");
+      line.value("rate", "HZ", "sample rate [Hz] for a log that does not store one");
+      line.json();
+    },
     &runIdentify }
 };
 

@@ -47,10 +47,8 @@ std::string fmtNumber(double v)
   return buf;
 }
 
-int runInfo(const std::vector<std::string>& argv)
+int runInfo(const Args& args)
 {
-  const Args args(argv, { "rate", "map" });
-  args.rejectUnknown({ "json", "skip-unsupported" });
   const std::string path = args.positional(0, "LOG");
   if (args.positionals().size() > 1)
     throw UsageError("info takes one LOG");
@@ -188,9 +186,16 @@ int runInfo(const std::vector<std::string>& argv)
 
 const CommandRegistrar kInfo{
   { "info",
-    "info LOG [--rate HZ] [--map MAP.json] [--skip-unsupported] [--json]",
     "channels (unit, rate, length, duration, min/max/RMS) and spectra (range, resolution) of a "
     "rig log (.csv .tsv .mat .lvm .uff .unv .wav)",
+    [](CommandLine& line)
+    {
+      line.positional("LOG", "the rig log (.csv .tsv .mat .lvm .uff .unv .wav)");
+      line.value("rate", "HZ", "sample rate [Hz] for a log that does not store one");
+      line.value("map", "MAP.json", "channel map: names, units, scale factors, probe angles");
+      line.flag("skip-unsupported", "skip variables the reader cannot use instead of failing");
+      line.json();
+    },
     &runInfo }
 };
 

@@ -97,10 +97,8 @@ void printCritical(std::ostream& out, const std::vector<sim::CriticalSpeed>& cri
         << "  " << fmt("%7.4f", c.logDecrement) << "\n";
 }
 
-int runModal(const std::vector<std::string>& argv)
+int runModal(const Args& args)
 {
-  const Args args(argv, { "speed-rpm", "modes" });
-  args.rejectUnknown({ "json", "full", "torsion" });
   const std::string path = args.positional(0, "MODEL");
   const double speed = args.number("speed-rpm", 0.0);
   const std::size_t count = countOption(args, "modes", 6);
@@ -150,10 +148,8 @@ int runModal(const std::vector<std::string>& argv)
   return 0;
 }
 
-int runCampbell(const std::vector<std::string>& argv)
+int runCampbell(const Args& args)
 {
-  const Args args(argv, { "speeds-rpm", "orders", "modes" });
-  args.rejectUnknown({ "json" });
   const std::string path = args.positional(0, "MODEL");
   const auto speeds = parseRange(args.required("speeds-rpm"), "--speeds-rpm");
   for (const double s : speeds)
@@ -230,10 +226,8 @@ int runCampbell(const std::vector<std::string>& argv)
   return 0;
 }
 
-int runCriticalSpeeds(const std::vector<std::string>& argv)
+int runCriticalSpeeds(const Args& args)
 {
-  const Args args(argv, { "max-rpm", "orders", "modes" });
-  args.rejectUnknown({ "json" });
   const std::string path = args.positional(0, "MODEL");
   sim::CriticalSpeedOptions o;
   o.maxRpm = args.number("max-rpm", 10000.0);
@@ -260,10 +254,8 @@ int runCriticalSpeeds(const std::vector<std::string>& argv)
   return 0;
 }
 
-int runCriticalSpeedMap(const std::vector<std::string>& argv)
+int runCriticalSpeedMap(const Args& args)
 {
-  const Args args(argv, { "kmin", "kmax", "points" });
-  args.rejectUnknown({ "json" });
   const std::string path = args.positional(0, "MODEL");
   sim::CriticalSpeedMapOptions o;
   o.minStiffnessNPerM = args.number("kmin", 1e4);
@@ -304,27 +296,78 @@ int runCriticalSpeedMap(const std::vector<std::string>& argv)
   return 0;
 }
 
-const CommandRegistrar kModal{ { "modal",
-                                 "modal MODEL [--speed-rpm S] [--modes N] [--full] [--torsion] "
-                                 "[--json]",
-                                 "complex modes at a speed: frequencies, damping, log dec, whirl",
-                                 &runModal } };
+void declareModel(CommandLine& line)
+{
+  line.positional("MODEL", "the rotor model (*.rotor.json)");
+}
+
+void declareModes(CommandLine& line, int fallback)
+{
+  line.value(
+    "modes", "N", "how many modes (lowest first), 1 to 1000; default " + std::to_string(fallback));
+}
+
+void declareOrders(CommandLine& line)
+{
+  line.value("orders",
+             "1,2",
+             "the n x excitation lines whose crossings are critical speeds, whole numbers 1 to "
+             "100; default 1");
+}
+
+const CommandRegistrar kModal{
+  { "modal",
+    "complex modes at a speed: frequencies, damping, log dec, whirl",
+    [](CommandLine& line)
+    {
+      declareModel(line);
+      line.value("speed-rpm", "S", "spin speed [rpm]; default 0 (at rest)");
+      declareModes(line, 6);
+      line.flag("full", "solve the full finite-element model instead of the reduced basis");
+      line.flag("torsion", "include the torsional degree of freedom of every node");
+      line.json();
+    },
+    &runModal }
+};
 const CommandRegistrar kCampbell{
   { "campbell",
-    "campbell MODEL --speeds-rpm A:B:N [--orders 1,2] [--modes N] [--json]",
     "Campbell diagram with MAC-tracked modes and the critical speeds in the range",
+    [](CommandLine& line)
+    {
+      declareModel(line);
+      line.requiredValue(
+        "speeds-rpm", "A:B:N", "N spin speeds from A to B rpm inclusive (not negative)");
+      declareOrders(line);
+      declareModes(line, 6);
+      line.json();
+    },
     &runCampbell }
 };
 const CommandRegistrar kCritical{
   { "critical-speeds",
-    "critical-speeds MODEL [--max-rpm R] [--orders 1] [--modes N] [--json]",
     "critical speeds (mode meets the n x line), refined to 0.1 rpm",
+    [](CommandLine& line)
+    {
+      declareModel(line);
+      line.value("max-rpm", "R", "highest spin speed searched [rpm]; default 10000");
+      declareOrders(line);
+      declareModes(line, 8);
+      line.json();
+    },
     &runCriticalSpeeds }
 };
 const CommandRegistrar kMap{
   { "critical-speed-map",
-    "critical-speed-map MODEL [--kmin K] [--kmax K] [--points N] [--json]",
     "undamped critical speeds against isotropic bearing stiffness",
+    [](CommandLine& line)
+    {
+      declareModel(line);
+      line.value("kmin", "K", "lowest bearing stiffness [N/m]; default 1e4");
+      line.value("kmax", "K", "highest bearing stiffness [N/m]; default 1e9");
+      line.value(
+        "points", "N", "stiffness values, spaced logarithmically from kmin to kmax; default 26");
+      line.json();
+    },
     &runCriticalSpeedMap }
 };
 

@@ -119,10 +119,8 @@ nlohmann::ordered_json summaryJson(const std::string& path, const Rotor& r, cons
   return out;
 }
 
-int runValidate(const std::vector<std::string>& argv)
+int runValidate(const Args& args)
 {
-  const Args args(argv, {});
-  args.rejectUnknown({ "json" });
   const std::string& path = args.positional(0, "MODEL");
   if (args.positionals().size() > 1)
     throw UsageError("validate takes one MODEL");
@@ -159,8 +157,12 @@ int runValidate(const std::vector<std::string>& argv)
 
 const CommandRegistrar kValidate{
   { "validate",
-    "validate MODEL [--json]",
     "read and check a *.rotor.json model; print its summary or every issue (exit 1 if invalid)",
+    [](CommandLine& line)
+    {
+      line.positional("MODEL", "the rotor model to check (*.rotor.json)");
+      line.json();
+    },
     &runValidate }
 };
 

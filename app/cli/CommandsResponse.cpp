@@ -93,10 +93,8 @@ void requireProbesAndUnbalances(const model::Rotor& rotor, const std::string& pa
     throw std::runtime_error(path + ": the model has no unbalance (/unbalances is empty)");
 }
 
-int runUnbalance(const std::vector<std::string>& argv)
+int runUnbalance(const Args& args)
 {
-  const Args args(argv, { "speeds-rpm", "modes" });
-  args.rejectUnknown({ "json", "no-refine", "full" });
   const std::string path = args.positional(0, "MODEL");
   if (args.positionals().size() > 1)
     throw UsageError("unexpected argument '" + args.positionals()[1] + "'");
@@ -322,15 +320,8 @@ sim::faults::TimeSeriesForce forceFromFile(const Args& args, const sim::RotorAss
     source, positionM, times, values[0], args.number("force-angle", 0.0));
 }
 
-int runSimulate(const std::vector<std::string>& argv)
+int runSimulate(const Args& args)
 {
-  const Args args(argv, { "speed-rpm",       "duration",       "rate",           "out",
-                          "modes",           "method",         "start-rpm",      "bandwidth-hz",
-                          "torque-limit-nm", "force-file",     "force-channel",  "force-channel-x",
-                          "force-channel-y", "force-angle",    "force-position", "force-node",
-                          "force-scale",     "crack-position", "crack-depth",    "crack-angle",
-                          "crack-model",     "substeps" });
-  args.rejectUnknown({ "json", "full", "speed-control", "no-unbalance", "gravity" });
   const std::string path = args.positional(0, "MODEL");
   if (args.positionals().size() > 1)
     throw UsageError("unexpected argument '" + args.positionals()[1] + "'");
@@ -621,22 +612,59 @@ int runSimulate(const std::vector<std::string>& argv)
   return 0;
 }
 
+void declareModeChoice(CommandLine& line)
+{
+  line.value("modes", "N", "modes of the reduced basis, 1 or more; default chosen by speed");
+  line.flag("full", "solve the full finite-element model (excludes --modes)");
+}
+
 const CommandRegistrar kUnbalance{
   { "unbalance",
-    "unbalance MODEL --speeds-rpm A:B:N [--no-refine] [--modes N | --full] [--json]",
     "unbalance response over speed at every probe (adaptive grid, peaks)",
+    [](CommandLine& line)
+    {
+      line.positional("MODEL", "the rotor model (*.rotor.json) with unbalances and probes");
+      line.requiredValue("speeds-rpm", "A:B:N", "N spin speeds from A to B rpm inclusive");
+      line.flag("no-refine", "keep the given speeds (no extra speeds near the peaks)");
+      declareModeChoice(line);
+      line.json();
+    },
     &runUnbalance }
 };
 const CommandRegistrar kSimulate{
   { "simulate",
-    "simulate MODEL --speed-rpm S --duration SEC --rate HZ --out FILE.csv [--modes N | --full] "
-    "[--method state-space|newmark] [--speed-control [--start-rpm R] [--bandwidth-hz B] "
-    "[--torque-limit-nm T]] [--force-file F (--force-channel NAME [--force-angle DEG] | "
-    "--force-channel-x NX --force-channel-y NY) (--force-position Z | --force-node K) "
-    "[--force-scale S]] [--crack-position Z --crack-depth A_OVER_D [--crack-angle DEG] "
-    "[--crack-model hinge|cos] [--substeps N]] [--no-unbalance] [--gravity] [--json]",
     "time response to the unbalances (and a force read from a rig log, a breathing crack, "
     "gravity) at a speed, or under PI speed control; CSV of the probes",
+    [](CommandLine& line)
+    {
+      line.positional("MODEL", "the rotor model (*.rotor.json)");
+      line.requiredValue("speed-rpm", "S", "spin speed [rpm] (the set point under control)");
+      line.requiredValue("duration", "SEC", "simulated time [s]");
+      line.requiredValue("rate", "HZ", "output sample rate [Hz]");
+      line.requiredValue("out", "FILE.csv", "the CSV file written (probes over time)");
+      declareModeChoice(line);
+      line.value("method", "state-space|newmark", "time integrator; default state-space");
+      line.flag("speed-control", "run up under a PI speed controller (Newmark)");
+      line.value("start-rpm", "R", "control: speed at t = 0 [rpm]; default the set point");
+      line.value("bandwidth-hz", "B", "control: closed-loop bandwidth [Hz]; default 2");
+      line.value("torque-limit-nm", "T", "control: motor torque limit [N m]; default none");
+      line.value("force-file", "F", "a rig log holding a force over time to apply");
+      line.value("force-channel", "NAME", "force: its channel, applied along --force-angle");
+      line.value("force-angle", "DEG", "force: direction from +x towards +y; default 0");
+      line.value("force-channel-x", "NX", "force: x component channel (with --force-channel-y)");
+      line.value("force-channel-y", "NY", "force: y component channel");
+      line.value("force-position", "Z", "force: axial position [m] (or --force-node)");
+      line.value("force-node", "K", "force: node number (or --force-position)");
+      line.value("force-scale", "S", "force: newtons per unit of the channel; default by unit");
+      line.value("crack-position", "Z", "breathing crack: axial position [m]");
+      line.value("crack-depth", "A_OVER_D", "breathing crack: depth over shaft diameter");
+      line.value("crack-angle", "DEG", "breathing crack: angle of the crack front; default 0");
+      line.value("crack-model", "hinge|cos", "breathing crack: opening law; default hinge");
+      line.value("substeps", "N", "breathing crack: integrator steps per sample; default 2");
+      line.flag("no-unbalance", "leave the model's unbalances out");
+      line.flag("gravity", "add gravity (along -y)");
+      line.json();
+    },
     &runSimulate }
 };
 

@@ -60,20 +60,8 @@ std::string valueLine(const sim::updating::FittedValue& v)
 
 namespace
 {
-int runFitRunUp(const std::vector<std::string>& argv)
+int runFitRunUp(const Args& args)
 {
-  const Args args(argv,
-                  { "probe",
-                    "mapping",
-                    "from-rpm",
-                    "to-rpm",
-                    "disk-tolerance-m",
-                    "channel-angle-deg",
-                    "paths",
-                    "out",
-                    "iterations",
-                    "name" });
-  args.rejectUnknown({ "json", "fit-channel-angle", "no-runout", "no-modal-damping" });
   const std::string modelPath = args.positional(0, "MODEL");
   const std::string tablePath = args.positional(1, "TABLE");
   model::Rotor rotor = model::readModelFile(modelPath);
@@ -179,12 +167,29 @@ int runFitRunUp(const std::vector<std::string>& argv)
 
 const CommandRegistrar kFitRunUp{
   { "fit-runup",
-    "fit-runup MODEL TABLE [--probe X1] [--mapping NAME|FILE] [--from-rpm R] [--to-rpm R] "
-    "[--paths P1,P2] [--disk-tolerance-m D] [--channel-angle-deg A] [--fit-channel-angle] "
-    "[--no-runout] [--no-modal-damping] [--iterations N] [--out FITTED.rotor.json] [--name N] "
-    "[--json]",
     "fit the twin to a measured 1X run-up (bearing stiffness, damping, disk positions, residual "
     "unbalance, runout) and judge it by its critical speeds and the 1X error",
+    [](CommandLine& line)
+    {
+      line.positional("MODEL", "the rotor model to fit (*.rotor.json)");
+      line.positional("TABLE", "the measured 1X vectors of the run-up (a vector table)");
+      line.value("probe", "X1", "the probe whose 1X is fitted; default X1");
+      line.value(
+        "mapping", "NAME|FILE", "column mapping of the table; default recognised from its header");
+      line.value("from-rpm", "R", "lowest speed of the table used [rpm]; default all");
+      line.value("to-rpm", "R", "highest speed of the table used [rpm]; default all");
+      line.value("paths", "P1,P2", "the model parameters fitted; default the bearing stiffness");
+      line.value(
+        "disk-tolerance-m", "D", "let each disk move by up to D metres along the shaft; default 0");
+      line.value("channel-angle-deg", "A", "the probe's angle [deg]; default the model's");
+      line.flag("fit-channel-angle", "fit the probe's angle too");
+      line.flag("no-runout", "fit no slow-roll runout vector");
+      line.flag("no-modal-damping", "keep the model's modal damping ratio");
+      line.value("iterations", "N", "Levenberg-Marquardt iterations at most; default 40");
+      line.value("out", "FITTED.rotor.json", "write the fitted model");
+      line.value("name", "N", "name of the fitted model; default the model's with a note");
+      line.json();
+    },
     &runFitRunUp }
 };
 } // namespace

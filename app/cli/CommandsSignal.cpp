@@ -119,19 +119,8 @@ signal::ProbePair probesOf(const Args& args)
 }
 
 // ---------------------------------------------------------------------------------------------
-int runSpectrum(const std::vector<std::string>& argv)
+int runSpectrum(const Args& args)
 {
-  const Args args(argv,
-                  { "channel",
-                    "window",
-                    "averages",
-                    "overlap",
-                    "scaling",
-                    "zero-pad",
-                    "peaks",
-                    "max-hz",
-                    "rate" });
-  args.rejectUnknown({ "json", "peak-hold", "psd" });
   const io::RigLog log = loadLog(args);
   const io::Channel& c = channelOf(log, args.required("channel"));
   signal::SpectrumOptions o;
@@ -229,21 +218,8 @@ ordered_json vectorJson(const signal::SynchronousVector& v, const std::string& u
            { "unit", unit + " pk" },     { "phase_deg", v.phaseLagDeg } };
 }
 
-int runOrbit(const std::vector<std::string>& argv)
+int runOrbit(const Args& args)
 {
-  const Args args(argv,
-                  { "x",
-                    "y",
-                    "keyphasor",
-                    "order",
-                    "x-angle",
-                    "y-angle",
-                    "revolutions",
-                    "samples",
-                    "rate",
-                    "polarity",
-                    "threshold" });
-  args.rejectUnknown({ "json" });
   const io::RigLog log = loadLog(args);
   const io::Channel& cx = channelOf(log, args.required("x"));
   const io::Channel& cy = channelOf(log, args.required("y"));
@@ -347,21 +323,15 @@ int runOrbit(const std::vector<std::string>& argv)
 }
 
 // ---------------------------------------------------------------------------------------------
-int runVectors(const std::vector<std::string>& argv)
+int runVectors(const Args& args)
 {
-  if (isVectorTableCall(argv))
-    return runVectorTable(argv);
-  const Args args(argv,
-                  { "out",
-                    "keyphasor",
-                    "orders",
-                    "channels",
-                    "samples-per-rev",
-                    "slow-roll-rpm",
-                    "rate",
-                    "polarity",
-                    "threshold" });
-  args.rejectUnknown({ "json", "per-revolution" });
+  if (isVectorTableCall(args))
+    return runVectorTable(args);
+  for (const char* tableOnly : { "probe", "order" })
+    if (args.value(tableOnly))
+      throw UsageError(std::string("--") + tableOnly + " is for a vector table, not a raw log");
+  if (args.flag("rows"))
+    throw UsageError("--rows is for a vector table, not a raw log");
   const io::RigLog log = loadLog(args);
   const io::Channel& kp = channelOf(log, args.required("keyphasor"));
   const std::vector<int> orders = parseOrders(args.value("orders").value_or("1,2,3"));
@@ -484,24 +454,8 @@ int runVectors(const std::vector<std::string>& argv)
 }
 
 // ---------------------------------------------------------------------------------------------
-int runDiagnose(const std::vector<std::string>& argv)
+int runDiagnose(const Args& args)
 {
-  const Args args(argv,
-                  { "channel",
-                    "rpm",
-                    "bearing-geometry",
-                    "rate",
-                    "keyphasor",
-                    "x",
-                    "y",
-                    "x-angle",
-                    "y-angle",
-                    "class",
-                    "zones",
-                    "band",
-                    "polarity",
-                    "threshold" });
-  args.rejectUnknown({ "json" });
   const io::RigLog log = loadLog(args);
   signal::DiagnosisOptions o;
   // Speed: --rpm, else the keyphasor, else a scalar the file carried (CWRU XnnnRPM).
@@ -681,38 +635,129 @@ int runDiagnose(const std::vector<std::string>& argv)
   return 0;
 }
 
+void declareLog(CommandLine& line)
+{
+  line.positional("LOG", "the rig log (.csv .tsv .mat .lvm .uff .unv .wav)");
+}
+
+void declareRate(CommandLine& line)
+{
+  line.value("rate", "HZ", "sample rate [Hz] for a log that does not store one");
+}
+
+void declareKeyphasorDetection(CommandLine& line)
+{
+  line.value(
+    "polarity", "auto|positive|negative", "which way the keyphasor pulses point; default auto");
+  line.value("threshold",
+             "V",
+             "keyphasor trigger level in the channel's unit; default halfway between its levels");
+}
+
+void declareProbeAngles(CommandLine& line)
+{
+  line.value("x-angle", "DEG", "mounting angle of the x probe from +x towards +y; default 0");
+  line.value("y-angle", "DEG", "mounting angle of the y probe; default 90");
+}
+
 const CommandRegistrar kSpectrum{
   { "spectrum",
-    "spectrum LOG --channel C [--window uniform|hann|flattop|force|exponential] [--averages N] "
-    "[--overlap F] [--scaling peak|pp|rms] [--zero-pad K] [--peak-hold] [--psd] [--peaks N] "
-    "[--max-hz F] [--rate HZ] [--json]",
     "amplitude spectrum (or PSD) of one channel, Welch-averaged, with its largest peaks",
+    [](CommandLine& line)
+    {
+      declareLog(line);
+      line.requiredValue("channel", "C", "the channel to analyse, by name");
+      line.value("window",
+                 "uniform|hann|flattop|force|exponential",
+                 "window applied to each segment; default hann");
+      line.value("averages", "N", "Welch segments averaged; default 1 (the whole record)");
+      line.value("overlap", "F", "overlap of the segments, 0 to below 1; default 0.5");
+      line.value(
+        "scaling", "peak|pp|rms", "amplitude as zero-to-peak, peak-to-peak or RMS; default peak");
+      line.value("zero-pad", "K", "pad each segment to K times its length; default 1");
+      line.flag("peak-hold", "keep the largest value of each line over the segments");
+      line.flag("psd", "power spectral density instead of amplitudes");
+      line.value("peaks", "N", "largest peaks listed; default 10");
+      line.value("max-hz", "F", "highest frequency shown [Hz]; default Nyquist");
+      declareRate(line);
+      line.json();
+    },
     &runSpectrum }
 };
 const CommandRegistrar kOrbit{
   { "orbit",
-    "orbit LOG --x C --y C [--keyphasor C] [--order N] [--x-angle DEG] [--y-angle DEG] "
-    "[--revolutions N] [--rate HZ] [--json]",
     "orbit of a probe pair, unfiltered or nx-filtered, with keyphasor marks",
+    [](CommandLine& line)
+    {
+      declareLog(line);
+      line.requiredValue("x", "C", "channel of the x probe");
+      line.requiredValue("y", "C", "channel of the y probe");
+      line.value("keyphasor", "C", "keyphasor channel (marks, speed, nx filter)");
+      line.value("order", "N", "filter to the n x component (needs --keyphasor); default raw");
+      declareProbeAngles(line);
+      line.value("revolutions", "N", "revolutions of a raw orbit; default 5");
+      line.value("samples", "N", "samples of a raw orbit (instead of --revolutions)");
+      declareKeyphasorDetection(line);
+      declareRate(line);
+      line.json();
+    },
     &runOrbit }
 };
 const CommandRegistrar kVectors{
   { "vectors",
-    "vectors LOG --keyphasor C --orders 1,2,3 [--channels A,B] [--samples-per-rev N] "
-    "[--slow-roll-rpm R] [--per-revolution] [--polarity auto|positive|negative] [--rate HZ] "
-    "[--out TABLE.csv] [--json]  |  vectors TABLE.csv [--mapping NAME|FILE.json] [--probe P] "
-    "[--order N] [--rows] [--out TABLE.csv] [--json]",
     "nx vectors (amplitude, Bently phase lag) per channel from a keyphasor, or a processed "
     "vector table (1X/nX per speed and probe) read and written",
-    &runVectors }
+    [](CommandLine& line)
+    {
+      line.positional("LOG|TABLE",
+                      "a rig log with a keyphasor, or a processed vector table (.csv)");
+      line.value("keyphasor", "C", "keyphasor channel of the log (reads it as a raw log)");
+      line.value("orders", "1,2,3", "the orders measured, whole numbers 1 to 100; default 1,2,3");
+      line.value("channels", "A,B", "the probe channels; default every channel but the keyphasor");
+      line.value("samples-per-rev", "N", "resampling per revolution; default 256");
+      line.value("slow-roll-rpm", "R", "subtract the vectors at this speed (runout)");
+      line.flag("per-revolution", "one vector per revolution instead of the average");
+      declareKeyphasorDetection(line);
+      declareRate(line);
+      line.value("mapping",
+                 "NAME|FILE.json",
+                 "column mapping of a vector table (a shipped name or a mapping file); default "
+                 "recognised from the header");
+      line.value("probe", "P", "table: only this probe");
+      line.value("order", "N", "table: only this order");
+      line.flag("rows", "table: print every row");
+      line.value("out", "TABLE.csv", "write the vectors as a RotorTwin vector table");
+      line.json();
+    },
+    &runVectors,
+    "Two forms: vectors LOG --keyphasor C ... measures the vectors of a raw log; vectors "
+    "TABLE.csv [--mapping NAME|FILE.json] ... reads a processed vector table." }
 };
 const CommandRegistrar kDiagnose{
   { "diagnose",
-    "diagnose LOG [--channel C] [--rpm R] [--keyphasor C] [--bearing-geometry "
-    "balls,ball_d,pitch_d,angle] "
-    "[--band LO,HI] [--x C --y C] [--class I..IV | --zones AB,BC,CD] [--rate HZ] [--json]",
     "fault findings (kind, evidence, confidence) from 1x/2x/3x, sub-synchronous lines, orbit and "
     "bearing envelope lines",
+    [](CommandLine& line)
+    {
+      declareLog(line);
+      line.value(
+        "model", "MODEL", "compare the log with this rotor model instead (see diagnose-twin)");
+      line.value("channel", "C", "diagnose only this channel; default every channel");
+      line.value("rpm", "R", "shaft speed [rpm]; default from the keyphasor or the file");
+      line.value("keyphasor", "C", "keyphasor channel; default the one the log names");
+      line.value("bearing-geometry",
+                 "balls,ball_d,pitch_d,angle",
+                 "rolling bearing: ball count, ball and pitch diameters, contact angle [deg]");
+      line.value("band", "LO,HI", "band of the bearing envelope [Hz]");
+      line.value("x", "C", "x probe channel of an orbit check (with --y)");
+      line.value("y", "C", "y probe channel of an orbit check (with --x)");
+      declareProbeAngles(line);
+      line.value("class", "I..IV", "ISO 10816-1 machine class of the zones; default I");
+      line.value("zones", "AB,BC,CD", "zone boundaries [mm/s] instead of a class");
+      declareKeyphasorDetection(line);
+      declareRate(line);
+      line.json();
+    },
     &runDiagnose }
 };
 

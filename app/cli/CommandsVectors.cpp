@@ -72,23 +72,13 @@ io::AmplitudeUnit displacementUnitOf(const std::string& channel, const std::stri
                            "map before writing a vector table");
 }
 
-bool isVectorTableCall(const std::vector<std::string>& argv)
+bool isVectorTableCall(const Args& args)
 {
-  bool keyphasor = false;
-  std::string file;
-  for (std::size_t i = 0; i < argv.size(); ++i)
-  {
-    if (argv[i] == "--mapping")
-      return true;
-    if (argv[i] == "--keyphasor")
-      keyphasor = true;
-    if (file.empty() && argv[i].rfind("--", 0) != 0 &&
-        (i == 0 || argv[i - 1].rfind("--", 0) != 0 || argv[i - 1] == "--json" ||
-         argv[i - 1] == "--rows" || argv[i - 1] == "--per-revolution"))
-      file = argv[i];
-  }
-  if (keyphasor || file.empty())
+  if (args.value("mapping"))
+    return true;
+  if (args.value("keyphasor") || args.positionals().empty())
     return false;
+  const std::string& file = args.positionals().front();
   std::string header = firstLineOf(file);
   std::vector<std::string> fields;
   std::string field;
@@ -106,10 +96,19 @@ bool isVectorTableCall(const std::vector<std::string>& argv)
   return io::detectVectorMapping(fields).has_value();
 }
 
-int runVectorTable(const std::vector<std::string>& argv)
+int runVectorTable(const Args& args)
 {
-  const Args args(argv, { "mapping", "probe", "order", "out" });
-  args.rejectUnknown({ "json", "rows" });
+  for (const char* logOnly : { "orders",
+                               "channels",
+                               "samples-per-rev",
+                               "slow-roll-rpm",
+                               "polarity",
+                               "threshold",
+                               "rate" })
+    if (args.value(logOnly))
+      throw UsageError(std::string("--") + logOnly + " is for a raw log, not a vector table");
+  if (args.flag("per-revolution"))
+    throw UsageError("--per-revolution is for a raw log, not a vector table");
   const std::string path = args.positional(0, "TABLE");
   io::VectorTable table = io::readVectorTable(path, mappingOf(args));
   if (auto probe = args.value("probe"))

@@ -2,6 +2,7 @@
 /// The vector-table side of `rotortwin-cli vectors`: reading processed 1X/nX tables
 /// (io/VectorTable.h) and writing the one RotorTwin reads back.
 
+#include "CommandRegistry.h"
 #include "io/VectorTable.h"
 
 #include <string>
@@ -12,9 +13,9 @@ namespace rotortwin::cli
 
 /// True when the command line asks for a vector table rather than a raw log: a --mapping is
 /// given, or there is no --keyphasor and the file's header matches a shipped mapping.
-bool isVectorTableCall(const std::vector<std::string>& argv);
+bool isVectorTableCall(const Args& args);
 /// `vectors TABLE [--mapping NAME|FILE] [--probe P] [--order N] [--rows] [--out FILE] [--json]`.
-int runVectorTable(const std::vector<std::string>& argv);
+int runVectorTable(const Args& args);
 /// A displacement unit of a rig-log channel ("m", "mm", "um", "mil"); throws a readable error
 /// naming the channel for any other unit.
 io::AmplitudeUnit displacementUnitOf(const std::string& channel, const std::string& unit);

@@ -1,5 +1,7 @@
 #include "HelpText.h"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <set>
@@ -33,20 +35,6 @@ std::vector<std::string> splitWords(const std::string& text)
   for (std::string w; in >> w;)
     words.push_back(w);
   return words;
-}
-
-/// "[--modes" -> "--modes", "--full]" -> "--full" (with closed = true).
-std::string stripBrackets(const std::string& word, bool* closed = nullptr)
-{
-  std::size_t begin = 0;
-  while (begin < word.size() && (word[begin] == '[' || word[begin] == '('))
-    ++begin;
-  std::size_t end = word.size();
-  while (end > begin && (word[end - 1] == ']' || word[end - 1] == ')'))
-    --end;
-  if (closed)
-    *closed = end < word.size();
-  return word.substr(begin, end - begin);
 }
 
 bool isFixedChoice(const std::string& alternative)
@@ -150,41 +138,49 @@ std::string joined(const std::vector<std::string>& words)
 
 std::vector<SynopsisOption> synopsisOptions(const Command& command)
 {
-  const std::vector<std::string> words = splitWords(command.synopsis);
+  const auto parser = makeParser(command);
   std::vector<SynopsisOption> options;
-  std::set<std::string> seen;
-  for (std::size_t i = 0; i < words.size(); ++i)
+  for (const CLI::Option* o : parser->get_options())
   {
-    bool closed = false;
-    const std::string name = stripBrackets(words[i], &closed);
-    if (name.size() < 3 || name.rfind("--", 0) != 0)
+    if (!o->get_positional() && o->get_lnames().front() == "help")
       continue;
     SynopsisOption option;
-    option.name = name;
-    if (!closed && i + 1 < words.size())
+    option.positional = o->get_positional();
+    option.name = option.positional ? o->get_name(true, false) : "--" + o->get_lnames().front();
+    option.required = o->get_required();
+    option.many = option.positional && o->get_expected_max() > 1;
+    option.takesValue = !option.positional && o->get_expected_max() > 0;
+    option.help = o->get_description();
+    if (option.takesValue)
     {
-      const std::string& next = words[i + 1];
-      const char c = next.front();
-      if (c != '-' && c != '[' && c != '(' && c != '|')
+      option.placeholder = o->get_type_name();
+      std::istringstream alternatives(option.placeholder);
+      for (std::string alt; std::getline(alternatives, alt, '|');)
       {
-        option.takesValue = true;
-        option.placeholder = stripBrackets(next);
-        std::istringstream alternatives(option.placeholder);
-        for (std::string alt; std::getline(alternatives, alt, '|');)
-        {
-          if (isFixedChoice(alt) && option.placeholder.find('|') != std::string::npos)
-            option.choices.push_back(alt);
-          else if (alt.find("FILE") != std::string::npos || alt == "LOG" || alt == "MODEL" ||
-                   alt == "MODEL2" || alt == "F" || alt.find(".json") != std::string::npos ||
-                   alt.find(".csv") != std::string::npos)
-            option.alsoFiles = true;
-        }
+        if (isFixedChoice(alt) && option.placeholder.find('|') != std::string::npos)
+          option.choices.push_back(alt);
+        else if (alt.find("FILE") != std::string::npos || alt == "LOG" || alt == "MODEL" ||
+                 alt == "MODEL2" || alt == "F" || alt.find(".json") != std::string::npos ||
+                 alt.find(".csv") != std::string::npos)
+          option.alsoFiles = true;
       }
     }
-    if (seen.insert(option.name).second)
-      options.push_back(option);
+    options.push_back(option);
   }
   return options;
+}
+
+std::string synopsis(const Command& command)
+{
+  std::string out = command.name;
+  for (const SynopsisOption& o : synopsisOptions(command))
+  {
+    std::string word = o.name + (o.many ? "..." : "");
+    if (o.takesValue)
+      word += " " + o.placeholder;
+    out += " " + (o.required ? word : "[" + word + "]");
+  }
+  return out;
 }
 
 std::string usageText()
@@ -192,7 +188,7 @@ std::string usageText()
   std::ostringstream out;
   out << "usage: " << kProgram << " COMMAND [ARGS...] [--json]\n\ncommands:\n";
   for (const Command* command : commands())
-    out << "  " << command->synopsis << "\n      " << command->summary << "\n";
+    out << "  " << synopsis(*command) << "\n      " << command->summary << "\n";
   out << "\n"
       << kDescription << "\n\n"
       << kProgram << " COMMAND --help shows one command; " << kProgram
@@ -203,14 +199,36 @@ std::string usageText()
 std::string commandHelpText(const Command& command)
 {
   std::ostringstream out;
-  out << "usage: " << kProgram << " " << command.synopsis << "\n\n" << command.summary << "\n";
+  out << "usage: " << kProgram << " " << synopsis(command) << "\n\n" << command.summary << "\n";
+  if (!command.details.empty())
+    out << "\n" << command.details << "\n";
   const auto options = synopsisOptions(command);
-  if (!options.empty())
+  auto section = [&](const char* title, bool positional)
   {
-    out << "\noptions:\n";
+    bool any = false;
     for (const SynopsisOption& o : options)
-      out << "  " << o.name << (o.takesValue ? " " + o.placeholder : std::string()) << "\n";
-  }
+    {
+      if (o.positional != positional)
+        continue;
+      if (!any)
+        out << "\n" << title << ":\n";
+      any = true;
+      std::string head = "  " + o.name + (o.many ? "..." : "");
+      if (o.takesValue)
+        head += " " + o.placeholder;
+      if (o.required && !positional)
+        head += " (required)";
+      out << head;
+      if (head.size() < 30)
+        out << std::string(30 - head.size(), ' ');
+      else
+        out << "\n" << std::string(30, ' ');
+      out << o.help << "\n";
+    }
+  };
+  section("arguments", true);
+  section("options", false);
+  out << "  -h, --help                  show this help and exit\n";
   return out.str();
 }
 
@@ -235,7 +253,7 @@ std::string overviewManPage()
       << roff(kDescription) << "\n.SH COMMANDS\n";
   for (const Command* command : commands())
     out << ".TP\n"
-        << roffSynopsis(command->synopsis) << "\n"
+        << roffSynopsis(synopsis(*command)) << "\n"
         << roff(command->summary) << ". See \\fB" << roff(kProgram) << "\\-" << roff(command->name)
         << "\\fR(1).\n";
   out << ".SH EXIT STATUS\n"
@@ -257,26 +275,34 @@ std::string commandManPage(const Command& command)
   out << manHeader(page) << ".SH NAME\n"
       << roff(page) << " \\- " << roff(command.summary) << "\n"
       << ".SH SYNOPSIS\n"
-      << "\\fB" << roff(kProgram) << "\\fR " << roffSynopsis(command.synopsis) << "\n"
+      << "\\fB" << roff(kProgram) << "\\fR " << roffSynopsis(synopsis(command)) << "\n"
       << ".SH DESCRIPTION\n"
-      << roff(command.summary) << ".\n.PP\n"
-      << roff(kDescription) << "\n";
+      << roff(command.summary) << ".\n.PP\n";
+  if (!command.details.empty())
+    out << roff(command.details) << "\n.PP\n";
+  out << roff(kDescription) << "\n";
   const auto options = synopsisOptions(command);
-  if (!options.empty())
+  // Each argument and option with its text, as the parser declares them.
+  auto section = [&](const char* title, bool positional)
   {
-    // The options as the synopsis gives them, one a line (the help has no text per option).
-    out << ".SH OPTIONS\n.PP\n";
-    bool first = true;
+    bool any = false;
     for (const SynopsisOption& o : options)
     {
-      out << (first ? "" : ".br\n") << "\\fB" << roff(o.name) << "\\fR";
+      if (o.positional != positional)
+        continue;
+      if (!any)
+        out << ".SH " << title << "\n";
+      any = true;
+      out << ".TP\n"
+          << (positional ? "\\fI" : "\\fB") << roff(o.name) << "\\fR" << (o.many ? "..." : "");
       if (o.takesValue)
         out << " " << (isChoiceList(o.placeholder) ? "\\fB" : "\\fI") << roff(o.placeholder)
             << "\\fR";
-      out << "\n";
-      first = false;
+      out << "\n" << roff(o.help) << (o.required && !positional ? " (required)" : "") << "\n";
     }
-  }
+  };
+  section("ARGUMENTS", true);
+  section("OPTIONS", false);
   out << ".SH EXIT STATUS\n"
       << roff(kExitStatus) << "\n"
       << ".SH SEE ALSO\n\\fB" << roff(kProgram) << "\\fR(1)\n";
@@ -309,7 +335,8 @@ std::string bashCompletionScript()
     const auto options = synopsisOptions(*command);
     std::vector<std::string> optionNames{ "--help" };
     for (const SynopsisOption& o : options)
-      optionNames.push_back(o.name);
+      if (!o.positional)
+        optionNames.push_back(o.name);
     out << "        " << command->name << ")\n"
         << "            options=\"" << joined(optionNames) << "\"\n";
     // Options with a value: complete the value (its fixed choices, and files where it may be

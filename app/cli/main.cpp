@@ -1,5 +1,6 @@
-/// rotortwin-cli: the headless front end. Every subcommand lives in a Commands*.cpp module;
-/// every form of the help (text, man pages, bash completion) comes from HelpText.
+/// rotortwin-cli: the headless front end. Every subcommand lives in a Commands*.cpp module and
+/// declares its arguments on a CLI11 parser (CommandRegistry.h); every form of the help (text,
+/// man pages, bash completion) is written from those parsers (HelpText.h).
 #include "CommandRegistry.h"
 #include "HelpText.h"
 #include "io/RigLogError.h"
@@ -122,20 +123,22 @@ int main(int argc, char** argv)
     printUsage(std::cerr);
     return 2;
   }
-  if (std::find(args.begin(), args.end(), "--help") != args.end() ||
-      std::find(args.begin(), args.end(), "-h") != args.end())
-  {
-    std::cout << rotortwin::cli::commandHelpText(*command);
-    return 0;
-  }
   try
   {
-    return command->run(args);
+    // The command's CLI11 parser reads its arguments; -h/--help anywhere shows its help.
+    const auto parsed = rotortwin::cli::parseArgs(*command, args);
+    if (!parsed)
+    {
+      std::cout << rotortwin::cli::commandHelpText(*command);
+      return 0;
+    }
+    return command->run(*parsed);
   }
   catch (const rotortwin::cli::UsageError& e)
   {
-    std::cerr << "rotortwin-cli " << name << ": " << e.what() << "\nusage: " << command->synopsis
-              << "\n";
+    std::cerr << "rotortwin-cli " << name << ": " << e.what() << "\nusage: rotortwin-cli "
+              << rotortwin::cli::synopsis(*command) << "\n(rotortwin-cli " << name
+              << " --help lists every option)\n";
     return 2;
   }
   catch (const rotortwin::io::RigLogError& e)
