@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace rotortwin::cli
@@ -49,6 +50,13 @@ double Args::number(const std::string& name, double fallback) const
   if (auto v = value(name))
     return parseNumber(*v, "--" + name);
   return fallback;
+}
+
+std::string shortNumber(double value)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
 }
 
 std::vector<std::string> splitList(const std::string& text)

@@ -101,6 +101,9 @@ private:
 double parseNumber(const std::string& text, const std::string& what);
 /// Parse "A:B:N" (N values from A to B inclusive; N >= 1, N = 1 means A only).
 std::vector<double> parseRange(const std::string& text, const std::string& what);
+/// A default for a help text, as short as it reads ("60", "0.01", "1e+09"): help texts state the
+/// defaults of the use cases' options structs through it instead of restating them.
+std::string shortNumber(double value);
 /// The non-empty items of a comma-separated list ("X1,Y1,,X2" gives X1, Y1, X2).
 std::vector<std::string> splitList(const std::string& text);
 

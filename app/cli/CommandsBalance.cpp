@@ -150,12 +150,8 @@ std::vector<double> screwMassesOf(const Args& args)
   return sb::defaultScrewMassesKg();
 }
 
-int runBalance(const std::vector<std::string>& argv)
+int runBalance(const Args& args)
 {
-  const Args args(
-    argv,
-    { "reference", "planes", "method", "run", "calibration", "screws-g", "max-holes", "probes" });
-  args.rejectUnknown({ "json" });
   const std::string modelPath = args.positional(0, "MODEL");
   const std::string vectorsPath = args.positional(1, "VECTORS");
   const model::Rotor rotor = model::readModelFile(modelPath);
@@ -427,10 +423,8 @@ std::string campaignMarkdown(const sb::CampaignScores& s,
   return o.str();
 }
 
-int runBalanceCampaign(const std::vector<std::string>& argv)
+int runBalanceCampaign(const Args& args)
 {
-  const Args args(argv, { "out", "write-calibration", "prior-std", "repeatability" });
-  args.rejectUnknown({ "json" });
   const std::string features = args.positional(0, "FEATURES");
   const std::string modelPath = args.positional(1, "MODEL");
   const model::Rotor rotor = model::readModelFile(modelPath);
@@ -536,17 +530,39 @@ int runBalanceCampaign(const std::vector<std::string>& argv)
 
 const CommandRegistrar balanceCommand{
   { "balance",
-    "balance MODEL VECTORS [--reference VECTORS] [--planes NAME,NAME] [--method model|icm|hybrid] "
-    "[--run PREFIX] [--probes P,P] [--calibration FILE] [--screws-g G,G,...] [--max-holes N] "
-    "[--json]",
     "the unbalance per plane from 1X vectors and the screws to mount in the disk holes",
+    [](CommandLine& line)
+    {
+      line.positional("MODEL", "the rotor model (*.rotor.json)");
+      line.positional("VECTORS", "the measured 1X vectors (a vector table)");
+      line.value("reference", "VECTORS", "a run to subtract (e.g. the slow roll)");
+      line.value("planes", "NAME,NAME", "the disks balanced on; default every disk");
+      line.value("method",
+                 "model|icm|hybrid",
+                 "the twin's influence, measured influence coefficients, or both; default the "
+                 "calibration's, else model");
+      line.value("run", "PREFIX", "use the rows whose run name starts with PREFIX");
+      line.value("probes", "P,P", "use only these probes");
+      line.value("calibration", "FILE", "balancing calibration; default the one beside the model");
+      line.value("screws-g", "G,G,...", "the screw masses at hand [g]; default the kit's");
+      line.value("max-holes", "N", "holes used per plane at most; default 2");
+      line.json();
+    },
     &runBalance }
 };
 const CommandRegistrar balanceCampaignCommand{
   { "balance-campaign",
-    "balance-campaign FEATURES MODEL [--out FILE.md] [--write-calibration FILE] [--prior-std S] "
-    "[--repeatability N] [--json]",
     "identify a labelled campaign's known unbalances by ICM, twin and hybrid, scored",
+    [](CommandLine& line)
+    {
+      line.positional("FEATURES", "the campaign's labelled 1X vectors (a vector table)");
+      line.positional("MODEL", "the rotor model with two disks (*.rotor.json)");
+      line.value("out", "FILE.md", "write the scores as a Markdown table");
+      line.value("write-calibration", "FILE", "write the balancing calibration learned");
+      line.value("prior-std", "S", "hybrid: relative standard deviation of the twin prior");
+      line.value("repeatability", "N", "bootstrap resamples of the scores; default 20");
+      line.json();
+    },
     &runBalanceCampaign }
 };
 

@@ -364,19 +364,8 @@ void printEvent(const io::StreamEvent& e, bool json)
   std::cout.flush();
 }
 
-int runLive(const std::vector<std::string>& argv)
+int runLive(const Args& args)
 {
-  const Args args(argv,
-                  { "source",
-                    "record",
-                    "duration",
-                    "keyphasor",
-                    "probes",
-                    "batch",
-                    "stall-s",
-                    "learn-s",
-                    "max-rpm" });
-  args.rejectUnknown({ "json" });
   const std::string modelPath = args.positional(0, "MODEL");
   if (args.positionals().size() > 1)
     throw UsageError("unexpected argument '" + args.positionals()[1] + "'");
@@ -554,15 +543,35 @@ int runLive(const std::vector<std::string>& argv)
 
 const CommandRegistrar kLive{
   { "live",
-    "live MODEL --source SOURCE [--record FILE] [--duration S] [--keyphasor NAME] "
-    "[--probes A,B] [--batch N] [--stall-s S] [--learn-s S] [--max-rpm RPM] [--json]",
-    "follow a running rig revolution by revolution against the twin (SOURCE: "
-    "replay:FILE[,speed=N|max] or mqtt://HOST:PORT/TOPIC): 1X/2X per probe, the twin's 1X at "
-    "the measured speed and the residual per batch of N revolutions (vector mean), stream events "
-    "(drops, stalls, changes); the tracking twin's unbalance per disk plane with its standard "
-    "deviation, deflection at disks and bearings, residuals against the healthy twin learned "
-    "over the first --learn-s seconds (default 60), findings with time, location and evidence; "
-    "--record FILE writes the session as it arrives",
+    "follow a running rig revolution by revolution against the twin: 1X/2X per probe, the "
+    "twin's 1X at the measured speed and the residual per batch of N revolutions (vector mean), "
+    "stream events (drops, stalls, changes); the tracking twin's unbalance per disk plane with "
+    "its standard deviation, deflection at disks and bearings, residuals against the healthy "
+    "twin, findings with time, location and evidence",
+    [](CommandLine& line)
+    {
+      line.positional("MODEL", "the twin (*.rotor.json)");
+      line.requiredValue("source",
+                         "SOURCE",
+                         "replay:FILE[,speed=N|max] (a log replayed as a stream) or "
+                         "mqtt://HOST:PORT/TOPIC");
+      line.value("record", "FILE", "write the session to disk as it arrives");
+      line.value("duration", "S", "stop after S seconds of stream; default at its end");
+      line.value("keyphasor", "NAME", "keyphasor channel; default recognised by name");
+      line.value("probes", "A,B", "displacement probes; default recognised by name and unit");
+      line.value("batch", "N", "revolutions per line (vector mean); default 10");
+      line.value("stall-s", "S", "seconds without data that count as a stall; default 1");
+      const twin::LiveTwinOptions defaults;
+      line.value("learn-s",
+                 "S",
+                 "seconds at the start over which the healthy twin and the thresholds are "
+                 "learned; default " + shortNumber(defaults.learningS));
+      line.value("max-rpm",
+                 "RPM",
+                 "highest speed the tracking twin is tabulated for; default " +
+                   shortNumber(defaults.maxSpeedRpm));
+      line.json();
+    },
     &runLive }
 };
 } // namespace
