@@ -565,7 +565,8 @@ const CommandRegistrar kLive{
       line.value("learn-s",
                  "S",
                  "seconds at the start over which the healthy twin and the thresholds are "
-                 "learned; default " + shortNumber(defaults.learningS));
+                 "learned; default " +
+                   shortNumber(defaults.learningS));
       line.value("max-rpm",
                  "RPM",
                  "highest speed the tracking twin is tabulated for; default " +
