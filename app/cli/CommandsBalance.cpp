@@ -8,6 +8,7 @@
 #include "sim/balancing/BalancingCalibration.h"
 #include "sim/balancing/BalancingPlan.h"
 #include "sim/balancing/CampaignScores.h"
+#include "twin/Balancing.h"
 
 #include <nlohmann/json.hpp>
 
@@ -42,27 +43,6 @@ double lagDeg(Complex projectPhasor)
   return a;
 }
 
-std::string readText(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw std::runtime_error(path + ": cannot be read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::optional<sb::BalancingCalibration> calibrationFor(const std::string& modelPath,
-                                                       const std::optional<std::string>& given)
-{
-  const std::string path = given ? *given : sb::calibrationPathFor(modelPath);
-  if (!given && !std::filesystem::exists(path))
-    return std::nullopt;
-  auto c = sb::readCalibrationJson(readText(path), path);
-  c.source = c.source.empty() ? path : c.source;
-  return c;
-}
-
 std::vector<std::string> planesOf(const Args& args, const model::Rotor& rotor)
 {
   std::vector<std::string> planes;
@@ -86,53 +66,6 @@ std::vector<std::string> planesOf(const Args& args, const model::Rotor& rotor)
   return planes;
 }
 
-/// The calibration's matrix restricted to the planes chosen, on the measurement's channels:
-/// channels the calibration lacks are left out (returned in `missing`).
-sb::InfluenceMatrix onChannels(const sb::InfluenceMatrix& cal,
-                               const std::vector<sb::BalancingChannel>& channels,
-                               const std::vector<std::string>& planes,
-                               std::vector<std::size_t>& keep,
-                               std::vector<std::string>& missing)
-{
-  sb::InfluenceMatrix m = cal;
-  m.channels.clear();
-  m.planes = planes;
-  std::vector<Eigen::Index> rows, cols;
-  for (const auto& p : planes)
-  {
-    const auto it = std::find(cal.planes.begin(), cal.planes.end(), p);
-    if (it == cal.planes.end())
-      throw std::runtime_error("the balancing calibration has no plane '" + p + "'");
-    cols.push_back(it - cal.planes.begin());
-  }
-  for (std::size_t i = 0; i < channels.size(); ++i)
-  {
-    const int k = cal.findChannel(channels[i].probe, channels[i].speedRpm);
-    if (k < 0)
-    {
-      missing.push_back(channels[i].probe + " at " + fmt("%.0f", channels[i].speedRpm) + " rpm");
-      continue;
-    }
-    keep.push_back(i);
-    rows.push_back(k);
-    m.channels.push_back(channels[i]);
-  }
-  const auto R = static_cast<Eigen::Index>(rows.size());
-  const auto P = static_cast<Eigen::Index>(cols.size());
-  m.coefficients.resize(R, P);
-  m.referenceM.resize(R);
-  m.sigmaM.resize(R);
-  for (Eigen::Index r = 0; r < R; ++r)
-  {
-    for (Eigen::Index d = 0; d < P; ++d)
-      m.coefficients(r, d) =
-        cal.coefficients(rows[static_cast<std::size_t>(r)], cols[static_cast<std::size_t>(d)]);
-    m.referenceM(r) = cal.referenceM(rows[static_cast<std::size_t>(r)]);
-    m.sigmaM(r) = cal.sigmaM(rows[static_cast<std::size_t>(r)]);
-  }
-  return m;
-}
-
 std::vector<double> screwMassesOf(const Args& args)
 {
   if (auto s = args.value("screws-g"))
@@ -154,104 +87,53 @@ int runBalance(const Args& args)
 {
   const std::string modelPath = args.positional(0, "MODEL");
   const std::string vectorsPath = args.positional(1, "VECTORS");
-  const model::Rotor rotor = model::readModelFile(modelPath);
-  const auto planes = planesOf(args, rotor);
-  const auto calibration = calibrationFor(modelPath, args.value("calibration"));
-
-  std::string method =
-    args.value("method").value_or(calibration ? calibration->defaultMethod : std::string("model"));
-  if (method != "model" && method != "icm" && method != "hybrid")
-    throw UsageError("--method: '" + method + "' is none of model, icm, hybrid");
-  if (method != "model" && !calibration)
-    throw UsageError("--method " + method + ": no balancing calibration beside the model (" +
+  twin::BalancingOptions o;
+  o.rotor = model::readModelFile(modelPath);
+  o.modelPath = modelPath;
+  o.planes = planesOf(args, o.rotor);
+  o.calibrationPath = args.value("calibration").value_or("");
+  o.method = args.value("method").value_or("");
+  if (!o.method.empty() && o.method != "model" && o.method != "icm" && o.method != "hybrid")
+    throw UsageError("--method: '" + o.method + "' is none of model, icm, hybrid");
+  if (!o.method.empty() && o.method != "model" && o.calibrationPath.empty() &&
+      !std::filesystem::exists(sb::calibrationPathFor(modelPath)))
+    throw UsageError("--method " + o.method + ": no balancing calibration beside the model (" +
                      sb::calibrationPathFor(modelPath) +
                      "); give one with --calibration or use --method model");
-
-  io::VectorTable table = readBalancingTable(vectorsPath);
-  if (auto probes = args.value("probes"))
-  {
-    const auto keepProbes = splitList(*probes);
-    std::erase_if(
-      table.vectors,
-      [&](const io::MeasuredVector& v)
-      { return std::find(keepProbes.begin(), keepProbes.end(), v.probe) == keepProbes.end(); });
-    if (table.vectors.empty())
-      throw UsageError("--probes: the table has none of the probes " + *probes);
-  }
   const std::string runPrefix = args.value("run").value_or("");
-  const auto records = recordsOf(table);
-  std::vector<sb::BalancingChannel> channels = sb::channelsOf(records);
-  sb::BalancingRun run = sb::runOf(records, channels, runPrefix);
-  run.name = runPrefix.empty() ? vectorsPath : runPrefix;
-  if (std::all_of(
-        run.repeatsM.begin(), run.repeatsM.end(), [](const auto& r) { return r.empty(); }))
-    throw UsageError("--run: no row of " + vectorsPath + " has a run name starting with '" +
-                     runPrefix + "'");
+  o.state = { vectorsPath, runPrefix };
   if (auto ref = args.value("reference"))
+    o.subtract = { *ref, "" };
+  if (auto probes = args.value("probes"))
+    o.probes = splitList(*probes);
+  o.screwMassesKg = screwMassesOf(args);
+  o.maxHolesPerPlane = static_cast<int>(args.number("max-holes", 2));
+  twin::BalancingResult r;
+  try
   {
-    try
-    {
-      sb::subtractReference(
-        run, sb::runOf(recordsOf(readBalancingTable(*ref)), channels), channels);
-    }
-    catch (const std::invalid_argument& e)
-    {
-      throw std::runtime_error(*ref + ": " + e.what());
-    }
+    r = twin::runBalancing(o);
   }
-
-  const sb::BalancingFrame frame = calibration ? calibration->frame : sb::BalancingFrame{};
-  sb::InfluenceMatrix matrix;
-  std::vector<std::string> missing;
-  if (method == "model")
-    matrix = sb::twinInfluenceMatrix(rotor, channels, planes, frame);
-  else
+  catch (const std::runtime_error& e)
   {
-    const auto it = calibration->matrices.find(method);
-    if (it == calibration->matrices.end())
-      throw UsageError("--method " + method + ": the balancing calibration has no " + method +
-                       " matrix");
-    std::vector<std::size_t> keep;
-    matrix = onChannels(it->second, channels, planes, keep, missing);
-    if (matrix.channels.empty())
-      throw std::runtime_error("no probe and speed of " + vectorsPath +
-                               " is in the balancing calibration (it has " +
-                               std::to_string(it->second.channels.size()) + " channels)");
-    sb::BalancingRun sub;
-    sub.name = run.name;
-    for (auto i : keep)
-      sub.repeatsM.push_back(run.repeatsM[i]);
-    run = sub;
-    channels = matrix.channels;
+    const std::string what = e.what();
+    if (!runPrefix.empty() && what.find("run name starting with") != std::string::npos)
+      throw UsageError("--run: " + what);
+    if (what.find("holds no 1X vector of the probes chosen") != std::string::npos &&
+        args.value("probes"))
+      throw UsageError("--probes: " + what);
+    throw;
   }
-
-  sb::PlanOptions po;
-  // Vectors relative to a reference (the campaign's responses, or --reference): the unbalance
-  // found is the one added since the reference, and the calibration's reference vector applies.
-  po.estimate.subtractReference = true;
-  po.screwMassesKg = screwMassesOf(args);
-  po.maxHolesPerPlane = static_cast<int>(args.number("max-holes", 2));
-  const sb::RotorMass mass = sb::rotorMassOf(rotor);
-  po.rotorMassKg = mass.massKg;
-  po.centreOfMassM = mass.centreOfMassM;
-  for (const auto& p : planes)
-    for (const auto& d : rotor.disks)
-      if (d.name == p)
-        po.planePositionsM.push_back(d.positionM);
-  const sb::BalancingPlan plan = sb::planBalancing(matrix, run, po);
+  const std::string method = r.methodUsed;
+  const auto& plan = r.plan;
+  const auto& channels = r.channels;
+  const auto& missing = r.channelsWithoutCalibration;
+  const sb::BalancingFrame frame = r.frame;
+  const double rotorMassKg = r.rotorMassKg;
+  std::string bookkeeping;
+  for (const auto& line : twin::bookkeepingLines(o, r))
+    bookkeeping += (bookkeeping.empty() ? "" : " ") + line;
 
   const std::string senseText = sb::toString(frame.sense);
-  const std::string bookkeeping =
-    "angles on the rig's hole scale, counted " + senseText +
-    " from its 0 deg mark; the 0 deg "
-    "mark is at " +
-    fmt("%.1f", frame.keyphasorOffsetDeg) +
-    " deg from the keyphasor in the model's frame (+x towards +y at the keyphasor pulse)" +
-    (calibration ? ", fitted from the trial conditions of " + calibration->source
-                 : std::string(", assumed (no balancing calibration beside the model)")) +
-    "; the unbalance is the one added since the reference state; the correction is ADDED "
-    "(remove the same mass 180 deg away to drill instead); no trial weight is on the rotor";
-
   if (args.flag("json"))
   {
     ordered_json j;
@@ -260,7 +142,8 @@ int runBalance(const Args& args)
     j["method"] = method;
     j["frame"] = { { "angle_sense", senseText },
                    { "keyphasor_offset_deg", frame.keyphasorOffsetDeg },
-                   { "source", calibration ? calibration->source : std::string("assumed") } };
+                   { "source",
+                     r.frameSource == "calibration" ? r.calibrationSource : r.frameSource } };
     j["bookkeeping"] = bookkeeping;
     j["condition_number"] = plan.estimate.conditionNumber;
     j["residual_relative"] = plan.estimate.residualRelative;
@@ -296,7 +179,7 @@ int runBalance(const Args& args)
                      { "after_phase_lag_deg", lagDeg(p.afterM) } });
     j["predicted"] = vj;
     if (plan.gradeKnown)
-      j["iso_21940_11"] = { { "rotor_mass_kg", po.rotorMassKg },
+      j["iso_21940_11"] = { { "rotor_mass_kg", rotorMassKg },
                             { "speed_rpm", plan.serviceSpeedRpm },
                             { "grade_before_mm_s", plan.gradeBefore.gradeMmPerS },
                             { "equivalent_before_mm_s", plan.gradeBefore.equivalentMmPerS },
@@ -330,7 +213,7 @@ int runBalance(const Args& args)
   }
   if (plan.gradeKnown)
     std::cout << "ISO 21940-11 at " << fmt("%.0f", plan.serviceSpeedRpm) << " rpm, rotor "
-              << fmt("%.2f", po.rotorMassKg) << " kg: G "
+              << fmt("%.2f", rotorMassKg) << " kg: G "
               << fmt("%.3g", plan.gradeBefore.equivalentMmPerS) << " (grade G "
               << fmt("%g", plan.gradeBefore.gradeMmPerS) << ") before, G "
               << fmt("%.3g", plan.gradeAfter.equivalentMmPerS) << " (grade G "

@@ -10,7 +10,7 @@ add_library(rotortwin_workbench STATIC ${workbench_sources} ${workbench_forms}
   ${PROJECT_SOURCE_DIR}/resources/rotortwin.qrc)
 target_include_directories(rotortwin_workbench PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotortwin_workbench
-  PUBLIC rotortwin_views rotortwin_model rotortwin_sim rotortwin_signal rotortwin_io
+  PUBLIC rotortwin_views rotortwin_model rotortwin_sim rotortwin_signal rotortwin_io rotortwin_twin
     Qt6::Widgets Qt6::Charts Qt6::PrintSupport Qt6::Svg Qt6::Concurrent
   PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(rotortwin_workbench PROPERTIES
