@@ -1,7 +1,8 @@
 # The workbench: main window, panels, project, undo, live tuning, report. It drives the model,
 # signal, sim and io libraries and shows their results through src/views; it computes nothing
 # they compute. Designer forms live in ui/, icons in resources/, translations in translations/.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
+# Multimedia: the Live panel's sound-card input (Debian qt6-multimedia-dev).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent Multimedia)
 
 file(GLOB_RECURSE workbench_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
@@ -11,7 +12,7 @@ add_library(rotortwin_workbench STATIC ${workbench_sources} ${workbench_forms}
 target_include_directories(rotortwin_workbench PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rotortwin_workbench
   PUBLIC rotortwin_views rotortwin_model rotortwin_sim rotortwin_signal rotortwin_io rotortwin_twin
-    Qt6::Widgets Qt6::Charts Qt6::PrintSupport Qt6::Svg Qt6::Concurrent
+    Qt6::Widgets Qt6::Charts Qt6::PrintSupport Qt6::Svg Qt6::Concurrent Qt6::Multimedia
   PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(rotortwin_workbench PROPERTIES
   AUTOMOC ON AUTOUIC ON AUTORCC ON

@@ -21,6 +21,7 @@
 #include "workbench/FileSpectra.h"
 #include "workbench/ImportPanel.h"
 #include "workbench/InstallLocations.h"
+#include "workbench/LivePanel.h"
 #include "workbench/LiveTuner.h"
 #include "workbench/LogLoader.h"
 #include "workbench/LogReadJob.h"
@@ -665,6 +666,27 @@ void MainWindow::createActions()
         m_balancingDock->show();
         m_balancingDock->raise();
       });
+  // Live: the running rig against the twin, in a window of its own (it wants the screen).
+  add(m_analysisMenu,
+      QStringLiteral("actLive"),
+      QString(),
+      QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L),
+      [this]
+      {
+        auto* live = findChild<LivePanel*>();
+        if (!live)
+        {
+          live = new LivePanel(m_document, this);
+          live->setWindowFlag(Qt::Window);
+          live->setWindowTitle(tr("Live"));
+          const QRect screen =
+            this->screen() ? this->screen()->availableGeometry() : QRect(0, 0, 1280, 800);
+          live->resize(std::min(1400, screen.width() - 40), std::min(860, screen.height() - 90));
+        }
+        live->show();
+        live->raise();
+        live->activateWindow();
+      });
   add(m_helpMenu,
       QStringLiteral("actAbout"),
       QString(),
@@ -730,6 +752,7 @@ void MainWindow::retranslate()
     { QStringLiteral("actCancel"), tr("&Cancel analysis") },
     { QStringLiteral("actFaults"), tr("&Fault studies...") },
     { QStringLiteral("actBalancing"), tr("&Balancing...") },
+    { QStringLiteral("actLive"), tr("&Live...") },
     { QStringLiteral("actAbout"), tr("&About RotorTwin") },
   };
   for (auto* a : findChildren<QAction*>())

@@ -25,3 +25,4 @@ target_compile_definitions(FirstPaintGuardTest PRIVATE
 add_dependencies(FirstPaintGuardTest rotortwin)
 include(panels.cmake)
 include(recovery.cmake)
+include(live.cmake)

@@ -1,0 +1,255 @@
+/// The Live panel (issue 14) driven as a user does: Analysis > Live (Ctrl+Shift+L) on the main
+/// window, the shipped simulated run chosen as a replay at 2x real time, recording ticked, the
+/// healthy run learned over 1 s, Start clicked; every tab looked at while data arrives (time
+/// traces, orbits, spectrum, waterfall, Bode, residuals with thresholds, 3D shaft, findings),
+/// Pause holds the display, the run ends by itself, the recording reads back with every sample
+/// of the log (float32), and the sound-card choice lists the inputs found or says there are
+/// none. The GUI thread's longest event-loop gap and the sample-to-screen latencies are logged
+/// (qInfo), not asserted (speed goals live in rotortwin-bench).
+#include "StallProbe.h"
+#include "TestSupport.h"
+
+#include "io/RigLogReader.h"
+#include "views/BodeView.h"
+#include "views/OrbitView.h"
+#include "views/SpectrumView.h"
+#include "views/StripChartView.h"
+#include "views/TimeTraceView.h"
+#include "views/WaterfallView.h"
+#include "workbench/LivePanel.h"
+#include "workbench/LiveTuner.h"
+#include "workbench/MainWindow.h"
+#include "workbench/ProjectDocument.h"
+#include "workbench/SoundCardSource.h"
+#include "workbench/WorkbenchApplication.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QTabBar>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+
+using namespace rotortwin;
+using namespace rotortwin::workbench;
+
+namespace
+{
+const QString kSample = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis-simulated-sample.csv");
+
+void clickTab(QTabWidget* tabs, int index)
+{
+  QTabBar* bar = tabs->tabBar();
+  QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(index).center());
+}
+
+void setText(QLineEdit* edit, const QString& text)
+{
+  edit->selectAll();
+  QTest::keyClick(edit, Qt::Key_Delete);
+  QTest::keyClicks(edit, text);
+}
+
+void screenshot(QWidget* w, const QString& name)
+{
+  QString dir = qEnvironmentVariable("ROTORTWIN_SCREENSHOT_DIR");
+  if (dir.isEmpty())
+    dir = QDir::tempPath();
+  w->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+}
+} // namespace
+
+class LivePanelGuiTest : public QObject
+{
+  Q_OBJECT
+
+private Q_SLOTS:
+  void replayThroughThePanel()
+  {
+    QStandardPaths::setTestModeEnabled(true);
+    initialiseApplication(*qobject_cast<QApplication*>(QCoreApplication::instance()));
+    ProjectDocument::discardRecovery();
+    MainWindow window;
+    window.resize(1600, 1000);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.openModel(QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis.rotor.json"), true));
+    QTRY_VERIFY_WITH_TIMEOUT(window.document()->rotor().disks.size() == 3, 60000);
+    // The main window's own analysis of the model (views, Campbell) first, so that the stall
+    // probe below measures the Live panel.
+    QTRY_VERIFY_WITH_TIMEOUT(
+      !window.liveTuner()->isBusy() &&
+        (!window.liveResult().speedsRpm.empty() || !window.liveResult().error.empty()),
+      600000);
+    QTest::qWait(500);
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    QTest::keyClick(&window, Qt::Key_L, Qt::ControlModifier | Qt::ShiftModifier);
+    LivePanel* live = nullptr;
+    QTRY_VERIFY((live = window.findChild<LivePanel*>()) != nullptr);
+    QTRY_VERIFY(live->isVisible());
+    live->resize(1400, 860);
+
+    auto* kind = live->findChild<QComboBox*>(QStringLiteral("liveSourceKind"));
+    auto* path = live->findChild<QLineEdit*>(QStringLiteral("liveReplayPath"));
+    auto* speed = live->findChild<QDoubleSpinBox*>(QStringLiteral("liveReplaySpeed"));
+    auto* record = live->findChild<QCheckBox*>(QStringLiteral("liveRecord"));
+    auto* recordPath = live->findChild<QLineEdit*>(QStringLiteral("liveRecordPath"));
+    auto* learning = live->findChild<QDoubleSpinBox*>(QStringLiteral("liveLearning"));
+    auto* start = live->findChild<QPushButton*>(QStringLiteral("liveStart"));
+    auto* pause = live->findChild<QPushButton*>(QStringLiteral("livePause"));
+    auto* stop = live->findChild<QPushButton*>(QStringLiteral("liveStop"));
+    auto* tabs = live->findChild<QTabWidget*>(QStringLiteral("liveTabs"));
+    QVERIFY(kind && path && speed && record && recordPath && learning && start && pause && stop &&
+            tabs);
+
+    // The sound card: the inputs found are listed, or the panel says there are none and
+    // Start cannot be pressed.
+    kind->setCurrentIndex(LivePanel::SoundCard);
+    auto* note = live->findChild<QLabel*>(QStringLiteral("liveSoundNote"));
+    const int devices = static_cast<int>(SoundCardSource::inputDevices().size());
+    QCOMPARE(live->soundInputCount(), devices);
+    if (devices == 0)
+    {
+      QVERIFY2(note->text().contains("No sound input"), qPrintable(note->text()));
+      QVERIFY(!start->isEnabled());
+    }
+    else
+      QVERIFY2(note->text().contains(QString::number(devices)), qPrintable(note->text()));
+    screenshot(live, QStringLiteral("live-soundcard"));
+    kind->setCurrentIndex(LivePanel::ReplaySource);
+    QVERIFY(start->isEnabled());
+
+    QTemporaryDir dir;
+    const QString rec = dir.filePath(QStringLiteral("live-gui.csv"));
+    setText(path, kSample);
+    speed->setValue(2.0);
+    learning->setValue(1.0);
+    QTest::mouseClick(record, Qt::LeftButton, {}, QPoint(5, record->height() / 2));
+    QVERIFY(record->isChecked());
+    setText(recordPath, rec);
+
+    test::StallProbe probe(5);
+    probe.start();
+    QElapsedTimer clock;
+    clock.start();
+    QTest::mouseClick(start, Qt::LeftButton);
+    qInfo("Start click returned after %lld ms", clock.elapsed());
+    QTRY_VERIFY(live->isRunning());
+    QVERIFY(!start->isEnabled() && stop->isEnabled());
+    // Revolutions arrive: the 3 s run at 2x takes 1.5 s of wall time after the twin is built.
+    QTRY_VERIFY_WITH_TIMEOUT(live->revolutionsShown() >= 5, 120000);
+
+    // Pause holds the display while the session goes on.
+    QTest::mouseClick(pause, Qt::LeftButton);
+    QVERIFY(live->isPaused());
+    const auto held = live->revolutionsShown();
+    QTest::qWait(300);
+    QCOMPARE(live->revolutionsShown(), held);
+    QTest::mouseClick(pause, Qt::LeftButton);
+    QVERIFY(!live->isPaused());
+
+    // Every tab, as a person clicks through them while the run goes on.
+    for (int t = 0; t < tabs->count(); ++t)
+    {
+      if (t == 6)
+        continue; // the 3D view (OpenGL) is measured on its own below
+      clock.restart();
+      clickTab(tabs, t);
+      qInfo("tab %d click returned after %lld ms", t, clock.elapsed());
+      QTRY_COMPARE(tabs->currentIndex(), t);
+      QTest::qWait(60);
+    }
+    probe.stop(QStringLiteral("Live panel replay at 2x, every chart tab clicked"));
+    // The 3D shaft: its OpenGL view is made when the tab is first shown (VTK's first render is
+    // the cost of the existing 3D view, also paid by the main window's 3D tab).
+    probe.start();
+    clickTab(tabs, 6);
+    QTest::qWait(300);
+    probe.stop(QStringLiteral("Live panel: first showing of the 3D shaft tab"));
+    QTRY_VERIFY_WITH_TIMEOUT(!live->isRunning(), 60000);
+    qInfo("Live panel: longest draw %.1f ms", live->longestDrawMs());
+    for (std::size_t t = 0; t < live->longestTabDrawMs().size(); ++t)
+      qInfo("Live panel: tab %d longest view update %.1f ms", int(t), live->longestTabDrawMs()[t]);
+
+    for (const auto& m : live->messages())
+      qInfo("event: %s", qPrintable(m));
+    // After the run: the views hold what the run gave.
+    clickTab(tabs, 0);
+    auto* traces = live->findChild<views::TimeTraceView*>();
+    QTRY_VERIFY(!traces->csvText().isEmpty());
+    QVERIFY2(traces->csvText().contains("X1"), qPrintable(traces->csvText().left(200)));
+    clickTab(tabs, 1);
+    QTRY_VERIFY2(live->findChild<views::OrbitView*>()->groups().size() == 3,
+                 qPrintable(live->findChild<views::OrbitView*>()->groups().join(',')));
+    clickTab(tabs, 2);
+    QTRY_VERIFY(live->findChild<views::SpectrumView*>()->csvText().contains("Y2"));
+    clickTab(tabs, 3);
+    QTRY_VERIFY(live->findChild<views::WaterfallView*>()->dataSets().size() == 6);
+    clickTab(tabs, 4);
+    auto* bode = live->findChild<views::BodeView*>();
+    QTRY_VERIFY(bode->csvText().contains("measured") && bode->csvText().contains("model"));
+    screenshot(live, QStringLiteral("live-bode"));
+    clickTab(tabs, 5);
+    auto* residuals = live->findChild<views::StripChartView*>();
+    QTRY_VERIFY(!residuals->data().curves.empty());
+    // The thresholds were learned from the first second (the run is 3 s).
+    bool thresholds = true;
+    for (const auto& c : residuals->data().curves)
+      thresholds = thresholds && std::isfinite(c.limit) && c.limit > 0.0 && !c.timeS.empty();
+    QVERIFY(thresholds);
+    screenshot(live, QStringLiteral("live-residuals"));
+    clickTab(tabs, 6);
+    QTest::qWait(500);
+    screenshot(live, QStringLiteral("live-shaft"));
+    clickTab(tabs, 7);
+
+    const QStringList messages = live->messages();
+    const QString all = messages.join('\n');
+    QVERIFY2(all.contains("stream ended"), qPrintable(all));
+    QVERIFY2(all.contains("Recording to"), qPrintable(all));
+    QVERIFY2(live->statusText().contains("Stopped"), qPrintable(live->statusText()));
+    auto* unbalance = live->findChild<QLabel*>(QStringLiteral("liveUnbalance"));
+    QVERIFY2(unbalance->text().contains("g mm"), qPrintable(unbalance->text()));
+
+    // The recording: the whole log, every channel, float32.
+    const io::RigLog original = io::readRigLog(kSample.toStdString());
+    const io::RigLog back = io::readRigLog(rec.toStdString());
+    QCOMPARE(back.channels.size(), original.channels.size());
+    for (std::size_t c = 0; c < original.channels.size(); ++c)
+    {
+      QCOMPARE(back.channels[c].samples.size(), original.channels[c].samples.size());
+      for (std::size_t k = 0; k < original.channels[c].samples.size(); k += 37)
+        QVERIFY(std::abs(back.channels[c].samples[k] - original.channels[c].samples[k]) <=
+                2e-7 * std::abs(original.channels[c].samples[k]) + 1e-30);
+    }
+
+    auto lat = live->latenciesMs();
+    QVERIFY(!lat.empty());
+    std::sort(lat.begin(), lat.end());
+    qInfo("Live panel: sample-to-screen latency median %.1f ms, 95th %.1f ms, max %.1f ms over %d "
+          "draws",
+          lat[lat.size() / 2],
+          lat[lat.size() * 95 / 100],
+          lat.back(),
+          static_cast<int>(lat.size()));
+    screenshot(live, QStringLiteral("live-findings"));
+    window.document()->markSaved();
+  }
+};
+
+int main(int argc, char** argv)
+{
+  rotortwin::workbench::prepareApplication();
+  QApplication app(argc, argv);
+  LivePanelGuiTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+#include "LivePanelGuiTest.moc"
