@@ -1,74 +1,75 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="nb_NO">
 <context>
     <name>AnalysisJobs</name>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="398" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="398"/>
         <source>The model has no drive (/drive: motor inertia and coupling): a time response with speed control needs one. Add it in the model file.</source>
         <translation>Modellen har ingen drivlinje (/drive: motortreghet og kobling): en tidsrespons med turtallsregulering trenger en. Legg den til i modellfilen.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="403" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="403"/>
         <source>Kp must be zero or positive (it is %1 N m s/rad).</source>
         <translation>Kp må være null eller positiv (den er %1 N m s/rad).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="407" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="407"/>
         <source>Ki must be zero or positive (it is %1 N m/rad).</source>
         <translation>Ki må være null eller positiv (den er %1 N m/rad).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="411" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="411"/>
         <source>Duration must be above 0 s (it is %1 s).</source>
         <translation>Varighet må være over 0 s (den er %1 s).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="414" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="414"/>
         <source>Sample rate must be above 0 Hz (it is %1 Hz).</source>
         <translation>Samplingsrate må være over 0 Hz (den er %1 Hz).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="418" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="418"/>
         <source>Duration times sample rate gives %1 samples; at most 2000000 are kept.</source>
         <translation>Varighet ganger samplingsrate gir %1 sampler; høyst 2000000 beholdes.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="425" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="425"/>
         <source>Ramp time must be above 0 s (it is %1 s).</source>
         <translation>Rampetid må være over 0 s (den er %1 s).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="429" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="429"/>
         <source>Ramp from and Ramp to must be zero or positive speeds.</source>
         <translation>Rampe fra og Rampe til må være null eller positive turtall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="433" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="433"/>
         <source>Reference speed must be zero or positive.</source>
         <translation>Referanseturtall må være null eller positivt.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="441" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="441"/>
         <source>Unbalance response sweep</source>
         <translation>Ubalanserespons over turtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="444" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="444"/>
         <source>Time response with speed control</source>
         <translation>Tidsrespons med turtallsregulering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="447" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="447"/>
         <source>Modes at the operating speed</source>
         <translation>Moder ved driftsturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="450" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="450"/>
         <source>Campbell diagram</source>
         <translation>Campbell-diagram</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="453" />
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="453"/>
         <source>Critical speeds</source>
         <translation>Kritiske turtall</translation>
     </message>
@@ -76,7 +77,7 @@
 <context>
     <name>AppSettings</name>
     <message>
-        <location filename="../src/workbench/AppSettings.cpp" line="24" />
+        <location filename="../src/workbench/AppSettings.cpp" line="25"/>
         <source>System default</source>
         <translation>Systemets standard</translation>
     </message>
@@ -144,7 +145,7 @@
     </message>
     <message>
         <source>Browse...</source>
-        <translation type="vanished">Bla gjennom...</translation>
+        <translation>Bla gjennom...</translation>
     </message>
     <message>
         <source>Choose or drop a log file (.csv .mat .lvm .uff .wav)</source>
@@ -281,19 +282,19 @@
     </message>
     <message>
         <source>Time traces</source>
-        <translation type="vanished">Tidsforløp</translation>
+        <translation>Tidsforløp</translation>
     </message>
     <message>
         <source>Orbits</source>
-        <translation type="vanished">Baner</translation>
+        <translation>Baner</translation>
     </message>
     <message>
         <source>Spectrum</source>
-        <translation type="vanished">Spektrum</translation>
+        <translation>Spektrum</translation>
     </message>
     <message>
         <source>Bode</source>
-        <translation type="vanished">Bode</translation>
+        <translation>Bode</translation>
     </message>
     <message>
         <source>Polar</source>
@@ -305,7 +306,7 @@
     </message>
     <message>
         <source>Waterfall</source>
-        <translation type="vanished">Fossefall</translation>
+        <translation>Fossefallsdiagram</translation>
     </message>
     <message>
         <source>Mode shapes</source>
@@ -313,7 +314,7 @@
     </message>
     <message>
         <source>3D shaft</source>
-        <translation type="vanished">3D-aksling</translation>
+        <translation>3D-aksel</translation>
     </message>
     <message>
         <source>Import</source>
@@ -793,7 +794,7 @@
         <translation type="vanished">Fase [°]</translation>
     </message>
     <message>
-        <source>%1: "%2" is not a number</source>
+        <source>%1: &quot;%2&quot; is not a number</source>
         <translation type="vanished">%1: «%2» er ikke et tall</translation>
     </message>
     <message>
@@ -817,7 +818,7 @@
         <translation type="vanished">Ingen lagre å justere</translation>
     </message>
     <message>
-        <source>Live tuning: bearing "%1"%2</source>
+        <source>Live tuning: bearing &quot;%1&quot;%2</source>
         <translation type="vanished">Direkte justering: lager «%1»%2</translation>
     </message>
     <message>
@@ -832,175 +833,218 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="46" />
-        <source>%1: unit "%2" is not a length; map it with a scale to mm or m</source>
+        <location filename="../src/workbench/ComparePanel.cpp" line="46"/>
+        <source>%1: unit &quot;%2&quot; is not a length; map it with a scale to mm or m</source>
         <translation>%1: enheten «%2» er ikke en lengde; koble den med en skala til mm eller m</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="59" />
+        <location filename="../src/workbench/LogLoader.cpp" line="68"/>
+        <source>. Enter the sample rate in the Sample rate field above.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LogLoader.cpp" line="69"/>
+        <source>. Import the file through the Import panel and enter its sample rate there.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LogLoader.cpp" line="73"/>
+        <source>. Nothing was imported; copy the file again from where it was recorded.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LogLoader.cpp" line="91"/>
         <source>Channel %1: the scale must be a finite, non-zero number</source>
         <translation>Kanal %1: skalaen må være et endelig tall forskjellig fra null</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="69" />
-        <source>Channel %1: the model has no probe named "%2"</source>
+        <location filename="../src/workbench/LogLoader.cpp" line="101"/>
+        <source>Channel %1: the model has no probe named &quot;%2&quot;</source>
         <translation>Kanal %1: modellen har ingen probe som heter «%2»</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="72" />
+        <location filename="../src/workbench/LogLoader.cpp" line="104"/>
         <source>Channel %1: probe %2 is already mapped to another channel</source>
         <translation>Kanal %1: probe %2 er allerede koblet til en annen kanal</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="77" />
+        <location filename="../src/workbench/LogLoader.cpp" line="109"/>
         <source>Only one channel can be the keyphasor (%1 are)</source>
         <translation>Bare én kanal kan være keyphasor (%1 er det)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ReportWriter.cpp" line="258" />
+        <location filename="../src/workbench/ReportWriter.cpp" line="280"/>
         <source>%1: the PDF could not be written</source>
         <translation>%1: PDF-filen kunne ikke skrives</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ReportWriter.cpp" line="272" />
-        <location filename="../src/workbench/ReportWriter.cpp" line="279" />
+        <location filename="../src/workbench/ReportWriter.cpp" line="264"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="294"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="302"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="309"/>
         <source>%1: cannot write: %2</source>
         <translation>%1: kan ikke skrive: %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="139" />
-        <source>%1: not in log '%2' (left out)</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="139"/>
+        <source>%1: not in log &apos;%2&apos; (left out)</source>
         <translation>%1: finnes ikke i loggen «%2» (utelatt)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="146" />
-        <source>%1: channel '%2' is in '%3', not a length (left out)</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="146"/>
+        <source>%1: channel &apos;%2&apos; is in &apos;%3&apos;, not a length (left out)</source>
         <translation>%1: kanalen «%2» er i «%3», ikke en lengde (utelatt)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="154" />
-        <source>%1: the measured vector is NaN (non-finite samples in '%2'; left out)</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="154"/>
+        <source>%1: the measured vector is NaN (non-finite samples in &apos;%2&apos;; left out)</source>
         <translation>%1: den målte vektoren er NaN (ikke-endelige sampler i «%2»; utelatt)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="206" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="206"/>
         <source>every bearing</source>
         <translation>alle lagre</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="227" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="227"/>
         <source>disk %1</source>
         <translation>skive %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="230" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="230"/>
         <source>bearing %1</source>
         <translation>lager %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="231" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="231"/>
         <source>node %1</source>
         <translation>node %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="271" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="271"/>
         <source>unbalance</source>
         <translation>ubalanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="273" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="273"/>
         <source>force</source>
         <translation>kraft</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="275" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="275"/>
         <source>force and moment</source>
         <translation>kraft og moment</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="287" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="287"/>
         <source>%1 g mm</source>
         <translation>%1 g mm</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1141" />
-        <source>The model has no probes: add the rig's probes in the Model panel (the measured vectors are compared probe by probe).</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1141"/>
+        <source>The model has no probes: add the rig&apos;s probes in the Model panel (the measured vectors are compared probe by probe).</source>
         <translation>Modellen har ingen prober: legg til riggens prober i Modell-panelet (de målte vektorene sammenlignes probe for probe).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1144" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1144"/>
         <source>No log loaded: import a run with probe channels and a keyphasor (File &gt; Import log).</source>
         <translation>Ingen logg er lastet: importer en kjøring med probekanaler og en keyphasor (Fil &gt; Importer logg).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1148" />
-        <source>Log '%1' is no longer loaded.</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1148"/>
+        <source>Log &apos;%1&apos; is no longer loaded.</source>
         <translation>Loggen «%1» er ikke lenger lastet.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1150" />
-        <source>Log '%1' has no keyphasor channel: map one in the Import panel (the 1x and 2x vectors need the shaft angle).</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1150"/>
+        <source>Log &apos;%1&apos; has no keyphasor channel: map one in the Import panel (the 1x and 2x vectors need the shaft angle).</source>
         <translation>Loggen «%1» har ingen keyphasor-kanal: koble en i Import-panelet (1x- og 2x-vektorene trenger akslingsvinkelen).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1157" />
-        <source>Log '%1' has no channel mapped to a model probe: map the probe channels in the Import panel.</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1157"/>
+        <source>Log &apos;%1&apos; has no channel mapped to a model probe: map the probe channels in the Import panel.</source>
         <translation>Loggen «%1» har ingen kanal koblet til en probe i modellen: koble probekanalene i Import-panelet.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1742" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1742"/>
         <source>The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 µm): the 2x fit describes noise, not a fault.</source>
         <translation>Målt 2x (høyst %1 µm) er under 1 % av 1x (%2 µm): 2x-tilpasningen beskriver støy, ikke en feil.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1876" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1876"/>
         <source>bearing envelope</source>
         <translation>lager, omhyllingsspekter</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1884" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1884"/>
         <source>%1: envelope band %2-%3 Hz</source>
         <translation>%1: omhyllingsbånd %2-%3 Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2011" />
-        <source>No residual monitor: it compares the 1x and 2x vectors with the twin's and needs a keyphasor; the spectral and bearing rules ran at %1 rpm (%2).</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2011"/>
+        <source>No residual monitor: it compares the 1x and 2x vectors with the twin&apos;s and needs a keyphasor; the spectral and bearing rules ran at %1 rpm (%2).</source>
         <translation>Ingen residualovervåking: den sammenligner 1x- og 2x-vektorene med tvillingens og trenger en keyphasor; spektral- og lagerreglene kjørte ved %1 o/min (%2).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2020" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2020"/>
         <source>Bearing defect frequencies at %1 rpm: FTF %2, BPFO %3, BPFI %4, 2x BSF %5 Hz.</source>
         <translation>Lagerfeilfrekvenser ved %1 o/min: FTF %2, BPFO %3, BPFI %4, 2x BSF %5 Hz.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2049" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2049"/>
         <source>keyphasor</source>
         <translation>keyphasor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2083" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2083"/>
         <source>Residual monitor: every probe and order within its threshold (the log agrees with the twin at %1 rpm).</source>
         <translation>Residualovervåking: alle prober og ordener innenfor terskelen (loggen stemmer med tvillingen ved %1 o/min).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2088" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2088"/>
         <source>twin residual</source>
         <translation>tvillingresidual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1877" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1877"/>
         <source>spectrum</source>
         <translation>spektrum</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1879" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1879"/>
         <source>%1: ISO 10816-1 zone %2 (%3 mm/s RMS)</source>
         <translation>%1: ISO 10816-1 sone %2 (%3 mm/s RMS)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2136" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2136"/>
         <source>orbit / full spectrum</source>
         <translation>banekurve / fullt spektrum</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FileSpectra.cpp" line="41"/>
+        <source>FRF magnitude |H|</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FileSpectra.cpp" line="42"/>
+        <source>FRF magnitude |H| [%1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FileSpectra.cpp" line="45"/>
+        <source>Amplitude (as in the file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FileSpectra.cpp" line="46"/>
+        <source>Amplitude [%1] (as in the file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FileSpectra.cpp" line="71"/>
+        <source>This log holds no time series, only frequency data (%1).
+It is shown in the Spectrum view.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1019,34 +1063,62 @@
     </message>
 </context>
 <context>
+    <name>RunNaming</name>
+    <message>
+        <location filename="../src/workbench/RunNaming.cpp" line="17"/>
+        <source>Unbalance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/RunNaming.cpp" line="19"/>
+        <source>Time response</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/RunNaming.cpp" line="21"/>
+        <source>Modes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/RunNaming.cpp" line="23"/>
+        <source>Campbell</source>
+        <translation type="unfinished">Campbell</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/RunNaming.cpp" line="25"/>
+        <source>Critical speeds</source>
+        <translation type="unfinished">Kritiske turtall</translation>
+    </message>
+</context>
+<context>
     <name>SettingsDialog</name>
     <message>
-        <location filename="../ui/SettingsDialog.ui" line="9" />
+        <location filename="../ui/SettingsDialog.ui" line="9"/>
         <source>Settings</source>
         <translation>Innstillinger</translation>
     </message>
     <message>
-        <location filename="../ui/SettingsDialog.ui" line="16" />
+        <location filename="../ui/SettingsDialog.ui" line="16"/>
         <source>&amp;Language:</source>
         <translation>&amp;Språk:</translation>
     </message>
     <message>
-        <location filename="../ui/SettingsDialog.ui" line="25" />
+        <location filename="../ui/SettingsDialog.ui" line="25"/>
         <source>&amp;Displacement unit:</source>
         <translation>&amp;Forskyvningsenhet:</translation>
     </message>
     <message>
-        <location filename="../ui/SettingsDialog.ui" line="34" />
+        <location filename="../ui/SettingsDialog.ui" line="34"/>
         <source>&amp;Autosave every:</source>
         <translation>&amp;Autolagre hvert:</translation>
     </message>
     <message>
-        <location filename="../ui/SettingsDialog.ui" line="40" />
+        <location filename="../ui/SettingsDialog.ui" line="40"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../ui/SettingsDialog.ui" line="50" />
+        <location filename="../ui/SettingsDialog.ui" line="50"/>
         <source>A new language applies to menus at once and to every panel after a restart.</source>
         <translation>Et nytt språk gjelder menyene straks og alle paneler etter omstart.</translation>
     </message>
@@ -1129,17 +1201,17 @@
 <context>
     <name>rotortwin::views::BodeView</name>
     <message>
-        <location filename="../src/views/BodeView.cpp" line="25" />
+        <location filename="../src/views/BodeView.cpp" line="25"/>
         <source>Speed [rpm]</source>
         <translation>Turtall [o/min]</translation>
     </message>
     <message>
-        <location filename="../src/views/BodeView.cpp" line="49" />
+        <location filename="../src/views/BodeView.cpp" line="49"/>
         <source>Amplitude [%1 0-pk]</source>
         <translation>Amplitude [%1 0-pk]</translation>
     </message>
     <message>
-        <location filename="../src/views/BodeView.cpp" line="50" />
+        <location filename="../src/views/BodeView.cpp" line="50"/>
         <source>Phase lag [deg]</source>
         <translation>Faseforsinkelse [grader]</translation>
     </message>
@@ -1147,48 +1219,48 @@
 <context>
     <name>rotortwin::views::CampbellView</name>
     <message>
-        <location filename="../src/views/CampbellView.cpp" line="23" />
+        <location filename="../src/views/CampbellView.cpp" line="25"/>
         <source>Spin speed [rpm]</source>
         <translation>Turtall [o/min]</translation>
     </message>
     <message>
-        <location filename="../src/views/CampbellView.cpp" line="24" />
+        <location filename="../src/views/CampbellView.cpp" line="26"/>
         <source>Natural frequency [Hz]</source>
         <translation>Egenfrekvens [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/views/CampbellView.cpp" line="86" />
+        <location filename="../src/views/CampbellView.cpp" line="88"/>
         <source>Forward whirl</source>
         <translation>Medløpende virvling</translation>
     </message>
     <message>
-        <location filename="../src/views/CampbellView.cpp" line="87" />
+        <location filename="../src/views/CampbellView.cpp" line="89"/>
         <source>Backward whirl</source>
         <translation>Motløpende virvling</translation>
     </message>
     <message>
-        <location filename="../src/views/CampbellView.cpp" line="88" />
+        <location filename="../src/views/CampbellView.cpp" line="90"/>
         <source>Whirl not determined</source>
         <translation>Virvelretning ikke bestemt</translation>
     </message>
     <message>
-        <location filename="../src/views/CampbellView.cpp" line="112" />
-        <location filename="../src/views/CampbellView.cpp" line="122" />
+        <location filename="../src/views/CampbellView.cpp" line="114"/>
+        <location filename="../src/views/CampbellView.cpp" line="124"/>
         <source>%1x</source>
         <translation>%1x</translation>
     </message>
     <message>
-        <location filename="../src/views/CampbellView.cpp" line="130" />
+        <location filename="../src/views/CampbellView.cpp" line="132"/>
         <source>Critical speed</source>
         <translation>Kritisk turtall</translation>
     </message>
     <message>
-        <location filename="../src/views/CampbellView.cpp" line="140" />
+        <location filename="../src/views/CampbellView.cpp" line="142"/>
         <source>%1 rpm</source>
         <translation>%1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/views/CampbellView.cpp" line="141" />
+        <location filename="../src/views/CampbellView.cpp" line="143"/>
         <source>%1: %2 rpm</source>
         <translation>%1: %2 o/min</translation>
     </message>
@@ -1196,62 +1268,74 @@
 <context>
     <name>rotortwin::views::ChartViewBase</name>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="287" />
-        <location filename="../src/views/ChartViewBase.cpp" line="291" />
-        <location filename="../src/views/ChartViewBase.cpp" line="299" />
-        <location filename="../src/views/ChartViewBase.cpp" line="314" />
-        <location filename="../src/views/ChartViewBase.cpp" line="322" />
-        <location filename="../src/views/ChartViewBase.cpp" line="325" />
+        <location filename="../src/views/ChartViewBase.cpp" line="299"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="303"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="311"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="326"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="334"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="349"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="492"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="495"/>
         <source>Cannot write %1: %2</source>
         <translation>Kan ikke skrive %1: %2</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="289" />
+        <location filename="../src/views/ChartViewBase.cpp" line="301"/>
         <source>Cannot encode the PNG image %1</source>
         <translation>Kan ikke kode PNG-bildet %1</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="553" />
+        <location filename="../src/views/ChartViewBase.cpp" line="843"/>
         <source>Reset zoom</source>
         <translation>Tilbakestill zoom</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="558" />
+        <location filename="../src/views/ChartViewBase.cpp" line="848"/>
         <source>Export chart</source>
         <translation>Eksporter diagram</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="565" />
+        <location filename="../src/views/ChartViewBase.cpp" line="855"/>
         <source>Export failed</source>
         <translation>Eksporten mislyktes</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="568" />
+        <location filename="../src/views/ChartViewBase.cpp" line="858"/>
         <source>Export PNG...</source>
         <translation>Eksporter PNG...</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="570" />
+        <location filename="../src/views/ChartViewBase.cpp" line="860"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-bilde (*.png)</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="572" />
+        <location filename="../src/views/ChartViewBase.cpp" line="862"/>
         <source>Export SVG...</source>
         <translation>Eksporter SVG...</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="574" />
+        <location filename="../src/views/ChartViewBase.cpp" line="864"/>
         <source>SVG image (*.svg)</source>
         <translation>SVG-bilde (*.svg)</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="576" />
+        <location filename="../src/views/ChartViewBase.cpp" line="866"/>
+        <source>Export PDF...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="869"/>
+        <source>PDF document (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/views/ChartViewBase.cpp" line="871"/>
         <source>Export data as CSV...</source>
         <translation>Eksporter data som CSV...</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="578" />
+        <location filename="../src/views/ChartViewBase.cpp" line="873"/>
         <source>CSV table (*.csv)</source>
         <translation>CSV-tabell (*.csv)</translation>
     </message>
@@ -1259,32 +1343,32 @@
 <context>
     <name>rotortwin::views::ModeShapeView</name>
     <message>
-        <location filename="../src/views/ModeShapeView.cpp" line="23" />
+        <location filename="../src/views/ModeShapeView.cpp" line="23"/>
         <source>Axial position z [mm]</source>
         <translation>Aksial posisjon z [mm]</translation>
     </message>
     <message>
-        <location filename="../src/views/ModeShapeView.cpp" line="62" />
+        <location filename="../src/views/ModeShapeView.cpp" line="62"/>
         <source>Deflection [%1]</source>
         <translation>Utbøyning [%1]</translation>
     </message>
     <message>
-        <location filename="../src/views/ModeShapeView.cpp" line="72" />
+        <location filename="../src/views/ModeShapeView.cpp" line="72"/>
         <source> (x plane)</source>
         <translation> (x-planet)</translation>
     </message>
     <message>
-        <location filename="../src/views/ModeShapeView.cpp" line="73" />
+        <location filename="../src/views/ModeShapeView.cpp" line="73"/>
         <source> (y plane)</source>
         <translation> (y-planet)</translation>
     </message>
     <message>
-        <location filename="../src/views/ModeShapeView.cpp" line="111" />
+        <location filename="../src/views/ModeShapeView.cpp" line="111"/>
         <source>FE nodes</source>
         <translation>FE-noder</translation>
     </message>
     <message>
-        <location filename="../src/views/ModeShapeView.cpp" line="122" />
+        <location filename="../src/views/ModeShapeView.cpp" line="122"/>
         <source>Bearings, disks, probes</source>
         <translation>Lagre, skiver, prober</translation>
     </message>
@@ -1292,52 +1376,52 @@
 <context>
     <name>rotortwin::views::OrbitView</name>
     <message>
-        <location filename="../src/views/OrbitView.cpp" line="26" />
+        <location filename="../src/views/OrbitView.cpp" line="26"/>
         <source>x [µm]</source>
         <translation>x [µm]</translation>
     </message>
     <message>
-        <location filename="../src/views/OrbitView.cpp" line="27" />
+        <location filename="../src/views/OrbitView.cpp" line="27"/>
         <source>y [µm]</source>
         <translation>y [µm]</translation>
     </message>
     <message>
-        <location filename="../src/views/OrbitView.cpp" line="34" />
+        <location filename="../src/views/OrbitView.cpp" line="34"/>
         <source>Station:</source>
         <translation>Stasjon:</translation>
     </message>
     <message>
-        <location filename="../src/views/OrbitView.cpp" line="87" />
+        <location filename="../src/views/OrbitView.cpp" line="87"/>
         <source>all stations</source>
         <translation>alle stasjoner</translation>
     </message>
     <message>
-        <location filename="../src/views/OrbitView.cpp" line="94" />
+        <location filename="../src/views/OrbitView.cpp" line="94"/>
         <source>x (horizontal) [%1]</source>
         <translation>x (horisontal) [%1]</translation>
     </message>
     <message>
-        <location filename="../src/views/OrbitView.cpp" line="95" />
+        <location filename="../src/views/OrbitView.cpp" line="95"/>
         <source>y (vertical) [%1]</source>
         <translation>y (vertikal) [%1]</translation>
     </message>
     <message>
-        <location filename="../src/views/OrbitView.cpp" line="107" />
+        <location filename="../src/views/OrbitView.cpp" line="107"/>
         <source> (filtered)</source>
         <translation> (filtrert)</translation>
     </message>
     <message>
-        <location filename="../src/views/OrbitView.cpp" line="107" />
+        <location filename="../src/views/OrbitView.cpp" line="107"/>
         <source> (direct)</source>
         <translation> (ufiltrert)</translation>
     </message>
     <message>
-        <location filename="../src/views/OrbitView.cpp" line="127" />
+        <location filename="../src/views/OrbitView.cpp" line="127"/>
         <source> keyphasor</source>
         <translation> keyphasor</translation>
     </message>
     <message>
-        <location filename="../src/views/OrbitView.cpp" line="140" />
+        <location filename="../src/views/OrbitView.cpp" line="140"/>
         <source>Keyphasor</source>
         <translation>Keyphasor</translation>
     </message>
@@ -1345,17 +1429,17 @@
 <context>
     <name>rotortwin::views::PolarView</name>
     <message>
-        <location filename="../src/views/PolarView.cpp" line="23" />
+        <location filename="../src/views/PolarView.cpp" line="23"/>
         <source>Phase lag [deg]</source>
         <translation>Faseforsinkelse [grader]</translation>
     </message>
     <message>
-        <location filename="../src/views/PolarView.cpp" line="39" />
+        <location filename="../src/views/PolarView.cpp" line="39"/>
         <source>Amplitude [%1 0-pk]</source>
         <translation>Amplitude [%1 0-pk]</translation>
     </message>
     <message>
-        <location filename="../src/views/PolarView.cpp" line="67" />
+        <location filename="../src/views/PolarView.cpp" line="67"/>
         <source> speed</source>
         <translation> turtall</translation>
     </message>
@@ -1363,17 +1447,17 @@
 <context>
     <name>rotortwin::views::ResidualMapView</name>
     <message>
-        <location filename="../src/views/ResidualMapView.cpp" line="25" />
+        <location filename="../src/views/ResidualMapView.cpp" line="25"/>
         <source>Axial position z [mm]</source>
         <translation>Aksial posisjon z [mm]</translation>
     </message>
     <message>
-        <location filename="../src/views/ResidualMapView.cpp" line="29" />
+        <location filename="../src/views/ResidualMapView.cpp" line="29"/>
         <source>Relative residual [-]</source>
         <translation>Relativ residual [-]</translation>
     </message>
     <message>
-        <location filename="../src/views/ResidualMapView.cpp" line="124" />
+        <location filename="../src/views/ResidualMapView.cpp" line="124"/>
         <source>Best position</source>
         <translation>Beste posisjon</translation>
     </message>
@@ -1381,68 +1465,68 @@
 <context>
     <name>rotortwin::views::ShaftView</name>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="74" />
-        <location filename="../src/views/ShaftView.cpp" line="338" />
+        <location filename="../src/views/ShaftView.cpp" line="75"/>
+        <location filename="../src/views/ShaftView.cpp" line="377"/>
         <source>Play</source>
         <translation>Spill av</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="82" />
+        <location filename="../src/views/ShaftView.cpp" line="83"/>
         <source>Playback speed: cycles per second (harmonic) or recorded seconds per second (time)</source>
         <translation>Avspillingshastighet: perioder per sekund (harmonisk) eller innspilte sekunder per sekund (tid)</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="89" />
+        <location filename="../src/views/ShaftView.cpp" line="90"/>
         <source>Amplitude scale: drawn displacement / true displacement</source>
         <translation>Amplitudeskala: tegnet forskyvning / virkelig forskyvning</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="98" />
+        <location filename="../src/views/ShaftView.cpp" line="99"/>
         <source>Orbit trails</source>
         <translation>Banekurvespor</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="102" />
+        <location filename="../src/views/ShaftView.cpp" line="103"/>
         <source>Reset view</source>
         <translation>Tilbakestill visning</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="109" />
+        <location filename="../src/views/ShaftView.cpp" line="110"/>
         <source>Speed</source>
         <translation>Hastighet</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="111" />
+        <location filename="../src/views/ShaftView.cpp" line="112"/>
         <source>Scale</source>
         <translation>Skala</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="245" />
+        <location filename="../src/views/ShaftView.cpp" line="284"/>
         <source>The 3D view has no image to export (no OpenGL context?)</source>
         <translation>3D-visningen har ikke noe bilde å eksportere (ingen OpenGL-kontekst?)</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="246" />
+        <location filename="../src/views/ShaftView.cpp" line="285"/>
         <source>Cannot write %1: %2</source>
         <translation>Kan ikke skrive %1: %2</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="290" />
+        <location filename="../src/views/ShaftView.cpp" line="329"/>
         <source>   phase %1°</source>
         <translation>   fase %1°</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="321" />
+        <location filename="../src/views/ShaftView.cpp" line="360"/>
         <source>   t = %1 s</source>
         <translation>   t = %1 s</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="324" />
+        <location filename="../src/views/ShaftView.cpp" line="363"/>
         <source>   scale x%1</source>
         <translation>   skala x%1</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="338" />
+        <location filename="../src/views/ShaftView.cpp" line="377"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
@@ -1450,168 +1534,823 @@
 <context>
     <name>rotortwin::views::SpectrumView</name>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="31" />
-        <location filename="../src/views/SpectrumView.cpp" line="122" />
+        <location filename="../src/views/SpectrumView.cpp" line="33"/>
+        <location filename="../src/views/SpectrumView.cpp" line="133"/>
         <source>Frequency [Hz]</source>
         <translation>Frekvens [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="105" />
+        <location filename="../src/views/SpectrumView.cpp" line="115"/>
+        <source>Level [dB re 1 %1]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/views/SpectrumView.cpp" line="116"/>
         <source>Amplitude [%1 0-pk]</source>
         <translation>Amplitude [%1 0-pk]</translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="121" />
+        <location filename="../src/views/SpectrumView.cpp" line="132"/>
         <source>Frequency [Hz] (negative: backward whirl, positive: forward)</source>
         <translation>Frekvens [Hz] (negativ: motløpende virvling, positiv: medløpende)</translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="182" />
-        <location filename="../src/views/SpectrumView.cpp" line="191" />
+        <location filename="../src/views/SpectrumView.cpp" line="197"/>
+        <location filename="../src/views/SpectrumView.cpp" line="206"/>
         <source>%1x</source>
         <translation>%1x</translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="246" />
+        <location filename="../src/views/SpectrumView.cpp" line="299"/>
         <source>Log amplitude</source>
         <translation>Logaritmisk amplitude</translation>
     </message>
 </context>
 <context>
-    <name>rotortwin::views::TimeTraceView</name>
+    <name>rotortwin::views::StripChartView</name>
     <message>
-        <location filename="../src/views/TimeTraceView.cpp" line="25" />
+        <location filename="../src/views/StripChartView.cpp" line="22"/>
         <source>Time [s]</source>
         <translation>Tid [s]</translation>
     </message>
     <message>
-        <location filename="../src/views/TimeTraceView.cpp" line="26" />
+        <location filename="../src/views/StripChartView.cpp" line="30"/>
+        <source>%1 [%2]</source>
+        <translation>%1 [%2]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/StripChartView.cpp" line="66"/>
+        <source>%1 threshold</source>
+        <translation>%1 terskel</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::TimeTraceView</name>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="57"/>
+        <location filename="../src/views/TimeTraceView.cpp" line="212"/>
+        <source>Time [s]</source>
+        <translation>Tid [s]</translation>
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="58"/>
+        <location filename="../src/views/TimeTraceView.cpp" line="170"/>
         <source>Signal</source>
         <translation>Signal</translation>
     </message>
     <message>
-        <location filename="../src/views/TimeTraceView.cpp" line="34" />
+        <location filename="../src/views/TimeTraceView.cpp" line="103"/>
+        <source>Displacement</source>
+        <translation>Forskyvning</translation>
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="105"/>
+        <source>Voltage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="108"/>
+        <source>Acceleration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="111"/>
+        <source>Velocity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="113"/>
+        <source>Speed</source>
+        <translation type="unfinished">Hastighet</translation>
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="115"/>
+        <source>Force</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/views/TimeTraceView.cpp" line="31"/>
         <source>Cursor A</source>
         <translation>Markør A</translation>
     </message>
     <message>
-        <location filename="../src/views/TimeTraceView.cpp" line="34" />
+        <location filename="../src/views/TimeTraceView.cpp" line="31"/>
         <source>Cursor B</source>
         <translation>Markør B</translation>
     </message>
     <message>
-        <location filename="../src/views/TimeTraceView.cpp" line="86" />
         <source>Speed [rpm]</source>
-        <translation>Turtall [o/min]</translation>
+        <translation type="vanished">Turtall [o/min]</translation>
     </message>
     <message>
-        <location filename="../src/views/TimeTraceView.cpp" line="126" />
         <source> [see legend]</source>
-        <translation> [se tegnforklaring]</translation>
+        <translation type="vanished"> [se tegnforklaring]</translation>
     </message>
 </context>
 <context>
     <name>rotortwin::views::WaterfallView</name>
     <message>
-        <location filename="../src/views/WaterfallView.cpp" line="57" />
+        <location filename="../src/views/WaterfallView.cpp" line="57"/>
         <source>Frequency [Hz]</source>
         <translation>Frekvens [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/views/WaterfallView.cpp" line="72" />
+        <location filename="../src/views/WaterfallView.cpp" line="72"/>
         <source>Source:</source>
         <translation>Kilde:</translation>
     </message>
     <message>
-        <location filename="../src/views/WaterfallView.cpp" line="108" />
+        <location filename="../src/views/WaterfallView.cpp" line="108"/>
         <source>(unnamed)</source>
         <translation>(uten navn)</translation>
     </message>
     <message>
-        <location filename="../src/views/WaterfallView.cpp" line="219" />
+        <location filename="../src/views/WaterfallView.cpp" line="219"/>
         <source>Colour: amplitude, 0 dB = %1 %2 0-pk, range %3 dB</source>
         <translation>Farge: amplitude, 0 dB = %1 %2 0-pk, område %3 dB</translation>
     </message>
     <message>
-        <location filename="../src/views/WaterfallView.cpp" line="223" />
+        <location filename="../src/views/WaterfallView.cpp" line="223"/>
         <source>Offset spectra, largest peak = %1 %2 0-pk</source>
         <translation>Forskjøvne spektre, største topp = %1 %2 0-pk</translation>
     </message>
     <message>
-        <location filename="../src/views/WaterfallView.cpp" line="265" />
+        <location filename="../src/views/WaterfallView.cpp" line="265"/>
         <source>Colour map</source>
         <translation>Fargekart</translation>
     </message>
     <message>
-        <location filename="../src/views/WaterfallView.cpp" line="266" />
+        <location filename="../src/views/WaterfallView.cpp" line="266"/>
         <source>Offset lines</source>
         <translation>Forskjøvne linjer</translation>
     </message>
 </context>
 <context>
-    <name>rotortwin::workbench::ComparePanel</name>
+    <name>rotortwin::workbench</name>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="78" />
+        <location filename="../src/workbench/BalancingJob.cpp" line="50"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="71"/>
+        <source>%1: no vector file given</source>
+        <translation type="unfinished">%1: ingen vektorfil oppgitt</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="51"/>
+        <source>Trial on plane 1</source>
+        <translation type="unfinished">Prøve i plan 1</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="51"/>
+        <source>Trial on plane 2</source>
+        <translation type="unfinished">Prøve i plan 2</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="71"/>
+        <source>Reference run</source>
+        <translation type="unfinished">Referansekjøring</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="80"/>
+        <source>from the calibration (%1)</source>
+        <translation type="unfinished">fra kalibreringen (%1)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="82"/>
+        <source>fitted from the trial runs (twin gain %1)</source>
+        <translation type="unfinished">tilpasset fra prøvekjøringene (tvillingforsterkning %1)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="83"/>
+        <source>as entered</source>
+        <translation type="unfinished">som skrevet inn</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="85"/>
+        <source>Angles are on the disk&apos;s hole scale, counted %1 from its 0 deg mark.</source>
+        <translation type="unfinished">Vinkler er på skivens hullskala, talt %1 fra 0-gradersmerket.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="87"/>
+        <source>against the rotation</source>
+        <translation type="unfinished">mot rotasjonen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="88"/>
+        <source>with the rotation</source>
+        <translation type="unfinished">med rotasjonen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="89"/>
+        <source>The keyphasor sees the 0 deg mark at %1 deg (model frame), %2.</source>
+        <translation type="unfinished">Keyphasoren ser 0-gradersmerket ved %1 grader (modellens system), %2.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="94"/>
+        <source>Trial %1 on %2: %3 g at %4 mm, %5 deg, %6, %7.</source>
+        <translation type="unfinished">Prøve %1 på %2: %3 g ved %4 mm, %5 grader, %6, %7.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="98"/>
+        <source>added</source>
+        <translation type="unfinished">lagt til</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="98"/>
+        <source>removed</source>
+        <translation type="unfinished">fjernet</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="99"/>
+        <source>left on for the correction</source>
+        <translation type="unfinished">blir sittende under korreksjonen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="100"/>
+        <source>taken off after its run</source>
+        <translation type="unfinished">tatt av etter sin kjøring</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="102"/>
+        <source>The correction is added: screw the masses listed into the holes. To remove material instead, remove the same mass 180 deg away.</source>
+        <translation type="unfinished">Korreksjonen legges til: skru massene som er oppført inn i hullene. For å fjerne materiale i stedet, fjern samme masse 180 grader unna.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="105"/>
+        <source>Trial weights left on are part of the correction: do not take them off.</source>
+        <translation type="unfinished">Prøvevekter som blir sittende er en del av korreksjonen: ikke ta dem av.</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::BalancingPanel</name>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="74"/>
+        <source>Balancing</source>
+        <translation>Balansering</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="78"/>
+        <source>Method:</source>
+        <translation>Metode:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="81"/>
+        <source>Trial runs (influence coefficients)</source>
+        <translation>Prøvekjøringer (influenskoeffisienter)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="82"/>
+        <source>Twin alone (no trial run)</source>
+        <translation>Tvillingen alene (ingen prøvekjøring)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="83"/>
+        <source>Twin and trial runs (hybrid)</source>
+        <translation>Tvilling og prøvekjøringer (hybrid)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="84"/>
+        <source>Calibration shipped with the model</source>
+        <translation>Kalibrering levert med modellen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="89"/>
+        <source>Steps at the rig</source>
+        <translation>Trinn ved riggen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="91"/>
+        <source>1. Reference run</source>
+        <translation>1. Referansekjøring</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="92"/>
+        <source>2. Trial weight on plane 1</source>
+        <translation>2. Prøvevekt i plan 1</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="93"/>
+        <source>3. Trial weight on plane 2</source>
+        <translation>3. Prøvevekt i plan 2</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="94"/>
+        <source>4. State to balance (empty: the reference run)</source>
+        <translation>4. Tilstand som skal balanseres (tom: referansekjøringen)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="95"/>
+        <source>Vector file</source>
+        <translation>Vektorfil</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="96"/>
+        <source>Run name starts with</source>
+        <translation>Kjøringsnavn begynner med</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="97"/>
+        <source>Trial mass</source>
+        <translation>Prøvemasse</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="98"/>
+        <source>Radius</source>
+        <translation>Radius</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="99"/>
+        <source>Angle (hole scale)</source>
+        <translation>Vinkel (hullskala)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="105"/>
+        <source>vector table (CSV)</source>
+        <translation>vektortabell (CSV)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="107"/>
+        <source>Browse...</source>
+        <translation>Bla gjennom...</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="112"/>
+        <source>all rows</source>
+        <translation>alle rader</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="118"/>
+        <source> g</source>
+        <translation> g</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="120"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="221"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="121"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="151"/>
+        <source> deg</source>
+        <translation> grader</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="123"/>
+        <source>removed, not added</source>
+        <translation>fjernet, ikke lagt til</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="124"/>
+        <source>left on</source>
+        <translation>blir sittende</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="125"/>
+        <source>The trial weight stays on the rotor for the next runs and the correction</source>
+        <translation>Prøvevekten blir sittende på rotoren under de neste kjøringene og korreksjonen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="138"/>
+        <source>Planes and angles</source>
+        <translation>Plan og vinkler</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="143"/>
+        <source>Plane 1 (disk):</source>
+        <translation>Plan 1 (skive):</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="143"/>
+        <source>Plane 2 (disk):</source>
+        <translation>Plan 2 (skive):</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="145"/>
+        <source>Single plane (plane 1 only)</source>
+        <translation>Ett plan (bare plan 1)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="148"/>
+        <source>against the rotation</source>
+        <translation>mot rotasjonen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="149"/>
+        <source>with the rotation</source>
+        <translation>med rotasjonen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="150"/>
+        <source>Hole scale counts:</source>
+        <translation>Hullskalaen teller:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="152"/>
+        <source>Where the keyphasor sees the hole scale&apos;s 0 deg mark, in the model&apos;s frame (from +x towards +y at the keyphasor pulse)</source>
+        <translation>Der keyphasoren ser hullskalaens 0-gradersmerke, i modellens system (fra +x mot +y ved keyphasorpulsen)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="154"/>
+        <source>Keyphasor offset:</source>
+        <translation>Keyphasor-forskyvning:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="155"/>
+        <source>Fit sense and offset from the trial runs</source>
+        <translation>Tilpass retning og forskyvning fra prøvekjøringene</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="161"/>
+        <source>Probes and speeds used</source>
+        <translation>Prober og turtall som brukes</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="166"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="264"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="827"/>
         <source>Probe</source>
         <translation>Probe</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="79" />
+        <location filename="../src/workbench/BalancingPanel.cpp" line="166"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="264"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="828"/>
+        <source>Speed (rpm)</source>
+        <translation>Turtall (o/min)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="166"/>
+        <source>Use</source>
+        <translation>Bruk</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="166"/>
+        <source>Weight</source>
+        <translation>Vekt</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="172"/>
+        <source>Filled from the state&apos;s vectors after a run.</source>
+        <translation>Fylles fra tilstandens vektorer etter en beregning.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="176"/>
+        <source>Screws and holes</source>
+        <translation>Skruer og hull</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="180"/>
+        <source>Screw mass (g)</source>
+        <translation>Skruemasse (g)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="193"/>
+        <source>Add</source>
+        <translation>Legg til</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="194"/>
+        <source>Remove</source>
+        <translation>Fjern</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="220"/>
+        <source>Holes per disk:</source>
+        <translation>Hull per skive:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="222"/>
+        <source>Hole radius:</source>
+        <translation>Hullradius:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="226"/>
+        <source>Holes per plane at most:</source>
+        <translation>Høyst hull per plan:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="232"/>
+        <source>Compute correction</source>
+        <translation>Beregn korreksjon</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="234"/>
+        <source>Cancel</source>
+        <translation>Avbryt</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="250"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="795"/>
+        <source>Plane</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="251"/>
+        <source>Unbalance (g mm)</source>
+        <translation>Ubalanse (g mm)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="252"/>
+        <source>Angle (deg)</source>
+        <translation>Vinkel (grader)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="253"/>
+        <source>Correction</source>
+        <translation>Korreksjon</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="254"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="798"/>
+        <source>Screws (hole: mass)</source>
+        <translation>Skruer (hull: masse)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="255"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="799"/>
+        <source>Residual (g mm)</source>
+        <translation>Rest (g mm)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="264"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="829"/>
+        <source>1X now (um @ lag deg)</source>
+        <translation>1X nå (um @ etterslep grader)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="264"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="830"/>
+        <source>1X after (um @ lag deg)</source>
+        <translation>1X etter (um @ etterslep grader)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="343"/>
+        <source>Open a vector table</source>
+        <translation>Åpne en vektortabell</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="343"/>
+        <source>Vector tables (*.csv *.txt);;All files (*)</source>
+        <translation>Vektortabeller (*.csv *.txt);;Alle filer (*)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="365"/>
+        <source>Plane 1 and plane 2 are the same disk.</source>
+        <translation>Plan 1 og plan 2 er samme skive.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="378"/>
+        <source>Trial %1: the trial mass must be above 0 g.</source>
+        <translation>Prøve %1: prøvemassen må være over 0 g.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="393"/>
+        <source>Probes and speeds, row %1: the weight &apos;%2&apos; is not a number of 0 or more.</source>
+        <translation>Prober og turtall, rad %1: vekten &apos;%2&apos; er ikke et tall på 0 eller mer.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="408"/>
+        <source>Screw masses, row %1: &apos;%2&apos; is not a mass above 0 g.</source>
+        <translation>Skruemasser, rad %1: &apos;%2&apos; er ikke en masse over 0 g.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="414"/>
+        <source>Screw masses: enter at least one screw mass.</source>
+        <translation>Skruemasser: skriv inn minst én skruemasse.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="425"/>
+        <source>A computation is running.</source>
+        <translation>En beregning pågår.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="439"/>
+        <source>Computing...</source>
+        <translation>Beregner...</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="457"/>
+        <source>Cancelled; nothing changed.</source>
+        <translation>Avbrutt; ingenting endret.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="467"/>
+        <source>Done: %1 probe vectors, condition number %2.</source>
+        <translation>Ferdig: %1 probevektorer, kondisjonstall %2.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="490"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="716"/>
+        <source>%1: %2 g at %3 deg</source>
+        <translation>%1: %2 g ved %3 grader</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="501"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="739"/>
+        <source>%1 g mm at %2 deg</source>
+        <translation>%1 g mm ved %2 grader</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="505"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="745"/>
+        <source>nothing to mount</source>
+        <translation>ingenting å montere</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="531"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="533"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="758"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="763"/>
+        <source>%1 @ %2</source>
+        <translation>%1 @ %2</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="569"/>
+        <source>ISO 21940-11 at %1 rpm, rotor %2 kg: G %3 before (grade G %4), G %5 after the correction (grade G %6). The standard is for rotors with rigid behaviour: here an indication of the residual unbalance.</source>
+        <translation>ISO 21940-11 ved %1 o/min, rotor %2 kg: G %3 før (klasse G %4), G %5 etter korreksjonen (klasse G %6). Standarden gjelder rotorer med stiv oppførsel: her en indikasjon på restubalansen.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="578"/>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="706"/>
+        <source>Bookkeeping: </source>
+        <translation>Regnskap: </translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="775"/>
+        <source>&lt;h2&gt;Balancing&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Balansering&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="777"/>
+        <source>&lt;p&gt;Method: %1. Frame: hole scale counted %2, keyphasor offset %3 deg (%4).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Metode: %1. System: hullskala talt %2, keyphasor-forskyvning %3 grader (%4).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="796"/>
+        <source>Unbalance (g mm @ deg)</source>
+        <translation>Ubalanse (g mm @ grader)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingPanel.cpp" line="797"/>
+        <source>Correction (g mm @ deg)</source>
+        <translation>Korreksjon (g mm @ grader)</translation>
+    </message>
+    <message>
+        <source>%1: no vector file given</source>
+        <translation type="vanished">%1: ingen vektorfil oppgitt</translation>
+    </message>
+    <message>
+        <source>%1: %2 holds no 1X vector</source>
+        <translation type="vanished">%1: %2 har ingen 1X-vektor</translation>
+    </message>
+    <message>
+        <source>%1: no row of %2 has a run name starting with &apos;%3&apos;</source>
+        <translation type="vanished">%1: ingen rad i %2 har et kjøringsnavn som begynner med &apos;%3&apos;</translation>
+    </message>
+    <message>
+        <source>Choose the plane(s) to balance on.</source>
+        <translation type="vanished">Velg planet (planene) det skal balanseres i.</translation>
+    </message>
+    <message>
+        <source>Reference run</source>
+        <translation type="vanished">Referansekjøring</translation>
+    </message>
+    <message>
+        <source>State to balance</source>
+        <translation type="vanished">Tilstand som skal balanseres</translation>
+    </message>
+    <message>
+        <source>Trial on plane 1</source>
+        <translation type="vanished">Prøve i plan 1</translation>
+    </message>
+    <message>
+        <source>Trial on plane 2</source>
+        <translation type="vanished">Prøve i plan 2</translation>
+    </message>
+    <message>
+        <source>as entered</source>
+        <translation type="vanished">som skrevet inn</translation>
+    </message>
+    <message>
+        <source>No balancing calibration beside the model (%1): choose another method.</source>
+        <translation type="vanished">Ingen balanseringskalibrering ved siden av modellen (%1): velg en annen metode.</translation>
+    </message>
+    <message>
+        <source>from the calibration (%1)</source>
+        <translation type="vanished">fra kalibreringen (%1)</translation>
+    </message>
+    <message>
+        <source>fitted from the trial runs (twin gain %1)</source>
+        <translation type="vanished">tilpasset fra prøvekjøringene (tvillingforsterkning %1)</translation>
+    </message>
+    <message>
+        <source>The calibration has no plane &apos;%1&apos;.</source>
+        <translation type="vanished">Kalibreringen har ikke planet &apos;%1&apos;.</translation>
+    </message>
+    <message>
+        <source>No probe and speed of the measurement is in the calibration.</source>
+        <translation type="vanished">Ingen probe og turtall fra målingen finnes i kalibreringen.</translation>
+    </message>
+    <message>
+        <source>Angles are on the disk&apos;s hole scale, counted %1 from its 0 deg mark.</source>
+        <translation type="vanished">Vinkler er på skivens hullskala, talt %1 fra 0-gradersmerket.</translation>
+    </message>
+    <message>
+        <source>The keyphasor sees the 0 deg mark at %1 deg (model frame), %2.</source>
+        <translation type="vanished">Keyphasoren ser 0-gradersmerket ved %1 grader (modellens system), %2.</translation>
+    </message>
+    <message>
+        <source>Trial %1 on %2: %3 g at %4 mm, %5 deg, %6, %7.</source>
+        <translation type="vanished">Prøve %1 på %2: %3 g ved %4 mm, %5 grader, %6, %7.</translation>
+    </message>
+    <message>
+        <source>added</source>
+        <translation type="vanished">lagt til</translation>
+    </message>
+    <message>
+        <source>removed</source>
+        <translation type="vanished">fjernet</translation>
+    </message>
+    <message>
+        <source>left on for the correction</source>
+        <translation type="vanished">blir sittende under korreksjonen</translation>
+    </message>
+    <message>
+        <source>taken off after its run</source>
+        <translation type="vanished">tatt av etter sin kjøring</translation>
+    </message>
+    <message>
+        <source>The correction is added: screw the masses listed into the holes. To remove material instead, remove the same mass 180 deg away.</source>
+        <translation type="vanished">Korreksjonen legges til: skru massene som er oppført inn i hullene. For å fjerne materiale i stedet, fjern samme masse 180 grader unna.</translation>
+    </message>
+    <message>
+        <source>Trial weights left on are part of the correction: do not take them off.</source>
+        <translation type="vanished">Prøvevekter som blir sittende er en del av korreksjonen: ikke ta dem av.</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::ComparePanel</name>
+    <message>
+        <location filename="../src/workbench/ComparePanel.cpp" line="78"/>
+        <source>Probe</source>
+        <translation>Probe</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ComparePanel.cpp" line="79"/>
         <source>Measured 1x [%1 pk]</source>
         <translation>Målt 1x [%1 pk]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="80" />
+        <location filename="../src/workbench/ComparePanel.cpp" line="80"/>
         <source>Model 1x [%1 pk]</source>
         <translation>Modell 1x [%1 pk]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="81" />
+        <location filename="../src/workbench/ComparePanel.cpp" line="81"/>
         <source>Error [%]</source>
         <translation>Feil [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="82" />
+        <location filename="../src/workbench/ComparePanel.cpp" line="82"/>
         <source>χ = X_true/X_model</source>
         <translation>χ = X_sann/X_modell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="83" />
+        <location filename="../src/workbench/ComparePanel.cpp" line="83"/>
         <source>Measured lag [°]</source>
         <translation>Målt faseforsinkelse [°]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="84" />
+        <location filename="../src/workbench/ComparePanel.cpp" line="84"/>
         <source>Model lag [°]</source>
         <translation>Modellens faseforsinkelse [°]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="85" />
+        <location filename="../src/workbench/ComparePanel.cpp" line="85"/>
         <source>Δ phase [°]</source>
         <translation>Δ fase [°]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="93" />
+        <location filename="../src/workbench/ComparePanel.cpp" line="93"/>
         <source>Import a log with a keyphasor and probe channels to compare.</source>
         <translation>Importer en logg med keyphasor og probekanaler for å sammenligne.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="111" />
+        <location filename="../src/workbench/ComparePanel.cpp" line="124"/>
         <source>Model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="114" />
+        <location filename="../src/workbench/ComparePanel.cpp" line="129"/>
         <source>%1 at %2 rpm (%3 revolutions) against the model at the same speed</source>
         <translation>%1 ved %2 o/min (%3 omdreininger) mot modellen ved samme turtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="141" />
+        <location filename="../src/workbench/ComparePanel.cpp" line="156"/>
         <source>Residual: model - measured, 1x amplitude [%]</source>
         <translation>Residual: modell - målt, 1x amplitude [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="142" />
+        <location filename="../src/workbench/ComparePanel.cpp" line="157"/>
         <source>error %</source>
         <translation>feil %</translation>
     </message>
@@ -1619,52 +2358,52 @@
 <context>
     <name>rotortwin::workbench::CriticalSpeedTable</name>
     <message>
-        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="97" />
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="97"/>
         <source>Speed [rpm]</source>
         <translation>Turtall [o/min]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="98" />
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="98"/>
         <source>Order</source>
         <translation>Orden</translation>
     </message>
     <message>
-        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="99" />
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="99"/>
         <source>Mode</source>
         <translation>Mode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="100" />
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="100"/>
         <source>Whirl</source>
         <translation>Virvling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="101" />
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="101"/>
         <source>Damping ratio ζ</source>
         <translation>Dempningsforhold ζ</translation>
     </message>
     <message>
-        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="102" />
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="102"/>
         <source>Frequency [Hz]</source>
         <translation>Frekvens [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="103" />
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="103"/>
         <source>From</source>
         <translation>Fra</translation>
     </message>
     <message>
-        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="106" />
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="106"/>
         <source>&amp;Copy (tab-separated)</source>
         <translation>&amp;Kopier (tabulatorseparert)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="107" />
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="107"/>
         <source>Click a header to sort; Ctrl+C copies the selected rows (all when none is selected)</source>
         <translation>Klikk på en overskrift for å sortere; Ctrl+C kopierer de valgte radene (alle når ingen er valgt)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="142" />
+        <location filename="../src/workbench/CriticalSpeedTable.cpp" line="142"/>
         <source>mode %1</source>
         <translation>mode %1</translation>
     </message>
@@ -1672,839 +2411,839 @@
 <context>
     <name>rotortwin::workbench::FaultsPanel</name>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="346" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="346"/>
         <source>Cancel</source>
         <translation>Avbryt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="358" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="358"/>
         <source>Load cases</source>
         <translation>Lasttilfeller</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="359" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="359"/>
         <source>Updating</source>
         <translation>Modelloppdatering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="360" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="360"/>
         <source>Fault identification</source>
         <translation>Feilidentifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="361" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="361"/>
         <source>Diagnosis</source>
         <translation>Diagnose</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="363" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="363"/>
         <source>The measured run the studies compare the model with (it needs probe channels and a keyphasor)</source>
         <translation>Den målte kjøringen som studiene sammenligner modellen med (den trenger probekanaler og en keyphasor)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="371" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="371"/>
         <source>Measured log:</source>
         <translation>Målt logg:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="414" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1292" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="414"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1292"/>
         <source>Case</source>
         <translation>Tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="414" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="414"/>
         <source>Parameter paths (comma-separated, scaled together)</source>
         <translation>Parameterstier (kommaseparert, skaleres sammen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="414" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="414"/>
         <source>Description</source>
         <translation>Beskrivelse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="421" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="421"/>
         <source>Checked cases are run; every path of a case is multiplied by the same increment</source>
         <translation>Avkryssede tilfeller kjøres; hver sti i et tilfelle multipliseres med samme trinnfaktor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="426" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="426"/>
         <source>Any model parameter path, e.g. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</source>
         <translation>Hvilken som helst parametersti i modellen, f.eks. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="428" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="428"/>
         <source>Add case</source>
         <translation>Legg til tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="429" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="429"/>
         <source>Remove case</source>
         <translation>Fjern tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="430" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="430"/>
         <source>Thesis LC1–LC5</source>
         <translation>Avhandlingens LC1–LC5</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="432" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="432"/>
         <source>Factors on the nominal value, separated by commas</source>
         <translation>Faktorer på nominell verdi, atskilt med komma</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="434" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="434"/>
         <source>Selected log (1x at its measured speed)</source>
         <translation>Valgt logg (1x ved målt turtall)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="435" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="435"/>
         <source>Thesis digest, 20 Hz run (1200 rpm)</source>
         <translation>Avhandlingssammendraget, 20 Hz-kjøring (1200 o/min)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="436" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="436"/>
         <source>None (amplitudes only, at the speed below)</source>
         <translation>Ingen (bare amplituder, ved turtallet nedenfor)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="440" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="725" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="440"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="725"/>
         <source> rpm</source>
         <translation> o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="443" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="443"/>
         <source>&amp;Run study</source>
         <translation>&amp;Kjør studie</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="444" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="444"/>
         <source>Export CSV...</source>
         <translation>Eksporter CSV...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="447" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="447"/>
         <source>largest change (any probe)</source>
         <translation>største endring (hvilken som helst probe)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="461" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="461"/>
         <source>Increments:</source>
         <translation>Trinnfaktorer:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="462" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="462"/>
         <source>Measured run:</source>
         <translation>Målt kjøring:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="463" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="463"/>
         <source>Speed:</source>
         <translation>Turtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="468" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="468"/>
         <source>Tornado for:</source>
         <translation>Tornadodiagram for:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="496" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="496"/>
         <source>Case %1</source>
         <translation>Tilfelle %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="512" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="512"/>
         <source>Export load-case table</source>
         <translation>Eksporter lasttilfelletabell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="512" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="512"/>
         <source>CSV table (*.csv)</source>
         <translation>CSV-tabell (*.csv)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="521" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="521"/>
         <source>Table written to %1.</source>
         <translation>Tabellen er skrevet til %1.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="536" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="536"/>
         <source>Checked parameters are fitted (log-parametrised, so they stay positive)</source>
         <translation>Avkryssede parametere tilpasses (logaritmisk parametrisert, så de forblir positive)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="539" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="539"/>
         <source>another parameter path, e.g. disks/*/mass_kg</source>
         <translation>en annen parametersti, f.eks. disks/*/mass_kg</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="540" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="540"/>
         <source>Add</source>
         <translation>Legg til</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="542" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="542"/>
         <source>Target</source>
         <translation>Mål</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="542" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="542"/>
         <source>Value</source>
         <translation>Verdi</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="542" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="542"/>
         <source>Weight</source>
         <translation>Vekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="545" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="545"/>
         <source>&amp;Run update</source>
         <translation>&amp;Kjør oppdatering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="546" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="546"/>
         <source>Apply to model</source>
         <translation>Bruk på modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="548" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="548"/>
         <source>One undoable model edit (Ctrl+Z restores the model)</source>
         <translation>Én modellendring som kan angres (Ctrl+Z gjenoppretter modellen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="561" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="561"/>
         <source>Parameters:</source>
         <translation>Parametere:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="570" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="570"/>
         <source>Targets (identified modes, measured 1x vectors):</source>
         <translation>Mål (identifiserte moder, målte 1x-vektorer):</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="580" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="580"/>
         <source>Parameters</source>
         <translation>Parametere</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="581" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="581"/>
         <source>Correlation</source>
         <translation>Korrelasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="582" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="582"/>
         <source>Residuals</source>
         <translation>Residualer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="624" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="624"/>
         <source>1x as an unbalance</source>
         <translation>1x som ubalanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="626" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="626"/>
         <source>2x as</source>
         <translation>2x som</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="629" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="629"/>
         <source>force (e.g. misalignment)</source>
         <translation>kraft (f.eks. feilinnretting)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="630" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="630"/>
         <source>force and moment</source>
         <translation>kraft og moment</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="631" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="631"/>
         <source>Monte Carlo baseline (thesis), samples per node:</source>
         <translation>Monte Carlo-referanse (avhandlingen), trekk per node:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="637" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="637"/>
         <source>&amp;Identify</source>
         <translation>&amp;Identifiser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="674" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="674"/>
         <source> % of the twin (at least 2 µm)</source>
         <translation> % av tvillingen (minst 2 µm)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="675" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="675"/>
         <source>&amp;Diagnose</source>
         <translation>&amp;Diagnostiser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="688" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="688"/>
         <source>Bearing defects (envelope analysis)</source>
         <translation>Lagerfeil (omhyllingsanalyse)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="692" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="692"/>
         <source>Checked: the spectral rules also look for outer-race, inner-race, ball and cage defect lines of this bearing</source>
         <translation>Avkrysset: spektralreglene ser også etter linjer fra feil i ytterring, innerring, kule og bur i dette lageret</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="705" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="705"/>
         <source>Any length unit, the same for the element and the pitch diameter</source>
         <translation>Hvilken som helst lengdeenhet, den samme for rulleelement- og delesirkeldiameteren</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="716" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="716"/>
         <source>Rolling elements:</source>
         <translation>Rulleelementer:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="717" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="717"/>
         <source>Element diameter:</source>
         <translation>Elementdiameter:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="718" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="718"/>
         <source>Pitch diameter:</source>
         <translation>Delesirkeldiameter:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="719" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="719"/>
         <source>Contact angle:</source>
         <translation>Kontaktvinkel:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="726" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="726"/>
         <source>from the keyphasor or the file</source>
         <translation>fra keyphasor eller filen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="728" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="728"/>
         <source>Shaft speed for the spectral and bearing rules of a log without a keyphasor</source>
         <translation>Akselturtall for spektral- og lagerreglene for en logg uten keyphasor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="734" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="734"/>
         <source>Residual threshold:</source>
         <translation>Residualterskel:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="735" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="735"/>
         <source>Shaft speed:</source>
         <translation>Akselturtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="736" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="736"/>
         <source>Spectral rules on:</source>
         <translation>Spektralregler på:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="748" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="748"/>
         <source>Findings (residual monitor and spectral rules):</source>
         <translation>Funn (residualovervåking og spektralregler):</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="766" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="766"/>
         <source>A run produced by the twin itself, not a measurement</source>
         <translation>En kjøring laget av tvillingen selv, ikke en måling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="781" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="781"/>
         <source>every channel</source>
         <translation>alle kanaler</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="894" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="894"/>
         <source>Natural frequency (%1)</source>
         <translation>Egenfrekvens (%1)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="895" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="895"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="901" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="901"/>
         <source>Damping ratio of the %1 Hz mode (%2)</source>
         <translation>Dempingsforhold for %1 Hz-moden (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="911" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="911"/>
         <source>1x vector at %1 (selected log)</source>
         <translation>1x-vektor ved %1 (valgt logg)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="912" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="912"/>
         <source>from the log</source>
         <translation>fra loggen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="998" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="998"/>
         <source>Running %1 ...</source>
         <translation>Kjører %1 ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1061" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1061"/>
         <source>Cancelling: the optimiser stops at its next model evaluation; the previous result stays ...</source>
         <translation>Avbryter: optimeringen stopper ved neste modellevaluering; forrige resultat beholdes ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1063" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1063"/>
         <source>Cancelling ...</source>
         <translation>Avbryter ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1078" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1078"/>
         <source>iteration %1 of at most %2</source>
         <translation>iterasjon %1 av høyst %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1080" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1080"/>
         <source>Running model update: iteration %1 (at most %2), cost %3 (start %4) ...</source>
         <translation>Kjører modelloppdatering: iterasjon %1 (høyst %2), kostnad %3 (start %4) ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1100" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1100"/>
         <source>Cancelled: %1 after %2 iteration(s); the previous result stays.</source>
         <translation>Avbrutt: %1 etter %2 iterasjon(er); forrige resultat beholdes.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1104" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1104"/>
         <source>Cancelled: %1; nothing was changed.</source>
         <translation>Avbrutt: %1; ingenting ble endret.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1109" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1109"/>
         <source>Failed: %1 (the message is shown on its page).</source>
         <translation>Mislyktes: %1 (meldingen vises på studiens side).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1115" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1115"/>
         <source>Done: %1 in %2 ms (CPU %3 ms).</source>
         <translation>Ferdig: %1 på %2 ms (CPU %3 ms).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1174" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1174"/>
         <source>The model has no probes: the study reports the 1x amplitude at each probe (add probes in the Model panel).</source>
         <translation>Modellen har ingen prober: studien rapporterer 1x-amplituden ved hver probe (legg til prober i Modell-panelet).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1179" />
-        <source>The model has no unbalance: the study scales the model's unbalance response (add one in the Model panel).</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1179"/>
+        <source>The model has no unbalance: the study scales the model&apos;s unbalance response (add one in the Model panel).</source>
         <translation>Modellen har ingen ubalanse: studien skalerer modellens ubalanserespons (legg til en i Modell-panelet).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1198" />
-        <source>Case '%1' has no parameter path.</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1198"/>
+        <source>Case &apos;%1&apos; has no parameter path.</source>
         <translation>Tilfellet «%1» har ingen parametersti.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1202" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1202"/>
         <source>No load case is checked.</source>
         <translation>Ingen lasttilfeller er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1210" />
-        <source>Increment '%1' is not a positive number.</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1210"/>
+        <source>Increment &apos;%1&apos; is not a positive number.</source>
         <translation>Trinnfaktoren «%1» er ikke et positivt tall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1215" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1215"/>
         <source>No increment given (e.g. 1.05, 1.10, ... 1.30).</source>
         <translation>Ingen trinnfaktor oppgitt (f.eks. 1.05, 1.10, ... 1.30).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1244" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1244"/>
         <source>load-case study</source>
         <translation>lasttilfellestudie</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1292" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1292"/>
         <source>Factor</source>
         <translation>Faktor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1296" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1296"/>
         <source>%1 [µm]</source>
         <translation>%1 [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1298" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1298"/>
         <source>%1 error [%]</source>
         <translation>%1 feil [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1308" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1308"/>
         <source>baseline</source>
         <translation>referanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1353" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1353"/>
         <source>Change of 1x amplitude</source>
         <translation>Endring i 1x-amplitude</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1354" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1354"/>
         <source>Sensitivity at %1 rpm (probe with the largest change)</source>
         <translation>Følsomhet ved %1 o/min (proben med størst endring)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1356" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1356"/>
         <source>Sensitivity at %1 rpm, probe %2</source>
         <translation>Følsomhet ved %1 o/min, probe %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1392" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1392"/>
         <source>No load-case result to export: run the study first.</source>
         <translation>Ingen lasttilfelleresultater å eksportere: kjør studien først.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1399" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1406" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1399"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1406"/>
         <source>Cannot write %1: %2</source>
         <translation>Kan ikke skrive %1: %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1425" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1425"/>
         <source>No parameter is checked.</source>
         <translation>Ingen parameter er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1440" />
-        <source>The weight of '%1' is not a positive number.</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1440"/>
+        <source>The weight of &apos;%1&apos; is not a positive number.</source>
         <translation>Vekten for «%1» er ikke et positivt tall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1468" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1468"/>
         <source>No target is checked.</source>
         <translation>Ingen mål er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1477" />
-        <source>The model has no unbalance: 1x vector targets compare the model's unbalance response with the log (add one, or uncheck them).</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1477"/>
+        <source>The model has no unbalance: 1x vector targets compare the model&apos;s unbalance response with the log (add one, or uncheck them).</source>
         <translation>Modellen har ingen ubalanse: 1x-vektormål sammenligner modellens ubalanserespons med loggen (legg til en, eller fjern avkryssingen for dem).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1486" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1486"/>
         <source>model update</source>
         <translation>modelloppdatering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1556" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1556"/>
         <source>%1 µm ∠%2° at %3 rpm</source>
         <translation>%1 µm ∠%2° ved %3 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1573" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1573"/>
         <source>Parameter</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1574" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1574"/>
         <source>Initial</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1575" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1575"/>
         <source>Updated</source>
         <translation>Oppdatert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1576" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1576"/>
         <source>Change [%]</source>
         <translation>Endring [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1577" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1577"/>
         <source>Std dev</source>
         <translation>Std.avvik</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1578" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1578"/>
         <source>Std dev [%]</source>
         <translation>Std.avvik [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1579" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1579"/>
         <source>Identifiable</source>
         <translation>Identifiserbar</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1594" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2250" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1594"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2250"/>
         <source>yes</source>
         <translation>ja</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1594" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1594"/>
         <source>NO</source>
         <translation>NEI</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1627" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1627"/>
         <source>Residual</source>
         <translation>Residual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1627" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1627"/>
         <source>Before</source>
         <translation>Før</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1627" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1627"/>
         <source>After</source>
         <translation>Etter</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1640" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1640"/>
         <source>cost |r|²</source>
         <translation>kostnad |r|²</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1646" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1646"/>
         <source>%1 after %2 iterations; cost %3 → %4.</source>
         <translation>%1 etter %2 iterasjoner; kostnad %3 → %4.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1647" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1647"/>
         <source>Converged</source>
         <translation>Konvergert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1647" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1647"/>
         <source>Not converged</source>
         <translation>Ikke konvergert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1652" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1652"/>
         <source>Warning: %1</source>
         <translation>Advarsel: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1665" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1665"/>
         <source>The model changed after the update ran; run the update again before applying it.</source>
         <translation>Modellen er endret etter at oppdateringen ble kjørt; kjør oppdateringen på nytt før du bruker den.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1672" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1672"/>
         <source>Model updating: %1</source>
         <translation>Modelloppdatering: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1681" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1681"/>
         <source>The updated model is not valid; nothing was changed:
 %1</source>
         <translation>Den oppdaterte modellen er ugyldig; ingenting ble endret:
 %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1684" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1684"/>
         <source>Applied to the model (Edit &gt; Undo restores it).</source>
         <translation>Brukt på modellen (Rediger &gt; Angre gjenoppretter den).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1705" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1705"/>
         <source>Check 1x, 2x or both.</source>
         <translation>Kryss av for 1x, 2x eller begge.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1714" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1714"/>
         <source>fault identification</source>
         <translation>feilidentifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1783" />
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2233" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1783"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2233"/>
         <source>Order</source>
         <translation>Orden</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1784" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1784"/>
         <source>Method</source>
         <translation>Metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1785" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1785"/>
         <source>Load</source>
         <translation>Last</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1786" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1786"/>
         <source>Best z [mm]</source>
         <translation>Beste z [mm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1787" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1787"/>
         <source>At</source>
         <translation>Ved</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1788" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1788"/>
         <source>Magnitude</source>
         <translation>Størrelse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1789" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1789"/>
         <source>Angle / phase [deg]</source>
         <translation>Vinkel / fase [grader]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1790" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1790"/>
         <source>Relative residual</source>
         <translation>Relativ residual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1791" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1791"/>
         <source>Equations / evaluations</source>
         <translation>Ligninger / evalueringer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1794" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1794"/>
         <source>Residual map at %1 rpm (%2)</source>
         <translation>Residualkart ved %1 o/min (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1808" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1808"/>
         <source>Monte Carlo (thesis)</source>
         <translation>Monte Carlo (avhandlingen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1808" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1808"/>
         <source>least squares</source>
         <translation>minste kvadraters metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1824" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1824"/>
         <source>%1x Monte Carlo (thesis)</source>
         <translation>%1x Monte Carlo (avhandlingen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1825" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1825"/>
         <source>%1x least squares (%2)</source>
         <translation>%1x minste kvadrater (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1834" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1834"/>
         <source> MC</source>
         <translation> MC</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1950" />
-        <source>Bearing defects: %1 (enter the geometry from the bearing's table, or uncheck the group).</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1950"/>
+        <source>Bearing defects: %1 (enter the geometry from the bearing&apos;s table, or uncheck the group).</source>
         <translation>Lagerfeil: %1 (skriv inn geometrien fra lagerets tabell, eller fjern avkryssingen).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1970" />
-        <source>Without a keyphasor a bearing diagnosis still runs: check "Bearing defects", enter the bearing's geometry and the shaft speed, then Diagnose.</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1970"/>
+        <source>Without a keyphasor a bearing diagnosis still runs: check &quot;Bearing defects&quot;, enter the bearing&apos;s geometry and the shaft speed, then Diagnose.</source>
         <translation>Uten keyphasor kan en lagerdiagnose likevel kjøres: kryss av for «Lagerfeil», skriv inn lagerets geometri og akselturtallet, og velg Diagnostiser.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1975" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1975"/>
         <source>entered</source>
         <translation>skrevet inn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1980" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1980"/>
         <source>file variable %1</source>
         <translation>filvariabel %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1984" />
-        <source>Shaft speed: log '%1' has no keyphasor and states no speed; enter the shaft speed in rpm.</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1984"/>
+        <source>Shaft speed: log &apos;%1&apos; has no keyphasor and states no speed; enter the shaft speed in rpm.</source>
         <translation>Akselturtall: loggen «%1» har ingen keyphasor og oppgir ikke turtallet; skriv inn akselturtallet i o/min.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2000" />
-        <source>Log '%1' has no sampled channel to diagnose.</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2000"/>
+        <source>Log &apos;%1&apos; has no sampled channel to diagnose.</source>
         <translation>Loggen «%1» har ingen samplet kanal å diagnostisere.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2004" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2004"/>
         <source>bearing diagnosis</source>
         <translation>lagerdiagnose</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2041" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2041"/>
         <source>diagnosis</source>
         <translation>diagnose</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2156" />
-        <source>The diagnosis of '%1' finished after the log was changed to '%2'; it is not shown. Diagnose again.</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2156"/>
+        <source>The diagnosis of &apos;%1&apos; finished after the log was changed to &apos;%2&apos;; it is not shown. Diagnose again.</source>
         <translation>Diagnosen av «%1» ble ferdig etter at loggen ble byttet til «%2»; den vises ikke. Diagnostiser på nytt.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2190" />
-        <source>Diagnosis of '%1' at %2 rpm (speed: %3):</source>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2190"/>
+        <source>Diagnosis of &apos;%1&apos; at %2 rpm (speed: %3):</source>
         <translation>Diagnose av «%1» ved %2 o/min (turtall: %3):</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2196" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2196"/>
         <source>Finding</source>
         <translation>Funn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2197" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2197"/>
         <source>Confidence</source>
         <translation>Konfidens</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2198" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2198"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2199" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2199"/>
         <source>Frequency [Hz]</source>
         <translation>Frekvens [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2200" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2200"/>
         <source>Source</source>
         <translation>Kilde</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2201" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2201"/>
         <source>Evidence</source>
         <translation>Grunnlag</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2223" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2223"/>
         <source>No finding at %1 rpm: the log agrees with the twin within the thresholds and no spectral rule fired.</source>
         <translation>Ingen funn ved %1 o/min: loggen stemmer med tvillingen innenfor tersklene, og ingen spektralregel slo til.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2232" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2232"/>
         <source>Probe</source>
         <translation>Probe</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2234" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2234"/>
         <source>Measured [µm]</source>
         <translation>Målt [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2235" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2235"/>
         <source>Twin [µm]</source>
         <translation>Tvilling [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2236" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2236"/>
         <source>Residual [µm]</source>
         <translation>Residual [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2237" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2237"/>
         <source>Threshold [µm]</source>
         <translation>Terskel [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2238" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2238"/>
         <source>Exceeded</source>
         <translation>Overskredet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2250" />
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2250"/>
         <source>no</source>
         <translation>nei</translation>
     </message>
@@ -2512,777 +3251,1165 @@
 <context>
     <name>rotortwin::workbench::ImportPanel</name>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="34" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="36"/>
         <source>&amp;Import</source>
         <translation>&amp;Importer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="38" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="37"/>
+        <source>Cancel</source>
+        <translation type="unfinished">Avbryt</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ImportPanel.cpp" line="43"/>
         <source>Browse...</source>
         <translation>Bla gjennom...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="39" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="44"/>
         <source>Choose or drop a log file (.csv .mat .lvm .uff .wav)</source>
         <translation>Velg eller slipp en loggfil (.csv .mat .lvm .uff .wav)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="42" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="47"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="43" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="48"/>
         <source>from file</source>
         <translation>fra filen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="44" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="49"/>
         <source>Sample rate for files that do not state one</source>
         <translation>Samplingsfrekvens for filer som ikke oppgir den</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="50" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="55"/>
         <source>File:</source>
         <translation>Fil:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="51" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="56"/>
         <source>Sample rate:</source>
         <translation>Samplingsrate:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="53" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="58"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="54" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="59"/>
         <source>File unit</source>
         <translation>Enhet i filen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="55" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="60"/>
         <source>Rate [Hz]</source>
         <translation>Frekvens [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="56" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="61"/>
         <source>Samples</source>
         <translation>Sampler</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="57" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="62"/>
         <source>Role</source>
         <translation>Rolle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="58" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="63"/>
         <source>Probe</source>
         <translation>Probe</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="59" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="64"/>
         <source>Unit</source>
         <translation>Enhet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="60" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="65"/>
         <source>Scale</source>
         <translation>Skala</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="96" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="78"/>
+        <source>Stop reading the file; nothing is imported</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ImportPanel.cpp" line="113"/>
         <source>Choose a log</source>
         <translation>Velg en logg</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="98" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="115"/>
         <source>Rig logs (*.csv *.tsv *.txt *.dat *.mat *.lvm *.uff *.unv *.wav *.flac);;All files (*)</source>
         <translation>Rigglogger (*.csv *.tsv *.txt *.dat *.mat *.lvm *.uff *.unv *.wav *.flac);;Alle filer (*)</translation>
     </message>
-    <message numerus="yes">
-        <location filename="../src/workbench/ImportPanel.cpp" line="123" />
-        <source>%n channel(s)</source>
-        <translation><numerusform>%n kanal</numerusform><numerusform>%n kanaler</numerusform></translation>
-    </message>
-    <message numerus="yes">
-        <location filename="../src/workbench/ImportPanel.cpp" line="125" />
-        <source>%n spectrum/spectra (frequency data)</source>
-        <translation><numerusform>%n spektrum (frekvensdata)</numerusform><numerusform>%n spektre (frekvensdata)</numerusform></translation>
+    <message>
+        <location filename="../src/workbench/ImportPanel.cpp" line="172"/>
+        <source>Reading %1 was cancelled; nothing was imported.</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="153" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="187"/>
+        <source>Import of %1 cancelled; nothing was imported.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ImportPanel.cpp" line="209"/>
+        <source>no time series</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../src/workbench/ImportPanel.cpp" line="211"/>
+        <source>%n channel(s)</source>
+        <translation>
+            <numerusform>%n kanal</numerusform>
+            <numerusform>%n kanaler</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../src/workbench/ImportPanel.cpp" line="213"/>
+        <source>%n spectrum/spectra (frequency data)</source>
+        <translation>
+            <numerusform>%n spektrum (frekvensdata)</numerusform>
+            <numerusform>%n spektre (frekvensdata)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ImportPanel.cpp" line="239"/>
         <source>unused</source>
         <translation>ubrukt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="154" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="240"/>
         <source>probe</source>
         <translation>probe</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="155" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="241"/>
         <source>keyphasor</source>
         <translation>keyphasor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ImportPanel.cpp" line="218" />
+        <location filename="../src/workbench/ImportPanel.cpp" line="304"/>
         <source>Choose a file first.</source>
         <translation>Velg en fil først.</translation>
     </message>
 </context>
 <context>
-    <name>rotortwin::workbench::MainWindow</name>
+    <name>rotortwin::workbench::LivePanel</name>
     <message>
-        <source>Balancing</source>
-        <translation>Balansering</translation>
+        <location filename="../src/workbench/LivePanel.cpp" line="264"/>
+        <source>Replay of a log</source>
+        <translation>Avspilling av en logg</translation>
     </message>
     <message>
-        <source>&amp;Balancing...</source>
-        <translation>&amp;Balansering...</translation>
+        <location filename="../src/workbench/LivePanel.cpp" line="265"/>
+        <source>MQTT stream</source>
+        <translation>MQTT-strøm</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="346" />
-        <source>&lt;model as opened&gt;</source>
-        <translation>&lt;modellen som åpnet&gt;</translation>
+        <location filename="../src/workbench/LivePanel.cpp" line="266"/>
+        <source>Sound card input</source>
+        <translation>Lydkortinngang</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="615" />
-        <source>About RotorTwin</source>
-        <translation>Om RotorTwin</translation>
+        <location filename="../src/workbench/LivePanel.cpp" line="267"/>
+        <source>Source:</source>
+        <translation>Kilde:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="616" />
-        <source>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital-twin workbench for rotor test rigs (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</source>
-        <translation>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital tvilling-arbeidsbenk for rotorrigger (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</translation>
+        <location filename="../src/workbench/LivePanel.cpp" line="268"/>
+        <source>From:</source>
+        <translation>Fra:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="642" />
-        <source>&amp;File</source>
-        <translation>&amp;Fil</translation>
+        <location filename="../src/workbench/LivePanel.cpp" line="269"/>
+        <source>Record:</source>
+        <translation>Opptak:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="643" />
-        <source>&amp;Edit</source>
-        <translation>R&amp;ediger</translation>
+        <location filename="../src/workbench/LivePanel.cpp" line="270"/>
+        <source>Estimated unbalance</source>
+        <translation>Estimert ubalanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="644" />
-        <source>&amp;View</source>
-        <translation>&amp;Vis</translation>
+        <location filename="../src/workbench/LivePanel.cpp" line="271"/>
+        <source>Events</source>
+        <translation>Hendelser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="645" />
-        <source>&amp;Analysis</source>
-        <translation>&amp;Analyse</translation>
+        <location filename="../src/workbench/LivePanel.cpp" line="272"/>
+        <source>Browse...</source>
+        <translation>Bla gjennom...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="646" />
-        <source>&amp;Help</source>
-        <translation>&amp;Hjelp</translation>
+        <location filename="../src/workbench/LivePanel.cpp" line="273"/>
+        <source> x real time</source>
+        <translation> x sanntid</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="647" />
-        <source>Open &amp;recent</source>
-        <translation>Åpne &amp;nylige</translation>
+        <location filename="../src/workbench/LivePanel.cpp" line="274"/>
+        <source>Any log RotorTwin reads (CSV, MAT, LVM, UFF, WAV)</source>
+        <translation>Enhver logg RotorTwin leser (CSV, MAT, LVM, UFF, WAV)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="648" />
+        <location filename="../src/workbench/LivePanel.cpp" line="276"/>
+        <source>mqtt://HOST:PORT/TOPIC; blocks as described in docs/live-streaming.md</source>
+        <translation>mqtt://VERT:PORT/EMNE; blokker som beskrevet i docs/live-streaming.md</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="277"/>
+        <source> mm per full scale</source>
+        <translation> mm per fullt utslag</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="279"/>
+        <source>Channel 1 is the keyphasor; channels 2 and up are probes of this sensitivity</source>
+        <translation>Kanal 1 er keyphasor; kanal 2 og oppover er prober med denne følsomheten</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="280"/>
+        <source>to file</source>
+        <translation>til fil</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="281"/>
+        <source>learn healthy run for </source>
+        <translation>lær frisk drift i </translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="282"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="283"/>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="284"/>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="285"/>
+        <source>Holds the display; the session goes on and is still recorded</source>
+        <translation>Holder visningen; økten fortsetter og tas fortsatt opp</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="286"/>
+        <source>Stop</source>
+        <translation>Stopp</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="287"/>
         <source>Time traces</source>
         <translation>Tidsforløp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="648" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1554" />
+        <location filename="../src/workbench/LivePanel.cpp" line="287"/>
         <source>Orbits</source>
         <translation>Baner</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="648" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1555" />
+        <location filename="../src/workbench/LivePanel.cpp" line="287"/>
         <source>Spectrum</source>
         <translation>Spektrum</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="649" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1553" />
-        <source>Bode</source>
-        <translation>Bode</translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="649" />
-        <source>Polar</source>
-        <translation>Polar</translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="649" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1556" />
-        <source>Campbell</source>
-        <translation>Campbell</translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="650" />
+        <location filename="../src/workbench/LivePanel.cpp" line="287"/>
         <source>Waterfall</source>
         <translation>Fossefallsdiagram</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="650" />
+        <location filename="../src/workbench/LivePanel.cpp" line="288"/>
+        <source>Bode</source>
+        <translation>Bode</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="288"/>
+        <source>Residuals</source>
+        <translation>Avvik</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="288"/>
+        <source>3D shaft</source>
+        <translation>3D-aksel</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="288"/>
+        <source>Findings</source>
+        <translation>Funn</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="292"/>
+        <source>Not running</source>
+        <translation>Kjører ikke</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="314"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="426"/>
+        <source>No sound input device was found on this computer.</source>
+        <translation>Ingen lydinngang ble funnet på denne datamaskinen.</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../src/workbench/LivePanel.cpp" line="316"/>
+        <source>%n sound input(s) found.</source>
+        <translation><numerusform>%n lydinngang funnet.</numerusform><numerusform>%n lydinnganger funnet.</numerusform></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="379"/>
+        <source>Name the file to record to, or untick Record.</source>
+        <translation>Oppgi filen det skal tas opp til, eller fjern haken for opptak.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="392"/>
+        <source>Name the log to replay.</source>
+        <translation>Oppgi loggen som skal spilles av.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="469"/>
+        <source>Starting...</source>
+        <translation>Starter...</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="530"/>
+        <source>(not estimated yet)</source>
+        <translation>(ikke estimert ennå)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LivePanel.cpp" line="542"/>
+        <source>Stopped: %1</source>
+        <translation>Stoppet: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::LiveSessionWorker</name>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="209"/>
+        <source>%1 rpm, %2 revolutions, %3 blocks (%4 lost, %5 late), %6 stall(s)</source>
+        <translation>%1 o/min, %2 omdreininger, %3 blokker (%4 tapt, %5 forsinket), %6 stopp</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="220"/>
+        <source>Displacement</source>
+        <translation>Forskyvning</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="238"/>
+        <source>Waiting for samples</source>
+        <translation>Venter på sampler</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="294"/>
+        <source>Time [s]</source>
+        <translation>Tid [s]</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="327"/>
+        <source>%1 twin</source>
+        <translation>%1 tvilling</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="330"/>
+        <source>1X residual |measured - twin|</source>
+        <translation>1X-avvik |målt - tvilling|</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="332"/>
+        <source>Waiting for revolutions</source>
+        <translation>Venter på omdreininger</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="386"/>
+        <source>1X deflection at %1 rpm: measured at the probes, estimated at the disks and bearings, linear between</source>
+        <translation>1X-utbøyning ved %1 o/min: målt ved probene, estimert ved skivene og lagrene, lineært mellom</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="389"/>
+        <source>1X deflection at %1 rpm measured at the probes, linear between</source>
+        <translation>1X-utbøyning ved %1 o/min målt ved probene, lineært mellom</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="431"/>
+        <source>Building the tracking twin...</source>
+        <translation>Bygger følgetvillingen...</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="439"/>
+        <source>Tracking twin ready: it learns the healthy run for the first %1 s</source>
+        <translation>Følgetvillingen er klar: den lærer frisk drift de første %1 s</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="444"/>
+        <source>no tracking twin (%1)</source>
+        <translation>ingen følgetvilling (%1)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="453"/>
+        <source>Source: %1</source>
+        <translation>Kilde: %1</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="455"/>
+        <source>Recording to %1</source>
+        <translation>Tar opp til %1</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="463"/>
+        <source>The session could not start: %1</source>
+        <translation>Økten kunne ikke starte: %1</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="480"/>
+        <source>Recording stopped: %1</source>
+        <translation>Opptaket stoppet: %1</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="523"/>
+        <source>Channel %1 is neither the keyphasor nor a displacement probe: shown nowhere</source>
+        <translation>Kanal %1 er verken keyphasor eller forskyvningsprobe: vises ikke</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="620"/>
+        <source>%1: %2 g mm at %3 deg (std %4 g mm)</source>
+        <translation>%1: %2 g mm ved %3 grader (std.avvik %4 g mm)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="628"/>
+        <source>%1 s: %2 at %3 (onset %4 s): %5</source>
+        <translation>%1 s: %2 ved %3 (start %4 s): %5</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="640"/>
+        <source>tracking twin: %1</source>
+        <translation>følgetvilling: %1</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="653"/>
+        <source>Block at %1 s not processed: %2</source>
+        <translation>Blokken ved %1 s ble ikke behandlet: %2</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::MainWindow</name>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
+        <source>Balancing</source>
+        <translation>Balansering</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
+        <source>&amp;Balancing...</source>
+        <translation>&amp;Balansering...</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="371"/>
+        <source>&lt;model as opened&gt;</source>
+        <translation>&lt;modellen som åpnet&gt;</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="681"/>
+        <source>Live</source>
+        <translation>Direkte</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="697"/>
+        <source>About RotorTwin</source>
+        <translation>Om RotorTwin</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="698"/>
+        <source>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital-twin workbench for rotor test rigs (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</source>
+        <translation>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital tvilling-arbeidsbenk for rotorrigger (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="724"/>
+        <source>&amp;File</source>
+        <translation>&amp;Fil</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
+        <source>&amp;Edit</source>
+        <translation>R&amp;ediger</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
+        <source>&amp;View</source>
+        <translation>&amp;Vis</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
+        <source>&amp;Analysis</source>
+        <translation>&amp;Analyse</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="728"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Hjelp</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="729"/>
+        <source>Open &amp;recent</source>
+        <translation>Åpne &amp;nylige</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
+        <source>Time traces</source>
+        <translation>Tidsforløp</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1771"/>
+        <source>Orbits</source>
+        <translation>Baner</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1772"/>
+        <source>Spectrum</source>
+        <translation>Spektrum</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1770"/>
+        <source>Bode</source>
+        <translation>Bode</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
+        <source>Polar</source>
+        <translation>Polar</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1773"/>
+        <source>Campbell</source>
+        <translation>Campbell</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
+        <source>Waterfall</source>
+        <translation>Fossefallsdiagram</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
         <source>Mode shapes</source>
         <translation>Svingeformer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="650" />
+        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
         <source>3D shaft</source>
         <translation>3D-aksling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="653" />
+        <location filename="../src/workbench/MainWindow.cpp" line="735"/>
         <source>Import</source>
         <translation>Import</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="653" />
+        <location filename="../src/workbench/MainWindow.cpp" line="735"/>
         <source>Modal identification</source>
         <translation>Modalidentifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="654" />
+        <location filename="../src/workbench/MainWindow.cpp" line="736"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="654" />
+        <location filename="../src/workbench/MainWindow.cpp" line="736"/>
         <source>Simulation</source>
         <translation>Simulering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="655" />
+        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
         <source>Compare</source>
         <translation>Sammenligning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="655" />
+        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
         <source>History</source>
         <translation>Historikk</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="656" />
+        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
         <source>Faults</source>
         <translation>Feilstudier</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="660" />
+        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
         <source>&amp;Open model...</source>
         <translation>Åpne &amp;modell...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="661" />
+        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
         <source>&amp;Open project or model...</source>
         <translation>&amp;Åpne prosjekt eller modell...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="662" />
+        <location filename="../src/workbench/MainWindow.cpp" line="744"/>
         <source>&amp;Import log...</source>
         <translation>&amp;Importer logg...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="663" />
+        <location filename="../src/workbench/MainWindow.cpp" line="745"/>
         <source>&amp;Save project</source>
         <translation>&amp;Lagre prosjekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="664" />
+        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
         <source>Save project &amp;as...</source>
         <translation>Lagre prosjekt &amp;som...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="665" />
+        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
         <source>Export &amp;report (HTML/PDF)...</source>
         <translation>Eksporter &amp;rapport (HTML/PDF)...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="666" />
+        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
         <source>&amp;Export current view (PNG/SVG/CSV)...</source>
         <translation>&amp;Eksporter gjeldende visning (PNG/SVG/CSV)...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="667" />
+        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
         <source>&amp;Quit</source>
         <translation>&amp;Avslutt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="668" />
+        <location filename="../src/workbench/MainWindow.cpp" line="750"/>
         <source>&amp;Settings...</source>
         <translation>&amp;Innstillinger...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="669" />
+        <location filename="../src/workbench/MainWindow.cpp" line="751"/>
         <source>&amp;Run analysis</source>
         <translation>&amp;Kjør analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="670" />
+        <location filename="../src/workbench/MainWindow.cpp" line="752"/>
         <source>&amp;Cancel analysis</source>
         <translation>&amp;Avbryt analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="671" />
+        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
         <source>&amp;Fault studies...</source>
         <translation>&amp;Feilstudier...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="672" />
+        <location filename="../src/workbench/MainWindow.cpp" line="755"/>
+        <source>&amp;Live...</source>
+        <translation>&amp;Direkte...</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="756"/>
         <source>&amp;About RotorTwin</source>
         <translation>&amp;Om RotorTwin</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="679" />
+        <location filename="../src/workbench/MainWindow.cpp" line="767"/>
         <source>Show %1</source>
         <translation>Vis %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="683" />
+        <location filename="../src/workbench/MainWindow.cpp" line="771"/>
         <source>Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m</source>
         <translation>Enheter: forskyvning %1 pk, turtall o/min, frekvens Hz, stivhet N/m, demping N s/m</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="701" />
+        <location filename="../src/workbench/MainWindow.cpp" line="789"/>
         <source>untitled</source>
         <translation>uten navn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="706" />
+        <location filename="../src/workbench/MainWindow.cpp" line="794"/>
         <source>Model: %1, L = %2 m, %3 disks, %4 bearings, %5 probes</source>
         <translation>Modell: %1, L = %2 m, %3 skiver, %4 lagre, %5 prober</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="757" />
+        <location filename="../src/workbench/MainWindow.cpp" line="846"/>
         <source>Cannot open model</source>
         <translation>Kan ikke åpne modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="783" />
+        <location filename="../src/workbench/MainWindow.cpp" line="872"/>
+        <source>Logs not loaded: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="941"/>
+        <source>Reading %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="947"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1045"/>
+        <source>Cancel</source>
+        <translation type="unfinished">Avbryt</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="970"/>
+        <source>Reading %1 was cancelled; nothing was imported.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1045"/>
+        <source>Reading the autosaved project ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1073"/>
+        <source>Recovery cancelled; it is offered again at the next start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1096"/>
         <source>Logs not found: %1</source>
         <translation>Fant ikke logger: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="797" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1809"/>
+        <source>PNG image (*.png);;SVG image (*.svg);;PDF document (*.pdf);;CSV data (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="886"/>
         <source>Cannot open project</source>
         <translation>Kan ikke åpne prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="827" />
+        <location filename="../src/workbench/MainWindow.cpp" line="916"/>
         <source>Cannot save project</source>
         <translation>Kan ikke lagre prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="834" />
+        <location filename="../src/workbench/MainWindow.cpp" line="923"/>
         <source>Saved %1</source>
         <translation>Lagret %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="854" />
+        <location filename="../src/workbench/MainWindow.cpp" line="975"/>
         <source>Cannot import log</source>
         <translation>Kan ikke importere loggen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="870" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1033"/>
         <source>Recover unsaved work?</source>
         <translation>Gjenopprette ulagret arbeid?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="871" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1034"/>
         <source>RotorTwin did not close normally. Recover the project as it was at the last autosave (%1)?</source>
         <translation>RotorTwin ble ikke avsluttet normalt. Gjenopprette prosjektet slik det var ved siste autolagring (%1)?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="890" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1098"/>
         <source>Recovered the autosaved project</source>
         <translation>Gjenopprettet det autolagrede prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="894" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1082"/>
         <source>Recovery failed</source>
         <translation>Gjenoppretting mislyktes</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1045" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1250"/>
         <source>Model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1047" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1252"/>
         <source>Model response %1 ms</source>
         <translation>Modellrespons %1 ms</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="96" />
+        <location filename="../src/workbench/MainWindow.cpp" line="110"/>
         <source>Signal</source>
         <translation>Signal</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="100" />
+        <location filename="../src/workbench/MainWindow.cpp" line="114"/>
         <source> (simulated)</source>
         <translation> (simulert)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="149" />
+        <location filename="../src/workbench/MainWindow.cpp" line="163"/>
         <source>%1 measured%2</source>
         <translation>%1 målt%2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="187" />
+        <location filename="../src/workbench/MainWindow.cpp" line="212"/>
         <source>%1/%2 measured%3</source>
         <translation>%1/%2 målt%3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1148" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1353"/>
         <source>shaft speed</source>
         <translation>akselturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1149" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1354"/>
         <source>reference speed</source>
         <translation>referanseturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1204" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1413"/>
         <source>%1 model (live)</source>
         <translation>%1 modell (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1246" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1455"/>
         <source>%1 measured</source>
         <translation>%1 målt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1270" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1479"/>
         <source>%1/%2 model 1x (live)</source>
         <translation>%1/%2 modell 1x (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1307" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1516"/>
         <source>Operating deflection at %1 rpm</source>
         <translation>Driftsutbøyning ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1313" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1522"/>
         <source>1x unbalance response</source>
         <translation>1x ubalanserespons</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1329" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1538"/>
         <source>normalised</source>
         <translation>normalisert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1331" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1540"/>
         <source>Modes at %1 rpm</source>
         <translation>Moder ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1342" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1551"/>
         <source>mode %1: %2 Hz %3</source>
         <translation>mode %1: %2 Hz %3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1378" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1587"/>
         <source>1x operating deflection at %1 rpm</source>
         <translation>1x driftsutbøyning ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1436" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1645"/>
         <source>mode %1 %2 (live)</source>
         <translation>mode %1 %2 (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1462" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1671"/>
         <source>live model</source>
         <translation>direkte modell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1490" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1693"/>
+        <source>%1 has no keyphasor: import a log with a keyphasor and probe channels to compare.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1694"/>
+        <source>No log</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1703"/>
         <source>Unsaved changes</source>
         <translation>Ulagrede endringer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1491" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1704"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Prosjektet har ulagrede endringer. Lagre dem?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1512" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1725"/>
         <source>Open a rotor model</source>
         <translation>Åpne en rotormodell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1514" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1727"/>
         <source>Rotor models (*.rotor.json)</source>
         <translation>Rotormodeller (*.rotor.json)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1525" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1738"/>
         <source>Open</source>
         <translation>Åpne</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1527" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1740"/>
         <source>Projects and models (*.rotortwin.json *.rotor.json);;All files (*)</source>
         <translation>Prosjekter og modeller (*.rotortwin.json *.rotor.json);;Alle filer (*)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1535" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1748"/>
         <source>Save project</source>
         <translation>Lagre prosjekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1535" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1748"/>
         <source>RotorTwin projects (*.rotortwin.json)</source>
         <translation>RotorTwin-prosjekter (*.rotortwin.json)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1563" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1780"/>
         <source>Export report</source>
         <translation>Eksporter rapport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1563" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1780"/>
         <source>PDF (*.pdf);;HTML (*.html)</source>
         <translation>PDF (*.pdf);;HTML (*.html)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1568" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1785"/>
         <source>Report</source>
         <translation>Rapport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1570" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1787"/>
         <source>Report written to %1</source>
         <translation>Rapport skrevet til %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1580" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1797"/>
         <source>Export 3D view</source>
         <translation>Eksporter 3D-visning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1580" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1797"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-bilde (*.png)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1582" />
-        <location filename="../src/workbench/MainWindow.cpp" line="1603" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1799"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1822"/>
         <source>Export</source>
         <translation>Eksport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1590" />
+        <location filename="../src/workbench/MainWindow.cpp" line="1807"/>
         <source>Export view</source>
         <translation>Eksporter visning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1592" />
         <source>PNG image (*.png);;SVG image (*.svg);;CSV data (*.csv)</source>
-        <translation>PNG-bilde (*.png);;SVG-bilde (*.svg);;CSV-data (*.csv)</translation>
+        <translation type="vanished">PNG-bilde (*.png);;SVG-bilde (*.svg);;CSV-data (*.csv)</translation>
     </message>
 </context>
 <context>
     <name>rotortwin::workbench::ModalPanel</name>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="50" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="50"/>
         <source>also damping</source>
         <translation>også demping</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="51" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="51"/>
         <source>&amp;Identify</source>
         <translation>&amp;Identifiser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="52" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="52"/>
         <source>&amp;Accept into model</source>
         <translation>&amp;Godta i modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="64" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="64"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="72" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="72"/>
         <source> kg</source>
         <translation> kg</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="73" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="73"/>
         <source>Mass for k = (2π fn)² m and c = 2 m ζ (2π fn); an equivalent value</source>
         <translation>Masse for k = (2π fn)² m og c = 2 m ζ (2π fn); en ekvivalent verdi</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="83" />
-        <source>Checked: the bearing's damping c = 2 m ζ ωn is set too; unchecked: only its stiffness k = m ωn²</source>
+        <location filename="../src/workbench/ModalPanel.cpp" line="83"/>
+        <source>Checked: the bearing&apos;s damping c = 2 m ζ ωn is set too; unchecked: only its stiffness k = m ωn²</source>
         <translation>Avkrysset: lagerets demping c = 2 m ζ ωn settes også; ikke avkrysset: bare stivheten k = m ωn²</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
         <source>Method</source>
         <translation>Metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
         <source>fn [Hz]</source>
         <translation>fn [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
         <source>ζ</source>
         <translation>ζ</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
         <source>k [N/m]</source>
         <translation>k [N/m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
         <source>c [N s/m]</source>
         <translation>c [N s/m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="97" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="97"/>
         <source>Hammer test log:</source>
         <translation>Hammertest-logg:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="98" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="98"/>
         <source>Channel:</source>
         <translation>Kanal:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="103" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="103"/>
         <source>Band:</source>
         <translation>Bånd:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="104" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="104"/>
         <source>Mass:</source>
         <translation>Masse:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="109" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="109"/>
         <source>Into bearing:</source>
         <translation>Inn i lager:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="149" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="149"/>
         <source>(project only)</source>
         <translation>(bare prosjektet)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="193" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="193"/>
         <source>Import a hammer-test log first.</source>
         <translation>Importer en hammertest-logg først.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="227" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="227"/>
         <source>Decay</source>
         <translation>Utsvingning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="262" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="262"/>
         <source>peak + half power</source>
         <translation>topp + halv effekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="276" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="276"/>
         <source>log decrement</source>
         <translation>logaritmisk dekrement</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="280" />
-        <location filename="../src/workbench/ModalPanel.cpp" line="312" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="280"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="312"/>
         <source>Stabilisation diagram (LSCF)</source>
         <translation>Stabiliseringsdiagram (LSCF)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="287" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="287"/>
         <source>stable</source>
         <translation>stabil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="291" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="291"/>
         <source>not stable</source>
         <translation>ikke stabil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="301" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="301"/>
         <source>Frequency [Hz]</source>
         <translation>Frekvens [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="304" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="304"/>
         <source>Model order</source>
         <translation>Modellorden</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="314" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="314"/>
         <source>LSCF stable pole</source>
         <translation>stabil LSCF-pol</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="317" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="317"/>
         <source>Stabilisation diagram: needs complex data (a decay or an FRF); this spectrum is magnitude only</source>
         <translation>Stabiliseringsdiagram: trenger komplekse data (en utsvingning eller en FRF); dette spekteret har bare amplitude</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="326" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="326"/>
         <source>Identification failed: %1</source>
         <translation>Identifikasjon mislyktes: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="331" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="331"/>
         <source>No peak found in the band.</source>
         <translation>Ingen topp funnet i båndet.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../src/workbench/ModalPanel.cpp" line="332" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="332"/>
         <source>%n result(s); select one and accept it.</source>
-        <translation><numerusform>%n resultat; velg det og godta det.</numerusform><numerusform>%n resultater; velg ett og godta det.</numerusform></translation>
+        <translation>
+            <numerusform>%n resultat; velg det og godta det.</numerusform>
+            <numerusform>%n resultater; velg ett og godta det.</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="374" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="374"/>
         <source>Select a result to accept.</source>
         <translation>Velg et resultat å godta.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="418" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="418"/>
         <source>Identified %1 = %2 N/m and %3 = %4 N s/m into %5</source>
         <translation>Identifisert %1 = %2 N/m og %3 = %4 N s/m i %5</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="424" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="424"/>
         <source>Identified %1 = %2 N/m into %3</source>
         <translation>Identifisert %1 = %2 N/m inn i %3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="431" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="431"/>
         <source>Rejected: %1</source>
         <translation>Avvist: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="436" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="436"/>
         <source> This result has no damping ratio: the damping was left as it was.</source>
         <translation> Dette resultatet har ikke noe dempningsforhold: dempingen ble stående som den var.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="438" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="438"/>
         <source> The damping was left as it was.</source>
         <translation> Dempingen ble stående som den var.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="440" />
+        <location filename="../src/workbench/ModalPanel.cpp" line="440"/>
         <source>Accepted fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</source>
         <translation>Godtok fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</translation>
     </message>
@@ -3290,161 +4417,161 @@
 <context>
     <name>rotortwin::workbench::ModelEditorPanel</name>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="68" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="68"/>
         <source>Shaft</source>
         <translation>Aksling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="68" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="68"/>
         <source>Disks</source>
         <translation>Skiver</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="68" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="68"/>
         <source>Bearings</source>
         <translation>Lagre</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="68" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="68"/>
         <source>Probes</source>
         <translation>Prober</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="68" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="68"/>
         <source>Unbalances</source>
         <translation>Ubalanser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="82" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="82"/>
         <source>Add</source>
         <translation>Legg til</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="83" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="83"/>
         <source>Remove</source>
         <translation>Fjern</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="208" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="208"/>
         <source>Length [m]</source>
         <translation>Lengde [m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="209" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="209"/>
         <source>Outer Ø start [m]</source>
         <translation>Ytre Ø start [m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="210" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="210"/>
         <source>Outer Ø end [m]</source>
         <translation>Ytre Ø slutt [m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="211" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="211"/>
         <source>Inner Ø start [m]</source>
         <translation>Indre Ø start [m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="212" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="212"/>
         <source>Inner Ø end [m]</source>
         <translation>Indre Ø slutt [m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="213" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="213"/>
         <source>Material</source>
         <translation>Materiale</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="230" />
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="245" />
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="261" />
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="266" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="230"/>
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="245"/>
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="261"/>
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="266"/>
         <source>Name</source>
         <translation>Navn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="231" />
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="246" />
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="262" />
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="267" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="231"/>
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="246"/>
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="262"/>
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="267"/>
         <source>Position [m]</source>
         <translation>Posisjon [m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="232" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="232"/>
         <source>Mass [kg]</source>
         <translation>Masse [kg]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="233" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="233"/>
         <source>Ip [kg m²]</source>
         <translation>Ip [kg m²]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="234" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="234"/>
         <source>Id [kg m²]</source>
         <translation>Id [kg m²]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="263" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="263"/>
         <source>Angle [°]</source>
         <translation>Vinkel [°]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="268" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="268"/>
         <source>m e [kg m]</source>
         <translation>m e [kg m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="269" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="269"/>
         <source>Phase [°]</source>
         <translation>Fase [°]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="342" />
-        <source>%1: "%2" is not a number</source>
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="342"/>
+        <source>%1: &quot;%2&quot; is not a number</source>
         <translation>%1: «%2» er ikke et tall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="347" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="347"/>
         <source>Set %1 of %2 %3</source>
         <translation>Sett %1 i %2 %3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="356" />
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="407" />
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="438" />
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="520" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="356"/>
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="407"/>
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="438"/>
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="520"/>
         <source>Rejected: </source>
         <translation>Avvist: </translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="404" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="404"/>
         <source>Add to %1</source>
         <translation>Legg til i %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="435" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="435"/>
         <source>Remove from %1</source>
         <translation>Fjern fra %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="481" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="481"/>
         <source>No bearing to tune</source>
         <translation>Ingen lagre å justere</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="487" />
-        <source>Live tuning: bearing "%1"%2</source>
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="487"/>
+        <source>Live tuning: bearing &quot;%1&quot;%2</source>
         <translation>Direkte justering: lager «%1»%2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="489" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="489"/>
         <source> (tabulated: the whole table scales)</source>
         <translation> (tabulert: hele tabellen skaleres)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModelEditorPanel.cpp" line="515" />
+        <location filename="../src/workbench/ModelEditorPanel.cpp" line="515"/>
         <source>Tune %1 of %2</source>
         <translation>Juster %1 i %2</translation>
     </message>
@@ -3452,17 +4579,17 @@
 <context>
     <name>rotortwin::workbench::RotorSchematicWidget</name>
     <message>
-        <location filename="../src/workbench/RotorSchematicWidget.cpp" line="35" />
+        <location filename="../src/workbench/RotorSchematicWidget.cpp" line="37"/>
         <source>Click a section, disk, bearing, probe or unbalance to edit it</source>
         <translation>Klikk på en seksjon, skive, lager, probe eller ubalanse for å redigere den</translation>
     </message>
     <message>
-        <location filename="../src/workbench/RotorSchematicWidget.cpp" line="125" />
+        <location filename="../src/workbench/RotorSchematicWidget.cpp" line="185"/>
         <source>No shaft sections</source>
         <translation>Ingen akslingsseksjoner</translation>
     </message>
     <message>
-        <location filename="../src/workbench/RotorSchematicWidget.cpp" line="221" />
+        <location filename="../src/workbench/RotorSchematicWidget.cpp" line="280"/>
         <source>%1 nodes, L = %2 m</source>
         <translation>%1 noder, L = %2 m</translation>
     </message>
@@ -3470,589 +4597,178 @@
 <context>
     <name>rotortwin::workbench::SimulationPanel</name>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="41" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="43"/>
         <source>&amp;Run</source>
         <translation>&amp;Kjør</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="42" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="44"/>
         <source>Cancel</source>
         <translation>Avbryt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="57" />
-        <location filename="../src/workbench/SimulationPanel.cpp" line="80" />
-        <location filename="../src/workbench/SimulationPanel.cpp" line="81" />
-        <location filename="../src/workbench/SimulationPanel.cpp" line="82" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="62"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="85"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="86"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="87"/>
         <source> rpm</source>
         <translation> o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="69" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="74"/>
         <source>Constant speed</source>
         <translation>Konstant turtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="70" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="75"/>
         <source>Ramp</source>
         <translation>Rampe</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="83" />
-        <location filename="../src/workbench/SimulationPanel.cpp" line="87" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="88"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="92"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="85" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="90"/>
         <source> N m s/rad</source>
         <translation> N m s/rad</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="86" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="91"/>
         <source> N m/rad</source>
         <translation> N m/rad</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="88" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="93"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="99" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="104"/>
         <source>Proportional gain of the motor speed controller; Kp = Ki = 0 designs both from the drive inertia for a 2 Hz closed loop</source>
         <translation>Proporsjonal forsterkning i motorens turtallsregulator; Kp = Ki = 0 dimensjonerer begge fra drivlinjens treghet for en lukket sløyfe på 2 Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="107" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="112"/>
         <source>Double-click to rename; checked runs are drawn in the views</source>
         <translation>Dobbeltklikk for å gi nytt navn; avkryssede kjøringer tegnes i visningene</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="108" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="113"/>
         <source>Remove run</source>
         <translation>Fjern kjøring</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="112" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="117"/>
         <source>Analysis:</source>
         <translation>Analyse:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="113" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="118"/>
         <source>Speed from:</source>
         <translation>Turtall fra:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="114" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="119"/>
         <source>Speed to:</source>
         <translation>Turtall til:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="115" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="120"/>
         <source>Speed steps:</source>
         <translation>Turtallssteg:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="116" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="121"/>
         <source>Operating speed:</source>
         <translation>Driftsturtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="117" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="122"/>
         <source>Modes:</source>
         <translation>Moder:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="118" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="123"/>
         <source>Reference:</source>
         <translation>Referanse:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="119" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="124"/>
         <source>Reference speed:</source>
         <translation>Referanseturtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="120" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="125"/>
         <source>Ramp from:</source>
         <translation>Rampe fra:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="121" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="126"/>
         <source>Ramp to:</source>
         <translation>Rampe til:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="122" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="127"/>
         <source>Ramp time:</source>
         <translation>Rampetid:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="123" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="128"/>
         <source>Kp:</source>
         <translation>Kp:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="124" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="129"/>
         <source>Ki:</source>
         <translation>Ki:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="125" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="130"/>
         <source>Duration:</source>
         <translation>Varighet:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="126" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="131"/>
         <source>Sample rate:</source>
         <translation>Samplingsrate:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="135" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="140"/>
         <source>Runs:</source>
         <translation>Kjøringer:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="236" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="241"/>
         <source>Speed to must be above speed from.</source>
         <translation>Turtall til må være over turtall fra.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="244" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="250"/>
         <source>Running %1 ...</source>
         <translation>Kjører %1 ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="284" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="293"/>
         <source>Cancelling ...</source>
         <translation>Avbryter ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="295" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="305"/>
         <source>Cancelled; nothing was added.</source>
         <translation>Avbrutt; ingenting ble lagt til.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="301" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="311"/>
         <source>Failed: %1</source>
         <translation>Mislyktes: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="316" />
+        <location filename="../src/workbench/SimulationPanel.cpp" line="326"/>
         <source>Done in %1 ms.</source>
         <translation>Ferdig på %1 ms.</translation>
-    </message>
-</context>
-<context>
-    <name>rotortwin::workbench::BalancingPanel</name>
-    <message>
-        <source>Balancing</source>
-        <translation>Balansering</translation>
-    </message>
-    <message>
-        <source>Method:</source>
-        <translation>Metode:</translation>
-    </message>
-    <message>
-        <source>Trial runs (influence coefficients)</source>
-        <translation>Prøvekjøringer (influenskoeffisienter)</translation>
-    </message>
-    <message>
-        <source>Twin alone (no trial run)</source>
-        <translation>Tvillingen alene (ingen prøvekjøring)</translation>
-    </message>
-    <message>
-        <source>Twin and trial runs (hybrid)</source>
-        <translation>Tvilling og prøvekjøringer (hybrid)</translation>
-    </message>
-    <message>
-        <source>Calibration shipped with the model</source>
-        <translation>Kalibrering levert med modellen</translation>
-    </message>
-    <message>
-        <source>Steps at the rig</source>
-        <translation>Trinn ved riggen</translation>
-    </message>
-    <message>
-        <source>1. Reference run</source>
-        <translation>1. Referansekjøring</translation>
-    </message>
-    <message>
-        <source>2. Trial weight on plane 1</source>
-        <translation>2. Prøvevekt i plan 1</translation>
-    </message>
-    <message>
-        <source>3. Trial weight on plane 2</source>
-        <translation>3. Prøvevekt i plan 2</translation>
-    </message>
-    <message>
-        <source>4. State to balance (empty: the reference run)</source>
-        <translation>4. Tilstand som skal balanseres (tom: referansekjøringen)</translation>
-    </message>
-    <message>
-        <source>Vector file</source>
-        <translation>Vektorfil</translation>
-    </message>
-    <message>
-        <source>Run name starts with</source>
-        <translation>Kjøringsnavn begynner med</translation>
-    </message>
-    <message>
-        <source>Trial mass</source>
-        <translation>Prøvemasse</translation>
-    </message>
-    <message>
-        <source>Radius</source>
-        <translation>Radius</translation>
-    </message>
-    <message>
-        <source>Angle (hole scale)</source>
-        <translation>Vinkel (hullskala)</translation>
-    </message>
-    <message>
-        <source>vector table (CSV)</source>
-        <translation>vektortabell (CSV)</translation>
-    </message>
-    <message>
-        <source>Browse...</source>
-        <translation>Bla gjennom...</translation>
-    </message>
-    <message>
-        <source>all rows</source>
-        <translation>alle rader</translation>
-    </message>
-    <message>
-        <source> g</source>
-        <translation> g</translation>
-    </message>
-    <message>
-        <source> mm</source>
-        <translation> mm</translation>
-    </message>
-    <message>
-        <source> deg</source>
-        <translation> grader</translation>
-    </message>
-    <message>
-        <source>removed, not added</source>
-        <translation>fjernet, ikke lagt til</translation>
-    </message>
-    <message>
-        <source>left on</source>
-        <translation>blir sittende</translation>
-    </message>
-    <message>
-        <source>The trial weight stays on the rotor for the next runs and the correction</source>
-        <translation>Prøvevekten blir sittende på rotoren under de neste kjøringene og korreksjonen</translation>
-    </message>
-    <message>
-        <source>Planes and angles</source>
-        <translation>Plan og vinkler</translation>
-    </message>
-    <message>
-        <source>Plane 1 (disk):</source>
-        <translation>Plan 1 (skive):</translation>
-    </message>
-    <message>
-        <source>Plane 2 (disk):</source>
-        <translation>Plan 2 (skive):</translation>
-    </message>
-    <message>
-        <source>Single plane (plane 1 only)</source>
-        <translation>Ett plan (bare plan 1)</translation>
-    </message>
-    <message>
-        <source>against the rotation</source>
-        <translation>mot rotasjonen</translation>
-    </message>
-    <message>
-        <source>with the rotation</source>
-        <translation>med rotasjonen</translation>
-    </message>
-    <message>
-        <source>Hole scale counts:</source>
-        <translation>Hullskalaen teller:</translation>
-    </message>
-    <message>
-        <source>Where the keyphasor sees the hole scale's 0 deg mark, in the model's frame (from +x towards +y at the keyphasor pulse)</source>
-        <translation>Der keyphasoren ser hullskalaens 0-gradersmerke, i modellens system (fra +x mot +y ved keyphasorpulsen)</translation>
-    </message>
-    <message>
-        <source>Keyphasor offset:</source>
-        <translation>Keyphasor-forskyvning:</translation>
-    </message>
-    <message>
-        <source>Fit sense and offset from the trial runs</source>
-        <translation>Tilpass retning og forskyvning fra prøvekjøringene</translation>
-    </message>
-    <message>
-        <source>Probes and speeds used</source>
-        <translation>Prober og turtall som brukes</translation>
-    </message>
-    <message>
-        <source>Probe</source>
-        <translation>Probe</translation>
-    </message>
-    <message>
-        <source>Speed (rpm)</source>
-        <translation>Turtall (o/min)</translation>
-    </message>
-    <message>
-        <source>Use</source>
-        <translation>Bruk</translation>
-    </message>
-    <message>
-        <source>Weight</source>
-        <translation>Vekt</translation>
-    </message>
-    <message>
-        <source>Filled from the state's vectors after a run.</source>
-        <translation>Fylles fra tilstandens vektorer etter en beregning.</translation>
-    </message>
-    <message>
-        <source>Screws and holes</source>
-        <translation>Skruer og hull</translation>
-    </message>
-    <message>
-        <source>Screw mass (g)</source>
-        <translation>Skruemasse (g)</translation>
-    </message>
-    <message>
-        <source>Add</source>
-        <translation>Legg til</translation>
-    </message>
-    <message>
-        <source>Remove</source>
-        <translation>Fjern</translation>
-    </message>
-    <message>
-        <source>Holes per disk:</source>
-        <translation>Hull per skive:</translation>
-    </message>
-    <message>
-        <source>Hole radius:</source>
-        <translation>Hullradius:</translation>
-    </message>
-    <message>
-        <source>Holes per plane at most:</source>
-        <translation>Høyst hull per plan:</translation>
-    </message>
-    <message>
-        <source>Compute correction</source>
-        <translation>Beregn korreksjon</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Avbryt</translation>
-    </message>
-    <message>
-        <source>Plane</source>
-        <translation>Plan</translation>
-    </message>
-    <message>
-        <source>Unbalance (g mm)</source>
-        <translation>Ubalanse (g mm)</translation>
-    </message>
-    <message>
-        <source>Angle (deg)</source>
-        <translation>Vinkel (grader)</translation>
-    </message>
-    <message>
-        <source>Correction</source>
-        <translation>Korreksjon</translation>
-    </message>
-    <message>
-        <source>Screws (hole: mass)</source>
-        <translation>Skruer (hull: masse)</translation>
-    </message>
-    <message>
-        <source>Residual (g mm)</source>
-        <translation>Rest (g mm)</translation>
-    </message>
-    <message>
-        <source>1X now (um @ lag deg)</source>
-        <translation>1X nå (um @ etterslep grader)</translation>
-    </message>
-    <message>
-        <source>1X after (um @ lag deg)</source>
-        <translation>1X etter (um @ etterslep grader)</translation>
-    </message>
-    <message>
-        <source>Open a vector table</source>
-        <translation>Åpne en vektortabell</translation>
-    </message>
-    <message>
-        <source>Vector tables (*.csv *.txt);;All files (*)</source>
-        <translation>Vektortabeller (*.csv *.txt);;Alle filer (*)</translation>
-    </message>
-    <message>
-        <source>Plane 1 and plane 2 are the same disk.</source>
-        <translation>Plan 1 og plan 2 er samme skive.</translation>
-    </message>
-    <message>
-        <source>Trial %1: the trial mass must be above 0 g.</source>
-        <translation>Prøve %1: prøvemassen må være over 0 g.</translation>
-    </message>
-    <message>
-        <source>Probes and speeds, row %1: the weight '%2' is not a number of 0 or more.</source>
-        <translation>Prober og turtall, rad %1: vekten '%2' er ikke et tall på 0 eller mer.</translation>
-    </message>
-    <message>
-        <source>Screw masses, row %1: '%2' is not a mass above 0 g.</source>
-        <translation>Skruemasser, rad %1: '%2' er ikke en masse over 0 g.</translation>
-    </message>
-    <message>
-        <source>Screw masses: enter at least one screw mass.</source>
-        <translation>Skruemasser: skriv inn minst én skruemasse.</translation>
-    </message>
-    <message>
-        <source>A computation is running.</source>
-        <translation>En beregning pågår.</translation>
-    </message>
-    <message>
-        <source>Computing...</source>
-        <translation>Beregner...</translation>
-    </message>
-    <message>
-        <source>Cancelled; nothing changed.</source>
-        <translation>Avbrutt; ingenting endret.</translation>
-    </message>
-    <message>
-        <source>Done: %1 probe vectors, condition number %2.</source>
-        <translation>Ferdig: %1 probevektorer, kondisjonstall %2.</translation>
-    </message>
-    <message>
-        <source>%1: %2 g at %3 deg</source>
-        <translation>%1: %2 g ved %3 grader</translation>
-    </message>
-    <message>
-        <source>%1 g mm at %2 deg</source>
-        <translation>%1 g mm ved %2 grader</translation>
-    </message>
-    <message>
-        <source>nothing to mount</source>
-        <translation>ingenting å montere</translation>
-    </message>
-    <message>
-        <source>%1 @ %2</source>
-        <translation>%1 @ %2</translation>
-    </message>
-    <message>
-        <source>ISO 21940-11 at %1 rpm, rotor %2 kg: G %3 before (grade G %4), G %5 after the correction (grade G %6). The standard is for rotors with rigid behaviour: here an indication of the residual unbalance.</source>
-        <translation>ISO 21940-11 ved %1 o/min, rotor %2 kg: G %3 før (klasse G %4), G %5 etter korreksjonen (klasse G %6). Standarden gjelder rotorer med stiv oppførsel: her en indikasjon på restubalansen.</translation>
-    </message>
-    <message>
-        <source>Bookkeeping: </source>
-        <translation>Regnskap: </translation>
-    </message>
-    <message>
-        <source>&lt;h2&gt;Balancing&lt;/h2&gt;</source>
-        <translation>&lt;h2&gt;Balansering&lt;/h2&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;p&gt;Method: %1. Frame: hole scale counted %2, keyphasor offset %3 deg (%4).&lt;/p&gt;</source>
-        <translation>&lt;p&gt;Metode: %1. System: hullskala talt %2, keyphasor-forskyvning %3 grader (%4).&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>Unbalance (g mm @ deg)</source>
-        <translation>Ubalanse (g mm @ grader)</translation>
-    </message>
-    <message>
-        <source>Correction (g mm @ deg)</source>
-        <translation>Korreksjon (g mm @ grader)</translation>
-    </message>
-    <message>
-        <source>%1: no vector file given</source>
-        <translation>%1: ingen vektorfil oppgitt</translation>
-    </message>
-    <message>
-        <source>%1: %2 holds no 1X vector</source>
-        <translation>%1: %2 har ingen 1X-vektor</translation>
-    </message>
-    <message>
-        <source>%1: no row of %2 has a run name starting with '%3'</source>
-        <translation>%1: ingen rad i %2 har et kjøringsnavn som begynner med '%3'</translation>
-    </message>
-    <message>
-        <source>Choose the plane(s) to balance on.</source>
-        <translation>Velg planet (planene) det skal balanseres i.</translation>
-    </message>
-    <message>
-        <source>Reference run</source>
-        <translation>Referansekjøring</translation>
-    </message>
-    <message>
-        <source>State to balance</source>
-        <translation>Tilstand som skal balanseres</translation>
-    </message>
-    <message>
-        <source>Trial on plane 1</source>
-        <translation>Prøve i plan 1</translation>
-    </message>
-    <message>
-        <source>Trial on plane 2</source>
-        <translation>Prøve i plan 2</translation>
-    </message>
-    <message>
-        <source>as entered</source>
-        <translation>som skrevet inn</translation>
-    </message>
-    <message>
-        <source>No balancing calibration beside the model (%1): choose another method.</source>
-        <translation>Ingen balanseringskalibrering ved siden av modellen (%1): velg en annen metode.</translation>
-    </message>
-    <message>
-        <source>from the calibration (%1)</source>
-        <translation>fra kalibreringen (%1)</translation>
-    </message>
-    <message>
-        <source>fitted from the trial runs (twin gain %1)</source>
-        <translation>tilpasset fra prøvekjøringene (tvillingforsterkning %1)</translation>
-    </message>
-    <message>
-        <source>The calibration has no plane '%1'.</source>
-        <translation>Kalibreringen har ikke planet '%1'.</translation>
-    </message>
-    <message>
-        <source>No probe and speed of the measurement is in the calibration.</source>
-        <translation>Ingen probe og turtall fra målingen finnes i kalibreringen.</translation>
-    </message>
-    <message>
-        <source>Angles are on the disk's hole scale, counted %1 from its 0 deg mark.</source>
-        <translation>Vinkler er på skivens hullskala, talt %1 fra 0-gradersmerket.</translation>
-    </message>
-    <message>
-        <source>The keyphasor sees the 0 deg mark at %1 deg (model frame), %2.</source>
-        <translation>Keyphasoren ser 0-gradersmerket ved %1 grader (modellens system), %2.</translation>
-    </message>
-    <message>
-        <source>Trial %1 on %2: %3 g at %4 mm, %5 deg, %6, %7.</source>
-        <translation>Prøve %1 på %2: %3 g ved %4 mm, %5 grader, %6, %7.</translation>
-    </message>
-    <message>
-        <source>added</source>
-        <translation>lagt til</translation>
-    </message>
-    <message>
-        <source>removed</source>
-        <translation>fjernet</translation>
-    </message>
-    <message>
-        <source>left on for the correction</source>
-        <translation>blir sittende under korreksjonen</translation>
-    </message>
-    <message>
-        <source>taken off after its run</source>
-        <translation>tatt av etter sin kjøring</translation>
-    </message>
-    <message>
-        <source>The correction is added: screw the masses listed into the holes. To remove material instead, remove the same mass 180 deg away.</source>
-        <translation>Korreksjonen legges til: skru massene som er oppført inn i hullene. For å fjerne materiale i stedet, fjern samme masse 180 grader unna.</translation>
-    </message>
-    <message>
-        <source>Trial weights left on are part of the correction: do not take them off.</source>
-        <translation>Prøvevekter som blir sittende er en del av korreksjonen: ikke ta dem av.</translation>
     </message>
 </context>
 </TS>
