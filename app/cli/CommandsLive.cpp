@@ -234,6 +234,7 @@ void printFinding(const sim::estimation::TrackingFinding& f, bool json)
       j["change_m"] = std::abs(f.change);
       j["change_phase_deg"] = signal::phaseLagDegOf(f.change);
     }
+    j["settled"] = f.settled;
     j["confidence"] = f.confidence;
     j["evidence"] = f.evidence;
     std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";

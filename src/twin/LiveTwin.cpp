@@ -50,6 +50,7 @@ void checkLiveTwinOptions(const LiveTwinOptions& o)
   requireRange(o.cusumDriftPerProbe, 0.0, 1e3, "Change detector drift", "");
   requireRange(o.resetStdGmm, 0.0, 1e9, "Uncertainty after a change", "g mm");
   requireRange(o.holdOffRevolutions, 0, 1e6, "Hold-off after a finding", "revolutions");
+  requireRange(o.settleS, 0.0, 1e4, "Settling time after a change", "s");
   requireRange(o.locationSharePercent, 1.0, 100.0, "Share to name a plane", "%");
   requireRange(o.minimumSpeedRpm, 0.0, 1e6, "Minimum tracking speed", "rpm");
   requireRange(o.persistRevolutions, 1, 1e6, "2x persistence", "revolutions");
@@ -77,6 +78,7 @@ LiveTwin::LiveTwin(const model::Rotor& rotor, LiveTwinOptions options)
   s.cusum.driftPerProbe = options.cusumDriftPerProbe;
   s.resetStdKgM = options.resetStdGmm * 1e-6;
   s.holdOffRevolutions = options.holdOffRevolutions;
+  s.settleS = options.settleS;
   s.locationShare = options.locationSharePercent / 100.0;
   s.minimumSpeedRpm = options.minimumSpeedRpm;
   s.persistRevolutions = options.persistRevolutions;

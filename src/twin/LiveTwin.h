@@ -56,6 +56,8 @@ struct LiveTwinOptions
   double resetStdGmm = 100.0;
   /// Revolutions the detector waits after a finding.
   int holdOffRevolutions = 3;
+  /// Time after a change for the rotor to settle; the change is then reported settled [s].
+  double settleS = 1.5;
   /// Share of the change one plane must explain to be named as its location [%].
   double locationSharePercent = 90.0;
   /// Revolutions below this speed do not update [rpm].

@@ -1,6 +1,7 @@
 /// `rotortwin-cli live` with the tracking twin, as a user runs it: the step run of
 /// SampledStepRun.h (RK 4 two-disk kit, 30 g mm at 90 deg added on disk 2 at 5 s) written as a
-/// 2560 Hz CSV log and replayed at full speed. Expected (the figures): one finding line,
+/// 2560 Hz CSV log and replayed at full speed. Expected (the figures): one finding line
+/// (and the same change reported again once settled),
 /// an unbalance change at disk 2 within 2 s of the step, its step within 10 % and 10 deg of
 /// 30 g mm at 90 deg; batch lines carry the unbalance per plane with its standard deviation and
 /// the residuals against the healthy twin with their thresholds; after the step the disk 2
@@ -84,7 +85,9 @@ private Q_SLOTS:
       sawThreshold =
         sawThreshold || (probe["threshold_m"].isDouble() && probe["threshold_m"].toDouble() > 0.0);
     }
-    QCOMPARE(findings.size(), std::size_t(1));
+    QCOMPARE(findings.size(), std::size_t(2)); // the alarm and the settled report
+    QVERIFY(!findings[0]["settled"].toBool() && findings[1]["settled"].toBool());
+    RT_COMPARE_REL(findings[1]["change_g_mm"].toDouble(), 30.0, 0.10);
     const auto& f = findings.front();
     QCOMPARE(f["kind"].toString(), QString("unbalance_change"));
     QCOMPARE(f["location"].toString(), QString("disk 2"));
@@ -108,7 +111,7 @@ private Q_SLOTS:
             10.0);
     QVERIFY(disk2["std_g_mm"].toDouble() > 0.0 && disk2["std_g_mm"].toDouble() < 3.0);
     QCOMPARE(lastBatch["tracking"].toObject()["stations"].toArray().size(), 4);
-    QCOMPARE(lines.back()["findings"].toInt(), 1);
+    QCOMPARE(lines.back()["findings"].toInt(), 2);
     qInfo("CLI: finding at %.3f s, step %.2f g mm at %.1f deg; final disk 2 %.2f +- %.2f g mm at "
           "%.1f deg",
           f["time_s"].toDouble(),

@@ -124,7 +124,8 @@ private Q_SLOTS:
     QVERIFY2(maxTwinErrorOverThreshold < 0.5,
              qPrintable(QStringLiteral("healthy twin off the truth by %1 thresholds")
                           .arg(maxTwinErrorOverThreshold)));
-    QCOMPARE(findings.size(), std::size_t(1));
+    QCOMPARE(findings.size(), std::size_t(2)); // the alarm and the settled report
+    QVERIFY(findings[1].settled);
     QCOMPARE(findings[0].location, std::string("disk 2"));
     QVERIFY(findings[0].timeS >= 5.0 && findings[0].timeS <= 7.0);
     const std::complex<double> step = test::unbalanceGmm(30.0, 90.0);
@@ -152,7 +153,7 @@ private Q_SLOTS:
     }
     QCOMPARE(live.notes().size(), std::size_t(1));
     QVERIFY(live.notes()[0].find("Y2") != std::string::npos);
-    QCOMPARE(findings.size(), std::size_t(1));
+    QCOMPARE(findings.size(), std::size_t(2)); // the alarm and the settled report
     QCOMPARE(findings[0].location, std::string("disk 2"));
     QVERIFY(findings[0].timeS >= 5.0 && findings[0].timeS <= 7.0);
   }

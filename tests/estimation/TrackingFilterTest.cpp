@@ -163,18 +163,27 @@ private Q_SLOTS:
   {
     QTest::addColumn<double>("startRpm");
     QTest::addColumn<double>("endRpm");
-    QTest::newRow("N1 1005 rpm") << 1005.0 << 1005.0;
-    QTest::newRow("N2 1206 rpm") << 1206.0 << 1206.0;
-    QTest::newRow("run 1000-1400 rpm") << 1000.0 << 1400.0;
+    QTest::addColumn<double>("tauS");
+    QTest::newRow("N1 1005 rpm") << 1005.0 << 1005.0 << 0.0;
+    QTest::newRow("N2 1206 rpm") << 1206.0 << 1206.0 << 0.0;
+    QTest::newRow("run 1000-1400 rpm") << 1000.0 << 1400.0 << 0.0;
+    // The response settling into the new steady state, as a first-order approach with the
+    // twin's first-mode time constant 1 / (zeta omega_n) = 1 / (0.029 x 2 pi x 27.7 Hz) =
+    // 0.198 s (zeta and the frequency as the model file states them), and a slower 0.5 s.
+    QTest::newRow("N2 1206 rpm, settling 0.2 s") << 1206.0 << 1206.0 << 0.198;
+    QTest::newRow("N2 1206 rpm, settling 0.5 s") << 1206.0 << 1206.0 << 0.5;
   }
 
   /// 30 g mm at 90 deg added on disk 2 at 5 s over a residual unbalance in both planes:
   /// no finding before the step, one "unbalance_change" finding at disk 2 within 2 s, and 2 s
-  /// after the step the estimated change is within 10 % and 10 deg of the 30 g mm at 90 deg.
+  /// after the step the estimated change is within 10 % and 10 deg of the 30 g mm at 90 deg;
+  /// also while the response settles into its new steady state (one finding, not one per
+  /// revolution of the transient).
   void unbalanceStep()
   {
     QFETCH(double, startRpm);
     QFETCH(double, endRpm);
+    QFETCH(double, tauS);
     const model::Rotor rotor = twoDiskRotor();
     const test::FullModelResponse full(rotor);
     const std::complex<double> step = test::unbalanceGmm(30.0, 90.0);
@@ -185,7 +194,7 @@ private Q_SLOTS:
     {
       Eigen::VectorXcd u = residualUnbalance();
       if (t >= 5.0)
-        u(1) += step;
+        u(1) += step * (tauS > 0 ? 1.0 - std::exp(-(t - 5.0) / tauS) : 1.0);
       return u;
     };
     UnbalanceTracker tracker(rotor, testSettings());
@@ -206,7 +215,14 @@ private Q_SLOTS:
       }
     }
     QVERIFY(tracker.learned());
-    QCOMPARE(findings.size(), std::size_t(1));
+    // One change: its report at the alarm and, settleS later, the same change settled.
+    QCOMPARE(findings.size(), std::size_t(2));
+    QVERIFY(!findings[0].settled && findings[1].settled);
+    QCOMPARE(findings[1].location, findings[0].location);
+    qInfo("settled: %s", findings[1].evidence.c_str());
+    QCOMPARE(findings[1].onsetTimeS, findings[0].onsetTimeS);
+    RT_COMPARE_REL(std::abs(findings[1].change), std::abs(step), 0.10);
+    QVERIFY(angleDiffDeg(findings[1].change, step) <= 10.0);
     const auto& f = findings.front();
     QCOMPARE(f.kind, std::string("unbalance_change"));
     QCOMPARE(f.location, std::string("disk 2"));
@@ -229,15 +245,20 @@ private Q_SLOTS:
     QVERIFY2(angleDiffDeg(change, step) <= 10.0,
              qPrintable(QStringLiteral("change at %1 deg, expected 90 +- 10")
                           .arg(std::arg(change) * 180 / std::numbers::pi)));
-    // The finding's own step estimate (from the revolutions up to the alarm).
-    RT_COMPARE_REL(std::abs(f.change), std::abs(step), 0.10);
-    QVERIFY(angleDiffDeg(f.change, step) <= 10.0);
-    // The total unbalance 2 s after the step against the truth, within 3 sigma.
-    const double err = std::abs(twoSecondsAfter - (residualUnbalance()(1) + step));
-    QVERIFY2(
-      err < 3.0 * stdAfter,
-      qPrintable(
-        QStringLiteral("disk 2 error %1 g mm, std %2 g mm").arg(err * 1e6).arg(stdAfter * 1e6)));
+    // Without settling: the finding's own step estimate (from the revolutions up to the
+    // alarm), and the total unbalance 2 s after the step against the truth within 3 sigma.
+    if (tauS == 0.0)
+    {
+      // The finding's own step estimate (from the revolutions up to the alarm).
+      RT_COMPARE_REL(std::abs(f.change), std::abs(step), 0.10);
+      QVERIFY(angleDiffDeg(f.change, step) <= 10.0);
+      // The total unbalance 2 s after the step against the truth, within 3 sigma.
+      const double err = std::abs(twoSecondsAfter - (residualUnbalance()(1) + step));
+      QVERIFY2(
+        err < 3.0 * stdAfter,
+        qPrintable(
+          QStringLiteral("disk 2 error %1 g mm, std %2 g mm").arg(err * 1e6).arg(stdAfter * 1e6)));
+    }
     QVERIFY(!f.evidence.empty());
     qInfo("evidence: %s", f.evidence.c_str());
   }
@@ -284,7 +305,8 @@ private Q_SLOTS:
       if (r.timeS <= 7.0)
         after = result.planes[static_cast<std::size_t>(plane)].unbalanceKgM;
     }
-    QCOMPARE(findings.size(), std::size_t(1));
+    QCOMPARE(findings.size(), std::size_t(2)); // the alarm and the settled report
+    QVERIFY(findings[1].settled);
     QCOMPARE(findings[0].location, rotor.disks[static_cast<std::size_t>(plane)].name);
     QVERIFY(findings[0].timeS >= 5.0 && findings[0].timeS <= 7.0);
     RT_COMPARE_REL(std::abs(after - before), std::abs(step), 0.10);

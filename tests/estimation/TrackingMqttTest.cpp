@@ -130,7 +130,8 @@ private Q_SLOTS:
     QVERIFY2(learnedNoiseUm > 0.2 && learnedNoiseUm < 1.0,
              qPrintable(QStringLiteral("learned 1x noise %1 um").arg(learnedNoiseUm)));
 
-    QCOMPARE(findings.size(), std::size_t(1));
+    QCOMPARE(findings.size(), std::size_t(2)); // the alarm and the settled report
+    QVERIFY(!findings[0].settled && findings[1].settled);
     const auto& f = findings.front();
     QCOMPARE(f.kind, std::string("unbalance_change"));
     QCOMPARE(f.location, std::string("disk 2"));

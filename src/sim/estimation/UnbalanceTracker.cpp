@@ -64,6 +64,10 @@ UnbalanceTracker::UnbalanceTracker(const model::Rotor& rotor, UnbalanceTrackerSe
   requireSetting(std::isfinite(s.resetStdKgM) && s.resetStdKgM >= 0,
                  "the reset uncertainty must be finite and >= 0");
   requireSetting(s.holdOffRevolutions >= 0, "the hold-off must be >= 0 revolutions");
+  requireSetting(std::isfinite(s.settleS) && s.settleS >= 0,
+                 "the settling time must be finite and >= 0");
+  requireSetting(std::isfinite(s.settleFraction) && s.settleFraction >= 0,
+                 "the settling fraction must be finite and >= 0");
   requireSetting(s.locationShare > 0 && s.locationShare <= 1,
                  "the location share must lie in (0, 1]");
   requireSetting(std::isfinite(s.minimumSpeedRpm) && s.minimumSpeedRpm >= 0,
@@ -123,6 +127,8 @@ UnbalanceTracker::UnbalanceTracker(const model::Rotor& rotor, UnbalanceTrackerSe
   m_quiet2x.assign(static_cast<std::size_t>(p), 0);
   m_active2x.assign(static_cast<std::size_t>(p), false);
   m_run2xStart.assign(static_cast<std::size_t>(p), 0.0);
+  m_uAtOnset = u0;
+  m_varAtOnset = Eigen::VectorXd::Constant(u0.size(), s.initialStdKgM * s.initialStdKgM);
   m_glrA = Eigen::VectorXcd::Zero(u0.size());
   m_glrB = Eigen::MatrixXcd::Zero(u0.size(), u0.size());
 }
@@ -168,6 +174,12 @@ TrackingStep UnbalanceTracker::add(double timeS,
   const double q = m_settings.randomWalkStdKgMPerSqrtS * m_settings.randomWalkStdKgMPerSqrtS;
   m_filter->predict(q, timeS - m_lastTime);
   m_lastTime = timeS;
+  if (timeS < m_settleUntilS)
+  {
+    // Settling after a change: keep the located planes open (see the header).
+    const Eigen::VectorXd now = m_filter->covarianceKgM2().diagonal().real();
+    m_filter->inflate((m_settleVariance - now).cwiseMax(0.0));
+  }
 
   const bool inRange = speedRpm >= m_settings.minimumSpeedRpm && speedRpm <= m_table->maxSpeedRpm();
   if (!inRange)
@@ -184,7 +196,15 @@ TrackingStep UnbalanceTracker::add(double timeS,
     return step;
   }
   m_table->probesAt(speedRpm, m_H);
+  m_uBeforeUpdate = m_filter->estimateKgM();
+  const Eigen::VectorXd varBefore = m_filter->covarianceKgM2().diagonal().real();
   const UnbalanceFilterUpdate update = m_filter->update(m_H, oneX, m_R);
+  if (m_cusum.statistic() == 0.0 && m_holdOff == 0 && timeS >= m_settleUntilS && !m_settling)
+  {
+    // Where an excursion would start: the estimate before this revolution.
+    m_uAtOnset = m_uBeforeUpdate;
+    m_varAtOnset = varBefore;
+  }
   step.updated = update.measured > 0;
   if (!step.updated)
     step.note = "no probe measured";
@@ -210,6 +230,8 @@ TrackingStep UnbalanceTracker::add(double timeS,
   step.twin1x = m_learned ? Eigen::VectorXcd(m_H * m_uRef) : update.prediction;
   if (m_learned && step.updated)
     detect(step, update);
+  if (m_settling && timeS >= m_settleUntilS)
+    reportSettled(step);
   step.cusum = m_cusum.statistic();
   residuals(step, oneX, twoX);
   describe(step);
@@ -274,9 +296,9 @@ void UnbalanceTracker::finishLearning()
 
 void UnbalanceTracker::detect(TrackingStep& step, const UnbalanceFilterUpdate& update)
 {
-  if (m_holdOff > 0)
+  if (m_holdOff > 0 || step.timeS < m_settleUntilS)
   {
-    --m_holdOff;
+    m_holdOff = std::max(0, m_holdOff - 1);
     return;
   }
   if (m_cusum.statistic() == 0.0)
@@ -342,10 +364,40 @@ void UnbalanceTracker::detect(TrackingStep& step, const UnbalanceFilterUpdate& u
                " in plane '" + m_planeNames[static_cast<std::size_t>(best)] + "'" +
                format(" explains %.0f %% of it", 100.0 * share.front().first) +
                (located ? "" : " (not enough to say which plane)");
-  step.findings.push_back(std::move(f));
+  step.findings.push_back(f);
+  m_settling = f;
+  m_settlingPlane = best;
   m_filter->inflate(added);
   m_cusum.reset();
   m_holdOff = m_settings.holdOffRevolutions;
+  m_settleUntilS = step.timeS + m_settings.settleS;
+  const double settle =
+    std::pow(m_settings.settleFraction * std::abs(step.findings.back().change), 2);
+  m_settleVariance = (added.array() > 0).cast<double>().matrix() * settle;
+}
+
+void UnbalanceTracker::reportSettled(TrackingStep& step)
+{
+  TrackingFinding f = *m_settling;
+  m_settling.reset();
+  const Eigen::Index j = m_settlingPlane;
+  const std::complex<double> now = m_filter->estimateKgM()(j);
+  const double varNow = m_filter->covarianceKgM2()(j, j).real();
+  f.settled = true;
+  f.change = now - m_uAtOnset(j);
+  f.changeStd = std::sqrt(std::max(0.0, varNow + m_varAtOnset(j)));
+  f.evidence =
+    format("settled %.2f s after the alarm: the unbalance in plane '", step.timeS - f.timeS) +
+    m_planeNames[static_cast<std::size_t>(j)] + "' changed by " +
+    format("%.1f +- %.1f g mm at %.0f deg; it is now ",
+           std::abs(f.change) * 1e6,
+           f.changeStd * 1e6,
+           angleDeg(f.change)) +
+    format("%.1f +- %.1f g mm at %.0f deg",
+           std::abs(now) * 1e6,
+           std::sqrt(std::max(0.0, varNow)) * 1e6,
+           angleDeg(now));
+  step.findings.push_back(std::move(f));
 }
 
 void UnbalanceTracker::residuals(TrackingStep& step,

@@ -30,7 +30,12 @@
 ///     variance 1 / B_jj. The plane with the largest T_j is the location when
 ///     T_j / T >= locationShare; otherwise every plane is. The located planes get
 ///     resetStdKgM^2 added to their variance so that the filter re-estimates them within a few
-///     revolutions; the detector then waits holdOffRevolutions.
+///     revolutions. For settleS after the alarm the rotor is settling into its new steady state
+///     (the modal transient, time constant 1 / (zeta omega_n)): the located planes' variance is
+///     held at least at (settleFraction |du|)^2 each revolution, so the estimate follows the
+///     transient instead of averaging it in, and the detector waits (at least
+///     holdOffRevolutions), so one change gives one finding; at the end of the window the same
+///     finding is reported once more, settled, with the change the filter has estimated.
 ///     A 2x residual above its threshold for persistRevolutions revolutions in a row is a
 ///     finding at that probe (misalignment or a breathing crack, thesis digest, "Fault
 ///     modelling"), once until it has been below the threshold as long.
@@ -45,6 +50,7 @@
 
 #include <complex>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,6 +81,10 @@ struct UnbalanceTrackerSettings
   CusumSettings cusum;
   double resetStdKgM = 1e-4;
   int holdOffRevolutions = 3;
+  /// Settling after a change [s]: should cover about five modal time constants 1/(zeta omega_n)
+  /// near the running speed (RK 4 two-disk model: zeta 0.029 at 27.7 Hz, 0.2 s).
+  double settleS = 1.5;
+  double settleFraction = 0.2;
   double locationShare = 0.9;
   /// Revolutions below this speed do not update (the influence vanishes as Omega^2) [rpm].
   double minimumSpeedRpm = 60.0;
@@ -134,6 +144,11 @@ struct TrackingFinding
   /// at the finding (2x_change). A rule's score, not a probability.
   double confidence = 0.0;
   std::string evidence;
+  /// False for the report at the alarm (its step is estimated from the revolutions up to the
+  /// alarm, which may catch the response still rising); true for the same change reported
+  /// again once it has settled (settleS later): its change is then the estimate now minus the
+  /// estimate before the onset, times and location as at the alarm.
+  bool settled = false;
 };
 
 struct TrackingStep
@@ -194,6 +209,7 @@ private:
   void detect(TrackingStep& step, const UnbalanceFilterUpdate& update);
   void residuals(TrackingStep& step, const Eigen::VectorXcd& oneX, const Eigen::VectorXcd& twoX);
   void describe(TrackingStep& step) const;
+  void reportSettled(TrackingStep& step);
 
   UnbalanceTrackerSettings m_settings;
   std::unique_ptr<LiveResponseModel> m_twin;
@@ -218,6 +234,12 @@ private:
   Eigen::VectorXcd m_glrA;
   Eigen::MatrixXcd m_glrB;
   int m_holdOff = 0;
+  double m_settleUntilS = -1e300;
+  Eigen::VectorXd m_settleVariance;
+  Eigen::VectorXcd m_uBeforeUpdate, m_uAtOnset;
+  Eigen::VectorXd m_varAtOnset;
+  std::optional<TrackingFinding> m_settling;
+  Eigen::Index m_settlingPlane = 0;
   std::vector<int> m_run2x, m_quiet2x;
   std::vector<bool> m_active2x;
   std::vector<double> m_run2xStart;
