@@ -170,7 +170,9 @@ int runCampbell(const Args& args)
     o.gridSpeeds = speeds.size();
     o.orders = orders;
     o.modeCount = count;
-    crit = sim::findCriticalSpeeds(analysis, o);
+    // The critical speeds are bracketed on the diagram just computed (the same grid and tracks
+    // findCriticalSpeeds would compute again).
+    crit = sim::findCriticalSpeeds(analysis, d, o);
   }
   if (args.flag("json"))
   {

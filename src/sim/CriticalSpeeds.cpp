@@ -58,8 +58,27 @@ std::vector<CriticalSpeed> findCriticalSpeeds(const ModalAnalysis& analysis,
   for (std::size_t i = 0; i < grid.size(); ++i)
     grid[i] = o.minRpm +
               (o.maxRpm - o.minRpm) * static_cast<double>(i) / static_cast<double>(grid.size() - 1);
-  const std::size_t candidates = o.modeCount + 4;
-  const CampbellDiagram d = computeCampbell(analysis, grid, { o.modeCount, 4 });
+  return findCriticalSpeeds(analysis, computeCampbell(analysis, grid, { o.modeCount, 4 }), o);
+}
+
+std::vector<CriticalSpeed> findCriticalSpeeds(const ModalAnalysis& analysis,
+                                              const CampbellDiagram& d,
+                                              const CriticalSpeedOptions& options)
+{
+  const std::vector<double>& grid = d.speedsRpm;
+  if (grid.size() < 2 || !std::is_sorted(grid.begin(), grid.end()) ||
+      !(grid.back() > grid.front()) || grid.front() < 0)
+    throw std::invalid_argument("critical speeds: need a Campbell diagram on ascending speeds");
+  CriticalSpeedOptions o = options;
+  o.minRpm = grid.front();
+  o.maxRpm = grid.back();
+  o.gridSpeeds = grid.size();
+  if (!(o.toleranceRpm > 0))
+    throw std::invalid_argument("critical speeds: tolerance must be positive");
+  for (const int n : o.orders)
+    if (n < 1)
+      throw std::invalid_argument("critical speeds: orders must be positive integers");
+  const std::size_t candidates = options.modeCount + 4;
   const bool polish = o.polishWithFullModel && analysis.solver() == ModalSolver::Reduced;
 
   std::vector<CriticalSpeed> result;

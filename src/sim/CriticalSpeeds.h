@@ -41,8 +41,17 @@ struct CriticalSpeedOptions
   bool polishWithFullModel = true;
 };
 
-/// Critical speeds from an analysis (reduced or full solver), sorted by speed.
+/// Critical speeds from an analysis (reduced or full solver), sorted by speed: the Campbell
+/// diagram on options.gridSpeeds speeds from minRpm to maxRpm, then the overload below.
 std::vector<CriticalSpeed> findCriticalSpeeds(const ModalAnalysis& analysis,
                                               const CriticalSpeedOptions& options = {});
+
+/// Critical speeds bracketed on a Campbell diagram already computed from `analysis` (speeds
+/// ascending, at least two; its tracks are the ones searched, so options.minRpm, maxRpm,
+/// gridSpeeds and modeCount are taken from it), refined as above. `rotortwin-cli campbell`
+/// reports the diagram and its critical speeds from one set of eigen solutions.
+std::vector<CriticalSpeed> findCriticalSpeeds(const ModalAnalysis& analysis,
+                                              const CampbellDiagram& campbell,
+                                              const CriticalSpeedOptions& options);
 
 } // namespace rotortwin::sim

@@ -1,5 +1,7 @@
 #include "sim/ModalAnalysis.h"
 
+#include <Eigen/SparseLU>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -299,9 +301,15 @@ ComplexMode refineWithFullModel(const RotorAssembler& assembler,
   const double omega = rpmToRadPerS(speedRpm);
   if (assembler.hasRotatingDamping())
     m.K += omega * assembler.circulatoryPerRadPerS();
-  const Eigen::MatrixXcd D = (m.C + omega * m.G).cast<std::complex<double>>();
-  const Eigen::MatrixXcd M = m.M.cast<std::complex<double>>();
-  const Eigen::MatrixXcd K = m.K.cast<std::complex<double>>();
+  // The finite-element matrices are banded (node-major DOFs, each element couples two nodes,
+  // a bearing one node): Q is solved by a sparse LU, its pattern analysed once.
+  using SparseComplex = Eigen::SparseMatrix<std::complex<double>>;
+  const Eigen::MatrixXd damping = m.C + omega * m.G;
+  const SparseComplex D = damping.sparseView().cast<std::complex<double>>();
+  const SparseComplex M = m.M.sparseView().cast<std::complex<double>>();
+  const SparseComplex K = m.K.sparseView().cast<std::complex<double>>();
+  Eigen::SparseLU<SparseComplex, Eigen::COLAMDOrdering<int>> lu;
+  bool analysed = false;
   std::complex<double> lambda = approximate.eigenvalue;
   const Eigen::VectorXcd w = approximate.shape / approximate.shape.squaredNorm();
   Eigen::VectorXcd u = approximate.shape / w.dot(approximate.shape);
@@ -313,9 +321,17 @@ ComplexMode refineWithFullModel(const RotorAssembler& assembler,
   double lastStep = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 30 && !converged; ++k)
   {
-    const Eigen::MatrixXcd Q = lambda * lambda * M + lambda * D + K;
+    SparseComplex Q = lambda * lambda * M + lambda * D + K;
+    Q.makeCompressed();
+    if (!analysed)
+      lu.analyzePattern(Q);
+    analysed = true;
+    lu.factorize(Q);
+    if (lu.info() != Eigen::Success)
+      throw std::runtime_error("refineWithFullModel: the dynamic stiffness is singular at " +
+                               std::to_string(speedRpm) + " rpm");
     const Eigen::VectorXcd rhs = (2.0 * lambda * M + D) * u;
-    const Eigen::VectorXcd x = Q.partialPivLu().solve(rhs);
+    const Eigen::VectorXcd x = lu.solve(rhs);
     const std::complex<double> wx = w.dot(x);
     const std::complex<double> step = w.dot(u) / wx;
     lambda -= step;
