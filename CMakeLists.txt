@@ -18,6 +18,8 @@ include(GNUInstallDirs)
 include(RotorTwinTarget)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Spectra (libspectra-dev, header-only): the sparse shift-invert eigen solver of the modal basis.
+find_package(spectra 1.0 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED)
 # CLI11 (libcli11-dev, header-only): the command-line parser of rotortwin-cli.
 find_package(CLI11 2.1 REQUIRED CONFIG)

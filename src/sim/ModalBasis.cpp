@@ -2,12 +2,10 @@
 
 #include <Eigen/Sparse>
 
-#if __has_include(<Spectra/SymGEigsShiftSolver.h>)
+// Spectra is found by the build (find_package(spectra), linked privately by rotortwin_sim).
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/MatOp/SymShiftInvert.h>
 #include <Spectra/SymGEigsShiftSolver.h>
-#define ROTORTWIN_HAVE_SPECTRA 1
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -37,7 +35,6 @@ bool lowestModes(const Eigen::MatrixXd& K,
                  Eigen::MatrixXd& vectors)
 {
   const Eigen::Index n = K.rows();
-#ifdef ROTORTWIN_HAVE_SPECTRA
   if (n > 60 && count < n / 2)
   {
     const Eigen::SparseMatrix<double> Ks = sparse(K), Ms = sparse(M);
@@ -67,7 +64,6 @@ bool lowestModes(const Eigen::MatrixXd& K,
       return true;
     }
   }
-#endif
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M);
   if (es.info() != Eigen::Success)
     throw std::runtime_error("ModalBasis: the undamped eigenproblem did not converge "
