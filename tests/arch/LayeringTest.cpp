@@ -50,6 +50,56 @@ private Q_SLOTS:
     QVERIFY2(files > 0, qPrintable(QStringLiteral("no sources found in ") + dir));
   }
 
+  /// The allowed-include table of docs/architecture.md: which project layer's headers each
+  /// layer may include (its own always). A layer including another one that it does not link
+  /// is a layering error the compiler does not catch (every layer's include root is src/).
+  void includesFollowTheAllowedTable()
+  {
+    const QMap<QString, QStringList> allowed{
+      { "model", {} },
+      { "signal", {} },
+      { "sim", { "model" } },
+      { "io", { "model" } },
+      { "twin", { "model", "io", "signal", "sim" } },
+      { "views", { "model" } },
+    };
+    // Known, reported (issue 10 item 7): sim/faults/ResidualMonitor.h includes a signal header
+    // while rotortwin_sim does not link rotortwin_signal. The test fails when this list is
+    // wrong either way, so a fix must remove the entry.
+    const QStringList known{ QStringLiteral("sim/faults/ResidualMonitor.h -> signal") };
+    const QRegularExpression include(
+      QStringLiteral("^\\s*#\\s*include\\s*\"(model|signal|sim|io|twin|views|workbench)/"),
+      QRegularExpression::MultilineOption);
+    QStringList violations;
+    int checked = 0;
+    for (auto layer = allowed.begin(); layer != allowed.end(); ++layer)
+    {
+      const QString root = QStringLiteral(ROTORTWIN_SOURCE_DIR "/src/");
+      QDirIterator it(root + layer.key(),
+                      { QStringLiteral("*.h"), QStringLiteral("*.cpp") },
+                      QDir::Files,
+                      QDirIterator::Subdirectories);
+      while (it.hasNext())
+      {
+        const QString path = it.next();
+        QFile f(path);
+        QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(path));
+        auto matches = include.globalMatch(QString::fromUtf8(f.readAll()));
+        QSet<QString> seen;
+        while (matches.hasNext())
+        {
+          const QString target = matches.next().captured(1);
+          ++checked;
+          if (target != layer.key() && !layer.value().contains(target) && !seen.contains(target))
+            violations << path.mid(root.size()) + QStringLiteral(" -> ") + target;
+          seen.insert(target);
+        }
+      }
+    }
+    QVERIFY2(checked > 100, qPrintable(QString::number(checked)));
+    QCOMPARE(violations, known);
+  }
+
   void forbiddenPatternCatchesQtAndVtk()
   {
     // Guard against a regex that can never match.
