@@ -21,6 +21,11 @@ file(RELATIVE_PATH rotortwin_bin_to_data /prefix/${CMAKE_INSTALL_BINDIR}
 target_compile_definitions(rotortwin-bench PRIVATE
   ROTORTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ROTORTWIN_BIN_TO_DATA="${rotortwin_bin_to_data}")
 rotortwin_target_defaults(rotortwin-bench)
+# The Live panel's sample-to-screen latency (bench/BenchLiveGui.cpp) needs the workbench.
+if(TARGET rotortwin_workbench)
+  target_link_libraries(rotortwin-bench PRIVATE rotortwin_workbench)
+  target_compile_definitions(rotortwin-bench PRIVATE ROTORTWIN_BENCH_GUI)
+endif()
 
 if(ROTORTWIN_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)

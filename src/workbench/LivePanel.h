@@ -55,7 +55,7 @@ class LivePanel : public QWidget
   Q_OBJECT
 
 public:
-  static constexpr int kDrawIntervalMs = 40;
+  static constexpr int kDrawIntervalMs = 25;
 
   enum SourceKind
   {

@@ -487,7 +487,9 @@ void LiveSessionWorker::run()
       break;
     if (p.status != io::SourceStatus::Block)
     {
-      publish(false);
+      // Idle: only events are news (a stall, a notice); the throttle stays free for blocks.
+      if (!s.messages.isEmpty())
+        publish(false);
       continue;
     }
     const io::SampleBlock& b = p.block;
