@@ -6,6 +6,7 @@
 /// Frequencies in Hz, speeds in rpm; JSON names: frequency_hz (natural), damped_frequency_hz,
 /// damping_ratio, log_dec (null when overdamped), whirl, critical_speeds_rpm.
 #include "CommandRegistry.h"
+#include "ModelWarnings.h"
 
 #include "model/ModelFile.h"
 #include "sim/CampbellDiagram.h"
@@ -16,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -79,9 +81,17 @@ Json criticalJson(const std::vector<sim::CriticalSpeed>& crit)
                        { "whirl", sim::toString(c.whirl) },
                        { "damped_frequency_hz", c.frequencyHz },
                        { "damping_ratio", c.dampingRatio },
-                       { "log_dec", number(c.logDecrement) } });
+                       { "log_dec", number(c.logDecrement) },
+                       { "refined_on_full_model", c.refinedOnFullModel } });
   }
   return Json{ { "critical_speeds_rpm", rpm }, { "critical_speeds", detail } };
+}
+
+/// A damping ratio as printed: |zeta| below 1e-9 is the round-off of an undamped model and
+/// prints as 0 (not as -0.00000, which reads as an unstable mode).
+double printedDamping(double zeta)
+{
+  return std::abs(zeta) < 1e-9 ? 0.0 : zeta;
 }
 
 void printCritical(std::ostream& out, const std::vector<sim::CriticalSpeed>& crit)
@@ -93,8 +103,11 @@ void printCritical(std::ostream& out, const std::vector<sim::CriticalSpeed>& cri
   for (const auto& c : crit)
     out << "  " << fmt("%9.1f", c.speedRpm) << "   " << fmt("%5.0f", c.order) << "  "
         << fmt("%4.0f", static_cast<double>(c.track + 1)) << "  " << sim::toString(c.whirl)
-        << std::string(11 - sim::toString(c.whirl).size(), ' ') << fmt("%13.5f", c.dampingRatio)
-        << "  " << fmt("%7.4f", c.logDecrement) << "\n";
+        << std::string(11 - sim::toString(c.whirl).size(), ' ')
+        << fmt("%13.5f", printedDamping(c.dampingRatio)) << "  "
+        << fmt("%7.4f", printedDamping(c.logDecrement))
+        << (c.refinedOnFullModel ? "" : "  (reduced model: the full model's iteration failed)")
+        << "\n";
 }
 
 int runModal(const Args& args)
@@ -109,6 +122,11 @@ int runModal(const Args& args)
   const auto solver = args.flag("full") ? sim::ModalSolver::Full : sim::ModalSolver::Reduced;
   const sim::ModalAnalysis analysis(asmb, solver);
   const auto modes = analysis.modesAt(speed, count, false);
+  const auto warnings = sim::conditioningWarnings(asmb);
+  printModelWarnings("modal", warnings);
+  // A free-free rotor's rigid-body modes: 0 Hz, their damping ratio is round-off.
+  const bool free = sim::laterallyFree(asmb);
+  auto rigidBody = [&](const sim::ComplexMode& m) { return free && m.naturalFrequencyHz < 0.01; };
   if (args.flag("json"))
   {
     Json list = Json::array();
@@ -116,6 +134,7 @@ int runModal(const Args& args)
     {
       const auto& m = modes[i];
       list.push_back({ { "mode", i + 1 },
+                       { "rigid_body", rigidBody(m) },
                        { "frequency_hz", m.naturalFrequencyHz },
                        { "damped_frequency_hz", m.dampedFrequencyHz },
                        { "damping_ratio", m.dampingRatio },
@@ -129,7 +148,8 @@ int runModal(const Args& args)
               { "speed_rpm", speed },
               { "solver", solver == sim::ModalSolver::Full ? "full" : "reduced" },
               { "dofs", asmb.layout().size() },
-              { "modes", list } };
+              { "modes", list },
+              { "warnings", modelWarningsJson(warnings) } };
     std::cout << doc.dump(2) << "\n";
     return 0;
   }
@@ -142,7 +162,10 @@ int runModal(const Args& args)
     const auto& m = modes[i];
     std::cout << "  " << fmt("%4.0f", static_cast<double>(i + 1)) << "  "
               << fmt("%12.4f", m.naturalFrequencyHz) << "  " << fmt("%12.4f", m.dampedFrequencyHz)
-              << "  " << fmt("%13.6f", m.dampingRatio) << "  " << fmt("%8.5f", m.logDecrement)
+              << "  "
+              << (rigidBody(m) ? std::string("   rigid body          ")
+                               : fmt("%13.6f", printedDamping(m.dampingRatio)) + "  " +
+                                   fmt("%8.5f", printedDamping(m.logDecrement)))
               << "  " << sim::toString(m.whirl) << (m.overdamped ? " (overdamped)" : "") << "\n";
   }
   return 0;
@@ -160,13 +183,17 @@ int runCampbell(const Args& args)
   const auto rotor = model::readModelFile(path);
   const sim::RotorAssembler asmb(rotor);
   const sim::ModalAnalysis analysis(asmb);
+  const auto warnings = sim::conditioningWarnings(asmb);
+  printModelWarnings("campbell", warnings);
   const auto d = sim::computeCampbell(analysis, speeds, { count, 4 });
   std::vector<sim::CriticalSpeed> crit;
-  if (speeds.size() >= 2 && speeds.back() > speeds.front())
+  // A range given downwards (6000:0:5) has the same critical speeds as upwards.
+  const auto [lowest, highest] = std::minmax_element(speeds.begin(), speeds.end());
+  if (speeds.size() >= 2 && *highest > *lowest)
   {
     sim::CriticalSpeedOptions o;
-    o.minRpm = speeds.front();
-    o.maxRpm = speeds.back();
+    o.minRpm = *lowest;
+    o.maxRpm = *highest;
     o.gridSpeeds = speeds.size();
     o.orders = orders;
     o.modeCount = count;
@@ -200,6 +227,7 @@ int runCampbell(const Args& args)
     Json doc{
       { "model", path }, { "speeds_rpm", speeds }, { "orders", orders }, { "modes", tracks }
     };
+    doc["warnings"] = modelWarningsJson(warnings);
     // Bound to a name: a range-for over items() of a temporary would dangle (before C++23).
     const Json critical = criticalJson(crit);
     for (const auto& [k, v] : critical.items())
@@ -240,10 +268,13 @@ int runCriticalSpeeds(const Args& args)
   const auto rotor = model::readModelFile(path);
   const sim::RotorAssembler asmb(rotor);
   const sim::ModalAnalysis analysis(asmb);
+  const auto warnings = sim::conditioningWarnings(asmb);
+  printModelWarnings("critical-speeds", warnings);
   const auto crit = sim::findCriticalSpeeds(analysis, o);
   if (args.flag("json"))
   {
     Json doc{ { "model", path }, { "max_rpm", o.maxRpm }, { "orders", o.orders } };
+    doc["warnings"] = modelWarningsJson(warnings);
     // Bound to a name: a range-for over items() of a temporary would dangle (before C++23).
     const Json critical = criticalJson(crit);
     for (const auto& [k, v] : critical.items())

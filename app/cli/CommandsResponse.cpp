@@ -20,6 +20,7 @@
 /// (shaft angle zero at t = 0) to the next positive peak of the 1x signal (sim/HarmonicLoad.h).
 #include "CommandRegistry.h"
 #include "MemoryBudget.h"
+#include "ModelWarnings.h"
 #include "io/AtomicFile.h"
 
 #include "model/ModelFile.h"
@@ -108,6 +109,8 @@ int runUnbalance(const Args& args)
   const model::Rotor rotor = model::readModelFile(path);
   requireProbesAndUnbalances(rotor, path);
   const sim::RotorAssembler assembler(rotor);
+  const auto warnings = sim::conditioningWarnings(assembler);
+  printModelWarnings("unbalance", warnings);
   sim::UnbalanceResponseOptions options;
   options.refine = !args.flag("no-refine");
   options.reduced = modes != 0;
@@ -131,6 +134,7 @@ int runUnbalance(const Args& args)
     out["system_dofs"] = assembler.layout().size();
     out["basis_size"] = response.basisSize();
     out["probes"] = names;
+    out["warnings"] = modelWarningsJson(warnings);
     auto orders = nlohmann::ordered_json::array();
     for (const auto& sw : sweeps)
     {
@@ -161,6 +165,9 @@ int runUnbalance(const Args& args)
                           { "amplitude_m", p.amplitudeM },
                           { "phase_deg", p.phaseDeg } });
       o["peaks"] = peaks;
+      if (response.basisSize())
+        o["truncation_error_estimate"] = { { "relative", sw.truncationError },
+                                           { "at_speed_rpm", sw.truncationErrorSpeedRpm } };
       orders.push_back(o);
     }
     out["orders"] = orders;
@@ -196,6 +203,11 @@ int runUnbalance(const Args& args)
       std::cout << "  " << names[p.probe] << " at " << fmt("%.2f", p.speedRpm)
                 << " rpm: " << fmt("%.4e", p.amplitudeM) << " m, " << fmt("%.1f", p.phaseDeg)
                 << " deg\n";
+    if (response.basisSize())
+      std::cout << "estimated truncation error (reduced basis, residual-corrected): "
+                << fmt("%.1e", sw.truncationError) << " (largest, at "
+                << fmt("%.2f", sw.truncationErrorSpeedRpm)
+                << " rpm; --full solves the whole model)\n";
   }
   return 0;
 }
@@ -504,6 +516,8 @@ int runSimulate(const Args& args)
     summary["method"] = method;
     summary["system_dofs"] = sim.systemSize;
     summary["basis_size"] = sim.basisSize;
+    if (sim.basisSize)
+      summary["truncation_error_estimate"] = sim.truncationErrorEstimate;
     if (rotor.unbalances.empty())
       std::cerr << "rotortwin-cli simulate: warning: the model has no unbalance; the rotor "
                    "stays at rest\n";
@@ -608,6 +622,10 @@ int runSimulate(const Args& args)
                   << fmt("%.1f", p["phase_deg"].get<double>()) << " deg";
       std::cout << "\n";
     }
+    if (summary.contains("truncation_error_estimate"))
+      std::cout << "estimated truncation error of the reduced basis (steady state): "
+                << fmt("%.1e", summary["truncation_error_estimate"].get<double>())
+                << " (--full integrates the whole model)\n";
   }
   return 0;
 }

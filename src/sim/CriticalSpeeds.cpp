@@ -118,28 +118,43 @@ std::vector<CriticalSpeed> findCriticalSpeeds(const ModalAnalysis& analysis,
         cs.order = n;
         cs.track = t;
         cs.reducedSpeedRpm = root;
+        cs.refinedOnFullModel = analysis.solver() == ModalSolver::Full;
         if (polish)
         {
           // Secant on the full model's g(s), the full mode by inverse iteration.
-          const auto& asmb = analysis.assembler();
-          double s0 = root, s1 = root + std::max(1.0, 10 * o.toleranceRpm);
-          ComplexMode m0 = refineWithFullModel(asmb, s0, asmb.bearingStamps(s0), mode);
-          ComplexMode m1 = refineWithFullModel(asmb, s1, asmb.bearingStamps(s1), m0);
-          double g0 = 60.0 * m0.dampedFrequencyHz - n * s0;
-          double g1 = 60.0 * m1.dampedFrequencyHz - n * s1;
-          for (int k = 0; k < 30 && std::abs(s1 - s0) > 0.1 * o.toleranceRpm && g1 != g0; ++k)
+          try
           {
-            const double s2 = s1 - g1 * (s1 - s0) / (g1 - g0);
-            ComplexMode m2 = refineWithFullModel(asmb, s2, asmb.bearingStamps(s2), m1);
-            s0 = s1;
-            g0 = g1;
-            s1 = s2;
-            g1 = 60.0 * m2.dampedFrequencyHz - n * s2;
-            m1 = std::move(m2);
+            const auto& asmb = analysis.assembler();
+            double s0 = root, s1 = root + std::max(1.0, 10 * o.toleranceRpm);
+            ComplexMode m0 = refineWithFullModel(asmb, s0, asmb.bearingStamps(s0), mode);
+            ComplexMode m1 = refineWithFullModel(asmb, s1, asmb.bearingStamps(s1), m0);
+            double g0 = 60.0 * m0.dampedFrequencyHz - n * s0;
+            double g1 = 60.0 * m1.dampedFrequencyHz - n * s1;
+            for (int k = 0; k < 30 && std::abs(s1 - s0) > 0.1 * o.toleranceRpm && g1 != g0; ++k)
+            {
+              const double s2 = s1 - g1 * (s1 - s0) / (g1 - g0);
+              ComplexMode m2 = refineWithFullModel(asmb, s2, asmb.bearingStamps(s2), m1);
+              s0 = s1;
+              g0 = g1;
+              s1 = s2;
+              g1 = 60.0 * m2.dampedFrequencyHz - n * s2;
+              m1 = std::move(m2);
+            }
+            if (std::isfinite(s1))
+            {
+              root = s1;
+              mode = std::move(m1);
+              cs.refinedOnFullModel = true;
+            }
           }
-          root = s1;
-          mode = std::move(m1);
+          catch (const std::runtime_error&)
+          {
+            // Kept: the reduced model's root and mode (refinedOnFullModel stays false).
+          }
         }
+        // A rigid-body mode (0 Hz) of a free-free rotor meets the line at 0 rpm: not a critical.
+        if (root < 1.0 && mode.naturalFrequencyHz < 1.0 / 60.0)
+          continue;
         cs.speedRpm = root;
         cs.whirl = mode.whirl;
         cs.frequencyHz = mode.dampedFrequencyHz;
@@ -152,7 +167,23 @@ std::vector<CriticalSpeed> findCriticalSpeeds(const ModalAnalysis& analysis,
   std::sort(result.begin(),
             result.end(),
             [](const CriticalSpeed& x, const CriticalSpeed& y) { return x.speedRpm < y.speedRpm; });
-  return result;
+  // Two tracks that converge on the same full-model mode (an ill-conditioned model where the
+  // reduced tracks are not distinct) give the same crossing twice: keep one.
+  std::vector<CriticalSpeed> distinct;
+  for (const auto& c : result)
+  {
+    const bool repeated =
+      std::any_of(distinct.begin(),
+                  distinct.end(),
+                  [&](const CriticalSpeed& d)
+                  {
+                    return d.order == c.order && d.whirl == c.whirl &&
+                           std::abs(d.speedRpm - c.speedRpm) <= 2 * o.toleranceRpm;
+                  });
+    if (!repeated)
+      distinct.push_back(c);
+  }
+  return distinct;
 }
 
 } // namespace rotortwin::sim

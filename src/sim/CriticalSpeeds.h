@@ -8,7 +8,15 @@
 /// track, to a bracket narrower than toleranceRpm. With polishWithFullModel the root is finally
 /// re-solved on the full model by the secant method, each full mode obtained by inverse
 /// iteration from the reduced one (refineWithFullModel), until the step is below
-/// toleranceRpm: the reported speed is that of the full model, not read off the grid.
+/// toleranceRpm: the reported speed is that of the full model, not read off the grid. When the
+/// full model's iteration does not converge (an ill-conditioned model, ModelConditioning.h) the
+/// reduced model's root is kept and refinedOnFullModel is false, instead of failing the whole
+/// analysis.
+///
+/// A mode of (nearly) 0 Hz meets every n x line at 0 rpm: on a free-free rotor those are its
+/// rigid-body modes, not critical speeds, and they are left out (a crossing below 1 rpm of a
+/// mode under 1/60 Hz). The same crossing found from two tracks (same order and whirl within
+/// 2 x toleranceRpm) is reported once.
 
 #include "sim/CampbellDiagram.h"
 #include "sim/ModalAnalysis.h"
@@ -28,6 +36,9 @@ struct CriticalSpeed
   double dampingRatio = 0.0;
   double logDecrement = 0.0;
   double reducedSpeedRpm = 0.0; ///< the reduced model's root (before polishing)
+  /// True when the speed is the full model's (a full-model analysis, or polished); false when
+  /// the full model's iteration failed (see above) or polishing was not asked for.
+  bool refinedOnFullModel = false;
 };
 
 struct CriticalSpeedOptions

@@ -7,6 +7,21 @@
 /// (signs and DOF ordering of RotorSystem.h; phasor and phase-lag convention of HarmonicLoad.h).
 /// The gyroscopic term is Omega G (spin speed), the excitation frequency n Omega. Solved either
 /// on the full system or on a reduced basis (ResponseBasis): then Q = Phi (Phi^T Z Phi)^-1 Phi^T F.
+///
+/// Truncation error of a reduced solve (truncationErrorAt): one two-level correction step on the
+/// full system, with Z the full dynamic stiffness and Q_r the reduced answer,
+///     r = F - Z Q_r,   d = K_0^-1 r   (residual flexibility: the truncated modes respond
+///                                      quasi-statically well below their frequencies),
+///     d += Phi (Phi^T Z Phi)^-1 Phi^T (r - Z d)   (the kept modes' share of what is left),
+/// and the estimate is |R d| / |R Q_r| over the outputs R (every DOF when there is none). K_0 is
+/// K at the lowest breakpoint speed plus (2 pi 1 Hz)^2 M (a free-free rotor stays invertible).
+/// Well below the truncated modes the step converges fast, so |R d| is close to the true error
+/// (Friswell 5.9.2: 0.94 % true, 0.94 % estimated on an uncorrected basis).
+///
+/// correctedOutputsAt applies one such step to the reduced answer (the residual flexibility of
+/// the truncated modes, iterated once: an error e becomes about e^2) and a second one only to
+/// measure what is left, which it reports as the estimate. The full dynamic stiffness is formed
+/// but never factorised: O(n^2) per speed against O(n^3) for the full solve.
 
 #include "sim/HarmonicLoad.h"
 #include "sim/ResponseSystem.h"
@@ -41,14 +56,34 @@ public:
   Eigen::VectorXcd outputsAt(double omegaRadPerS, int order) const;
   /// Phasors of every DOF of the full system.
   Eigen::VectorXcd dofAmplitudesAt(double omegaRadPerS, int order) const;
+  /// Estimated relative error of the reduced answer at the outputs (see above); 0 for a full
+  /// solve or an order without load. Costs a few n x n products, no n x n factorisation.
+  double truncationErrorAt(double omegaRadPerS, int order) const;
+  /// Output phasors of the reduced solve with one residual correction step (see above), and in
+  /// *estimate the relative size of a further step (0 for a full solve).
+  Eigen::VectorXcd correctedOutputsAt(double omegaRadPerS, int order, double* estimate) const;
 
 private:
+  struct CorrectedSolve
+  {
+    Eigen::VectorXcd q; ///< full DOF phasors after steps - 1 correction steps
+    double estimate = 0.0;
+  };
+  /// The reduced solve followed by `steps` two-level steps; the last only measures.
+  CorrectedSolve correctedSolve(double omega, int order, int steps) const;
+  const HarmonicForcing* forcingOf(int order) const;
+  Eigen::MatrixXcd workingDynamicStiffness(double omega, int order) const;
   Eigen::VectorXcd solveWorking(double omega, int order) const;
 
   ResponseSystem m_system;
   std::vector<HarmonicForcing> m_forcing; ///< in working coordinates
   Eigen::MatrixXcd m_outputs;             ///< in working coordinates
   Eigen::MatrixXd m_basis;
+  // Kept for the truncation estimate of a reduced solver only.
+  ResponseSystem m_full;
+  std::vector<HarmonicForcing> m_fullForcing;
+  Eigen::MatrixXd m_fullOutputs;
+  Eigen::PartialPivLU<Eigen::MatrixXd> m_staticFlexibility;
 };
 
 } // namespace rotortwin::sim

@@ -416,6 +416,7 @@ LiveResponseModel::LiveResponseModel(const model::Rotor& rotor, LiveResponseSett
     unitLoadsAt(b.positionM);
   for (const auto& d : rotor.disks)
     unitLoadsAt(d.positionM);
+  bo.couplingCorrections = true;
   const ResponseBasis basis = ResponseBasis::compute(system, bo);
   m.phi = basis.vectors();
   m.r = m.phi.cols();

@@ -317,8 +317,15 @@ ComplexMode refineWithFullModel(const RotorAssembler& assembler,
   // about cond(Q) eps: 1e-12 |lambda| for a lightly damped rotor, but 1e-11 with stiff, damped
   // bearings (5e6 N/m, 1250 N s/m), where the steps then wander at that level. A relative step
   // of 1e-10 is far below what 0.01 rpm needs (about 1e-7 at 1700 rpm) and above that level.
+  // On an ill-conditioned model (a 10 um element, supports 1e9 x stiffer than the shaft, soft
+  // undamped bearings) the rounding level is higher and the steps wander above 1e-10: the
+  // iterate with the smallest step is then kept when that step is below 1e-7, still well below
+  // what 0.01 rpm needs.
   bool converged = false;
   double lastStep = std::numeric_limits<double>::infinity();
+  double bestStep = lastStep;
+  std::complex<double> bestLambda = lambda;
+  Eigen::VectorXcd bestU = u;
   for (int k = 0; k < 30 && !converged; ++k)
   {
     SparseComplex Q = lambda * lambda * M + lambda * D + K;
@@ -338,6 +345,18 @@ ComplexMode refineWithFullModel(const RotorAssembler& assembler,
     u = x / wx;
     lastStep = std::abs(step) / std::abs(lambda);
     converged = lastStep < 1e-10;
+    if (lastStep < bestStep && std::isfinite(lambda.real()) && std::isfinite(lambda.imag()))
+    {
+      bestStep = lastStep;
+      bestLambda = lambda;
+      bestU = u;
+    }
+  }
+  if (!converged && bestStep < 1e-7)
+  {
+    converged = true;
+    lambda = bestLambda;
+    u = bestU;
   }
   if (!converged || !std::isfinite(lambda.real()) || !std::isfinite(lambda.imag()))
     throw std::runtime_error("refineWithFullModel: inverse iteration did not converge at " +

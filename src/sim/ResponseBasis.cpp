@@ -50,19 +50,24 @@ ResponseBasis ResponseBasis::compute(const ResponseSystem& system,
   basis.m_modeCount = static_cast<int>(keep);
   basis.m_frequencies = basis.m_allFrequencies.head(keep);
 
-  if (!options.correctionLoads.empty() && keep < n)
+  const bool coupling =
+    options.couplingCorrections &&
+    (system.gyroscopic().cwiseAbs().maxCoeff() > 0.0 || C.cwiseAbs().maxCoeff() > 0.0);
+  if ((!options.correctionLoads.empty() || coupling) && keep < n)
   {
     // The static solution with the full (possibly non-symmetric) K lies in the span, so the
     // Galerkin solve is exact for a static load; a singular K falls back to the shifted one.
     Eigen::FullPivLU<Eigen::MatrixXd> stiff(K);
     const bool invertible = stiff.isInvertible() && stiff.rcond() > 1e-13;
     Eigen::LDLT<Eigen::MatrixXd> shifted(A);
-    for (const Eigen::VectorXd& f : options.correctionLoads)
+    const double stiffLimit = 1e6 * std::max(1.0, std::pow(basis.m_frequencies.maxCoeff(), 2));
+    // Adds the M-orthonormalised static response to f; false when the basis is full.
+    auto addCorrection = [&](const Eigen::VectorXd& f)
     {
       if (f.size() != n)
         throw std::invalid_argument("ResponseBasis: correction load has the wrong size");
       if (f.norm() == 0.0)
-        continue;
+        return true;
       Eigen::VectorXd x =
         invertible ? Eigen::VectorXd(stiff.solve(f)) : Eigen::VectorXd(shifted.solve(f));
       const double reference = std::sqrt(std::abs(x.dot(M * x)));
@@ -72,15 +77,29 @@ ResponseBasis ResponseBasis::compute(const ResponseSystem& system,
           x -= c.dot(M * x) * c;
       const double norm = std::sqrt(std::abs(x.dot(M * x)));
       if (!(norm > 1e-8 * reference))
-        continue; // the load is already represented by the basis
+        return true; // the load is already represented by the basis
       x /= norm;
       // A correction far stiffer than the kept modes (a load on a nearly rigid support) adds
       // nothing below them but a needlessly stiff eigenvalue: skip it.
-      if (x.dot(K * x) > 1e6 * std::max(1.0, std::pow(basis.m_frequencies.maxCoeff(), 2)))
-        continue;
+      if (x.dot(K * x) > stiffLimit)
+        return true;
       columns.push_back(x);
-      if (static_cast<Eigen::Index>(columns.size()) >= n)
+      return static_cast<Eigen::Index>(columns.size()) < n;
+    };
+    bool room = true;
+    for (const Eigen::VectorXd& f : options.correctionLoads)
+      if (!(room = addCorrection(f)))
         break;
+    if (coupling)
+    {
+      const bool damped = C.cwiseAbs().maxCoeff() > 0.0;
+      for (Eigen::Index i = 0; i < keep && room; ++i)
+      {
+        const Eigen::VectorXd mode = eig.eigenvectors().col(i);
+        room = addCorrection(system.gyroscopic() * mode);
+        if (room && damped)
+          room = addCorrection(C * mode);
+      }
     }
   }
   basis.m_vectors.resize(n, static_cast<Eigen::Index>(columns.size()));

@@ -9,6 +9,15 @@
 /// response. The projected system is Phi^T (M, C, G, K) Phi; it keeps the gyroscopic,
 /// damping and cross-coupling terms of the full model, only the space is smaller.
 ///
+/// Coupling corrections (couplingCorrections): the gyroscopic and damping forces of a kept mode,
+/// Omega G phi_i and C phi_i, load the truncated modes too; their quasi-static response
+/// K_s^-1 G phi_i and K_s^-1 C phi_i (modal part removed, M-normalised) is the residual
+/// flexibility of the truncated modes to those forces (Craig's static correction applied to the
+/// coupling terms, cf. Friswell et al., Dynamics of Rotating Machines, 2010, on modal truncation
+/// of gyroscopic systems). Without it a gyroscopic rotor's forced response is off by the
+/// truncated tilting modes' share: 0.94 % at 300 rad/s on Friswell's Example 5.9.2 with
+/// 8 modes + load corrections; with it 5e-8 (tests/response/RotorResponseTest.cpp).
+///
 /// A correction whose Rayleigh quotient exceeds (1000 x the highest kept mode frequency)^2 is
 /// dropped: it is the local deflection at a nearly rigid support and only adds a stiff mode.
 ///
@@ -37,6 +46,9 @@ struct ResponseBasisOptions
   double referenceOmegaRadPerS = 0.0;
   /// Load patterns for static correction vectors (each of system size); may be empty.
   std::vector<Eigen::VectorXd> correctionLoads;
+  /// Add the coupling corrections K_s^-1 G phi_i and K_s^-1 C phi_i of every kept mode (after
+  /// the load corrections; those already in the span are dropped).
+  bool couplingCorrections = false;
 };
 
 class ResponseBasis

@@ -165,6 +165,7 @@ SpeedControlledRunResult runSpeedControlled(const SpeedControlledSystem& system,
     }
     for (Eigen::Index d : system.bearingDofs)
       bo.correctionLoads.push_back(Eigen::VectorXd::Unit(nl, d));
+    bo.couplingCorrections = true;
     basis = ResponseBasis::compute(system.lateral, bo).vectors();
     result.lateralBasisSize = basis.cols();
   }

@@ -1,10 +1,12 @@
 #include "sim/TimeResponse.h"
 
+#include "sim/HarmonicResponse.h"
 #include "sim/NewmarkIntegrator.h"
 #include "sim/ResponseBasis.h"
 #include "sim/RotorAssembler.h"
 #include "sim/UnbalanceResponse.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -137,8 +139,13 @@ RotorSimulation simulateUnbalance(const RotorAssembler& assembler,
     }
     for (auto& v : bearingCorrectionLoads(assembler))
       bo.correctionLoads.push_back(std::move(v));
+    bo.couplingCorrections = true;
     basis = ResponseBasis::compute(system, bo).vectors();
     result.basisSize = basis.cols();
+    const HarmonicResponseSolver harmonic(system, forcing, rows, basis);
+    for (int order : harmonic.orders())
+      result.truncationErrorEstimate =
+        std::max(result.truncationErrorEstimate, harmonic.truncationErrorAt(omega, order));
   }
   const TimeResponse response(system, omega, rows, basis);
   TimeResponseOptions to;

@@ -89,6 +89,10 @@ struct RotorSimulation
   std::vector<std::string> probeNames;
   Eigen::Index systemSize = 0;
   Eigen::Index basisSize = 0; ///< 0 when the full system was integrated
+  /// Estimated relative truncation error of the reduced basis for the steady-state part of the
+  /// run (HarmonicResponseSolver::truncationErrorAt at the run speed, largest over the orders);
+  /// 0 when the full system was integrated.
+  double truncationErrorEstimate = 0.0;
 };
 
 RotorSimulation simulateUnbalance(const RotorAssembler& assembler,

@@ -87,6 +87,7 @@ UnbalanceResponse::UnbalanceResponse(const RotorAssembler& assembler,
       bo.correctionLoads.push_back(std::move(v));
     bo.modeCount = m_options.modeCount;
     bo.minModeCount = m_options.minModes;
+    bo.couplingCorrections = true;
     m_basis = ResponseBasis::compute(system, bo);
     basisVectors = m_basis.vectors();
   }
@@ -110,7 +111,18 @@ std::vector<HarmonicSweep> UnbalanceResponse::sweep(const std::vector<double>& s
   std::vector<HarmonicSweep> sweeps;
   for (int order : m_solver->orders())
   {
-    const OutputEvaluator evaluate = [&](double w) { return m_solver->outputsAt(w, order); };
+    // A reduced solve gets one residual-flexibility correction step on the full model (the
+    // estimate is what a second step would still change, kept per speed).
+    std::vector<std::pair<double, double>> estimates;
+    const OutputEvaluator evaluate = [&](double w)
+    {
+      if (!m_solver->reduced())
+        return m_solver->outputsAt(w, order);
+      double e = 0.0;
+      Eigen::VectorXcd y = m_solver->correctedOutputsAt(w, order, &e);
+      estimates.emplace_back(w, e);
+      return y;
+    };
     SpeedGridOptions grid = m_options.grid;
     grid.refine = m_options.refine;
     if (m_options.refine && m_options.resonanceHints && omegas.size() >= 2)
@@ -135,6 +147,12 @@ std::vector<HarmonicSweep> UnbalanceResponse::sweep(const std::vector<double>& s
                            p.omegaRadPerS / kRpmToRadPerS,
                            amplitudeOf(p.phasor),
                            phaseLagDegOf(p.phasor) });
+    for (const auto& [w, e] : estimates)
+      if (!(e <= sw.truncationError))
+      {
+        sw.truncationError = e;
+        sw.truncationErrorSpeedRpm = w / kRpmToRadPerS;
+      }
     std::sort(sw.peaks.begin(),
               sw.peaks.end(),
               [](const auto& a, const auto& b) { return a.speedRpm < b.speedRpm; });

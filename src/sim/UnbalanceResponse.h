@@ -6,8 +6,11 @@
 ///
 /// By default the solve runs on a reduced basis (ResponseBasis: the undamped modes below
 /// cutoffFactor times the highest excitation frequency, at least minModes, plus one static
-/// correction vector per load pattern and per bearing DOF); `reduced = false` solves the full
-/// system at each speed.
+/// correction vector per load pattern and per bearing DOF, and the coupling corrections of
+/// ResponseBasis.h for the gyroscopic and damping forces of the kept modes); `reduced = false`
+/// solves the full system at each speed. A reduced sweep corrects every point by one residual
+/// flexibility step on the full model and carries the estimated truncation error of what it
+/// returns (HarmonicResponseSolver::correctedOutputsAt at every point, the largest kept).
 
 #include "sim/HarmonicLoad.h"
 #include "sim/HarmonicResponse.h"
@@ -52,6 +55,10 @@ struct HarmonicSweep
   std::vector<bool> added;       ///< point inserted by refinement
   Eigen::MatrixXcd probePhasors; ///< speeds x probes [m]
   std::vector<ProbePeak> peaks;  ///< ascending speed
+  /// Largest estimated relative truncation error of the returned phasors over the grid and the
+  /// peak searches (0 for a full solve), and the speed where it occurs [rpm].
+  double truncationError = 0.0;
+  double truncationErrorSpeedRpm = 0.0;
 
   double amplitudeM(Eigen::Index speed, Eigen::Index probe) const
   {

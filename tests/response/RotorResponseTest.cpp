@@ -4,8 +4,10 @@
 #include "TestSupport.h"
 
 #include "model/ModelFile.h"
+#include "sim/ResponseBasis.h"
 #include "sim/RotorAssembler.h"
 #include "sim/SpeedControlledRun.h"
+#include "sim/TestRotors.h"
 #include "sim/TimeResponse.h"
 #include "sim/UnbalanceResponse.h"
 
@@ -21,6 +23,66 @@ constexpr double kRpm = std::numbers::pi / 30.0;
 double angleDiffDeg(double a, double b)
 {
   return std::abs(std::fmod(a - b + 540.0, 360.0) - 180.0);
+}
+
+/// A steel annulus disk (density 7810 kg/m^3): m = rho pi w (D^2 - d^2) / 4,
+/// Ip = m (D^2 + d^2) / 8, Id = Ip / 2 + m w^2 / 12.
+model::Disk annulusDisk(const std::string& name, double z, double width, double bore, double od)
+{
+  model::Disk d;
+  d.name = name;
+  d.positionM = z;
+  d.massKg = 7810 * std::numbers::pi * width * (od * od - bore * bore) / 4;
+  d.polarInertiaKgM2 = d.massKg * (od * od + bore * bore) / 8;
+  d.diametralInertiaKgM2 = d.polarInertiaKgM2 / 2 + d.massKg * width * width / 12;
+  return d;
+}
+
+/// Friswell, Penny, Garvey and Lees, Dynamics of Rotating Machines (2010), Example 5.9.2:
+/// 1.5 m steel shaft (E 211 GPa, G 81.2 GPa, 7810 kg/m^3) of 50 mm diameter, disks 70 mm wide
+/// of 280 and 350 mm diameter at 0.5 and 1.0 m, bearings at the ends with kx 1 MN/m and
+/// ky 0.8 MN/m, undamped; an unbalance of 1e-3 kg m on the first disk, x/y probes at both disks.
+model::Rotor friswellExample592()
+{
+  model::Material steel;
+  steel.name = "steel";
+  steel.youngsModulusPa = 211e9;
+  steel.shearModulusPa = 81.2e9;
+  steel.densityKgPerM3 = 7810;
+  auto r = test::uniformShaft(1.5, 0.05, steel);
+  r.disks.push_back(annulusDisk("disk 1", 0.5, 0.07, 0.05, 0.28));
+  r.disks.push_back(annulusDisk("disk 2", 1.0, 0.07, 0.05, 0.35));
+  for (double z : { 0.0, 1.5 })
+  {
+    auto b = test::isotropicBearing(z == 0.0 ? "A" : "B", z, 1e6);
+    b.coefficients[0].kyyNPerM = 8e5;
+    r.bearings.push_back(b);
+  }
+  for (double z : { 0.5, 1.0 })
+    for (double angle : { 0.0, 90.0 })
+    {
+      model::Probe p;
+      p.name = (angle == 0.0 ? "X" : "Y") + std::to_string(z);
+      p.positionM = z;
+      p.angleDeg = angle;
+      r.probes.push_back(p);
+    }
+  model::Unbalance u;
+  u.name = "1e-3 kg m on disk 1";
+  u.positionM = 0.5;
+  u.magnitudeKgM = 1e-3;
+  r.unbalances.push_back(u);
+  return r;
+}
+
+/// Largest relative difference |a - b| / |b| over the probes (vector norms) at each speed.
+double worstRelative(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b)
+{
+  double worst = 0;
+  for (Eigen::Index i = 0; i < b.rows(); ++i)
+    if (b.row(i).norm() > 0)
+      worst = std::max(worst, (a.row(i) - b.row(i)).norm() / b.row(i).norm());
+  return worst;
 }
 } // namespace
 
@@ -138,6 +200,127 @@ private Q_SLOTS:
           worst = std::max(worst, std::abs(pa(i, j) - pb(i, j)) / std::abs(pb(i, j)));
     }
     QVERIFY2(worst < 0.02, qPrintable(QString("reduced vs full: %1").arg(worst)));
+  }
+
+  /// Friswell et al. (2010) Example 5.9.2 meshed with 6 elements (28 DOF), the default reduced
+  /// unbalance response (8 modes below 3 x the top speed plus static corrections) against the
+  /// full model at 300 and 450 rad/s. Before the coupling corrections of ResponseBasis.h and the
+  /// residual correction step the default was 0.96 % and 0.33 % off (issue 13: the gyroscopic
+  /// forces of the kept modes load the truncated disk-tilt modes); now it must agree within
+  /// 1e-4 (measured 2e-11 and 3e-10), and the sweep's estimated truncation error must be below 1e-4
+  /// and at least a tenth of the true difference (not an underestimate by more than 10x) unless
+  /// both are at the rounding level (1e-12).
+  void friswell592ReducedAgreesWithFull()
+  {
+    const auto rotor = friswellExample592();
+    const sim::RotorAssembler assembler(rotor, test::uniformMesh(rotor, 6));
+    QCOMPARE(assembler.layout().size(), std::size_t(28));
+    for (double omega : { 300.0, 450.0 })
+    {
+      sim::UnbalanceResponseOptions reducedOptions, fullOptions;
+      reducedOptions.refine = fullOptions.refine = false;
+      fullOptions.reduced = false;
+      const auto loads = sim::unbalanceLoads(rotor);
+      const std::vector<double> speeds{ omega / kRpm };
+      const sim::UnbalanceResponse reduced(assembler, loads, omega / kRpm, reducedOptions);
+      QVERIFY(reduced.basisSize() > 0 && reduced.basisSize() < 28);
+      const auto a = reduced.sweep(speeds);
+      const auto b =
+        sim::UnbalanceResponse(assembler, loads, omega / kRpm, fullOptions).sweep(speeds);
+      const double error = worstRelative(a.front().probePhasors, b.front().probePhasors);
+      const double estimate = a.front().truncationError;
+      qInfo("Friswell 5.9.2 at %g rad/s: basis %d, reduced vs full %.3g, estimate %.3g",
+            omega,
+            static_cast<int>(reduced.basisSize()),
+            error,
+            estimate);
+      QVERIFY2(error < 1e-4, qPrintable(QString("reduced vs full %1").arg(error)));
+      QVERIFY2(estimate < 1e-4 && (estimate >= 0.1 * error || error < 1e-12),
+               qPrintable(QString("estimate %1 for error %2").arg(estimate).arg(error)));
+      QCOMPARE(b.front().truncationError, 0.0);
+    }
+  }
+
+  /// The truncation estimate on a basis without coupling corrections (the pre-fix default:
+  /// 8 modes plus the load and bearing corrections) on Friswell 5.9.2 at 300 rad/s: the true
+  /// error is about 0.94 % there; the estimate must read it within a factor of 2 (measured
+  /// agreement to 1 %), so a user is told when a reduced answer is off.
+  void truncationEstimateReadsAnUncorrectedBasis()
+  {
+    const auto rotor = friswellExample592();
+    const sim::RotorAssembler assembler(rotor, test::uniformMesh(rotor, 6));
+    const double omega = 300.0;
+    const sim::ResponseSystem system = sim::ResponseSystem::fromAssembler(assembler);
+    const auto forcing =
+      sim::assembleForcing(sim::unbalanceLoads(rotor),
+                           system.size(),
+                           [&](double z, sim::Dof d) { return assembler.dofAt(z, d); });
+    const Eigen::MatrixXd rows = sim::probeRows(assembler, nullptr);
+    sim::ResponseBasisOptions bo;
+    bo.cutoffRadPerS = 3 * omega;
+    bo.minModeCount = 8;
+    bo.referenceOmegaRadPerS = 0.5 * omega;
+    for (const auto& f : forcing)
+      for (const Eigen::VectorXcd* v : { &f.constant, &f.perOmegaSquared })
+        if (v->norm() > 0)
+        {
+          bo.correctionLoads.push_back(v->real());
+          bo.correctionLoads.push_back(v->imag());
+        }
+    for (auto& v : sim::bearingCorrectionLoads(assembler))
+      bo.correctionLoads.push_back(std::move(v));
+    const sim::HarmonicResponseSolver full(system, forcing, rows);
+    const sim::HarmonicResponseSolver plain(
+      system, forcing, rows, sim::ResponseBasis::compute(system, bo).vectors());
+    bo.couplingCorrections = true;
+    const sim::HarmonicResponseSolver corrected(
+      system, forcing, rows, sim::ResponseBasis::compute(system, bo).vectors());
+    const Eigen::VectorXcd exact = full.outputsAt(omega, 1);
+    const double plainError = (plain.outputsAt(omega, 1) - exact).norm() / exact.norm();
+    const double correctedError = (corrected.outputsAt(omega, 1) - exact).norm() / exact.norm();
+    const double plainEstimate = plain.truncationErrorAt(omega, 1);
+    qInfo("uncorrected basis: error %.3g, estimate %.3g; corrected: error %.3g, estimate %.3g",
+          plainError,
+          plainEstimate,
+          correctedError,
+          corrected.truncationErrorAt(omega, 1));
+    QVERIFY2(plainError > 5e-3, qPrintable(QString("uncorrected error %1").arg(plainError)));
+    QVERIFY2(plainEstimate > 0.5 * plainError && plainEstimate < 2 * plainError,
+             qPrintable(QString("estimate %1 for %2").arg(plainEstimate).arg(plainError)));
+    QVERIFY2(correctedError < 1e-4, qPrintable(QString("corrected %1").arg(correctedError)));
+    QCOMPARE(full.truncationErrorAt(omega, 1), 0.0);
+  }
+
+  /// Both shipped models, the default reduced sweep (0..6000 rpm, 121 points, no refinement)
+  /// against the full model: within 1e-4 relative at every speed (probe vector norm; the full
+  /// answer is the reference; before: 1.5e-4 on the thesis model at 5150 rpm with the coupling
+  /// corrections alone, about 1 % with neither; measured 3.1e-7 and 1.0e-8), and the reported
+  /// estimate below 1e-4 and at least a tenth of the worst true difference unless both are at the
+  /// rounding level.
+  void shippedModelsReducedAgreeWithFull()
+  {
+    for (const char* name : { "rk4-thesis.rotor.json", "rk4-two-disk.rotor.json" })
+    {
+      const auto rotor = model::readModelFile(test::modelPath(name));
+      const sim::RotorAssembler assembler(rotor);
+      sim::UnbalanceResponseOptions reducedOptions, fullOptions;
+      reducedOptions.refine = fullOptions.refine = false;
+      fullOptions.reduced = false;
+      const auto loads = sim::unbalanceLoads(rotor);
+      const auto speeds = sim_speeds(0.0, 6000.0, 121);
+      const auto a = sim::UnbalanceResponse(assembler, loads, 6000.0, reducedOptions).sweep(speeds);
+      const auto b = sim::UnbalanceResponse(assembler, loads, 6000.0, fullOptions).sweep(speeds);
+      const double error = worstRelative(a.front().probePhasors, b.front().probePhasors);
+      const double estimate = a.front().truncationError;
+      qInfo("%s: reduced vs full %.3g, estimate %.3g at %.0f rpm",
+            name,
+            error,
+            estimate,
+            a.front().truncationErrorSpeedRpm);
+      QVERIFY2(error < 1e-4, qPrintable(QString("%1: reduced vs full %2").arg(name).arg(error)));
+      QVERIFY2(estimate < 1e-4 && (estimate >= 0.1 * error || error < 1e-12),
+               qPrintable(QString("%1: estimate %2 for %3").arg(name).arg(estimate).arg(error)));
+    }
   }
 
   /// Time response of the shipped two-disk model at 1200 rpm, 0.5 s at 5 kHz from rest: a

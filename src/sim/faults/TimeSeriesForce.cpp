@@ -223,6 +223,7 @@ RotorSimulation simulateWithForces(const RotorAssembler& assembler,
         bo.correctionLoads.push_back(B.col(c));
     for (auto& v : bearingCorrectionLoads(assembler))
       bo.correctionLoads.push_back(std::move(v));
+    bo.couplingCorrections = true;
     basis = ResponseBasis::compute(system, bo).vectors();
     result.basisSize = basis.cols();
   }
