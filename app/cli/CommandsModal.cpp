@@ -198,8 +198,9 @@ int runCampbell(const Args& args)
     o.orders = orders;
     o.modeCount = count;
     // The critical speeds are bracketed on the diagram just computed (the same grid and tracks
-    // findCriticalSpeeds would compute again).
-    crit = sim::findCriticalSpeeds(analysis, d, o);
+    // findCriticalSpeeds would compute again); a downward range gets its own ascending grid.
+    crit = std::is_sorted(speeds.begin(), speeds.end()) ? sim::findCriticalSpeeds(analysis, d, o)
+                                                        : sim::findCriticalSpeeds(analysis, o);
   }
   if (args.flag("json"))
   {
