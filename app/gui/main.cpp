@@ -5,13 +5,13 @@
 // project; file:// URLs are taken as well.
 #include "TestControl.h"
 #include "workbench/MainWindow.h"
+#include "workbench/StartupTrace.h"
 #include "workbench/WorkbenchApplication.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
-#include <QStatusBar>
 #include <QUrl>
 
 #include <memory>
@@ -35,9 +35,12 @@ QString localPath(const QString& arg)
 
 int main(int argc, char** argv)
 {
+  using rotortwin::workbench::traceStartup;
+  traceStartup("main");
   rotortwin::workbench::prepareApplication();
   QApplication app(argc, argv);
   rotortwin::workbench::initialiseApplication(app);
+  traceStartup("application");
 
   QCommandLineParser parser;
   parser.setApplicationDescription(
@@ -57,7 +60,9 @@ int main(int argc, char** argv)
   parser.process(app);
 
   rotortwin::workbench::MainWindow window;
+  traceStartup("window made");
   window.show();
+  traceStartup("window shown");
   std::unique_ptr<TestControl> control;
   if (parser.isSet(testControl))
     control = std::make_unique<TestControl>(&window);
@@ -69,16 +74,13 @@ int main(int argc, char** argv)
   window.afterFirstPaint(
     [&window, &control, args]
     {
+      traceStartup("first paint");
       // A crashed session's work comes first; when it is recovered, what the command line
       // names is not opened over it (the user opens it from the File menu when wanted).
       if (window.offerRecovery())
       {
         if (!args.isEmpty())
-          window.statusBar()->showMessage(
-            QCoreApplication::translate(
-              "main", "Recovered the autosaved project; %1 was not opened over it")
-              .arg(args.join(QStringLiteral(", "))),
-            20000);
+          window.noteNotOpenedOverRecovery(args);
         if (control)
           control->setStarted();
         return;
@@ -105,6 +107,7 @@ int main(int argc, char** argv)
       }
       if (control)
         control->setStarted();
+      traceStartup("files opened");
     });
   return app.exec();
 }

@@ -80,7 +80,26 @@ void ChartPane::applyFonts()
     axis->setLabelsFont(sized(compact ? -2.0 : -0.5));
     axis->setTitleFont(sized(compact ? -1.5 : 0.0));
   }
-  chart()->setMargins(compact ? QMargins(2, 2, 8, 2) : QMargins(4, 4, 18, 4));
+  applyMargins();
+}
+
+void ChartPane::setExtraHorizontalMargins(int leftPx, int rightPx)
+{
+  if (leftPx == m_extraLeftPx && rightPx == m_extraRightPx)
+    return;
+  m_extraLeftPx = leftPx;
+  m_extraRightPx = rightPx;
+  applyMargins();
+}
+
+void ChartPane::applyMargins()
+{
+  if (!chart())
+    return;
+  QMargins m = m_compact == 1 ? QMargins(2, 2, 8, 2) : QMargins(4, 4, 18, 4);
+  m.setLeft(m.left() + m_extraLeftPx);
+  m.setRight(m.right() + m_extraRightPx);
+  chart()->setMargins(m);
 }
 
 void ChartPane::mousePressEvent(QMouseEvent* event)

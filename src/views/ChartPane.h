@@ -24,6 +24,11 @@ public:
   void applyFontsFor(QSize size);
   /// Small fonts and margins for a chart narrower than 560 or lower than 320 pixels.
   static bool isCompactSize(QSize size);
+  /// Pixels added to the chart's left and right margins so that the plot areas of panes that
+  /// share a time axis start and end at the same x (ChartViewBase::alignLinkedPanes).
+  void setExtraHorizontalMargins(int leftPx, int rightPx);
+  int extraLeftPx() const { return m_extraLeftPx; }
+  int extraRightPx() const { return m_extraRightPx; }
 
 protected:
   void mousePressEvent(QMouseEvent* event) override;
@@ -50,6 +55,9 @@ private:
   QPoint m_lastPos;
   QRubberBand* m_band = nullptr;
   int m_compact = -1; ///< -1 not decided yet, else whether the small fonts are in use
+  int m_extraLeftPx = 0;
+  int m_extraRightPx = 0;
+  void applyMargins();
 };
 
 } // namespace rotortwin::views

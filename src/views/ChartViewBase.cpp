@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rotortwin::views
 {
@@ -533,7 +534,12 @@ int ChartViewBase::addPane(bool polar)
     c,
     &QChart::plotAreaChanged,
     this,
-    [this, index] { notifyRangeChanged(index); },
+    [this, index]
+    {
+      notifyRangeChanged(index);
+      if (m_linkedX)
+        alignLinkedPanes();
+    },
     Qt::QueuedConnection);
   return index;
 }
@@ -589,11 +595,12 @@ void ChartViewBase::addSeries(int pane, QAbstractSeries* series, bool inLegend)
   arrangeLegend(pane);
 }
 
-void ChartViewBase::arrangeLegend(int pane)
+namespace
 {
-  // Up to six short entries fit in a row above the plot; more or longer ones would be cut to
-  // "X1 m...", so they go in a column at the right where the names read in full.
-  QLegend* legend = chart(pane)->legend();
+/// Up to six short entries fit in a row above the plot; more or longer ones would be cut to
+/// "X1 m...", so they go in a column at the right where the names read in full.
+Qt::Alignment wantedLegendAlignment(QLegend* legend)
+{
   int visible = 0;
   qsizetype characters = 0;
   for (QLegendMarker* m : legend->markers())
@@ -603,9 +610,96 @@ void ChartViewBase::arrangeLegend(int pane)
       characters += m->series()->name().size();
     }
   // A row holds about 110 characters of names at the usual chart widths.
-  const Qt::Alignment wanted = visible > 6 || characters > 110 ? Qt::AlignRight : Qt::AlignTop;
-  if (legend->alignment() != wanted)
-    legend->setAlignment(wanted);
+  return visible > 6 || characters > 110 ? Qt::AlignRight : Qt::AlignTop;
+}
+} // namespace
+
+void ChartViewBase::resizeEvent(QResizeEvent* event)
+{
+  QWidget::resizeEvent(event);
+  m_alignRoundsLeft = kAlignRounds;
+}
+
+void ChartViewBase::arrangeLegend(int pane)
+{
+  m_alignRoundsLeft = kAlignRounds;
+  if (!m_linkedX)
+  {
+    QLegend* legend = chart(pane)->legend();
+    const Qt::Alignment wanted = wantedLegendAlignment(legend);
+    if (legend->alignment() != wanted)
+      legend->setAlignment(wanted);
+    return;
+  }
+  // Panes sharing the time axis put their legends in one place: on the right when any of
+  // them needs the column.
+  Qt::Alignment wanted = Qt::AlignTop;
+  for (int p = 0; p < paneCount(); ++p)
+    if (wantedLegendAlignment(chart(p)->legend()) == Qt::AlignRight)
+      wanted = Qt::AlignRight;
+  for (int p = 0; p < paneCount(); ++p)
+    if (chart(p)->legend()->alignment() != wanted)
+      chart(p)->legend()->setAlignment(wanted);
+}
+
+void ChartViewBase::alignLinkedPanes()
+{
+  // A change of margins can change what it was computed from (the axis labels follow the plot
+  // size), so a few rounds settle it; the budget comes back with new data or a new size.
+  if (m_aligningPanes || m_alignRoundsLeft <= 0)
+    return;
+  m_aligningPanes = true;
+  // Layouts are done on a posted event: lay every pane out now, so that each plot area read
+  // below belongs to the margins set on it.
+  auto layOut = [this]
+  {
+    for (int p = 0; p < paneCount(); ++p)
+      if (QGraphicsLayout* l = chart(p)->layout())
+        l->activate();
+  };
+  layOut();
+  // The plot area each pane would have without the extra margins; the common edges are the
+  // innermost of those.
+  std::vector<int> shown;
+  double left = -std::numeric_limits<double>::infinity();
+  double right = std::numeric_limits<double>::infinity();
+  for (int p = 0; p < paneCount(); ++p)
+  {
+    if (!m_panes[p]->isVisibleTo(this) || chart(p)->plotArea().isEmpty())
+      continue;
+    shown.push_back(p);
+    const QRectF area = plotAreaPx(p);
+    left = std::max(left, area.left() - m_panes[p]->extraLeftPx());
+    right = std::min(right, area.right() + m_panes[p]->extraRightPx());
+  }
+  if (shown.size() < 2 || !(right > left))
+  {
+    for (int p : shown)
+      m_panes[p]->setExtraHorizontalMargins(0, 0);
+    layOut();
+    m_aligningPanes = false;
+    return;
+  }
+  bool changed = false;
+  for (int p : shown)
+  {
+    const QRectF area = plotAreaPx(p);
+    const double naturalLeft = area.left() - m_panes[p]->extraLeftPx();
+    const double naturalRight = area.right() + m_panes[p]->extraRightPx();
+    const int extraLeft = static_cast<int>(std::lround(left - naturalLeft));
+    const int extraRight = static_cast<int>(std::lround(naturalRight - right));
+    // Whole pixels: a change of less than one would only move the layout back and forth.
+    if (std::abs(extraLeft - m_panes[p]->extraLeftPx()) >= 1 ||
+        std::abs(extraRight - m_panes[p]->extraRightPx()) >= 1)
+    {
+      m_panes[p]->setExtraHorizontalMargins(std::max(0, extraLeft), std::max(0, extraRight));
+      changed = true;
+    }
+  }
+  if (changed)
+    --m_alignRoundsLeft;
+  layOut();
+  m_aligningPanes = false;
 }
 
 void ChartViewBase::clearSeries(int pane)

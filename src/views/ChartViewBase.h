@@ -114,6 +114,10 @@ protected:
   void addSeries(int pane, QAbstractSeries* series, bool inLegend = true);
   /// Legend above the plot for a few entries, at the right for many (called by addSeries).
   void arrangeLegend(int pane);
+  /// Panes with a linked x axis (setLinkedX) on screen: one legend place for all of them, and
+  /// their plot areas widened by margins to the same left and right edge, so that one x reads
+  /// at one horizontal position in every pane.
+  void alignLinkedPanes();
   /// Remove and delete every series of a pane.
   void clearSeries(int pane);
   void setHomeRange(int pane, const AxisRange& range);
@@ -129,6 +133,7 @@ protected:
 
   /// Hooks for the views.
   virtual void onViewRangeChanged(int pane);
+  void resizeEvent(QResizeEvent* event) override;
   virtual void onPlotClicked(int pane, QPointF value, Qt::KeyboardModifiers modifiers);
   virtual void addContextActions(QMenu* menu);
   /// Whether a pane may be panned and zoomed in x and y (polar charts zoom the radius only).
@@ -158,6 +163,9 @@ private:
   std::vector<ChartPane*> m_panes;
   std::vector<AxisRange> m_home;
   bool m_linkedX = false;
+  bool m_aligningPanes = false;
+  static constexpr int kAlignRounds = 4;
+  int m_alignRoundsLeft = kAlignRounds;
   bool m_inRangeChange = false;
 };
 

@@ -8,6 +8,7 @@
 #include "views/TornadoView.h"
 #include "workbench/MeasurementSummary.h"
 #include "workbench/ProjectDocument.h"
+#include "workbench/WorkerPool.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -175,6 +176,9 @@ struct PathChoice
 {
   QString path;
   QString label;
+  /// Why the path cannot be used with this rotor ("" when it can): the entry is listed
+  /// greyed out with this text, never dropped in silence.
+  QString problem;
 };
 
 std::vector<PathChoice> parameterChoices(const model::Rotor& rotor)
@@ -188,8 +192,10 @@ std::vector<PathChoice> parameterChoices(const model::Rotor& rotor)
       out.push_back(
         { path, QStringLiteral("%1  (%2 = %3)").arg(path, what).arg(p.value(rotor), 0, 'g', 5) });
     }
-    catch (const std::exception&)
+    catch (const std::exception& e)
     {
+      out.push_back(
+        { path, QStringLiteral("%1  (%2)").arg(path, what), QString::fromStdString(e.what()) });
     }
   };
   const QStringList bearingKeys = {
@@ -803,7 +809,11 @@ void FaultsPanel::refreshModelChoices()
   const auto choices = parameterChoices(rotor);
   m_casePath->clear();
   for (const PathChoice& c : choices)
+  {
+    if (!c.problem.isEmpty())
+      continue; // listed with its reason on the updating page; no case can scale it
     m_casePath->addItem(c.label, c.path);
+  }
 
   QStringList checked;
   for (int i = 0; i < m_updateParameters->count(); ++i)
@@ -838,18 +848,34 @@ void FaultsPanel::setUpdateParameters(const QStringList& paths)
         choices.push_back(
           { p, QStringLiteral("%1  (= %2)").arg(p).arg(pp.value(rotor), 0, 'g', 5) });
       }
-      catch (const std::exception&)
+      catch (const std::exception& e)
       {
+        choices.push_back({ p, p, QString::fromStdString(e.what()) });
       }
     }
   m_updateParameters->clear();
+  QStringList unusable;
   for (const PathChoice& c : choices)
   {
     auto* item = new QListWidgetItem(c.label, m_updateParameters);
     item->setData(Qt::UserRole, c.path);
+    if (!c.problem.isEmpty())
+    {
+      // Listed, greyed out, with the reason: a path asked for is never dropped in silence.
+      item->setFlags(item->flags() & ~(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable));
+      item->setToolTip(c.problem);
+      item->setText(tr("%1 — cannot be fitted: %2").arg(c.label, c.problem));
+      if (paths.contains(c.path))
+        unusable << c.path;
+      continue;
+    }
     item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
     item->setCheckState(paths.contains(c.path) ? Qt::Checked : Qt::Unchecked);
   }
+  if (!unusable.isEmpty())
+    setPageMessage(UpdatingPage,
+                   tr("Not in this model, left out: %1").arg(unusable.join(QStringLiteral(", "))),
+                   true);
 }
 
 void FaultsPanel::refreshTargets()
@@ -1019,37 +1045,39 @@ void FaultsPanel::startJob(Page page, const QString& what, Work work, Done done)
       Qt::QueuedConnection);
   };
   auto flag = m_cancelFlag; // keeps the flag alive for the worker
-  m_watcher.setFuture(QtConcurrent::run(
-    [work = std::move(work), ctx, flag]() -> FaultsJobOutcome
-    {
-      FaultsJobOutcome out;
-      QElapsedTimer timer;
-      timer.start();
-      const auto threadCpuMs = []
-      {
-        timespec ts{};
-        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-        return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-      };
-      const double cpu0 = threadCpuMs();
-      try
-      {
-        out.value = work(ctx);
-        if (flag->load())
-          out.cancelled = true;
-      }
-      catch (const AnalysisCancelled&)
-      {
-        out.cancelled = true;
-      }
-      catch (const std::exception& e)
-      {
-        out.error = QString::fromStdString(e.what());
-      }
-      out.elapsedMs = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
-      out.cpuMs = threadCpuMs() - cpu0;
-      return out;
-    }));
+  m_watcher.setFuture(QtConcurrent::run(workerPool(),
+                                        [work = std::move(work), ctx, flag]() -> FaultsJobOutcome
+                                        {
+                                          FaultsJobOutcome out;
+                                          QElapsedTimer timer;
+                                          timer.start();
+                                          const auto threadCpuMs = []
+                                          {
+                                            timespec ts{};
+                                            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+                                            return static_cast<double>(ts.tv_sec) * 1e3 +
+                                                   static_cast<double>(ts.tv_nsec) * 1e-6;
+                                          };
+                                          const double cpu0 = threadCpuMs();
+                                          try
+                                          {
+                                            out.value = work(ctx);
+                                            if (flag->load())
+                                              out.cancelled = true;
+                                          }
+                                          catch (const AnalysisCancelled&)
+                                          {
+                                            out.cancelled = true;
+                                          }
+                                          catch (const std::exception& e)
+                                          {
+                                            out.error = QString::fromStdString(e.what());
+                                          }
+                                          out.elapsedMs =
+                                            static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+                                          out.cpuMs = threadCpuMs() - cpu0;
+                                          return out;
+                                        }));
 }
 
 void FaultsPanel::cancel()

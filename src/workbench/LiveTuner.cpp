@@ -1,5 +1,7 @@
 #include "workbench/LiveTuner.h"
 
+#include "workbench/WorkerPool.h"
+
 #include <QCoreApplication>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -37,7 +39,8 @@ void LiveTuner::start(SteadyStateRequest request)
 {
   m_running = true;
   ++m_computes;
-  m_watcher.setFuture(QtConcurrent::run([session = m_session.get(), r = std::move(request)]()
+  m_watcher.setFuture(QtConcurrent::run(workerPool(),
+                                        [session = m_session.get(), r = std::move(request)]()
                                         { return session->compute(r); }));
 }
 

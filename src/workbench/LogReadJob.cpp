@@ -1,6 +1,7 @@
 #include "workbench/LogReadJob.h"
 
 #include "io/RigLogError.h"
+#include "workbench/WorkerPool.h"
 
 #include <QEventLoop>
 #include <QtConcurrent/QtConcurrentRun>
@@ -61,6 +62,7 @@ void LogReadJob::start(Work work)
           });
   const LogErrorPlace place = m_place;
   watcher->setFuture(QtConcurrent::run(
+    workerPool(),
     [work = std::move(work), running, place]() -> LogReadOutcome
     {
       io::ReadOptions options;

@@ -21,6 +21,7 @@
 #include "workbench/FileSpectra.h"
 #include "workbench/ImportPanel.h"
 #include "workbench/InstallLocations.h"
+#include "workbench/JobRunner.h"
 #include "workbench/LivePanel.h"
 #include "workbench/LiveTuner.h"
 #include "workbench/LogLoader.h"
@@ -32,7 +33,9 @@
 #include "workbench/ReportWriter.h"
 #include "workbench/SettingsDialog.h"
 #include "workbench/SimulationPanel.h"
+#include "workbench/StartupTrace.h"
 #include "workbench/ViewUpdateQueue.h"
+#include "workbench/WorkerPool.h"
 
 #include <QAction>
 #include <QApplication>
@@ -236,10 +239,18 @@ MainWindow::MainWindow(QWidget* parent)
   setAcceptDrops(true);
   setDockNestingEnabled(true);
   AppSettings::installTranslator(&m_translator, AppSettings::language());
+  // This window's recovery set, locked for the life of the process: another instance never
+  // writes, offers or removes it.
+  if (QString error; !RecoveryFiles::claimOwnSet(&error))
+    qWarning("%s", qPrintable(error));
   m_document->setAutosaveIntervalMs(AppSettings::autosaveSeconds() * 1000);
+  traceStartup("window: settings and translator");
   createViews();
+  traceStartup("window: views");
   createDocks();
+  traceStartup("window: panels");
   createActions();
+  traceStartup("window: actions");
 
   m_unitsLabel = new QLabel(this);
   m_modelLabel = new QLabel(this);
@@ -835,68 +846,96 @@ bool MainWindow::openFile(const QString& path, bool quiet)
 
 bool MainWindow::openModel(const QString& path, bool quiet)
 {
-  try
+  // Read and checked on a worker (a big or deep file takes seconds); the current model stays
+  // until the new one is read, and stays when the read fails or is cancelled.
+  const std::string file = path.toStdString();
+  auto outcome = runWithProgressDialog<model::Rotor>(
+    this,
+    tr("Opening %1 ...").arg(QFileInfo(path).fileName()),
+    [file](const JobContext&) { return model::readModelFile(file); });
+  if (!outcome.value)
   {
-    const model::Rotor rotor = model::readModelFile(path.toStdString());
-    m_document->resetToModel(rotor, QFileInfo(path).absoluteFilePath());
-  }
-  catch (const std::exception& e)
-  {
-    if (!quiet)
-      QMessageBox::warning(this, tr("Cannot open model"), QString::fromStdString(e.what()));
+    if (outcome.cancelled)
+      statusBar()->showMessage(
+        tr("Opening %1 was cancelled; the model shown is unchanged.").arg(path), 10000);
+    else if (!quiet)
+      QMessageBox::warning(this, tr("Cannot open model"), outcome.error);
     else
-      qWarning("%s", e.what());
+      qWarning("%s", qPrintable(outcome.error));
     return false;
   }
+  m_document->resetToModel(*outcome.value, QFileInfo(path).absoluteFilePath());
   AppSettings::addRecentFile(path);
   updateRecentMenu();
   updateTitle();
   return true;
 }
 
-void MainWindow::reloadLogs(const Project& project)
+namespace
 {
-  QStringList failed;
-  for (const auto& ref : project.logs)
+/// A project file read on a worker, with its logs read and mapped.
+struct OpenedProject
+{
+  Project project;
+  std::vector<LoadedLog> logs;
+  QStringList logProblems;
+};
+
+OpenedProject readProjectWithLogs(const QString& path, const JobContext& job)
+{
+  OpenedProject out;
+  out.project = readProjectFile(path);
+  const auto& refs = out.project.logs;
+  for (int i = 0; i < refs.size(); ++i)
   {
+    job.throwIfCancelled();
+    job.setProgress(0.2 + 0.8 * i / refs.size());
     try
     {
-      m_document->addLog(loadLog(ref));
+      out.logs.push_back(loadLog(refs[i]));
     }
     catch (const std::exception& e)
     {
-      failed << logErrorText(e, LogErrorPlace::Elsewhere);
+      out.logProblems << logErrorText(e, LogErrorPlace::Elsewhere);
     }
   }
-  if (!failed.isEmpty())
-    statusBar()->showMessage(tr("Logs not loaded: %1").arg(failed.join(QStringLiteral("; "))),
-                             15000);
+  return out;
 }
+} // namespace
 
 bool MainWindow::openProject(const QString& path, bool quiet)
 {
-  Project project;
-  try
+  // The file and its logs are read on a worker; the open project stays until they are, and
+  // stays when the read fails or is cancelled.
+  auto outcome = runWithProgressDialog<OpenedProject>(
+    this,
+    tr("Opening %1 and its logs ...").arg(QFileInfo(path).fileName()),
+    [path](const JobContext& job) { return readProjectWithLogs(path, job); });
+  if (!outcome.value)
   {
-    project = readProjectFile(path);
-  }
-  catch (const std::exception& e)
-  {
-    if (!quiet)
-      QMessageBox::warning(this, tr("Cannot open project"), QString::fromStdString(e.what()));
+    if (outcome.cancelled)
+      statusBar()->showMessage(
+        tr("Opening %1 was cancelled; the project shown is unchanged.").arg(path), 10000);
+    else if (!quiet)
+      QMessageBox::warning(this, tr("Cannot open project"), outcome.error);
     else
-      qWarning("%s", e.what());
+      qWarning("%s", qPrintable(outcome.error));
     return false;
   }
-  const Project copy = project;
-  m_document->resetToProject(std::move(project), QFileInfo(path).absoluteFilePath());
+  OpenedProject& opened = *outcome.value;
+  const QJsonObject view = opened.project.viewSettings;
+  m_document->resetToProject(std::move(opened.project), QFileInfo(path).absoluteFilePath());
   // addLog marks the project modified; re-reading what the file already lists is no change.
-  reloadLogs(copy);
+  for (auto& log : opened.logs)
+    m_document->addLog(std::move(log));
   m_document->markSaved();
-  const QString active = copy.viewSettings.value(QStringLiteral("active_log")).toString();
+  if (!opened.logProblems.isEmpty())
+    statusBar()->showMessage(
+      tr("Logs not loaded: %1").arg(opened.logProblems.join(QStringLiteral("; "))), 15000);
+  const QString active = view.value(QStringLiteral("active_log")).toString();
   if (!active.isEmpty())
     setActiveLog(active);
-  m_tabs->setCurrentIndex(copy.viewSettings.value(QStringLiteral("view_tab")).toInt(0));
+  m_tabs->setCurrentIndex(view.value(QStringLiteral("view_tab")).toInt(0));
   AppSettings::addRecentFile(path);
   updateRecentMenu();
   return true;
@@ -906,18 +945,30 @@ bool MainWindow::saveProject(const QString& path, bool quiet)
 {
   m_document->setViewSetting(QStringLiteral("active_log"), m_activeLog);
   m_document->setViewSetting(QStringLiteral("view_tab"), m_tabs->currentIndex());
-  try
+  // The snapshot shares the project's data (implicitly shared containers and JSON trees); the
+  // worker writes the indented JSON of every run to a temporary file renamed over the old one,
+  // so a failed or cancelled save leaves the old file as it was.
+  const Project snapshot = m_document->project();
+  const quint64 changeCount = m_document->changeCount();
+  auto outcome = runWithProgressDialog<bool>(this,
+                                             tr("Saving %1 ...").arg(QFileInfo(path).fileName()),
+                                             [snapshot, path](const JobContext& job)
+                                             {
+                                               writeProjectFile(snapshot, path, job.cancelFlag());
+                                               return true;
+                                             });
+  if (!outcome.value)
   {
-    m_document->save(path);
-  }
-  catch (const std::exception& e)
-  {
-    if (!quiet)
-      QMessageBox::warning(this, tr("Cannot save project"), QString::fromStdString(e.what()));
+    if (outcome.cancelled)
+      statusBar()->showMessage(tr("Saving was cancelled; %1 is as it was before.").arg(path),
+                               10000);
+    else if (!quiet)
+      QMessageBox::warning(this, tr("Cannot save project"), outcome.error);
     else
-      qWarning("%s", e.what());
+      qWarning("%s", qPrintable(outcome.error));
     return false;
   }
+  m_document->savedAs(QFileInfo(path).absoluteFilePath(), changeCount);
   AppSettings::addRecentFile(path);
   updateRecentMenu();
   statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
@@ -991,33 +1042,31 @@ struct RecoveredSession
   RecoveryFiles::Recovered files;
   std::vector<LoadedLog> logs;
   QStringList logProblems;
-  QString error;
 };
 
-RecoveredSession readRecoveredSession(const std::function<void(double)>& progress)
+RecoveredSession readRecoveredSession(const QString& setFolder, const JobContext& job)
 {
   RecoveredSession out;
-  try
+  // Runs' data first (half of the bar), then the logs.
+  out.files = RecoveryFiles::read(setFolder,
+                                  [&job](double f)
+                                  {
+                                    job.throwIfCancelled();
+                                    job.setProgress(0.5 * f);
+                                  });
+  const auto& refs = out.files.project.logs;
+  for (int i = 0; i < refs.size(); ++i)
   {
-    // Runs' data first (half of the bar), then the logs.
-    out.files = RecoveryFiles::read([&progress](double f) { progress(0.5 * f); });
-    const auto& refs = out.files.project.logs;
-    for (int i = 0; i < refs.size(); ++i)
+    job.throwIfCancelled();
+    try
     {
-      try
-      {
-        out.logs.push_back(loadLog(refs[i]));
-      }
-      catch (const std::exception& e)
-      {
-        out.logProblems << QString::fromStdString(e.what());
-      }
-      progress(0.5 + 0.5 * (i + 1) / refs.size());
+      out.logs.push_back(loadLog(refs[i]));
     }
-  }
-  catch (const std::exception& e)
-  {
-    out.error = QString::fromStdString(e.what());
+    catch (const std::exception& e)
+    {
+      out.logProblems << QString::fromStdString(e.what());
+    }
+    job.setProgress(0.5 + 0.5 * (i + 1) / refs.size());
   }
   return out;
 }
@@ -1025,7 +1074,10 @@ RecoveredSession readRecoveredSession(const std::function<void(double)>& progres
 
 bool MainWindow::offerRecovery(std::optional<bool> accept)
 {
-  if (!RecoveryFiles::exists())
+  // The newest set of an instance that died (another live instance's set is locked and never
+  // offered), taken for this process while it is offered.
+  const std::optional<RecoveryFiles::Offer> offer = RecoveryFiles::takeRecoverable();
+  if (!offer)
     return false;
   bool yes = accept.value_or(false);
   if (!accept)
@@ -1033,55 +1085,34 @@ bool MainWindow::offerRecovery(std::optional<bool> accept)
                                 tr("Recover unsaved work?"),
                                 tr("RotorTwin did not close normally. Recover the project as it "
                                    "was at the last autosave (%1)?")
-                                  .arg(RecoveryFiles::lastWritten().toString()),
+                                  .arg(offer->written.toString()),
                                 QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes;
   if (!yes)
   {
-    ProjectDocument::discardRecovery();
+    RecoveryFiles::discardSet(offer->folder);
     return false;
   }
   // Read on a worker while the window keeps painting; the progress dialog is modal so that
   // nothing else is opened meanwhile.
-  QProgressDialog progress(tr("Reading the autosaved project ..."), tr("Cancel"), 0, 1000, this);
-  progress.setObjectName(QStringLiteral("recoveryProgress"));
-  progress.setWindowModality(Qt::ApplicationModal);
-  progress.setMinimumDuration(300);
-  progress.setValue(0);
-  // The worker only stores its progress; the GUI thread shows it (the worker may outlive this
-  // function when the user cancels).
-  auto fraction = std::make_shared<std::atomic<int>>(0);
-  QTimer poll;
-  poll.setInterval(100);
-  connect(
-    &poll, &QTimer::timeout, &progress, [&progress, fraction] { progress.setValue(*fraction); });
-  poll.start();
-  QFutureWatcher<RecoveredSession> watcher;
-  QEventLoop loop;
-  connect(&watcher, &QFutureWatcher<RecoveredSession>::finished, &loop, &QEventLoop::quit);
-  connect(&progress, &QProgressDialog::canceled, &loop, &QEventLoop::quit);
-  watcher.setFuture(QtConcurrent::run(
-    [fraction]
-    {
-      return readRecoveredSession([fraction](double f)
-                                  { fraction->store(static_cast<int>(f * 999)); });
-    }));
-  if (!watcher.isFinished())
-    loop.exec();
-  if (!watcher.isFinished())
+  const QString setFolder = offer->folder;
+  auto outcome = runWithProgressDialog<RecoveredSession>(
+    this,
+    tr("Reading the autosaved project ..."),
+    [setFolder](const JobContext& job) { return readRecoveredSession(setFolder, job); });
+  if (!outcome.value)
   {
-    // Cancelled: the recovery set stays for the next start; the worker ends on its own.
-    statusBar()->showMessage(tr("Recovery cancelled; it is offered again at the next start"),
-                             10000);
+    // The set stays for the next start.
+    RecoveryFiles::release(setFolder);
+    if (outcome.cancelled)
+      statusBar()->showMessage(tr("Recovery cancelled; it is offered again at the next start"),
+                               10000);
+    else
+      QMessageBox::warning(this, tr("Recovery failed"), outcome.error);
     return false;
   }
-  poll.stop();
-  progress.reset();
-  RecoveredSession session = watcher.result();
-  if (!session.error.isEmpty())
-  {
-    QMessageBox::warning(this, tr("Recovery failed"), session.error);
-    return false;
-  }
+  RecoveredSession& session = *outcome.value;
+  // The set becomes this window's own: the next autosave reuses its run files.
+  RecoveryFiles::adopt(setFolder);
   const QJsonObject view = session.files.project.viewSettings;
   m_document->resetToProject(std::move(session.files.project), session.files.originalPath);
   for (auto& log : session.logs)
@@ -1091,6 +1122,8 @@ bool MainWindow::offerRecovery(std::optional<bool> accept)
   const QString active = view.value(QStringLiteral("active_log")).toString();
   if (!active.isEmpty())
     setActiveLog(active);
+  if (view.contains(QStringLiteral("view_tab")))
+    m_tabs->setCurrentIndex(view.value(QStringLiteral("view_tab")).toInt(0));
   if (!session.logProblems.isEmpty())
     statusBar()->showMessage(
       tr("Logs not found: %1").arg(session.logProblems.join(QStringLiteral("; "))), 15000);
@@ -1098,6 +1131,13 @@ bool MainWindow::offerRecovery(std::optional<bool> accept)
     statusBar()->showMessage(tr("Recovered the autosaved project"), 10000);
   updateTitle();
   return true;
+}
+
+void MainWindow::noteNotOpenedOverRecovery(const QStringList& files)
+{
+  statusBar()->showMessage(tr("Recovered the autosaved project; %1 was not opened over it")
+                             .arg(files.join(QStringLiteral(", "))),
+                           20000);
 }
 
 QString MainWindow::activeLogName() const
@@ -1155,8 +1195,39 @@ views::ShaftView* MainWindow::ensureShaftView()
   {
     m_shaft = new views::ShaftView(m_shaftPage);
     m_shaftPage->layout()->addWidget(m_shaft);
+    applyShaftInput();
   }
   return m_shaft;
+}
+
+void MainWindow::applyShaftInput()
+{
+  if (!m_shaft || !m_pendingShaft)
+    return;
+  const ShaftInput input = std::move(*m_pendingShaft);
+  m_pendingShaft.reset();
+  const model::Rotor& rotor = input.rotor;
+  const SteadyStateResult& live = input.live;
+  try
+  {
+    const model::Mesh mesh = model::buildMesh(rotor);
+    m_shaft->setShaft(views::ShaftGeometry::fromRotor(rotor, mesh));
+    views::ShaftMotion motion;
+    if (live.error.empty() && live.nodeX.size() == mesh.nodeCount())
+    {
+      motion.kind = views::ShaftMotion::Kind::Harmonic;
+      motion.label = tr("1x operating deflection at %1 rpm").arg(live.operatingSpeedRpm, 0, 'f', 0);
+      motion.frequencyHz = live.operatingSpeedRpm / 60.0;
+      motion.x = live.nodeX;
+      motion.y = live.nodeY;
+    }
+    m_shaft->setMotion(motion);
+  }
+  catch (const std::exception& e)
+  {
+    // A model the mesher refuses is reported by the model editor; the 3D view says it too.
+    statusBar()->showMessage(tr("3D view: %1").arg(QString::fromStdString(e.what())), 10000);
+  }
 }
 
 CriticalSpeedTable* MainWindow::criticalSpeedTable() const
@@ -1266,7 +1337,9 @@ void MainWindow::refreshMeasuredViews()
     if (m_measuredWatcher)
       m_measuredWatcher->deleteLater();
     m_measuredWatcher = nullptr;
-    applyMeasuredViews(MeasuredViews{});
+    MeasuredViews none;
+    none.trace.emptyNote = tr("No log yet: File > Import log... (Ctrl+I), or drop a file here.");
+    applyMeasuredViews(std::move(none));
     return;
   }
   auto* watcher = new QFutureWatcher<MeasuredViews>(this);
@@ -1278,6 +1351,7 @@ void MainWindow::refreshMeasuredViews()
     m_measuredWatcher->deleteLater(); // stale: its result is never shown
   m_measuredWatcher = watcher;
   watcher->setFuture(QtConcurrent::run(
+    workerPool(),
     [log = *log, rotor = m_document->rotor(), unit = AppSettings::displacementDisplayUnit()]
     { return computeMeasuredViews(log, rotor, unit); }));
 }
@@ -1571,30 +1645,15 @@ void MainWindow::refreshModelViews()
   m_viewUpdates->post(m_modeShape,
                       [this, shape = std::move(shape)] { m_modeShape->setData(shape); });
 
-  m_viewUpdates->post(
-    m_shaftPage,
-    [this, rotor, live = m_live]
-    {
-      try
-      {
-        const model::Mesh mesh = model::buildMesh(rotor);
-        ensureShaftView()->setShaft(views::ShaftGeometry::fromRotor(rotor, mesh));
-        views::ShaftMotion motion;
-        if (live.error.empty() && live.nodeX.size() == mesh.nodeCount())
-        {
-          motion.kind = views::ShaftMotion::Kind::Harmonic;
-          motion.label =
-            tr("1x operating deflection at %1 rpm").arg(live.operatingSpeedRpm, 0, 'f', 0);
-          motion.frequencyHz = live.operatingSpeedRpm / 60.0;
-          motion.x = live.nodeX;
-          motion.y = live.nodeY;
-        }
-        m_shaft->setMotion(motion);
-      }
-      catch (const std::exception&)
-      {
-      }
-    });
+  // The 3D view is not made for an update (an OpenGL widget makes the whole window composite
+  // through OpenGL, in software under Xvfb and in VMs): its data wait until its tab is shown.
+  m_viewUpdates->post(m_shaftPage,
+                      [this, rotor, live = m_live]
+                      {
+                        m_pendingShaft = ShaftInput{ rotor, live };
+                        if (m_shaft)
+                          applyShaftInput();
+                      });
   refreshCampbell();
 }
 
@@ -1828,6 +1887,10 @@ void MainWindow::showSettings()
   if (dialog.exec() != QDialog::Accepted)
     return;
   AppSettings::installTranslator(&m_translator, AppSettings::language());
+  // This window's recovery set, locked for the life of the process: another instance never
+  // writes, offers or removes it.
+  if (QString error; !RecoveryFiles::claimOwnSet(&error))
+    qWarning("%s", qPrintable(error));
   m_document->setAutosaveIntervalMs(AppSettings::autosaveSeconds() * 1000);
   retranslate();
   refreshMeasuredViews();

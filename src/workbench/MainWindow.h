@@ -100,6 +100,9 @@ public:
   /// and read it on a worker with a progress dialog. Returns true when the recovered project is
   /// now open (then nothing else should be opened over it).
   bool offerRecovery(std::optional<bool> accept = std::nullopt);
+  /// Says in the status bar that `files` (the command line's) were not opened over the
+  /// recovered project.
+  void noteNotOpenedOverRecovery(const QStringList& files);
 
   QTabWidget* viewTabs() const { return m_tabs; }
   views::ChartViewBase* chartView(ViewTab tab) const;
@@ -163,6 +166,8 @@ private:
   void flushViewUpdates(QWidget* view) const;
   void firstPaintDone();
   views::ShaftView* ensureShaftView();
+  /// Give the 3D view the latest model and live result posted for it.
+  void applyShaftInput();
   void createViews();
   void createDocks();
   /// Sizes the docks in proportion to the window (until the user arranges them).
@@ -195,7 +200,6 @@ private:
   void exportReportDialog();
   void exportChartDialog();
   void showSettings();
-  void reloadLogs(const Project& project);
 
   ProjectDocument* m_document;
   LiveTuner* m_tuner;
@@ -213,6 +217,13 @@ private:
   /// The 3D tab's page; its ShaftView is made on first use (ensureShaftView).
   QWidget* m_shaftPage = nullptr;
   views::ShaftView* m_shaft = nullptr;
+  /// What the 3D view shows next (kept until the view exists).
+  struct ShaftInput
+  {
+    model::Rotor rotor;
+    SteadyStateResult live;
+  };
+  std::optional<ShaftInput> m_pendingShaft;
   CriticalSpeedTable* m_criticalSpeeds = nullptr;
   /// The Campbell tab's page: the diagram over its critical-speed table.
   QWidget* m_campbellPage = nullptr;

@@ -343,6 +343,7 @@ void ModalPanel::updateEquivalents()
   {
     const auto& p = m_peaks[static_cast<std::size_t>(r)];
     QString k = QStringLiteral("–"), c = QStringLiteral("–");
+    QString why; // why k and c are not given (shown on the row)
     try
     {
       const auto e = signal::equivalentSdof(
@@ -351,8 +352,9 @@ void ModalPanel::updateEquivalents()
       if (!std::isnan(p.dampingRatio))
         c = QString::number(e.dampingNsPerM, 'g', 4);
     }
-    catch (const std::exception&)
+    catch (const std::exception& e)
     {
+      why = tr("No equivalent stiffness and damping: %1").arg(QString::fromStdString(e.what()));
     }
     const QStringList cells = { p.method,
                                 QString::number(p.frequencyHz, 'f', 3),
@@ -362,7 +364,12 @@ void ModalPanel::updateEquivalents()
                                 k,
                                 c };
     for (int col = 0; col < cells.size(); ++col)
-      m_results->setItem(r, col, new QTableWidgetItem(cells[col]));
+    {
+      auto* item = new QTableWidgetItem(cells[col]);
+      if (!why.isEmpty() && col >= 3)
+        item->setToolTip(why);
+      m_results->setItem(r, col, item);
+    }
   }
 }
 

@@ -272,9 +272,11 @@ Project readProjectFile(const QString& path)
   return readProjectJson(file.readAll(), path);
 }
 
-void writeProjectFile(const Project& project, const QString& path)
+bool writeProjectFile(const Project& project, const QString& path, const std::atomic<bool>* cancel)
 {
   const QByteArray bytes = writeProjectJson(project);
+  if (cancel && cancel->load())
+    return false;
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly))
     throw ProjectError(
@@ -285,9 +287,15 @@ void writeProjectFile(const Project& project, const QString& path)
     throw ProjectError(
       (path + QStringLiteral(": write failed: ") + file.errorString()).toStdString());
   }
+  if (cancel && cancel->load())
+  {
+    file.cancelWriting();
+    return false;
+  }
   if (!file.commit())
     throw ProjectError(
       (path + QStringLiteral(": could not replace the file: ") + file.errorString()).toStdString());
+  return true;
 }
 
 } // namespace rotortwin::workbench

@@ -11,6 +11,7 @@
 #include <QStringList>
 #include <QVector>
 
+#include <atomic>
 #include <optional>
 #include <stdexcept>
 
@@ -105,7 +106,12 @@ Project readProjectJson(const QByteArray& json, const QString& fileName);
 Project readProjectFile(const QString& path);
 /// Write atomically (QSaveFile: a temporary file beside `path`, renamed on commit), so a failed
 /// write never destroys the previous file. Throws ProjectError naming the file on failure.
-void writeProjectFile(const Project& project, const QString& path);
+/// Written to a temporary file renamed over `path` (QSaveFile): a failure, or `cancel` set
+/// before the rename, leaves the old file as it was (then JobCancelled is not thrown: the
+/// function returns false).
+bool writeProjectFile(const Project& project,
+                      const QString& path,
+                      const std::atomic<bool>* cancel = nullptr);
 
 QString roleToString(ChannelMapping::Role role);
 std::optional<ChannelMapping::Role> roleFromString(const QString& text);

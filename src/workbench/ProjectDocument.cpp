@@ -2,6 +2,7 @@
 
 #include "workbench/RecoveryFiles.h"
 #include "workbench/RotorEditCommand.h"
+#include "workbench/WorkerPool.h"
 
 #include <QUuid>
 #include <QtConcurrent/QtConcurrentRun>
@@ -80,6 +81,7 @@ std::vector<model::ModelIssue> ProjectDocument::editRotor(const model::Rotor& ne
 
 void ProjectDocument::applyRotor(const model::Rotor& rotor)
 {
+  ++m_changeCount;
   m_project.rotor = rotor;
   Q_EMIT rotorChanged();
 }
@@ -198,6 +200,19 @@ void ProjectDocument::save(const QString& path)
   Q_EMIT modifiedChanged(false);
 }
 
+void ProjectDocument::savedAs(const QString& path, quint64 changeCountAtSnapshot)
+{
+  m_filePath = path;
+  if (changeCountAtSnapshot == m_changeCount)
+  {
+    m_dataModified = false;
+    m_undo.setClean();
+    discardRecovery();
+  }
+  Q_EMIT filePathChanged(m_filePath);
+  Q_EMIT modifiedChanged(isModified());
+}
+
 void ProjectDocument::markSaved()
 {
   m_dataModified = false;
@@ -237,19 +252,20 @@ void ProjectDocument::writeRecovery()
   Project snapshot = m_project;
   const QString originalPath = m_filePath;
   const quint64 generation = RecoveryFiles::generation();
-  m_recoveryWriter.setFuture(QtConcurrent::run(
-    [snapshot = std::move(snapshot), originalPath, generation]() -> QString
-    {
-      try
-      {
-        RecoveryFiles::write(snapshot, originalPath, generation);
-        return {};
-      }
-      catch (const std::exception& e)
-      {
-        return QString::fromStdString(e.what());
-      }
-    }));
+  m_recoveryWriter.setFuture(
+    QtConcurrent::run(workerPool(),
+                      [snapshot = std::move(snapshot), originalPath, generation]() -> QString
+                      {
+                        try
+                        {
+                          RecoveryFiles::write(snapshot, originalPath, generation);
+                          return {};
+                        }
+                        catch (const std::exception& e)
+                        {
+                          return QString::fromStdString(e.what());
+                        }
+                      }));
 }
 
 void ProjectDocument::recoveryWritten()
@@ -279,6 +295,7 @@ void ProjectDocument::discardRecovery()
 
 void ProjectDocument::markDataModified()
 {
+  ++m_changeCount;
   const bool was = isModified();
   m_dataModified = true;
   if (!was)

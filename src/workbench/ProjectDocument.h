@@ -79,6 +79,12 @@ public:
   void markUnsaved();
   /// Save to `path` atomically and make it the document's file. Throws ProjectError.
   void save(const QString& path);
+  /// Counts the changes of the project (edits, undo and redo, runs, logs, settings): a save
+  /// written from a snapshot marks the document saved only when nothing changed since.
+  quint64 changeCount() const { return m_changeCount; }
+  /// A snapshot taken at `changeCountAtSnapshot` was written to `path` (on a worker): `path`
+  /// becomes the document's file, and the document is saved unless it changed meanwhile.
+  void savedAs(const QString& path, quint64 changeCountAtSnapshot);
 
   /// The recovery file written while the project has unsaved changes (removed on save/close).
   static QString recoveryFilePath();
@@ -113,6 +119,7 @@ private:
   QUndoStack m_undo;
   QString m_filePath;
   bool m_dataModified = false;
+  quint64 m_changeCount = 0;
   QTimer m_autosave;
   /// The worker's answer: empty, or why the copy could not be written.
   QFutureWatcher<QString> m_recoveryWriter;

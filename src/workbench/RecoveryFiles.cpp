@@ -4,13 +4,18 @@
 
 #include <QCborMap>
 #include <QCborValue>
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QLockFile>
 #include <QMutex>
 #include <QStandardPaths>
 
+#include <algorithm>
 #include <atomic>
+#include <map>
+#include <memory>
 
 namespace rotortwin::workbench
 {
@@ -21,12 +26,63 @@ const QString kProjectFileName = QStringLiteral("recovery.rotortwin.json");
 const QString kDataFileKey = QStringLiteral("recovery_data_file");
 const QString kOriginalKey = QStringLiteral("recovered_from");
 
-/// Guards the commit of a write against a discard running at the same time.
+/// Guards the commit of a write against a discard running at the same time. Taken before
+/// registryMutex() when both are needed.
 QMutex& commitMutex()
 {
   static QMutex mutex;
   return mutex;
 }
+
+/// This process's sets: its own and those it has taken to offer, each with its lock.
+struct SetRegistry
+{
+  QString ownFolder;
+  std::unique_ptr<QLockFile> ownLock;
+  std::map<QString, std::unique_ptr<QLockFile>> offered;
+};
+QMutex& registryMutex()
+{
+  static QMutex mutex;
+  return mutex;
+}
+SetRegistry& registry()
+{
+  static SetRegistry sets;
+  return sets;
+}
+
+const QString kSetPrefix = QStringLiteral("set-");
+
+/// The lock of a set lives outside the recovery folder (nothing that empties or removes a set
+/// touches it), in `recovery-locks/NAME.lock`.
+QString lockPathOf(const QString& setFolder)
+{
+  const QString base = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation);
+  return QDir(base).filePath(QStringLiteral("recovery-locks/") + QFileInfo(setFolder).fileName() +
+                             QStringLiteral(".lock"));
+}
+
+/// A lock held as long as this process holds it: never stale by age (an instance may run for
+/// days), stale when the process that made it is gone.
+std::unique_ptr<QLockFile> tryLockSet(const QString& setFolder)
+{
+  const QString path = lockPathOf(setFolder);
+  QDir().mkpath(QFileInfo(path).absolutePath());
+  auto lock = std::make_unique<QLockFile>(path);
+  lock->setStaleLockTime(0);
+  if (!lock->tryLock(0))
+    return nullptr;
+  return lock;
+}
+
+QFileInfoList setFolders()
+{
+  return QDir(RecoveryFiles::root())
+    .entryInfoList({ kSetPrefix + QLatin1Char('*') }, QDir::Dirs | QDir::NoDotAndDotDot);
+}
+
+QString projectFileIn(const QString& setFolder);
 std::atomic<quint64>& generationCounter()
 {
   static std::atomic<quint64> counter{ 0 };
@@ -70,15 +126,78 @@ void prune(const QDir& dir, const QStringList& keep)
 
 } // namespace
 
-QString RecoveryFiles::folder()
+namespace
+{
+QString projectFileIn(const QString& setFolder)
+{
+  return QDir(setFolder).filePath(kProjectFileName);
+}
+} // namespace
+
+QString RecoveryFiles::root()
 {
   const QString base = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation);
   return QDir(base).filePath(QStringLiteral("recovery"));
 }
 
+bool RecoveryFiles::claimOwnSet(QString* error)
+{
+  const QMutexLocker lock(&registryMutex());
+  SetRegistry& sets = registry();
+  if (sets.ownLock)
+    return true;
+  // The start time and the process id name the set; a name taken by a set left over (the
+  // same pid in another boot) gets a counter.
+  const QString stem = kSetPrefix +
+                       QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss")) +
+                       QStringLiteral("-%1").arg(QCoreApplication::applicationPid());
+  for (int attempt = 0; attempt < 100; ++attempt)
+  {
+    const QString name = attempt == 0 ? stem : stem + QStringLiteral("-%1").arg(attempt);
+    const QString folder = QDir(root()).filePath(name);
+    if (QFileInfo::exists(folder))
+      continue;
+    if (auto setLock = tryLockSet(folder))
+    {
+      sets.ownFolder = folder;
+      sets.ownLock = std::move(setLock);
+      return true;
+    }
+  }
+  if (error)
+    *error = lockPathOf(QDir(root()).filePath(stem)) +
+             QStringLiteral(": the lock of the recovery copy cannot be made");
+  return false;
+}
+
+QString RecoveryFiles::ownFolder()
+{
+  const QMutexLocker lock(&registryMutex());
+  return registry().ownFolder;
+}
+
+QString RecoveryFiles::folder()
+{
+  const QString own = ownFolder();
+  if (!own.isEmpty())
+    return own;
+  QString newest;
+  QDateTime newestTime;
+  for (const QFileInfo& set : setFolders())
+  {
+    const QFileInfo project(projectFileIn(set.absoluteFilePath()));
+    if (project.exists() && (newest.isEmpty() || project.lastModified() > newestTime))
+    {
+      newest = set.absoluteFilePath();
+      newestTime = project.lastModified();
+    }
+  }
+  return newest.isEmpty() ? root() : newest;
+}
+
 QString RecoveryFiles::projectFilePath()
 {
-  return QDir(folder()).filePath(kProjectFileName);
+  return projectFileIn(folder());
 }
 
 bool RecoveryFiles::exists()
@@ -100,14 +219,113 @@ void RecoveryFiles::discard()
 {
   const QMutexLocker lock(&commitMutex());
   ++generationCounter();
-  const QDir dir(folder());
-  if (dir.exists())
-    prune(dir, {});
+  const QString own = ownFolder();
+  if (!own.isEmpty())
+  {
+    const QDir dir(own);
+    if (dir.exists())
+      prune(dir, {});
+    return;
+  }
+  // Not claimed yet: every set that no live instance holds goes.
+  for (const QFileInfo& set : setFolders())
+    if (auto setLock = tryLockSet(set.absoluteFilePath()))
+      QDir(set.absoluteFilePath()).removeRecursively();
+}
+
+std::optional<RecoveryFiles::Offer> RecoveryFiles::takeRecoverable()
+{
+  const QString own = ownFolder();
+  std::vector<std::pair<Offer, std::unique_ptr<QLockFile>>> found;
+  for (const QFileInfo& set : setFolders())
+  {
+    const QString path = set.absoluteFilePath();
+    if (path == own)
+      continue;
+    {
+      const QMutexLocker lock(&registryMutex());
+      if (registry().offered.count(path))
+        continue;
+    }
+    auto setLock = tryLockSet(path);
+    if (!setLock)
+      continue; // another instance, alive: its work is its own
+    const QFileInfo project(projectFileIn(path));
+    if (!project.exists())
+    {
+      // A dead instance that had nothing unsaved (or was killed in its first write).
+      QDir(path).removeRecursively();
+      continue;
+    }
+    found.emplace_back(Offer{ path, project.lastModified() }, std::move(setLock));
+  }
+  // This process's own set only when no dead instance left one (after a start, it is empty).
+  if (found.empty() && !own.isEmpty() && QFileInfo::exists(projectFileIn(own)))
+    found.emplace_back(Offer{ own, QFileInfo(projectFileIn(own)).lastModified() }, nullptr);
+  if (found.empty())
+    return std::nullopt;
+  auto newest = std::max_element(found.begin(),
+                                 found.end(),
+                                 [](const auto& a, const auto& b)
+                                 { return a.first.written < b.first.written; });
+  Offer offer = newest->first;
+  if (newest->second)
+  {
+    const QMutexLocker lock(&registryMutex());
+    registry().offered[offer.folder] = std::move(newest->second);
+  }
+  // The others' locks go back with `found`: they are offered at a later start.
+  return offer;
+}
+
+void RecoveryFiles::adopt(const QString& setFolder)
+{
+  const QMutexLocker commit(&commitMutex());
+  ++generationCounter(); // a write to the old own set in flight is dropped
+  const QMutexLocker lock(&registryMutex());
+  SetRegistry& sets = registry();
+  if (setFolder == sets.ownFolder)
+    return;
+  auto it = sets.offered.find(setFolder);
+  if (it == sets.offered.end())
+    return;
+  if (!sets.ownFolder.isEmpty())
+    QDir(sets.ownFolder).removeRecursively();
+  sets.ownFolder = setFolder;
+  sets.ownLock = std::move(it->second); // the old own lock is released (and its file removed)
+  sets.offered.erase(it);
+}
+
+void RecoveryFiles::release(const QString& setFolder)
+{
+  const QMutexLocker lock(&registryMutex());
+  registry().offered.erase(setFolder);
+}
+
+void RecoveryFiles::discardSet(const QString& setFolder)
+{
+  const QMutexLocker commit(&commitMutex());
+  const QMutexLocker lock(&registryMutex());
+  SetRegistry& sets = registry();
+  if (setFolder == sets.ownFolder)
+  {
+    ++generationCounter();
+    prune(QDir(setFolder), {});
+    return;
+  }
+  auto it = sets.offered.find(setFolder);
+  if (it == sets.offered.end())
+    return; // not taken by this process: never remove what another may hold
+  QDir(setFolder).removeRecursively();
+  sets.offered.erase(it);
 }
 
 bool RecoveryFiles::write(const Project& snapshot, const QString& originalPath, quint64 generation)
 {
-  const QDir dir(folder());
+  QString lockError;
+  if (!claimOwnSet(&lockError))
+    throw ProjectError(lockError.toStdString());
+  const QDir dir(ownFolder());
   if (!QDir().mkpath(dir.absolutePath()))
     fail(dir.absolutePath(), QStringLiteral("cannot create the folder"), QString());
   Project copy = snapshot;
@@ -149,12 +367,18 @@ bool RecoveryFiles::write(const Project& snapshot, const QString& originalPath, 
 
 RecoveryFiles::Recovered RecoveryFiles::read(const std::function<void(double)>& progress)
 {
-  const QString path = projectFilePath();
+  return read(folder(), progress);
+}
+
+RecoveryFiles::Recovered RecoveryFiles::read(const QString& setFolder,
+                                             const std::function<void(double)>& progress)
+{
+  const QString path = projectFileIn(setFolder);
   Recovered out;
   out.project = readProjectFile(path);
   out.originalPath = out.project.viewSettings.value(kOriginalKey).toString();
   out.project.viewSettings.remove(kOriginalKey);
-  const QDir dir(folder());
+  const QDir dir(setFolder);
   auto& runs = out.project.runs;
   for (int i = 0; i < runs.size(); ++i)
   {

@@ -1,5 +1,9 @@
 #pragma once
-/// The recovery copy of an unsaved project, kept in one folder of the user's data location:
+/// The recovery copy of an unsaved project. Every running instance has its own recovery set, a
+/// folder `recovery/set-TIME-PID` of the user's data location held by a lock file
+/// (`recovery-locks/set-TIME-PID.lock`, QLockFile, kept for the life of the process), so that
+/// two instances never write, discard or recover each other's live work; a set whose lock is
+/// stale (its instance was killed or crashed) is offered at the next start. A set holds
 /// `recovery.rotortwin.json` (the project file format, small: model, log references, modes,
 /// view settings, and each run's data replaced by the name of its own file) and one
 /// `run-KEY.cbor` per run holding that run's data exactly (CBOR, written once, the first time
@@ -18,6 +22,7 @@
 #include <QString>
 
 #include <functional>
+#include <optional>
 
 namespace rotortwin::workbench
 {
@@ -25,18 +30,47 @@ namespace rotortwin::workbench
 class RecoveryFiles
 {
 public:
-  /// The folder (created on the first write).
+  /// The folder holding every instance's set.
+  static QString root();
+  /// Take this process's own set (locked until the process ends); done by the main window and
+  /// by the first write. Returns false, with the reason in `error`, when no lock can be made.
+  static bool claimOwnSet(QString* error = nullptr);
+  /// This process's own set ("" before claimOwnSet).
+  static QString ownFolder();
+  /// The set this process works on: its own set once claimed; before that (a process that
+  /// only looks, such as a test watching a program it started) the most recently written set,
+  /// or the root when there is none.
   static QString folder();
-  /// The project file of the recovery set.
+  /// The project file of the set in folder().
   static QString projectFilePath();
   static bool exists();
-  /// When the recovery set was last written.
+  /// When the set in folder() was last written.
   static QDateTime lastWritten();
 
   /// Counts discards; a write passes the value it saw when its snapshot was taken.
   static quint64 generation();
-  /// Remove the recovery set (and anything a killed write left in the folder).
+  /// Empty this process's own set (and anything a killed write left in it). Before a set is
+  /// claimed: remove every set no live instance holds.
   static void discard();
+
+  /// A set that a dead instance left (or this process's own, when it holds a project), locked
+  /// by this process while it is offered.
+  struct Offer
+  {
+    QString folder;
+    QDateTime written;
+  };
+  /// The most recently written set with a project file that a dead instance left (this
+  /// process's own set when there is none), its lock taken; sets of dead instances without a
+  /// project file are removed on the way. Empty when there is nothing to recover.
+  static std::optional<Offer> takeRecoverable();
+  /// The offered set becomes this process's own (its runs' files are reused by the next
+  /// autosave); the own set this process had is removed.
+  static void adopt(const QString& folder);
+  /// Give the lock of an offered set back: it is offered again at the next start.
+  static void release(const QString& folder);
+  /// Remove an offered set (the user declined it).
+  static void discardSet(const QString& folder);
 
   /// Worker thread: write `snapshot` (every run must have a storageKey). `originalPath` is the
   /// project file the session belongs to ("" for none). Returns false, writing nothing, when
@@ -53,6 +87,8 @@ public:
   /// its file, so the next autosave does not write it again). `progress` gets [0, 1].
   /// Throws ProjectError naming the file at fault.
   static Recovered read(const std::function<void(double)>& progress = {});
+  /// The same for the set in `folder`.
+  static Recovered read(const QString& folder, const std::function<void(double)>& progress = {});
 };
 
 } // namespace rotortwin::workbench

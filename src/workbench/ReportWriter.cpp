@@ -217,8 +217,13 @@ QString reportHtml(const ReportInput& in, const QString& imagePrefix)
                       QString::number(v, 'f', 3),
                       QString::fromStdString(signal::toString(signal::classifyZone(v, bounds))) });
       }
-      catch (const std::exception&)
+      catch (const std::exception& e)
       {
+        // The channel stays in the table with the reason, so the report never looks complete
+        // where it is not.
+        rows.append({ QString::fromStdString(c.name),
+                      QStringLiteral("–"),
+                      QStringLiteral("not computed: ") + QString::fromStdString(e.what()) });
       }
     }
   }

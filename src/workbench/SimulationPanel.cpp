@@ -3,6 +3,7 @@
 #include "workbench/RunNaming.h"
 
 #include "workbench/ProjectDocument.h"
+#include "workbench/WorkerPool.h"
 
 #include <QComboBox>
 #include <QDateTime>
@@ -265,22 +266,23 @@ void SimulationPanel::run()
       Qt::QueuedConnection);
   };
   auto flag = m_cancelFlag; // keeps the flag alive for the worker
-  m_watcher.setFuture(QtConcurrent::run(
-    [run = kind->run, rotor = m_document->rotor(), p, ctx, flag]() -> QJsonObject
-    {
-      try
-      {
-        return run(rotor, p, ctx);
-      }
-      catch (const AnalysisCancelled&)
-      {
-        return { { QStringLiteral("cancelled"), true } };
-      }
-      catch (const std::exception& e)
-      {
-        return { { QStringLiteral("error"), QString::fromStdString(e.what()) } };
-      }
-    }));
+  m_watcher.setFuture(
+    QtConcurrent::run(workerPool(),
+                      [run = kind->run, rotor = m_document->rotor(), p, ctx, flag]() -> QJsonObject
+                      {
+                        try
+                        {
+                          return run(rotor, p, ctx);
+                        }
+                        catch (const AnalysisCancelled&)
+                        {
+                          return { { QStringLiteral("cancelled"), true } };
+                        }
+                        catch (const std::exception& e)
+                        {
+                          return { { QStringLiteral("error"), QString::fromStdString(e.what()) } };
+                        }
+                      }));
   Q_EMIT runningChanged(true);
 }
 

@@ -12,6 +12,7 @@
 #include "workbench/ImportPanel.h"
 #include "workbench/MainWindow.h"
 #include "workbench/WorkbenchApplication.h"
+#include "workbench/WorkerPool.h"
 
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -168,7 +169,7 @@ private Q_SLOTS:
     // The worker stops at its next progress check; its result must never arrive.
     QElapsedTimer stopping;
     stopping.start();
-    QTRY_VERIFY_WITH_TIMEOUT(QThreadPool::globalInstance()->activeThreadCount() == 0, 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(workerPool()->activeThreadCount() == 0, 60000);
     qInfo("worker idle %.0f ms after Cancel", stopping.nsecsElapsed() * 1e-6);
     QTest::qWait(200);
     QCOMPARE(m_window->document()->logs().size(), logsBefore);
@@ -205,7 +206,7 @@ private Q_SLOTS:
       for (long long i : { 0ll, 1ll, 977ll, kSmallRows - 1 })
         QVERIFY(std::abs(log.channels[c].samples[i] - patternValue(i, c)) < 1e-12);
     // The superseded big read never lands.
-    QTRY_VERIFY_WITH_TIMEOUT(QThreadPool::globalInstance()->activeThreadCount() == 0, 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(workerPool()->activeThreadCount() == 0, 60000);
     QTest::qWait(200);
     QCOMPARE(m_window->document()->logs().size(), logsBefore + 1);
   }
@@ -242,7 +243,7 @@ private Q_SLOTS:
     QVERIFY(!added);
     QCOMPARE(m_window->document()->logs().size(), logsBefore);
     QVERIFY(!m_window->statusBar()->findChild<QPushButton*>(QStringLiteral("cancelLogRead")));
-    QTRY_VERIFY_WITH_TIMEOUT(QThreadPool::globalInstance()->activeThreadCount() == 0, 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(workerPool()->activeThreadCount() == 0, 60000);
     QCOMPARE(m_window->document()->logs().size(), logsBefore);
     // The small file to completion through the same path.
     m_stall.stop(QStringLiteral("after the direct import's Cancel"));

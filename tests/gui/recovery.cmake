@@ -9,3 +9,8 @@ set_tests_properties(RecoveryGuiTest PROPERTIES ENVIRONMENT "QTEST_FUNCTION_TIME
 rotortwin_add_test(NAME KillTest SOURCES KillTest.cpp
   LIBS rotortwin_workbench LABELS gui TIMEOUT 1500)
 add_dependencies(KillTest rotortwin)
+# Issue 9: opening and saving on a worker with progress and Cancel (a cancelled open keeps the
+# model, a cancelled or failed save keeps the old file), one locked recovery set per instance,
+# the time-trace charts' plot areas aligned. Needs a display (xvfb-run).
+rotortwin_add_test(NAME FileJobsGuiTest SOURCES FileJobsGuiTest.cpp
+  LIBS rotortwin_workbench LABELS gui TIMEOUT 900)
