@@ -152,150 +152,150 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ReportWriter.cpp" line="280"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="285"/>
         <source>%1: the PDF could not be written</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ReportWriter.cpp" line="264"/>
-        <location filename="../src/workbench/ReportWriter.cpp" line="294"/>
-        <location filename="../src/workbench/ReportWriter.cpp" line="302"/>
-        <location filename="../src/workbench/ReportWriter.cpp" line="309"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="269"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="299"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="307"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="314"/>
         <source>%1: cannot write: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="139"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="140"/>
         <source>%1: not in log &apos;%2&apos; (left out)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="146"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="147"/>
         <source>%1: channel &apos;%2&apos; is in &apos;%3&apos;, not a length (left out)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="154"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="155"/>
         <source>%1: the measured vector is NaN (non-finite samples in &apos;%2&apos;; left out)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="206"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="212"/>
         <source>every bearing</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="227"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="233"/>
         <source>disk %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="230"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="236"/>
         <source>bearing %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="231"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="237"/>
         <source>node %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="271"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="277"/>
         <source>unbalance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="273"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="279"/>
         <source>force</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="275"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="281"/>
         <source>force and moment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="287"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="293"/>
         <source>%1 g mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1141"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1169"/>
         <source>The model has no probes: add the rig&apos;s probes in the Model panel (the measured vectors are compared probe by probe).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1144"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1172"/>
         <source>No log loaded: import a run with probe channels and a keyphasor (File &gt; Import log).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1148"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1176"/>
         <source>Log &apos;%1&apos; is no longer loaded.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1150"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1178"/>
         <source>Log &apos;%1&apos; has no keyphasor channel: map one in the Import panel (the 1x and 2x vectors need the shaft angle).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1157"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1185"/>
         <source>Log &apos;%1&apos; has no channel mapped to a model probe: map the probe channels in the Import panel.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1742"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1770"/>
         <source>The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 µm): the 2x fit describes noise, not a fault.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1876"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1904"/>
         <source>bearing envelope</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1884"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1912"/>
         <source>%1: envelope band %2-%3 Hz</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2011"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2039"/>
         <source>No residual monitor: it compares the 1x and 2x vectors with the twin&apos;s and needs a keyphasor; the spectral and bearing rules ran at %1 rpm (%2).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2020"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2048"/>
         <source>Bearing defect frequencies at %1 rpm: FTF %2, BPFO %3, BPFI %4, 2x BSF %5 Hz.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2049"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2077"/>
         <source>keyphasor</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2083"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2111"/>
         <source>Residual monitor: every probe and order within its threshold (the log agrees with the twin at %1 rpm).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2088"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2116"/>
         <source>twin residual</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1877"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1905"/>
         <source>spectrum</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1879"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1907"/>
         <source>%1: ISO 10816-1 zone %2 (%3 mm/s RMS)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2136"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2164"/>
         <source>orbit / full spectrum</source>
         <translation type="unfinished"></translation>
     </message>
@@ -457,74 +457,74 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::views::ChartViewBase</name>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="299"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="303"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="311"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="326"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="334"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="349"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="492"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="495"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="300"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="304"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="312"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="327"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="335"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="350"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="493"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="496"/>
         <source>Cannot write %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="301"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="302"/>
         <source>Cannot encode the PNG image %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="843"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="937"/>
         <source>Reset zoom</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="848"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="942"/>
         <source>Export chart</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="855"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="949"/>
         <source>Export failed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="858"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="952"/>
         <source>Export PNG...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="860"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="954"/>
         <source>PNG image (*.png)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="862"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="956"/>
         <source>Export SVG...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="864"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="958"/>
         <source>SVG image (*.svg)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="866"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="960"/>
         <source>Export PDF...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="869"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="963"/>
         <source>PDF document (*.pdf)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="871"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="965"/>
         <source>Export data as CSV...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="873"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="967"/>
         <source>CSV table (*.csv)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -869,93 +869,93 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench</name>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="50"/>
-        <location filename="../src/workbench/BalancingJob.cpp" line="71"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="52"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="73"/>
         <source>%1: no vector file given</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="51"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="53"/>
         <source>Trial on plane 1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="51"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="53"/>
         <source>Trial on plane 2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="71"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="73"/>
         <source>Reference run</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="80"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="82"/>
         <source>from the calibration (%1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="82"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="84"/>
         <source>fitted from the trial runs (twin gain %1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="83"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="85"/>
         <source>as entered</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="85"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="87"/>
         <source>Angles are on the disk&apos;s hole scale, counted %1 from its 0 deg mark.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="87"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="89"/>
         <source>against the rotation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="88"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="90"/>
         <source>with the rotation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="89"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="91"/>
         <source>The keyphasor sees the 0 deg mark at %1 deg (model frame), %2.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="94"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="96"/>
         <source>Trial %1 on %2: %3 g at %4 mm, %5 deg, %6, %7.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="98"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="100"/>
         <source>added</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="98"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="100"/>
         <source>removed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="99"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="101"/>
         <source>left on for the correction</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="100"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="102"/>
         <source>taken off after its run</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="102"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="104"/>
         <source>The correction is added: screw the masses listed into the holes. To remove material instead, remove the same mass 180 deg away.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="105"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="107"/>
         <source>Trial weights left on are part of the correction: do not take them off.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1500,838 +1500,848 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::FaultsPanel</name>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="346"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="352"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="358"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="364"/>
         <source>Load cases</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="359"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="365"/>
         <source>Updating</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="360"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="366"/>
         <source>Fault identification</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="361"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="367"/>
         <source>Diagnosis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="363"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="369"/>
         <source>The measured run the studies compare the model with (it needs probe channels and a keyphasor)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="371"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="377"/>
         <source>Measured log:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="414"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1292"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="420"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1320"/>
         <source>Case</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="414"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="420"/>
         <source>Parameter paths (comma-separated, scaled together)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="414"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="420"/>
         <source>Description</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="421"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="427"/>
         <source>Checked cases are run; every path of a case is multiplied by the same increment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="426"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="432"/>
         <source>Any model parameter path, e.g. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="428"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="434"/>
         <source>Add case</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="429"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="435"/>
         <source>Remove case</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="430"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="436"/>
         <source>Thesis LC1–LC5</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="432"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="438"/>
         <source>Factors on the nominal value, separated by commas</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="434"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="440"/>
         <source>Selected log (1x at its measured speed)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="435"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="441"/>
         <source>Thesis digest, 20 Hz run (1200 rpm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="436"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="442"/>
         <source>None (amplitudes only, at the speed below)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="440"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="725"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="446"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="731"/>
         <source> rpm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="443"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="449"/>
         <source>&amp;Run study</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="444"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="450"/>
         <source>Export CSV...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="447"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="453"/>
         <source>largest change (any probe)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="461"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="467"/>
         <source>Increments:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="462"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="468"/>
         <source>Measured run:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="463"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="469"/>
         <source>Speed:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="468"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="474"/>
         <source>Tornado for:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="496"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="502"/>
         <source>Case %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="512"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="518"/>
         <source>Export load-case table</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="512"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="518"/>
         <source>CSV table (*.csv)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="521"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="527"/>
         <source>Table written to %1.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="536"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="542"/>
         <source>Checked parameters are fitted (log-parametrised, so they stay positive)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="539"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="545"/>
         <source>another parameter path, e.g. disks/*/mass_kg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="540"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="546"/>
         <source>Add</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="542"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="548"/>
         <source>Target</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="542"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="548"/>
         <source>Value</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="542"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="548"/>
         <source>Weight</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="545"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="551"/>
         <source>&amp;Run update</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="546"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="552"/>
         <source>Apply to model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="548"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="554"/>
         <source>One undoable model edit (Ctrl+Z restores the model)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="561"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="567"/>
         <source>Parameters:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="570"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="576"/>
         <source>Targets (identified modes, measured 1x vectors):</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="580"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="586"/>
         <source>Parameters</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="581"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="587"/>
         <source>Correlation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="582"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="588"/>
         <source>Residuals</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="624"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="630"/>
         <source>1x as an unbalance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="626"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="632"/>
         <source>2x as</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="629"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="635"/>
         <source>force (e.g. misalignment)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="630"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="636"/>
         <source>force and moment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="631"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="637"/>
         <source>Monte Carlo baseline (thesis), samples per node:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="637"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="643"/>
         <source>&amp;Identify</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="674"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="680"/>
         <source> % of the twin (at least 2 µm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="675"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="681"/>
         <source>&amp;Diagnose</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="688"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="694"/>
         <source>Bearing defects (envelope analysis)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="692"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="698"/>
         <source>Checked: the spectral rules also look for outer-race, inner-race, ball and cage defect lines of this bearing</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="705"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="711"/>
         <source>Any length unit, the same for the element and the pitch diameter</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="716"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="722"/>
         <source>Rolling elements:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="717"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="723"/>
         <source>Element diameter:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="718"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="724"/>
         <source>Pitch diameter:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="719"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="725"/>
         <source>Contact angle:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="726"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="732"/>
         <source>from the keyphasor or the file</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="728"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="734"/>
         <source>Shaft speed for the spectral and bearing rules of a log without a keyphasor</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="734"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="740"/>
         <source>Residual threshold:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="735"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="741"/>
         <source>Shaft speed:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="736"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="742"/>
         <source>Spectral rules on:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="748"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="754"/>
         <source>Findings (residual monitor and spectral rules):</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="766"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="772"/>
         <source>A run produced by the twin itself, not a measurement</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="781"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="787"/>
         <source>every channel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="894"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="867"/>
+        <source>%1 — cannot be fitted: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="877"/>
+        <source>Not in this model, left out: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="920"/>
         <source>Natural frequency (%1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="895"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="921"/>
         <source>%1 Hz</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="901"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="927"/>
         <source>Damping ratio of the %1 Hz mode (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="911"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="937"/>
         <source>1x vector at %1 (selected log)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="912"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="938"/>
         <source>from the log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="998"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1024"/>
         <source>Running %1 ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1061"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1089"/>
         <source>Cancelling: the optimiser stops at its next model evaluation; the previous result stays ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1063"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1091"/>
         <source>Cancelling ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1078"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1106"/>
         <source>iteration %1 of at most %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1080"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1108"/>
         <source>Running model update: iteration %1 (at most %2), cost %3 (start %4) ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1100"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1128"/>
         <source>Cancelled: %1 after %2 iteration(s); the previous result stays.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1104"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1132"/>
         <source>Cancelled: %1; nothing was changed.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1109"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1137"/>
         <source>Failed: %1 (the message is shown on its page).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1115"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1143"/>
         <source>Done: %1 in %2 ms (CPU %3 ms).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1174"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1202"/>
         <source>The model has no probes: the study reports the 1x amplitude at each probe (add probes in the Model panel).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1179"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1207"/>
         <source>The model has no unbalance: the study scales the model&apos;s unbalance response (add one in the Model panel).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1198"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1226"/>
         <source>Case &apos;%1&apos; has no parameter path.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1202"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1230"/>
         <source>No load case is checked.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1210"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1238"/>
         <source>Increment &apos;%1&apos; is not a positive number.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1215"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1243"/>
         <source>No increment given (e.g. 1.05, 1.10, ... 1.30).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1244"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1272"/>
         <source>load-case study</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1292"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1320"/>
         <source>Factor</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1296"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1324"/>
         <source>%1 [µm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1298"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1326"/>
         <source>%1 error [%]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1308"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1336"/>
         <source>baseline</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1353"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1381"/>
         <source>Change of 1x amplitude</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1354"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1382"/>
         <source>Sensitivity at %1 rpm (probe with the largest change)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1356"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1384"/>
         <source>Sensitivity at %1 rpm, probe %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1392"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1420"/>
         <source>No load-case result to export: run the study first.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1399"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1406"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1427"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1434"/>
         <source>Cannot write %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1425"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1453"/>
         <source>No parameter is checked.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1440"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1468"/>
         <source>The weight of &apos;%1&apos; is not a positive number.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1468"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1496"/>
         <source>No target is checked.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1477"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1505"/>
         <source>The model has no unbalance: 1x vector targets compare the model&apos;s unbalance response with the log (add one, or uncheck them).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1486"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1514"/>
         <source>model update</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1556"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1584"/>
         <source>%1 µm ∠%2° at %3 rpm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1573"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1601"/>
         <source>Parameter</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1574"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1602"/>
         <source>Initial</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1575"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1603"/>
         <source>Updated</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1576"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1604"/>
         <source>Change [%]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1577"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1605"/>
         <source>Std dev</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1578"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1606"/>
         <source>Std dev [%]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1579"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1607"/>
         <source>Identifiable</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1594"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2250"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1622"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2278"/>
         <source>yes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1594"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1622"/>
         <source>NO</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1627"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1655"/>
         <source>Residual</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1627"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1655"/>
         <source>Before</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1627"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1655"/>
         <source>After</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1640"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1668"/>
         <source>cost |r|²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1646"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1674"/>
         <source>%1 after %2 iterations; cost %3 → %4.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1647"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1675"/>
         <source>Converged</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1647"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1675"/>
         <source>Not converged</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1652"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1680"/>
         <source>Warning: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1665"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1693"/>
         <source>The model changed after the update ran; run the update again before applying it.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1672"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1700"/>
         <source>Model updating: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1681"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1709"/>
         <source>The updated model is not valid; nothing was changed:
 %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1684"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1712"/>
         <source>Applied to the model (Edit &gt; Undo restores it).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1705"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1733"/>
         <source>Check 1x, 2x or both.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1714"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1742"/>
         <source>fault identification</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1783"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2233"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1811"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2261"/>
         <source>Order</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1784"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1812"/>
         <source>Method</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1785"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1813"/>
         <source>Load</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1786"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1814"/>
         <source>Best z [mm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1787"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1815"/>
         <source>At</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1788"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1816"/>
         <source>Magnitude</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1789"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1817"/>
         <source>Angle / phase [deg]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1790"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1818"/>
         <source>Relative residual</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1791"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1819"/>
         <source>Equations / evaluations</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1794"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1822"/>
         <source>Residual map at %1 rpm (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1808"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1836"/>
         <source>Monte Carlo (thesis)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1808"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1836"/>
         <source>least squares</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1824"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1852"/>
         <source>%1x Monte Carlo (thesis)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1825"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1853"/>
         <source>%1x least squares (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1834"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1862"/>
         <source> MC</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1950"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1978"/>
         <source>Bearing defects: %1 (enter the geometry from the bearing&apos;s table, or uncheck the group).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1970"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1998"/>
         <source>Without a keyphasor a bearing diagnosis still runs: check &quot;Bearing defects&quot;, enter the bearing&apos;s geometry and the shaft speed, then Diagnose.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1975"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2003"/>
         <source>entered</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1980"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2008"/>
         <source>file variable %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1984"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2012"/>
         <source>Shaft speed: log &apos;%1&apos; has no keyphasor and states no speed; enter the shaft speed in rpm.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2000"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2028"/>
         <source>Log &apos;%1&apos; has no sampled channel to diagnose.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2004"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2032"/>
         <source>bearing diagnosis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2041"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2069"/>
         <source>diagnosis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2156"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2184"/>
         <source>The diagnosis of &apos;%1&apos; finished after the log was changed to &apos;%2&apos;; it is not shown. Diagnose again.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2190"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2218"/>
         <source>Diagnosis of &apos;%1&apos; at %2 rpm (speed: %3):</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2196"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2224"/>
         <source>Finding</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2197"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2225"/>
         <source>Confidence</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2198"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2226"/>
         <source>Channel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2199"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2227"/>
         <source>Frequency [Hz]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2200"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2228"/>
         <source>Source</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2201"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2229"/>
         <source>Evidence</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2223"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2251"/>
         <source>No finding at %1 rpm: the log agrees with the twin within the thresholds and no spectral rule fired.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2232"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2260"/>
         <source>Probe</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2234"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2262"/>
         <source>Measured [µm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2235"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2263"/>
         <source>Twin [µm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2236"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2264"/>
         <source>Residual [µm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2237"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2265"/>
         <source>Threshold [µm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2238"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2266"/>
         <source>Exceeded</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2250"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2278"/>
         <source>no</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2487,6 +2497,14 @@ It is shown in the Spectrum view.</source>
     <message>
         <location filename="../src/workbench/ImportPanel.cpp" line="304"/>
         <source>Choose a file first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::JobRunner</name>
+    <message>
+        <location filename="../src/workbench/JobRunner.cpp" line="95"/>
+        <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2651,7 +2669,10 @@ It is shown in the Spectrum view.</source>
     <message numerus="yes">
         <location filename="../src/workbench/LivePanel.cpp" line="316"/>
         <source>%n sound input(s) found.</source>
-        <translation><numerusform>%n sound input found.</numerusform><numerusform>%n sound inputs found.</numerusform></translation>
+        <translation>
+            <numerusform>%n sound input found.</numerusform>
+            <numerusform>%n sound inputs found.</numerusform>
+        </translation>
     </message>
     <message>
         <location filename="../src/workbench/LivePanel.cpp" line="379"/>
@@ -2762,27 +2783,27 @@ It is shown in the Spectrum view.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="523"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="525"/>
         <source>Channel %1 is neither the keyphasor nor a displacement probe: shown nowhere</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="620"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="622"/>
         <source>%1: %2 g mm at %3 deg (std %4 g mm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="628"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="630"/>
         <source>%1 s: %2 at %3 (onset %4 s): %5</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="640"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="642"/>
         <source>tracking twin: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="653"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="655"/>
         <source>Block at %1 s not processed: %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2790,508 +2811,552 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::MainWindow</name>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
         <source>Balancing</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="765"/>
         <source>&amp;Balancing...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="371"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="382"/>
         <source>&lt;model as opened&gt;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="681"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="692"/>
         <source>Live</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="697"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="708"/>
         <source>About RotorTwin</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="698"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="709"/>
         <source>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital-twin workbench for rotor test rigs (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="724"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="735"/>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="736"/>
         <source>&amp;Edit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
         <source>&amp;View</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
         <source>&amp;Analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="728"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="739"/>
         <source>&amp;Help</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="729"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="740"/>
         <source>Open &amp;recent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
         <source>Time traces</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1771"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1830"/>
         <source>Orbits</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1772"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1831"/>
         <source>Spectrum</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1770"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1829"/>
         <source>Bode</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
         <source>Polar</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1773"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1832"/>
         <source>Campbell</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
         <source>Waterfall</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
         <source>Mode shapes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
         <source>3D shaft</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="735"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
         <source>Import</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="735"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
         <source>Modal identification</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="736"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
         <source>Model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="736"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
         <source>Simulation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
         <source>Compare</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
         <source>History</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
         <source>Faults</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
         <source>&amp;Open model...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
         <source>&amp;Open project or model...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="744"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="755"/>
         <source>&amp;Import log...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="745"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="756"/>
         <source>&amp;Save project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="757"/>
         <source>Save project &amp;as...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="758"/>
         <source>Export &amp;report (HTML/PDF)...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="759"/>
         <source>&amp;Export current view (PNG/SVG/CSV)...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="760"/>
         <source>&amp;Quit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="750"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="761"/>
         <source>&amp;Settings...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="751"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="762"/>
         <source>&amp;Run analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="752"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="763"/>
         <source>&amp;Cancel analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="764"/>
         <source>&amp;Fault studies...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="755"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="766"/>
         <source>&amp;Live...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="756"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="767"/>
         <source>&amp;About RotorTwin</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="767"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="778"/>
         <source>Show %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="771"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="782"/>
         <source>Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="789"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="800"/>
         <source>untitled</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="794"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="805"/>
         <source>Model: %1, L = %2 m, %3 disks, %4 bearings, %5 probes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="846"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="854"/>
+        <source>Opening %1 ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="860"/>
+        <source>Opening %1 was cancelled; the model shown is unchanged.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="862"/>
         <source>Cannot open model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="872"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="912"/>
+        <source>Opening %1 and its logs ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="918"/>
+        <source>Opening %1 was cancelled; the project shown is unchanged.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="934"/>
         <source>Logs not loaded: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="941"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="954"/>
+        <source>Saving %1 ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="963"/>
+        <source>Saving was cancelled; %1 is as it was before.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="992"/>
         <source>Reading %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="947"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1045"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="998"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="970"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1021"/>
         <source>Reading %1 was cancelled; nothing was imported.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1045"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1100"/>
         <source>Reading the autosaved project ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1073"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1107"/>
         <source>Recovery cancelled; it is offered again at the next start</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1096"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1129"/>
         <source>Logs not found: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1809"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1138"/>
+        <source>Recovered the autosaved project; %1 was not opened over it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1229"/>
+        <source>3D view: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1341"/>
+        <source>No log yet: File &gt; Import log... (Ctrl+I), or drop a file here.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1868"/>
         <source>PNG image (*.png);;SVG image (*.svg);;PDF document (*.pdf);;CSV data (*.csv)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="886"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="920"/>
         <source>Cannot open project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="916"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="966"/>
         <source>Cannot save project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="923"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="974"/>
         <source>Saved %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="975"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1026"/>
         <source>Cannot import log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1033"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1085"/>
         <source>Recover unsaved work?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1034"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1086"/>
         <source>RotorTwin did not close normally. Recover the project as it was at the last autosave (%1)?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1098"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1131"/>
         <source>Recovered the autosaved project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1082"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1110"/>
         <source>Recovery failed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1250"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1321"/>
         <source>Model: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1252"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1323"/>
         <source>Model response %1 ms</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="110"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="113"/>
         <source>Signal</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="114"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="117"/>
         <source> (simulated)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="163"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="166"/>
         <source>%1 measured%2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="212"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="215"/>
         <source>%1/%2 measured%3</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1353"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1427"/>
         <source>shaft speed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1354"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1428"/>
         <source>reference speed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1413"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1487"/>
         <source>%1 model (live)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1455"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1529"/>
         <source>%1 measured</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1479"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1553"/>
         <source>%1/%2 model 1x (live)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1516"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1590"/>
         <source>Operating deflection at %1 rpm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1522"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1596"/>
         <source>1x unbalance response</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1538"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1612"/>
         <source>normalised</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1540"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1614"/>
         <source>Modes at %1 rpm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1551"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1625"/>
         <source>mode %1: %2 Hz %3</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1587"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1219"/>
         <source>1x operating deflection at %1 rpm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1645"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1704"/>
         <source>mode %1 %2 (live)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1671"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1730"/>
         <source>live model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1693"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1752"/>
         <source>%1 has no keyphasor: import a log with a keyphasor and probe channels to compare.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1694"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1753"/>
         <source>No log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1703"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1762"/>
         <source>Unsaved changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1704"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1763"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1725"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1784"/>
         <source>Open a rotor model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1727"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1786"/>
         <source>Rotor models (*.rotor.json)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1738"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1797"/>
         <source>Open</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1740"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1799"/>
         <source>Projects and models (*.rotortwin.json *.rotor.json);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1748"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1807"/>
         <source>Save project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1748"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1807"/>
         <source>RotorTwin projects (*.rotortwin.json)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1780"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1839"/>
         <source>Export report</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1780"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1839"/>
         <source>PDF (*.pdf);;HTML (*.html)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1785"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1844"/>
         <source>Report</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1787"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1846"/>
         <source>Report written to %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1797"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1856"/>
         <source>Export 3D view</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1797"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1856"/>
         <source>PNG image (*.png)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1799"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1822"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1858"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1881"/>
         <source>Export</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1807"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1866"/>
         <source>Export view</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3463,37 +3528,42 @@ It is shown in the Spectrum view.</source>
         </translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="374"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="357"/>
+        <source>No equivalent stiffness and damping: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="381"/>
         <source>Select a result to accept.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="418"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="425"/>
         <source>Identified %1 = %2 N/m and %3 = %4 N s/m into %5</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="424"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="431"/>
         <source>Identified %1 = %2 N/m into %3</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="431"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="438"/>
         <source>Rejected: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="436"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="443"/>
         <source> This result has no damping ratio: the damping was left as it was.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="438"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="445"/>
         <source> The damping was left as it was.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="440"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="447"/>
         <source>Accepted fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3681,176 +3751,176 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::SimulationPanel</name>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="43"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="44"/>
         <source>&amp;Run</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="44"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="45"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="62"/>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="85"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="63"/>
         <location filename="../src/workbench/SimulationPanel.cpp" line="86"/>
         <location filename="../src/workbench/SimulationPanel.cpp" line="87"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="88"/>
         <source> rpm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="74"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="75"/>
         <source>Constant speed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="75"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="76"/>
         <source>Ramp</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="88"/>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="92"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="89"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="93"/>
         <source> s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="90"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="91"/>
         <source> N m s/rad</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="91"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="92"/>
         <source> N m/rad</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="93"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="94"/>
         <source> Hz</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="104"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="105"/>
         <source>Proportional gain of the motor speed controller; Kp = Ki = 0 designs both from the drive inertia for a 2 Hz closed loop</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="112"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="113"/>
         <source>Double-click to rename; checked runs are drawn in the views</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="113"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="114"/>
         <source>Remove run</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="117"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="118"/>
         <source>Analysis:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="118"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="119"/>
         <source>Speed from:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="119"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="120"/>
         <source>Speed to:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="120"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="121"/>
         <source>Speed steps:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="121"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="122"/>
         <source>Operating speed:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="122"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="123"/>
         <source>Modes:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="123"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="124"/>
         <source>Reference:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="124"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="125"/>
         <source>Reference speed:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="125"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="126"/>
         <source>Ramp from:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="126"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="127"/>
         <source>Ramp to:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="127"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="128"/>
         <source>Ramp time:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="128"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="129"/>
         <source>Kp:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="129"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="130"/>
         <source>Ki:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="130"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="131"/>
         <source>Duration:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="131"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="132"/>
         <source>Sample rate:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="140"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="141"/>
         <source>Runs:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="241"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="242"/>
         <source>Speed to must be above speed from.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="250"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="251"/>
         <source>Running %1 ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="293"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="295"/>
         <source>Cancelling ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="305"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="307"/>
         <source>Cancelled; nothing was added.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="311"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="313"/>
         <source>Failed: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="326"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="328"/>
         <source>Done in %1 ms.</source>
         <translation type="unfinished"></translation>
     </message>

@@ -145,7 +145,7 @@
     </message>
     <message>
         <source>Browse...</source>
-        <translation>Bla gjennom...</translation>
+        <translation type="vanished">Bla gjennom...</translation>
     </message>
     <message>
         <source>Choose or drop a log file (.csv .mat .lvm .uff .wav)</source>
@@ -282,19 +282,19 @@
     </message>
     <message>
         <source>Time traces</source>
-        <translation>Tidsforløp</translation>
+        <translation type="vanished">Tidsforløp</translation>
     </message>
     <message>
         <source>Orbits</source>
-        <translation>Baner</translation>
+        <translation type="vanished">Baner</translation>
     </message>
     <message>
         <source>Spectrum</source>
-        <translation>Spektrum</translation>
+        <translation type="vanished">Spektrum</translation>
     </message>
     <message>
         <source>Bode</source>
-        <translation>Bode</translation>
+        <translation type="vanished">Bode</translation>
     </message>
     <message>
         <source>Polar</source>
@@ -306,7 +306,7 @@
     </message>
     <message>
         <source>Waterfall</source>
-        <translation>Fossefallsdiagram</translation>
+        <translation type="vanished">Fossefallsdiagram</translation>
     </message>
     <message>
         <source>Mode shapes</source>
@@ -314,7 +314,7 @@
     </message>
     <message>
         <source>3D shaft</source>
-        <translation>3D-aksel</translation>
+        <translation type="vanished">3D-aksel</translation>
     </message>
     <message>
         <source>Import</source>
@@ -840,17 +840,17 @@
     <message>
         <location filename="../src/workbench/LogLoader.cpp" line="68"/>
         <source>. Enter the sample rate in the Sample rate field above.</source>
-        <translation type="unfinished"></translation>
+        <translation>. Skriv inn samplingsraten i feltet Samplingsrate over.</translation>
     </message>
     <message>
         <location filename="../src/workbench/LogLoader.cpp" line="69"/>
         <source>. Import the file through the Import panel and enter its sample rate there.</source>
-        <translation type="unfinished"></translation>
+        <translation>. Importer filen i Import-panelet og skriv inn samplingsraten der.</translation>
     </message>
     <message>
         <location filename="../src/workbench/LogLoader.cpp" line="73"/>
         <source>. Nothing was imported; copy the file again from where it was recorded.</source>
-        <translation type="unfinished"></translation>
+        <translation>. Ingenting ble importert; kopier filen på nytt fra der den ble tatt opp.</translation>
     </message>
     <message>
         <location filename="../src/workbench/LogLoader.cpp" line="91"/>
@@ -873,178 +873,179 @@
         <translation>Bare én kanal kan være keyphasor (%1 er det)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ReportWriter.cpp" line="280"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="285"/>
         <source>%1: the PDF could not be written</source>
         <translation>%1: PDF-filen kunne ikke skrives</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ReportWriter.cpp" line="264"/>
-        <location filename="../src/workbench/ReportWriter.cpp" line="294"/>
-        <location filename="../src/workbench/ReportWriter.cpp" line="302"/>
-        <location filename="../src/workbench/ReportWriter.cpp" line="309"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="269"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="299"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="307"/>
+        <location filename="../src/workbench/ReportWriter.cpp" line="314"/>
         <source>%1: cannot write: %2</source>
         <translation>%1: kan ikke skrive: %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="139"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="140"/>
         <source>%1: not in log &apos;%2&apos; (left out)</source>
         <translation>%1: finnes ikke i loggen «%2» (utelatt)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="146"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="147"/>
         <source>%1: channel &apos;%2&apos; is in &apos;%3&apos;, not a length (left out)</source>
         <translation>%1: kanalen «%2» er i «%3», ikke en lengde (utelatt)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="154"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="155"/>
         <source>%1: the measured vector is NaN (non-finite samples in &apos;%2&apos;; left out)</source>
         <translation>%1: den målte vektoren er NaN (ikke-endelige sampler i «%2»; utelatt)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="206"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="212"/>
         <source>every bearing</source>
         <translation>alle lagre</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="227"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="233"/>
         <source>disk %1</source>
         <translation>skive %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="230"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="236"/>
         <source>bearing %1</source>
         <translation>lager %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="231"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="237"/>
         <source>node %1</source>
         <translation>node %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="271"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="277"/>
         <source>unbalance</source>
         <translation>ubalanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="273"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="279"/>
         <source>force</source>
         <translation>kraft</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="275"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="281"/>
         <source>force and moment</source>
         <translation>kraft og moment</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="287"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="293"/>
         <source>%1 g mm</source>
         <translation>%1 g mm</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1141"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1169"/>
         <source>The model has no probes: add the rig&apos;s probes in the Model panel (the measured vectors are compared probe by probe).</source>
         <translation>Modellen har ingen prober: legg til riggens prober i Modell-panelet (de målte vektorene sammenlignes probe for probe).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1144"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1172"/>
         <source>No log loaded: import a run with probe channels and a keyphasor (File &gt; Import log).</source>
         <translation>Ingen logg er lastet: importer en kjøring med probekanaler og en keyphasor (Fil &gt; Importer logg).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1148"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1176"/>
         <source>Log &apos;%1&apos; is no longer loaded.</source>
         <translation>Loggen «%1» er ikke lenger lastet.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1150"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1178"/>
         <source>Log &apos;%1&apos; has no keyphasor channel: map one in the Import panel (the 1x and 2x vectors need the shaft angle).</source>
         <translation>Loggen «%1» har ingen keyphasor-kanal: koble en i Import-panelet (1x- og 2x-vektorene trenger akslingsvinkelen).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1157"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1185"/>
         <source>Log &apos;%1&apos; has no channel mapped to a model probe: map the probe channels in the Import panel.</source>
         <translation>Loggen «%1» har ingen kanal koblet til en probe i modellen: koble probekanalene i Import-panelet.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1742"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1770"/>
         <source>The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 µm): the 2x fit describes noise, not a fault.</source>
         <translation>Målt 2x (høyst %1 µm) er under 1 % av 1x (%2 µm): 2x-tilpasningen beskriver støy, ikke en feil.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1876"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1904"/>
         <source>bearing envelope</source>
         <translation>lager, omhyllingsspekter</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1884"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1912"/>
         <source>%1: envelope band %2-%3 Hz</source>
         <translation>%1: omhyllingsbånd %2-%3 Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2011"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2039"/>
         <source>No residual monitor: it compares the 1x and 2x vectors with the twin&apos;s and needs a keyphasor; the spectral and bearing rules ran at %1 rpm (%2).</source>
         <translation>Ingen residualovervåking: den sammenligner 1x- og 2x-vektorene med tvillingens og trenger en keyphasor; spektral- og lagerreglene kjørte ved %1 o/min (%2).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2020"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2048"/>
         <source>Bearing defect frequencies at %1 rpm: FTF %2, BPFO %3, BPFI %4, 2x BSF %5 Hz.</source>
         <translation>Lagerfeilfrekvenser ved %1 o/min: FTF %2, BPFO %3, BPFI %4, 2x BSF %5 Hz.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2049"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2077"/>
         <source>keyphasor</source>
         <translation>keyphasor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2083"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2111"/>
         <source>Residual monitor: every probe and order within its threshold (the log agrees with the twin at %1 rpm).</source>
         <translation>Residualovervåking: alle prober og ordener innenfor terskelen (loggen stemmer med tvillingen ved %1 o/min).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2088"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2116"/>
         <source>twin residual</source>
         <translation>tvillingresidual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1877"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1905"/>
         <source>spectrum</source>
         <translation>spektrum</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1879"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1907"/>
         <source>%1: ISO 10816-1 zone %2 (%3 mm/s RMS)</source>
         <translation>%1: ISO 10816-1 sone %2 (%3 mm/s RMS)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2136"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2164"/>
         <source>orbit / full spectrum</source>
         <translation>banekurve / fullt spektrum</translation>
     </message>
     <message>
         <location filename="../src/workbench/FileSpectra.cpp" line="41"/>
         <source>FRF magnitude |H|</source>
-        <translation type="unfinished"></translation>
+        <translation>FRF-størrelse |H|</translation>
     </message>
     <message>
         <location filename="../src/workbench/FileSpectra.cpp" line="42"/>
         <source>FRF magnitude |H| [%1]</source>
-        <translation type="unfinished"></translation>
+        <translation>FRF-størrelse |H| [%1]</translation>
     </message>
     <message>
         <location filename="../src/workbench/FileSpectra.cpp" line="45"/>
         <source>Amplitude (as in the file)</source>
-        <translation type="unfinished"></translation>
+        <translation>Amplitude (som i filen)</translation>
     </message>
     <message>
         <location filename="../src/workbench/FileSpectra.cpp" line="46"/>
         <source>Amplitude [%1] (as in the file)</source>
-        <translation type="unfinished"></translation>
+        <translation>Amplitude [%1] (som i filen)</translation>
     </message>
     <message>
         <location filename="../src/workbench/FileSpectra.cpp" line="71"/>
         <source>This log holds no time series, only frequency data (%1).
 It is shown in the Spectrum view.</source>
-        <translation type="unfinished"></translation>
+        <translation>Denne loggen har ingen tidsserier, bare frekvensdata (%1).
+Den vises i Spektrum-visningen.</translation>
     </message>
 </context>
 <context>
@@ -1067,27 +1068,27 @@ It is shown in the Spectrum view.</source>
     <message>
         <location filename="../src/workbench/RunNaming.cpp" line="17"/>
         <source>Unbalance</source>
-        <translation type="unfinished"></translation>
+        <translation>Ubalanse</translation>
     </message>
     <message>
         <location filename="../src/workbench/RunNaming.cpp" line="19"/>
         <source>Time response</source>
-        <translation type="unfinished"></translation>
+        <translation>Tidsrespons</translation>
     </message>
     <message>
         <location filename="../src/workbench/RunNaming.cpp" line="21"/>
         <source>Modes</source>
-        <translation type="unfinished"></translation>
+        <translation>Egenmoder</translation>
     </message>
     <message>
         <location filename="../src/workbench/RunNaming.cpp" line="23"/>
         <source>Campbell</source>
-        <translation type="unfinished">Campbell</translation>
+        <translation>Campbell</translation>
     </message>
     <message>
         <location filename="../src/workbench/RunNaming.cpp" line="25"/>
         <source>Critical speeds</source>
-        <translation type="unfinished">Kritiske turtall</translation>
+        <translation>Kritiske turtall</translation>
     </message>
 </context>
 <context>
@@ -1268,74 +1269,74 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::views::ChartViewBase</name>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="299"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="303"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="311"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="326"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="334"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="349"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="492"/>
-        <location filename="../src/views/ChartViewBase.cpp" line="495"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="300"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="304"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="312"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="327"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="335"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="350"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="493"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="496"/>
         <source>Cannot write %1: %2</source>
         <translation>Kan ikke skrive %1: %2</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="301"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="302"/>
         <source>Cannot encode the PNG image %1</source>
         <translation>Kan ikke kode PNG-bildet %1</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="843"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="937"/>
         <source>Reset zoom</source>
         <translation>Tilbakestill zoom</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="848"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="942"/>
         <source>Export chart</source>
         <translation>Eksporter diagram</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="855"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="949"/>
         <source>Export failed</source>
         <translation>Eksporten mislyktes</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="858"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="952"/>
         <source>Export PNG...</source>
         <translation>Eksporter PNG...</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="860"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="954"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-bilde (*.png)</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="862"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="956"/>
         <source>Export SVG...</source>
         <translation>Eksporter SVG...</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="864"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="958"/>
         <source>SVG image (*.svg)</source>
         <translation>SVG-bilde (*.svg)</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="866"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="960"/>
         <source>Export PDF...</source>
-        <translation type="unfinished"></translation>
+        <translation>Eksporter PDF...</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="869"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="963"/>
         <source>PDF document (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF-dokument (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="871"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="965"/>
         <source>Export data as CSV...</source>
         <translation>Eksporter data som CSV...</translation>
     </message>
     <message>
-        <location filename="../src/views/ChartViewBase.cpp" line="873"/>
+        <location filename="../src/views/ChartViewBase.cpp" line="967"/>
         <source>CSV table (*.csv)</source>
         <translation>CSV-tabell (*.csv)</translation>
     </message>
@@ -1542,7 +1543,7 @@ It is shown in the Spectrum view.</source>
     <message>
         <location filename="../src/views/SpectrumView.cpp" line="115"/>
         <source>Level [dB re 1 %1]</source>
-        <translation type="unfinished"></translation>
+        <translation>Nivå [dB re 1 %1]</translation>
     </message>
     <message>
         <location filename="../src/views/SpectrumView.cpp" line="116"/>
@@ -1606,27 +1607,27 @@ It is shown in the Spectrum view.</source>
     <message>
         <location filename="../src/views/TimeTraceView.cpp" line="105"/>
         <source>Voltage</source>
-        <translation type="unfinished"></translation>
+        <translation>Spenning</translation>
     </message>
     <message>
         <location filename="../src/views/TimeTraceView.cpp" line="108"/>
         <source>Acceleration</source>
-        <translation type="unfinished"></translation>
+        <translation>Akselerasjon</translation>
     </message>
     <message>
         <location filename="../src/views/TimeTraceView.cpp" line="111"/>
         <source>Velocity</source>
-        <translation type="unfinished"></translation>
+        <translation>Hastighet</translation>
     </message>
     <message>
         <location filename="../src/views/TimeTraceView.cpp" line="113"/>
         <source>Speed</source>
-        <translation type="unfinished">Hastighet</translation>
+        <translation>Turtall</translation>
     </message>
     <message>
         <location filename="../src/views/TimeTraceView.cpp" line="115"/>
         <source>Force</source>
-        <translation type="unfinished"></translation>
+        <translation>Kraft</translation>
     </message>
     <message>
         <location filename="../src/views/TimeTraceView.cpp" line="31"/>
@@ -1688,95 +1689,95 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench</name>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="50"/>
-        <location filename="../src/workbench/BalancingJob.cpp" line="71"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="52"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="73"/>
         <source>%1: no vector file given</source>
-        <translation type="unfinished">%1: ingen vektorfil oppgitt</translation>
+        <translation>%1: ingen vektorfil oppgitt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="51"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="53"/>
         <source>Trial on plane 1</source>
-        <translation type="unfinished">Prøve i plan 1</translation>
+        <translation>Prøvevekt i plan 1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="51"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="53"/>
         <source>Trial on plane 2</source>
-        <translation type="unfinished">Prøve i plan 2</translation>
+        <translation>Prøvevekt i plan 2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="71"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="73"/>
         <source>Reference run</source>
-        <translation type="unfinished">Referansekjøring</translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="80"/>
-        <source>from the calibration (%1)</source>
-        <translation type="unfinished">fra kalibreringen (%1)</translation>
+        <translation>Referansekjøring</translation>
     </message>
     <message>
         <location filename="../src/workbench/BalancingJob.cpp" line="82"/>
-        <source>fitted from the trial runs (twin gain %1)</source>
-        <translation type="unfinished">tilpasset fra prøvekjøringene (tvillingforsterkning %1)</translation>
+        <source>from the calibration (%1)</source>
+        <translation>fra kalibreringen (%1)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="83"/>
-        <source>as entered</source>
-        <translation type="unfinished">som skrevet inn</translation>
+        <location filename="../src/workbench/BalancingJob.cpp" line="84"/>
+        <source>fitted from the trial runs (twin gain %1)</source>
+        <translation>tilpasset fra prøvekjøringene (tvillingforsterkning %1)</translation>
     </message>
     <message>
         <location filename="../src/workbench/BalancingJob.cpp" line="85"/>
-        <source>Angles are on the disk&apos;s hole scale, counted %1 from its 0 deg mark.</source>
-        <translation type="unfinished">Vinkler er på skivens hullskala, talt %1 fra 0-gradersmerket.</translation>
+        <source>as entered</source>
+        <translation>som skrevet inn</translation>
     </message>
     <message>
         <location filename="../src/workbench/BalancingJob.cpp" line="87"/>
-        <source>against the rotation</source>
-        <translation type="unfinished">mot rotasjonen</translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="88"/>
-        <source>with the rotation</source>
-        <translation type="unfinished">med rotasjonen</translation>
+        <source>Angles are on the disk&apos;s hole scale, counted %1 from its 0 deg mark.</source>
+        <translation>Vinklene er på skivens hullskala, regnet %1 fra 0°-merket.</translation>
     </message>
     <message>
         <location filename="../src/workbench/BalancingJob.cpp" line="89"/>
+        <source>against the rotation</source>
+        <translation>mot rotasjonen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="90"/>
+        <source>with the rotation</source>
+        <translation>med rotasjonen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="91"/>
         <source>The keyphasor sees the 0 deg mark at %1 deg (model frame), %2.</source>
-        <translation type="unfinished">Keyphasoren ser 0-gradersmerket ved %1 grader (modellens system), %2.</translation>
+        <translation>Keyphasoren ser 0°-merket ved %1° (modellens referanse), %2.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="94"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="96"/>
         <source>Trial %1 on %2: %3 g at %4 mm, %5 deg, %6, %7.</source>
-        <translation type="unfinished">Prøve %1 på %2: %3 g ved %4 mm, %5 grader, %6, %7.</translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="98"/>
-        <source>added</source>
-        <translation type="unfinished">lagt til</translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="98"/>
-        <source>removed</source>
-        <translation type="unfinished">fjernet</translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="99"/>
-        <source>left on for the correction</source>
-        <translation type="unfinished">blir sittende under korreksjonen</translation>
+        <translation>Prøvevekt %1 på %2: %3 g ved %4 mm, %5°, %6, %7.</translation>
     </message>
     <message>
         <location filename="../src/workbench/BalancingJob.cpp" line="100"/>
-        <source>taken off after its run</source>
-        <translation type="unfinished">tatt av etter sin kjøring</translation>
+        <source>added</source>
+        <translation>lagt til</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="100"/>
+        <source>removed</source>
+        <translation>fjernet</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="101"/>
+        <source>left on for the correction</source>
+        <translation>blir sittende for korreksjonen</translation>
     </message>
     <message>
         <location filename="../src/workbench/BalancingJob.cpp" line="102"/>
-        <source>The correction is added: screw the masses listed into the holes. To remove material instead, remove the same mass 180 deg away.</source>
-        <translation type="unfinished">Korreksjonen legges til: skru massene som er oppført inn i hullene. For å fjerne materiale i stedet, fjern samme masse 180 grader unna.</translation>
+        <source>taken off after its run</source>
+        <translation>tas av etter kjøringen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/BalancingJob.cpp" line="105"/>
+        <location filename="../src/workbench/BalancingJob.cpp" line="104"/>
+        <source>The correction is added: screw the masses listed into the holes. To remove material instead, remove the same mass 180 deg away.</source>
+        <translation>Korreksjonen legges til: skru de oppførte massene inn i hullene. For å fjerne materiale i stedet, fjern samme masse 180° unna.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/BalancingJob.cpp" line="107"/>
         <source>Trial weights left on are part of the correction: do not take them off.</source>
-        <translation type="unfinished">Prøvevekter som blir sittende er en del av korreksjonen: ikke ta dem av.</translation>
+        <translation>Prøvevekter som blir sittende er en del av korreksjonen: ikke ta dem av.</translation>
     </message>
 </context>
 <context>
@@ -2411,839 +2412,849 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::FaultsPanel</name>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="346"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="352"/>
         <source>Cancel</source>
         <translation>Avbryt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="358"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="364"/>
         <source>Load cases</source>
         <translation>Lasttilfeller</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="359"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="365"/>
         <source>Updating</source>
         <translation>Modelloppdatering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="360"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="366"/>
         <source>Fault identification</source>
         <translation>Feilidentifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="361"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="367"/>
         <source>Diagnosis</source>
         <translation>Diagnose</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="363"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="369"/>
         <source>The measured run the studies compare the model with (it needs probe channels and a keyphasor)</source>
         <translation>Den målte kjøringen som studiene sammenligner modellen med (den trenger probekanaler og en keyphasor)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="371"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="377"/>
         <source>Measured log:</source>
         <translation>Målt logg:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="414"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1292"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="420"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1320"/>
         <source>Case</source>
         <translation>Tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="414"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="420"/>
         <source>Parameter paths (comma-separated, scaled together)</source>
         <translation>Parameterstier (kommaseparert, skaleres sammen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="414"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="420"/>
         <source>Description</source>
         <translation>Beskrivelse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="421"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="427"/>
         <source>Checked cases are run; every path of a case is multiplied by the same increment</source>
         <translation>Avkryssede tilfeller kjøres; hver sti i et tilfelle multipliseres med samme trinnfaktor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="426"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="432"/>
         <source>Any model parameter path, e.g. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</source>
         <translation>Hvilken som helst parametersti i modellen, f.eks. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="428"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="434"/>
         <source>Add case</source>
         <translation>Legg til tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="429"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="435"/>
         <source>Remove case</source>
         <translation>Fjern tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="430"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="436"/>
         <source>Thesis LC1–LC5</source>
         <translation>Avhandlingens LC1–LC5</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="432"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="438"/>
         <source>Factors on the nominal value, separated by commas</source>
         <translation>Faktorer på nominell verdi, atskilt med komma</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="434"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="440"/>
         <source>Selected log (1x at its measured speed)</source>
         <translation>Valgt logg (1x ved målt turtall)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="435"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="441"/>
         <source>Thesis digest, 20 Hz run (1200 rpm)</source>
         <translation>Avhandlingssammendraget, 20 Hz-kjøring (1200 o/min)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="436"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="442"/>
         <source>None (amplitudes only, at the speed below)</source>
         <translation>Ingen (bare amplituder, ved turtallet nedenfor)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="440"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="725"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="446"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="731"/>
         <source> rpm</source>
         <translation> o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="443"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="449"/>
         <source>&amp;Run study</source>
         <translation>&amp;Kjør studie</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="444"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="450"/>
         <source>Export CSV...</source>
         <translation>Eksporter CSV...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="447"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="453"/>
         <source>largest change (any probe)</source>
         <translation>største endring (hvilken som helst probe)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="461"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="467"/>
         <source>Increments:</source>
         <translation>Trinnfaktorer:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="462"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="468"/>
         <source>Measured run:</source>
         <translation>Målt kjøring:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="463"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="469"/>
         <source>Speed:</source>
         <translation>Turtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="468"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="474"/>
         <source>Tornado for:</source>
         <translation>Tornadodiagram for:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="496"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="502"/>
         <source>Case %1</source>
         <translation>Tilfelle %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="512"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="518"/>
         <source>Export load-case table</source>
         <translation>Eksporter lasttilfelletabell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="512"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="518"/>
         <source>CSV table (*.csv)</source>
         <translation>CSV-tabell (*.csv)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="521"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="527"/>
         <source>Table written to %1.</source>
         <translation>Tabellen er skrevet til %1.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="536"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="542"/>
         <source>Checked parameters are fitted (log-parametrised, so they stay positive)</source>
         <translation>Avkryssede parametere tilpasses (logaritmisk parametrisert, så de forblir positive)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="539"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="545"/>
         <source>another parameter path, e.g. disks/*/mass_kg</source>
         <translation>en annen parametersti, f.eks. disks/*/mass_kg</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="540"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="546"/>
         <source>Add</source>
         <translation>Legg til</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="542"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="548"/>
         <source>Target</source>
         <translation>Mål</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="542"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="548"/>
         <source>Value</source>
         <translation>Verdi</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="542"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="548"/>
         <source>Weight</source>
         <translation>Vekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="545"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="551"/>
         <source>&amp;Run update</source>
         <translation>&amp;Kjør oppdatering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="546"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="552"/>
         <source>Apply to model</source>
         <translation>Bruk på modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="548"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="554"/>
         <source>One undoable model edit (Ctrl+Z restores the model)</source>
         <translation>Én modellendring som kan angres (Ctrl+Z gjenoppretter modellen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="561"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="567"/>
         <source>Parameters:</source>
         <translation>Parametere:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="570"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="576"/>
         <source>Targets (identified modes, measured 1x vectors):</source>
         <translation>Mål (identifiserte moder, målte 1x-vektorer):</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="580"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="586"/>
         <source>Parameters</source>
         <translation>Parametere</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="581"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="587"/>
         <source>Correlation</source>
         <translation>Korrelasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="582"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="588"/>
         <source>Residuals</source>
         <translation>Residualer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="624"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="630"/>
         <source>1x as an unbalance</source>
         <translation>1x som ubalanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="626"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="632"/>
         <source>2x as</source>
         <translation>2x som</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="629"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="635"/>
         <source>force (e.g. misalignment)</source>
         <translation>kraft (f.eks. feilinnretting)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="630"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="636"/>
         <source>force and moment</source>
         <translation>kraft og moment</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="631"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="637"/>
         <source>Monte Carlo baseline (thesis), samples per node:</source>
         <translation>Monte Carlo-referanse (avhandlingen), trekk per node:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="637"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="643"/>
         <source>&amp;Identify</source>
         <translation>&amp;Identifiser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="674"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="680"/>
         <source> % of the twin (at least 2 µm)</source>
         <translation> % av tvillingen (minst 2 µm)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="675"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="681"/>
         <source>&amp;Diagnose</source>
         <translation>&amp;Diagnostiser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="688"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="694"/>
         <source>Bearing defects (envelope analysis)</source>
         <translation>Lagerfeil (omhyllingsanalyse)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="692"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="698"/>
         <source>Checked: the spectral rules also look for outer-race, inner-race, ball and cage defect lines of this bearing</source>
         <translation>Avkrysset: spektralreglene ser også etter linjer fra feil i ytterring, innerring, kule og bur i dette lageret</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="705"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="711"/>
         <source>Any length unit, the same for the element and the pitch diameter</source>
         <translation>Hvilken som helst lengdeenhet, den samme for rulleelement- og delesirkeldiameteren</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="716"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="722"/>
         <source>Rolling elements:</source>
         <translation>Rulleelementer:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="717"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="723"/>
         <source>Element diameter:</source>
         <translation>Elementdiameter:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="718"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="724"/>
         <source>Pitch diameter:</source>
         <translation>Delesirkeldiameter:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="719"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="725"/>
         <source>Contact angle:</source>
         <translation>Kontaktvinkel:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="726"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="732"/>
         <source>from the keyphasor or the file</source>
         <translation>fra keyphasor eller filen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="728"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="734"/>
         <source>Shaft speed for the spectral and bearing rules of a log without a keyphasor</source>
         <translation>Akselturtall for spektral- og lagerreglene for en logg uten keyphasor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="734"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="740"/>
         <source>Residual threshold:</source>
         <translation>Residualterskel:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="735"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="741"/>
         <source>Shaft speed:</source>
         <translation>Akselturtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="736"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="742"/>
         <source>Spectral rules on:</source>
         <translation>Spektralregler på:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="748"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="754"/>
         <source>Findings (residual monitor and spectral rules):</source>
         <translation>Funn (residualovervåking og spektralregler):</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="766"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="772"/>
         <source>A run produced by the twin itself, not a measurement</source>
         <translation>En kjøring laget av tvillingen selv, ikke en måling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="781"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="787"/>
         <source>every channel</source>
         <translation>alle kanaler</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="894"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="867"/>
+        <source>%1 — cannot be fitted: %2</source>
+        <translation>%1 — kan ikke tilpasses: %2</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="877"/>
+        <source>Not in this model, left out: %1</source>
+        <translation>Finnes ikke i denne modellen, utelatt: %1</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="920"/>
         <source>Natural frequency (%1)</source>
         <translation>Egenfrekvens (%1)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="895"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="921"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="901"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="927"/>
         <source>Damping ratio of the %1 Hz mode (%2)</source>
         <translation>Dempingsforhold for %1 Hz-moden (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="911"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="937"/>
         <source>1x vector at %1 (selected log)</source>
         <translation>1x-vektor ved %1 (valgt logg)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="912"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="938"/>
         <source>from the log</source>
         <translation>fra loggen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="998"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1024"/>
         <source>Running %1 ...</source>
         <translation>Kjører %1 ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1061"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1089"/>
         <source>Cancelling: the optimiser stops at its next model evaluation; the previous result stays ...</source>
         <translation>Avbryter: optimeringen stopper ved neste modellevaluering; forrige resultat beholdes ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1063"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1091"/>
         <source>Cancelling ...</source>
         <translation>Avbryter ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1078"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1106"/>
         <source>iteration %1 of at most %2</source>
         <translation>iterasjon %1 av høyst %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1080"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1108"/>
         <source>Running model update: iteration %1 (at most %2), cost %3 (start %4) ...</source>
         <translation>Kjører modelloppdatering: iterasjon %1 (høyst %2), kostnad %3 (start %4) ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1100"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1128"/>
         <source>Cancelled: %1 after %2 iteration(s); the previous result stays.</source>
         <translation>Avbrutt: %1 etter %2 iterasjon(er); forrige resultat beholdes.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1104"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1132"/>
         <source>Cancelled: %1; nothing was changed.</source>
         <translation>Avbrutt: %1; ingenting ble endret.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1109"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1137"/>
         <source>Failed: %1 (the message is shown on its page).</source>
         <translation>Mislyktes: %1 (meldingen vises på studiens side).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1115"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1143"/>
         <source>Done: %1 in %2 ms (CPU %3 ms).</source>
         <translation>Ferdig: %1 på %2 ms (CPU %3 ms).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1174"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1202"/>
         <source>The model has no probes: the study reports the 1x amplitude at each probe (add probes in the Model panel).</source>
         <translation>Modellen har ingen prober: studien rapporterer 1x-amplituden ved hver probe (legg til prober i Modell-panelet).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1179"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1207"/>
         <source>The model has no unbalance: the study scales the model&apos;s unbalance response (add one in the Model panel).</source>
         <translation>Modellen har ingen ubalanse: studien skalerer modellens ubalanserespons (legg til en i Modell-panelet).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1198"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1226"/>
         <source>Case &apos;%1&apos; has no parameter path.</source>
         <translation>Tilfellet «%1» har ingen parametersti.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1202"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1230"/>
         <source>No load case is checked.</source>
         <translation>Ingen lasttilfeller er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1210"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1238"/>
         <source>Increment &apos;%1&apos; is not a positive number.</source>
         <translation>Trinnfaktoren «%1» er ikke et positivt tall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1215"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1243"/>
         <source>No increment given (e.g. 1.05, 1.10, ... 1.30).</source>
         <translation>Ingen trinnfaktor oppgitt (f.eks. 1.05, 1.10, ... 1.30).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1244"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1272"/>
         <source>load-case study</source>
         <translation>lasttilfellestudie</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1292"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1320"/>
         <source>Factor</source>
         <translation>Faktor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1296"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1324"/>
         <source>%1 [µm]</source>
         <translation>%1 [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1298"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1326"/>
         <source>%1 error [%]</source>
         <translation>%1 feil [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1308"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1336"/>
         <source>baseline</source>
         <translation>referanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1353"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1381"/>
         <source>Change of 1x amplitude</source>
         <translation>Endring i 1x-amplitude</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1354"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1382"/>
         <source>Sensitivity at %1 rpm (probe with the largest change)</source>
         <translation>Følsomhet ved %1 o/min (proben med størst endring)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1356"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1384"/>
         <source>Sensitivity at %1 rpm, probe %2</source>
         <translation>Følsomhet ved %1 o/min, probe %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1392"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1420"/>
         <source>No load-case result to export: run the study first.</source>
         <translation>Ingen lasttilfelleresultater å eksportere: kjør studien først.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1399"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1406"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1427"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1434"/>
         <source>Cannot write %1: %2</source>
         <translation>Kan ikke skrive %1: %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1425"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1453"/>
         <source>No parameter is checked.</source>
         <translation>Ingen parameter er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1440"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1468"/>
         <source>The weight of &apos;%1&apos; is not a positive number.</source>
         <translation>Vekten for «%1» er ikke et positivt tall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1468"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1496"/>
         <source>No target is checked.</source>
         <translation>Ingen mål er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1477"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1505"/>
         <source>The model has no unbalance: 1x vector targets compare the model&apos;s unbalance response with the log (add one, or uncheck them).</source>
         <translation>Modellen har ingen ubalanse: 1x-vektormål sammenligner modellens ubalanserespons med loggen (legg til en, eller fjern avkryssingen for dem).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1486"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1514"/>
         <source>model update</source>
         <translation>modelloppdatering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1556"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1584"/>
         <source>%1 µm ∠%2° at %3 rpm</source>
         <translation>%1 µm ∠%2° ved %3 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1573"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1601"/>
         <source>Parameter</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1574"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1602"/>
         <source>Initial</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1575"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1603"/>
         <source>Updated</source>
         <translation>Oppdatert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1576"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1604"/>
         <source>Change [%]</source>
         <translation>Endring [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1577"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1605"/>
         <source>Std dev</source>
         <translation>Std.avvik</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1578"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1606"/>
         <source>Std dev [%]</source>
         <translation>Std.avvik [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1579"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1607"/>
         <source>Identifiable</source>
         <translation>Identifiserbar</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1594"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2250"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1622"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2278"/>
         <source>yes</source>
         <translation>ja</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1594"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1622"/>
         <source>NO</source>
         <translation>NEI</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1627"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1655"/>
         <source>Residual</source>
         <translation>Residual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1627"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1655"/>
         <source>Before</source>
         <translation>Før</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1627"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1655"/>
         <source>After</source>
         <translation>Etter</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1640"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1668"/>
         <source>cost |r|²</source>
         <translation>kostnad |r|²</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1646"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1674"/>
         <source>%1 after %2 iterations; cost %3 → %4.</source>
         <translation>%1 etter %2 iterasjoner; kostnad %3 → %4.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1647"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1675"/>
         <source>Converged</source>
         <translation>Konvergert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1647"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1675"/>
         <source>Not converged</source>
         <translation>Ikke konvergert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1652"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1680"/>
         <source>Warning: %1</source>
         <translation>Advarsel: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1665"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1693"/>
         <source>The model changed after the update ran; run the update again before applying it.</source>
         <translation>Modellen er endret etter at oppdateringen ble kjørt; kjør oppdateringen på nytt før du bruker den.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1672"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1700"/>
         <source>Model updating: %1</source>
         <translation>Modelloppdatering: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1681"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1709"/>
         <source>The updated model is not valid; nothing was changed:
 %1</source>
         <translation>Den oppdaterte modellen er ugyldig; ingenting ble endret:
 %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1684"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1712"/>
         <source>Applied to the model (Edit &gt; Undo restores it).</source>
         <translation>Brukt på modellen (Rediger &gt; Angre gjenoppretter den).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1705"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1733"/>
         <source>Check 1x, 2x or both.</source>
         <translation>Kryss av for 1x, 2x eller begge.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1714"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1742"/>
         <source>fault identification</source>
         <translation>feilidentifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1783"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2233"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1811"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2261"/>
         <source>Order</source>
         <translation>Orden</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1784"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1812"/>
         <source>Method</source>
         <translation>Metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1785"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1813"/>
         <source>Load</source>
         <translation>Last</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1786"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1814"/>
         <source>Best z [mm]</source>
         <translation>Beste z [mm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1787"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1815"/>
         <source>At</source>
         <translation>Ved</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1788"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1816"/>
         <source>Magnitude</source>
         <translation>Størrelse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1789"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1817"/>
         <source>Angle / phase [deg]</source>
         <translation>Vinkel / fase [grader]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1790"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1818"/>
         <source>Relative residual</source>
         <translation>Relativ residual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1791"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1819"/>
         <source>Equations / evaluations</source>
         <translation>Ligninger / evalueringer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1794"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1822"/>
         <source>Residual map at %1 rpm (%2)</source>
         <translation>Residualkart ved %1 o/min (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1808"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1836"/>
         <source>Monte Carlo (thesis)</source>
         <translation>Monte Carlo (avhandlingen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1808"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1836"/>
         <source>least squares</source>
         <translation>minste kvadraters metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1824"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1852"/>
         <source>%1x Monte Carlo (thesis)</source>
         <translation>%1x Monte Carlo (avhandlingen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1825"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1853"/>
         <source>%1x least squares (%2)</source>
         <translation>%1x minste kvadrater (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1834"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1862"/>
         <source> MC</source>
         <translation> MC</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1950"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1978"/>
         <source>Bearing defects: %1 (enter the geometry from the bearing&apos;s table, or uncheck the group).</source>
         <translation>Lagerfeil: %1 (skriv inn geometrien fra lagerets tabell, eller fjern avkryssingen).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1970"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="1998"/>
         <source>Without a keyphasor a bearing diagnosis still runs: check &quot;Bearing defects&quot;, enter the bearing&apos;s geometry and the shaft speed, then Diagnose.</source>
         <translation>Uten keyphasor kan en lagerdiagnose likevel kjøres: kryss av for «Lagerfeil», skriv inn lagerets geometri og akselturtallet, og velg Diagnostiser.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1975"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2003"/>
         <source>entered</source>
         <translation>skrevet inn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1980"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2008"/>
         <source>file variable %1</source>
         <translation>filvariabel %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1984"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2012"/>
         <source>Shaft speed: log &apos;%1&apos; has no keyphasor and states no speed; enter the shaft speed in rpm.</source>
         <translation>Akselturtall: loggen «%1» har ingen keyphasor og oppgir ikke turtallet; skriv inn akselturtallet i o/min.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2000"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2028"/>
         <source>Log &apos;%1&apos; has no sampled channel to diagnose.</source>
         <translation>Loggen «%1» har ingen samplet kanal å diagnostisere.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2004"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2032"/>
         <source>bearing diagnosis</source>
         <translation>lagerdiagnose</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2041"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2069"/>
         <source>diagnosis</source>
         <translation>diagnose</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2156"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2184"/>
         <source>The diagnosis of &apos;%1&apos; finished after the log was changed to &apos;%2&apos;; it is not shown. Diagnose again.</source>
         <translation>Diagnosen av «%1» ble ferdig etter at loggen ble byttet til «%2»; den vises ikke. Diagnostiser på nytt.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2190"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2218"/>
         <source>Diagnosis of &apos;%1&apos; at %2 rpm (speed: %3):</source>
         <translation>Diagnose av «%1» ved %2 o/min (turtall: %3):</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2196"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2224"/>
         <source>Finding</source>
         <translation>Funn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2197"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2225"/>
         <source>Confidence</source>
         <translation>Konfidens</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2198"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2226"/>
         <source>Channel</source>
         <translation>Kanal</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2199"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2227"/>
         <source>Frequency [Hz]</source>
         <translation>Frekvens [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2200"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2228"/>
         <source>Source</source>
         <translation>Kilde</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2201"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2229"/>
         <source>Evidence</source>
         <translation>Grunnlag</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2223"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2251"/>
         <source>No finding at %1 rpm: the log agrees with the twin within the thresholds and no spectral rule fired.</source>
         <translation>Ingen funn ved %1 o/min: loggen stemmer med tvillingen innenfor tersklene, og ingen spektralregel slo til.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2232"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2260"/>
         <source>Probe</source>
         <translation>Probe</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2234"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2262"/>
         <source>Measured [µm]</source>
         <translation>Målt [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2235"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2263"/>
         <source>Twin [µm]</source>
         <translation>Tvilling [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2236"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2264"/>
         <source>Residual [µm]</source>
         <translation>Residual [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2237"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2265"/>
         <source>Threshold [µm]</source>
         <translation>Terskel [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2238"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2266"/>
         <source>Exceeded</source>
         <translation>Overskredet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2250"/>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="2278"/>
         <source>no</source>
         <translation>nei</translation>
     </message>
@@ -3258,7 +3269,7 @@ It is shown in the Spectrum view.</source>
     <message>
         <location filename="../src/workbench/ImportPanel.cpp" line="37"/>
         <source>Cancel</source>
-        <translation type="unfinished">Avbryt</translation>
+        <translation>Avbryt</translation>
     </message>
     <message>
         <location filename="../src/workbench/ImportPanel.cpp" line="43"/>
@@ -3338,7 +3349,7 @@ It is shown in the Spectrum view.</source>
     <message>
         <location filename="../src/workbench/ImportPanel.cpp" line="78"/>
         <source>Stop reading the file; nothing is imported</source>
-        <translation type="unfinished"></translation>
+        <translation>Stopp lesingen av filen; ingenting importeres</translation>
     </message>
     <message>
         <location filename="../src/workbench/ImportPanel.cpp" line="113"/>
@@ -3353,17 +3364,17 @@ It is shown in the Spectrum view.</source>
     <message>
         <location filename="../src/workbench/ImportPanel.cpp" line="172"/>
         <source>Reading %1 was cancelled; nothing was imported.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lesingen av %1 ble avbrutt; ingenting ble importert.</translation>
     </message>
     <message>
         <location filename="../src/workbench/ImportPanel.cpp" line="187"/>
         <source>Import of %1 cancelled; nothing was imported.</source>
-        <translation type="unfinished"></translation>
+        <translation>Importen av %1 ble avbrutt; ingenting ble importert.</translation>
     </message>
     <message>
         <location filename="../src/workbench/ImportPanel.cpp" line="209"/>
         <source>no time series</source>
-        <translation type="unfinished"></translation>
+        <translation>ingen tidsserier</translation>
     </message>
     <message numerus="yes">
         <location filename="../src/workbench/ImportPanel.cpp" line="211"/>
@@ -3400,6 +3411,14 @@ It is shown in the Spectrum view.</source>
         <location filename="../src/workbench/ImportPanel.cpp" line="304"/>
         <source>Choose a file first.</source>
         <translation>Velg en fil først.</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::JobRunner</name>
+    <message>
+        <location filename="../src/workbench/JobRunner.cpp" line="95"/>
+        <source>Cancel</source>
+        <translation>Avbryt</translation>
     </message>
 </context>
 <context>
@@ -3563,7 +3582,10 @@ It is shown in the Spectrum view.</source>
     <message numerus="yes">
         <location filename="../src/workbench/LivePanel.cpp" line="316"/>
         <source>%n sound input(s) found.</source>
-        <translation><numerusform>%n lydinngang funnet.</numerusform><numerusform>%n lydinnganger funnet.</numerusform></translation>
+        <translation>
+            <numerusform>%n lydinngang funnet.</numerusform>
+            <numerusform>%n lydinnganger funnet.</numerusform>
+        </translation>
     </message>
     <message>
         <location filename="../src/workbench/LivePanel.cpp" line="379"/>
@@ -3674,27 +3696,27 @@ It is shown in the Spectrum view.</source>
         <translation>Opptaket stoppet: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="523"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="525"/>
         <source>Channel %1 is neither the keyphasor nor a displacement probe: shown nowhere</source>
         <translation>Kanal %1 er verken keyphasor eller forskyvningsprobe: vises ikke</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="620"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="622"/>
         <source>%1: %2 g mm at %3 deg (std %4 g mm)</source>
         <translation>%1: %2 g mm ved %3 grader (std.avvik %4 g mm)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="628"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="630"/>
         <source>%1 s: %2 at %3 (onset %4 s): %5</source>
         <translation>%1 s: %2 ved %3 (start %4 s): %5</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="640"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="642"/>
         <source>tracking twin: %1</source>
         <translation>følgetvilling: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="653"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="655"/>
         <source>Block at %1 s not processed: %2</source>
         <translation>Blokken ved %1 s ble ikke behandlet: %2</translation>
     </message>
@@ -3702,508 +3724,552 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::MainWindow</name>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
         <source>Balancing</source>
         <translation>Balansering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="765"/>
         <source>&amp;Balancing...</source>
         <translation>&amp;Balansering...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="371"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="382"/>
         <source>&lt;model as opened&gt;</source>
         <translation>&lt;modellen som åpnet&gt;</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="681"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="692"/>
         <source>Live</source>
         <translation>Direkte</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="697"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="708"/>
         <source>About RotorTwin</source>
         <translation>Om RotorTwin</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="698"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="709"/>
         <source>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital-twin workbench for rotor test rigs (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</source>
         <translation>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital tvilling-arbeidsbenk for rotorrigger (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="724"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="735"/>
         <source>&amp;File</source>
         <translation>&amp;Fil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="736"/>
         <source>&amp;Edit</source>
         <translation>R&amp;ediger</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
         <source>&amp;View</source>
         <translation>&amp;Vis</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="728"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="739"/>
         <source>&amp;Help</source>
         <translation>&amp;Hjelp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="729"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="740"/>
         <source>Open &amp;recent</source>
         <translation>Åpne &amp;nylige</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
         <source>Time traces</source>
         <translation>Tidsforløp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1771"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1830"/>
         <source>Orbits</source>
         <translation>Baner</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1772"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1831"/>
         <source>Spectrum</source>
         <translation>Spektrum</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1770"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1829"/>
         <source>Bode</source>
         <translation>Bode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
         <source>Polar</source>
         <translation>Polar</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1773"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1832"/>
         <source>Campbell</source>
         <translation>Campbell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
         <source>Waterfall</source>
         <translation>Fossefallsdiagram</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
         <source>Mode shapes</source>
         <translation>Svingeformer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
         <source>3D shaft</source>
         <translation>3D-aksling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="735"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
         <source>Import</source>
         <translation>Import</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="735"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
         <source>Modal identification</source>
         <translation>Modalidentifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="736"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="736"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
         <source>Simulation</source>
         <translation>Simulering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
         <source>Compare</source>
         <translation>Sammenligning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
         <source>History</source>
         <translation>Historikk</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
         <source>Faults</source>
         <translation>Feilstudier</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
         <source>&amp;Open model...</source>
         <translation>Åpne &amp;modell...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
         <source>&amp;Open project or model...</source>
         <translation>&amp;Åpne prosjekt eller modell...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="744"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="755"/>
         <source>&amp;Import log...</source>
         <translation>&amp;Importer logg...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="745"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="756"/>
         <source>&amp;Save project</source>
         <translation>&amp;Lagre prosjekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="757"/>
         <source>Save project &amp;as...</source>
         <translation>Lagre prosjekt &amp;som...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="758"/>
         <source>Export &amp;report (HTML/PDF)...</source>
         <translation>Eksporter &amp;rapport (HTML/PDF)...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="759"/>
         <source>&amp;Export current view (PNG/SVG/CSV)...</source>
         <translation>&amp;Eksporter gjeldende visning (PNG/SVG/CSV)...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="760"/>
         <source>&amp;Quit</source>
         <translation>&amp;Avslutt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="750"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="761"/>
         <source>&amp;Settings...</source>
         <translation>&amp;Innstillinger...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="751"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="762"/>
         <source>&amp;Run analysis</source>
         <translation>&amp;Kjør analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="752"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="763"/>
         <source>&amp;Cancel analysis</source>
         <translation>&amp;Avbryt analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="764"/>
         <source>&amp;Fault studies...</source>
         <translation>&amp;Feilstudier...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="755"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="766"/>
         <source>&amp;Live...</source>
         <translation>&amp;Direkte...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="756"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="767"/>
         <source>&amp;About RotorTwin</source>
         <translation>&amp;Om RotorTwin</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="767"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="778"/>
         <source>Show %1</source>
         <translation>Vis %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="771"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="782"/>
         <source>Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m</source>
         <translation>Enheter: forskyvning %1 pk, turtall o/min, frekvens Hz, stivhet N/m, demping N s/m</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="789"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="800"/>
         <source>untitled</source>
         <translation>uten navn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="794"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="805"/>
         <source>Model: %1, L = %2 m, %3 disks, %4 bearings, %5 probes</source>
         <translation>Modell: %1, L = %2 m, %3 skiver, %4 lagre, %5 prober</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="846"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="854"/>
+        <source>Opening %1 ...</source>
+        <translation>Åpner %1 ...</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="860"/>
+        <source>Opening %1 was cancelled; the model shown is unchanged.</source>
+        <translation>Åpningen av %1 ble avbrutt; modellen som vises er uendret.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="862"/>
         <source>Cannot open model</source>
         <translation>Kan ikke åpne modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="872"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="912"/>
+        <source>Opening %1 and its logs ...</source>
+        <translation>Åpner %1 og loggene ...</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="918"/>
+        <source>Opening %1 was cancelled; the project shown is unchanged.</source>
+        <translation>Åpningen av %1 ble avbrutt; prosjektet som vises er uendret.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="934"/>
         <source>Logs not loaded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Logger som ikke ble lastet: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="941"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="954"/>
+        <source>Saving %1 ...</source>
+        <translation>Lagrer %1 ...</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="963"/>
+        <source>Saving was cancelled; %1 is as it was before.</source>
+        <translation>Lagringen ble avbrutt; %1 er som før.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="992"/>
         <source>Reading %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Leser %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="947"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1045"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="998"/>
         <source>Cancel</source>
-        <translation type="unfinished">Avbryt</translation>
+        <translation>Avbryt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="970"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1021"/>
         <source>Reading %1 was cancelled; nothing was imported.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lesingen av %1 ble avbrutt; ingenting ble importert.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1045"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1100"/>
         <source>Reading the autosaved project ...</source>
-        <translation type="unfinished"></translation>
+        <translation>Leser det autolagrede prosjektet ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1073"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1107"/>
         <source>Recovery cancelled; it is offered again at the next start</source>
-        <translation type="unfinished"></translation>
+        <translation>Gjenopprettingen ble avbrutt; den tilbys igjen ved neste oppstart</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1096"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1129"/>
         <source>Logs not found: %1</source>
         <translation>Fant ikke logger: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1809"/>
-        <source>PNG image (*.png);;SVG image (*.svg);;PDF document (*.pdf);;CSV data (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../src/workbench/MainWindow.cpp" line="1138"/>
+        <source>Recovered the autosaved project; %1 was not opened over it</source>
+        <translation>Det autolagrede prosjektet ble gjenopprettet; %1 ble ikke åpnet over det</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="886"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1229"/>
+        <source>3D view: %1</source>
+        <translation>3D-visning: %1</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1341"/>
+        <source>No log yet: File &gt; Import log... (Ctrl+I), or drop a file here.</source>
+        <translation>Ingen logg ennå: Fil &gt; Importer logg... (Ctrl+I), eller slipp en fil her.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1868"/>
+        <source>PNG image (*.png);;SVG image (*.svg);;PDF document (*.pdf);;CSV data (*.csv)</source>
+        <translation>PNG-bilde (*.png);;SVG-bilde (*.svg);;PDF-dokument (*.pdf);;CSV-data (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="920"/>
         <source>Cannot open project</source>
         <translation>Kan ikke åpne prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="916"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="966"/>
         <source>Cannot save project</source>
         <translation>Kan ikke lagre prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="923"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="974"/>
         <source>Saved %1</source>
         <translation>Lagret %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="975"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1026"/>
         <source>Cannot import log</source>
         <translation>Kan ikke importere loggen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1033"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1085"/>
         <source>Recover unsaved work?</source>
         <translation>Gjenopprette ulagret arbeid?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1034"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1086"/>
         <source>RotorTwin did not close normally. Recover the project as it was at the last autosave (%1)?</source>
         <translation>RotorTwin ble ikke avsluttet normalt. Gjenopprette prosjektet slik det var ved siste autolagring (%1)?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1098"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1131"/>
         <source>Recovered the autosaved project</source>
         <translation>Gjenopprettet det autolagrede prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1082"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1110"/>
         <source>Recovery failed</source>
         <translation>Gjenoppretting mislyktes</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1250"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1321"/>
         <source>Model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1252"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1323"/>
         <source>Model response %1 ms</source>
         <translation>Modellrespons %1 ms</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="110"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="113"/>
         <source>Signal</source>
         <translation>Signal</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="114"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="117"/>
         <source> (simulated)</source>
         <translation> (simulert)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="163"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="166"/>
         <source>%1 measured%2</source>
         <translation>%1 målt%2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="212"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="215"/>
         <source>%1/%2 measured%3</source>
         <translation>%1/%2 målt%3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1353"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1427"/>
         <source>shaft speed</source>
         <translation>akselturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1354"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1428"/>
         <source>reference speed</source>
         <translation>referanseturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1413"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1487"/>
         <source>%1 model (live)</source>
         <translation>%1 modell (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1455"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1529"/>
         <source>%1 measured</source>
         <translation>%1 målt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1479"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1553"/>
         <source>%1/%2 model 1x (live)</source>
         <translation>%1/%2 modell 1x (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1516"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1590"/>
         <source>Operating deflection at %1 rpm</source>
         <translation>Driftsutbøyning ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1522"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1596"/>
         <source>1x unbalance response</source>
         <translation>1x ubalanserespons</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1538"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1612"/>
         <source>normalised</source>
         <translation>normalisert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1540"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1614"/>
         <source>Modes at %1 rpm</source>
         <translation>Moder ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1551"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1625"/>
         <source>mode %1: %2 Hz %3</source>
         <translation>mode %1: %2 Hz %3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1587"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1219"/>
         <source>1x operating deflection at %1 rpm</source>
         <translation>1x driftsutbøyning ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1645"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1704"/>
         <source>mode %1 %2 (live)</source>
         <translation>mode %1 %2 (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1671"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1730"/>
         <source>live model</source>
         <translation>direkte modell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1693"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1752"/>
         <source>%1 has no keyphasor: import a log with a keyphasor and probe channels to compare.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 har ingen keyphasor: importer en logg med keyphasor og probekanaler for å sammenligne.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1694"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1753"/>
         <source>No log</source>
-        <translation type="unfinished"></translation>
+        <translation>Ingen logg</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1703"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1762"/>
         <source>Unsaved changes</source>
         <translation>Ulagrede endringer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1704"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1763"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Prosjektet har ulagrede endringer. Lagre dem?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1725"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1784"/>
         <source>Open a rotor model</source>
         <translation>Åpne en rotormodell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1727"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1786"/>
         <source>Rotor models (*.rotor.json)</source>
         <translation>Rotormodeller (*.rotor.json)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1738"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1797"/>
         <source>Open</source>
         <translation>Åpne</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1740"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1799"/>
         <source>Projects and models (*.rotortwin.json *.rotor.json);;All files (*)</source>
         <translation>Prosjekter og modeller (*.rotortwin.json *.rotor.json);;Alle filer (*)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1748"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1807"/>
         <source>Save project</source>
         <translation>Lagre prosjekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1748"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1807"/>
         <source>RotorTwin projects (*.rotortwin.json)</source>
         <translation>RotorTwin-prosjekter (*.rotortwin.json)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1780"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1839"/>
         <source>Export report</source>
         <translation>Eksporter rapport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1780"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1839"/>
         <source>PDF (*.pdf);;HTML (*.html)</source>
         <translation>PDF (*.pdf);;HTML (*.html)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1785"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1844"/>
         <source>Report</source>
         <translation>Rapport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1787"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1846"/>
         <source>Report written to %1</source>
         <translation>Rapport skrevet til %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1797"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1856"/>
         <source>Export 3D view</source>
         <translation>Eksporter 3D-visning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1797"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1856"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-bilde (*.png)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1799"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1822"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1858"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1881"/>
         <source>Export</source>
         <translation>Eksport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1807"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1866"/>
         <source>Export view</source>
         <translation>Eksporter visning</translation>
     </message>
@@ -4379,37 +4445,42 @@ It is shown in the Spectrum view.</source>
         </translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="374"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="357"/>
+        <source>No equivalent stiffness and damping: %1</source>
+        <translation>Ingen ekvivalent stivhet og demping: %1</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="381"/>
         <source>Select a result to accept.</source>
         <translation>Velg et resultat å godta.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="418"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="425"/>
         <source>Identified %1 = %2 N/m and %3 = %4 N s/m into %5</source>
         <translation>Identifisert %1 = %2 N/m og %3 = %4 N s/m i %5</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="424"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="431"/>
         <source>Identified %1 = %2 N/m into %3</source>
         <translation>Identifisert %1 = %2 N/m inn i %3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="431"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="438"/>
         <source>Rejected: %1</source>
         <translation>Avvist: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="436"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="443"/>
         <source> This result has no damping ratio: the damping was left as it was.</source>
         <translation> Dette resultatet har ikke noe dempningsforhold: dempingen ble stående som den var.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="438"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="445"/>
         <source> The damping was left as it was.</source>
         <translation> Dempingen ble stående som den var.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="440"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="447"/>
         <source>Accepted fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</source>
         <translation>Godtok fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</translation>
     </message>
@@ -4597,176 +4668,176 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::SimulationPanel</name>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="43"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="44"/>
         <source>&amp;Run</source>
         <translation>&amp;Kjør</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="44"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="45"/>
         <source>Cancel</source>
         <translation>Avbryt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="62"/>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="85"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="63"/>
         <location filename="../src/workbench/SimulationPanel.cpp" line="86"/>
         <location filename="../src/workbench/SimulationPanel.cpp" line="87"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="88"/>
         <source> rpm</source>
         <translation> o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="74"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="75"/>
         <source>Constant speed</source>
         <translation>Konstant turtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="75"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="76"/>
         <source>Ramp</source>
         <translation>Rampe</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="88"/>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="92"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="89"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="93"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="90"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="91"/>
         <source> N m s/rad</source>
         <translation> N m s/rad</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="91"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="92"/>
         <source> N m/rad</source>
         <translation> N m/rad</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="93"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="94"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="104"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="105"/>
         <source>Proportional gain of the motor speed controller; Kp = Ki = 0 designs both from the drive inertia for a 2 Hz closed loop</source>
         <translation>Proporsjonal forsterkning i motorens turtallsregulator; Kp = Ki = 0 dimensjonerer begge fra drivlinjens treghet for en lukket sløyfe på 2 Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="112"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="113"/>
         <source>Double-click to rename; checked runs are drawn in the views</source>
         <translation>Dobbeltklikk for å gi nytt navn; avkryssede kjøringer tegnes i visningene</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="113"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="114"/>
         <source>Remove run</source>
         <translation>Fjern kjøring</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="117"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="118"/>
         <source>Analysis:</source>
         <translation>Analyse:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="118"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="119"/>
         <source>Speed from:</source>
         <translation>Turtall fra:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="119"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="120"/>
         <source>Speed to:</source>
         <translation>Turtall til:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="120"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="121"/>
         <source>Speed steps:</source>
         <translation>Turtallssteg:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="121"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="122"/>
         <source>Operating speed:</source>
         <translation>Driftsturtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="122"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="123"/>
         <source>Modes:</source>
         <translation>Moder:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="123"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="124"/>
         <source>Reference:</source>
         <translation>Referanse:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="124"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="125"/>
         <source>Reference speed:</source>
         <translation>Referanseturtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="125"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="126"/>
         <source>Ramp from:</source>
         <translation>Rampe fra:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="126"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="127"/>
         <source>Ramp to:</source>
         <translation>Rampe til:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="127"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="128"/>
         <source>Ramp time:</source>
         <translation>Rampetid:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="128"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="129"/>
         <source>Kp:</source>
         <translation>Kp:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="129"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="130"/>
         <source>Ki:</source>
         <translation>Ki:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="130"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="131"/>
         <source>Duration:</source>
         <translation>Varighet:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="131"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="132"/>
         <source>Sample rate:</source>
         <translation>Samplingsrate:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="140"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="141"/>
         <source>Runs:</source>
         <translation>Kjøringer:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="241"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="242"/>
         <source>Speed to must be above speed from.</source>
         <translation>Turtall til må være over turtall fra.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="250"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="251"/>
         <source>Running %1 ...</source>
         <translation>Kjører %1 ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="293"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="295"/>
         <source>Cancelling ...</source>
         <translation>Avbryter ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="305"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="307"/>
         <source>Cancelled; nothing was added.</source>
         <translation>Avbrutt; ingenting ble lagt til.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="311"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="313"/>
         <source>Failed: %1</source>
         <translation>Mislyktes: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="326"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="328"/>
         <source>Done in %1 ms.</source>
         <translation>Ferdig på %1 ms.</translation>
     </message>

@@ -13,9 +13,11 @@ namespace
 {
 namespace sb = sim::balancing;
 
+/// The context lupdate gives a tr() call in this namespace (its texts are in the .ts files
+/// under it; another context here would never find their translations).
 QString tr(const char* text)
 {
-  return QCoreApplication::translate("rotortwin::workbench::BalancingPanel", text);
+  return QCoreApplication::translate("rotortwin::workbench", text);
 }
 
 QString num(double v, int decimals)
