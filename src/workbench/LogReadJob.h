@@ -1,19 +1,19 @@
 #pragma once
 /// Reading (and mapping) a rig log on a worker thread, for the Import panel and the main window:
-/// the io reader streams the file and reports bytes read, the GUI polls that figure for a
-/// progress bar, Cancel sets the reader's cancel flag. The result (a log or the error text in
-/// the user's words) arrives on the GUI thread through finished(); a job that was cancelled or
-/// superseded by a newer start() reports nothing, so a stale result never reaches the project.
+/// the io reader streams the file and reports bytes read, the job shows that figure as progress,
+/// Cancel sets the reader's cancel flag. The result (a log or the error text in the user's words)
+/// arrives on the GUI thread through finished(); a job that was cancelled or superseded by a
+/// newer start() reports nothing, so a stale result never reaches the project. Runs on the
+/// workbench's JobRunner.
 
 #include "io/RigLog.h"
+#include "io/RigLogReader.h"
+#include "workbench/JobRunner.h"
 #include "workbench/LogLoader.h"
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
-#include <QTimer>
 
-#include <atomic>
 #include <functional>
 #include <memory>
 
@@ -38,17 +38,16 @@ public:
   using Work = std::function<std::shared_ptr<const io::RigLog>(const io::ReadOptions& options)>;
 
   explicit LogReadJob(LogErrorPlace place, QObject* parent = nullptr);
-  ~LogReadJob() override;
 
   /// Start `work` on a worker; a job still running is cancelled and its result dropped.
   void start(Work work);
   /// Cancel the running job: finished() is emitted with cancelled set, and the worker stops at
   /// the reader's next progress check.
-  void cancel();
-  bool isRunning() const { return m_running; }
+  void cancel() { m_runner.cancel(); }
+  bool isRunning() const { return m_runner.isRunning(); }
   /// Block in a local event loop (the GUI keeps painting and handling input) until the job
   /// started last has finished; returns at once when none is running.
-  void waitInEventLoop();
+  void waitInEventLoop() { m_runner.waitInEventLoop(); }
 
 Q_SIGNALS:
   /// Fraction of the file read, 0..1000, every 50 ms while a job runs.
@@ -56,17 +55,7 @@ Q_SIGNALS:
   void finished(const rotortwin::workbench::LogReadOutcome& outcome);
 
 private:
-  struct Running
-  {
-    std::atomic<bool> cancel{ false };
-    std::atomic<int> perMille{ 0 };
-  };
-
-  LogErrorPlace m_place;
-  std::shared_ptr<Running> m_current;
-  QTimer m_poll;
-  bool m_running = false;
-  quint64 m_generation = 0;
+  JobRunner m_runner;
 };
 
 } // namespace rotortwin::workbench

@@ -26,6 +26,7 @@
 #include "workbench/LiveTuner.h"
 #include "workbench/LogLoader.h"
 #include "workbench/LogReadJob.h"
+#include "workbench/MenuReactions.h"
 #include "workbench/ModalPanel.h"
 #include "workbench/ModelEditorPanel.h"
 #include "workbench/ProbeStations.h"
@@ -516,17 +517,25 @@ void MainWindow::createActions()
   auto* toolbar = addToolBar(QString());
   toolbar->setObjectName(QStringLiteral("mainToolbar"));
 
-  auto add =
-    [this](
-      QMenu* menu, const QString& objectName, const QString& icon, QKeySequence shortcut, auto slot)
+  // An action in a menu; what it does is connected by add(), or by a reaction class
+  // (MenuReactions.h) that owns it.
+  auto make =
+    [this](QMenu* menu, const QString& objectName, const QString& icon, QKeySequence shortcut)
   {
     auto* a = new QAction(this);
     a->setObjectName(objectName);
     if (!icon.isEmpty())
       a->setIcon(QIcon(icon));
     a->setShortcut(shortcut);
-    connect(a, &QAction::triggered, this, slot);
     menu->addAction(a);
+    return a;
+  };
+  auto add =
+    [this, &make](
+      QMenu* menu, const QString& objectName, const QString& icon, QKeySequence shortcut, auto slot)
+  {
+    QAction* a = make(menu, objectName, icon, shortcut);
+    connect(a, &QAction::triggered, this, slot);
     return a;
   };
   auto* openModelAct = add(m_fileMenu,
@@ -541,20 +550,13 @@ void MainWindow::createActions()
                       &MainWindow::openDialog);
   m_recentMenu = m_fileMenu->addMenu(QString());
   m_recentMenu->setObjectName(QStringLiteral("menuRecent"));
-  auto* importAct = add(m_fileMenu,
-                        QStringLiteral("actImport"),
-                        QStringLiteral(":/icons/import.svg"),
-                        QKeySequence(Qt::CTRL | Qt::Key_I),
-                        [this]
-                        {
-                          for (auto* d : m_docks)
-                            if (d->widget() == m_import)
-                            {
-                              d->show();
-                              d->raise();
-                            }
-                          m_import->pathEdit()->setFocus();
-                        });
+  auto* importAct = make(m_fileMenu,
+                         QStringLiteral("actImport"),
+                         QStringLiteral(":/icons/import.svg"),
+                         QKeySequence(Qt::CTRL | Qt::Key_I));
+  for (auto* d : m_docks)
+    if (d->widget() == m_import)
+      new ShowDockReaction(importAct, d, m_import->pathEdit());
   m_fileMenu->addSeparator();
   auto* saveAct = add(m_fileMenu,
                       QStringLiteral("actSave"),
@@ -628,35 +630,11 @@ void MainWindow::createActions()
                         [this] { m_simulation->cancel(); });
   cancelAct->setEnabled(false);
   connect(m_simulation, &SimulationPanel::runningChanged, cancelAct, &QAction::setEnabled);
-  add(m_analysisMenu,
-      QStringLiteral("actFaults"),
-      QString(),
-      QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F),
-      [this]
-      {
-        // The studies want the window's width and half its height, more than the docked layout
-        // leaves below the views at 1600 x 1000: they open as their own window the first time
-        // (drag the title onto the bottom edge to dock them).
-        if (m_faultsDock->isHidden() && !m_faultsDock->property("placed").toBool())
-        {
-          m_faultsDock->setFloating(true);
-          // Within the window and within the screen (a 1280 x 800 one leaves about 770 px
-          // below the title bar); the pages scroll when they want more.
-          const QRect screen =
-            this->screen() ? this->screen()->availableGeometry() : QRect(0, 0, 1280, 800);
-          const QSize size(std::min({ 1300, width() - 40, screen.width() - 40 }),
-                           std::min({ 760, height() - 60, screen.height() - 90 }));
-          m_faultsDock->resize(size);
-          QRect placed(geometry().center() - QPoint(size.width() / 2, size.height() / 2), size);
-          placed.moveLeft(std::clamp(placed.left(), screen.left(), screen.right() - size.width()));
-          placed.moveTop(
-            std::clamp(placed.top(), screen.top() + 30, screen.bottom() - size.height()));
-          m_faultsDock->move(placed.topLeft());
-          m_faultsDock->setProperty("placed", true);
-        }
-        m_faultsDock->show();
-        m_faultsDock->raise();
-      });
+  auto* faultsAct = make(m_analysisMenu,
+                         QStringLiteral("actFaults"),
+                         QString(),
+                         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
+  new FaultStudiesReaction(faultsAct, this, m_faultsDock);
   add(m_analysisMenu,
       QStringLiteral("actBalancing"),
       QString(),
@@ -698,18 +676,9 @@ void MainWindow::createActions()
         live->raise();
         live->activateWindow();
       });
-  add(m_helpMenu,
-      QStringLiteral("actAbout"),
-      QString(),
-      QKeySequence::HelpContents,
-      [this]
-      {
-        QMessageBox::about(this,
-                           tr("About RotorTwin"),
-                           tr("<b>RotorTwin</b> %1<br>Digital-twin workbench for rotor test rigs "
-                              "(Bently Nevada RK 4).<br>GPL-3.0-or-later.")
-                             .arg(QApplication::applicationVersion()));
-      });
+  auto* aboutAct =
+    make(m_helpMenu, QStringLiteral("actAbout"), QString(), QKeySequence::HelpContents);
+  new AboutReaction(aboutAct, this);
 
   m_logCombo = new QComboBox(this);
   m_logCombo->setObjectName(QStringLiteral("logCombo"));

@@ -147,7 +147,16 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   updateRows();
   connect(m_run, &QPushButton::clicked, this, &SimulationPanel::run);
   connect(m_cancel, &QPushButton::clicked, this, &SimulationPanel::cancel);
-  connect(&m_watcher, &QFutureWatcher<QJsonObject>::finished, this, &SimulationPanel::finished);
+  connect(&m_job, &JobRunner::progress, m_progress, &QProgressBar::setValue);
+  connect(&m_job,
+          &JobRunner::cancelled,
+          this,
+          [this]
+          {
+            jobEnded();
+            m_progress->setValue(0);
+            m_status->setText(tr("Cancelled; nothing was added."));
+          });
   connect(m_document, &ProjectDocument::runsChanged, this, &SimulationPanel::refreshRuns);
   connect(m_runs,
           &QListWidget::itemChanged,
@@ -167,12 +176,7 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   refreshRuns();
 }
 
-SimulationPanel::~SimulationPanel()
-{
-  if (m_cancelFlag)
-    m_cancelFlag->store(true);
-  m_watcher.waitForFinished();
-}
+SimulationPanel::~SimulationPanel() = default; // m_job cancels a run still going
 
 AnalysisParameters SimulationPanel::parameters() const
 {
@@ -222,7 +226,7 @@ void SimulationPanel::updateRows()
 
 void SimulationPanel::run()
 {
-  if (m_watcher.isRunning())
+  if (m_job.isRunning())
     return;
   const AnalysisKind* kind = findAnalysis(m_analysis->currentData().toString());
   if (!kind)
@@ -246,73 +250,51 @@ void SimulationPanel::run()
   m_runningParameters = p;
   m_runningInputs = runInputs(m_document->rotor(), parametersToJson(p));
   m_error.clear();
-  m_cancelFlag = std::make_shared<std::atomic<bool>>(false);
   m_progress->setValue(0);
   m_status->setText(tr("Running %1 ...").arg(kind->name));
   m_run->setEnabled(false);
   m_cancel->setEnabled(true);
-  QPointer<QProgressBar> bar = m_progress;
-  AnalysisContext ctx;
-  ctx.cancel = m_cancelFlag.get();
-  ctx.progress = [bar](double f)
-  {
-    QMetaObject::invokeMethod(
-      bar,
-      [bar, f]
+  m_job.start<QJsonObject>(
+    [run = kind->run, rotor = m_document->rotor(), p](const JobContext& job)
+    {
+      AnalysisContext ctx;
+      ctx.cancel = job.cancelFlag();
+      ctx.progress = [&job](double f) { job.setProgress(f); };
+      try
       {
-        if (bar)
-          bar->setValue(static_cast<int>(f * 1000));
-      },
-      Qt::QueuedConnection);
-  };
-  auto flag = m_cancelFlag; // keeps the flag alive for the worker
-  m_watcher.setFuture(
-    QtConcurrent::run(workerPool(),
-                      [run = kind->run, rotor = m_document->rotor(), p, ctx, flag]() -> QJsonObject
-                      {
-                        try
-                        {
-                          return run(rotor, p, ctx);
-                        }
-                        catch (const AnalysisCancelled&)
-                        {
-                          return { { QStringLiteral("cancelled"), true } };
-                        }
-                        catch (const std::exception& e)
-                        {
-                          return { { QStringLiteral("error"), QString::fromStdString(e.what()) } };
-                        }
-                      }));
+        return run(rotor, p, ctx);
+      }
+      catch (const AnalysisCancelled&)
+      {
+        throw JobCancelled();
+      }
+    },
+    [this](QJsonObject data) { finished(std::move(data)); },
+    [this](const QString& error)
+    {
+      jobEnded();
+      m_progress->setValue(0);
+      m_status->setText(tr("Failed: %1").arg(error));
+    });
   Q_EMIT runningChanged(true);
 }
 
 void SimulationPanel::cancel()
 {
-  if (!m_watcher.isRunning())
-    return;
-  if (m_cancelFlag)
-    m_cancelFlag->store(true);
-  m_status->setText(tr("Cancelling ..."));
+  // Reported at once (cancelled()); the worker stops at its next check and adds nothing.
+  m_job.cancel();
 }
 
-void SimulationPanel::finished()
+void SimulationPanel::jobEnded()
 {
   m_run->setEnabled(true);
   m_cancel->setEnabled(false);
   Q_EMIT runningChanged(false);
-  const QJsonObject data = m_watcher.result();
-  if (data.value(QStringLiteral("cancelled")).toBool() || (m_cancelFlag && m_cancelFlag->load()))
-  {
-    m_progress->setValue(0);
-    m_status->setText(tr("Cancelled; nothing was added."));
-    return;
-  }
-  if (data.contains(QStringLiteral("error")))
-  {
-    m_progress->setValue(0);
-    m_status->setText(tr("Failed: %1").arg(data.value(QStringLiteral("error")).toString()));
-    return;
-  }
+}
+
+void SimulationPanel::finished(QJsonObject data)
+{
+  jobEnded();
   m_progress->setValue(1000);
   RunRecord record;
   record.analysis = m_runningKind;

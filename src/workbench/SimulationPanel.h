@@ -4,8 +4,8 @@
 /// runs are drawn together in the views for comparison.
 
 #include "workbench/AnalysisJobs.h"
+#include "workbench/JobRunner.h"
 
-#include <QFutureWatcher>
 #include <QJsonObject>
 #include <QWidget>
 
@@ -46,7 +46,7 @@ public:
   QDoubleSpinBox* durationSpin() const { return m_duration; }
   QDoubleSpinBox* sampleRateSpin() const { return m_rate; }
   QDoubleSpinBox* rampToSpin() const { return m_rampTo; }
-  bool isRunning() const { return m_watcher.isRunning(); }
+  bool isRunning() const { return m_job.isRunning(); }
   AnalysisParameters parameters() const;
   /// Indices (into the project's runs) of the runs checked for display.
   QVector<int> checkedRuns() const;
@@ -64,7 +64,10 @@ Q_SIGNALS:
   void checkedRunsChanged();
 
 private:
-  void finished();
+  /// The run's data arrived: it becomes a run of the project.
+  void finished(QJsonObject data);
+  /// The run ended (done, failed or cancelled): Run is offered again.
+  void jobEnded();
   void refreshRuns();
   /// Shows the rows the chosen analysis (and reference profile) uses.
   void updateRows();
@@ -91,8 +94,8 @@ private:
   QProgressBar* m_progress;
   QLabel* m_status;
   QListWidget* m_runs;
-  QFutureWatcher<QJsonObject> m_watcher;
-  std::shared_ptr<std::atomic<bool>> m_cancelFlag;
+  /// The run in flight (progress, cancel token, its data or error).
+  JobRunner m_job;
   QString m_runningKind;
   AnalysisParameters m_runningParameters;
   QJsonObject m_runningInputs; ///< model and settings of the running run (for its name)
