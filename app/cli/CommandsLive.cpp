@@ -30,6 +30,7 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -426,10 +427,23 @@ int runLive(const Args& args)
   std::optional<double> firstTimeS;
   std::uint64_t revolutions = 0;
   bool stopping = false;
+  // --duration counts seconds of stream; a source that sends nothing (a broker that is not
+  // reachable, a publisher that stopped) would never advance that clock, so the same number
+  // of seconds without any block, by the wall clock, ends the run too.
+  auto lastBlockAt = std::chrono::steady_clock::now();
   for (;;)
   {
     if (g_interrupted && !stopping)
     {
+      stopping = true;
+      session.stop();
+    }
+    if (duration > 0.0 && !stopping &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - lastBlockAt).count() >=
+          duration)
+    {
+      std::cerr << "rotortwin-cli live: no samples from " << session.source().description()
+                << " for " << duration << " s (--duration); stopping\n";
       stopping = true;
       session.stop();
     }
@@ -446,6 +460,7 @@ int runLive(const Args& args)
     if (p.status != io::SourceStatus::Block)
       continue;
     const io::SampleBlock& b = p.block;
+    lastBlockAt = std::chrono::steady_clock::now();
     if (!tracker || b.channels != trackedChannels)
     {
       printBatch(batch, twin, json);
@@ -557,7 +572,10 @@ const CommandRegistrar kLive{
                          "replay:FILE[,speed=N|max] (a log replayed as a stream) or "
                          "mqtt://HOST:PORT/TOPIC");
       line.value("record", "FILE", "write the session to disk as it arrives");
-      line.value("duration", "S", "stop after S seconds of stream; default at its end");
+      line.value("duration",
+                 "S",
+                 "stop after S seconds of stream, or after S seconds without any samples; default "
+                 "at its end");
       line.value("keyphasor", "NAME", "keyphasor channel; default recognised by name");
       line.value("probes", "A,B", "displacement probes; default recognised by name and unit");
       line.value("batch", "N", "revolutions per line (vector mean); default 10");

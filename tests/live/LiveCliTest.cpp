@@ -157,6 +157,21 @@ private slots:
     QVERIFY(lines.back()["blocks"].toInt() >= 15);
   }
 
+  /// A broker nobody listens at (port 1 on loopback is refused at once): the run does not
+  /// wait forever for a stream that never starts; --duration also bounds the time without
+  /// samples, and the user is told why it stopped.
+  void unreachableBrokerEndsAfterDuration()
+  {
+    const auto r =
+      test::runCli(kCli,
+                   { "live", kModel, "--source", "mqtt://127.0.0.1:1/rig/none", "--duration", "1" },
+                   20000);
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(r.err.contains("no samples from mqtt://127.0.0.1:1/rig/none for 1 s"),
+             r.err.constData());
+    QVERIFY2(r.out.contains("0 revolutions from 0 blocks"), r.out.constData());
+  }
+
   void badSourcesAreNamed()
   {
     auto r = test::runCli(kCli, { "live", kModel, "--source", "ftp://x" });
