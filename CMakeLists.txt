@@ -44,6 +44,7 @@ if(ROTORTWIN_BUILD_GUI)
     InteractionStyle)
 endif()
 
+add_subdirectory(src/core)
 add_subdirectory(src/model)
 add_subdirectory(src/signal)
 add_subdirectory(src/sim)

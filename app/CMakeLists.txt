@@ -12,7 +12,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/cli/HelpText.cpp PROPERT
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.h)
 add_executable(rotortwin-bench ${bench_sources})
-target_link_libraries(rotortwin-bench PRIVATE rotortwin_model rotortwin_sim rotortwin_signal
+target_link_libraries(rotortwin-bench PRIVATE rotortwin_twin rotortwin_model rotortwin_sim rotortwin_signal
   rotortwin_io nlohmann_json::nlohmann_json)
 # The shipped models are read from share/rotortwin when installed (relative to bin/), else from
 # the source tree.

@@ -28,7 +28,7 @@ function(rotortwin_add_test)
 endfunction()
 
 # One folder per layer or feature; each owns its CMakeLists.txt.
-set(test_dirs arch model sim response io signal modal faults estimation balancing cli live)
+set(test_dirs arch model sim response io signal modal faults estimation balancing cli live twin)
 if(ROTORTWIN_BUILD_GUI)
   list(APPEND test_dirs views gui package)
 endif()

@@ -9,6 +9,7 @@
 /// Each reports best-of wall time ("milliseconds") and thread CPU time ("cpu_ms"); the load-case
 /// and identification benchmarks also time the reference (plain, dense) path.
 #include "BenchRegistry.h"
+#include "core/Conventions.h"
 
 #include "model/ModelFile.h"
 #include "sim/RotorAssembler.h"
@@ -77,7 +78,7 @@ std::vector<updating::UpdateTarget> updateTargets(const std::vector<std::string>
       t.speedRpm = rpm;
       t.probe = truth.probes[static_cast<std::size_t>(p)].name;
       t.amplitudeM = std::abs(r(p));
-      t.phaseDeg = -std::arg(r(p)) * 180.0 / 3.14159265358979323846;
+      t.phaseDeg = phaseLagDeg(r(p));
       targets.push_back(t);
     }
   }

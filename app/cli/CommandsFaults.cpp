@@ -17,6 +17,7 @@
 /// Amplitudes are zero-to-peak [m] in JSON, mm in the text tables. Findings use the signal
 /// layer's Finding entries (kind, evidence, confidence, channel, frequency_hz).
 #include "CommandRegistry.h"
+#include "core/Conventions.h"
 #include "io/AtomicFile.h"
 #include "model/JsonErrorText.h"
 
@@ -35,6 +36,7 @@
 #include "sim/faults/ResidualMonitor.h"
 #include "sim/faults/Shard.h"
 #include "sim/updating/ModelUpdater.h"
+#include "twin/TwinDiagnosis.h"
 
 #include <nlohmann/json.hpp>
 
@@ -637,247 +639,130 @@ int runIdentify(const Args& args)
   return 0;
 }
 
-/// Metres per unit of a displacement channel (probe scale 7.874 V/mm for volts).
-double metresPerUnit(const std::string& unit, const std::string& channel, const std::string& file)
-{
-  if (unit == "m")
-    return 1.0;
-  if (unit == "mm")
-    return 1e-3;
-  if (unit == "um" || unit == "\xC2\xB5m" || unit == "micron")
-    return 1e-6;
-  if (unit == "mil")
-    return 25.4e-6;
-  if (unit == "V")
-    return 1e-3 / 7.874;
-  throw std::runtime_error(file + ": channel '" + channel + "' has unit '" + unit +
-                           "'; diagnose-twin needs displacement (m, mm, um, mil, or V at 7.874 "
-                           "V/mm)");
-}
-
-struct LogVectors
-{
-  NxRecord record;
-  bool withPhase = false;
-  std::vector<signal::Finding> findings;
-  nlohmann::ordered_json channels = nlohmann::ordered_json::array();
-};
-
-/// The keyphasor channel of a log: --keyphasor NAME, else the one the log or its channel map
-/// names; nullptr when there is none.
-const io::Channel* keyphasorOf(const io::RigLog& log, const std::optional<std::string>& name)
-{
-  if (name)
-  {
-    const io::Channel* c = log.find(*name);
-    if (c == nullptr)
-      throw std::runtime_error(log.sourcePath + ": no keyphasor channel '" + *name + "'");
-    return c;
-  }
-  if (log.keyphasorChannel && *log.keyphasorChannel < log.channels.size())
-    return &log.channels[*log.keyphasorChannel];
-  return nullptr;
-}
-
-/// 1x..3x per model probe from a log and the signal layer's own spectral findings. With a
-/// keyphasor: complex nx vectors (synchronous resampling, vector mean over the revolutions,
-/// Bently lag) and the mean speed; without: amplitudes from the channel diagnosis.
-LogVectors vectorsOfLog(const std::string& path,
-                        const model::Rotor& rotor,
-                        double rpm,
-                        const std::optional<std::string>& keyphasorName)
-{
-  const io::RigLog log = io::readRigLog(path);
-  LogVectors out;
-  const io::Channel* kp = keyphasorOf(log, keyphasorName);
-  std::optional<signal::KeyphasorPulses> pulses;
-  if (kp != nullptr)
-  {
-    try
-    {
-      pulses = signal::detectKeyphasor(kp->samples, kp->sampleRateHz);
-    }
-    catch (const std::invalid_argument& e)
-    {
-      throw std::runtime_error(path + ": keyphasor channel '" + kp->name + "': " + e.what());
-    }
-    if (!(rpm > 0.0))
-      rpm = signal::speedProfile(*pulses).meanRpm();
-  }
-  if (!(rpm > 0.0))
-    throw UsageError("diagnose-twin: --rpm R (the run's speed) is required without a keyphasor");
-  out.withPhase = pulses.has_value();
-  out.record.speedRpm = rpm;
-  signal::DiagnosisOptions o;
-  o.shaftHz = rpm / 60.0;
-  std::size_t found = 0;
-  const std::vector<int> orders{ 1, 2, 3 };
-  for (const auto& probe : rotor.probes)
-  {
-    const io::Channel* ch = nullptr;
-    for (const auto& c : log.channels)
-      if (c.name == probe.name)
-        ch = &c;
-    std::vector<std::complex<double>> v(3, std::complex<double>(NAN, 0.0));
-    if (ch != nullptr && ch->samples.size() > 1 && ch->sampleRateHz > 0.0)
-    {
-      ++found;
-      o.channel = ch->name;
-      o.unit = ch->unit;
-      const double scale = metresPerUnit(ch->unit, ch->name, path);
-      const signal::ChannelDiagnosis d = signal::diagnoseChannel(ch->samples, ch->sampleRateHz, o);
-      if (pulses)
-      {
-        try
-        {
-          const signal::VectorTrack track = signal::trackVectors(
-            signal::resampleSynchronous(
-              ch->samples, ch->sampleRateHz, *pulses, 128, ch->startOffsetS - kp->startOffsetS),
-            orders,
-            ch->unit);
-          for (std::size_t h = 0; h < 3; ++h)
-            v[h] = track.mean(orders[h]).phasor() * scale;
-        }
-        catch (const std::invalid_argument& e)
-        {
-          throw std::runtime_error(path + ": channel '" + ch->name + "': " + e.what());
-        }
-      }
-      else
-        for (std::size_t h = 0; h < 3 && h < d.harmonicAmplitude.size(); ++h)
-          v[h] = d.harmonicAmplitude[h] * scale;
-      out.findings.insert(out.findings.end(), d.findings.begin(), d.findings.end());
-      nlohmann::ordered_json cj{
-        { "channel", ch->name },
-        { "zone",
-          d.zone ? nlohmann::ordered_json(signal::toString(*d.zone))
-                 : nlohmann::ordered_json(nullptr) },
-        { "rms_velocity_mm_per_s",
-          d.rmsVelocityMmPerS ? nlohmann::ordered_json(*d.rmsVelocityMmPerS)
-                              : nlohmann::ordered_json(nullptr) },
-        { "amplitude_m", { std::abs(v[0]), std::abs(v[1]), std::abs(v[2]) } }
-      };
-      if (pulses)
-        cj["phase_deg"] = { signal::phaseLagDegOf(v[0]),
-                            signal::phaseLagDegOf(v[1]),
-                            signal::phaseLagDegOf(v[2]) };
-      out.channels.push_back(cj);
-    }
-    out.record.value.push_back(v);
-  }
-  if (found == 0)
-    throw std::runtime_error(path + ": no channel named like a model probe (" +
-                             rotor.probes.front().name + ", ...)");
-  return out;
-}
-
+/// diagnose-twin: the twin's one diagnosis (twin/TwinDiagnosis.h), the same as the workbench's
+/// Faults > Diagnosis page.
 int runDiagnoseTwin(const Args& args)
 {
   const std::string logPath = args.positional(0, "LOG");
   const model::Rotor rotor = model::readModelFile(args.required("model"));
-  const std::vector<int> orders{ 1, 2, 3 };
-  LogVectors measured =
-    vectorsOfLog(logPath, rotor, args.number("rpm", 0.0), args.value("keyphasor"));
-  const double rpm = measured.record.speedRpm;
-  const FaultResponse twinResponse = faultResponse(rotor, {}, rpm, true);
-  const NxRecord twin = twinRecord(twinResponse, orders);
-  std::vector<std::string> probes;
-  for (const auto& p : rotor.probes)
-    probes.push_back(p.name);
-  ResidualMonitor monitor(probes, orders, !measured.withPhase);
-  // Missing probes: compare as equal to the twin (no evidence either way).
-  for (std::size_t p = 0; p < probes.size(); ++p)
-    for (std::size_t o = 0; o < orders.size(); ++o)
-      if (!std::isfinite(measured.record.value[p][o].real()))
-        measured.record.value[p][o] = twin.value[p][o];
-  std::string thresholds = "25 % of the twin amplitude, at least 2 um; phase 30 deg";
+  twin::TwinDiagnosisOptions options;
+  options.vectors.speedRpm = args.number("rpm", 0.0);
+  options.vectors.keyphasorChannel = args.value("keyphasor").value_or("");
+  const io::RigLog log = io::readRigLog(logPath);
+  std::optional<io::RigLog> reference;
   if (auto ref = args.value("reference"))
+    reference = io::readRigLog(*ref);
+  twin::TwinDiagnosisInput input;
+  input.log = &log;
+  input.logName = logPath;
+  input.rotor = &rotor;
+  if (reference)
   {
-    LogVectors healthy = vectorsOfLog(*ref, rotor, rpm, args.value("keyphasor"));
-    if (healthy.withPhase != measured.withPhase)
-      throw std::runtime_error(*ref + ": the reference and " + logPath +
-                               " must both have a keyphasor or both not");
-    for (std::size_t p = 0; p < probes.size(); ++p)
-      for (std::size_t o = 0; o < orders.size(); ++o)
-        if (!std::isfinite(healthy.record.value[p][o].real()))
-          healthy.record.value[p][o] = twin.value[p][o];
-    monitor.learn({ healthy.record }, { twin });
-    thresholds = "learned from " + *ref;
+    input.reference = &*reference;
+    input.referenceName = *args.value("reference");
   }
-  const auto residuals = monitor.evaluate(measured.record, twin);
-  std::vector<signal::Finding> findings = residualFindings(residuals, rpm);
-  for (auto& f : measured.findings)
-    findings.push_back(f);
-  signal::sortByConfidence(findings);
+  const twin::TwinDiagnosisResult r = twin::diagnoseAgainstTwin(input, options);
   if (args.flag("json"))
   {
     Json j;
     j["file"] = logPath;
     j["model"] = rotor.name;
-    j["speed_rpm"] = rpm;
-    j["thresholds"] = thresholds;
+    j["speed_rpm"] = r.speedRpm;
+    j["speed_source"] = r.speedSource;
+    j["thresholds"] = r.thresholds;
     j["amplitude_kind"] = "zero_to_peak";
-    j["residual_kind"] = measured.withPhase ? "complex" : "magnitude";
+    j["residual_kind"] = !r.monitorRan ? "none" : r.withPhase ? "complex" : "magnitude";
+    j["orders"] = r.orders;
     j["phase_convention"] = "lag from the keyphasor pulse to the next positive peak, degrees; "
                             "difference = measured - twin in (-180, 180]";
-    j["channels"] = measured.channels;
-    Json rj = Json::array();
-    for (const auto& r : residuals)
-    {
-      Json e{ { "probe", r.probe },
-              { "order", r.order },
-              { "measured_m", r.measuredM },
-              { "twin_m", r.twinM },
-              { "residual_m", r.residualM },
-              { "threshold_m", r.thresholdM },
-              { "amplitude_residual_m", r.amplitudeResidualM },
-              { "amplitude_threshold_m", r.amplitudeThresholdM },
-              { "amplitude_exceeded", r.amplitudeExceeded } };
-      if (r.phaseValid)
+    Json cj = Json::array();
+    if (r.measured)
+      for (const auto& pv : r.measured->probes)
       {
-        e["measured_phase_deg"] = r.measuredPhaseDeg;
-        e["twin_phase_deg"] = r.twinPhaseDeg;
-        e["phase_difference_deg"] = r.phaseDifferenceDeg;
-        e["phase_threshold_deg"] = r.phaseThresholdDeg;
+        if (!pv.measured)
+          continue;
+        Json c{ { "probe", pv.probe }, { "channel", pv.channel } };
+        for (const auto& s : r.channels)
+          if (s.channel == pv.channel)
+          {
+            c["zone"] = s.zone ? Json(signal::toString(*s.zone)) : Json(nullptr);
+            c["rms_velocity_mm_per_s"] =
+              s.rmsVelocityMmPerS ? Json(*s.rmsVelocityMmPerS) : Json(nullptr);
+          }
+        Json amplitude = Json::array(), phase = Json::array();
+        for (const auto& z : pv.phasorM)
+        {
+          amplitude.push_back(std::abs(z));
+          phase.push_back(phaseLagDeg(z));
+        }
+        c["amplitude_m"] = amplitude;
+        if (r.withPhase)
+          c["phase_deg"] = phase;
+        cj.push_back(c);
+      }
+    j["channels"] = cj;
+    Json rj = Json::array();
+    for (const auto& e : r.residuals)
+    {
+      Json o{ { "probe", e.probe },
+              { "order", e.order },
+              { "measured_m", e.measuredM },
+              { "twin_m", e.twinM },
+              { "residual_m", e.residualM },
+              { "threshold_m", e.thresholdM },
+              { "amplitude_residual_m", e.amplitudeResidualM },
+              { "amplitude_threshold_m", e.amplitudeThresholdM },
+              { "amplitude_exceeded", e.amplitudeExceeded } };
+      if (e.phaseValid)
+      {
+        o["measured_phase_deg"] = e.measuredPhaseDeg;
+        o["twin_phase_deg"] = e.twinPhaseDeg;
+        o["phase_difference_deg"] = e.phaseDifferenceDeg;
+        o["phase_threshold_deg"] = e.phaseThresholdDeg;
       }
       else
-        e["phase_difference_deg"] = nullptr;
-      e["phase_exceeded"] = r.phaseExceeded;
-      e["exceeded"] = r.exceeded;
-      rj.push_back(e);
+        o["phase_difference_deg"] = nullptr;
+      o["phase_exceeded"] = e.phaseExceeded;
+      o["exceeded"] = e.exceeded;
+      rj.push_back(o);
     }
     j["residuals"] = rj;
     Json fj = Json::array();
-    for (const auto& f : findings)
+    for (const auto& [f, source] : r.findings)
     {
       Json e{ { "kind", f.kind },
               { "evidence", f.evidence },
               { "confidence", f.confidence },
-              { "channel", f.channel } };
+              { "channel", f.channel },
+              { "source", twin::toString(source) } };
       e["frequency_hz"] = f.frequencyHz ? Json(*f.frequencyHz) : Json(nullptr);
       fj.push_back(e);
     }
     j["findings"] = fj;
+    j["notes"] = r.notes;
     std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
-  std::cout << logPath << " against the twin " << rotor.name << " at " << fmt("%.1f", rpm)
-            << " rpm (thresholds: " << thresholds << ")\n";
-  for (const auto& r : residuals)
+  std::cout << logPath << " against the twin " << rotor.name << " at " << fmt("%.1f", r.speedRpm)
+            << " rpm (" << r.speedSource
+            << "; thresholds: " << (r.monitorRan ? r.thresholds : "no residual monitor") << ")\n";
+  for (const auto& e : r.residuals)
   {
-    std::cout << "  " << r.probe << " " << r.order << "x  measured "
-              << fmt("%.2f", r.measuredM * 1e6) << " um  twin " << fmt("%.2f", r.twinM * 1e6)
-              << " um  residual " << fmt("%.2f", r.residualM * 1e6) << " um";
-    if (r.phaseValid)
-      std::cout << "  phase " << fmt("%.1f", r.measuredPhaseDeg) << " vs "
-                << fmt("%.1f", r.twinPhaseDeg) << " deg (" << fmt("%+.1f", r.phaseDifferenceDeg)
+    std::cout << "  " << e.probe << " " << e.order << "x  measured "
+              << fmt("%.2f", e.measuredM * 1e6) << " um  twin " << fmt("%.2f", e.twinM * 1e6)
+              << " um  residual " << fmt("%.2f", e.residualM * 1e6) << " um";
+    if (e.phaseValid)
+      std::cout << "  phase " << fmt("%.1f", e.measuredPhaseDeg) << " vs "
+                << fmt("%.1f", e.twinPhaseDeg) << " deg (" << fmt("%+.1f", e.phaseDifferenceDeg)
                 << ")";
-    std::cout << (r.exceeded ? "  EXCEEDS" : "") << "\n";
+    std::cout << (e.exceeded ? "  EXCEEDS" : "") << "\n";
   }
-  std::cout << (findings.empty() ? "findings: none\n" : "findings:\n");
-  for (const auto& f : findings)
+  std::cout << (r.findings.empty() ? "findings: none\n" : "findings:\n");
+  for (const auto& [f, source] : r.findings)
     std::cout << "  " << f.kind << "  confidence " << fmt("%.2f", f.confidence) << "  ["
-              << f.channel << "] " << f.evidence << "\n";
+              << f.channel << "] (" << twin::toString(source) << ") " << f.evidence << "\n";
+  for (const auto& n : r.notes)
+    std::cout << "note: " << n << "\n";
   return 0;
 }
 

@@ -21,6 +21,7 @@
 #include "CommandRegistry.h"
 #include "MemoryBudget.h"
 #include "ModelWarnings.h"
+#include "core/Conventions.h"
 #include "io/AtomicFile.h"
 
 #include "model/ModelFile.h"
@@ -54,7 +55,7 @@ namespace rotortwin::cli
 
 namespace
 {
-constexpr double kRpm = std::numbers::pi / 30.0;
+constexpr double kRpm = radPerSFromRpm(1.0);
 
 std::string fmt(const char* format, double v)
 {

@@ -4,6 +4,7 @@
 #define JSON_DIAGNOSTICS 1
 
 #include "io/ChannelMap.h"
+#include "core/Conventions.h"
 
 #include "io/AtomicFile.h"
 #include "io/RigLogError.h"
@@ -51,45 +52,34 @@ bool globMatch(std::string_view pattern, std::string_view text)
   return p == pattern.size();
 }
 
-struct UnitFactor
+/// A transducer's electrical output unit (the numerator of a sensitivity such as V/mm): a voltage
+/// (V, mV, uV) or a charge (pC), from the one unit table (core/Conventions.h).
+std::optional<UnitScale> electricalUnit(std::string_view name)
 {
-  const char* name;
-  double toSi;
-  const char* siUnit;
-};
+  const auto u = unitScale(name);
+  if (!u || u->scaling != AmplitudeScaling::Instantaneous ||
+      (u->quantity != PhysicalQuantity::Voltage && u->quantity != PhysicalQuantity::Charge))
+    return std::nullopt;
+  return u;
+}
 
-/// Electrical (numerator) units of a transducer sensitivity, factor to the base unit.
-constexpr UnitFactor kElectricalUnits[] = { { "V", 1.0, "V" },
-                                            { "mV", 1e-3, "V" },
-                                            { "uV", 1e-6, "V" },
-                                            { "pC", 1.0, "pC" } };
-
-/// Physical (denominator) units of a sensitivity, factor to SI.
-constexpr UnitFactor kPhysicalUnits[] = {
-  { "m", 1.0, "m" },           { "mm", 1e-3, "m" },
-  { "um", 1e-6, "m" },         { "mil", 25.4e-6, "m" },
-  { "g", 9.80665, "m/s^2" },   { "m/s^2", 1.0, "m/s^2" },
-  { "(m/s^2)", 1.0, "m/s^2" }, { "m/s", 1.0, "m/s" },
-  { "(m/s)", 1.0, "m/s" },     { "mm/s", 1e-3, "m/s" },
-  { "(mm/s)", 1e-3, "m/s" },   { "in/s", 0.0254, "m/s" },
-  { "(in/s)", 0.0254, "m/s" }, { "N", 1.0, "N" },
-  { "kN", 1e3, "N" },          { "lbf", 4.4482216152605, "N" }
-};
-
-const UnitFactor* findUnit(const UnitFactor* begin, const UnitFactor* end, std::string_view name)
+/// The physical unit a sensitivity is per (its denominator: a displacement, velocity,
+/// acceleration or force), from the same table.
+std::optional<UnitScale> physicalUnit(std::string_view name)
 {
-  for (auto* u = begin; u != end; ++u)
-    if (name == u->name)
-      return u;
-  return nullptr;
+  const auto u = unitScale(name);
+  if (!u || u->scaling != AmplitudeScaling::Instantaneous ||
+      u->quantity == PhysicalQuantity::Voltage || u->quantity == PhysicalQuantity::Charge)
+    return std::nullopt;
+  return u;
 }
 
 /// Factor from a voltage unit to another (V, mV, uV), or nullopt when not both voltages.
 std::optional<double> voltageRatio(const std::string& from, const std::string& to)
 {
-  const auto* a = findUnit(std::begin(kElectricalUnits), std::end(kElectricalUnits), from);
-  const auto* b = findUnit(std::begin(kElectricalUnits), std::end(kElectricalUnits), to);
-  if (!a || !b || std::string(a->siUnit) != b->siUnit)
+  const auto a = electricalUnit(from);
+  const auto b = electricalUnit(to);
+  if (!a || !b || a->quantity != b->quantity)
     return std::nullopt;
   return a->toSi / b->toSi;
 }
@@ -201,19 +191,20 @@ ChannelMap channelMapFromDocument(const nlohmann::json& doc, const std::string& 
                             e.sensitivityUnit + "\"");
       const std::string num = e.sensitivityUnit.substr(0, slash);
       const std::string den = e.sensitivityUnit.substr(slash + 1);
-      const auto* el = findUnit(std::begin(kElectricalUnits), std::end(kElectricalUnits), num);
-      const auto* ph = findUnit(std::begin(kPhysicalUnits), std::end(kPhysicalUnits), den);
+      const auto el = electricalUnit(num);
+      const auto ph = physicalUnit(den);
       if (!el || !ph)
         throw RigLogError(sourceName,
                           where + ".sensitivity_unit: unknown unit \"" + e.sensitivityUnit + "\"");
       // input [num] / sensitivity [num/den] = value [den]; times ph->toSi gives SI.
       e.scale = ph->toSi / *e.sensitivity;
       e.inputUnit = num;
-      if (!e.unit.empty() && e.unit != ph->siUnit)
+      const std::string siUnit = siUnitOf(ph->quantity);
+      if (!e.unit.empty() && e.unit != siUnit)
         throw RigLogError(sourceName,
                           where + ".unit: a sensitivity in " + e.sensitivityUnit + " gives " +
-                            ph->siUnit + ", not " + e.unit);
-      e.unit = ph->siUnit;
+                            siUnit + ", not " + e.unit);
+      e.unit = siUnit;
     }
     if (!e.probe.empty() && !probeNames.insert(e.probe).second)
       throw RigLogError(sourceName, where + ".probe: duplicate probe name \"" + e.probe + "\"");

@@ -1,4 +1,5 @@
 #include "io/VectorTable.h"
+#include "core/Conventions.h"
 
 #include "io/RigLogError.h"
 #include "io/TextNumbers.h"
@@ -36,14 +37,20 @@ double metresPer(AmplitudeUnit unit)
 
 std::optional<AmplitudeUnit> parseAmplitudeUnit(std::string_view text)
 {
-  if (text == "mil" || text == "mils")
-    return AmplitudeUnit::Mil;
-  if (text == "um" || text == "µm" || text == "micrometre" || text == "micron")
+  // The one unit table (core/Conventions.h) decides what a length is; a vector table names its
+  // unit exactly, so no scaling suffix is taken here.
+  if (text == "micrometre")
     return AmplitudeUnit::Micrometre;
-  if (text == "mm")
-    return AmplitudeUnit::Millimetre;
-  if (text == "m")
-    return AmplitudeUnit::Metre;
+  const auto u = unitScale(text);
+  if (!u || u->quantity != PhysicalQuantity::Displacement ||
+      u->scaling != AmplitudeScaling::Instantaneous)
+    return std::nullopt;
+  for (const AmplitudeUnit unit : { AmplitudeUnit::Mil,
+                                    AmplitudeUnit::Micrometre,
+                                    AmplitudeUnit::Millimetre,
+                                    AmplitudeUnit::Metre })
+    if (metresPer(unit) == u->toSi)
+      return unit;
   return std::nullopt;
 }
 
@@ -65,11 +72,7 @@ std::string unitName(AmplitudeUnit unit)
 
 double MeasuredVector::phaseLagDeg() const
 {
-  double lag = -std::arg(phasorM) * 180.0 / std::numbers::pi;
-  lag = std::fmod(lag, 360.0);
-  if (lag < 0.0)
-    lag += 360.0;
-  return lag;
+  return rotortwin::phaseLagDeg(phasorM);
 }
 
 namespace

@@ -1,4 +1,5 @@
 #include "model/Rotor.h"
+#include "core/Conventions.h"
 
 #include <algorithm>
 
@@ -61,7 +62,6 @@ const Material* Rotor::findMaterial(const std::string& materialName) const
 
 DiskMassProperties diskMassProperties(const DiskGeometry& g, double densityKgPerM3)
 {
-  constexpr double kPi = 3.14159265358979323846;
   const double do2 = g.outerDiameterM * g.outerDiameterM;
   const double di2 = g.boreDiameterM * g.boreDiameterM;
   DiskMassProperties p;
@@ -73,7 +73,6 @@ DiskMassProperties diskMassProperties(const DiskGeometry& g, double densityKgPer
 
 double shaftMassKg(const Rotor& rotor)
 {
-  constexpr double kPi = 3.14159265358979323846;
   // Integral over a section of (pi/4) d(z)^2 for d linear from a to b: (pi/4) L (a^2+ab+b^2)/3.
   const auto squareMean = [](double a, double b) { return (a * a + a * b + b * b) / 3.0; };
   double mass = 0.0;

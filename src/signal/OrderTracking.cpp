@@ -1,4 +1,5 @@
 #include "signal/OrderTracking.h"
+#include "core/Conventions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,18 +11,12 @@ namespace rotortwin::signal
 
 std::complex<double> SynchronousVector::phasor() const
 {
-  return std::polar(amplitude, -phaseLagDeg * std::numbers::pi / 180.0);
+  return phasorFromLag(amplitude, phaseLagDeg);
 }
 
 double phaseLagDegOf(std::complex<double> p)
 {
-  double lag = -std::arg(p) * 180.0 / std::numbers::pi;
-  lag = std::fmod(lag, 360.0);
-  if (lag < 0.0)
-    lag += 360.0;
-  if (lag >= 360.0)
-    lag -= 360.0;
-  return lag;
+  return rotortwin::phaseLagDeg(p);
 }
 
 SynchronousVector SynchronousVector::fromPhasor(int order, std::complex<double> p)

@@ -1,4 +1,5 @@
 #include "signal/OverallValues.h"
+#include "core/Conventions.h"
 
 #include "signal/Fft.h"
 
@@ -113,37 +114,22 @@ std::vector<double> convertQuantity(std::span<const double> x,
 
 std::optional<QuantityUnit> quantityOfUnit(const std::string& unitText)
 {
-  std::string u;
-  for (char c : unitText)
-    if (c != ' ')
-      u += c;
-  // Strip a scaling suffix such as "pk" or "rms" that spectra add.
-  for (const char* suffix : { "pk", "pp", "rms" })
+  // The one unit table (core/Conventions.h); a scaling suffix ("pk", "pp", "rms") that spectra
+  // add does not change the factor.
+  const auto u = unitScale(unitText);
+  if (!u)
+    return std::nullopt;
+  switch (u->quantity)
   {
-    const std::string s(suffix);
-    if (u.size() > s.size() && u.compare(u.size() - s.size(), s.size(), s) == 0)
-      u = u.substr(0, u.size() - s.size());
+    case PhysicalQuantity::Displacement:
+      return QuantityUnit{ Quantity::Displacement, u->toSi };
+    case PhysicalQuantity::Velocity:
+      return QuantityUnit{ Quantity::Velocity, u->toSi };
+    case PhysicalQuantity::Acceleration:
+      return QuantityUnit{ Quantity::Acceleration, u->toSi };
+    default:
+      return std::nullopt; // force, voltage, charge: not a motion
   }
-  using Q = Quantity;
-  if (u == "m")
-    return QuantityUnit{ Q::Displacement, 1.0 };
-  if (u == "mm")
-    return QuantityUnit{ Q::Displacement, 1e-3 };
-  if (u == "um" || u == "µm" || u == "micron")
-    return QuantityUnit{ Q::Displacement, 1e-6 };
-  if (u == "mil" || u == "mils")
-    return QuantityUnit{ Q::Displacement, 25.4e-6 };
-  if (u == "m/s")
-    return QuantityUnit{ Q::Velocity, 1.0 };
-  if (u == "mm/s")
-    return QuantityUnit{ Q::Velocity, 1e-3 };
-  if (u == "in/s" || u == "ips")
-    return QuantityUnit{ Q::Velocity, 25.4e-3 };
-  if (u == "m/s^2" || u == "m/s2" || u == "m/s²")
-    return QuantityUnit{ Q::Acceleration, 1.0 };
-  if (u == "g")
-    return QuantityUnit{ Q::Acceleration, 9.80665 };
-  return std::nullopt;
 }
 
 double rmsVelocityMmPerS(std::span<const double> x,

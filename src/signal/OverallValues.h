@@ -48,9 +48,11 @@ std::vector<double> convertQuantity(std::span<const double> x,
                                     double bandLowHz,
                                     double bandHighHz);
 
-/// What a unit text measures and the factor to SI: "m", "mm", "um", "mil" (displacement),
-/// "m/s", "mm/s", "in/s" (velocity), "m/s^2", "m/s2", "g" (acceleration, g = 9.80665 m/s^2).
-/// A trailing scaling suffix ("pk", "pp", "rms") is ignored. Empty for unknown units.
+/// What a unit text measures and the factor to SI, from the one unit table of
+/// core/Conventions.h (unitScale): "m", "mm", "um", "mil" (displacement), "m/s", "mm/s", "in/s"
+/// (velocity), "m/s^2", "m/s2", "g" (acceleration, g = 9.80665 m/s^2). A trailing scaling
+/// suffix ("pk", "pp", "rms") does not change the factor. Empty for units that are not a motion
+/// (volts, newtons) or unknown.
 struct QuantityUnit
 {
   Quantity quantity = Quantity::Displacement;

@@ -1,4 +1,5 @@
 #include "sim/HarmonicLoad.h"
+#include "core/Conventions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -117,12 +118,7 @@ double phaseLagDegOf(std::complex<double> phasor)
 {
   if (phasor == std::complex<double>(0.0, 0.0))
     return 0.0;
-  double deg = -std::arg(phasor) * 180.0 / std::numbers::pi;
-  deg = std::fmod(deg, 360.0);
-  if (deg < 0.0)
-    deg += 360.0;
-  if (deg >= 360.0)
-    deg -= 360.0;
+  const double deg = rotortwin::phaseLagDeg(phasor);
   return deg;
 }
 

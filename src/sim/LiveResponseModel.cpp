@@ -1,4 +1,5 @@
 #include "sim/LiveResponseModel.h"
+#include "core/Conventions.h"
 
 #include "sim/IllinoisRoot.h"
 
@@ -29,8 +30,7 @@ namespace rotortwin::sim
 
 namespace
 {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr double kRpmToRadPerS = kTwoPi / 60.0;
+constexpr double kRpmToRadPerS = radPerSFromRpm(1.0);
 
 double msSince(std::chrono::steady_clock::time_point t0)
 {

@@ -1,4 +1,5 @@
 #include "sim/ModalAnalysis.h"
+#include "core/Conventions.h"
 
 #include <Eigen/SparseLU>
 
@@ -13,11 +14,10 @@ namespace rotortwin::sim
 
 namespace
 {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 double rpmToRadPerS(double rpm)
 {
-  return rpm * kTwoPi / 60.0;
+  return radPerSFromRpm(rpm);
 }
 
 struct Candidate

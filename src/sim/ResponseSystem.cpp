@@ -1,4 +1,5 @@
 #include "sim/ResponseSystem.h"
+#include "core/Conventions.h"
 
 #include "sim/RotorAssembler.h"
 
@@ -70,7 +71,7 @@ ResponseSystem ResponseSystem::fromAssembler(const RotorAssembler& assembler)
   for (double s : rpm)
   {
     SystemMatrices m = s == rpm.front() ? first : assembler.at(s);
-    breaks.push_back(s * std::numbers::pi / 30.0);
+    breaks.push_back(radPerSFromRpm(s));
     K.push_back(std::move(m.K));
     C.push_back(std::move(m.C));
   }

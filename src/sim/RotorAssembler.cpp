@@ -1,4 +1,5 @@
 #include "sim/RotorAssembler.h"
+#include "core/Conventions.h"
 
 #include "sim/BearingElement.h"
 #include "sim/RigidDiskElement.h"
@@ -310,7 +311,7 @@ SystemMatrices RotorAssembler::at(double speedRpm) const
 {
   SystemMatrices m = m_impl->base;
   if (m_impl->rotatingDamping)
-    m.K += (speedRpm * std::acos(-1.0) / 30.0) * m_impl->circulatory;
+    m.K += radPerSFromRpm(speedRpm) * m_impl->circulatory;
   for (const auto& s : bearingStamps(speedRpm))
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j)

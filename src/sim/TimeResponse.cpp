@@ -1,4 +1,5 @@
 #include "sim/TimeResponse.h"
+#include "core/Conventions.h"
 
 #include "sim/HarmonicResponse.h"
 #include "sim/NewmarkIntegrator.h"
@@ -111,7 +112,7 @@ RotorSimulation simulateUnbalance(const RotorAssembler& assembler,
 {
   if (!std::isfinite(options.speedRpm) || options.speedRpm < 0)
     throw std::invalid_argument("simulate: speed must be finite and >= 0 rpm");
-  const double omega = options.speedRpm * std::numbers::pi / 30.0;
+  const double omega = radPerSFromRpm(options.speedRpm);
   const ResponseSystem system = ResponseSystem::fromAssembler(assembler);
   const auto loads = unbalanceLoads(assembler.rotor());
   const auto forcing =

@@ -1,4 +1,5 @@
 #include "sim/UnbalanceResponse.h"
+#include "core/Conventions.h"
 
 #include "sim/RotorAssembler.h"
 
@@ -12,7 +13,7 @@ namespace rotortwin::sim
 
 namespace
 {
-constexpr double kRpmToRadPerS = std::numbers::pi / 30.0;
+constexpr double kRpmToRadPerS = radPerSFromRpm(1.0);
 }
 
 Eigen::MatrixXd probeRows(const RotorAssembler& assembler, std::vector<std::string>* names)

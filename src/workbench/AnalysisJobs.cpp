@@ -1,4 +1,5 @@
 #include "workbench/AnalysisJobs.h"
+#include "core/Conventions.h"
 
 #include "signal/Spectrum.h"
 #include "sim/CampbellDiagram.h"
@@ -61,10 +62,7 @@ QJsonObject runUnbalance(const model::Rotor& rotor,
     for (const auto& row : r.probePhasors)
     {
       amplitude.push_back(std::abs(row[k]));
-      double lag = -std::arg(row[k]) * 180.0 / M_PI;
-      if (lag < 0)
-        lag += 360.0;
-      phase.push_back(lag);
+      phase.push_back(phaseLagDeg(row[k]));
     }
     probe[QStringLiteral("amplitude_m")] = toArray(amplitude);
     probe[QStringLiteral("phase_lag_deg")] = toArray(phase);
@@ -224,7 +222,7 @@ QJsonObject runCriticalSpeeds(const model::Rotor& rotor,
   return data;
 }
 
-constexpr double kRadPerSPerRpm = 2.0 * M_PI / 60.0;
+constexpr double kRadPerSPerRpm = radPerSFromRpm(1.0);
 
 /// Time response with PI speed control (sim::runSpeedControlled): the probe traces, shaft and
 /// reference speed and motor torque, and from them (signal library) the keyphasor of the run,

@@ -1,5 +1,7 @@
 #include "workbench/ComparePanel.h"
 
+#include "core/Conventions.h"
+
 #include "workbench/AppSettings.h"
 
 #include <QBarCategoryAxis>
@@ -18,15 +20,6 @@
 
 namespace rotortwin::workbench
 {
-namespace
-{
-double lagDeg(std::complex<double> p)
-{
-  double lag = -std::arg(p) * 180.0 / M_PI;
-  return lag < 0 ? lag + 360.0 : lag;
-}
-} // namespace
-
 QVector<ComparisonRow> compareProbes(const MeasurementSummary& measured,
                                      const SteadyStateResult& model,
                                      QStringList* notes)
@@ -51,16 +44,12 @@ QVector<ComparisonRow> compareProbes(const MeasurementSummary& measured,
     row.probe = QString::fromStdString(m.probe);
     row.measuredM = std::abs(m.oneX) * toMetres;
     row.modelM = std::abs(model.operatingProbePhasors[k]);
-    row.measuredPhaseDeg = lagDeg(m.oneX);
-    row.modelPhaseDeg = lagDeg(model.operatingProbePhasors[k]);
+    row.measuredPhaseDeg = phaseLagDeg(m.oneX);
+    row.modelPhaseDeg = phaseLagDeg(model.operatingProbePhasors[k]);
     row.errorPercent = (row.modelM - row.measuredM) / row.measuredM * 100.0;
     row.chi = row.modelM > 0 ? row.measuredM / row.modelM : std::nan("");
-    double d = row.modelPhaseDeg - row.measuredPhaseDeg;
-    while (d > 180.0)
-      d -= 360.0;
-    while (d <= -180.0)
-      d += 360.0;
-    row.phaseErrorDeg = d;
+    // Measured minus model, like the residual monitor (core/Conventions.h).
+    row.phaseErrorDeg = phaseDifferenceDeg(row.measuredPhaseDeg, row.modelPhaseDeg);
     rows.append(row);
   }
   return rows;

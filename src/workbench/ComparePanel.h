@@ -25,7 +25,8 @@ struct ComparisonRow
   double modelPhaseDeg = 0.0;
   double errorPercent = 0.0;
   double chi = 0.0;
-  /// Phase difference model - measured wrapped to (-180, 180].
+  /// Phase difference measured - model lag wrapped to (-180, 180] (core/Conventions.h: every
+  /// difference in RotorTwin is measured minus model, as in the residual monitor).
   double phaseErrorDeg = 0.0;
 };
 

@@ -1,9 +1,12 @@
 #include "workbench/FaultsPanel.h"
+#include "core/Conventions.h"
 
 #include "signal/Diagnosis.h"
 #include "sim/RotorAssembler.h"
 #include "sim/faults/FaultModel.h"
 #include "sim/updating/ParameterPath.h"
+#include "twin/NxVectors.h"
+#include "twin/TwinDiagnosis.h"
 #include "views/ResidualMapView.h"
 #include "views/TornadoView.h"
 #include "workbench/MeasurementSummary.h"
@@ -58,13 +61,13 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double wrapDeg(double deg)
 {
-  deg = std::fmod(deg, 360.0);
-  return deg < 0.0 ? deg + 360.0 : deg;
+  return wrapDeg360(deg);
 }
 
+/// The angle of z counter-clockwise from +x in degrees [0, 360) (not a phase lag).
 double degOf(std::complex<double> z)
 {
-  return wrapDeg(std::arg(z) * 180.0 / std::numbers::pi);
+  return wrapDeg360(degFromRad(std::arg(z)));
 }
 
 bool finite(std::complex<double> z)
@@ -112,61 +115,33 @@ struct MeasuredVectors
   QStringList notes; ///< what was left out, and why
 };
 
-/// Runs on the worker. Throws std::runtime_error naming what is missing.
+/// Runs on the worker: the 1x and 2x vectors at the model's probes through the twin's one
+/// measurement (twin::measureNxVectors, its default orders and samples per revolution). Throws
+/// std::runtime_error naming what is missing.
 MeasuredVectors measuredVectors(const LoadedLog& log, const model::Rotor& rotor)
 {
   const std::string name = log.reference.name.toStdString();
-  if (rotor.probes.empty())
-    throw std::runtime_error("the model has no probes: nothing to compare the log's channels with");
-  const MeasurementSummary s = summariseMeasurement(log);
-  if (!s.hasKeyphasor)
-    throw std::runtime_error("log '" + name + "': " + s.note);
-  if (!(s.speedRpm > 0.0) || !std::isfinite(s.speedRpm))
-    throw std::runtime_error("log '" + name + "': the keyphasor gives no finite running speed");
+  twin::NxVectorOptions options;
+  options.orders = { 1, 2 };
+  if (!log.log->keyphasorChannel)
+    throw std::runtime_error("log '" + name +
+                             "': no keyphasor channel: 1x vectors need one (map "
+                             "it in the import panel)");
+  const twin::NxVectorResult v =
+    twin::measureNxVectors(*log.log, rotor, options, probeChannelsOf(log), "log '" + name + "'");
   MeasuredVectors out;
   out.logName = log.reference.name;
-  out.speedRpm = s.speedRpm;
-  out.revolutions = s.revolutions;
-  const std::complex<double> missing(kNaN, kNaN);
-  for (const auto& p : rotor.probes)
+  out.speedRpm = v.speedRpm;
+  out.revolutions = v.revolutions;
+  out.measured = v.measuredCount;
+  for (const auto& p : v.probes)
   {
-    out.probes.push_back(p.name);
-    out.oneX.push_back(missing);
-    out.twoX.push_back(missing);
-    const auto it = std::find_if(
-      s.probes.begin(), s.probes.end(), [&](const MeasuredProbe& m) { return m.probe == p.name; });
-    if (it == s.probes.end())
-    {
-      out.notes << QObject::tr("%1: not in log '%2' (left out)")
-                     .arg(QString::fromStdString(p.name), out.logName);
-      continue;
-    }
-    const double scale = metresPerUnit(it->unit);
-    if (!(scale > 0.0))
-    {
-      out.notes << QObject::tr("%1: channel '%2' is in '%3', not a length (left out)")
-                     .arg(QString::fromStdString(p.name),
-                          QString::fromStdString(it->channel),
-                          QString::fromStdString(it->unit));
-      continue;
-    }
-    if (!finite(it->oneX) || !finite(it->twoX))
-    {
-      out.notes << QObject::tr("%1: the measured vector is NaN (non-finite samples in '%2'; left "
-                               "out)")
-                     .arg(QString::fromStdString(p.name), QString::fromStdString(it->channel));
-      continue;
-    }
-    out.oneX.back() = it->oneX * scale;
-    out.twoX.back() = it->twoX * scale;
-    ++out.measured;
+    out.probes.push_back(p.probe);
+    out.oneX.push_back(p.phasorM[0]);
+    out.twoX.push_back(p.phasorM[1]);
   }
-  if (out.measured == 0)
-    throw std::runtime_error("log '" + name + "' has no usable channel mapped to a model probe (" +
-                             rotor.probes.front().name +
-                             ", ...): " + out.notes.join(QStringLiteral("; ")).toStdString());
-  if (!s.note.empty())
-    out.notes << QString::fromStdString(s.note);
+  for (const auto& n : v.notes)
+    out.notes << QString::fromStdString(n);
   return out;
 }
 
@@ -338,6 +313,22 @@ struct DiagnosisJob
   FaultDiagnosisRun run;
   QStringList notes;
 };
+
+/// The panel's run record of the twin's diagnosis result (sources in the user's language).
+FaultDiagnosisRun diagnosisRunOf(const twin::TwinDiagnosisResult& r, const QString& logName)
+{
+  FaultDiagnosisRun run;
+  run.logName = logName;
+  run.speedRpm = r.speedRpm;
+  run.speedSource = QObject::tr(r.speedSource.c_str());
+  run.residuals = r.residuals;
+  for (const auto& f : r.findings)
+  {
+    run.findings.push_back(f.finding);
+    run.sources.push_back(QObject::tr(twin::toString(f.source)));
+  }
+  return run;
+}
 
 } // namespace
 
@@ -1875,82 +1866,6 @@ void FaultsPanel::showIdentification()
 
 // --- diagnosis -------------------------------------------------------------------------------
 
-namespace
-{
-using SourcedFindings = std::vector<std::pair<signal::Finding, QString>>;
-
-/// The signal layer's spectral rules (signal::diagnoseChannel; with o.bearing also the
-/// envelope analysis of that bearing's defect lines) on each channel, in order. A channel the
-/// rules cannot take is named in the notes and left out.
-void spectralFindings(const std::vector<const io::Channel*>& channels,
-                      signal::DiagnosisOptions o,
-                      const AnalysisContext& ctx,
-                      double progressFrom,
-                      double progressTo,
-                      SourcedFindings& all,
-                      QStringList& notes)
-{
-  for (std::size_t i = 0; i < channels.size(); ++i)
-  {
-    ctx.check();
-    const io::Channel* c = channels[i];
-    o.channel = c->name;
-    o.unit = c->unit;
-    try
-    {
-      const signal::ChannelDiagnosis d = signal::diagnoseChannel(c->samples, c->sampleRateHz, o);
-      for (const auto& f : d.findings)
-        all.emplace_back(f,
-                         f.kind.rfind("bearing_", 0) == 0 ? QObject::tr("bearing envelope")
-                                                          : QObject::tr("spectrum"));
-      if (d.zone && d.rmsVelocityMmPerS)
-        notes << QObject::tr("%1: ISO 10816-1 zone %2 (%3 mm/s RMS)")
-                   .arg(QString::fromStdString(c->name),
-                        QString::fromStdString(signal::toString(*d.zone)))
-                   .arg(*d.rmsVelocityMmPerS, 0, 'f', 2);
-      if (d.bearing)
-        notes << QObject::tr("%1: envelope band %2-%3 Hz")
-                   .arg(QString::fromStdString(c->name))
-                   .arg(d.bearing->band.lowHz, 0, 'f', 0)
-                   .arg(d.bearing->band.highHz, 0, 'f', 0);
-    }
-    catch (const std::exception& e)
-    {
-      notes << QStringLiteral("%1: %2").arg(QString::fromStdString(c->name),
-                                            QString::fromStdString(e.what()));
-    }
-    if (ctx.progress)
-      ctx.progress(progressFrom +
-                   (progressTo - progressFrom) * double(i + 1) / double(channels.size()));
-  }
-}
-
-/// Most confident first; equal confidences keep their order (as the CLI's sortByConfidence).
-void sortInto(SourcedFindings& all, FaultDiagnosisRun& run)
-{
-  std::stable_sort(all.begin(),
-                   all.end(),
-                   [](const auto& x, const auto& y)
-                   { return x.first.confidence > y.first.confidence; });
-  for (auto& [f, s] : all)
-  {
-    run.findings.push_back(f);
-    run.sources.push_back(s);
-  }
-}
-
-/// The shaft speed a file states (a scalar named ...RPM, as the CWRU files' X105RPM), with its
-/// name; 0 when none.
-std::pair<double, QString> statedSpeedRpm(const io::RigLog& log)
-{
-  for (const auto& [name, value] : log.scalars)
-    if (name.size() >= 3 && name.compare(name.size() - 3, 3, "RPM") == 0 && value > 0.0 &&
-        std::isfinite(value))
-      return { value, QString::fromStdString(name) };
-  return { 0.0, QString() };
-}
-} // namespace
-
 void FaultsPanel::runDiagnosis()
 {
   if (isRunning())
@@ -1960,7 +1875,11 @@ void FaultsPanel::runDiagnosis()
   clearDiagnosis();
   setPageMessage(DiagnosisPage, QString(), false);
   const QString logName = m_logCombo->currentText();
-  std::optional<signal::BearingGeometry> bearing;
+  // The widgets' values into the twin's one options struct (twin/TwinDiagnosis.h).
+  twin::TwinDiagnosisOptions options;
+  options.relativeThresholdPercent = m_threshold->value();
+  options.channel = m_diagnosisChannel->currentData().toString().toStdString();
+  options.vectors.speedRpm = m_diagnosisSpeed->value();
   if (m_bearingGroup->isChecked())
   {
     const signal::BearingGeometry g{ m_bearingElements->value(),
@@ -1970,7 +1889,6 @@ void FaultsPanel::runDiagnosis()
     try
     {
       signal::defectOrders(g);
-      bearing = g;
     }
     catch (const std::exception& e)
     {
@@ -1980,196 +1898,41 @@ void FaultsPanel::runDiagnosis()
                               .arg(QString::fromStdString(e.what())),
                             true);
     }
+    options.bearingElements = g.rollingElements;
+    options.bearingElementDiameter = g.elementDiameter;
+    options.bearingPitchDiameter = g.pitchDiameter;
+    options.bearingContactAngleDeg = g.contactAngleDeg;
   }
-  const QString missing = missingForMeasured(*m_document, logName);
+  if (m_document->rotor().probes.empty() && !m_bearingGroup->isChecked())
+    return setPageMessage(DiagnosisPage, missingForMeasured(*m_document, logName), true);
   const LoadedLog* found = m_document->findLog(logName);
-  const QString channelChoice = m_diagnosisChannel->currentData().toString();
-  const double enteredRpm = m_diagnosisSpeed->value();
-
-  if (!missing.isEmpty())
-  {
-    // No keyphasor (or no probe mapped): the twin's residual monitor cannot run, the spectral
-    // and bearing rules can, at a speed the user enters or the file states.
-    if (!found || !found->log || !bearing)
-      return setPageMessage(
-        DiagnosisPage,
-        found && found->log
-          ? missing + QLatin1Char('\n') +
-              tr("Without a keyphasor a bearing diagnosis still runs: check \"Bearing defects\", "
-                 "enter the bearing's geometry and the shaft speed, then Diagnose.")
-          : missing,
-        true);
-    double rpm = enteredRpm;
-    QString source = tr("entered");
-    if (!(rpm > 0.0))
-    {
-      const auto [stated, name] = statedSpeedRpm(*found->log);
-      rpm = stated;
-      source = tr("file variable %1").arg(name);
-    }
-    if (!(rpm > 0.0))
-      return setPageMessage(DiagnosisPage,
-                            tr("Shaft speed: log '%1' has no keyphasor and states no speed; "
-                               "enter the shaft speed in rpm.")
-                              .arg(logName),
-                            true);
-    std::vector<const io::Channel*> channels;
-    for (std::size_t c = 0; c < found->log->channels.size(); ++c)
-    {
-      const io::Channel& ch = found->log->channels[c];
-      if ((found->log->keyphasorChannel && *found->log->keyphasorChannel == c) ||
-          ch.samples.size() < 2 || !(ch.sampleRateHz > 0.0))
-        continue;
-      if (channelChoice.isEmpty() || QString::fromStdString(ch.name) == channelChoice)
-        channels.push_back(&ch);
-    }
-    if (channels.empty())
-      return setPageMessage(
-        DiagnosisPage, tr("Log '%1' has no sampled channel to diagnose.").arg(logName), true);
-    const std::shared_ptr<const io::RigLog> rig = found->log;
-    startJob(
-      DiagnosisPage,
-      tr("bearing diagnosis"),
-      [rig, channels, rpm, source, logName, bearing](const AnalysisContext& ctx) -> std::any
-      {
-        DiagnosisJob job;
-        job.run.logName = logName;
-        job.run.speedRpm = rpm;
-        job.run.speedSource = source;
-        job.notes << QObject::tr("No residual monitor: it compares the 1x and 2x vectors with "
-                                 "the twin's and needs a keyphasor; the spectral and bearing "
-                                 "rules ran at %1 rpm (%2).")
-                       .arg(rpm, 0, 'f', 1)
-                       .arg(source);
-        signal::DiagnosisOptions o;
-        o.shaftHz = rpm / 60.0;
-        o.bearing = bearing;
-        const signal::DefectOrders d = signal::defectOrders(*bearing);
-        job.notes << QObject::tr("Bearing defect frequencies at %1 rpm: FTF %2, BPFO %3, BPFI %4, "
-                                 "2x BSF %5 Hz.")
-                       .arg(rpm, 0, 'f', 1)
-                       .arg(d.ftf * o.shaftHz, 0, 'f', 2)
-                       .arg(d.bpfo * o.shaftHz, 0, 'f', 2)
-                       .arg(d.bpfi * o.shaftHz, 0, 'f', 2)
-                       .arg(d.ballDefect * o.shaftHz, 0, 'f', 2);
-        SourcedFindings all;
-        spectralFindings(channels, o, ctx, 0.05, 0.95, all, job.notes);
-        sortInto(all, job.run);
-        return job;
-      },
-      [this](const std::any& v) { showDiagnosisJob(v); });
-    return;
-  }
-  const model::Rotor rotor = m_document->rotor();
+  if (!found || !found->log)
+    return setPageMessage(DiagnosisPage, missingForMeasured(*m_document, logName), true);
   const LoadedLog log = *found;
-  const double fraction = m_threshold->value() / 100.0;
-
+  const auto rotor = std::make_shared<const model::Rotor>(m_document->rotor());
+  const twin::TwinDiagnosisInput input = twinDiagnosisInputOf(log, *rotor);
+  try
+  {
+    // What needs no computing is refused at once, in place.
+    twin::checkDiagnosisInput(input, options);
+  }
+  catch (const std::exception& e)
+  {
+    return setPageMessage(DiagnosisPage, QString::fromStdString(e.what()), true);
+  }
   startJob(
     DiagnosisPage,
     tr("diagnosis"),
-    [rotor, log, fraction, bearing, channelChoice](const AnalysisContext& ctx) -> std::any
+    [log, rotor, input, options, logName](const AnalysisContext& ctx) -> std::any
     {
+      twin::JobControl control;
+      control.progress = ctx.progress;
+      control.check = [&ctx] { ctx.check(); };
+      const twin::TwinDiagnosisResult r = twin::diagnoseAgainstTwin(input, options, control);
       DiagnosisJob job;
-      const MeasuredVectors v = measuredVectors(log, rotor);
-      job.notes = v.notes;
-      job.run.logName = log.reference.name;
-      job.run.speedRpm = v.speedRpm;
-      job.run.speedSource = QObject::tr("keyphasor");
-      ctx.progress(0.2);
-      ctx.check();
-
-      // Residual monitor: measured against the twin (the model's unbalance response) per probe
-      // and order, with phase (a keyphasor is there).
-      const std::vector<int> orders{ 1, 2 };
-      const sim::faults::FaultResponse twinResponse =
-        sim::faults::faultResponse(rotor, {}, v.speedRpm, true);
-      sim::faults::NxRecord twin, measured;
-      twin.speedRpm = measured.speedRpm = v.speedRpm;
-      for (std::size_t p = 0; p < v.probes.size(); ++p)
-      {
-        std::vector<std::complex<double>> t;
-        for (int order : orders)
-        {
-          std::complex<double> value = 0.0;
-          for (std::size_t k = 0; k < twinResponse.orders.size(); ++k)
-            if (twinResponse.orders[k] == order)
-              value = twinResponse.phasors[k](static_cast<Eigen::Index>(p));
-          t.push_back(value);
-        }
-        // A probe the log lacks counts as equal to the twin (no evidence either way).
-        std::vector<std::complex<double>> m = { finite(v.oneX[p]) ? v.oneX[p] : t[0],
-                                                finite(v.twoX[p]) ? v.twoX[p] : t[1] };
-        twin.value.push_back(t);
-        measured.value.push_back(m);
-      }
-      sim::faults::ResidualMonitor monitor(v.probes, orders, false);
-      monitor.setRelativeThreshold(fraction);
-      job.run.residuals = monitor.evaluate(measured, twin);
-      if (std::none_of(job.run.residuals.begin(),
-                       job.run.residuals.end(),
-                       [](const sim::faults::ProbeOrderResidual& r) { return r.exceeded; }))
-        job.notes << QObject::tr("Residual monitor: every probe and order within its threshold "
-                                 "(the log agrees with the twin at %1 rpm).")
-                       .arg(v.speedRpm, 0, 'f', 0);
-      SourcedFindings all;
-      for (auto& f : sim::faults::residualFindings(job.run.residuals, v.speedRpm))
-        all.emplace_back(f, QObject::tr("twin residual"));
-      ctx.progress(0.4);
-
-      // Spectral rules on each probe channel (or the one chosen), and the probe pairs (x and y
-      // at one station).
-      const io::RigLog& rig = *log.log;
-      signal::DiagnosisOptions o;
-      o.shaftHz = v.speedRpm / 60.0;
-      o.bearing = bearing;
-      std::vector<const io::Channel*> channels(rotor.probes.size(), nullptr);
-      std::vector<const io::Channel*> ruled;
-      for (std::size_t p = 0; p < rotor.probes.size(); ++p)
-      {
-        const io::Channel* c = rig.find(rotor.probes[p].name);
-        if (!c || c->samples.size() < 2 || !(c->sampleRateHz > 0.0))
-          continue;
-        channels[p] = c;
-        if (channelChoice.isEmpty())
-          ruled.push_back(c);
-      }
-      if (!channelChoice.isEmpty())
-        if (const io::Channel* c = rig.find(channelChoice.toStdString());
-            c && c->samples.size() >= 2 && c->sampleRateHz > 0.0)
-          ruled.push_back(c);
-      spectralFindings(ruled, o, ctx, 0.4, 0.8, all, job.notes);
-      o.bearing.reset(); // the probe pairs' rules are whirl and orbit shape, not bearing lines
-      for (std::size_t a = 0; a < rotor.probes.size(); ++a)
-        for (std::size_t b = 0; b < rotor.probes.size(); ++b)
-        {
-          const auto& pa = rotor.probes[a];
-          const auto& pb = rotor.probes[b];
-          if (a == b || !channels[a] || !channels[b] ||
-              std::abs(pa.positionM - pb.positionM) > 1e-3 ||
-              std::abs(wrapDeg(pb.angleDeg - pa.angleDeg) - 90.0) > 1.0 ||
-              channels[a]->sampleRateHz != channels[b]->sampleRateHz)
-            continue;
-          ctx.check();
-          const std::size_t n = std::min(channels[a]->samples.size(), channels[b]->samples.size());
-          o.channel = pa.name + "/" + pb.name;
-          o.unit = channels[a]->unit;
-          try
-          {
-            const auto pair =
-              signal::diagnoseProbePair(std::span<const double>(channels[a]->samples.data(), n),
-                                        std::span<const double>(channels[b]->samples.data(), n),
-                                        channels[a]->sampleRateHz,
-                                        o);
-            for (const auto& f : pair)
-              all.emplace_back(f, QObject::tr("orbit / full spectrum"));
-          }
-          catch (const std::exception& e)
-          {
-            job.notes << QStringLiteral("%1: %2").arg(QString::fromStdString(o.channel),
-                                                      QString::fromStdString(e.what()));
-          }
-        }
-      sortInto(all, job.run);
+      job.run = diagnosisRunOf(r, logName);
+      for (const auto& n : r.notes)
+        job.notes << QString::fromStdString(n);
       return job;
     },
     [this](const std::any& v) { showDiagnosisJob(v); });

@@ -1,4 +1,5 @@
 #include "workbench/MainWindow.h"
+#include "core/Conventions.h"
 
 #include "model/Mesh.h"
 #include "model/ModelFile.h"
@@ -1444,11 +1445,7 @@ void MainWindow::refreshModelViews()
   // Bode and polar: the live model response, the checked runs, and the measured 1x points.
   views::VectorResponseData vectors;
   vectors.unit = unit.symbol;
-  auto lag = [](std::complex<double> p)
-  {
-    double l = -std::arg(p) * 180.0 / M_PI;
-    return l < 0 ? l + 360.0 : l;
-  };
+  const auto lag = [](std::complex<double> p) { return phaseLagDeg(p); };
   if (m_live.error.empty())
     for (std::size_t k = 0; k < m_live.probeNames.size(); ++k)
     {

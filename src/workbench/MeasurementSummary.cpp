@@ -1,4 +1,5 @@
 #include "workbench/MeasurementSummary.h"
+#include "core/Conventions.h"
 
 #include "signal/Keyphasor.h"
 #include "signal/OrderTracking.h"
@@ -10,15 +11,30 @@ namespace rotortwin::workbench
 
 double metresPerUnit(const std::string& unit)
 {
-  if (unit == "m")
-    return 1.0;
-  if (unit == "mm")
-    return 1e-3;
-  if (unit == "um" || unit == "µm" || unit == "\xc2\xb5m" || unit == "micron")
-    return 1e-6;
-  if (unit == "mil" || unit == "mils")
-    return 25.4e-6;
-  return 0.0;
+  return rotortwin::metresPerUnit(unit).value_or(0.0);
+}
+
+std::vector<twin::ProbeChannel> probeChannelsOf(const LoadedLog& log)
+{
+  std::vector<twin::ProbeChannel> out;
+  for (const auto& m : log.reference.channels)
+    if (m.role == ChannelMapping::Role::Probe)
+    {
+      // A mapped log names the channel after its probe; the raw name is the fallback.
+      out.push_back({ m.probeName.toStdString(), m.probeName.toStdString() });
+      out.push_back({ m.probeName.toStdString(), m.channelName.toStdString() });
+    }
+  return out;
+}
+
+twin::TwinDiagnosisInput twinDiagnosisInputOf(const LoadedLog& log, const model::Rotor& rotor)
+{
+  twin::TwinDiagnosisInput input;
+  input.log = log.log.get();
+  input.logName = "log '" + log.reference.name.toStdString() + "'";
+  input.rotor = &rotor;
+  input.mapping = probeChannelsOf(log);
+  return input;
 }
 
 MeasurementSummary summariseMeasurement(const LoadedLog& loaded)
@@ -58,7 +74,11 @@ MeasurementSummary summariseMeasurement(const LoadedLog& loaded)
     try
     {
       const auto sync = signal::resampleSynchronous(
-        c->samples, c->sampleRateHz, pulses, 64, c->startOffsetS - kp.startOffsetS);
+        c->samples,
+        c->sampleRateHz,
+        pulses,
+        static_cast<std::size_t>(twin::NxVectorOptions{}.samplesPerRevolution),
+        c->startOffsetS - kp.startOffsetS);
       const auto track = signal::trackVectors(sync, orders, c->unit);
       MeasuredProbe p;
       p.channel = c->name;

@@ -5,6 +5,8 @@
 /// each channel's amplitude spectrum. Logs without a keyphasor give spectra only.
 
 #include "signal/Keyphasor.h"
+#include "twin/NxVectors.h"
+#include "twin/TwinDiagnosis.h"
 #include "workbench/ProjectDocument.h"
 
 #include <complex>
@@ -40,7 +42,16 @@ struct MeasurementSummary
 
 MeasurementSummary summariseMeasurement(const LoadedLog& log);
 
-/// Factor converting a value in `unit` to metres (m, mm, µm/um, mil); 0 when not a length.
+/// The probe-to-channel mapping of a loaded log (its Probe rows), as the twin's use cases take
+/// it (twin/NxVectors.h).
+std::vector<twin::ProbeChannel> probeChannelsOf(const LoadedLog& log);
+
+/// The twin diagnosis' input for a loaded log and a model, as the Faults panel passes it
+/// (the log named "log 'NAME'"); both must outlive the input.
+twin::TwinDiagnosisInput twinDiagnosisInputOf(const LoadedLog& log, const model::Rotor& rotor);
+
+/// Factor converting a value in `unit` to metres from the one unit table
+/// (rotortwin::metresPerUnit, core/Conventions.h); 0 when not a length (volts included).
 double metresPerUnit(const std::string& unit);
 
 } // namespace rotortwin::workbench

@@ -1,5 +1,7 @@
 #include "workbench/ProbeStations.h"
 
+#include "twin/ProbeStations.h"
+
 #include "signal/Orbit.h"
 #include "signal/OrderTracking.h"
 #include "signal/SpectrumMap.h"
@@ -55,30 +57,10 @@ QString ProbeStation::label() const
 
 std::vector<ProbeStation> probeStations(const model::Rotor& rotor)
 {
+  // The one pairing rule (twin/ProbeStations.h), with the workbench's label.
   std::vector<ProbeStation> out;
-  std::vector<bool> used(rotor.probes.size(), false);
-  for (std::size_t i = 0; i < rotor.probes.size(); ++i)
-  {
-    if (used[i])
-      continue;
-    for (std::size_t j = i + 1; j < rotor.probes.size(); ++j)
-    {
-      const auto& a = rotor.probes[i];
-      const auto& b = rotor.probes[j];
-      const double s = std::sin((b.angleDeg - a.angleDeg) * std::numbers::pi / 180.0);
-      // The same parallelism limit as signal::toOrthogonal.
-      if (used[j] || std::abs(a.positionM - b.positionM) > 1e-6 || std::abs(s) < 0.05)
-        continue;
-      ProbeStation st;
-      st.first = a.name;
-      st.second = b.name;
-      st.angles = { a.angleDeg, b.angleDeg };
-      st.positionM = a.positionM;
-      out.push_back(st);
-      used[i] = used[j] = true;
-      break;
-    }
-  }
+  for (const twin::ProbeStation& t : twin::probeStations(rotor))
+    out.push_back({ t.first, t.second, t.angles, t.positionM });
   return out;
 }
 

@@ -22,7 +22,8 @@ namespace rotortwin::workbench
 {
 
 /// Two probes at one axial position whose angles differ (mod 180 deg): the "X" (first) and
-/// "Y" (second) of the pair in the order the model lists them.
+/// "Y" (second) of the pair in the order the model lists them, paired by the one rule of
+/// twin/ProbeStations.h.
 struct ProbeStation
 {
   std::string first;

@@ -1,4 +1,5 @@
 #include "workbench/SteadyStateModel.h"
+#include "core/Conventions.h"
 
 #include "sim/CampbellDiagram.h"
 #include "sim/CriticalSpeeds.h"
@@ -163,7 +164,7 @@ SteadyStateResult computeSteadyState(const SteadyStateRequest& request)
       for (const auto& peak : sweep.peaks)
         result.peakSpeedsRpm.push_back(peak.speedRpm);
     }
-    const double omega = request.operatingSpeedRpm * 2.0 * std::numbers::pi / 60.0;
+    const double omega = radPerSFromRpm(request.operatingSpeedRpm);
     const Eigen::VectorXcd outputs = response.solver().outputsAt(omega, 1);
     for (Eigen::Index p = 0; p < outputs.size(); ++p)
       result.operatingProbePhasors.push_back(outputs(p));

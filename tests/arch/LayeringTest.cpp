@@ -22,7 +22,7 @@ private Q_SLOTS:
   void nonGuiLayersIncludeNoQtOrVtk_data()
   {
     QTest::addColumn<QString>("layer");
-    for (const char* layer : { "model", "signal", "sim", "io", "twin" })
+    for (const char* layer : { "core", "model", "signal", "sim", "io", "twin" })
       QTest::newRow(layer) << QString::fromLatin1(layer);
   }
 

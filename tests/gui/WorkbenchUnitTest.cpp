@@ -254,7 +254,8 @@ private Q_SLOTS:
     RT_COMPARE_REL(rows[0].errorPercent, (40.0 - 52.0) / 52.0 * 100.0, 1e-9);
     RT_COMPARE_REL(rows[0].chi, 52.0 / 40.0, 1e-9);
     RT_COMPARE_REL(rows[0].measuredPhaseDeg, 90.0, 1e-9);
-    RT_COMPARE_REL(rows[0].phaseErrorDeg, 0.1 * 180.0 / M_PI, 1e-9);
+    // Measured minus model (core/Conventions.h): the model lags 0.1 rad more than measured.
+    RT_COMPARE_REL(rows[0].phaseErrorDeg, -0.1 * 180.0 / M_PI, 1e-9);
   }
 };
 

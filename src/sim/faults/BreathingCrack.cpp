@@ -1,4 +1,5 @@
 #include "sim/faults/BreathingCrack.h"
+#include "core/Conventions.h"
 
 #include "sim/HarmonicLoad.h"
 #include "sim/RotorAssembler.h"
@@ -17,7 +18,6 @@ namespace rotortwin::sim::faults
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 using Matrix8 = Eigen::Matrix<double, 8, 8>;
 using Vector8 = Eigen::Matrix<double, 8, 1>;
 

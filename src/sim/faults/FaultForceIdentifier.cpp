@@ -1,4 +1,5 @@
 #include "sim/faults/FaultForceIdentifier.h"
+#include "core/Conventions.h"
 
 #include "sim/faults/ProbeReceptance.h"
 #include "sim/faults/SparseHarmonicSolver.h"
@@ -17,14 +18,10 @@ namespace rotortwin::sim::faults
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 
 double wrapDeg(double deg)
 {
-  double d = std::fmod(deg, 360.0);
-  if (d < 0.0)
-    d += 360.0;
-  return d;
+  return wrapDeg360(deg);
 }
 
 std::size_t unknownCount(EquivalentLoad load)
@@ -59,7 +56,7 @@ double relativeResidual(const Eigen::MatrixXcd& a,
 
 std::complex<double> phasorFromAmplitudePhase(double amplitudeM, double phaseLagDeg)
 {
-  return std::polar(amplitudeM, -phaseLagDeg * kPi / 180.0);
+  return phasorFromLag(amplitudeM, phaseLagDeg);
 }
 
 std::string toString(EquivalentLoad load)

@@ -1,4 +1,5 @@
 #include "sim/faults/FaultModel.h"
+#include "core/Conventions.h"
 
 #include "sim/HarmonicLoad.h"
 #include "sim/faults/ProbeReceptance.h"
@@ -14,7 +15,6 @@ namespace rotortwin::sim::faults
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 const std::complex<double> kI(0.0, 1.0);
 
 std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0)

@@ -4,6 +4,7 @@
 #define JSON_DIAGNOSTICS 1
 
 #include "sim/faults/LoadCaseStudy.h"
+#include "core/Conventions.h"
 #include "model/JsonErrorText.h"
 
 #include "sim/BearingElement.h"
@@ -91,10 +92,7 @@ void phasorsToItem(const Eigen::VectorXcd& r, SweepItem& item)
   for (Eigen::Index p = 0; p < r.size(); ++p)
   {
     item.amplitudeM.push_back(std::abs(r(p)));
-    double ph = -std::arg(r(p)) * 180.0 / 3.14159265358979323846;
-    if (ph < 0.0)
-      ph += 360.0;
-    item.phaseDeg.push_back(ph);
+    item.phaseDeg.push_back(phaseLagDeg(r(p)));
   }
 }
 } // namespace

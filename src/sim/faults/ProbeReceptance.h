@@ -10,6 +10,7 @@
 /// costs nothing extra: the column of P at a DOF is the probe response to a unit load there.
 /// Order 0 is the static case (Z = K).
 
+#include "core/Conventions.h"
 #include "sim/RotorAssembler.h"
 
 #include <Eigen/Dense>
@@ -41,10 +42,7 @@ Eigen::VectorXcd unbalanceProbePhasors(const RotorAssembler& assembler, double s
 /// The probe rows of every model probe (probes x DOFs).
 Eigen::MatrixXd allProbeRows(const RotorAssembler& assembler);
 
-/// Spin speed in rad/s from rpm.
-constexpr double radPerSFromRpm(double rpm)
-{
-  return rpm * 3.14159265358979323846 / 30.0;
-}
+/// Spin speed in rad/s from rpm (the one definition: core/Conventions.h).
+using rotortwin::radPerSFromRpm;
 
 } // namespace rotortwin::sim::faults

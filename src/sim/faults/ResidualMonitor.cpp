@@ -1,4 +1,5 @@
 #include "sim/faults/ResidualMonitor.h"
+#include "core/Conventions.h"
 
 #include "sim/faults/FaultModel.h"
 
@@ -12,15 +13,6 @@ namespace rotortwin::sim::faults
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
-double lagDeg(std::complex<double> p)
-{
-  double d = -std::arg(p) * 180.0 / kPi;
-  if (d < 0.0)
-    d += 360.0;
-  return d >= 360.0 ? 0.0 : d;
-}
 
 /// mean + sigma * std of k >= 2 values, 2 x of one, at least floor; NaNs are left out (no
 /// comparable value: the floor applies).
@@ -71,11 +63,7 @@ double ResidualMonitor::phaseDifference(std::complex<double> m, std::complex<dou
   if (m_magnitudeOnly || !(std::abs(m) >= m_floor) || !(std::abs(t) >= m_floor) ||
       std::abs(m) == 0.0 || std::abs(t) == 0.0)
     return NAN;
-  // P = A e^{-i phi}: arg(P_m conj(P_t)) = -(phi_m - phi_t), already in (-pi, pi].
-  double d = -std::arg(m * std::conj(t)) * 180.0 / kPi;
-  if (d <= -180.0)
-    d += 360.0;
-  return d;
+  return phaseDifferenceDeg(m, t); // measured minus twin (core/Conventions.h)
 }
 
 double ResidualMonitor::residual(std::complex<double> m, std::complex<double> t) const
@@ -144,8 +132,8 @@ std::vector<ProbeOrderResidual> ResidualMonitor::evaluate(const NxRecord& measur
         learned() ? m_ampThreshold[p][o] : std::max(m_relative * r.twinM, m_floor);
       r.amplitudeExceeded =
         std::isfinite(r.amplitudeResidualM) && r.amplitudeResidualM > r.amplitudeThresholdM;
-      r.measuredPhaseDeg = lagDeg(m);
-      r.twinPhaseDeg = lagDeg(t);
+      r.measuredPhaseDeg = phaseLagDeg(m);
+      r.twinPhaseDeg = phaseLagDeg(t);
       const double dphi = phaseDifference(m, t);
       r.phaseValid = std::isfinite(dphi);
       r.phaseDifferenceDeg = r.phaseValid ? dphi : 0.0;

@@ -1,4 +1,5 @@
 #include "sim/faults/TimeSeriesForce.h"
+#include "core/Conventions.h"
 
 #include "sim/HarmonicLoad.h"
 #include "sim/ResponseBasis.h"
@@ -16,7 +17,6 @@ namespace rotortwin::sim::faults
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 
 std::string num(double v)
 {

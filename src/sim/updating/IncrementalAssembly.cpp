@@ -1,4 +1,5 @@
 #include "sim/updating/IncrementalAssembly.h"
+#include "core/Conventions.h"
 
 #include "sim/BearingElement.h"
 #include "sim/HarmonicLoad.h"
@@ -91,7 +92,7 @@ faults::SparseSystem IncrementalAssembly::at(const model::Rotor& rotor, double s
   if (m_assembler->hasRotatingDamping())
   {
     // the circulatory term of rotating damping, K += Omega K_c (RotorAssembler.h)
-    const double omega = speedRpm * std::acos(-1.0) / 30.0;
+    const double omega = radPerSFromRpm(speedRpm);
     const Eigen::MatrixXd& kc = m_assembler->circulatoryPerRadPerS();
     for (Eigen::Index c = 0; c < kc.cols(); ++c)
       for (Eigen::Index r = 0; r < kc.rows(); ++r)

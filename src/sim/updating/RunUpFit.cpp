@@ -1,4 +1,5 @@
 #include "sim/updating/RunUpFit.h"
+#include "core/Conventions.h"
 
 #include "sim/HarmonicLoad.h"
 #include "sim/ResponseBasis.h"
@@ -18,8 +19,7 @@ namespace rotortwin::sim::updating
 
 namespace
 {
-constexpr double kPi = std::numbers::pi;
-constexpr double kRpmToRadPerS = kPi / 30.0;
+constexpr double kRpmToRadPerS = radPerSFromRpm(1.0);
 using Complex = std::complex<double>;
 } // namespace
 

@@ -1,0 +1,12 @@
+# The twin layer: the conventions header (closed forms, unit definitions), the option tables,
+# and each use case run through the CLI and through the workbench's code path on the same
+# input, finding the same numbers (issue 10).
+rotortwin_add_test(NAME test_twin_conventions SOURCES ConventionsTest.cpp
+  LIBS rotortwin_twin LABELS unit)
+if(TARGET rotortwin-cli AND TARGET rotortwin_workbench)
+  rotortwin_add_test(NAME test_twin_front_ends SOURCES FrontEndsAgreeTest.cpp
+    LIBS rotortwin_workbench rotortwin_twin nlohmann_json::nlohmann_json LABELS unit data)
+  target_compile_definitions(test_twin_front_ends PRIVATE
+    ROTORTWIN_CLI="$<TARGET_FILE:rotortwin-cli>")
+  add_dependencies(test_twin_front_ends rotortwin-cli)
+endif()

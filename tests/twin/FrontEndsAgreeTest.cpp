@@ -1,0 +1,180 @@
+/// Each twin use case run through the CLI (rotortwin-cli in a process, its --json answer) and
+/// through the workbench's code path (the log read and mapped as the Import panel does,
+/// LogLoader's readRawLog + guessMapping + mapLog, then the input the panel builds,
+/// twinDiagnosisInputOf) on the same file finds the same numbers (issue 10). Files: the shipped
+/// sample (models/rk4-thesis-simulated-sample.csv, a `rotortwin-cli simulate` run of the RK 4
+/// thesis model at 1200 rpm with a keyphasor) and the CWRU drive-end inner-race record
+/// (tests/data/real/cwru-bearing, no keyphasor, about 1797 rpm). Tolerance 1e-9 relative: both
+/// front ends make the same library calls on the same samples; only text formatting differs.
+#include "CliRun.h"
+#include "TestSupport.h"
+
+#include "model/ModelFile.h"
+#include "twin/TwinDiagnosis.h"
+#include "workbench/LogLoader.h"
+#include "workbench/MeasurementSummary.h"
+
+#include <nlohmann/json.hpp>
+
+#include <QtTest>
+
+using namespace rotortwin;
+using namespace rotortwin::workbench;
+
+namespace
+{
+const QString kCli = QStringLiteral(ROTORTWIN_CLI);
+const QString kModel = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis.rotor.json");
+const QString kSample = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis-simulated-sample.csv");
+const QString kInnerRace =
+  QStringLiteral(ROTORTWIN_TEST_DATA_DIR "/real/cwru-bearing/12k_Drive_End_IR007_0_105.mat");
+
+/// The log as the Import panel maps it (the guessed mapping a user accepts with Import).
+LoadedLog importAsTheWorkbenchDoes(const QString& path, const model::Rotor& rotor)
+{
+  const io::RigLog raw = readRawLog(path);
+  LogReference ref;
+  ref.path = path;
+  ref.name = QFileInfo(path).fileName();
+  ref.channels = guessMapping(raw, rotor);
+  return mapLog(raw, ref);
+}
+
+nlohmann::json cliJson(const QStringList& args)
+{
+  const test::CliRun r = test::runCli(kCli, args);
+  if (r.exitCode != 0)
+    qWarning("%s", r.err.constData());
+  [&] { QCOMPARE(r.exitCode, 0); }();
+  return nlohmann::json::parse(r.out.toStdString());
+}
+} // namespace
+
+class FrontEndsAgreeTest : public QObject
+{
+  Q_OBJECT
+
+private Q_SLOTS:
+  void diagnosisOfTheSampleIsTheSameInBoth()
+  {
+    const model::Rotor rotor = model::readModelFile(kModel.toStdString());
+    const LoadedLog log = importAsTheWorkbenchDoes(kSample, rotor);
+    const twin::TwinDiagnosisResult gui =
+      twin::diagnoseAgainstTwin(twinDiagnosisInputOf(log, rotor), twin::TwinDiagnosisOptions{});
+    const nlohmann::json cli = cliJson({ QStringLiteral("diagnose-twin"),
+                                         kSample,
+                                         QStringLiteral("--model"),
+                                         kModel,
+                                         QStringLiteral("--keyphasor"),
+                                         QStringLiteral("KP"),
+                                         QStringLiteral("--json") });
+
+    // The sample was simulated at 1200 rpm; the keyphasor's mean speed finds it within 0.5 rpm.
+    QVERIFY(std::abs(gui.speedRpm - 1200.0) < 0.5);
+    RT_COMPARE_REL(gui.speedRpm, cli.at("speed_rpm").get<double>(), 1e-12);
+    QVERIFY(gui.monitorRan && gui.withPhase);
+    QCOMPARE(cli.at("residual_kind").get<std::string>(), std::string("complex"));
+    // One choice of orders for both: 1x and 2x of the 6 probes.
+    QCOMPARE(gui.orders, (std::vector<int>{ 1, 2 }));
+    QCOMPARE(cli.at("orders").get<std::vector<int>>(), gui.orders);
+    const auto& residuals = cli.at("residuals");
+    QCOMPARE(residuals.size(), std::size_t(12));
+    QCOMPARE(gui.residuals.size(), std::size_t(12));
+    for (std::size_t i = 0; i < gui.residuals.size(); ++i)
+    {
+      const auto& g = gui.residuals[i];
+      const auto& c = residuals[i];
+      QCOMPARE(c.at("probe").get<std::string>(), g.probe);
+      QCOMPARE(c.at("order").get<int>(), g.order);
+      RT_COMPARE_REL(g.measuredM, c.at("measured_m").get<double>(), 1e-9);
+      RT_COMPARE_REL(g.twinM, c.at("twin_m").get<double>(), 1e-9);
+      RT_COMPARE_REL(g.residualM, c.at("residual_m").get<double>(), 1e-9);
+      RT_COMPARE_REL(g.thresholdM, c.at("threshold_m").get<double>(), 1e-9);
+      QCOMPARE(c.at("exceeded").get<bool>(), g.exceeded);
+      if (g.phaseValid)
+        QVERIFY(std::abs(g.phaseDifferenceDeg - c.at("phase_difference_deg").get<double>()) < 1e-9);
+      // The sample is the twin itself: 1x within 1 % of the twin's amplitude.
+      if (g.order == 1)
+        QVERIFY2(std::abs(g.measuredM - g.twinM) < 0.01 * g.twinM, g.probe.c_str());
+    }
+    const auto& findings = cli.at("findings");
+    QCOMPARE(findings.size(), gui.findings.size());
+    QVERIFY(!gui.findings.empty());
+    for (std::size_t i = 0; i < gui.findings.size(); ++i)
+    {
+      const auto& g = gui.findings[i];
+      QCOMPARE(findings[i].at("kind").get<std::string>(), g.finding.kind);
+      QCOMPARE(findings[i].at("channel").get<std::string>(), g.finding.channel);
+      QCOMPARE(findings[i].at("source").get<std::string>(), std::string(twin::toString(g.source)));
+      RT_COMPARE_REL(g.finding.confidence, findings[i].at("confidence").get<double>(), 1e-9);
+    }
+    // The one probe-pairing rule: the three X/Y stations of the thesis model give pair findings.
+    int pairs = 0;
+    for (const auto& f : gui.findings)
+      pairs += f.source == twin::FindingSource::ProbePair;
+    QVERIFY(pairs >= 1);
+  }
+
+  void bearingDiagnosisOfTheCwruRecordIsTheSameInBoth()
+  {
+    // No keyphasor and no model probe: the twin's monitor is skipped, the spectral and bearing
+    // rules run; the same as the signal layer's own `diagnose` command on the same file.
+    // README: SKF 6205-2RS, 9 balls of 0.3126 in on a 1.537 in pitch, about 1797 rpm.
+    const model::Rotor rotor = model::readModelFile(kModel.toStdString());
+    const LoadedLog log = importAsTheWorkbenchDoes(kInnerRace, rotor);
+    twin::TwinDiagnosisOptions options;
+    options.vectors.speedRpm = 1797.0;
+    options.bearingElements = 9;
+    options.bearingElementDiameter = 0.3126;
+    options.bearingPitchDiameter = 1.537;
+    const twin::TwinDiagnosisResult gui =
+      twin::diagnoseAgainstTwin(twinDiagnosisInputOf(log, rotor), options);
+    QVERIFY(!gui.monitorRan);
+    QVERIFY(gui.residuals.empty());
+    const nlohmann::json cli = cliJson({ QStringLiteral("diagnose"),
+                                         kInnerRace,
+                                         QStringLiteral("--rpm"),
+                                         QStringLiteral("1797"),
+                                         QStringLiteral("--bearing-geometry"),
+                                         QStringLiteral("9,0.3126,1.537,0"),
+                                         QStringLiteral("--json") });
+    const auto& findings = cli.at("findings");
+    QCOMPARE(findings.size(), gui.findings.size());
+    bool inner = false;
+    for (std::size_t i = 0; i < gui.findings.size(); ++i)
+    {
+      const auto& g = gui.findings[i].finding;
+      QCOMPARE(findings[i].at("kind").get<std::string>(), g.kind);
+      RT_COMPARE_REL(g.confidence, findings[i].at("confidence").get<double>(), 1e-9);
+      inner = inner || g.kind == "bearing_inner_race";
+    }
+    QVERIFY(inner);
+
+    // Without a bearing geometry both refuse the record with the same reason.
+    const test::CliRun refused = test::runCli(kCli,
+                                              { QStringLiteral("diagnose-twin"),
+                                                kInnerRace,
+                                                QStringLiteral("--model"),
+                                                kModel,
+                                                QStringLiteral("--rpm"),
+                                                QStringLiteral("1797") });
+    QVERIFY(refused.exitCode != 0);
+    twin::TwinDiagnosisOptions none;
+    none.vectors.speedRpm = 1797.0;
+    try
+    {
+      twin::checkDiagnosisInput(twinDiagnosisInputOf(log, rotor), none);
+      QFAIL("the CWRU record without a bearing geometry was accepted");
+    }
+    catch (const std::runtime_error& e)
+    {
+      const QString why = QString::fromUtf8(e.what());
+      QVERIFY2(why.contains(QStringLiteral("no keyphasor")), qPrintable(why));
+      QVERIFY2(QString::fromUtf8(refused.err).contains(QStringLiteral("no keyphasor")),
+               refused.err.constData());
+    }
+  }
+};
+
+QTEST_GUILESS_MAIN(FrontEndsAgreeTest)
+#include "FrontEndsAgreeTest.moc"
