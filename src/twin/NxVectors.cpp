@@ -201,9 +201,8 @@ NxVectorResult measureNxVectors(const io::RigLog& log,
     if (!allFinite)
     {
       out.notes.push_back(probe.name +
-                          ": the measured vector is not finite (non-finite samples "
-                          "in '" +
-                          ch->name + "'; left out)");
+                          ": the measured vector is NaN (non-finite samples in '" + ch->name +
+                          "'; left out)");
       pv.phasorM.assign(options.orders.size(), missing);
       pv.channel.clear();
       out.probes.push_back(pv);
