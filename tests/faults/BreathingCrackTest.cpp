@@ -23,7 +23,7 @@ using namespace rotortwin::sim::faults;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+// kPi: rotortwin::kPi (core/Conventions.h, through sim/faults/ProbeReceptance.h).
 
 /// nx amplitude of a signal over its last `revs` whole revolutions (DFT at n Omega).
 double orderAmplitude(const CrackRun& run, int probe, double speedRpm, int order, int revs)

@@ -16,7 +16,7 @@ using namespace rotortwin::sim::faults;
 
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
+// kPi: rotortwin::kPi (core/Conventions.h, through sim/faults/ProbeReceptance.h).
 
 model::Rotor thesisRotor()
 {
