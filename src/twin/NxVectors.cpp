@@ -200,9 +200,8 @@ NxVectorResult measureNxVectors(const io::RigLog& log,
       allFinite = allFinite && finite(z);
     if (!allFinite)
     {
-      out.notes.push_back(probe.name +
-                          ": the measured vector is NaN (non-finite samples in '" + ch->name +
-                          "'; left out)");
+      out.notes.push_back(probe.name + ": the measured vector is NaN (non-finite samples in '" +
+                          ch->name + "'; left out)");
       pv.phasorM.assign(options.orders.size(), missing);
       pv.channel.clear();
       out.probes.push_back(pv);
