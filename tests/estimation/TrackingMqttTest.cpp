@@ -10,6 +10,7 @@
 /// The samples: SampledStepRun.h.
 #include "SampledStepRun.h"
 #include "TestSupport.h"
+#include "core/Conventions.h"
 #include "live/LoopbackBroker.h"
 
 #include "io/MqttStream.h"
@@ -29,7 +30,7 @@ using namespace rotortwin;
 
 namespace
 {
-constexpr double kPi = std::numbers::pi;
+// pi is rotortwin::kPi of core/Conventions.h.
 std::unique_ptr<io::MqttSource> subscribedSource(int port, const std::string& topic)
 {
   auto source = std::make_unique<io::MqttSource>(
