@@ -26,3 +26,9 @@ add_dependencies(FirstPaintGuardTest rotortwin)
 include(panels.cmake)
 include(recovery.cmake)
 include(live.cmake)
+
+# These tests need the active window (shortcuts go to it): under one shared Xvfb (scripts/test.sh
+# runs ctest -j inside one server) two of them at once take focus from each other, so they run
+# one at a time. Seen: LivePanelGuiTest's qWaitForWindowActive failed beside WorkbenchGuiTest.
+set_tests_properties(WorkbenchGuiTest FaultsPanelTest BalancingPanelGuiTest PanelBehaviourGuiTest
+                     RecoveryGuiTest LivePanelGuiTest PROPERTIES RESOURCE_LOCK x11_active_window)
