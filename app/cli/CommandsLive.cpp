@@ -14,18 +14,17 @@
 /// unbalance change, a 2X change) is a line of its own as it occurs.
 #include "CommandRegistry.h"
 
-#include "io/LiveChannels.h"
 #include "io/MqttStream.h"
 #include "io/ReplaySource.h"
 #include "io/RigLogReader.h"
 #include "io/StreamSession.h"
 #include "model/ModelFile.h"
 #include "signal/OrderTracking.h"
-#include "signal/RevolutionTracker.h"
 #include "sim/HarmonicLoad.h"
 #include "sim/RotorAssembler.h"
 #include "sim/UnbalanceResponse.h"
 #include "twin/LiveTwin.h"
+#include "twin/LiveTwinStream.h"
 
 #include <nlohmann/json.hpp>
 
@@ -409,20 +408,24 @@ int runLive(const Args& args)
   monitor.stallAfterS = stallS;
   io::StreamSession session(openSource(sourceText), args.value("record").value_or(""), monitor);
   // Built after the source is open, so that an MQTT stream queues while the twin is built.
-  std::unique_ptr<twin::LiveTwin> tracking;
+  // The same pipeline as the workbench's Live panel (twin::LiveTwinStream): channel roles,
+  // revolution tracker, tracking twin.
+  twin::LiveStreamSettings streamSettings;
+  streamSettings.keyphasor = keyphasor;
+  streamSettings.probes = probes;
+  streamSettings.twin = trackingOptions;
   if (rotor.disks.empty())
+  {
     std::cerr << "rotortwin-cli: warning: " << modelPath
               << " has no disk: no tracking twin (it estimates the unbalance per disk plane)\n";
-  else
-    tracking = std::make_unique<twin::LiveTwin>(rotor, trackingOptions);
+    streamSettings.tracking = false;
+  }
+  twin::LiveTwinStream stream(rotor, streamSettings);
 
   g_interrupted = false;
   auto previousInt = std::signal(SIGINT, onInterrupt);
   auto previousTerm = std::signal(SIGTERM, onInterrupt);
 
-  std::unique_ptr<signal::RevolutionTracker> tracker;
-  io::LiveChannelRoles roles;
-  std::vector<io::StreamChannel> trackedChannels;
   Batch batch;
   std::optional<double> firstTimeS;
   std::uint64_t revolutions = 0;
@@ -461,52 +464,29 @@ int runLive(const Args& args)
       continue;
     const io::SampleBlock& b = p.block;
     lastBlockAt = std::chrono::steady_clock::now();
-    if (!tracker || b.channels != trackedChannels)
+    twin::LiveStreamStep step = stream.push(b, p.continuesPrevious);
+    if (step.channelsChanged)
     {
       printBatch(batch, twin, json);
       batch.clear();
-      roles = io::assignLiveChannels(b.channels, keyphasor, probes);
-      trackedChannels = b.channels;
-      signal::RevolutionTrackerSettings ts;
-      ts.keepWaveforms = false;
-      tracker =
-        std::make_unique<signal::RevolutionTracker>(roles.probeNames, roles.metresPerUnit, ts);
     }
-    std::vector<std::span<const double>> spans;
-    for (std::size_t c : roles.probes)
-      spans.emplace_back(b.samples[c]);
-    for (auto& r : tracker->push(b.firstSampleTimeS,
-                                 b.sampleRateHz,
-                                 b.samples[roles.keyphasor],
-                                 spans,
-                                 p.continuesPrevious))
+    for (auto& r : step.revolutions)
     {
-      if (!r.vectors.contiguous && !batch.revolutions.empty())
+      if (!r.revolution.vectors.contiguous && !batch.revolutions.empty())
       {
         printBatch(batch, twin, json);
         batch.clear();
       }
-      if (tracking)
+      if (r.tracked)
       {
-        try
+        for (const auto& f : r.tracked->findings)
         {
-          batch.tracked.push_back(tracking->add(r.vectors));
-          for (const auto& f : batch.tracked.back().findings)
-          {
-            printFinding(f, json);
-            ++findings;
-          }
+          printFinding(f, json);
+          ++findings;
         }
-        catch (const std::invalid_argument& e)
-        {
-          std::cerr << "rotortwin-cli: warning: " << e.what() << "; tracking stopped\n";
-          tracking.reset();
-          batch.tracked.clear();
-        }
-        for (; tracking && notesSaid < tracking->notes().size(); ++notesSaid)
-          std::cerr << "rotortwin-cli: note: " << tracking->notes()[notesSaid] << "\n";
+        batch.tracked.push_back(std::move(*r.tracked));
       }
-      batch.revolutions.push_back(std::move(r.vectors));
+      batch.revolutions.push_back(std::move(r.revolution.vectors));
       ++revolutions;
       if (batch.revolutions.size() >= static_cast<std::size_t>(batchSize))
       {
@@ -514,6 +494,8 @@ int runLive(const Args& args)
         batch.clear();
       }
     }
+    for (; notesSaid < stream.notes().size(); ++notesSaid)
+      std::cerr << "rotortwin-cli: note: " << stream.notes()[notesSaid] << "\n";
     if (!firstTimeS)
       firstTimeS = b.firstSampleTimeS;
     if (duration > 0.0 && b.endTimeS() - *firstTimeS >= duration - 1e-9 && !stopping)

@@ -392,15 +392,7 @@ void LivePanel::start()
         m_status->setText(tr("Name the log to replay."));
         return;
       }
-      const double speed = m_replaySpeed->value();
-      factory = [path, speed]() -> std::unique_ptr<io::SampleSource>
-      {
-        io::ReadOptions options;
-        options.skipUnsupported = true;
-        io::ReplaySettings rs;
-        rs.speedFactor = speed;
-        return std::make_unique<io::ReplaySource>(io::readRigLog(path.toStdString(), options), rs);
-      };
+      factory = LiveSessionWorker::replayFactory(path, m_replaySpeed->value());
       break;
     }
     case MqttSource:
@@ -449,6 +441,7 @@ void LivePanel::start()
           }
           void stop() override { s->stop(); }
           std::string description() const override { return s->description(); }
+          std::vector<std::string> takeNotices() override { return s->takeNotices(); }
         };
         auto f = std::make_unique<Forward>();
         f->s = made;

@@ -1,12 +1,13 @@
 #include "workbench/LiveSessionWorker.h"
 
 #include "io/LiveChannels.h"
+#include "io/ReplaySource.h"
+#include "io/RigLogReader.h"
 #include "io/StreamSession.h"
 #include "model/Mesh.h"
 #include "signal/OrderTracking.h"
-#include "signal/RevolutionTracker.h"
 #include "signal/RollingSpectrum.h"
-#include "sim/estimation/UnbalanceTracker.h"
+#include "twin/LiveTwinStream.h"
 
 #include <QCoreApplication>
 
@@ -90,17 +91,20 @@ struct LiveSessionWorker::State
   std::unique_ptr<io::StreamSession> session;
   std::atomic<bool> stop{ false };
 
-  // Per channel set.
+  // The live twin's pipeline, the same as rotortwin-cli live's (channel roles, revolution
+  // tracker, tracking twin).
+  std::unique_ptr<twin::LiveTwinStream> stream;
+  std::size_t notesSaid = 0;
+  bool hasTwin = false;
+  QString twinNote;
+
+  // Per channel set (a copy of the stream's roles, for the views).
+  bool haveRoles = false;
   std::vector<io::StreamChannel> channels;
   io::LiveChannelRoles roles;
-  std::unique_ptr<signal::RevolutionTracker> tracker;
   std::vector<signal::RollingSpectrum> spectra;
   std::vector<int> modelIndex; ///< stream probe -> model probe (-1: not in the model)
   double rateHz = 0.0;
-
-  // Tracking twin.
-  std::unique_ptr<sim::estimation::UnbalanceTracker> twin;
-  QString twinNote;
 
   // History for the views.
   std::vector<std::deque<double>> traceSamples; ///< probes, then the keyphasor
@@ -151,6 +155,19 @@ LiveSessionWorker::~LiveSessionWorker()
   stop();
   if (m_thread.joinable())
     m_thread.join();
+}
+
+LiveSessionWorker::SourceFactory LiveSessionWorker::replayFactory(const QString& path,
+                                                                  double speedFactor)
+{
+  return [path, speedFactor]() -> std::unique_ptr<io::SampleSource>
+  {
+    io::ReadOptions options;
+    options.skipUnsupported = true;
+    io::ReplaySettings rs;
+    rs.speedFactor = speedFactor;
+    return std::make_unique<io::ReplaySource>(io::readRigLog(path.toStdString(), options), rs);
+  };
 }
 
 void LiveSessionWorker::start()
@@ -329,7 +346,7 @@ void LiveSessionWorker::run()
     // Residual strip chart with the learned thresholds.
     snap.residuals.quantity = tr("1X residual |measured - twin|");
     snap.residuals.windowS = s.settings.residualWindowS;
-    snap.residuals.emptyNote = s.twin ? tr("Waiting for revolutions") : s.twinNote;
+    snap.residuals.emptyNote = s.hasTwin ? tr("Waiting for revolutions") : s.twinNote;
     for (std::size_t p = 0; p < s.residualTime.size(); ++p)
     {
       views::StripCurve c;
@@ -383,11 +400,12 @@ void LiveSessionWorker::run()
         auto& m = snap.shaftMotion;
         m.kind = views::ShaftMotion::Kind::Harmonic;
         m.frequencyHz = s.speedRpm / 60.0;
-        m.label = s.twin ? tr("1X deflection at %1 rpm: measured at the probes, estimated at the "
-                              "disks and bearings, linear between")
-                             .arg(s.speedRpm, 0, 'f', 0)
-                         : tr("1X deflection at %1 rpm measured at the probes, linear between")
-                             .arg(s.speedRpm, 0, 'f', 0);
+        m.label = s.hasTwin
+                    ? tr("1X deflection at %1 rpm: measured at the probes, estimated at the "
+                         "disks and bearings, linear between")
+                        .arg(s.speedRpm, 0, 'f', 0)
+                    : tr("1X deflection at %1 rpm measured at the probes, linear between")
+                        .arg(s.speedRpm, 0, 'f', 0);
         for (double z : s.nodePositionsM)
         {
           auto hi = points.lower_bound(z);
@@ -430,20 +448,32 @@ void LiveSessionWorker::run()
   }
   s.messages << tr("Building the tracking twin...");
   publish(true);
+  twin::LiveStreamSettings streamSettings;
+  streamSettings.keepWaveforms = true; // the orbits
+  streamSettings.twin.learningS = s.settings.learningS;
   try
   {
-    sim::estimation::UnbalanceTrackerSettings ts;
-    ts.learningS = s.settings.learningS;
-    ts.maxSpeedRpm = 6000.0;
-    s.twin = std::make_unique<sim::estimation::UnbalanceTracker>(s.rotor, ts);
-    s.messages << tr("Tracking twin ready: it learns the healthy run for the first %1 s")
-                    .arg(s.settings.learningS);
+    s.stream = std::make_unique<twin::LiveTwinStream>(s.rotor, streamSettings);
   }
   catch (const std::exception& e)
   {
     s.twinNote = tr("no tracking twin (%1)").arg(QString::fromUtf8(e.what()));
     s.messages << s.twinNote;
+    streamSettings.tracking = false;
+    s.stream = std::make_unique<twin::LiveTwinStream>(s.rotor, streamSettings);
   }
+  s.hasTwin = s.stream->twin() != nullptr;
+  if (s.hasTwin)
+    s.messages << tr("Tracking twin ready: it learns the healthy run for the first %1 s")
+                    .arg(s.settings.learningS);
+  else if (s.twinNote.isEmpty() && !s.stream->notes().empty())
+    s.twinNote = tr("no tracking twin (%1)").arg(QString::fromStdString(s.stream->notes().front()));
+  auto sayNotes = [&]
+  {
+    for (; s.notesSaid < s.stream->notes().size(); ++s.notesSaid)
+      s.messages << QString::fromStdString(s.stream->notes()[s.notesSaid]);
+  };
+  sayNotes();
 
   try
   {
@@ -496,16 +526,17 @@ void LiveSessionWorker::run()
     s.newestBlockTaken = std::chrono::steady_clock::now();
     try
     {
-      if (!s.tracker || b.channels != s.channels || b.sampleRateHz != s.rateHz)
+      twin::LiveStreamStep step = s.stream->push(b, p.continuesPrevious);
+      lastError.clear();
+      if (step.channelsChanged || !s.haveRoles || b.sampleRateHz != s.rateHz)
       {
-        const bool channelsChanged = !s.tracker || b.channels != s.channels;
+        const bool channelsChanged = step.channelsChanged || !s.haveRoles;
         s.channels = b.channels;
         s.rateHz = b.sampleRateHz;
         if (channelsChanged)
         {
-          s.roles = io::assignLiveChannels(b.channels);
-          s.tracker =
-            std::make_unique<signal::RevolutionTracker>(s.roles.probeNames, s.roles.metresPerUnit);
+          s.roles = s.stream->roles();
+          s.haveRoles = true;
           const std::size_t n = s.roles.probeNames.size();
           s.modelIndex.assign(n, -1);
           for (std::size_t q = 0; q < n; ++q)
@@ -550,12 +581,11 @@ void LiveSessionWorker::run()
           d.pop_front();
       }
       s.traceEndS = b.endTimeS();
-      std::vector<std::span<const double>> spans;
-      for (std::size_t c : s.roles.probes)
-        spans.emplace_back(b.samples[c]);
       for (std::size_t q = 0; q < s.spectra.size(); ++q)
-        for (auto& ts :
-             s.spectra[q].push(b.firstSampleTimeS, b.sampleRateHz, spans[q], p.continuesPrevious))
+        for (auto& ts : s.spectra[q].push(b.firstSampleTimeS,
+                                          b.sampleRateHz,
+                                          b.samples[s.roles.probes[q]],
+                                          p.continuesPrevious))
         {
           s.waterfallFrequencyHz = ts.spectrum.frequencyHz;
           s.waterfallRows[q].emplace_back(ts.endTimeS, ts.spectrum.values);
@@ -563,12 +593,11 @@ void LiveSessionWorker::run()
             s.waterfallRows[q].pop_front();
           s.latestSpectrum[q] = std::move(ts.spectrum);
         }
-      for (auto& rev : s.tracker->push(b.firstSampleTimeS,
-                                       b.sampleRateHz,
-                                       b.samples[s.roles.keyphasor],
-                                       spans,
-                                       p.continuesPrevious))
+      for (auto& out : step.revolutions)
       {
+        auto& rev = out.revolution;
+        if (s.settings.onRevolution)
+          s.settings.onRevolution(out);
         ++s.revolutions;
         s.speedRpm = rev.vectors.speedRpm;
         const std::size_t n = rev.vectors.probes.size();
@@ -580,71 +609,49 @@ void LiveSessionWorker::run()
           ++b.count;
           b.speedSum += rev.vectors.speedRpm;
         }
-        if (s.twin)
+        if (out.tracked)
         {
-          const auto& names = s.twin->probeNames();
-          Eigen::VectorXcd y1 =
-            Eigen::VectorXcd::Constant(static_cast<Eigen::Index>(names.size()),
-                                       std::complex<double>(std::nan(""), std::nan("")));
-          Eigen::VectorXcd y2 = y1;
-          for (std::size_t q = 0; q < n; ++q)
-            if (s.modelIndex[q] >= 0)
-            {
-              y1(s.modelIndex[q]) = rev.vectors.oneX[q];
-              y2(s.modelIndex[q]) = rev.vectors.twoX[q];
-            }
-          try
-          {
-            const auto step = s.twin->add(rev.vectors.timeS, rev.vectors.speedRpm, y1, y2);
+          const twin::LiveTwinRevolution& t = *out.tracked;
+          for (const auto& r : t.probes)
             for (std::size_t q = 0; q < n; ++q)
             {
-              if (s.modelIndex[q] < 0 || step.twin1x.size() <= s.modelIndex[q])
+              if (s.roles.probeNames[q] != r.probe)
                 continue;
               auto& b = s.bodeTwin[q][bin];
-              b.sum += step.twin1x(s.modelIndex[q]);
+              b.sum += r.twinOneXM;
               ++b.count;
               b.speedSum += rev.vectors.speedRpm;
+              if (r.measured)
+              {
+                s.residualTime[q].push_back(rev.vectors.timeS);
+                s.residualValue[q].push_back(r.oneXResidualM * kMicro);
+                s.thresholdsM[q] = r.oneXThresholdM;
+              }
             }
-            for (const auto& r : step.residuals)
-            {
-              if (r.order != 1)
-                continue;
-              for (std::size_t q = 0; q < n; ++q)
-                if (s.roles.probeNames[q] == r.probe)
-                {
-                  s.residualTime[q].push_back(rev.vectors.timeS);
-                  s.residualValue[q].push_back(r.residualM * kMicro);
-                  s.thresholdsM[q] = r.thresholdM;
-                }
-            }
-            s.unbalance.clear();
-            for (const auto& pl : step.planes)
-              s.unbalance << tr("%1: %2 g mm at %3 deg (std %4 g mm)")
-                               .arg(QString::fromStdString(pl.plane))
-                               .arg(gramMm(pl.magnitudeKgM))
-                               .arg(pl.angleDeg, 0, 'f', 1)
-                               .arg(gramMm(pl.stdKgM));
-            s.stations = step.stations;
-            for (const auto& f : step.findings)
-            {
-              const QString text = tr("%1 s: %2 at %3 (onset %4 s): %5")
-                                     .arg(f.timeS, 0, 'f', 2)
-                                     .arg(QString::fromStdString(f.kind))
-                                     .arg(QString::fromStdString(f.location))
-                                     .arg(f.onsetTimeS, 0, 'f', 2)
-                                     .arg(QString::fromStdString(f.evidence));
-              s.findings << text;
-              s.messages << text;
-            }
-          }
-          catch (const std::exception& e)
+          s.unbalance.clear();
+          for (const auto& pl : t.planes)
+            s.unbalance << tr("%1: %2 g mm at %3 deg (std %4 g mm)")
+                             .arg(QString::fromStdString(pl.plane))
+                             .arg(gramMm(pl.magnitudeKgM))
+                             .arg(pl.angleDeg, 0, 'f', 1)
+                             .arg(gramMm(pl.stdKgM));
+          s.stations = t.stations;
+          for (const auto& f : t.findings)
           {
-            s.messages << tr("tracking twin: %1").arg(QString::fromUtf8(e.what()));
+            const QString text = tr("%1 s: %2 at %3 (onset %4 s): %5")
+                                   .arg(f.timeS, 0, 'f', 2)
+                                   .arg(QString::fromStdString(f.kind))
+                                   .arg(QString::fromStdString(f.location))
+                                   .arg(f.onsetTimeS, 0, 'f', 2)
+                                   .arg(QString::fromStdString(f.evidence));
+            s.findings << text;
+            s.messages << text;
           }
         }
         s.lastRevolution = std::move(rev);
         s.haveRevolution = true;
       }
+      sayNotes();
     }
     catch (const std::exception& e)
     {
@@ -654,7 +661,7 @@ void LiveSessionWorker::run()
         s.messages
           << tr("Block at %1 s not processed: %2").arg(b.firstSampleTimeS, 0, 'f', 3).arg(text);
       lastError = text;
-      s.tracker.reset();
+      s.haveRoles = false;
     }
     publish(false);
   }

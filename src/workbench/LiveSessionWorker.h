@@ -1,10 +1,11 @@
 #pragma once
 /// The Live panel's worker: runs one live session (io::StreamSession: source, stream monitor,
-/// recorder) on its own thread, processes every block (signal::RevolutionTracker for speed,
-/// 1X/2X and orbits; signal::RollingSpectrum for spectra and the waterfall; the tracking twin
-/// sim::estimation::UnbalanceTracker for the twin's 1X at the measured speed, residuals against
-/// learned thresholds, the estimated unbalance per disk plane, the deflection at disks and
-/// bearings, and findings) and keeps what the views show ready as view data, decimated: at most
+/// recorder) on its own thread, processes every block through twin::LiveTwinStream, the same
+/// pipeline rotortwin-cli live runs (channel roles; signal::RevolutionTracker for speed, 1X/2X
+/// and orbits; the tracking twin twin::LiveTwin for the twin's 1X at the measured speed,
+/// residuals against learned thresholds, the estimated unbalance per disk plane, the
+/// deflection at disks and bearings, and findings), adds signal::RollingSpectrum for spectra
+/// and the waterfall, and keeps what the views show ready as view data, decimated: at most
 /// kTracePoints points per trace, one Bode point per 5 rpm speed bin (the vector mean of its
 /// revolutions), kWaterfallRows rows. The GUI
 /// takes a snapshot when it wants to draw (takeSnapshot), so a flood of blocks never reaches
@@ -27,6 +28,11 @@
 #include <mutex>
 #include <thread>
 
+namespace rotortwin::twin
+{
+struct LiveStreamRevolution;
+}
+
 namespace rotortwin::workbench
 {
 
@@ -40,6 +46,9 @@ struct LiveSessionSettings
   double traceWindowS = 2.0;
   double residualWindowS = 30.0;
   double stallAfterS = 1.0;
+  /// Called on the worker thread with every revolution the pipeline gives (its vectors and the
+  /// tracking twin's result), before the views take it; for tests and tools. May be empty.
+  std::function<void(const twin::LiveStreamRevolution&)> onRevolution;
 };
 
 /// Everything the views show, as of the newest block processed.
@@ -83,6 +92,10 @@ public:
   /// the recorder throws (an unreadable file, a recording that exists) ends the session with
   /// its message.
   using SourceFactory = std::function<std::unique_ptr<io::SampleSource>()>;
+  /// The replay of a log the panel offers: the file read on the worker as the Import panel's
+  /// reader does (unsupported channels skipped), replayed at speedFactor x real time (0: as
+  /// fast as it is processed).
+  static SourceFactory replayFactory(const QString& path, double speedFactor);
   LiveSessionWorker(model::Rotor rotor, SourceFactory source, LiveSessionSettings settings);
   ~LiveSessionWorker();
 

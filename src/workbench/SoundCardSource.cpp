@@ -1,6 +1,5 @@
 #include "workbench/SoundCardSource.h"
 
-#include <QAudioFormat>
 #include <QAudioSource>
 #include <QIODevice>
 #include <QMediaDevices>
@@ -11,67 +10,67 @@
 namespace rotortwin::workbench
 {
 
-namespace
-{
-/// Receives the captured bytes (push mode) and hands whole frames to the source.
-class CaptureSink : public QIODevice
-{
-public:
-  CaptureSink(SoundCardSource* source, int channels)
-    : m_source(source)
-    , m_frameBytes(static_cast<std::size_t>(channels) * sizeof(float))
-  {
-    open(QIODevice::WriteOnly);
-  }
-
-protected:
-  qint64 readData(char*, qint64) override { return -1; }
-  qint64 writeData(const char* data, qint64 size) override
-  {
-    m_carry.append(data, size);
-    const std::size_t frames = static_cast<std::size_t>(m_carry.size()) / m_frameBytes;
-    if (frames > 0)
-    {
-      m_source->append(reinterpret_cast<const float*>(m_carry.constData()), frames);
-      m_carry.remove(0, static_cast<qsizetype>(frames * m_frameBytes));
-    }
-    return size;
-  }
-
-private:
-  SoundCardSource* m_source;
-  std::size_t m_frameBytes;
-  QByteArray m_carry;
-};
-} // namespace
-
 QList<QAudioDevice> SoundCardSource::inputDevices()
 {
   return QMediaDevices::audioInputs();
 }
 
-SoundCardSource::SoundCardSource(const QAudioDevice& device, double metresPerFullScale)
-  : m_name(device.description())
-  , m_metresPerFullScale(metresPerFullScale)
+namespace
+{
+/// The device's format with as many channels as it gives (up to 8), in a sample format the
+/// assembler reads: the preferred one first, then float, int32, int16.
+QAudioFormat captureFormat(const QAudioDevice& device, const std::string& name)
 {
   QAudioFormat format = device.preferredFormat();
-  format.setSampleFormat(QAudioFormat::Float);
   format.setChannelCount(std::min(8, device.maximumChannelCount()));
   if (format.channelCount() < 2)
-    throw std::runtime_error("the sound input '" + m_name.toStdString() +
+    throw std::runtime_error("the sound input '" + name +
                              "' has one channel; the keyphasor and at least one probe need two");
-  if (!device.isFormatSupported(format))
-    throw std::runtime_error("the sound input '" + m_name.toStdString() +
-                             "' does not deliver float samples at " +
-                             std::to_string(format.sampleRate()) + " Hz");
-  m_rateHz = format.sampleRate();
-  m_channels = format.channelCount();
-  m_pending.assign(static_cast<std::size_t>(m_channels), {});
-  m_audio = std::make_unique<QAudioSource>(device, format);
-  m_sink = std::make_unique<CaptureSink>(this, m_channels);
-  m_audio->start(m_sink.get());
-  if (m_audio->error() != QAudio::NoError)
+  std::vector<QAudioFormat::SampleFormat> tried{
+    format.sampleFormat(), QAudioFormat::Float, QAudioFormat::Int32, QAudioFormat::Int16
+  };
+  for (auto f : tried)
+  {
+    if (f == QAudioFormat::Unknown)
+      continue;
+    format.setSampleFormat(f);
+    if (device.isFormatSupported(format))
+      return format;
+  }
+  throw std::runtime_error("the sound input '" + name + "' offers no 16-bit, 32-bit or float " +
+                           "samples with " + std::to_string(format.channelCount()) +
+                           " channels at " + std::to_string(format.sampleRate()) + " Hz");
+}
+} // namespace
+
+SoundCardSource::SoundCardSource(const QAudioDevice& device, double metresPerFullScale)
+  : m_name(device.description())
+{
+  m_format = captureFormat(device, m_name.toStdString());
+  try
+  {
+    m_assembler = std::make_unique<PcmBlockAssembler>(m_format, metresPerFullScale);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::runtime_error("the sound input '" + m_name.toStdString() + "': " + e.what());
+  }
+  m_audio = std::make_unique<QAudioSource>(device, m_format);
+  QIODevice* capture = m_audio->start();
+  if (!capture || m_audio->error() != QAudio::NoError)
     throw std::runtime_error("the sound input '" + m_name.toStdString() + "' could not be opened");
+  attach(capture);
+}
+
+SoundCardSource::SoundCardSource(QIODevice* capture,
+                                 const QAudioFormat& format,
+                                 double metresPerFullScale,
+                                 const QString& name)
+  : m_name(name)
+  , m_format(format)
+  , m_assembler(std::make_unique<PcmBlockAssembler>(format, metresPerFullScale))
+{
+  attach(capture);
 }
 
 SoundCardSource::~SoundCardSource()
@@ -80,36 +79,37 @@ SoundCardSource::~SoundCardSource()
     m_audio->stop();
 }
 
-void SoundCardSource::append(const float* interleaved, std::size_t frames)
+void SoundCardSource::attach(QIODevice* capture)
+{
+  m_capture = capture;
+  m_notices.push_back("sound input " + m_name.toStdString() + ": " +
+                      std::to_string(m_format.sampleRate()) + " Hz, " +
+                      std::to_string(m_format.channelCount()) + " channels of " +
+                      PcmBlockAssembler::formatName(m_format.sampleFormat()) +
+                      " samples; channel 1 is the keyphasor");
+  QObject::connect(capture, &QIODevice::readyRead, &m_context, [this] { readAvailable(); });
+  readAvailable();
+}
+
+void SoundCardSource::readAvailable()
+{
+  if (!m_capture)
+    return;
+  const QByteArray bytes = m_capture->readAll();
+  append(bytes.constData(), bytes.size());
+}
+
+void SoundCardSource::append(const char* bytes, qint64 size)
 {
   std::lock_guard lock(m_mutex);
-  const auto blockFrames = static_cast<std::size_t>(0.1 * m_rateHz);
-  for (std::size_t k = 0; k < frames; ++k)
-  {
-    for (int c = 0; c < m_channels; ++c)
-      m_pending[static_cast<std::size_t>(c)].push_back(
-        interleaved[k * static_cast<std::size_t>(m_channels) + static_cast<std::size_t>(c)]);
-    if (m_pending.front().size() == blockFrames)
-    {
-      io::SampleBlock b;
-      b.sequence = m_sequence++;
-      b.sampleRateHz = m_rateHz;
-      b.firstSampleTimeS = static_cast<double>(m_framesDone) / m_rateHz;
-      for (int c = 0; c < m_channels; ++c)
-      {
-        b.channels.push_back(c == 0 ? io::StreamChannel{ "KP", "FS" }
-                                    : io::StreamChannel{ "ch" + std::to_string(c + 1), "m" });
-        auto& v = m_pending[static_cast<std::size_t>(c)];
-        if (c > 0)
-          for (double& x : v)
-            x *= m_metresPerFullScale;
-        b.samples.push_back(std::move(v));
-        v.clear();
-      }
-      m_framesDone += blockFrames;
-      m_blocks.push_back(std::move(b));
-    }
-  }
+  if (m_stopped)
+    return;
+  m_assembler->append(bytes, size);
+  auto blocks = m_assembler->takeBlocks();
+  if (blocks.empty())
+    return;
+  for (auto& b : blocks)
+    m_blocks.push_back(std::move(b));
   m_arrived.notify_one();
 }
 
@@ -142,7 +142,10 @@ std::string SoundCardSource::description() const
 
 std::vector<std::string> SoundCardSource::takeNotices()
 {
-  return {};
+  std::lock_guard lock(m_mutex);
+  std::vector<std::string> out;
+  out.swap(m_notices);
+  return out;
 }
 
 } // namespace rotortwin::workbench

@@ -245,10 +245,49 @@ private Q_SLOTS:
   }
 };
 
+namespace
+{
+/// Times every event the GUI thread dispatches and logs (qInfo) each that took over 30 ms with
+/// its receiver and event type, the outermost ones always, the nested ones with
+/// ROTORTWIN_EVENT_TRACE_NESTED=1: what a gap the stall probe finds was spent on.
+class EventTimingApplication : public QApplication
+{
+public:
+  using QApplication::QApplication;
+
+  bool notify(QObject* receiver, QEvent* event) override
+  {
+    if (QThread::currentThread() != thread())
+      return QApplication::notify(receiver, event);
+    const int type = event->type();
+    const char* cls = receiver ? receiver->metaObject()->className() : "-";
+    const QString name = receiver ? receiver->objectName() : QString();
+    ++m_depth;
+    QElapsedTimer t;
+    t.start();
+    const bool done = QApplication::notify(receiver, event);
+    --m_depth;
+    const double ms = t.nsecsElapsed() * 1e-6;
+    static const bool nested = qEnvironmentVariableIsSet("ROTORTWIN_EVENT_TRACE_NESTED");
+    if (ms > 30.0 && (m_depth == 0 || nested))
+      qInfo("slow event: %.1f ms on %s '%s', event type %d, depth %d",
+            ms,
+            cls,
+            qPrintable(name),
+            type,
+            m_depth);
+    return done;
+  }
+
+private:
+  int m_depth = 0;
+};
+} // namespace
+
 int main(int argc, char** argv)
 {
   rotortwin::workbench::prepareApplication();
-  QApplication app(argc, argv);
+  EventTimingApplication app(argc, argv);
   LivePanelGuiTest test;
   return QTest::qExec(&test, argc, argv);
 }

@@ -2,3 +2,8 @@
 # (Analysis > Live), every view looked at, the recording read back, the sound-card list.
 rotortwin_add_test(NAME LivePanelGuiTest SOURCES LivePanelGuiTest.cpp
   LIBS rotortwin_workbench LABELS gui TIMEOUT 600)
+# The sound-card input without a sound card: synthetic PCM (int16, int32, uint8, float) through
+# a QBuffer to sample blocks and through the Live panel's worker; the panel's "no sound input"
+# note on the real widget.
+rotortwin_add_test(NAME LiveSoundInputTest SOURCES LiveSoundInputTest.cpp
+  LIBS rotortwin_workbench LABELS gui TIMEOUT 300)

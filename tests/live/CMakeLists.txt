@@ -15,3 +15,13 @@ if(TARGET rotortwin-cli)
   target_compile_definitions(live_cli_test PRIVATE ROTORTWIN_CLI_PATH="$<TARGET_FILE:rotortwin-cli>")
   add_dependencies(live_cli_test rotortwin-cli)
 endif()
+# The live twin through rotortwin-cli live and through the Live panel's worker on the same
+# replay: the same per-revolution speed, 1X per probe and estimated unbalance.
+if(TARGET rotortwin-cli AND TARGET rotortwin_workbench)
+  rotortwin_add_test(NAME live_front_ends_test SOURCES LiveFrontEndsAgreeTest.cpp
+    LIBS rotortwin_workbench rotortwin_twin nlohmann_json::nlohmann_json LABELS unit data
+    TIMEOUT 300)
+  target_compile_definitions(live_front_ends_test PRIVATE
+    ROTORTWIN_CLI_PATH="$<TARGET_FILE:rotortwin-cli>")
+  add_dependencies(live_front_ends_test rotortwin-cli)
+endif()
