@@ -186,7 +186,7 @@ int runBalance(const Args& args)
                             { "grade_after_mm_s", plan.gradeAfter.gradeMmPerS },
                             { "equivalent_after_mm_s", plan.gradeAfter.equivalentMmPerS } };
     j["channels_without_calibration"] = missing;
-    std::cout << j.dump() << "\n";
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
 
@@ -402,7 +402,7 @@ int runBalanceCampaign(const Args& args)
       cj.push_back({ { "condition", c.name }, { "config", c.config }, { "estimates", e } });
     }
     j["conditions"] = cj;
-    std::cout << j.dump() << "\n";
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   }
   else
   {

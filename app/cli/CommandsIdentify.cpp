@@ -371,7 +371,7 @@ int runIdentify(const Args& args)
       channels.push_back(cj);
     }
     doc["channels"] = channels;
-    std::cout << doc.dump(2) << "\n";
+    std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return res.validHits > 0 ? 0 : 1;
   }
 

@@ -108,7 +108,7 @@ int runInfo(const Args& args)
     doc["spectra"] = std::move(spectra);
     doc["scalars"] = log.scalars;
     doc["warnings"] = log.warnings;
-    std::cout << doc.dump(2) << "\n";
+    std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
 

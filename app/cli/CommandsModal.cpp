@@ -150,7 +150,7 @@ int runModal(const Args& args)
               { "dofs", asmb.layout().size() },
               { "modes", list },
               { "warnings", modelWarningsJson(warnings) } };
-    std::cout << doc.dump(2) << "\n";
+    std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::cout << path << ": complex modes at " << fmt("%g", speed) << " rpm ("
@@ -233,7 +233,7 @@ int runCampbell(const Args& args)
     const Json critical = criticalJson(crit);
     for (const auto& [k, v] : critical.items())
       doc[k] = v;
-    std::cout << doc.dump(2) << "\n";
+    std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::cout << path
@@ -280,7 +280,7 @@ int runCriticalSpeeds(const Args& args)
     const Json critical = criticalJson(crit);
     for (const auto& [k, v] : critical.items())
       doc[k] = v;
-    std::cout << doc.dump(2) << "\n";
+    std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::cout << path << ": 0 - " << fmt("%g", o.maxRpm) << " rpm\n";
@@ -310,11 +310,11 @@ int runCriticalSpeedMap(const Args& args)
         row.push_back(number(v));
       rows.push_back(row);
     }
-    std::cout << Json{
-      { "model", path },
-      { "stiffness_n_per_m", map.stiffnessNPerM },
-      { "critical_speeds_rpm", rows }
-    }.dump(2) << "\n";
+    std::cout << Json{ { "model", path },
+                       { "stiffness_n_per_m", map.stiffnessNPerM },
+                       { "critical_speeds_rpm", rows } }
+                   .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+              << "\n";
     return 0;
   }
   std::cout << path

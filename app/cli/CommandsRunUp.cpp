@@ -139,7 +139,7 @@ int runFitRunUp(const Args& args)
     j["phase_rms_deg"] = c.phaseRmsDeg;
     j["amplitude_rms_relative_smoothed"] = c.amplitudeRmsRelativeSmoothed;
     j["phase_rms_deg_smoothed"] = c.phaseRmsDegSmoothed;
-    std::cout << j.dump() << "\n";
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::cout << "fit of " << modelPath << " to " << tablePath << " (" << s.probe << ", "

@@ -3,6 +3,7 @@
 /// with --json one JSON document on stdout.
 #include "CommandRegistry.h"
 #include "CommandsVectors.h"
+#include "MemoryBudget.h"
 
 #include "io/RigLogReader.h"
 #include "signal/Diagnosis.h"
@@ -191,7 +192,7 @@ int runSpectrum(const Args& args)
       }
     j["frequency_hz"] = f;
     j["amplitude"] = a;
-    std::cout << j.dump() << "\n";
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::cout << log.sourcePath << ": " << c.name << " (" << fmt("%.6g", c.sampleRateHz) << " Hz, "
@@ -293,7 +294,7 @@ int runOrbit(const Args& args)
     j["keyphasor_indices"] = orbit.keyphasorIndices;
     j["keyphasor_x"] = orbit.keyphasorX;
     j["keyphasor_y"] = orbit.keyphasorY;
-    std::cout << j.dump() << "\n";
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::cout << log.sourcePath << ": orbit " << cx.name << "/" << cy.name << ", "
@@ -348,6 +349,16 @@ int runVectors(const Args& args)
   if (spr < 8 || spr != std::floor(spr))
     throw UsageError("--samples-per-rev must be a whole number >= 8");
   const signal::KeyphasorPulses pulses = pulsesOf(kp, args);
+  {
+    // The synchronous resampling holds revolutions x samples-per-rev doubles per channel, and
+    // the vector tracking a copy of them.
+    const double bytes = 2.0 * 8.0 * spr * static_cast<double>(pulses.timesS.size()) *
+                         static_cast<double>(names.size());
+    if (const std::string problem = memoryProblem(bytes); !problem.empty())
+      throw UsageError("--samples-per-rev " + args.value("samples-per-rev").value_or("") +
+                       " over " + std::to_string(pulses.timesS.size()) + " revolutions of " +
+                       std::to_string(names.size()) + " channels " + problem);
+  }
   const signal::SpeedProfile speed = signal::speedProfile(pulses);
   const double slowRoll = args.number("slow-roll-rpm", 0.0);
   const bool perRev = args.flag("per-revolution");
@@ -441,7 +452,7 @@ int runVectors(const Args& args)
     j["phase_convention"] = "lag from the keyphasor pulse to the next positive peak, degrees";
     j["slow_roll_rpm"] = number(slowRoll > 0.0 ? slowRoll : NAN);
     j["channels"] = channels;
-    std::cout << j.dump() << "\n";
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::cout << log.sourcePath << ": keyphasor " << kp.name << ", " << pulses.timesS.size()
@@ -611,7 +622,7 @@ int runDiagnose(const Args& args)
       fj.push_back(e);
     }
     j["findings"] = fj;
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::cout << log.sourcePath << ": speed " << fmt("%.1f", rpm) << " rpm (" << speedSource

@@ -193,7 +193,7 @@ int runVectorTable(const Args& args)
                        { "phase_lag_deg", v.phaseLagDeg() } });
       j["vectors"] = vj;
     }
-    std::cout << j.dump() << "\n";
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::cout << path << ": vector table (mapping " << table.mappingName << "), "

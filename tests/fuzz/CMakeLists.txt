@@ -20,7 +20,7 @@ target_compile_options(rotortwin_io_fuzz PUBLIC ${fuzz_flags})
 target_link_options(rotortwin_io_fuzz PUBLIC -fsanitize=address,undefined)
 target_link_libraries(rotortwin_io_fuzz PUBLIC PkgConfig::MATIO PkgConfig::SNDFILE ZLIB::ZLIB
   nlohmann_json::nlohmann_json Threads::Threads)
-foreach(parser Csv Lvm Uff ChannelMap Model Mat Wav)
+foreach(parser Csv Lvm Uff ChannelMap Model Mat Wav VectorTable VectorMapping)
   string(TOLOWER ${parser} lower)
   add_executable(fuzz_${lower} ${CMAKE_CURRENT_LIST_DIR}/Fuzz${parser}.cpp)
   target_link_libraries(fuzz_${lower} PRIVATE rotortwin_io_fuzz)

@@ -10,6 +10,7 @@
 #include "io/MatReader.h"
 #include "io/RigLogError.h"
 #include "io/UffFile.h"
+#include "io/VectorTable.h"
 #include "io/WavReader.h"
 #include "model/Mesh.h"
 #include "model/ModelFile.h"
@@ -142,6 +143,46 @@ inline void fuzzModel(const std::uint8_t* data, std::size_t size)
     model::readModelJson(model::writeModelJson(rotor), "fuzz-rewritten.json");
   }
   catch (const model::ModelError&)
+  {
+  }
+}
+
+/// The vector-table import (io/VectorTable.h): the first byte picks the mapping (detected from
+/// the header, or one of the shipped ones), the rest is the CSV text. A table that reads must
+/// write in the RotorTwin layout and read back with the same number of vectors.
+inline void fuzzVectorTable(const std::uint8_t* data, std::size_t size)
+{
+  if (size == 0)
+    return;
+  const auto names = io::shippedVectorMappingNames();
+  const std::size_t pick = data[0] % (names.size() + 1);
+  const std::string_view text = asText(data + 1, size - 1);
+  try
+  {
+    const std::optional<io::VectorColumnMapping> mapping =
+      pick == 0 ? std::nullopt
+                : std::optional<io::VectorColumnMapping>(io::shippedVectorMapping(names[pick - 1]));
+    const io::VectorTable table = io::parseVectorTable(text, "fuzz.csv", mapping);
+    const io::VectorTable again =
+      io::parseVectorTable(io::formatVectorTable(table),
+                           "fuzz-rewritten.csv",
+                           io::shippedVectorMapping("rotortwin-vectors"));
+    if (again.vectors.size() != table.vectors.size())
+      __builtin_trap();
+  }
+  catch (const io::RigLogError&)
+  {
+  }
+}
+
+/// A vector-table column mapping file (JSON).
+inline void fuzzVectorMapping(const std::uint8_t* data, std::size_t size)
+{
+  try
+  {
+    io::parseVectorMapping(asText(data, size), "fuzz-mapping.json");
+  }
+  catch (const io::RigLogError&)
   {
   }
 }

@@ -9,8 +9,31 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 
 using namespace rotortwin;
+
+namespace
+{
+using EntryPoint = void (*)(const std::uint8_t*, std::size_t);
+
+/// Corpus folder name -> the entry point its inputs go through.
+const std::map<QString, EntryPoint>& entryPoints()
+{
+  static const std::map<QString, EntryPoint> table = {
+    { "csv", fuzz::fuzzCsv },
+    { "lvm", fuzz::fuzzLvm },
+    { "uff", fuzz::fuzzUff },
+    { "channelmap", fuzz::fuzzChannelMap },
+    { "mat", fuzz::fuzzMat },
+    { "wav", fuzz::fuzzWav },
+    { "model", fuzz::fuzzModel },
+    { "vectortable", fuzz::fuzzVectorTable },
+    { "vectormapping", fuzz::fuzzVectorMapping },
+  };
+  return table;
+}
+} // namespace
 
 class FuzzCorpusReplayTest : public QObject
 {
@@ -24,10 +47,19 @@ private slots:
     const std::filesystem::path root =
       std::filesystem::path(ROTORTWIN_SOURCE_DIR) / "tests" / "fuzz" / "corpus";
     int rows = 0;
-    for (const char* parser : { "csv", "lvm", "uff", "channelmap", "model", "mat", "wav" })
+    // Every folder of the corpus, so that a target's corpus without an entry point here fails.
+    std::vector<std::filesystem::path> folders;
+    for (const auto& e : std::filesystem::directory_iterator(root))
+      if (e.is_directory())
+        folders.push_back(e.path());
+    std::sort(folders.begin(), folders.end());
+    for (const auto& folder : folders)
     {
       std::vector<std::filesystem::path> files;
-      for (const auto& e : std::filesystem::directory_iterator(root / parser))
+      const QString parser = QString::fromStdString(folder.filename().string());
+      QVERIFY2(entryPoints().count(parser), qPrintable("no entry point for the corpus " + parser));
+      QVERIFY2(!std::filesystem::is_empty(folder), qPrintable("empty corpus " + parser));
+      for (const auto& e : std::filesystem::directory_iterator(folder))
         if (e.is_regular_file())
           files.push_back(e.path());
       std::sort(files.begin(), files.end());
@@ -35,7 +67,7 @@ private slots:
       {
         QTest::newRow(qPrintable(
           QString("%1/%2").arg(parser).arg(QString::fromStdString(f.filename().string()))))
-          << QString(parser) << QString::fromStdString(f.string());
+          << parser << QString::fromStdString(f.string());
         ++rows;
       }
     }
@@ -52,20 +84,9 @@ private slots:
     const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
     try
     {
-      if (parser == "csv")
-        fuzz::fuzzCsv(data, bytes.size());
-      else if (parser == "lvm")
-        fuzz::fuzzLvm(data, bytes.size());
-      else if (parser == "uff")
-        fuzz::fuzzUff(data, bytes.size());
-      else if (parser == "channelmap")
-        fuzz::fuzzChannelMap(data, bytes.size());
-      else if (parser == "mat")
-        fuzz::fuzzMat(data, bytes.size());
-      else if (parser == "wav")
-        fuzz::fuzzWav(data, bytes.size());
-      else
-        fuzz::fuzzModel(data, bytes.size());
+      const auto entry = entryPoints().find(parser);
+      QVERIFY2(entry != entryPoints().end(), qPrintable("no entry point for " + parser));
+      entry->second(data, bytes.size());
     }
     catch (const std::exception& e)
     {

@@ -2,6 +2,7 @@
 /// CWRU files and on a synthetic probe log written as a MATLAB v5 file.
 #include "TestSupport.h"
 
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -188,6 +189,62 @@ private Q_SLOTS:
     QCOMPARE(raw.exitCode, 0);
     const int marks = json(raw)["keyphasor_indices"].toArray().size();
     QVERIFY(marks >= 4 && marks <= 6);
+  }
+
+  /// Found by hand-made bad inputs (issue 13): --samples-per-rev 1e7 took 4.8 GB. What would
+  /// not fit in the machine is refused before resampling, with the figure. The probe log is
+  /// 3 s at 20 rev/s: 60 keyphasor pulses. 1e12 samples per revolution over 60 revolutions of
+  /// 2 channels, held twice (resampled and tracked): 2 x 8 B x 1e12 x 60 x 2 = 1.92e15 B,
+  /// 1.92 PB, more than any machine this runs on.
+  void vectorsRefuseWhatWouldNotFitInMemory()
+  {
+    QTemporaryDir dir;
+    const QString log = writeProbeLog(dir);
+    const Run r = cli({ "vectors",
+                        log,
+                        "--keyphasor",
+                        "kp",
+                        "--channels",
+                        "x1,y1",
+                        "--samples-per-rev",
+                        "1000000000000" });
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--samples-per-rev 1000000000000"), qPrintable(r.err));
+    QVERIFY2(r.err.contains("over 60 revolutions of 2 channels"), qPrintable(r.err));
+    QVERIFY2(r.err.contains("would need about 1.92 PB"), qPrintable(r.err));
+  }
+
+  /// Found by hand-made bad inputs (issue 13): a log whose file name is not valid UTF-8 (byte
+  /// 0xFF) broke the --json commands (the JSON library's type_error.316). The name goes through
+  /// a shell (printf makes the byte; QProcess would re-encode it); each command's output must be
+  /// JSON with the invalid byte replaced by U+FFFD (EF BF BD).
+  void nonUtf8LogNameInJsonOutput_data()
+  {
+    QTest::addColumn<QString>("arguments");
+    QTest::newRow("spectrum") << "spectrum \"$n\" --channel x1 --json";
+    QTest::newRow("orbit") << "orbit \"$n\" --x x1 --y y1 --keyphasor kp --json";
+    QTest::newRow("vectors") << "vectors \"$n\" --keyphasor kp --channels x1,y1 --json";
+  }
+
+  void nonUtf8LogNameInJsonOutput()
+  {
+    QFETCH(QString, arguments);
+    QTemporaryDir dir;
+    QVERIFY(QFile::rename(writeProbeLog(dir), dir.filePath("plain.mat")));
+    QProcess p;
+    p.setWorkingDirectory(dir.path());
+    p.start(QStringLiteral("/bin/sh"),
+            { QStringLiteral("-c"),
+              QStringLiteral("n=$(printf 'log\\377.mat') && cp plain.mat \"$n\" && \"$0\" ") +
+                arguments + QStringLiteral("; rc=$?; rm -f \"$n\"; exit $rc"),
+              QStringLiteral(ROTORTWIN_CLI_PATH) });
+    QVERIFY(p.waitForFinished(120000));
+    const QByteArray out = p.readAllStandardOutput();
+    QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+    QJsonParseError error;
+    QJsonDocument::fromJson(out, &error);
+    QVERIFY2(error.error == QJsonParseError::NoError, out.left(400).constData());
+    QVERIFY2(out.contains("log\xEF\xBF\xBD.mat"), out.left(400).constData());
   }
 
   void mistakesGiveClearErrors()
