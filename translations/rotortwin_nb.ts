@@ -4842,4 +4842,26 @@ Den vises i Spektrum-visningen.</translation>
         <translation>Ferdig på %1 ms.</translation>
     </message>
 </context>
+<context>
+    <name>rotortwin::views::ThreadedShaftView</name>
+    <message>
+        <source>Left drag: turn; wheel: zoom; double-click: reset the view</source>
+        <translation>Dra med venstre knapp: drei; hjul: zoom; dobbeltklikk: tilbakestill visningen</translation>
+    </message>
+    <message>
+        <source>   scale x%1</source>
+        <translation>   skala x%1</translation>
+    </message>
+    <message>
+        <source>Preparing the 3D view: its first OpenGL render runs on a thread of its own (about a second with software OpenGL); the session goes on meanwhile.</source>
+        <translation>Klargjør 3D-visningen: den første OpenGL-tegningen kjører i en egen tråd (omtrent ett sekund med programvare-OpenGL); økten fortsetter imens.</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::ShaftFrameRenderer</name>
+    <message>
+        <source>The 3D view could not be drawn: no OpenGL on this display</source>
+        <translation>3D-visningen kunne ikke tegnes: ingen OpenGL på denne skjermen</translation>
+    </message>
+</context>
 </TS>

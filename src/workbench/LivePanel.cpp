@@ -5,9 +5,9 @@
 #include "io/RigLogReader.h"
 #include "views/BodeView.h"
 #include "views/OrbitView.h"
-#include "views/ShaftView.h"
 #include "views/SpectrumView.h"
 #include "views/StripChartView.h"
+#include "views/ThreadedShaftView.h"
 #include "views/TimeTraceView.h"
 #include "views/WaterfallView.h"
 #include "workbench/InstallLocations.h"
@@ -207,6 +207,9 @@ void LivePanel::buildUi()
   m_shaftPage = new QWidget(m_tabs);
   m_shaftPage->setLayout(new QVBoxLayout);
   m_shaftPage->layout()->setContentsMargins(0, 0, 0, 0);
+  m_shaft = new views::ThreadedShaftView(m_shaftPage);
+  m_shaft->setObjectName(QStringLiteral("liveShaft"));
+  m_shaftPage->layout()->addWidget(m_shaft);
   m_findings = new QListWidget(m_tabs);
   m_findings->setObjectName(QStringLiteral("liveFindings"));
   for (QWidget* w : std::initializer_list<QWidget*>{ m_traces,
@@ -219,20 +222,7 @@ void LivePanel::buildUi()
                                                      m_findings })
     m_tabs->addTab(w, QString());
   m_tabStale.assign(TabCount, true);
-  connect(m_tabs,
-          &QTabWidget::currentChanged,
-          this,
-          [this](int)
-          {
-            // The 3D view (OpenGL) is made when its tab is first shown.
-            if (m_tabs->currentWidget() == m_shaftPage && !m_shaft)
-            {
-              m_shaft = new views::ShaftView(m_shaftPage);
-              m_shaftPage->layout()->addWidget(m_shaft);
-              m_shaftGeometrySet = false;
-            }
-            drawCurrent(false);
-          });
+  connect(m_tabs, &QTabWidget::currentChanged, this, [this](int) { drawCurrent(false); });
 
   auto* side = new QWidget(split);
   auto* sideLayout = new QVBoxLayout(side);
@@ -523,6 +513,14 @@ void LivePanel::onTimer()
     m_unbalance->setText(m_shown.unbalance.isEmpty() ? tr("(not estimated yet)")
                                                      : m_shown.unbalance.join('\n'));
     lap("labels");
+    // The 3D view's first frame is rendered (on its own thread) as soon as the shaft is known,
+    // whether or not its tab is shown: VTK's first render compiles its shaders.
+    if (m_shown.hasShaft && !m_shaftGeometrySet)
+    {
+      m_shaft->setShaft(m_shown.shaftGeometry);
+      m_shaft->setMotion(m_shown.shaftMotion);
+      m_shaftGeometrySet = true;
+    }
     drawCurrent(newData);
     lap("drawing");
     m_longestDrawMs = std::max(

@@ -11,9 +11,12 @@
 ///
 /// All processing runs on a LiveSessionWorker thread; the panel takes the worker's newest
 /// snapshot at most every kDrawIntervalMs and draws the view on screen only (the others when
-/// their tab is shown), so no GUI-thread event waits for data. It measures the sample-to-screen
-/// latency: from the moment the worker took the newest drawn block from its source to the end
-/// of the synchronous repaint of the view showing it.
+/// their tab is shown), so no GUI-thread event waits for data. The 3D shaft is rendered on a
+/// thread of its own (views::ThreadedShaftView) and shown as an image: its first OpenGL render
+/// (shader compilation) is started when the panel is made, before any session, and no frame is
+/// drawn on the GUI thread (the window needs no OpenGL composition). It measures the
+/// sample-to-screen latency: from the moment the worker took the newest drawn block from its source
+/// to the end of the synchronous repaint of the view showing it.
 
 #include "model/Rotor.h"
 #include "workbench/LiveSessionWorker.h"
@@ -38,7 +41,7 @@ namespace rotortwin::views
 {
 class BodeView;
 class OrbitView;
-class ShaftView;
+class ThreadedShaftView;
 class SpectrumView;
 class StripChartView;
 class TimeTraceView;
@@ -127,7 +130,7 @@ private:
   views::BodeView* m_bode = nullptr;
   views::StripChartView* m_residuals = nullptr;
   QWidget* m_shaftPage = nullptr;
-  views::ShaftView* m_shaft = nullptr;
+  views::ThreadedShaftView* m_shaft = nullptr;
   QListWidget* m_findings = nullptr;
   QListWidget* m_events = nullptr;
   QLabel* m_labels[8] = {};

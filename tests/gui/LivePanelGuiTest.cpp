@@ -14,6 +14,7 @@
 #include "views/OrbitView.h"
 #include "views/SpectrumView.h"
 #include "views/StripChartView.h"
+#include "views/ThreadedShaftView.h"
 #include "views/TimeTraceView.h"
 #include "views/WaterfallView.h"
 #include "workbench/LivePanel.h"
@@ -36,6 +37,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <ctime>
 
 using namespace rotortwin;
 using namespace rotortwin::workbench;
@@ -56,6 +58,63 @@ void setText(QLineEdit* edit, const QString& text)
   QTest::keyClick(edit, Qt::Key_Delete);
   QTest::keyClicks(edit, text);
 }
+
+/// The stall probe's gaps split into what the GUI thread itself computed and what it waited for
+/// the processor (a machine shared by many processes): a timer every 5 ms, and for the longest
+/// gap between two ticks the GUI thread's CPU time within it, and the most CPU time the GUI
+/// thread spent between two ticks. Logged, never asserted.
+class GuiCpuProbe : public QObject
+{
+public:
+  GuiCpuProbe()
+  {
+    m_timer.setInterval(5);
+    m_timer.setTimerType(Qt::PreciseTimer);
+    connect(&m_timer, &QTimer::timeout, this, [this] { tick(); });
+  }
+  void start()
+  {
+    m_clock.start();
+    m_lastWall = 0.0;
+    m_lastCpu = cpuMs();
+    m_gap = m_gapCpu = m_cpuMax = 0.0;
+    m_timer.start();
+  }
+  void stop(const QString& scenario)
+  {
+    tick();
+    m_timer.stop();
+    qInfo("GUI-thread CPU probe: %s: longest gap %.1f ms of which GUI-thread CPU %.1f ms; most "
+          "GUI-thread CPU between two ticks %.1f ms",
+          qPrintable(scenario),
+          m_gap,
+          m_gapCpu,
+          m_cpuMax);
+  }
+
+private:
+  static double cpuMs()
+  {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+  }
+  void tick()
+  {
+    const double wall = m_clock.nsecsElapsed() * 1e-6, cpu = cpuMs();
+    if (wall - m_lastWall > m_gap)
+    {
+      m_gap = wall - m_lastWall;
+      m_gapCpu = cpu - m_lastCpu;
+    }
+    m_cpuMax = std::max(m_cpuMax, cpu - m_lastCpu);
+    m_lastWall = wall;
+    m_lastCpu = cpu;
+  }
+  QTimer m_timer;
+  QElapsedTimer m_clock;
+  double m_lastWall = 0.0, m_lastCpu = 0.0, m_gap = 0.0, m_gapCpu = 0.0, m_cpuMax = 0.0;
+};
 
 void screenshot(QWidget* w, const QString& name)
 {
@@ -137,7 +196,9 @@ private Q_SLOTS:
     setText(recordPath, rec);
 
     test::StallProbe probe(5);
+    GuiCpuProbe cpuProbe;
     probe.start();
+    cpuProbe.start();
     QElapsedTimer clock;
     clock.start();
     QTest::mouseClick(start, Qt::LeftButton);
@@ -168,13 +229,46 @@ private Q_SLOTS:
       QTest::qWait(60);
     }
     probe.stop(QStringLiteral("Live panel replay at 2x, every chart tab clicked"));
-    // The 3D shaft: its OpenGL view is made when the tab is first shown (VTK's first render is
-    // the cost of the existing 3D view, also paid by the main window's 3D tab).
+    cpuProbe.stop(QStringLiteral("Live panel replay at 2x, every chart tab clicked"));
+    // The 3D shaft: rendered on a thread of its own (its first frame, VTK's first render, was
+    // started when the shaft became known), shown as an image while the run goes on.
+    auto* shaft = live->findChild<views::ThreadedShaftView*>();
+    QVERIFY(shaft);
     probe.start();
+    cpuProbe.start();
     clickTab(tabs, 6);
-    QTest::qWait(300);
+    QTRY_VERIFY_WITH_TIMEOUT(shaft->framesShown() > 0 || !shaft->failure().isEmpty(), 60000);
+    QVERIFY2(shaft->failure().isEmpty(), qPrintable(shaft->failure()));
+    const int framesAtShow = shaft->framesShown();
+    const bool runningAtShow = live->isRunning();
+    QTest::qWait(600);
     probe.stop(QStringLiteral("Live panel: first showing of the 3D shaft tab"));
+    cpuProbe.stop(QStringLiteral("Live panel: first showing of the 3D shaft tab"));
+    screenshot(live, QStringLiteral("live-shaft-running"));
+    qInfo("3D shaft: %d frame(s) when shown, %d after 0.6 s; the session was %s",
+          framesAtShow,
+          shaft->framesShown(),
+          runningAtShow ? "running" : "over");
+    {
+      // The image shows the rotor: well over 2 % of its pixels differ from the background at
+      // the top left corner.
+      const QImage f = shaft->frame().convertToFormat(QImage::Format_RGB32);
+      QVERIFY(!f.isNull());
+      const QRgb corner = f.pixel(2, 2);
+      qint64 differing = 0;
+      for (int y = 0; y < f.height(); y += 2)
+        for (int x = 0; x < f.width(); x += 2)
+          differing += qAbs(qGray(f.pixel(x, y)) - qGray(corner)) > 40 ? 1 : 0;
+      const double share = differing / (f.width() / 2.0 * f.height() / 2.0);
+      QVERIFY2(share > 0.02, qPrintable(QString::number(share)));
+    }
     QTRY_VERIFY_WITH_TIMEOUT(!live->isRunning(), 60000);
+    qInfo("3D shaft: first render %.0f ms, longest later render %.0f ms (on the renderer's "
+          "thread), longest paint of a frame on the GUI thread %.1f ms, %d frames",
+          shaft->firstRenderMs(),
+          shaft->longestRenderMs(),
+          shaft->longestPaintMs(),
+          shaft->framesShown());
     qInfo("Live panel: longest draw %.1f ms", live->longestDrawMs());
     for (std::size_t t = 0; t < live->longestTabDrawMs().size(); ++t)
       qInfo("Live panel: tab %d longest view update %.1f ms", int(t), live->longestTabDrawMs()[t]);
@@ -265,13 +359,16 @@ public:
     ++m_depth;
     QElapsedTimer t;
     t.start();
+    const double cpu0 = threadCpuMs();
     const bool done = QApplication::notify(receiver, event);
     --m_depth;
     const double ms = t.nsecsElapsed() * 1e-6;
+    const double cpuMs = threadCpuMs() - cpu0;
     static const bool nested = qEnvironmentVariableIsSet("ROTORTWIN_EVENT_TRACE_NESTED");
     if (ms > 30.0 && (m_depth == 0 || nested))
-      qInfo("slow event: %.1f ms on %s '%s', event type %d, depth %d",
+      qInfo("slow event: %.1f ms (GUI-thread CPU %.1f ms) on %s '%s', event type %d, depth %d",
             ms,
+            cpuMs,
             cls,
             qPrintable(name),
             type,
@@ -280,6 +377,13 @@ public:
   }
 
 private:
+  static double threadCpuMs()
+  {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+  }
+
   int m_depth = 0;
 };
 } // namespace

@@ -1,0 +1,293 @@
+#include "views/ThreadedShaftView.h"
+
+#include "views/ShaftFrameRenderer.h"
+
+#include <QDateTime>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+namespace rotortwin::views
+{
+
+namespace
+{
+/// Points of a harmonic orbit trail (one full cycle).
+constexpr int kTrailPoints = 73;
+
+std::complex<double> interpolate(const std::vector<double>& z,
+                                 const std::vector<std::complex<double>>& v,
+                                 double at)
+{
+  if (z.empty() || v.size() < z.size())
+    return {};
+  if (at <= z.front())
+    return v.front();
+  if (at >= z.back())
+    return v[z.size() - 1];
+  const auto i = static_cast<std::size_t>(std::upper_bound(z.begin(), z.end(), at) - z.begin());
+  const double u = (at - z[i - 1]) / (z[i] - z[i - 1]);
+  return v[i - 1] + u * (v[i] - v[i - 1]);
+}
+} // namespace
+
+ThreadedShaftView::ThreadedShaftView(QWidget* parent)
+  : QWidget(parent)
+  , m_label(new QLabel(this))
+  , m_timer(new QTimer(this))
+{
+  setMinimumSize(200, 150);
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  m_label->setMinimumWidth(40);
+  m_label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  m_label->setAutoFillBackground(true);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(m_label);
+  layout->addStretch(1);
+  setToolTip(tr("Left drag: turn; wheel: zoom; double-click: reset the view"));
+
+  m_renderer = new ShaftFrameRenderer;
+  m_renderer->moveToThread(&m_thread);
+  connect(m_renderer, &ShaftFrameRenderer::frameReady, this, &ThreadedShaftView::onFrame);
+  connect(m_renderer,
+          &ShaftFrameRenderer::failed,
+          this,
+          [this](const QString& why)
+          {
+            m_failure = why;
+            m_busy = false;
+            update();
+          });
+  m_thread.setObjectName(QStringLiteral("shaft renderer"));
+  m_thread.start();
+  ShaftFrameRenderer* renderer = m_renderer;
+  QMetaObject::invokeMethod(renderer, [renderer] { renderer->lowerPriority(); });
+  m_timer->setInterval(kFrameIntervalMs);
+  connect(m_timer,
+          &QTimer::timeout,
+          this,
+          [this]
+          {
+            const qint64 now = QDateTime::currentMSecsSinceEpoch();
+            const double dt = std::clamp((now - m_lastTickMs) / 1000.0, 0.0, 0.25);
+            m_lastTickMs = now;
+            m_phase = std::fmod(m_phase + dt * m_cyclesPerS, 1.0);
+            if (isVisible() && m_motion.kind == ShaftMotion::Kind::Harmonic)
+              requestFrame();
+          });
+  m_lastTickMs = QDateTime::currentMSecsSinceEpoch();
+  m_timer->start();
+}
+
+ThreadedShaftView::~ThreadedShaftView()
+{
+  // The renderer's GL objects go on its own thread (it may still be drawing a frame).
+  ShaftFrameRenderer* r = m_renderer;
+  QMetaObject::invokeMethod(
+    r, [r] { r->release(); }, Qt::BlockingQueuedConnection);
+  m_thread.quit();
+  m_thread.wait();
+  delete m_renderer;
+}
+
+void ThreadedShaftView::setShaft(const ShaftGeometry& geometry)
+{
+  if (geometry == m_geometry && !geometry.sections.empty())
+    return;
+  m_geometry = geometry;
+  m_newGeometry = geometry;
+  requestFrame();
+}
+
+void ThreadedShaftView::setMotion(const ShaftMotion& motion)
+{
+  m_motion = motion;
+  double maxDisp = 0.0;
+  if (m_motion.kind == ShaftMotion::Kind::Harmonic)
+  {
+    for (const auto& v : m_motion.x)
+      maxDisp = std::max(maxDisp, std::abs(v));
+    for (const auto& v : m_motion.y)
+      maxDisp = std::max(maxDisp, std::abs(v));
+  }
+  if (maxDisp > 0.0 && std::isfinite(maxDisp))
+    m_scale = kAutoScaleFraction * std::max(m_geometry.lengthM(), 1e-3) / maxDisp;
+  const QString text = m_motion.label.isEmpty()
+                         ? QString()
+                         : m_motion.label + tr("   scale x%1").arg(m_scale, 0, 'g', 3);
+  m_label->setText(text);
+  m_label->setToolTip(text);
+  requestFrame();
+}
+
+void ThreadedShaftView::setAnimated(bool on)
+{
+  on ? m_timer->start() : m_timer->stop();
+}
+
+QRect ThreadedShaftView::imageRect() const
+{
+  const int top = m_label->isVisible() ? m_label->height() : 0;
+  return QRect(0, top, width(), std::max(1, height() - top));
+}
+
+void ThreadedShaftView::requestFrame()
+{
+  m_wanted = true;
+  if (!m_busy)
+    dispatch();
+}
+
+void ThreadedShaftView::dispatch()
+{
+  // While hidden only the first frame is drawn (it compiles VTK's shaders, so the view is
+  // ready when it is first shown).
+  if (!m_renderer || !m_wanted || !m_failure.isEmpty() || (!isVisible() && m_framesShown > 0))
+    return;
+  m_wanted = false;
+  ShaftFrameRequest r;
+  r.geometry = std::move(m_newGeometry);
+  m_newGeometry.reset();
+  r.resetCamera = m_resetCamera;
+  r.azimuthDeg = m_azimuthDeg;
+  r.elevationDeg = m_elevationDeg;
+  r.zoom = m_zoom;
+  m_resetCamera = false;
+  m_azimuthDeg = m_elevationDeg = 0.0;
+  m_zoom = 1.0;
+  const qreal dpr = devicePixelRatioF();
+  const QRect area = imageRect();
+  r.sizePx = QSize(std::max(8, int(area.width() * dpr)), std::max(8, int(area.height() * dpr)));
+  r.extraRadiusM = kAutoScaleFraction * std::max(m_geometry.lengthM(), 0.0);
+  const std::vector<double>& z = m_geometry.nodePositionsM;
+  const std::size_t n = z.size();
+  r.x.assign(n, 0.0);
+  r.y.assign(n, 0.0);
+  r.trails.assign(m_geometry.probes.size(), {});
+  if (m_motion.kind == ShaftMotion::Kind::Harmonic && m_motion.x.size() >= n &&
+      m_motion.y.size() >= n)
+  {
+    // Drawn displacement at the phase theta: scale * Re(X e^{i theta}).
+    const std::complex<double> e = std::polar(1.0, 2.0 * std::numbers::pi * m_phase);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      r.x[i] = m_scale * (m_motion.x[i] * e).real();
+      r.y[i] = m_scale * (m_motion.y[i] * e).real();
+    }
+    for (std::size_t p = 0; p < m_geometry.probes.size(); ++p)
+    {
+      const double zp = m_geometry.probes[p].positionM;
+      const auto X = interpolate(z, m_motion.x, zp);
+      const auto Y = interpolate(z, m_motion.y, zp);
+      for (int k = 0; k < kTrailPoints; ++k)
+      {
+        const auto ek = std::polar(1.0, 2.0 * std::numbers::pi * k / (kTrailPoints - 1));
+        r.trails[p].push_back({ m_scale * (X * ek).real(), m_scale * (Y * ek).real() });
+      }
+    }
+  }
+  m_busy = true;
+  ShaftFrameRenderer* renderer = m_renderer;
+  QMetaObject::invokeMethod(
+    renderer, [renderer, r = std::move(r)] { renderer->render(r); }, Qt::QueuedConnection);
+}
+
+void ThreadedShaftView::onFrame(const QImage& image, double renderMs, bool first)
+{
+  m_busy = false;
+  m_image = image;
+  ++m_framesShown;
+  if (first)
+    m_firstRenderMs = renderMs;
+  else
+    m_longestRenderMs = std::max(m_longestRenderMs, renderMs);
+  update();
+  dispatch();
+}
+
+void ThreadedShaftView::paintEvent(QPaintEvent*)
+{
+  QElapsedTimer clock;
+  clock.start();
+  QPainter p(this);
+  const QRect area = imageRect();
+  if (!m_image.isNull())
+  {
+    p.drawImage(area, m_image);
+  }
+  else
+  {
+    p.fillRect(rect(), QColor(237, 240, 245));
+    p.setPen(palette().color(QPalette::WindowText));
+    const QString text =
+      m_failure.isEmpty()
+        ? tr("Preparing the 3D view: its first OpenGL render runs on a thread of its own (about "
+             "a second with software OpenGL); the session goes on meanwhile.")
+        : m_failure;
+    p.drawText(area.adjusted(20, 20, -20, -20), Qt::AlignCenter | Qt::TextWordWrap, text);
+  }
+  m_longestPaintMs = std::max(m_longestPaintMs, clock.nsecsElapsed() * 1e-6);
+}
+
+void ThreadedShaftView::resizeEvent(QResizeEvent* event)
+{
+  QWidget::resizeEvent(event);
+  requestFrame();
+}
+
+void ThreadedShaftView::showEvent(QShowEvent* event)
+{
+  QWidget::showEvent(event);
+  requestFrame();
+}
+
+void ThreadedShaftView::mousePressEvent(QMouseEvent* event)
+{
+  m_dragFrom = event->position().toPoint();
+  event->accept();
+}
+
+void ThreadedShaftView::mouseMoveEvent(QMouseEvent* event)
+{
+  if (!(event->buttons() & Qt::LeftButton))
+    return;
+  const QPoint now = event->position().toPoint();
+  const QPoint d = now - m_dragFrom;
+  m_dragFrom = now;
+  // Half a degree per pixel, like a trackball camera.
+  m_azimuthDeg -= 0.5 * d.x();
+  m_elevationDeg += 0.5 * d.y();
+  requestFrame();
+  event->accept();
+}
+
+void ThreadedShaftView::mouseDoubleClickEvent(QMouseEvent* event)
+{
+  m_resetCamera = true;
+  m_azimuthDeg = m_elevationDeg = 0.0;
+  m_zoom = 1.0;
+  requestFrame();
+  event->accept();
+}
+
+void ThreadedShaftView::wheelEvent(QWheelEvent* event)
+{
+  const int delta = event->angleDelta().y();
+  if (delta == 0)
+    return;
+  m_zoom *= std::pow(1.1, delta / 120.0);
+  requestFrame();
+  event->accept();
+}
+
+} // namespace rotortwin::views
