@@ -7,6 +7,7 @@
 /// The sample's only excitation is the model's unbalance: 3.0e-5 kg m (30 g mm) at 0 deg on disk
 /// D2 at z = 0.36 m (models/rk4-thesis.rotor.json), which the identification must find.
 /// With ROTORTWIN_SCREENSHOT_DIR set, screenshots of the panel's pages and both views are saved.
+#include "GuiTestSupport.h"
 #include "TestSupport.h"
 
 #include "model/ModelFile.h"
@@ -44,6 +45,7 @@
 
 using namespace rotortwin;
 using namespace rotortwin::workbench;
+using rotortwin::test::screenshot;
 
 namespace
 {
@@ -87,16 +89,6 @@ class FaultsPanelTest : public QObject
   FaultsPanel* m_panel = nullptr;
   model::Rotor m_original;
   QTemporaryDir m_dir;
-
-  void screenshot(const QString& name, QWidget* widget)
-  {
-    const QString dir = qEnvironmentVariable("ROTORTWIN_SCREENSHOT_DIR");
-    if (dir.isEmpty())
-      return;
-    QCoreApplication::processEvents();
-    QTest::qWait(200);
-    widget->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
-  }
 
 private Q_SLOTS:
   void initTestCase()

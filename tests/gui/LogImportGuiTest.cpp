@@ -4,6 +4,8 @@
 /// stored asks for it in the panel's field; the LabVIEW spectrum file shows in the Spectrum
 /// view with its peaks, and the Time traces view says that it has no time series. With
 /// ROTORTWIN_SCREENSHOT_DIR set, screenshots of the panel and both views are saved there.
+#include "GuiTestSupport.h"
+#include "StallProbe.h"
 #include "TestSupport.h"
 
 #include "views/SpectrumView.h"
@@ -31,6 +33,8 @@
 
 using namespace rotortwin;
 using namespace rotortwin::workbench;
+using rotortwin::test::dockOf;
+using rotortwin::test::screenshot;
 
 namespace
 {
@@ -82,36 +86,16 @@ class LogImportGuiTest : public QObject
 
 private:
   std::unique_ptr<MainWindow> m_window;
+  /// The longest event-loop gap of each test function, logged (issue 9: none over 50 ms).
+  test::StallProbe m_stall;
   QTemporaryDir m_dir;
-
-  void screenshot(const QString& name, QWidget* widget)
-  {
-    const QString dir = qEnvironmentVariable("ROTORTWIN_SCREENSHOT_DIR");
-    if (dir.isEmpty())
-      return;
-    QCoreApplication::processEvents();
-    QTest::qWait(150);
-    widget->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
-  }
-
-  QDockWidget* dockOf(QWidget* panel)
-  {
-    for (auto* d : m_window->findChildren<QDockWidget*>())
-      if (d->widget() == panel)
-        return d;
-    return nullptr;
-  }
 
   /// Types a path into the Import panel's file field and presses Return, as a user does, and
   /// waits until the panel has read the file on its worker.
   void typePath(ImportPanel* panel, const QString& path)
   {
-    panel->pathEdit()->setFocus();
-    panel->pathEdit()->selectAll();
-    QTest::keyClick(panel->pathEdit(), Qt::Key_Backspace);
-    QTest::keyClicks(panel->pathEdit(), path);
-    QTest::keyClick(panel->pathEdit(), Qt::Key_Return);
-    QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy(), 60000);
+    test::typePath(panel, path);
+    QVERIFY(test::waitImportIdle(panel, 60000));
   }
 
   /// Types a rate into the panel's sample-rate field and presses Return.
@@ -128,12 +112,7 @@ private:
   }
 
   /// Clicks a view tab with the mouse.
-  void clickTab(int index)
-  {
-    QTabBar* bar = m_window->viewTabs()->tabBar();
-    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(index).center());
-    QCoreApplication::processEvents();
-  }
+  void clickTab(int index) { test::clickTab(m_window->viewTabs(), index); }
 
   static void verifyNoCodeNames(const QString& text)
   {
@@ -143,6 +122,9 @@ private:
   }
 
 private Q_SLOTS:
+  void init() { m_stall.start(); }
+  void cleanup() { m_stall.stop(QString::fromLatin1(QTest::currentTestFunction())); }
+
   void initTestCase()
   {
     QStandardPaths::setTestModeEnabled(true);
@@ -162,7 +144,7 @@ private Q_SLOTS:
   void cutMatIsRefusedAndNothingIsAdded()
   {
     ImportPanel* panel = m_window->importPanel();
-    dockOf(panel)->raise();
+    dockOf(*m_window, panel)->raise();
     const QString cut = m_dir.filePath(QStringLiteral("IR007_copy.mat"));
     std::filesystem::copy_file(kCwru.toStdString(), cut.toStdString());
     std::filesystem::resize_file(cut.toStdString(), 1000000);
@@ -229,7 +211,7 @@ private Q_SLOTS:
     RT_COMPARE_REL(peakHz, 6.62 * std::pow(10.99554 / 1.87510, 2), 0.02);
 
     ImportPanel* panel = m_window->importPanel();
-    dockOf(panel)->raise();
+    dockOf(*m_window, panel)->raise();
     typePath(panel, kLvm);
     QVERIFY2(panel->errorText().isEmpty(), qPrintable(panel->errorText()));
     QVERIFY(panel->importButton()->isEnabled());

@@ -7,6 +7,7 @@
 /// previewed and imported to completion with the values written. The main window's direct import
 /// (command line, drops of the first-minute sample) shows progress and Cancel in the status bar;
 /// cancelled there, it adds nothing either.
+#include "GuiTestSupport.h"
 #include "StallProbe.h"
 
 #include "workbench/ImportPanel.h"
@@ -33,6 +34,7 @@
 
 using namespace rotortwin;
 using namespace rotortwin::workbench;
+using rotortwin::test::dockOf;
 
 namespace
 {
@@ -93,23 +95,8 @@ class LogImportWorkerGuiTest : public QObject
   static constexpr long long kBigRows = 3000000;
   static constexpr long long kSmallRows = 2000;
 
-  QDockWidget* dockOf(QWidget* panel)
-  {
-    for (auto* d : m_window->findChildren<QDockWidget*>())
-      if (d->widget() == panel)
-        return d;
-    return nullptr;
-  }
-
   /// Types a path into the panel's file field and presses Return (does not wait).
-  static void typePath(ImportPanel* panel, const QString& path)
-  {
-    panel->pathEdit()->setFocus();
-    panel->pathEdit()->selectAll();
-    QTest::keyClick(panel->pathEdit(), Qt::Key_Backspace);
-    QTest::keyClicks(panel->pathEdit(), path);
-    QTest::keyClick(panel->pathEdit(), Qt::Key_Return);
-  }
+  static void typePath(ImportPanel* panel, const QString& path) { test::typePath(panel, path); }
 
 private Q_SLOTS:
   void initTestCase()
@@ -143,7 +130,7 @@ private Q_SLOTS:
   void largeCsvReadsOffTheGuiThreadAndCancelAddsNothing()
   {
     ImportPanel* panel = m_window->importPanel();
-    dockOf(panel)->raise();
+    dockOf(*m_window, panel)->raise();
     const std::size_t logsBefore = m_window->document()->logs().size();
     typePath(panel, m_big);
     m_stall.stop(QStringLiteral("typing the big file's path"));

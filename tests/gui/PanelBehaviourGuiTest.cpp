@@ -10,6 +10,8 @@
 ///     undo restores both coefficients exactly;
 ///   - the Norwegian window titles.
 /// With ROTORTWIN_SCREENSHOT_DIR set, screenshots of each scenario are saved there.
+#include "GuiTestSupport.h"
+#include "StallProbe.h"
 #include "TestSupport.h"
 
 #include "views/BodeView.h"
@@ -57,9 +59,16 @@
 
 using namespace rotortwin;
 using namespace rotortwin::workbench;
+using rotortwin::test::chooseByKeys;
+using rotortwin::test::dockOf;
+using rotortwin::test::screenshot;
+using rotortwin::test::typeInto;
+using rotortwin::test::waitLive;
 
 namespace
 {
+/// How long the window may take to settle after an edit or import on a loaded machine.
+constexpr int kLiveTimeoutMs = 600000;
 const QString kModel = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis.rotor.json");
 const QString kSample = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis-simulated-sample.csv");
 const QString kInnerRace =
@@ -67,19 +76,6 @@ const QString kInnerRace =
 const QString kCantilever =
   QStringLiteral(ROTORTWIN_TEST_DATA_DIR "/real/cantilever-impulse-fft/FFT_data.lvm");
 
-bool waitLive(MainWindow& w, int timeoutMs = 600000)
-{
-  QElapsedTimer t;
-  t.start();
-  while (t.elapsed() < timeoutMs)
-  {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    if (!w.liveTuner()->isBusy() &&
-        (!w.liveResult().speedsRpm.empty() || !w.liveResult().error.empty()))
-      return true;
-  }
-  return false;
-}
 } // namespace
 
 class PanelBehaviourGuiTest : public QObject
@@ -87,47 +83,8 @@ class PanelBehaviourGuiTest : public QObject
   Q_OBJECT
 
   std::unique_ptr<MainWindow> m_window;
-
-  void screenshot(const QString& name, QWidget* widget)
-  {
-    const QString dir = qEnvironmentVariable("ROTORTWIN_SCREENSHOT_DIR");
-    if (dir.isEmpty())
-      return;
-    QCoreApplication::processEvents();
-    QTest::qWait(200);
-    widget->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
-  }
-
-  QDockWidget* dockOf(QWidget* panel)
-  {
-    for (auto* d : m_window->findChildren<QDockWidget*>())
-      if (d->isAncestorOf(panel))
-        return d;
-    return nullptr;
-  }
-
-  /// Types a value into a spin box as a user would (select all, type, Return).
-  template<class Spin>
-  static void typeInto(Spin* box, double value)
-  {
-    box->setFocus();
-    box->selectAll();
-    QTest::keyClicks(box, box->locale().toString(value, 'f', decimalsOf(box)));
-    QTest::keyClick(box, Qt::Key_Return);
-    QCOMPARE(static_cast<double>(box->value()), value);
-  }
-  static int decimalsOf(QDoubleSpinBox* b) { return b->decimals(); }
-  static int decimalsOf(QSpinBox*) { return 0; }
-
-  /// Picks a combo box entry by its text with the keyboard (Home, then Down).
-  static bool chooseByKeys(QComboBox* combo, const QString& text)
-  {
-    combo->setFocus();
-    QTest::keyClick(combo, Qt::Key_Home);
-    for (int i = 0; i < combo->count() && combo->currentText() != text; ++i)
-      QTest::keyClick(combo, Qt::Key_Down);
-    return combo->currentText() == text;
-  }
+  /// The longest event-loop gap of each test function, logged (issue 9: none over 50 ms).
+  test::StallProbe m_stall;
 
   /// Clicks the check box in a checkable group box's title.
   static void clickGroupCheck(QGroupBox* group)
@@ -149,7 +106,7 @@ class PanelBehaviourGuiTest : public QObject
   QJsonObject runAnalysis(const QString& id)
   {
     SimulationPanel* sim = m_window->simulationPanel();
-    dockOf(sim)->raise();
+    dockOf(*m_window, sim)->raise();
     QComboBox* analysis = sim->analysisCombo();
     analysis->setFocus();
     QTest::keyClick(analysis, Qt::Key_Home);
@@ -171,6 +128,9 @@ class PanelBehaviourGuiTest : public QObject
   }
 
 private Q_SLOTS:
+  void init() { m_stall.start(); }
+  void cleanup() { m_stall.stop(QString::fromLatin1(QTest::currentTestFunction())); }
+
   void initTestCase()
   {
     QStandardPaths::setTestModeEnabled(true);
@@ -181,7 +141,7 @@ private Q_SLOTS:
     m_window->show();
     QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
     QVERIFY(m_window->openModel(kModel, true));
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     QVERIFY2(m_window->liveResult().error.empty(), m_window->liveResult().error.c_str());
   }
 
@@ -512,7 +472,7 @@ private Q_SLOTS:
     // "B1 outboard" in x, first stiffness only, then stiffness and damping.
     QVERIFY(m_window->importLogDirect(kCantilever, true));
     ModalPanel* modal = m_window->modalPanel();
-    dockOf(modal)->raise();
+    dockOf(*m_window, modal)->raise();
     QVERIFY(chooseByKeys(modal->logCombo(), QStringLiteral("FFT_data.lvm")));
     int spectrum = -1;
     for (int i = 0; i < modal->channelCombo()->count(); ++i)

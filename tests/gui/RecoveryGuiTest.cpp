@@ -2,6 +2,7 @@
 // recovery that shows exactly what was autosaved, the modified state, the redo keys, and
 // Escape that cancels only a running simulation. Driven with QTest keys and mouse on the real
 // widgets of a MainWindow on the shipped RK 4 model. Needs a display (xvfb-run).
+#include "StallProbe.h"
 #include "TestSupport.h"
 
 #include "workbench/LiveTuner.h"
@@ -32,33 +33,6 @@ using namespace rotortwin::workbench;
 namespace
 {
 const QString kModel = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis.rotor.json");
-
-/// The longest gap between the ticks of a 5 ms timer while it lives: how long the GUI thread
-/// was busy at a stretch (logged, not asserted: speed goals belong in rotortwin-bench).
-class StallProbe
-{
-public:
-  StallProbe()
-  {
-    m_clock.start();
-    QObject::connect(&m_timer,
-                     &QTimer::timeout,
-                     [this]
-                     {
-                       const qint64 now = m_clock.elapsed();
-                       m_longestMs = std::max(m_longestMs, now - m_lastMs);
-                       m_lastMs = now;
-                     });
-    m_timer.start(5);
-  }
-  qint64 longestMs() const { return m_longestMs; }
-
-private:
-  QTimer m_timer;
-  QElapsedTimer m_clock;
-  qint64 m_lastMs = 0;
-  qint64 m_longestMs = 0;
-};
 
 /// A speed-control run's data as long as a 60 s run at 20 kHz on two channels (2 x 1.2 M
 /// samples, about 40 MB as JSON), with values that do not compress to integers. The samples are
@@ -205,17 +179,19 @@ private Q_SLOTS:
 
     QElapsedTimer clock;
     clock.start();
-    StallProbe probe;
+    rotortwin::test::StallProbe probe;
+    probe.start();
     doc()->writeRecovery();
     const qint64 callMs = clock.elapsed();
     // The call only took the snapshot: the worker is still writing the 2.4 M samples.
     QVERIFY(doc()->isWritingRecovery());
     QTRY_VERIFY_WITH_TIMEOUT(!doc()->isWritingRecovery(), 120000);
+    const double longestGapMs = probe.stop(QStringLiteral("first autosave of a big run"));
     qInfo("first autosave with a 2 x 1.2 M sample run: call %lld ms, written after %lld ms, "
-          "longest GUI-thread stall %lld ms",
+          "longest GUI-thread stall %.1f ms",
           callMs,
           clock.elapsed(),
-          probe.longestMs());
+          longestGapMs);
     QVERIFY(RecoveryFiles::exists());
     const QFileInfo projectFile(RecoveryFiles::projectFilePath());
     const qint64 runBytes = runFilesBytes();

@@ -7,6 +7,7 @@
 /// Repaint time after a slider move is logged with qInfo, never asserted (speed goals are
 /// measured in rotortwin-bench). So is the longest event-loop stall of each test function
 /// (StallProbe: "stall probe: <test>: longest event-loop gap ... ms").
+#include "GuiTestSupport.h"
 #include "StallProbe.h"
 #include "TestSupport.h"
 #include "TickBudgetProbe.h"
@@ -27,6 +28,7 @@
 #include "workbench/ModalPanel.h"
 #include "workbench/ModelEditorPanel.h"
 #include "workbench/SimulationPanel.h"
+#include "workbench/ViewUpdateQueue.h"
 #include "workbench/WorkbenchApplication.h"
 
 #include <QAction>
@@ -46,13 +48,23 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QUndoStack>
 #include <QValueAxis>
+
+#include <functional>
 
 using namespace rotortwin;
 using namespace rotortwin::workbench;
+using rotortwin::test::chooseByKeys;
+using rotortwin::test::dockOf;
+using rotortwin::test::screenshot;
+using rotortwin::test::typeInto;
+using rotortwin::test::waitLive;
 
 namespace
 {
+/// How long the window may take to settle after an edit or import on a loaded machine.
+constexpr int kLiveTimeoutMs = 60000;
 const QString kModel = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis.rotor.json");
 const QString kRealLog =
   QStringLiteral(ROTORTWIN_TEST_DATA_DIR "/real/cwru-bearing/12k_Drive_End_IR007_0_105.mat");
@@ -67,21 +79,6 @@ std::vector<double> bodeAmplitudes(MainWindow& w)
   return out;
 }
 
-bool waitLive(MainWindow& w, int timeoutMs = 60000)
-{
-  QElapsedTimer t;
-  t.start();
-  while (t.elapsed() < timeoutMs)
-  {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    // The active log's spectra and orbits are computed on a worker too; the live model's
-    // operating speed follows them.
-    if (!w.measuredViewsPending() && !w.liveTuner()->isBusy() &&
-        (!w.liveResult().speedsRpm.empty() || !w.liveResult().error.empty()))
-      return true;
-  }
-  return false;
-}
 } // namespace
 
 class WorkbenchGuiTest : public QObject
@@ -92,44 +89,6 @@ private:
   std::unique_ptr<MainWindow> m_window;
   QTemporaryDir m_dir;
   rotortwin::test::StallProbe m_stall;
-
-  void screenshot(const QString& name, QWidget* widget)
-  {
-    const QString dir = qEnvironmentVariable("ROTORTWIN_SCREENSHOT_DIR");
-    if (dir.isEmpty())
-      return;
-    QCoreApplication::processEvents();
-    QTest::qWait(150);
-    widget->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
-  }
-
-  /// Types a value into a spin box as a user would (select, type, Return).
-  static void typeInto(QDoubleSpinBox* box, double value)
-  {
-    box->setFocus();
-    box->selectAll();
-    QTest::keyClicks(box, box->locale().toString(value, 'f', box->decimals()));
-    QTest::keyClick(box, Qt::Key_Return);
-    QCOMPARE(box->value(), value);
-  }
-
-  /// Picks a combo box entry by its text with the keyboard (Home, then Down), as a user would.
-  static bool chooseByKeys(QComboBox* combo, const QString& text)
-  {
-    combo->setFocus();
-    QTest::keyClick(combo, Qt::Key_Home);
-    for (int i = 0; i < combo->count() && combo->currentText() != text; ++i)
-      QTest::keyClick(combo, Qt::Key_Down);
-    return combo->currentText() == text;
-  }
-
-  QDockWidget* dockOf(QWidget* panel)
-  {
-    for (auto* d : m_window->findChildren<QDockWidget*>())
-      if (d->widget() == panel)
-        return d;
-    return nullptr;
-  }
 
 private Q_SLOTS:
   void init() { m_stall.start(); }
@@ -153,7 +112,7 @@ private Q_SLOTS:
     QCOMPARE(r.bearings.size(), std::size_t(2));
     QCOMPARE(r.probes.size(), std::size_t(6));
     QVERIFY(m_window->windowTitle().contains(QStringLiteral("RotorTwin")));
-    const bool live = waitLive(*m_window);
+    const bool live = waitLive(*m_window, kLiveTimeoutMs);
     QVERIFY2(m_window->liveResult().error.empty(), m_window->liveResult().error.c_str());
     QVERIFY(live);
     QVERIFY(!bodeAmplitudes(*m_window).empty());
@@ -165,7 +124,7 @@ private Q_SLOTS:
   void importsARealFileThroughTheImportPanel()
   {
     ImportPanel* panel = m_window->importPanel();
-    dockOf(panel)->raise();
+    dockOf(*m_window, panel)->raise();
     // A file that does not exist: the error is shown in place and nothing is imported.
     QVERIFY(!panel->preview(QStringLiteral("/nonexistent/run.csv")));
     QVERIFY(panel->errorText().contains(QStringLiteral("/nonexistent/run.csv")));
@@ -206,7 +165,7 @@ private Q_SLOTS:
   void runsAnAnalysisOnTheWorkerThread()
   {
     SimulationPanel* sim = m_window->simulationPanel();
-    dockOf(sim)->raise();
+    dockOf(*m_window, sim)->raise();
     const int before = m_window->document()->project().runs.size();
     QTest::mouseClick(sim->runButton(), Qt::LeftButton);
     QVERIFY(sim->isRunning() || m_window->document()->project().runs.size() == before + 1);
@@ -230,7 +189,7 @@ private Q_SLOTS:
   void runsATimeResponseWithSpeedControl()
   {
     SimulationPanel* sim = m_window->simulationPanel();
-    dockOf(sim)->raise();
+    dockOf(*m_window, sim)->raise();
     // Choose the analysis with the keyboard.
     QComboBox* analysis = sim->analysisCombo();
     analysis->setFocus();
@@ -358,8 +317,8 @@ private Q_SLOTS:
   void stiffnessSliderChangesTheViewAndUndoRestoresIt()
   {
     ModelEditorPanel* editor = m_window->modelEditor();
-    dockOf(editor)->raise();
-    QVERIFY(waitLive(*m_window));
+    dockOf(*m_window, editor)->raise();
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     const std::vector<double> before = bodeAmplitudes(*m_window);
     const double k0 = m_window->document()->rotor().bearings[0].coefficients[0].kxxNPerM;
     LogScaleSlider* kxx = editor->slider(ModelEditorPanel::TunedQuantity::Kxx);
@@ -395,7 +354,7 @@ private Q_SLOTS:
       const int seen = updated.count();
       QTest::mouseMove(slider, at);
       QTRY_VERIFY_WITH_TIMEOUT(updated.count() > seen, 30000);
-      QVERIFY(waitLive(*m_window));
+      QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
       if (i == 0)
         qInfo("first drag step to redrawn views %.1f ms", timer.nsecsElapsed() * 1e-6);
       QVERIFY(kxx->isDragging());
@@ -404,7 +363,7 @@ private Q_SLOTS:
     QVERIFY2(changedWhileDragging, "the Bode data did not change while the handle was dragged");
     QTest::mouseRelease(slider, Qt::LeftButton, Qt::NoModifier, at);
     QVERIFY(!kxx->isDragging());
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     const double dataMs = timer.nsecsElapsed() * 1e-6;
     QElapsedTimer paint;
     paint.start();
@@ -432,9 +391,9 @@ private Q_SLOTS:
                        QKeySequence::Undo);
     QCOMPARE(m_window->document()->rotor().bearings[0].coefficients[0].kxxNPerM, k0);
     QCOMPARE(m_window->document()->undoStack()->index(), undoBefore);
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     QTest::qWait(50);
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     // Tolerance 1e-9 relative: the same model gives the same numbers (only summation order
     // could differ).
     const std::vector<double> undone = bodeAmplitudes(*m_window);
@@ -452,7 +411,7 @@ private Q_SLOTS:
       QStringLiteral(ROTORTWIN_TEST_DATA_DIR "/real/cantilever-impulse-fft/FFT_data.lvm");
     QVERIFY(m_window->importLogDirect(lvm, true));
     ModalPanel* modal = m_window->modalPanel();
-    dockOf(modal)->raise();
+    dockOf(*m_window, modal)->raise();
     modal->logCombo()->setCurrentText(QStringLiteral("FFT_data.lvm"));
     int spectrumIndex = -1;
     for (int i = 0; i < modal->channelCombo()->count(); ++i)
@@ -569,9 +528,9 @@ private Q_SLOTS:
     const QString sample = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis-simulated-sample.csv");
     QVERIFY(m_window->importLogDirect(sample, true));
     QVERIFY(m_window->activeLogName().contains(QStringLiteral("simulated")));
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     QTest::qWait(100);
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     const auto& rows = m_window->comparePanel()->rows();
     QCOMPARE(rows.size(), 6);
     for (const auto& r : rows)
@@ -621,7 +580,7 @@ private Q_SLOTS:
           radius(*model1x),
           radius(*direct));
     QVERIFY(std::abs(radius(*measured1x) / radius(*model1x) - 1.0) < 0.03);
-    dockOf(m_window->modelEditor())->raise();
+    dockOf(*m_window, m_window->modelEditor())->raise();
     screenshot(QStringLiteral("first-minute"), m_window.get());
 
     // The measured log's waterfall: at a constant 1200 rpm a map against time whose last row
@@ -716,7 +675,7 @@ private Q_SLOTS:
       QTest::qWait(100);
       screenshot(QStringLiteral("panel-1280-") + d->objectName(), d);
     }
-    dockOf(m_window->modelEditor())->raise();
+    dockOf(*m_window, m_window->modelEditor())->raise();
     screenshot(QStringLiteral("window-1280x800"), m_window.get());
     m_window->resize(1600, 1000);
     QTest::qWait(200);
@@ -724,43 +683,136 @@ private Q_SLOTS:
 
   void spectrumThenBearingLogBuildsNoTickPerSample()
   {
-    // Issue 9: import the cantilever's LabVIEW spectrum, open the Spectrum view while it is
-    // empty (axes 0..1), then import the CWRU IR007 log (12 kHz, spectrum to 6 kHz): the GUI
-    // thread was busy for 257 s building axis ticks. Now no axis of any view is asked for more
-    // ticks than its chart has pixels (TickBudgetProbe counts them by Qt's rule), and the
-    // longest event-loop gap of each step is logged.
+    // Issue 9, as it was found: import the cantilever's LabVIEW spectrum through the Import
+    // panel, click the Spectrum tab while it is empty (axes 0..1), then import the CWRU IR007 log
+    // (12 kHz, spectrum to 6 kHz) the same way: the GUI thread was busy for 257 s building axis
+    // ticks. Now no axis of any view is asked for more ticks than its chart has pixels
+    // (TickBudgetProbe counts them by Qt's rule), and the longest event-loop gap of each step
+    // (the test waits in the event loop only) is logged.
     rotortwin::test::TickBudgetProbe probe(m_window.get());
-    m_window->importLogDirect(
-      QStringLiteral(ROTORTWIN_TEST_DATA_DIR "/real/cantilever-impulse-fft/FFT_data.lvm"), true);
+    ImportPanel* panel = m_window->importPanel();
+    dockOf(*m_window, panel)->raise();
+    auto importThroughThePanel = [&](const QString& path)
+    {
+      test::typePath(panel, path);
+      QVERIFY(test::waitImportIdle(panel, 60000));
+      QVERIFY2(panel->errorText().isEmpty(), qPrintable(panel->errorText()));
+      QVERIFY(panel->importButton()->isEnabled());
+      QTest::mouseClick(panel->importButton(), Qt::LeftButton);
+      QVERIFY(test::waitImportIdle(panel, 60000));
+      QVERIFY2(panel->errorText().isEmpty(), qPrintable(panel->errorText()));
+    };
+    m_stall.stop(QStringLiteral("before the scenario"));
+    m_stall.start();
+    importThroughThePanel(
+      QStringLiteral(ROTORTWIN_TEST_DATA_DIR "/real/cantilever-impulse-fft/FFT_data.lvm"));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
+    m_stall.stop(QStringLiteral("import FFT_data.lvm through the Import panel"));
     probe.attach();
-    m_window->viewTabs()->setCurrentIndex(MainWindow::SpectrumTab);
-    QTest::qWait(100);
+    m_stall.start();
+    test::clickTab(m_window->viewTabs(), MainWindow::SpectrumTab);
+    QCOMPARE(m_window->viewTabs()->currentIndex(), int(MainWindow::SpectrumTab));
+    QTest::qWait(200);
+    m_stall.stop(QStringLiteral("click the Spectrum tab (FFT_data.lvm)"));
     probe.attach();
     QElapsedTimer timer;
     timer.start();
-    QVERIFY(m_window->importLogDirect(kRealLog, true));
+    m_stall.start();
+    importThroughThePanel(kRealLog);
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
+    QTest::qWait(200);
+    m_stall.stop(QStringLiteral("import the CWRU IR007 log with the Spectrum view on screen"));
     QVERIFY(m_window->activeLogName().contains(QStringLiteral("IR007")));
     auto* spectrum =
       qobject_cast<views::SpectrumView*>(m_window->chartView(MainWindow::SpectrumTab));
     QVERIFY(spectrum);
-    QTest::qWait(100);
     probe.attach();
     qInfo("CWRU import with the Spectrum view open: %.0f ms", timer.nsecsElapsed() * 1e-6);
     // The 12 kHz log's spectrum reaches 6 kHz: the view's x axis spans kHz, not 0..1.
     QVERIFY(spectrum->curveSeries(0)->count() > 100);
     QVERIFY(spectrum->visibleRange(0).xMax > 100.0);
-    // Every tab once with the new log (tab switches bring hidden views up to date).
+    // Every tab once with the new log, clicked (a hidden view gets its data when shown).
     for (int i = 0; i < m_window->viewTabs()->count(); ++i)
     {
-      m_window->viewTabs()->setCurrentIndex(i);
-      QTest::qWait(50);
+      QTest::qWait(ViewUpdateQueue::kHiddenDelayMs / 10);
+      m_stall.start();
+      test::clickTab(m_window->viewTabs(), i);
+      QTest::qWait(200);
+      m_stall.stop(
+        QStringLiteral("click the %1 tab (CWRU log)").arg(m_window->viewTabs()->tabText(i)));
+      QCOMPARE(m_window->viewTabs()->currentIndex(), i);
       probe.attach();
     }
+    m_stall.start();
     qInfo("worst ticks per pixel over all axes: %.3f", probe.worstRatio());
     QVERIFY2(probe.violations().isEmpty(),
              qPrintable(probe.violations().join(QStringLiteral("; "))));
     screenshot(QStringLiteral("cwru-after-lvm-spectrum"), m_window.get());
-    m_window->viewTabs()->setCurrentIndex(MainWindow::OrbitTab);
+    test::clickTab(m_window->viewTabs(), MainWindow::OrbitTab);
+  }
+
+  void tabSwitchesRunsAndDragsAreLoggedByTheStallProbe()
+  {
+    // Issue 9: no GUI-thread event over 50 ms during tab switches, runs and slider drags. Each
+    // step below is a mouse click or drag followed by waiting in the event loop, so the probe's
+    // longest gap is what the window made a person wait (logged, not asserted: speed goals
+    // are benchmarks). The CWRU log and the earlier runs are in the views.
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
+    QTest::qWait(ViewUpdateQueue::kHiddenDelayMs * 2);
+    double worst = 0.0;
+    auto step = [&](const QString& what, const std::function<void()>& action)
+    {
+      m_stall.start();
+      action();
+      worst = std::max(worst, m_stall.stop(what));
+    };
+    m_stall.stop(QStringLiteral("before the scenario"));
+    for (int round = 0; round < 2; ++round)
+      for (int i = 0; i < m_window->viewTabs()->count(); ++i)
+        step(QStringLiteral("click the %1 tab (round %2)")
+               .arg(m_window->viewTabs()->tabText(i))
+               .arg(round + 1),
+             [&]
+             {
+               test::clickTab(m_window->viewTabs(), i);
+               QTest::qWait(250);
+             });
+    SimulationPanel* sim = m_window->simulationPanel();
+    dockOf(*m_window, sim)->raise();
+    QComboBox* analysis = sim->analysisCombo();
+    QVERIFY(chooseByKeys(analysis, analysis->itemText(analysis->findData("unbalance"))));
+    test::clickTab(m_window->viewTabs(), MainWindow::TimeTab);
+    QTest::qWait(250);
+    step(QStringLiteral("click Run (unbalance sweep) until its Bode view is shown"),
+         [&]
+         {
+           const int before = m_window->document()->project().runs.size();
+           QTest::mouseClick(sim->runButton(), Qt::LeftButton);
+           QElapsedTimer t;
+           t.start();
+           while ((sim->isRunning() || m_window->document()->project().runs.size() == before) &&
+                  t.elapsed() < 120000)
+             QTest::qWait(20);
+           QTest::qWait(250);
+         });
+    QCOMPARE(m_window->viewTabs()->currentIndex(), int(MainWindow::BodeTab));
+    ModelEditorPanel* editor = m_window->modelEditor();
+    dockOf(*m_window, editor)->raise();
+    QSlider* slider = editor->slider(ModelEditorPanel::TunedQuantity::Kxx)->slider();
+    QTRY_VERIFY(slider->isVisible() && slider->width() > 50);
+    const double k0 = m_window->document()->rotor().bearings[0].coefficients[0].kxxNPerM;
+    step(QStringLiteral("drag the kxx slider 60 px in 12 moves with the Bode view shown"),
+         [&]
+         {
+           test::dragSlider(slider, -60, 12, 30);
+           QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
+           QTest::qWait(250);
+         });
+    QVERIFY(m_window->document()->rotor().bearings[0].coefficients[0].kxxNPerM != k0);
+    qInfo("longest event-loop gap over the scenario: %.1f ms", worst);
+    m_window->document()->undoStack()->undo();
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
+    m_stall.start();
   }
 
   void cleanupTestCase()

@@ -1,0 +1,165 @@
+#pragma once
+/// What the GUI tests do to the real main window as a user does it, in one place: wait until the
+/// window has settled after an edit or import, save a screenshot for a person to look at, find a
+/// panel's dock, type into fields, pick drop-down entries, click view tabs and drag sliders with
+/// the mouse. Every wait takes its timeout as an argument (the tests choose it for what they
+/// start); none asserts a time.
+///
+/// Screenshots are saved only when ROTORTWIN_SCREENSHOT_DIR names a folder.
+
+#include "workbench/ImportPanel.h"
+#include "workbench/LiveTuner.h"
+#include "workbench/MainWindow.h"
+
+#include <QAbstractSlider>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QMainWindow>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStyle>
+#include <QStyleOptionSlider>
+#include <QTabBar>
+#include <QTabWidget>
+#include <QTest>
+
+namespace rotortwin::test
+{
+
+/// Waits until the window has settled: the active log's measured views computed (on a worker),
+/// the live model's response computed (on the tuner's worker) and shown, with an answer (speeds)
+/// or an error. False when that did not happen within timeoutMs.
+inline bool waitLive(workbench::MainWindow& w, int timeoutMs)
+{
+  QElapsedTimer t;
+  t.start();
+  while (t.elapsed() < timeoutMs)
+  {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (!w.measuredViewsPending() && !w.liveTuner()->isBusy() &&
+        (!w.liveResult().speedsRpm.empty() || !w.liveResult().error.empty()))
+      return true;
+  }
+  return false;
+}
+
+/// Saves `widget` as ROTORTWIN_SCREENSHOT_DIR/name.png after letting pending paints run for
+/// settleMs (nothing when the variable is not set).
+inline void screenshot(const QString& name, QWidget* widget, int settleMs = 200)
+{
+  const QString dir = qEnvironmentVariable("ROTORTWIN_SCREENSHOT_DIR");
+  if (dir.isEmpty() || !widget)
+    return;
+  QCoreApplication::processEvents();
+  QTest::qWait(settleMs);
+  widget->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
+}
+
+/// The dock that holds `panel` (directly or inside a scroll area), or nullptr.
+inline QDockWidget* dockOf(QMainWindow& window, QWidget* panel)
+{
+  for (auto* d : window.findChildren<QDockWidget*>())
+    if (d->widget() == panel)
+      return d;
+  for (auto* d : window.findChildren<QDockWidget*>())
+    if (d->isAncestorOf(panel))
+      return d;
+  return nullptr;
+}
+
+/// Types a path into the Import panel's file field and presses Return, as a user does (the
+/// panel starts reading the file on its worker; this does not wait).
+inline void typePath(workbench::ImportPanel* panel, const QString& path)
+{
+  panel->pathEdit()->setFocus();
+  panel->pathEdit()->selectAll();
+  QTest::keyClick(panel->pathEdit(), Qt::Key_Backspace);
+  QTest::keyClicks(panel->pathEdit(), path);
+  QTest::keyClick(panel->pathEdit(), Qt::Key_Return);
+}
+
+/// Waits until the Import panel's worker is done (a preview or an import); false on timeout.
+inline bool waitImportIdle(workbench::ImportPanel* panel, int timeoutMs)
+{
+  QElapsedTimer t;
+  t.start();
+  while (panel->isBusy() && t.elapsed() < timeoutMs)
+    QTest::qWait(20);
+  return !panel->isBusy();
+}
+
+inline int decimalsOf(QDoubleSpinBox* b)
+{
+  return b->decimals();
+}
+inline int decimalsOf(QSpinBox*)
+{
+  return 0;
+}
+
+/// Types a value into a spin box as a user would (select all, type in the box's locale,
+/// Return) and checks that the box took it.
+template<class Spin>
+void typeInto(Spin* box, double value)
+{
+  box->setFocus();
+  box->selectAll();
+  QTest::keyClicks(box, box->locale().toString(value, 'f', decimalsOf(box)));
+  QTest::keyClick(box, Qt::Key_Return);
+  QCOMPARE(static_cast<double>(box->value()), value);
+}
+
+/// Picks a combo box entry by its text with the keyboard (Home, then Down), as a user would.
+inline bool chooseByKeys(QComboBox* combo, const QString& text)
+{
+  combo->setFocus();
+  QTest::keyClick(combo, Qt::Key_Home);
+  for (int i = 0; i < combo->count() && combo->currentText() != text; ++i)
+    QTest::keyClick(combo, Qt::Key_Down);
+  return combo->currentText() == text;
+}
+
+/// Clicks a tab of a tab widget with the mouse.
+inline void clickTab(QTabWidget* tabs, int index)
+{
+  QTabBar* bar = tabs->tabBar();
+  QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(index).center());
+  QCoreApplication::processEvents();
+}
+
+/// The centre of a slider's handle, in the slider's coordinates.
+inline QPoint sliderHandleCentre(QSlider* slider)
+{
+  QStyleOptionSlider opt;
+  opt.initFrom(slider);
+  opt.orientation = slider->orientation();
+  opt.minimum = slider->minimum();
+  opt.maximum = slider->maximum();
+  opt.sliderPosition = slider->sliderPosition();
+  opt.sliderValue = slider->value();
+  opt.upsideDown = slider->invertedAppearance();
+  opt.subControls = QStyle::SC_SliderHandle;
+  return slider->style()
+    ->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, slider)
+    .center();
+}
+
+/// Drags a horizontal slider's handle by dxPx pixels with the mouse in `steps` moves, letting
+/// the event loop run stepMs between moves (a person's drag), and releases it.
+inline void dragSlider(QSlider* slider, int dxPx, int steps, int stepMs)
+{
+  const QPoint from = sliderHandleCentre(slider);
+  QTest::mousePress(slider, Qt::LeftButton, {}, from);
+  for (int i = 1; i <= steps; ++i)
+  {
+    QTest::mouseMove(slider, from + QPoint(dxPx * i / steps, 0));
+    QTest::qWait(stepMs);
+  }
+  QTest::mouseRelease(slider, Qt::LeftButton, {}, from + QPoint(dxPx, 0));
+}
+
+} // namespace rotortwin::test
