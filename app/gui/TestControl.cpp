@@ -16,6 +16,7 @@
 #include <QSaveFile>
 #include <QSocketNotifier>
 #include <QSpinBox>
+#include <QTabWidget>
 
 #include <cstdio>
 #include <unistd.h>
@@ -170,6 +171,10 @@ QByteArray TestControl::execute(const QByteArray& line)
     if (rest == QLatin1String("running"))
       return ok(m_window->simulationPanel()->isRunning() ? QStringLiteral("1")
                                                          : QStringLiteral("0"));
+    if (rest == QLatin1String("tab"))
+      return ok(QString::number(m_window->viewTabs()->currentIndex()));
+    if (rest == QLatin1String("active-log"))
+      return ok(m_window->activeLogName());
     if (rest == QLatin1String("recovery-folder"))
       return ok(rotortwin::workbench::RecoveryFiles::folder());
     return error(QStringLiteral("unknown ") + rest);

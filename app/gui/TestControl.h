@@ -15,7 +15,8 @@
 ///   autosave                what the autosave timer does
 ///   answer BUTTON           press a button (by text, e.g. Yes) of the message box shown
 ///   dump PATH               write the project as it is in memory (for comparing, not a save)
-///   get KEY                 started | modified | title | status | running | recovery-folder
+///   get KEY                 started | modified | title | status | running | recovery-folder |
+///                           tab (index of the view tab shown) | active-log
 ///   quit                    close the window
 
 #include <QByteArray>

@@ -369,6 +369,8 @@ void MainWindow::createViews()
           {
             if (m_tabs->widget(index) == m_shaftPage)
               ensureShaftView();
+            // Saved and autosaved with the project: a recovery opens the tab the user was on.
+            m_document->setViewState(QStringLiteral("view_tab"), index);
           });
 }
 
@@ -1120,6 +1122,7 @@ void MainWindow::setActiveLog(const QString& name)
   if (!m_document->findLog(name))
     return;
   m_activeLog = name;
+  m_document->setViewState(QStringLiteral("active_log"), name);
   if (m_logCombo->currentText() != name)
     m_logCombo->setCurrentText(name);
   if (m_faults)

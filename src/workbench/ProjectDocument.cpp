@@ -189,6 +189,11 @@ void ProjectDocument::setViewSetting(const QString& key, const QJsonValue& value
   markDataModified();
 }
 
+void ProjectDocument::setViewState(const QString& key, const QJsonValue& value)
+{
+  m_project.viewSettings[key] = value;
+}
+
 void ProjectDocument::save(const QString& path)
 {
   writeProjectFile(m_project, path);

@@ -67,6 +67,10 @@ public:
   void renameRun(int index, const QString& name);
   void removeRun(int index);
   void setViewSetting(const QString& key, const QJsonValue& value);
+  /// What the window shows (the view tab, the active log), kept with the project for the next
+  /// save and autosave without being an edit: the project does not become modified by it, and a
+  /// recovery shows the tab the user was on.
+  void setViewState(const QString& key, const QJsonValue& value);
   /// The Balancing panel's session (Project::balancing).
   void setBalancing(const QJsonObject& session);
 

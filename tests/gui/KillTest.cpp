@@ -546,6 +546,40 @@ private Q_SLOTS:
     m_app->kill();
   }
 
+  void recoveryShowsTheTabTheUserWasOn()
+  {
+    // Issue 9: an edit, then the Bode tab (View > Show Bode, Alt+4, as a user picks it), the
+    // autosave, kill -9. Restarted as the README does and the recovery accepted, the window
+    // shows the Bode tab again and the same active log; the project file is untouched.
+    resetFiles();
+    m_app->start(
+      { m_projectPath, QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis-simulated-sample.csv") });
+    QVERIFY(m_app->waitStarted());
+    QCOMPARE(m_app->send(QStringLiteral("get tab")), QStringLiteral("ok 0"));
+    const QString activeLog = m_app->send(QStringLiteral("get active-log"));
+    QCOMPARE(activeLog, QStringLiteral("ok rk4-thesis-simulated-sample.csv"));
+    QCOMPARE(m_app->send(QStringLiteral("cell 2 0 2 2.3e6")), QStringLiteral("ok"));
+    QCOMPARE(m_app->send(QStringLiteral("trigger actView3")), QStringLiteral("ok"));
+    QCOMPARE(m_app->send(QStringLiteral("get tab")), QStringLiteral("ok 3"));
+    // The tab switch is not an edit, but the next autosave keeps it with the edit.
+    QTRY_VERIFY_WITH_TIMEOUT(recoverySet() && recoverySet()->project.viewSettings.value(
+                                                QStringLiteral("view_tab")) == QJsonValue(3),
+                             120000);
+    m_app->kill();
+    countKill(false);
+    QCOMPARE(readBytes(m_projectPath), m_projectBytes);
+
+    m_app->start({ m_projectPath });
+    QVERIFY(m_app->answer(QStringLiteral("Yes")));
+    QVERIFY(m_app->waitStarted());
+    QCOMPARE(m_app->send(QStringLiteral("get tab")), QStringLiteral("ok 3"));
+    QCOMPARE(m_app->send(QStringLiteral("get active-log")), activeLog);
+    const QString dump = work(QStringLiteral("shown-after-tab.rotortwin.json"));
+    QCOMPARE(m_app->send(QStringLiteral("dump ") + dump), QStringLiteral("ok"));
+    QCOMPARE(kxxOf(readProjectFile(dump)), 2.3e6);
+    m_app->kill();
+  }
+
   void cleanupTestCase()
   {
     const int starts = m_app ? m_app->starts() : 0;
