@@ -175,9 +175,13 @@ void RevolutionTracker::detect(std::vector<TrackedRevolution>& out)
 void RevolutionTracker::onPulse(double pos, std::vector<TrackedRevolution>& out)
 {
   const int ppr = m_settings.pulsesPerRevolution;
+  // Compared in seconds: the last period may have been counted at another sample rate (a rate
+  // change resynchronises but keeps it), and in samples of the old rate every other pulse after
+  // halving the rate would look like a glitch.
   if (m_lastPulse && m_lastPeriodSamples > 0.0 &&
-      pos - *m_lastPulse <
-        m_settings.minIntervalFraction * m_lastPeriodSamples / static_cast<double>(ppr))
+      (pos - *m_lastPulse) / m_rateHz < m_settings.minIntervalFraction *
+                                          (m_lastPeriodSamples / m_lastRateHz) /
+                                          static_cast<double>(ppr))
   {
     ++m_glitches;
     return;

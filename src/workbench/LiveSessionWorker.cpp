@@ -119,6 +119,9 @@ struct LiveSessionWorker::State
   };
   static constexpr double kBodeBinRpm = 5.0;
   std::vector<std::map<long, BodeBin>> bodeMeasured, bodeTwin;
+  /// The Bode points of probes that left the stream (a channel that disappeared), by name:
+  /// still shown, and continued when the channel comes back.
+  std::map<std::string, std::pair<std::map<long, BodeBin>, std::map<long, BodeBin>>> bodeRetired;
   std::vector<std::vector<double>> residualTime, residualValue;
   std::vector<double> thresholdsM;
   std::vector<std::deque<std::pair<double, std::vector<double>>>> waterfallRows;
@@ -343,6 +346,14 @@ void LiveSessionWorker::run()
           curve(s.bodeTwin[p],
                 tr("%1 twin").arg(QString::fromStdString(s.roles.probeNames[p])),
                 views::CurveOrigin::Model));
+    for (const auto& [name, bins] : s.bodeRetired)
+    {
+      snap.bode.curves.push_back(
+        curve(bins.first, QString::fromStdString(name), views::CurveOrigin::Measured));
+      if (!bins.second.empty())
+        snap.bode.curves.push_back(curve(
+          bins.second, tr("%1 twin").arg(QString::fromStdString(name)), views::CurveOrigin::Model));
+    }
     // Residual strip chart with the learned thresholds.
     snap.residuals.quantity = tr("1X residual |measured - twin|");
     snap.residuals.windowS = s.settings.residualWindowS;
@@ -531,10 +542,14 @@ void LiveSessionWorker::run()
       if (step.channelsChanged || !s.haveRoles || b.sampleRateHz != s.rateHz)
       {
         const bool channelsChanged = step.channelsChanged || !s.haveRoles;
+        const bool rateChanged = b.sampleRateHz != s.rateHz;
         s.channels = b.channels;
         s.rateHz = b.sampleRateHz;
         if (channelsChanged)
         {
+          // The history of each probe that is still there is kept (a channel that disappears
+          // or appears loses nothing the views had for the others); it goes by probe name.
+          const std::vector<std::string> oldNames = s.roles.probeNames;
           s.roles = s.stream->roles();
           s.haveRoles = true;
           const std::size_t n = s.roles.probeNames.size();
@@ -543,19 +558,50 @@ void LiveSessionWorker::run()
             for (std::size_t m = 0; m < s.rotor.probes.size(); ++m)
               if (s.rotor.probes[m].name == s.roles.probeNames[q])
                 s.modelIndex[q] = static_cast<int>(m);
+          auto carry = [&](auto& history, auto none)
+          {
+            std::remove_reference_t<decltype(history)> kept(n, none);
+            for (std::size_t q = 0; q < n; ++q)
+            {
+              const auto old = std::find(oldNames.begin(), oldNames.end(), s.roles.probeNames[q]);
+              const auto k = static_cast<std::size_t>(old - oldNames.begin());
+              if (old != oldNames.end() && k < history.size())
+                kept[q] = std::move(history[k]);
+            }
+            history = std::move(kept);
+          };
+          for (std::size_t k = 0; k < oldNames.size() && k < s.bodeMeasured.size(); ++k)
+            if (std::find(s.roles.probeNames.begin(), s.roles.probeNames.end(), oldNames[k]) ==
+                s.roles.probeNames.end())
+              s.bodeRetired[oldNames[k]] = { std::move(s.bodeMeasured[k]),
+                                             std::move(s.bodeTwin[k]) };
+          carry(s.bodeMeasured, std::map<long, State::BodeBin>{});
+          carry(s.bodeTwin, std::map<long, State::BodeBin>{});
+          for (std::size_t q = 0; q < n; ++q)
+            if (const auto back = s.bodeRetired.find(s.roles.probeNames[q]);
+                back != s.bodeRetired.end())
+            {
+              s.bodeMeasured[q] = std::move(back->second.first);
+              s.bodeTwin[q] = std::move(back->second.second);
+              s.bodeRetired.erase(back);
+            }
+          carry(s.residualTime, std::vector<double>{});
+          carry(s.residualValue, std::vector<double>{});
+          carry(s.thresholdsM, std::nan(""));
+          carry(s.waterfallRows, std::deque<std::pair<double, std::vector<double>>>{});
+          carry(s.latestSpectrum, signal::Spectrum{});
           s.traceSamples.assign(n + 1, {});
-          s.bodeMeasured.assign(n, {});
-          s.bodeTwin.assign(n, {});
-          s.residualTime.assign(n, {});
-          s.residualValue.assign(n, {});
-          s.thresholdsM.assign(n, std::nan(""));
-          s.waterfallRows.assign(n, {});
-          s.latestSpectrum.assign(n, {});
           s.haveRevolution = false;
           for (const auto& o : s.roles.others)
             s.messages << tr("Channel %1 is neither the keyphasor nor a displacement probe: shown "
                              "nowhere")
                             .arg(QString::fromStdString(o));
+        }
+        if (rateChanged)
+        {
+          // Another rate: another frequency grid; the waterfall starts again.
+          for (auto& rows : s.waterfallRows)
+            rows.clear();
         }
         s.spectra.clear();
         for (std::size_t q = 0; q < s.roles.probeNames.size(); ++q)

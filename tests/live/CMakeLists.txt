@@ -25,3 +25,9 @@ if(TARGET rotortwin-cli AND TARGET rotortwin_workbench)
     ROTORTWIN_CLI_PATH="$<TARGET_FILE:rotortwin-cli>")
   add_dependencies(live_front_ends_test rotortwin-cli)
 endif()
+# The Live panel's worker through a scripted run-up with lost, late, stalled, re-rated and lost-
+# channel blocks: all said and survived, Bode points during the run-up, 3D deflection, recording.
+if(TARGET rotortwin_workbench)
+  rotortwin_add_test(NAME live_session_runup_test SOURCES LiveSessionRunUpTest.cpp
+    LIBS rotortwin_workbench rotortwin_twin LABELS unit TIMEOUT 300)
+endif()

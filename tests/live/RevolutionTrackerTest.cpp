@@ -45,7 +45,8 @@ struct Shaft
   std::vector<double> a1Um{ 40.0, 25.0 }, phi1Deg{ 30.0, 300.0 }, a2Um{ 5.0, 3.0 },
     phi2Deg{ 200.0, 90.0 };
 
-  explicit Shaft(double seconds)
+  explicit Shaft(double seconds, double rateHz = 12800.0)
+    : fs(rateHz)
   {
     const auto n = static_cast<std::size_t>(seconds * fs);
     keyphasor.resize(n);
@@ -189,6 +190,31 @@ private slots:
     const auto jump = first.index - last.index;
     QVERIFY2(jump >= 8 && jump <= 10, qPrintable(QString::number(jump)));
     RT_COMPARE_REL(std::abs(first.oneX[0]), 40e-6, 1e-4);
+  }
+
+  /// The rate lowered mid-run (12800 -> 6000 Hz, resynchronised as the stream monitor says): every
+  /// turn after it is still one revolution at 1500 rpm (a pulse is not taken for a glitch because
+  /// the last period was counted in samples of the old rate: 240 new samples a turn against half
+  /// of 512 old ones). Tolerances: speed 1 % and amplitude 1e-3 (the keyphasor's 1 % edge spans
+  /// 2.4 samples at 6000 Hz, so its crossing is interpolated to within a fraction of a sample;
+  /// a skipped pulse would halve the speed).
+  void rateLoweredKeepsEveryRevolution()
+  {
+    Shaft fast(3.0), slow(3.0, 6000.0);
+    RevolutionTracker tracker({ "X1", "Y1" }, { 1e-6, 1e-6 });
+    std::mt19937 rng(7);
+    const auto before = feed(tracker, fast, 0, static_cast<std::size_t>(1.5 * fast.fs), true, rng);
+    const auto after = feed(
+      tracker, slow, static_cast<std::size_t>(1.5 * slow.fs), slow.keyphasor.size(), false, rng);
+    QVERIFY(!before.empty());
+    // 1.5 s at 25 Hz: 37 turns, less the one the resynchronisation opens.
+    QVERIFY2(after.size() >= 36, qPrintable(QString::number(after.size())));
+    QCOMPARE(tracker.rejectedGlitches(), std::uint64_t(0));
+    for (const auto& r : after)
+    {
+      RT_COMPARE_REL(r.vectors.speedRpm, 1500.0, 1e-2);
+      RT_COMPARE_REL(std::abs(r.vectors.oneX[0]), 40e-6, 1e-3);
+    }
   }
 
   /// A glitch (a one-sample dip 0.3 of a turn after a pulse) is rejected, not taken as a pulse.
