@@ -212,6 +212,8 @@ void LivePanel::buildUi()
   m_shaftPage->layout()->addWidget(m_shaft);
   m_findings = new QListWidget(m_tabs);
   m_findings->setObjectName(QStringLiteral("liveFindings"));
+  // A finding's evidence is a sentence or two: wrapped, not cut at the window's edge.
+  m_findings->setWordWrap(true);
   for (QWidget* w : std::initializer_list<QWidget*>{ m_traces,
                                                      m_orbits,
                                                      m_spectrum,

@@ -8,8 +8,10 @@
 /// (qInfo), not asserted (speed goals live in rotortwin-bench).
 #include "StallProbe.h"
 #include "TestSupport.h"
+#include "estimation/SampledStepRun.h"
 
 #include "io/RigLogReader.h"
+#include "model/ModelFile.h"
 #include "views/BodeView.h"
 #include "views/OrbitView.h"
 #include "views/SpectrumView.h"
@@ -31,6 +33,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -336,6 +339,67 @@ private Q_SLOTS:
           static_cast<int>(lat.size()));
     screenshot(live, QStringLiteral("live-findings"));
     window.document()->markSaved();
+  }
+
+  /// Findings as they occur, in the panel: the step run of the tracking tests (RK 4 two-disk
+  /// kit at 1206 rpm, 30 g mm at 90 deg added on disk 2 at 5 s; tests/estimation/
+  /// SampledStepRun.h, 12 s) written as a log and replayed at 20 x real time with 3 s of
+  /// learning: the Findings tab lists the change with its time (within 2 s after the step, the
+  /// issue's goal), its location (the disk plane of disk 2) and its evidence, as the CLI's
+  /// test_estimation_cli finds it on the same run.
+  void stepRunFindingsInThePanel()
+  {
+    const std::string modelFile = test::modelPath("rk4-two-disk.rotor.json");
+    const model::Rotor rotor = model::readModelFile(modelFile);
+    const test::FullModelResponse full(rotor);
+    QTemporaryDir dir;
+    const QString log = dir.filePath(QStringLiteral("step-run.csv"));
+    test::SampledStepRun(full, 2560.0, 256).writeCsv(log.toStdString(), 120);
+    ProjectDocument document;
+    document.resetToModel(rotor, QString::fromStdString(modelFile));
+    LivePanel panel(&document);
+    panel.resize(1400, 860);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    auto* path = panel.findChild<QLineEdit*>(QStringLiteral("liveReplayPath"));
+    auto* speed = panel.findChild<QDoubleSpinBox*>(QStringLiteral("liveReplaySpeed"));
+    auto* learning = panel.findChild<QDoubleSpinBox*>(QStringLiteral("liveLearning"));
+    auto* start = panel.findChild<QPushButton*>(QStringLiteral("liveStart"));
+    auto* tabs = panel.findChild<QTabWidget*>(QStringLiteral("liveTabs"));
+    setText(path, log);
+    speed->setValue(20.0);
+    learning->setValue(3.0);
+    clickTab(tabs, 7);
+    QTest::mouseClick(start, Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!panel.findings().isEmpty(), 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(!panel.isRunning(), 120000);
+    const QStringList findings = panel.findings();
+    qInfo("findings:\n%s", qPrintable(findings.join('\n')));
+    const QString first = findings.front();
+    // "T s: unbalance_change at D2 (onset T0 s): evidence".
+    const QRegularExpression form(QStringLiteral("^([0-9.]+) s: unbalance_change at (.+) \\(onset "
+                                                 "([0-9.]+) s\\): (.+)$"));
+    const auto m = form.match(first);
+    QVERIFY2(m.hasMatch(), qPrintable(first));
+    const double timeS = m.captured(1).toDouble();
+    QVERIFY2(timeS >= 5.0 && timeS <= 7.0, qPrintable(first));
+    QCOMPARE(m.captured(2), QString::fromStdString(rotor.disks[1].name));
+    QVERIFY2(m.captured(4).contains("g mm"), qPrintable(first));
+    // The settled report: the step within 10 % and 10 deg of 30 g mm at 90 deg (issue 14).
+    const QRegularExpression settled(
+      QStringLiteral("changed by ([0-9.]+) \\+- [0-9.]+ g mm at ([0-9.]+) deg"));
+    QString settledLine;
+    for (const auto& f : findings)
+      if (settled.match(f).hasMatch())
+        settledLine = f;
+    QVERIFY2(!settledLine.isEmpty(), qPrintable(findings.join('\n')));
+    const auto sm = settled.match(settledLine);
+    QVERIFY2(std::abs(sm.captured(1).toDouble() - 30.0) <= 3.0, qPrintable(settledLine));
+    QVERIFY2(std::abs(sm.captured(2).toDouble() - 90.0) <= 10.0, qPrintable(settledLine));
+    auto* list = panel.findChild<QListWidget*>(QStringLiteral("liveFindings"));
+    QVERIFY(list->isVisible() && list->count() == findings.size());
+    screenshot(&panel, QStringLiteral("live-step-findings"));
+    document.markSaved();
   }
 };
 
