@@ -3,6 +3,7 @@
 #include "views/ShaftActors.h"
 
 #include <QElapsedTimer>
+#include <QtGlobal>
 
 #include <vtkCamera.h>
 #include <vtkNew.h>
@@ -47,6 +48,15 @@ void ShaftFrameRenderer::render(const ShaftFrameRequest& r)
   clock.start();
   if (!d.window)
   {
+    // VTK's render window on Linux is an X11 one (Debian's VTK): without an X display it fails
+    // fatally, so it is not made at all (the offscreen platform, a Wayland session without
+    // XWayland).
+    if (qEnvironmentVariableIsEmpty("DISPLAY"))
+    {
+      d.failed = true;
+      Q_EMIT failed(tr("The 3D view could not be drawn: no OpenGL on this display"));
+      return;
+    }
     d.window = vtkSmartPointer<vtkRenderWindow>::New();
     d.window->SetShowWindow(false);
     d.window->SetOffScreenRendering(true);
