@@ -74,9 +74,18 @@ void ShaftFrameRenderer::render(const ShaftFrameRequest& r)
   {
     d.actors->build(*r.geometry);
     d.actors->setTrailsVisible(true);
-    d.actors->resetCamera(aspect, r.extraRadiusM);
   }
-  if (r.resetCamera)
+  d.actors->setDeflection(r.x, r.y);
+  d.actors->setTrails(r.trails);
+  d.actors->setLabel(QString());
+  const int w = r.sizePx.width(), h = r.sizePx.height();
+  d.window->SetSize(w, h);
+  // The home view fits what is drawn (the deflected shaft and its trails), the same at every
+  // reset. The bounds of freshly built actors are known only once their pipelines ran: a new
+  // geometry is rendered once before the camera is fitted.
+  if (r.geometry)
+    d.window->Render();
+  if (r.geometry || r.resetCamera)
     d.actors->resetCamera(aspect, r.extraRadiusM);
   vtkCamera* camera = d.renderer->GetActiveCamera();
   if (r.azimuthDeg != 0.0 || r.elevationDeg != 0.0 || r.zoom != 1.0)
@@ -87,13 +96,8 @@ void ShaftFrameRenderer::render(const ShaftFrameRequest& r)
     if (r.zoom > 0.0)
       camera->Dolly(r.zoom);
   }
-  d.actors->setDeflection(r.x, r.y);
-  d.actors->setTrails(r.trails);
-  d.actors->setLabel(QString());
   d.renderer->ResetCameraClippingRange();
 
-  const int w = r.sizePx.width(), h = r.sizePx.height();
-  d.window->SetSize(w, h);
   d.window->Render();
   vtkNew<vtkUnsignedCharArray> pixels;
   if (d.window->GetRGBACharPixelData(0, 0, w - 1, h - 1, 0, pixels) != 1 ||

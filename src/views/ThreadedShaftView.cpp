@@ -143,16 +143,30 @@ QRect ThreadedShaftView::imageRect() const
 
 void ThreadedShaftView::requestFrame()
 {
+  // Sent from the event loop, so that what one GUI turn changes (a shaft and its motion) goes
+  // in one frame.
   m_wanted = true;
-  if (!m_busy)
-    dispatch();
+  if (!m_busy && !m_dispatchPosted)
+  {
+    m_dispatchPosted = true;
+    QTimer::singleShot(0,
+                       this,
+                       [this]
+                       {
+                         m_dispatchPosted = false;
+                         if (!m_busy)
+                           dispatch();
+                       });
+  }
 }
 
 void ThreadedShaftView::dispatch()
 {
   // While hidden only the first frame is drawn (it compiles VTK's shaders, so the view is
   // ready when it is first shown).
-  if (!m_renderer || !m_wanted || !m_failure.isEmpty() || (!isVisible() && m_framesShown > 0))
+  // Nothing is drawn before there is a shaft (the first frame shows it, the note stays until).
+  if (!m_renderer || !m_wanted || !m_failure.isEmpty() || m_geometry.sections.empty() ||
+      (!isVisible() && m_framesShown > 0))
     return;
   m_wanted = false;
   ShaftFrameRequest r;

@@ -51,6 +51,8 @@ public:
   double longestRenderMs() const { return m_longestRenderMs; }
   /// Longest paint of a frame on the GUI thread [ms].
   double longestPaintMs() const { return m_longestPaintMs; }
+  /// A frame is being drawn or asked for.
+  bool isRendering() const { return m_busy || m_wanted; }
   /// Why nothing is drawn (no OpenGL), empty otherwise.
   QString failure() const { return m_failure; }
   double amplitudeScale() const { return m_scale; }
@@ -89,6 +91,7 @@ private:
   double m_azimuthDeg = 0.0, m_elevationDeg = 0.0, m_zoom = 1.0;
   bool m_busy = false;
   bool m_wanted = false;
+  bool m_dispatchPosted = false;
   QPoint m_dragFrom;
   QImage m_image;
   int m_framesShown = 0;

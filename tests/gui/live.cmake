@@ -7,3 +7,6 @@ rotortwin_add_test(NAME LivePanelGuiTest SOURCES LivePanelGuiTest.cpp
 # note on the real widget.
 rotortwin_add_test(NAME LiveSoundInputTest SOURCES LiveSoundInputTest.cpp
   LIBS rotortwin_workbench LABELS gui TIMEOUT 300)
+# The Live panel's 3D shaft rendered off the GUI thread, turned, reset and zoomed with the mouse.
+rotortwin_add_test(NAME LiveShaftViewTest SOURCES LiveShaftViewTest.cpp
+  LIBS rotortwin_workbench LABELS gui TIMEOUT 300)
