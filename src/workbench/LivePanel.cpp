@@ -209,6 +209,8 @@ void LivePanel::buildUi()
   m_shaftPage->layout()->setContentsMargins(0, 0, 0, 0);
   m_shaft = new views::ThreadedShaftView(m_shaftPage);
   m_shaft->setObjectName(QStringLiteral("liveShaft"));
+  // The deflection turns only while a session runs.
+  m_shaft->setAnimated(false);
   m_shaftPage->layout()->addWidget(m_shaft);
   m_findings = new QListWidget(m_tabs);
   m_findings->setObjectName(QStringLiteral("liveFindings"));
@@ -453,6 +455,7 @@ void LivePanel::start()
   m_worker->start();
   m_status->setText(tr("Starting..."));
   m_timer->start();
+  m_shaft->setAnimated(true);
   updateButtons();
   Q_EMIT runningChanged(true);
 }
@@ -532,6 +535,8 @@ void LivePanel::onTimer()
   if (finished && !m_worker->takeSnapshot(next, m_shown.version))
   {
     m_timer->stop();
+    // The last deflection stays drawn, still: no frames are rendered while nothing arrives.
+    m_shaft->setAnimated(false);
     m_status->setText(tr("Stopped: %1").arg(m_shown.status));
     updateButtons();
     Q_EMIT runningChanged(false);
