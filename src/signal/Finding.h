@@ -15,7 +15,7 @@ struct Finding
 {
   /// Machine-readable fault kind: "unbalance", "misalignment", "bent_shaft", "rub",
   /// "oil_whirl", "looseness", "bearing_outer_race", "bearing_inner_race", "bearing_ball",
-  /// "bearing_cage", ...
+  /// "bearing_cage", "bearing_defect_type_unclear" (BearingDiagnosis.h), ...
   std::string kind;
   /// Human-readable evidence: the numbers the rule looked at.
   std::string evidence;

@@ -10,6 +10,9 @@ rotortwin_add_test(NAME test_signal_overall SOURCES OverallValuesTest.cpp
   LIBS rotortwin_signal LABELS unit)
 rotortwin_add_test(NAME test_signal_bearing SOURCES BearingTest.cpp
   LIBS rotortwin_signal LABELS unit)
+# Which part the bearing rules name and when they say "type unclear" (synthetic calibration set).
+rotortwin_add_test(NAME test_signal_bearing_calibration SOURCES BearingCalibrationTest.cpp
+  LIBS rotortwin_signal LABELS unit)
 rotortwin_add_test(NAME test_signal_cwru SOURCES CwruBearingTest.cpp
   LIBS rotortwin_signal rotortwin_io LABELS data)
 if(TARGET rotortwin-cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/SignalCliTest.cpp)
