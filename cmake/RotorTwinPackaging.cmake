@@ -20,6 +20,9 @@ file(GLOB rotortwin_models ${PROJECT_SOURCE_DIR}/models/*.rotor.json
   ${PROJECT_SOURCE_DIR}/models/*.balancing.json
   ${PROJECT_SOURCE_DIR}/models/*-simulated-sample.csv)
 install(FILES ${rotortwin_models} DESTINATION ${rotortwin_share}/models)
+# The measurements a shipped model names (its `measurements` field), with their licence.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/rk4-unbalance-campaign
+  DESTINATION ${rotortwin_share}/models)
 
 # Man pages, bash completion and the changelog, made at build time (cmake/GenerateDocs.cmake).
 set(rotortwin_generated ${PROJECT_BINARY_DIR}/generated-docs)

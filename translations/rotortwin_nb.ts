@@ -2,6 +2,21 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="nb_NO">
 <context>
+    <name>rotortwin::workbench::AttachedMeasurementLoader</name>
+    <message>
+        <source>%1 measured (%2)</source>
+        <translation>%1 målt (%2)</translation>
+    </message>
+    <message>
+        <source>%1: no run-up and no probe pair of this model in it</source>
+        <translation>%1: verken oppkjøring eller sondepar fra denne modellen</translation>
+    </message>
+    <message>
+        <source>%1 (%2 vectors: %3)</source>
+        <translation>%1 (%2 vektorer: %3)</translation>
+    </message>
+</context>
+<context>
     <name>AnalysisJobs</name>
     <message>
         <location filename="../src/workbench/AnalysisJobs.cpp" line="398"/>
@@ -3723,6 +3738,25 @@ Den vises i Spektrum-visningen.</translation>
 </context>
 <context>
     <name>rotortwin::workbench::MainWindow</name>
+    <message>
+        <source>%1 model + runout (live)</source>
+        <translation>%1 modell + kast (direkte)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1/%2 measured 1x at %3 rpm (%4, %n acquisition(s))</source>
+        <translation>
+            <numerusform>%1/%2 målt 1x ved %3 o/min (%4, %n opptak)</numerusform>
+            <numerusform>%1/%2 målt 1x ved %3 o/min (%4, %n opptak)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Measurement not shown: %1</source>
+        <translation>Måling ikke vist: %1</translation>
+    </message>
+    <message>
+        <source>Measured beside the model: %1</source>
+        <translation>Målt ved siden av modellen: %1</translation>
+    </message>
     <message>
         <location filename="../src/workbench/MainWindow.cpp" line="749"/>
         <source>Balancing</source>

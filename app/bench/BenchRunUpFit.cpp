@@ -2,11 +2,16 @@
 /// measured raw 1X run-up of the RK 4 unbalance campaign, 1037-2610 rpm (210 vectors; bearing
 /// stiffness per direction, modal damping, two disk positions, residual unbalance per disk and
 /// the runout vector), the settings of tests/faults/RunUpFitTest.cpp.    goal < 2 s
+/// Also the process CPU time of the best run: on a machine shared by other work the wall time
+/// is the CPU time stretched by the load.
 #include "BenchRegistry.h"
 
 #include "io/VectorTable.h"
 #include "model/ModelFile.h"
 #include "sim/updating/RunUpFit.h"
+
+#include <algorithm>
+#include <ctime>
 
 namespace rotortwin::bench
 {
@@ -28,13 +33,19 @@ nlohmann::json benchRunUpFit()
   s.fitModalDamping = true;
   s.diskPositionToleranceM = 0.02;
   RunUpFitResult result;
-  const double ms = bestOfMs(2,
-                             [&]
-                             {
-                               const RunUpFit fit(nominal, samples, s);
-                               result = fit.run();
-                             });
+  double cpuMs = 1e300;
+  const double ms =
+    bestOfMs(2,
+             [&]
+             {
+               const std::clock_t c0 = std::clock();
+               const RunUpFit fit(nominal, samples, s);
+               result = fit.run();
+               cpuMs =
+                 std::min(cpuMs, 1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+             });
   return { { "milliseconds", ms },
+           { "cpu_milliseconds", cpuMs },
            { "goal_ms", 2000 },
            { "vectors", samples.size() },
            { "parameters", result.values.size() },

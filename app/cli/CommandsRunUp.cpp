@@ -4,15 +4,20 @@
 /// fitted model with all of it in its notes.
 #include "CommandRegistry.h"
 
+#include "core/Conventions.h"
 #include "io/VectorTable.h"
+#include "model/MeasurementReference.h"
 #include "model/ModelFile.h"
 #include "sim/updating/RunUpFit.h"
+#include "twin/AttachedMeasurements.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -49,6 +54,43 @@ std::optional<io::VectorColumnMapping> mappingArg(const Args& args)
   return io::parseVectorMapping(text.str(), *m);
 }
 
+/// `path` (relative to the current folder) as the written model names it: relative to the
+/// folder of `modelPath`.
+std::string relativeTo(const std::string& modelPath, const std::string& path)
+{
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::absolute(fs::path(modelPath)).parent_path();
+  return fs::absolute(fs::path(path)).lexically_normal().lexically_relative(folder).string();
+}
+
+/// The fitted model's measurements: the nominal's (re-anchored at the written file) and the
+/// run-up it was fitted to, with its fitted runout.
+std::vector<model::MeasurementReference> fittedMeasurements(const std::string& nominalPath,
+                                                            const std::string& outPath,
+                                                            const std::string& tablePath,
+                                                            const std::string& mappingName,
+                                                            const RunUpFitResult& r,
+                                                            const std::string& probe,
+                                                            bool fittedRunout)
+{
+  std::vector<model::MeasurementReference> out;
+  const std::string table = relativeTo(outPath, tablePath);
+  for (auto m : model::readMeasurementReferences(nominalPath))
+  {
+    m.vectorsPath = relativeTo(outPath, twin::resolveBesideModel(nominalPath, m.vectorsPath));
+    if (m.vectorsPath != table)
+      out.push_back(std::move(m));
+  }
+  model::MeasurementReference m;
+  m.name = "the 1X run-up this model was fitted to (probe " + probe + ")";
+  m.vectorsPath = table;
+  m.mapping = mappingName;
+  if (fittedRunout)
+    m.runout1x.push_back({ probe, std::abs(r.runoutM), phaseLagDeg(r.runoutM) });
+  out.insert(out.begin(), std::move(m));
+  return out;
+}
+
 std::string valueLine(const sim::updating::FittedValue& v)
 {
   return v.name + " = " + fmt("%.6g", v.value) + (v.unit.empty() ? "" : " " + v.unit) + " (std " +
@@ -82,6 +124,11 @@ int runFitRunUp(const Args& args)
   s.fitRunout = !args.flag("no-runout");
   s.fitModalDamping = !args.flag("no-modal-damping");
   s.maxIterations = static_cast<int>(args.number("iterations", 40));
+  const double range = args.number("range-factor", 10.0);
+  if (!(range > 1.0))
+    throw UsageError("--range-factor: must be greater than 1 (each parameter within start/F .. "
+                     "start*F)");
+  s.logBound = std::log(range);
   if (auto p = args.value("paths"))
     s.paths = splitList(*p);
   const auto t0 = std::chrono::steady_clock::now();
@@ -96,7 +143,18 @@ int runFitRunUp(const Args& args)
     fitted.name = args.value("name").value_or(rotor.name + " (fitted to a run-up)");
     for (const auto& n : sim::updating::runUpFitNotes(r, c, tablePath, s.probe, s.fitChannelAngle))
       fitted.notes.push_back(n);
-    model::writeModelFile(fitted, *out);
+    // The mapping as the written model names it: a shipped one by name, a file by its path.
+    std::string mappingRef = table.mappingName;
+    if (const auto m = args.value("mapping"))
+    {
+      const auto shipped = io::shippedVectorMappingNames();
+      if (std::find(shipped.begin(), shipped.end(), *m) == shipped.end())
+        mappingRef = relativeTo(*out, *m);
+    }
+    model::writeModelFile(
+      fitted,
+      *out,
+      fittedMeasurements(modelPath, *out, tablePath, mappingRef, r, s.probe, s.fitRunout));
   }
   if (args.flag("json"))
   {
@@ -162,6 +220,42 @@ int runFitRunUp(const Args& args)
             << fmt("%.1f", c.phaseRmsDeg) << " deg (against the 15-point moving average: "
             << fmt("%.1f", 100 * c.amplitudeRmsRelativeSmoothed) << " %, "
             << fmt("%.1f", c.phaseRmsDegSmoothed) << " deg)\n";
+  if (const auto file = args.value("table-out"))
+  {
+    // Per revolution: measured, steady-state model and the model through the run-up.
+    std::vector<double> speeds;
+    for (const auto& v : samples)
+      speeds.push_back(v.speedRpm);
+    const auto steady = sim::updating::RunUpFit::predict(r, s.probe, speeds);
+    const auto swept = sim::updating::RunUpFit::predictTransient(r, s.probe, speeds);
+    std::ofstream o(*file);
+    if (!o)
+      throw UsageError("--table-out: cannot write " + *file);
+    o << "speed_rpm,measured_um,measured_lag_deg,steady_um,steady_lag_deg,transient_um,"
+         "transient_lag_deg\n";
+    for (std::size_t k = 0; k < speeds.size(); ++k)
+      o << fmt("%.2f", speeds[k]) << ',' << fmt("%.4f", 1e6 * std::abs(samples[k].phasorM)) << ','
+        << fmt("%.2f", phaseLagDeg(samples[k].phasorM)) << ','
+        << fmt("%.4f", 1e6 * std::abs(steady[k])) << ',' << fmt("%.2f", phaseLagDeg(steady[k]))
+        << ',' << fmt("%.4f", 1e6 * std::abs(swept[k])) << ',' << fmt("%.2f", phaseLagDeg(swept[k]))
+        << '\n';
+  }
+  if (args.flag("transient"))
+  {
+    const RunUpComparison t = sim::updating::compareRunUpTransient(r, samples, s.probe);
+    std::cout << "  through the run-up at its measured rate (per-revolution 1X of the transient "
+                 "response):\n"
+              << "    first critical " << fmt("%.1f", t.modelFirst.peakRpm)
+              << " rpm, damping ratio " << fmt("%.4f", t.modelFirst.dampingRatio) << "; raw peak "
+              << fmt("%.1f", t.modelFirstRaw.peakRpm) << " rpm\n"
+              << "    second peak " << fmt("%.1f", t.modelSecond.peakRpm) << " rpm (measured "
+              << fmt("%.1f", t.measuredSecond.peakRpm) << ")\n"
+              << "    amplitude rms " << fmt("%.1f", 100 * t.amplitudeRmsRelative)
+              << " %, phase rms " << fmt("%.1f", t.phaseRmsDeg)
+              << " deg (against the 15-point moving average: "
+              << fmt("%.1f", 100 * t.amplitudeRmsRelativeSmoothed) << " %, "
+              << fmt("%.1f", t.phaseRmsDegSmoothed) << " deg)\n";
+  }
   return 0;
 }
 
@@ -185,9 +279,20 @@ const CommandRegistrar kFitRunUp{
       line.flag("fit-channel-angle", "fit the probe's angle too");
       line.flag("no-runout", "fit no slow-roll runout vector");
       line.flag("no-modal-damping", "keep the model's modal damping ratio");
+      line.flag("transient",
+                "also judge the fitted model through the run-up at its measured rate (the "
+                "per-revolution 1X of the transient response)");
       line.value("iterations", "N", "Levenberg-Marquardt iterations at most; default 40");
+      line.value("range-factor",
+                 "F",
+                 "each fitted stiffness, damping and the modal damping ratio within start/F .. "
+                 "start*F; default 10");
       line.value("out", "FITTED.rotor.json", "write the fitted model");
       line.value("name", "N", "name of the fitted model; default the model's with a note");
+      line.value("table-out",
+                 "FILE.csv",
+                 "write per revolution the measured 1X, the fitted model's steady-state 1X and its "
+                 "1X through the run-up at the measured rate (um, Bently lag)");
       line.json();
     },
     &runFitRunUp }

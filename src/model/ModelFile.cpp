@@ -1,4 +1,5 @@
 #include "model/ModelFile.h"
+#include "model/MeasurementReference.h"
 
 #include "model/MeshLimits.h"
 
@@ -489,6 +490,8 @@ public:
   /// spelling of the same field (a uniform diameter as a start/end pair, G instead of nu, ...),
   /// the file's path for validate()'s path.
   std::map<std::string, std::string> aliases;
+  /// The file's `measurements` (not part of the rotor).
+  std::vector<MeasurementReference> measurements;
 
   void add(std::string path, std::string message)
   {
@@ -603,7 +606,8 @@ public:
                 "bearings",
                 "probes",
                 "unbalances",
-                "drive" });
+                "drive",
+                "measurements" });
     r.name = string(root, "", "name", true);
     if (const Json* notes = array(root, "", "notes", false))
       for (std::size_t i = 0; i < notes->size(); ++i)
@@ -675,10 +679,49 @@ public:
       drive.couplingPositionM = number(*d, p, "coupling_position_m", true);
       r.drive = drive;
     }
+    each(root,
+         "measurements",
+         false,
+         [&](const Json& j, const std::string& p)
+         { measurements.push_back(measurement(j, p, r)); });
     return r;
   }
 
 private:
+  /// A runout belongs to a probe of this model (it is added to that probe's 1X).
+  MeasurementReference measurement(const Json& j, const std::string& p, const Rotor& rotor)
+  {
+    checkKeys(j, p, { "name", "vectors", "mapping", "run_prefix", "runout_1x" });
+    MeasurementReference m;
+    m.name = string(j, p, "name", false);
+    m.vectorsPath = string(j, p, "vectors", true);
+    if (j.contains("vectors") && j["vectors"].is_string() && m.vectorsPath.empty())
+      add(p + "/vectors", "must name a vector table file");
+    m.mapping = string(j, p, "mapping", false);
+    m.runPrefix = string(j, p, "run_prefix", false);
+    if (const Json* a = array(j, p, "runout_1x", false))
+      for (std::size_t i = 0; i < a->size(); ++i)
+      {
+        const std::string q = idx(p + "/runout_1x", i);
+        if (!isObject((*a)[i], q))
+          continue;
+        checkKeys((*a)[i], q, { "probe", "amplitude_m", "phase_lag_deg" });
+        ProbeRunout r;
+        r.probe = string((*a)[i], q, "probe", true);
+        r.amplitudeM = number((*a)[i], q, "amplitude_m", true);
+        r.phaseLagDeg = number((*a)[i], q, "phase_lag_deg", true);
+        if ((*a)[i].contains("probe") &&
+            std::none_of(rotor.probes.begin(),
+                         rotor.probes.end(),
+                         [&](const Probe& pr) { return pr.name == r.probe; }))
+          add(q + "/probe", "'" + r.probe + "' is no probe of this model");
+        if (r.amplitudeM < 0.0)
+          add(q + "/amplitude_m", "must not be negative");
+        m.runout1x.push_back(r);
+      }
+    return m;
+  }
+
   void each(const Json& root,
             const char* key,
             bool required,
@@ -1097,7 +1140,11 @@ std::vector<ModelIssue> validate(const Rotor& rotor)
   return Validator(rotor).run();
 }
 
-Rotor readModelJson(const std::string& jsonText, const std::string& fileName)
+namespace
+{
+Rotor readModelJsonWith(const std::string& jsonText,
+                        const std::string& fileName,
+                        std::vector<MeasurementReference>* measurements)
 {
   DuplicateKeyFinder duplicates;
   Json root;
@@ -1169,6 +1216,8 @@ Rotor readModelJson(const std::string& jsonText, const std::string& fileName)
 
   Reader reader;
   Rotor rotor = reader.rotor(root);
+  if (measurements)
+    *measurements = reader.measurements;
   std::vector<ModelIssue> issues = std::move(duplicates.issues);
   for (auto& i : reader.issues)
     issues.push_back(std::move(i));
@@ -1182,7 +1231,7 @@ Rotor readModelJson(const std::string& jsonText, const std::string& fileName)
   return rotor;
 }
 
-Rotor readModelFile(const std::string& path)
+std::string fileText(const std::string& path)
 {
   // An ifstream opens a directory and then reads nothing, which would read as malformed JSON.
   std::error_code ec;
@@ -1195,10 +1244,45 @@ Rotor readModelFile(const std::string& path)
   text << in.rdbuf();
   if (in.bad())
     throw ModelError(path, { { "", "read error" } });
-  return readModelJson(text.str(), path);
+  return text.str();
+}
+} // namespace
+
+Rotor readModelJson(const std::string& jsonText, const std::string& fileName)
+{
+  return readModelJsonWith(jsonText, fileName, nullptr);
+}
+
+std::vector<MeasurementReference> readMeasurementReferencesJson(const std::string& jsonText,
+                                                                const std::string& fileName)
+{
+  std::vector<MeasurementReference> out;
+  readModelJsonWith(jsonText, fileName, &out);
+  return out;
+}
+
+std::vector<MeasurementReference> readMeasurementReferences(const std::string& path)
+{
+  return readMeasurementReferencesJson(fileText(path), path);
+}
+
+Rotor readModelFile(const std::string& path)
+{
+  return readModelJson(fileText(path), path);
 }
 
 std::string writeModelJson(const Rotor& rotor)
+{
+  return writeModelJson(rotor, {});
+}
+
+void writeModelFile(const Rotor& rotor, const std::string& path)
+{
+  writeModelFile(rotor, path, {});
+}
+
+std::string writeModelJson(const Rotor& rotor,
+                           const std::vector<MeasurementReference>& measurements)
 {
   OrderedJson out;
   out["format"] = kFormat;
@@ -1302,13 +1386,39 @@ std::string writeModelJson(const Rotor& rotor)
                                 { "coupling_damping_n_m_s_per_rad", d.couplingDampingNmsPerRad },
                                 { "coupling_position_m", d.couplingPositionM } };
   }
+  if (!measurements.empty())
+  {
+    out["measurements"] = OrderedJson::array();
+    for (const auto& m : measurements)
+    {
+      OrderedJson j;
+      if (!m.name.empty())
+        j["name"] = m.name;
+      j["vectors"] = m.vectorsPath;
+      if (!m.mapping.empty())
+        j["mapping"] = m.mapping;
+      if (!m.runPrefix.empty())
+        j["run_prefix"] = m.runPrefix;
+      if (!m.runout1x.empty())
+      {
+        j["runout_1x"] = OrderedJson::array();
+        for (const auto& r : m.runout1x)
+          j["runout_1x"].push_back(OrderedJson{ { "probe", r.probe },
+                                                { "amplitude_m", r.amplitudeM },
+                                                { "phase_lag_deg", r.phaseLagDeg } });
+      }
+      out["measurements"].push_back(j);
+    }
+  }
   rejectNonFinite(out, "");
   return out.dump(2) + "\n";
 }
 
-void writeModelFile(const Rotor& rotor, const std::string& path)
+void writeModelFile(const Rotor& rotor,
+                    const std::string& path,
+                    const std::vector<MeasurementReference>& measurements)
 {
-  const std::string text = writeModelJson(rotor);
+  const std::string text = writeModelJson(rotor, measurements);
   std::string temp = path + ".tmp-XXXXXX";
   const int fd = ::mkstemp(temp.data());
   if (fd < 0)

@@ -38,6 +38,15 @@ void BodeView::setData(VectorResponseData data)
   for (std::size_t i = 0; sameCurves && i < data.curves.size(); ++i)
     sameCurves = data.curves[i].name == m_data.curves[i].name &&
                  data.curves[i].origin == m_data.curves[i].origin;
+  // A curve whose values did not change (the measurement while the model is tuned) keeps its
+  // points: replacing them re-lays out the whole series.
+  std::vector<bool> unchanged(data.curves.size(), false);
+  if (sameCurves)
+    for (std::size_t i = 0; i < data.curves.size(); ++i)
+      unchanged[i] = data.curves[i].speedRpm == m_data.curves[i].speedRpm &&
+                     data.curves[i].amplitude == m_data.curves[i].amplitude &&
+                     data.curves[i].phaseLagDeg == m_data.curves[i].phaseLagDeg &&
+                     data.curves[i].wrapPhase == m_data.curves[i].wrapPhase;
   m_data = std::move(data);
   if (!sameCurves)
   {
@@ -79,7 +88,7 @@ void BodeView::setData(VectorResponseData data)
         // Phase lag wraps 0..360; a jump of more than 180 degrees starts a new branch, drawn
         // by lifting the following points by a full turn so the curve stays continuous.
         double phi = std::fmod(std::fmod(c.phaseLagDeg[k], 360.0) + 360.0, 360.0);
-        if (!p.isEmpty())
+        if (!p.isEmpty() && !c.wrapPhase)
         {
           while (phi - p.back().y() > 180.0)
             phi -= 360.0;
@@ -89,8 +98,11 @@ void BodeView::setData(VectorResponseData data)
         p.append(QPointF(c.speedRpm[k], phi));
       }
     }
-    amp->replace(a);
-    ph->replace(p);
+    if (!unchanged[i])
+    {
+      amp->replace(a);
+      ph->replace(p);
+    }
     if (!sameCurves)
     {
       addSeries(0, amp);

@@ -44,7 +44,10 @@ void PolarView::setData(VectorResponseData data)
     auto* s = new QLineSeries;
     s->setName(c.name);
     s->setPen(curvePen(static_cast<int>(i), c.origin, 1.8));
-    s->setPointsVisible(true);
+    // A dot per vector where they can be told apart; a long measured run-up is drawn as its
+    // line only (a dot each for a thousand vectors costs the stroke of every one at each
+    // layout, on the GUI thread).
+    s->setPointsVisible(c.speedRpm.size() <= 200);
     QList<QPointF> pts;
     const std::size_t n = std::min({ c.speedRpm.size(), c.amplitude.size(), c.phaseLagDeg.size() });
     for (std::size_t k = 0; k < n; ++k)

@@ -103,6 +103,10 @@ struct VectorCurve
   std::vector<double> amplitude;
   std::vector<double> phaseLagDeg;
   CurveOrigin origin = CurveOrigin::Measured;
+  /// Draw the phase lag wrapped into 0..360 deg instead of as one continuous branch: for a
+  /// measured run-up, whose phase is random wherever the amplitude is at the noise (a
+  /// continuous branch then drifts by turns and takes the axis with it).
+  bool wrapPhase = false;
 };
 
 struct VectorResponseData

@@ -15,6 +15,7 @@
 #include "views/TimeTraceView.h"
 #include "views/WaterfallView.h"
 #include "workbench/AppSettings.h"
+#include "workbench/AttachedMeasurements.h"
 #include "workbench/BalancingPanel.h"
 #include "workbench/ComparePanel.h"
 #include "workbench/CriticalSpeedTable.h"
@@ -289,6 +290,9 @@ MainWindow::MainWindow(QWidget* parent)
             requestLive();
           });
   connect(m_tuner, &LiveTuner::resultReady, this, &MainWindow::showLive);
+  m_attached = new AttachedMeasurementLoader(this);
+  connect(
+    m_attached, &AttachedMeasurementLoader::loaded, this, &MainWindow::showAttachedMeasurements);
   connect(m_simulation,
           &SimulationPanel::checkedRunsChanged,
           this,
@@ -837,6 +841,7 @@ bool MainWindow::openModel(const QString& path, bool quiet)
     return false;
   }
   m_document->resetToModel(*outcome.value, QFileInfo(path).absoluteFilePath());
+  loadAttachedMeasurements(*outcome.value, QFileInfo(path).absoluteFilePath());
   AppSettings::addRecentFile(path);
   updateRecentMenu();
   updateTitle();
@@ -897,6 +902,7 @@ bool MainWindow::openProject(const QString& path, bool quiet)
   OpenedProject& opened = *outcome.value;
   const QJsonObject view = opened.project.viewSettings;
   m_document->resetToProject(std::move(opened.project), QFileInfo(path).absoluteFilePath());
+  loadAttachedMeasurements(m_document->rotor(), QString()); // a project names no measurement
   // addLog marks the project modified; re-reading what the file already lists is no change.
   for (auto& log : opened.logs)
     m_document->addLog(std::move(log));
@@ -1279,9 +1285,17 @@ void MainWindow::requestLive()
   r.rotor = m_document->rotor();
   const auto params = m_simulation->parameters();
   r.speedsRpm = linearSpeeds(params.speedFromRpm, params.speedToRpm, 61);
+  // A measured run-up is compared over its whole span, finely enough to resolve a resonance of
+  // the rig's damping (half-power width 2 zeta N: 130 rpm at 1648 rpm and zeta 0.04).
+  if (const auto extra = m_attachedData.comparisonSpeedsRpm(); !extra.empty())
+  {
+    r.speedsRpm.insert(r.speedsRpm.end(), extra.begin(), extra.end());
+    std::sort(r.speedsRpm.begin(), r.speedsRpm.end());
+    r.speedsRpm.erase(std::unique(r.speedsRpm.begin(), r.speedsRpm.end()), r.speedsRpm.end());
+  }
   r.operatingSpeedRpm = m_measured.hasKeyphasor && m_measured.speedRpm > 0
                           ? m_measured.speedRpm
-                          : params.operatingSpeedRpm;
+                          : m_attachedData.dwellSpeedRpm().value_or(params.operatingSpeedRpm);
   m_liveRequestedNs = nowNs();
   m_tuner->request(std::move(r));
 }
@@ -1463,6 +1477,44 @@ void MainWindow::refreshModelViews()
       }
       vectors.curves.push_back(std::move(c));
     }
+  // The model with the runout of a raw measured channel added, where the model names one: what
+  // that channel would read.
+  if (m_live.error.empty())
+    for (const auto& m : m_attachedData.runUps)
+    {
+      if (!m.runoutM)
+        continue;
+      const auto it =
+        std::find(m_live.probeNames.begin(), m_live.probeNames.end(), m.probe.toStdString());
+      if (it == m_live.probeNames.end())
+        continue;
+      const std::size_t k = static_cast<std::size_t>(it - m_live.probeNames.begin());
+      views::VectorCurve c;
+      c.name = tr("%1 model + runout (live)").arg(m.probe);
+      c.origin = views::CurveOrigin::Model;
+      for (std::size_t s = 0; s < m_live.speedsRpm.size(); ++s)
+      {
+        const std::complex<double> p = m_live.probePhasors[s][k] + *m.runoutM;
+        c.speedRpm.push_back(m_live.speedsRpm[s]);
+        c.amplitude.push_back(std::abs(p) * unit.perMetre);
+        c.phaseLagDeg.push_back(lag(p));
+      }
+      vectors.curves.push_back(std::move(c));
+    }
+  for (const auto& m : m_attachedData.runUps)
+  {
+    views::VectorCurve c;
+    c.name = m.name;
+    c.origin = views::CurveOrigin::Measured;
+    c.wrapPhase = true;
+    c.speedRpm = m.speedRpm;
+    for (const auto& p : m.phasorM)
+    {
+      c.amplitude.push_back(std::abs(p) * unit.perMetre);
+      c.phaseLagDeg.push_back(lag(p));
+    }
+    vectors.curves.push_back(std::move(c));
+  }
   const auto& runs = m_document->project().runs;
   for (int index : m_simulation->checkedRuns())
   {
@@ -1537,6 +1589,34 @@ void MainWindow::refreshModelViews()
     }
   for (const auto& c : m_measuredOrbits)
     orbits.curves.push_back(c);
+  // The model's measured 1X orbits (dwell tables): the ellipse x = Re(X e^{i theta}),
+  // y = Re(Y e^{i theta}) over one turn, the keyphasor dot at theta = 0.
+  for (const auto& m : m_attachedData.orbits)
+  {
+    const twin::DwellOrbit& o = m.orbit;
+    ProbeStation st;
+    st.first = o.first;
+    st.second = o.second;
+    st.positionM = o.positionM;
+    views::OrbitCurve c;
+    c.name = tr("%1/%2 measured 1x at %3 rpm (%4, %n acquisition(s))", "", int(o.acquisitions))
+               .arg(QString::fromStdString(o.first), QString::fromStdString(o.second))
+               .arg(o.speedRpm, 0, 'f', 0)
+               .arg(m.source);
+    c.group = st.label();
+    c.origin = views::CurveOrigin::Measured;
+    c.filtered = true;
+    const int points = 128;
+    for (int i = 0; i <= points; ++i)
+    {
+      const double theta = 2.0 * M_PI * i / points;
+      const std::complex<double> e(std::cos(theta), std::sin(theta));
+      c.x.push_back((o.xM * e).real() * unit.perMetre);
+      c.y.push_back((o.yM * e).real() * unit.perMetre);
+    }
+    c.keyphasorIndices = { 0 };
+    orbits.curves.push_back(std::move(c));
+  }
   for (int index : m_simulation->checkedRuns())
   {
     if (index >= runs.size() || runs[index].analysis != QLatin1String("speed-control"))
@@ -1710,6 +1790,38 @@ void MainWindow::refreshCampbell()
                         m_campbell->setData(data);
                         m_criticalSpeeds->setRows(rows);
                       });
+}
+
+bool MainWindow::attachedMeasurementsPending() const
+{
+  return m_attached->isLoading();
+}
+
+void MainWindow::loadAttachedMeasurements(const model::Rotor& rotor, const QString& filePath)
+{
+  m_attachedData = {};
+  m_attached->load(rotor, filePath);
+}
+
+void MainWindow::showAttachedMeasurements(const AttachedMeasurementData& data)
+{
+  m_attachedData = data;
+  if (!data.problems.isEmpty())
+  {
+    const QString text =
+      tr("Measurement not shown: %1").arg(data.problems.join(QStringLiteral("; ")));
+    qWarning("%s", qPrintable(text));
+    statusBar()->showMessage(text, 30000);
+  }
+  else if (!data.shown.isEmpty())
+    statusBar()->showMessage(
+      tr("Measured beside the model: %1").arg(data.shown.join(QStringLiteral("; "))), 15000);
+  requestLive(); // the speed grid covers the measured run-up, the orbits its dwell speed
+  refreshModelViews();
+  // A model opened with its measured run-up and no log: the run-up is what there is to see.
+  if (!data.runUps.empty() && !m_document->findLog(m_activeLog) &&
+      m_tabs->currentIndex() == TimeTab)
+    m_tabs->setCurrentIndex(BodeTab);
 }
 
 void MainWindow::refreshCompare()

@@ -7,6 +7,7 @@
 /// coalesced) and from the runs checked in the simulation panel.
 
 #include "views/ViewData.h"
+#include "workbench/AttachedMeasurements.h"
 #include "workbench/MeasurementSummary.h"
 #include "workbench/ProjectDocument.h"
 #include "workbench/SteadyStateModel.h"
@@ -51,6 +52,7 @@ class BalancingPanel;
 class FaultsPanel;
 class LiveTuner;
 class ViewUpdateQueue;
+class AttachedMeasurementLoader;
 
 /// What the views show of the active log (MainWindow::refreshMeasuredViews, on a worker).
 struct MeasuredViews
@@ -126,6 +128,10 @@ public:
   QDockWidget* faultsDock() const { return m_faultsDock; }
   ModalPanel* modalPanel() const { return m_modal; }
   LiveTuner* liveTuner() const { return m_tuner; }
+  /// The measurements the open model names (model file field `measurements`), as read.
+  const AttachedMeasurementData& attachedMeasurements() const { return m_attachedData; }
+  /// Whether the model's measurements are still being read.
+  bool attachedMeasurementsPending() const;
   /// The latest model response shown (live tuning).
   const SteadyStateResult& liveResult() const { return m_live; }
   /// Name of the log the views show.
@@ -193,6 +199,10 @@ private:
   /// critical speeds selected in the table).
   void showRun(int runIndex);
   void refreshCompare();
+  /// Read the measurements the model file `filePath` names for `rotor` (on a worker; an empty
+  /// path clears them).
+  void loadAttachedMeasurements(const model::Rotor& rotor, const QString& filePath);
+  void showAttachedMeasurements(const AttachedMeasurementData& data);
   bool maybeSave();
   void newFromModel();
   void openDialog();
@@ -249,6 +259,8 @@ private:
   QMenu* m_helpMenu = nullptr;
   QList<QDockWidget*> m_docks;
   SteadyStateResult m_live;
+  AttachedMeasurementLoader* m_attached = nullptr;
+  AttachedMeasurementData m_attachedData;
   MeasurementSummary m_measured;
   /// The active log's signal views in the display unit (recomputed when the log changes).
   views::TimeTraceData m_measuredTrace;

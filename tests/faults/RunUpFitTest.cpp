@@ -94,6 +94,64 @@ class RunUpFitTest : public QObject
   Q_OBJECT
 
 private slots:
+  /// The 1X through a run-up (RunUpFit::transientResponses) in its quasi-static limit: swept
+  /// slowly through a well damped resonance it is the steady-state 1X. Reference: Lewis
+  /// (Trans. ASME 54, 1932): the passage departs from the steady state by a measure of the
+  /// sweep rate alpha / (zeta omega)^2; here modal damping 0.10 and 0.5 rpm per revolution
+  /// (alpha about 1.1 rad/s^2 at the critical) give 0.004, so amplitude within 1.5 % of the
+  /// peak and phase within 1.5 deg at every revolution, and the conjugate leakage b below 1 %
+  /// of the peak. The same sweep at the RK 4 campaign's own rate (8.3 rpm per revolution at
+  /// 1648 rpm) and the rig's light damping must depart visibly (more than 5 % of the peak) so
+  /// that the check can fail.
+  void transientRunUpIsTheSteadyStateWhenSlow()
+  {
+    model::Rotor rotor = model::readModelFile(test::modelPath("rk4-two-disk.rotor.json"));
+    rotor.modalDampingRatio = 0.10;
+    const model::Probe& probe = rotor.probes.front();
+    std::vector<double> revs;
+    for (double s = 1200.0; s <= 2200.0; s += 0.5)
+      revs.push_back(s);
+    const auto t = RunUpFit::transientResponses(rotor, probe.positionM, probe.angleDeg, revs, 32);
+    const auto h = RunUpFit::diskResponses(rotor, probe.positionM, revs);
+    const double a = probe.angleDeg * kPi / 180.0;
+    double peak = 0.0, worstAmp = 0.0, worstPhase = 0.0, worstB = 0.0;
+    for (Eigen::Index k = 0; k < h.x.rows(); ++k)
+      peak = std::max(peak, std::abs(std::cos(a) * h.x(k, 0) + std::sin(a) * h.y(k, 0)));
+    for (Eigen::Index k = 0; k < h.x.rows(); ++k)
+    {
+      const std::complex<double> steady = std::cos(a) * h.x(k, 0) + std::sin(a) * h.y(k, 0);
+      worstAmp = std::max(worstAmp, std::abs(std::abs(t.a(k, 0)) - std::abs(steady)) / peak);
+      if (std::abs(steady) > 0.2 * peak)
+        worstPhase = std::max(worstPhase, std::abs(std::arg(t.a(k, 0) / steady)) * 180.0 / kPi);
+      worstB = std::max(worstB, std::abs(t.b(k, 0)) / peak);
+    }
+    qInfo("slow sweep: amplitude within %.3f %% of the peak, phase %.2f deg, leakage %.3f %%",
+          100 * worstAmp,
+          worstPhase,
+          100 * worstB);
+    QVERIFY(worstAmp < 0.015);
+    QVERIFY(worstPhase < 1.5);
+    QVERIFY(worstB < 0.01);
+
+    // The campaign's rate with the rig's light damping: the 1X rings past the critical.
+    rotor.modalDampingRatio = 0.015;
+    std::vector<double> fast;
+    for (double s = 1200.0; s <= 2200.0; s += 8.3)
+      fast.push_back(s);
+    const auto tf = RunUpFit::transientResponses(rotor, probe.positionM, probe.angleDeg, fast, 64);
+    const auto hf = RunUpFit::diskResponses(rotor, probe.positionM, fast);
+    double fastPeak = 0.0, fastWorst = 0.0;
+    for (Eigen::Index k = 0; k < hf.x.rows(); ++k)
+      fastPeak = std::max(fastPeak, std::abs(std::cos(a) * hf.x(k, 0) + std::sin(a) * hf.y(k, 0)));
+    for (Eigen::Index k = 0; k < hf.x.rows(); ++k)
+      fastWorst = std::max(fastWorst,
+                           std::abs(std::abs(tf.a(k, 0)) -
+                                    std::abs(std::cos(a) * hf.x(k, 0) + std::sin(a) * hf.y(k, 0))) /
+                             fastPeak);
+    qInfo("campaign's rate: departs by %.1f %% of the peak", 100 * fastWorst);
+    QVERIFY(fastWorst > 0.05);
+  }
+
   void estimatorReproducesThePublishedFigures()
   {
     // The README's own derivation on the measured file: 1648 rpm, 0.040, half-power points

@@ -26,6 +26,7 @@ add_dependencies(FirstPaintGuardTest rotortwin)
 include(panels.cmake)
 include(recovery.cmake)
 include(live.cmake)
+include(measured.cmake)
 
 # These tests need the active window (shortcuts go to it): under one shared Xvfb (scripts/test.sh
 # runs ctest -j inside one server) two of them at once take focus from each other, so they run

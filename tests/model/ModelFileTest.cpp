@@ -2,6 +2,7 @@
 /// shipped models, disk mass properties from geometry, bearing tables, the shaft mass, atomic
 /// writing. Expected values are hand computations stated beside each check.
 #include "model/ModelFile.h"
+#include "model/MeasurementReference.h"
 
 #include "TestSupport.h"
 
@@ -95,6 +96,7 @@ private Q_SLOTS:
     QTest::addColumn<QString>("file");
     QTest::newRow("thesis") << QStringLiteral("rk4-thesis.rotor.json");
     QTest::newRow("two-disk") << QStringLiteral("rk4-two-disk.rotor.json");
+    QTest::newRow("two-disk fitted") << QStringLiteral("rk4-two-disk-fitted.rotor.json");
   }
   void shippedModelsRoundTrip()
   {
@@ -147,6 +149,73 @@ private Q_SLOTS:
     QVERIFY(std::abs(std::abs(twoDisk.bearings[1].positionM - twoDisk.bearings[0].positionM) -
                      0.560) < 1e-12);
     QCOMPARE(twoDisk.probes.size(), std::size_t(4));
+  }
+
+  /// The measurements a model file names survive write-read exactly, beside the rotor; a file
+  /// without them reads none, and the rotor written with them reads as without.
+  void measurementReferencesRoundTrip()
+  {
+    const Rotor r = everyFeature();
+    const std::vector<MeasurementReference> m = {
+      { "run-up", "data/run up.csv", "rk4-campaign-runup", "", { { "X1", 1.21185e-6, 79.1738 } } },
+      { "", "/abs/dwell.csv", "", "BASE/", {} }
+    };
+    const std::string text = writeModelJson(r, m);
+    QVERIFY(readMeasurementReferencesJson(text, "m.rotor.json") == m);
+    QVERIFY(readModelJson(text, "m.rotor.json") == r);
+    QVERIFY(readMeasurementReferencesJson(writeModelJson(r), "m.rotor.json").empty());
+    QCOMPARE(writeModelJson(r, {}), writeModelJson(r));
+  }
+
+  /// A measurement reference names its table; a runout belongs to one of the model's probes
+  /// and has an amplitude >= 0; unknown keys are refused like everywhere in the format.
+  void measurementReferencesAreChecked_data()
+  {
+    QTest::addColumn<QString>("entry");
+    QTest::addColumn<QString>("path");
+    QTest::addColumn<QString>("says");
+    QTest::newRow("no table") << QStringLiteral(R"({ "name": "x" })")
+                              << QStringLiteral("/measurements/0/vectors")
+                              << QStringLiteral("missing");
+    QTest::newRow("empty table") << QStringLiteral(R"({ "vectors": "" })")
+                                 << QStringLiteral("/measurements/0/vectors")
+                                 << QStringLiteral("must name a vector table file");
+    QTest::newRow("unknown probe")
+      << QStringLiteral(
+           R"({ "vectors": "a.csv", "runout_1x": [ { "probe": "Z9", "amplitude_m": 1e-6, "phase_lag_deg": 0 } ] })")
+      << QStringLiteral("/measurements/0/runout_1x/0/probe")
+      << QStringLiteral("'Z9' is no probe of this model");
+    QTest::newRow("negative runout")
+      << QStringLiteral(
+           R"({ "vectors": "a.csv", "runout_1x": [ { "probe": "X1", "amplitude_m": -1e-6, "phase_lag_deg": 0 } ] })")
+      << QStringLiteral("/measurements/0/runout_1x/0/amplitude_m")
+      << QStringLiteral("must not be negative");
+    QTest::newRow("misspelt key") << QStringLiteral(R"({ "vectors": "a.csv", "run_prefx": "B" })")
+                                  << QStringLiteral("/measurements/0/run_prefx")
+                                  << QStringLiteral("unknown key");
+  }
+  void measurementReferencesAreChecked()
+  {
+    QFETCH(QString, entry);
+    QFETCH(QString, path);
+    QFETCH(QString, says);
+    const std::string text = R"({ "format": "rotortwin-model", "version": 1, "name": "m",
+      "materials": [ { "name": "steel", "youngs_modulus_pa": 2e11, "poisson_ratio": 0.3,
+                       "density_kg_per_m3": 7850 } ],
+      "sections": [ { "length_m": 0.5, "outer_diameter_m": 0.01, "material": "steel" } ],
+      "probes": [ { "name": "X1", "position_m": 0.1, "angle_deg": 45 } ],
+      "measurements": [ )" + entry.toStdString() +
+                             " ] }";
+    try
+    {
+      readModelJson(text, "m.rotor.json");
+      QFAIL("accepted");
+    }
+    catch (const ModelError& e)
+    {
+      const QString what = QString::fromStdString(e.what());
+      QVERIFY2(what.contains(path) && what.contains(says), qPrintable(what));
+    }
   }
 
   /// Disk from geometry, steel 7850 kg/m3, width 25 mm, outer 76 mm, bore 10 mm. By hand:

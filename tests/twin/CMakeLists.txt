@@ -10,3 +10,6 @@ if(TARGET rotortwin-cli AND TARGET rotortwin_workbench)
     ROTORTWIN_CLI="$<TARGET_FILE:rotortwin-cli>")
   add_dependencies(test_twin_front_ends rotortwin-cli)
 endif()
+# Issue 11: the measurements a model names (the shipped fitted model's run-up and dwell tables).
+rotortwin_add_test(NAME test_twin_attached_measurements SOURCES AttachedMeasurementsTest.cpp
+  LIBS rotortwin_twin LABELS unit data)

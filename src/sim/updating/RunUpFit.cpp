@@ -166,9 +166,28 @@ double RunUpFit::angleAt(const Eigen::VectorXd& p) const
   return m_angleStartDeg;
 }
 
-RunUpFit::DiskResponses RunUpFit::diskResponses(const model::Rotor& rotorIn,
+RunUpFit::DiskResponses RunUpFit::diskResponses(const model::Rotor& rotor,
                                                 double positionM,
                                                 const std::vector<double>& speedsRpm)
+{
+  return diskResponses(rotor, positionM, speedsRpm, nullptr, false);
+}
+
+/// The reduced model the fit solves: the rotor's response system projected on its basis (modal
+/// damping on the kept modes), the unit forward unbalance of each disk in reduced coordinates
+/// (per Omega^2) and the x and y rows of a position.
+struct RunUpFit::ReducedModel
+{
+  ResponseSystem system;
+  Eigen::MatrixXcd forcing; ///< r x disks
+  Eigen::RowVectorXd rowX, rowY;
+};
+
+RunUpFit::ReducedModel RunUpFit::reducedModel(const model::Rotor& rotorIn,
+                                              double positionM,
+                                              double maxRpm,
+                                              BasisCache* cache,
+                                              bool reuse)
 {
   model::Rotor rotor = rotorIn;
   rotor.unbalances.clear();
@@ -184,9 +203,7 @@ RunUpFit::DiskResponses RunUpFit::diskResponses(const model::Rotor& rotorIn,
   const auto D = static_cast<Eigen::Index>(rotor.disks.size());
   Eigen::MatrixXcd F(n, D);
   ResponseBasisOptions bo;
-  double maxRpm = 1.0;
-  for (double s : speedsRpm)
-    maxRpm = std::max(maxRpm, s);
+  maxRpm = std::max(maxRpm, 1.0);
   for (Eigen::Index d = 0; d < D; ++d)
   {
     model::Unbalance unit{ "", rotor.disks[static_cast<std::size_t>(d)].positionM, 1.0, 0.0 };
@@ -200,9 +217,31 @@ RunUpFit::DiskResponses RunUpFit::diskResponses(const model::Rotor& rotorIn,
   bo.cutoffRadPerS = 3.0 * maxRpm * kRpmToRadPerS;
   bo.minModeCount = 8;
   bo.referenceOmegaRadPerS = 0.5 * maxRpm * kRpmToRadPerS;
-  const ResponseBasis basis = ResponseBasis::compute(system, bo);
-  const Eigen::MatrixXd& V = basis.vectors();
+  const bool reused = reuse && cache && cache->size == n;
+  Eigen::MatrixXd freshVectors;
+  Eigen::VectorXd modalRadPerS;
+  int modeCount = 0;
+  if (reused)
+    modeCount = cache->modeCount;
+  else
+  {
+    const ResponseBasis basis = ResponseBasis::compute(system, bo);
+    freshVectors = basis.vectors();
+    modalRadPerS = basis.modalFrequenciesRadPerS();
+    modeCount = basis.modeCount();
+  }
+  const Eigen::MatrixXd& V = reused ? cache->vectors : freshVectors;
   ResponseSystem reduced = system.projected(V);
+  if (reused)
+  {
+    // The kept columns are the modes of a nearby model: their frequencies are taken as the
+    // Rayleigh quotients on this one (V is M-orthonormal), equal to the modes' where computed.
+    Eigen::MatrixXd K0, C0;
+    reduced.stiffnessDampingAt(bo.referenceOmegaRadPerS, K0, C0);
+    modalRadPerS.resize(modeCount);
+    for (int m = 0; m < modeCount; ++m)
+      modalRadPerS(m) = std::sqrt(std::max(K0(m, m), 0.0));
+  }
   if (zetaModal > 0.0)
   {
     std::vector<Eigen::MatrixXd> Kb, Cb;
@@ -212,8 +251,8 @@ RunUpFit::DiskResponses RunUpFit::diskResponses(const model::Rotor& rotorIn,
       reduced.stiffnessDampingAt(reduced.breakpointsRadPerS()[b], Kk, Ck);
       if (reduced.circulatory().size() != 0)
         Kk -= reduced.breakpointsRadPerS()[b] * reduced.circulatory();
-      for (int m = 0; m < basis.modeCount(); ++m)
-        Ck(m, m) += 2.0 * zetaModal * basis.modalFrequenciesRadPerS()(m);
+      for (int m = 0; m < modeCount; ++m)
+        Ck(m, m) += 2.0 * zetaModal * modalRadPerS(m);
       Kb.push_back(std::move(Kk));
       Cb.push_back(std::move(Ck));
     }
@@ -226,9 +265,36 @@ RunUpFit::DiskResponses RunUpFit::diskResponses(const model::Rotor& rotorIn,
     if (Kc.size() != 0)
       reduced.setCirculatory(Kc);
   }
+  if (cache && !reused)
+  {
+    cache->size = n;
+    cache->vectors = V;
+    cache->modeCount = modeCount;
+  }
   const Eigen::MatrixXcd Fr = V.transpose().cast<Complex>() * F;
-  const Eigen::RowVectorXd cx = V.row(static_cast<Eigen::Index>(locate(positionM, Dof::X)));
-  const Eigen::RowVectorXd cy = V.row(static_cast<Eigen::Index>(locate(positionM, Dof::Y)));
+  ReducedModel out;
+  out.forcing = Fr;
+  out.rowX = V.row(static_cast<Eigen::Index>(locate(positionM, Dof::X)));
+  out.rowY = V.row(static_cast<Eigen::Index>(locate(positionM, Dof::Y)));
+  out.system = std::move(reduced);
+  return out;
+}
+
+RunUpFit::DiskResponses RunUpFit::diskResponses(const model::Rotor& rotor,
+                                                double positionM,
+                                                const std::vector<double>& speedsRpm,
+                                                BasisCache* cache,
+                                                bool reuse)
+{
+  double maxRpm = 1.0;
+  for (double s : speedsRpm)
+    maxRpm = std::max(maxRpm, s);
+  const ReducedModel m = reducedModel(rotor, positionM, maxRpm, cache, reuse);
+  const ResponseSystem& reduced = m.system;
+  const Eigen::MatrixXcd& Fr = m.forcing;
+  const Eigen::RowVectorXd& cx = m.rowX;
+  const Eigen::RowVectorXd& cy = m.rowY;
+  const auto D = Fr.cols();
   DiskResponses out;
   out.x.resize(static_cast<Eigen::Index>(speedsRpm.size()), D);
   out.y.resize(static_cast<Eigen::Index>(speedsRpm.size()), D);
@@ -248,14 +314,126 @@ RunUpFit::DiskResponses RunUpFit::diskResponses(const model::Rotor& rotorIn,
   return out;
 }
 
+RunUpFit::TransientResponses RunUpFit::transientResponses(const model::Rotor& rotor,
+                                                          double positionM,
+                                                          double channelAngleDeg,
+                                                          const std::vector<double>& revolutionRpm,
+                                                          int samplesPerRevolution)
+{
+  if (revolutionRpm.empty() || samplesPerRevolution < 8)
+    throw std::invalid_argument("run-up transient: no revolutions, or fewer than 8 samples each");
+  double maxRpm = 1.0;
+  for (double s : revolutionRpm)
+  {
+    if (!(s > 0.0))
+      throw std::invalid_argument("run-up transient: a revolution without a positive speed");
+    maxRpm = std::max(maxRpm, s);
+  }
+  const ReducedModel m = reducedModel(rotor, positionM, maxRpm, nullptr, false);
+  const ResponseSystem& S = m.system;
+  const Eigen::Index r = S.size();
+  const Eigen::Index D = m.forcing.cols();
+  const double a = channelAngleDeg * kPi / 180.0;
+  const Eigen::RowVectorXcd reading = (std::cos(a) * m.rowX + std::sin(a) * m.rowY).cast<Complex>();
+  const Complex I(0.0, 1.0);
+  const Eigen::MatrixXd& M = S.mass();
+  const Eigen::MatrixXcd Mc = M.cast<Complex>();
+  Eigen::MatrixXd K, C;
+
+  // Start in the steady state at the first speed (far below the first critical, the transient
+  // of the speeds before has died out): z = Q e^{i theta}, theta = 0 at t = 0.
+  const double w0 = revolutionRpm.front() * kRpmToRadPerS;
+  S.stiffnessDampingAt(w0, K, C);
+  const Eigen::MatrixXcd Z0 =
+    K.cast<Complex>() + I * w0 * (C + w0 * S.gyroscopic()).cast<Complex>() - (w0 * w0) * Mc;
+  Eigen::MatrixXcd q = Z0.partialPivLu().solve((w0 * w0) * m.forcing);
+  Eigen::MatrixXcd v = I * w0 * q;
+  Eigen::MatrixXcd acc = -(w0 * w0) * q;
+
+  // Newmark, average acceleration (beta 1/4, gamma 1/2): unconditionally stable, no numerical
+  // damping, period error (w dt)^2 / 12 (0.02 % at the speed with 128 steps per revolution).
+  constexpr double beta = 0.25, gamma = 0.5;
+  const int N = samplesPerRevolution;
+  TransientResponses out;
+  out.a = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(revolutionRpm.size()), D);
+  out.b = out.a;
+  double theta = 0.0;
+  for (std::size_t k = 0; k < revolutionRpm.size(); ++k)
+  {
+    const double w = revolutionRpm[k] * kRpmToRadPerS;
+    const double dt = 2.0 * kPi / (w * N);
+    S.stiffnessDampingAt(w, K, C);
+    const Eigen::MatrixXd Dm = C + w * S.gyroscopic();
+    const Eigen::MatrixXd Keff = K + (gamma / (beta * dt)) * Dm + (1.0 / (beta * dt * dt)) * M;
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Keff);
+    const Eigen::MatrixXcd Dc = Dm.cast<Complex>();
+    const auto row = static_cast<Eigen::Index>(k);
+    for (int j = 0; j < N; ++j)
+    {
+      // Sample j of revolution k at theta = 2 pi (k + j / N).
+      const Complex e = std::exp(-I * theta);
+      const Eigen::RowVectorXcd x = reading * q;
+      for (Eigen::Index d = 0; d < D; ++d)
+      {
+        out.a(row, d) += x(d) * e / static_cast<double>(N);
+        out.b(row, d) += std::conj(x(d)) * e / static_cast<double>(N);
+      }
+      theta += 2.0 * kPi / N;
+      const Eigen::MatrixXcd f = (w * w) * std::exp(I * theta) * m.forcing;
+      const Eigen::MatrixXcd rhs =
+        f + Mc * (q / (beta * dt * dt) + v / (beta * dt) + (0.5 / beta - 1.0) * acc) +
+        Dc * ((gamma / (beta * dt)) * q + (gamma / beta - 1.0) * v +
+              dt * (0.5 * gamma / beta - 1.0) * acc);
+      Eigen::MatrixXcd q1(r, D);
+      q1.real() = lu.solve(Eigen::MatrixXd(rhs.real()));
+      q1.imag() = lu.solve(Eigen::MatrixXd(rhs.imag()));
+      const Eigen::MatrixXcd a1 =
+        (q1 - q) / (beta * dt * dt) - v / (beta * dt) - (0.5 / beta - 1.0) * acc;
+      v += dt * ((1.0 - gamma) * acc + gamma * a1);
+      acc = a1;
+      q = q1;
+    }
+    theta = std::fmod(theta, 2.0 * kPi);
+  }
+  return out;
+}
+
+std::vector<std::complex<double>> RunUpFit::predictTransient(
+  const RunUpFitResult& result,
+  const std::string& probe,
+  const std::vector<double>& revolutionRpm)
+{
+  const auto it = std::find_if(result.fitted.probes.begin(),
+                               result.fitted.probes.end(),
+                               [&](const model::Probe& p) { return p.name == probe; });
+  if (it == result.fitted.probes.end())
+    throw std::invalid_argument("run-up fit: the model has no probe '" + probe + "'");
+  const TransientResponses h =
+    transientResponses(result.fitted, it->positionM, it->angleDeg, revolutionRpm);
+  std::vector<std::complex<double>> out;
+  for (Eigen::Index k = 0; k < h.a.rows(); ++k)
+  {
+    Complex v = result.runoutM;
+    for (Eigen::Index d = 0; d < h.a.cols(); ++d)
+    {
+      const Complex u = result.unbalancesKgM[static_cast<std::size_t>(d)];
+      v += u * h.a(k, d) + std::conj(u) * h.b(k, d);
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
 RunUpFit::Evaluation RunUpFit::evaluate(const Eigen::VectorXd& p,
-                                        const Eigen::VectorXcd* fixedLinear) const
+                                        const Eigen::VectorXcd* fixedLinear,
+                                        BasisCache* basis,
+                                        bool reuseBasis) const
 {
   const model::Rotor rotor = rotorAt(p);
   std::vector<double> speeds;
   for (const auto& s : m_samples)
     speeds.push_back(s.speedRpm);
-  const DiskResponses h = diskResponses(rotor, m_probePositionM, speeds);
+  const DiskResponses h = diskResponses(rotor, m_probePositionM, speeds, basis, reuseBasis);
   const double a = angleAt(p) * kPi / 180.0;
   const auto N = static_cast<Eigen::Index>(m_samples.size());
   const Eigen::Index D = h.x.cols();
@@ -294,7 +472,11 @@ RunUpFitResult RunUpFit::run() const
   const auto n = static_cast<Eigen::Index>(m_parameters.size());
   Eigen::VectorXd p = Eigen::VectorXd::Zero(n);
   RunUpFitResult result;
-  Evaluation current = evaluate(p, nullptr);
+  // The basis of the current point: the Jacobian's columns reuse it (one eigen-solution per
+  // accepted point instead of one per parameter); every point the fit moves to is evaluated on
+  // its own basis, so the costs compared and the result are those of the exact reduced model.
+  BasisCache basis;
+  Evaluation current = evaluate(p, nullptr, &basis, false);
   ++result.evaluations;
   double cost = current.residual.squaredNorm();
   result.costBefore = cost;
@@ -307,8 +489,10 @@ RunUpFitResult RunUpFit::run() const
                         m_parameters[static_cast<std::size_t>(i)].bound);
     return q;
   };
-  auto jacobian =
-    [&](const Eigen::VectorXd& at, const Evaluation& e0, const Eigen::VectorXcd* fixed)
+  auto jacobian = [&](const Eigen::VectorXd& at,
+                      const Evaluation& e0,
+                      const Eigen::VectorXcd* fixed,
+                      bool reuseBasis = true)
   {
     Eigen::MatrixXd J(e0.residual.size(), n);
     for (Eigen::Index i = 0; i < n; ++i)
@@ -318,7 +502,10 @@ RunUpFitResult RunUpFit::run() const
       // step inwards at a bound, so the model stays inside the box
       const double sign = at(i) + h > m_parameters[static_cast<std::size_t>(i)].bound ? -1.0 : 1.0;
       q(i) += sign * h;
-      J.col(i) = (evaluate(q, fixed).residual - e0.residual) / (sign * h);
+      BasisCache own;
+      J.col(i) =
+        (evaluate(q, fixed, reuseBasis ? &basis : &own, reuseBasis).residual - e0.residual) /
+        (sign * h);
       ++result.evaluations;
     }
     return J;
@@ -329,17 +516,37 @@ RunUpFitResult RunUpFit::run() const
     const Eigen::MatrixXd J = jacobian(p, current, nullptr);
     const Eigen::MatrixXd JtJ = J.transpose() * J;
     const Eigen::VectorXd g = J.transpose() * current.residual;
+    // Active set: a parameter on its bound that the gradient pushes further out is held there
+    // for this step (a projected step would spend the step on it and crawl along the bound).
+    std::vector<bool> held(static_cast<std::size_t>(n), false);
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      const double b = m_parameters[static_cast<std::size_t>(i)].bound;
+      held[static_cast<std::size_t>(i)] =
+        (p(i) >= b * (1.0 - 1e-9) && g(i) < 0.0) || (p(i) <= -b * (1.0 - 1e-9) && g(i) > 0.0);
+    }
     bool accepted = false;
+    BasisCache trialBasis;
     for (int trial = 0; trial < 12 && !accepted; ++trial)
     {
       Eigen::MatrixXd A = JtJ;
+      Eigen::VectorXd rhs = -g;
       for (Eigen::Index i = 0; i < n; ++i)
+      {
         A(i, i) += lambda * std::max(JtJ(i, i), 1e-12);
-      const Eigen::VectorXd step = A.ldlt().solve(-g);
+        if (held[static_cast<std::size_t>(i)])
+        {
+          A.row(i).setZero();
+          A.col(i).setZero();
+          A(i, i) = 1.0;
+          rhs(i) = 0.0;
+        }
+      }
+      const Eigen::VectorXd step = A.ldlt().solve(rhs);
       const Eigen::VectorXd q = project(p + step);
       if ((q - p).norm() < 1e-12)
         break;
-      Evaluation e = evaluate(q, nullptr);
+      Evaluation e = evaluate(q, nullptr, &trialBasis, false);
       ++result.evaluations;
       const double c = e.residual.squaredNorm();
       if (c < cost)
@@ -347,6 +554,7 @@ RunUpFitResult RunUpFit::run() const
         const double decrease = (cost - c) / cost;
         p = q;
         current = std::move(e);
+        basis = std::move(trialBasis);
         cost = c;
         lambda = std::max(lambda / 3.0, 1e-9);
         accepted = true;
@@ -375,7 +583,7 @@ RunUpFitResult RunUpFit::run() const
   const auto N = static_cast<Eigen::Index>(m_samples.size());
   Eigen::MatrixXd J(2 * N, total);
   if (n > 0)
-    J.leftCols(n) = jacobian(p, current, &current.linear);
+    J.leftCols(n) = jacobian(p, current, &current.linear, false); // each on its own basis
   for (Eigen::Index l = 0; l < L; ++l)
   {
     // r = b - A c: d r / d Re c_l = -A_l, d r / d Im c_l = -i A_l
@@ -552,14 +760,17 @@ std::vector<double> movingAverage(const std::vector<double>& v, int points)
   return out;
 }
 
-RunUpComparison compareRunUp(const RunUpFitResult& result,
-                             const std::vector<RunUpSample>& samples,
-                             const std::string& probe,
-                             double firstFromRpm,
-                             double firstToRpm,
-                             double secondFromRpm,
-                             double secondToRpm,
-                             int smoothingPoints)
+namespace
+{
+RunUpComparison compareRunUpWith(const RunUpFitResult& result,
+                                 const std::vector<RunUpSample>& samples,
+                                 const std::string& probe,
+                                 double firstFromRpm,
+                                 double firstToRpm,
+                                 double secondFromRpm,
+                                 double secondToRpm,
+                                 int smoothingPoints,
+                                 bool transient)
 {
   RunUpComparison c;
   c.samples = samples.size();
@@ -570,7 +781,8 @@ RunUpComparison compareRunUp(const RunUpFitResult& result,
     speeds.push_back(s.speedRpm);
     measured.push_back(s.phasorM);
   }
-  const std::vector<Complex> model = RunUpFit::predict(result, probe, speeds);
+  const std::vector<Complex> model = transient ? RunUpFit::predictTransient(result, probe, speeds)
+                                               : RunUpFit::predict(result, probe, speeds);
   std::vector<double> am, aModel;
   for (std::size_t k = 0; k < samples.size(); ++k)
   {
@@ -582,12 +794,21 @@ RunUpComparison compareRunUp(const RunUpFitResult& result,
   c.modelFirst =
     resonanceFigures(speeds, movingAverage(aModel, smoothingPoints), firstFromRpm, firstToRpm);
   c.measuredSecond = resonanceFigures(speeds, am, secondFromRpm, secondToRpm);
+  // The steady state on a 1 rpm grid; the transient exists per revolution only.
   std::vector<double> grid;
-  for (double s = std::floor(speeds.front()); s <= speeds.back(); s += 1.0)
-    grid.push_back(s);
   std::vector<double> aGrid;
-  for (const Complex& v : RunUpFit::predict(result, probe, grid))
-    aGrid.push_back(std::abs(v));
+  if (transient)
+  {
+    grid = speeds;
+    aGrid = aModel;
+  }
+  else
+  {
+    for (double s = std::floor(speeds.front()); s <= speeds.back(); s += 1.0)
+      grid.push_back(s);
+    for (const Complex& v : RunUpFit::predict(result, probe, grid))
+      aGrid.push_back(std::abs(v));
+  }
   c.modelSecond = resonanceFigures(grid, aGrid, secondFromRpm, secondToRpm);
   c.modelFirstRaw = resonanceFigures(grid, aGrid, firstFromRpm, firstToRpm);
   auto rms = [&](const std::vector<Complex>& ref, double& amp, double& phase)
@@ -608,6 +829,47 @@ RunUpComparison compareRunUp(const RunUpFitResult& result,
       c.amplitudeRmsRelativeSmoothed,
       c.phaseRmsDegSmoothed);
   return c;
+}
+} // namespace
+
+RunUpComparison compareRunUp(const RunUpFitResult& result,
+                             const std::vector<RunUpSample>& samples,
+                             const std::string& probe,
+                             double firstFromRpm,
+                             double firstToRpm,
+                             double secondFromRpm,
+                             double secondToRpm,
+                             int smoothingPoints)
+{
+  return compareRunUpWith(result,
+                          samples,
+                          probe,
+                          firstFromRpm,
+                          firstToRpm,
+                          secondFromRpm,
+                          secondToRpm,
+                          smoothingPoints,
+                          false);
+}
+
+RunUpComparison compareRunUpTransient(const RunUpFitResult& result,
+                                      const std::vector<RunUpSample>& samples,
+                                      const std::string& probe,
+                                      double firstFromRpm,
+                                      double firstToRpm,
+                                      double secondFromRpm,
+                                      double secondToRpm,
+                                      int smoothingPoints)
+{
+  return compareRunUpWith(result,
+                          samples,
+                          probe,
+                          firstFromRpm,
+                          firstToRpm,
+                          secondFromRpm,
+                          secondToRpm,
+                          smoothingPoints,
+                          true);
 }
 
 namespace

@@ -129,9 +129,73 @@ public:
                                                    const std::string& probe,
                                                    const std::vector<double>& speedsRpm);
 
+  /// The reduced basis of one evaluation, kept to be reused by nearby ones (the columns of a
+  /// finite-difference Jacobian): a Ritz basis of the same mesh is a valid basis for a model
+  /// with slightly other bearing coefficients or disk positions; it is exact where it was
+  /// computed.
+  struct BasisCache
+  {
+    Eigen::Index size = -1; ///< DOF count of the system it was computed for
+    Eigen::MatrixXd vectors;
+    int modeCount = 0;
+  };
+  /// diskResponses with a basis: `reuse` set and the cache of a system of the same size: its
+  /// basis (modal damping on the kept columns by their Rayleigh quotients); otherwise a new
+  /// basis, stored in `cache` when given.
+  static DiskResponses diskResponses(const model::Rotor& rotor,
+                                     double positionM,
+                                     const std::vector<double>& speedsRpm,
+                                     BasisCache* cache,
+                                     bool reuse);
+
+  /// The 1X a keyphasor-referenced tracker reads during a run-up that passes the resonances at
+  /// its real rate, where the steady state (diskResponses) does not hold: the passage excites
+  /// free vibration at the natural frequency, which rings on and beats with the 1X, so that
+  /// past a lightly damped critical the per-revolution 1X shows ripples that no steady-state
+  /// response has (acceleration through a critical speed: F. M. Lewis, Trans. ASME 54, 1932;
+  /// G. Genta, Dynamics of Rotating Systems, Springer 2005, sec. 4.9).
+  ///
+  /// Speed profile: revolution k lasts 60 / N_k s (N_k its speed [rpm], as the keyphasor gives
+  /// it), the shaft angle theta advances 2 pi per revolution at constant speed within it. The
+  /// reduced model of diskResponses (same basis, modal damping and gyroscopic term Omega G per
+  /// revolution) is integrated by Newmark's average-acceleration rule, samplesPerRevolution
+  /// steps per revolution, from the steady state at the first speed; the unbalance load is
+  /// m e Omega^2 (cos theta, sin theta) (the tangential part m e dOmega/dt, below 0.1 % of it at
+  /// an RK 4's run-up rate, is left out). Revolution k's 1X is 2 mean(x e^{-i theta}) over its
+  /// samples (the campaign's tracker). The model is real and linear, so a unit forward
+  /// unbalance per disk is simulated as one complex load, and the 1X of a reading for the
+  /// complex unbalances U_d is sum_d (U_d a_kd + conj(U_d) b_kd): a the synchronous part (in
+  /// the steady state the phasor of diskResponses), b what the non-synchronous ringing of the
+  /// conjugate load leaks into the 1X (zero in the steady state). Reading: cos(a) x + sin(a) y.
+  struct TransientResponses
+  {
+    Eigen::MatrixXcd a, b; ///< revolutions x disks
+  };
+  static TransientResponses transientResponses(const model::Rotor& rotor,
+                                               double positionM,
+                                               double channelAngleDeg,
+                                               const std::vector<double>& revolutionRpm,
+                                               int samplesPerRevolution = 128);
+  /// The fitted model's 1X during the run-up of `revolutionRpm` (transientResponses with the
+  /// fitted unbalances, plus the runout).
+  static std::vector<std::complex<double>> predictTransient(
+    const RunUpFitResult& result,
+    const std::string& probe,
+    const std::vector<double>& revolutionRpm);
+
 private:
+  struct ReducedModel;
+  static ReducedModel reducedModel(const model::Rotor& rotor,
+                                   double positionM,
+                                   double maxRpm,
+                                   BasisCache* cache,
+                                   bool reuse);
   struct Evaluation;
-  Evaluation evaluate(const Eigen::VectorXd& p, const Eigen::VectorXcd* fixedLinear) const;
+  /// `basis` (may be null): reuse its basis (`reuseBasis`) or store the new one there.
+  Evaluation evaluate(const Eigen::VectorXd& p,
+                      const Eigen::VectorXcd* fixedLinear,
+                      BasisCache* basis = nullptr,
+                      bool reuseBasis = false) const;
   model::Rotor rotorAt(const Eigen::VectorXd& p) const;
   double angleAt(const Eigen::VectorXd& p) const;
 
@@ -191,6 +255,19 @@ RunUpComparison compareRunUp(const RunUpFitResult& result,
                              double secondFromRpm = 1740,
                              double secondToRpm = 1800,
                              int smoothingPoints = 15);
+
+/// compareRunUp with the model's 1X taken through the run-up at the samples' own rate
+/// (RunUpFit::predictTransient; the samples are the run-up's revolutions in time order): the
+/// per-revolution 1X a tracker reads, ringing past the critical included. The model's "raw"
+/// and second-peak figures are read from the same per-revolution values.
+RunUpComparison compareRunUpTransient(const RunUpFitResult& result,
+                                      const std::vector<RunUpSample>& samples,
+                                      const std::string& probe,
+                                      double firstFromRpm = 1500,
+                                      double firstToRpm = 1740,
+                                      double secondFromRpm = 1740,
+                                      double secondToRpm = 1800,
+                                      int smoothingPoints = 15);
 
 /// The notes a fitted model carries: what was fitted to what (`source` names the measurement),
 /// every fitted value with its standard deviation, the stated assumptions, and the figures.
