@@ -123,6 +123,7 @@ int runFitRunUp(const Args& args)
   s.fitChannelAngle = args.flag("fit-channel-angle");
   s.fitRunout = !args.flag("no-runout");
   s.fitModalDamping = !args.flag("no-modal-damping");
+  s.transient = args.flag("transient");
   s.maxIterations = static_cast<int>(args.number("iterations", 40));
   const double range = args.number("range-factor", 10.0);
   if (!(range > 1.0))
@@ -280,8 +281,9 @@ const CommandRegistrar kFitRunUp{
       line.flag("no-runout", "fit no slow-roll runout vector");
       line.flag("no-modal-damping", "keep the model's modal damping ratio");
       line.flag("transient",
-                "also judge the fitted model through the run-up at its measured rate (the "
-                "per-revolution 1X of the transient response)");
+                "fit the 1X through the run-up at its measured rate (the per-revolution 1X of "
+                "the transient response, ringing past the critical) instead of the steady "
+                "state, and judge it both ways");
       line.value("iterations", "N", "Levenberg-Marquardt iterations at most; default 40");
       line.value("range-factor",
                  "F",

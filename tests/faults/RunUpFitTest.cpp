@@ -98,8 +98,11 @@ private slots:
   /// slowly through a well damped resonance it is the steady-state 1X. Reference: Lewis
   /// (Trans. ASME 54, 1932): the passage departs from the steady state by a measure of the
   /// sweep rate alpha / (zeta omega)^2; here modal damping 0.10 and 0.5 rpm per revolution
-  /// (alpha about 1.1 rad/s^2 at the critical) give 0.004, so amplitude within 1.5 % of the
-  /// peak and phase within 1.5 deg at every revolution, and the conjugate leakage b below 1 %
+  /// (alpha about 1.4 rad/s^2 at the critical) give 0.005, so amplitude within 1 % of the
+  /// peak and phase within 1 deg at every revolution, with 64 integration steps per revolution
+  /// (Newmark's period error (w dt)^2 / 12 = 0.08 %; with 32 steps, 0.32 %, the departure was
+  /// 1.4 % whether the sweep was 0.5 or 0.25 rpm per revolution: the integrator's, not the
+  /// sweep's), and the conjugate leakage b below 1 %
   /// of the peak. The same sweep at the RK 4 campaign's own rate (8.3 rpm per revolution at
   /// 1648 rpm) and the rig's light damping must depart visibly (more than 5 % of the peak) so
   /// that the check can fail.
@@ -111,7 +114,7 @@ private slots:
     std::vector<double> revs;
     for (double s = 1200.0; s <= 2200.0; s += 0.5)
       revs.push_back(s);
-    const auto t = RunUpFit::transientResponses(rotor, probe.positionM, probe.angleDeg, revs, 32);
+    const auto t = RunUpFit::transientResponses(rotor, probe.positionM, probe.angleDeg, revs, 64);
     const auto h = RunUpFit::diskResponses(rotor, probe.positionM, revs);
     const double a = probe.angleDeg * kPi / 180.0;
     double peak = 0.0, worstAmp = 0.0, worstPhase = 0.0, worstB = 0.0;
@@ -129,8 +132,8 @@ private slots:
           100 * worstAmp,
           worstPhase,
           100 * worstB);
-    QVERIFY(worstAmp < 0.015);
-    QVERIFY(worstPhase < 1.5);
+    QVERIFY(worstAmp < 0.01);
+    QVERIFY(worstPhase < 1.0);
     QVERIFY(worstB < 0.01);
 
     // The campaign's rate with the rig's light damping: the 1X rings past the critical.

@@ -20,6 +20,7 @@
 /// A model whose table is missing is opened too: nothing measured is shown and the status bar
 /// names the file. With ROTORTWIN_SCREENSHOT_DIR set, screenshots of the Bode, polar and orbit
 /// views are saved there.
+#include "GuiTestSupport.h"
 #include "StallProbe.h"
 #include "TestSupport.h"
 
@@ -141,23 +142,8 @@ private:
   std::unique_ptr<MainWindow> m_window;
   rotortwin::test::StallProbe m_stall;
 
-  void screenshot(const QString& name)
-  {
-    const QString dir = qEnvironmentVariable("ROTORTWIN_SCREENSHOT_DIR");
-    if (dir.isEmpty())
-      return;
-    QCoreApplication::processEvents();
-    QTest::qWait(200);
-    m_window->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
-  }
-
-  QDockWidget* dockOf(QWidget* panel)
-  {
-    for (auto* d : m_window->findChildren<QDockWidget*>())
-      if (d->widget() == panel)
-        return d;
-    return nullptr;
-  }
+  void screenshot(const QString& name) { rotortwin::test::screenshot(name, m_window.get()); }
+  QDockWidget* dockOf(QWidget* panel) { return rotortwin::test::dockOf(*m_window, panel); }
 
 private Q_SLOTS:
   void init() { m_stall.start(); }
@@ -282,18 +268,7 @@ private Q_SLOTS:
     QSlider* slider = kyy->slider();
     QTRY_VERIFY(slider->isVisible() && slider->width() > 50);
     QSignalSpy updated(m_window.get(), &MainWindow::liveViewsUpdated);
-    QStyleOptionSlider opt;
-    opt.initFrom(slider);
-    opt.orientation = slider->orientation();
-    opt.minimum = slider->minimum();
-    opt.maximum = slider->maximum();
-    opt.sliderPosition = slider->sliderPosition();
-    opt.sliderValue = slider->value();
-    opt.subControls = QStyle::SC_SliderHandle | QStyle::SC_SliderGroove;
-    const QRect handle =
-      slider->style()->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, slider);
-    QVERIFY(!handle.isEmpty());
-    QPoint at = handle.center();
+    QPoint at = rotortwin::test::sliderHandleCentre(slider);
     const double k0 = m_window->document()->rotor().bearings[0].coefficients[0].kyyNPerM;
     QTest::mousePress(slider, Qt::LeftButton, Qt::NoModifier, at);
     QVERIFY(kyy->isDragging());

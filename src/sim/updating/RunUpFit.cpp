@@ -320,6 +320,18 @@ RunUpFit::TransientResponses RunUpFit::transientResponses(const model::Rotor& ro
                                                           const std::vector<double>& revolutionRpm,
                                                           int samplesPerRevolution)
 {
+  return transientResponses(
+    rotor, positionM, channelAngleDeg, revolutionRpm, samplesPerRevolution, nullptr, false);
+}
+
+RunUpFit::TransientResponses RunUpFit::transientResponses(const model::Rotor& rotor,
+                                                          double positionM,
+                                                          double channelAngleDeg,
+                                                          const std::vector<double>& revolutionRpm,
+                                                          int samplesPerRevolution,
+                                                          BasisCache* cache,
+                                                          bool reuse)
+{
   if (revolutionRpm.empty() || samplesPerRevolution < 8)
     throw std::invalid_argument("run-up transient: no revolutions, or fewer than 8 samples each");
   double maxRpm = 1.0;
@@ -329,7 +341,7 @@ RunUpFit::TransientResponses RunUpFit::transientResponses(const model::Rotor& ro
       throw std::invalid_argument("run-up transient: a revolution without a positive speed");
     maxRpm = std::max(maxRpm, s);
   }
-  const ReducedModel m = reducedModel(rotor, positionM, maxRpm, nullptr, false);
+  const ReducedModel m = reducedModel(rotor, positionM, maxRpm, cache, reuse);
   const ResponseSystem& S = m.system;
   const Eigen::Index r = S.size();
   const Eigen::Index D = m.forcing.cols();
@@ -433,10 +445,25 @@ RunUpFit::Evaluation RunUpFit::evaluate(const Eigen::VectorXd& p,
   std::vector<double> speeds;
   for (const auto& s : m_samples)
     speeds.push_back(s.speedRpm);
-  const DiskResponses h = diskResponses(rotor, m_probePositionM, speeds, basis, reuseBasis);
   const double a = angleAt(p) * kPi / 180.0;
+  // The reading's response to a unit forward unbalance at each disk, per sample.
+  Eigen::MatrixXcd H;
+  if (m_settings.transient)
+    H = transientResponses(rotor,
+                           m_probePositionM,
+                           angleAt(p),
+                           speeds,
+                           m_settings.transientSamplesPerRevolution,
+                           basis,
+                           reuseBasis)
+          .a;
+  else
+  {
+    const DiskResponses h = diskResponses(rotor, m_probePositionM, speeds, basis, reuseBasis);
+    H = std::cos(a) * h.x + std::sin(a) * h.y;
+  }
   const auto N = static_cast<Eigen::Index>(m_samples.size());
-  const Eigen::Index D = h.x.cols();
+  const Eigen::Index D = H.cols();
   const Eigen::Index L = D + (m_settings.fitRunout ? 1 : 0);
   Eigen::MatrixXcd A(N, L);
   Eigen::VectorXcd b(N);
@@ -445,7 +472,7 @@ RunUpFit::Evaluation RunUpFit::evaluate(const Eigen::VectorXd& p,
     const Complex P = m_samples[static_cast<std::size_t>(k)].phasorM;
     const double wk = 1.0 / std::sqrt(std::norm(P) + std::pow(m_settings.amplitudeFloorM, 2));
     for (Eigen::Index d = 0; d < D; ++d)
-      A(k, d) = wk * (std::cos(a) * h.x(k, d) + std::sin(a) * h.y(k, d));
+      A(k, d) = wk * H(k, d);
     if (m_settings.fitRunout)
       A(k, D) = wk;
     b(k) = wk * P;

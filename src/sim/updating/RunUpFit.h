@@ -69,6 +69,13 @@ struct RunUpFitSettings
   double diskPositionToleranceM = 0.0;
   /// Amplitude floor of the weights [m].
   double amplitudeFloorM = 0.5e-6;
+  /// Fit the 1X through the run-up at its measured rate (RunUpFit::transientResponses, the
+  /// samples being the run-up's revolutions in time order) instead of the steady state. The
+  /// linear parameters are fitted on the synchronous part a (the conjugate leakage b, below 1 %
+  /// of the peak in tests/faults/RunUpFitTest.cpp, is left out of the fit, kept in predictions).
+  bool transient = false;
+  /// Integration steps per revolution of the transient fit.
+  int transientSamplesPerRevolution = 64;
   int maxIterations = 40;
   /// Called after each accepted iteration with (iteration, cost); may be empty.
   std::function<void(int, double)> progress;
@@ -184,6 +191,13 @@ public:
     const std::vector<double>& revolutionRpm);
 
 private:
+  static TransientResponses transientResponses(const model::Rotor& rotor,
+                                               double positionM,
+                                               double channelAngleDeg,
+                                               const std::vector<double>& revolutionRpm,
+                                               int samplesPerRevolution,
+                                               BasisCache* cache,
+                                               bool reuse);
   struct ReducedModel;
   static ReducedModel reducedModel(const model::Rotor& rotor,
                                    double positionM,
