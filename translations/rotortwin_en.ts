@@ -719,6 +719,14 @@ It is shown in the Spectrum view.</source>
         <source>Pause</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 is not the 3D view&apos;s module</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The 3D view cannot be shown: its module (VTK) was not found or did not load (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rotortwin::views::SpectrumView</name>
@@ -2345,6 +2353,26 @@ It is shown in the Spectrum view.</source>
         <source>no</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>both bearings, kxx and kyy (k1 = k2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>bearing 1 (index 0) kxx</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>bearing 2 (index 1) kxx</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>bearing 1 (index 0) kyy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>bearing 2 (index 1) kyy</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>rotortwin::workbench::ImportPanel</name>
@@ -3922,6 +3950,92 @@ It is shown in the Spectrum view.</source>
     <message>
         <location filename="../src/workbench/SimulationPanel.cpp" line="328"/>
         <source>Done in %1 ms.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>QPlatformTheme</name>
+    <message>
+        <source>OK</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save All</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Yes to &amp;All</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;No</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>N&amp;o to All</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ignore</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Restore Defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::TornadoView</name>
+    <message>
+        <source>low</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>high</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

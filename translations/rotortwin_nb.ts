@@ -1546,6 +1546,14 @@ Den vises i Spektrum-visningen.</translation>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
+    <message>
+        <source>%1 is not the 3D view&apos;s module</source>
+        <translation>%1 er ikke 3D-visningens modul</translation>
+    </message>
+    <message>
+        <source>The 3D view cannot be shown: its module (VTK) was not found or did not load (%1).</source>
+        <translation>3D-visningen kan ikke vises: modulen (VTK) ble ikke funnet eller kunne ikke lastes (%1).</translation>
+    </message>
 </context>
 <context>
     <name>rotortwin::views::SpectrumView</name>
@@ -3273,6 +3281,26 @@ Den vises i Spektrum-visningen.</translation>
         <source>no</source>
         <translation>nei</translation>
     </message>
+    <message>
+        <source>both bearings, kxx and kyy (k1 = k2)</source>
+        <translation>begge lagre, kxx og kyy (k1 = k2)</translation>
+    </message>
+    <message>
+        <source>bearing 1 (index 0) kxx</source>
+        <translation>lager 1 (indeks 0) kxx</translation>
+    </message>
+    <message>
+        <source>bearing 2 (index 1) kxx</source>
+        <translation>lager 2 (indeks 1) kxx</translation>
+    </message>
+    <message>
+        <source>bearing 1 (index 0) kyy</source>
+        <translation>lager 1 (indeks 0) kyy</translation>
+    </message>
+    <message>
+        <source>bearing 2 (index 1) kyy</source>
+        <translation>lager 2 (indeks 1) kyy</translation>
+    </message>
 </context>
 <context>
     <name>rotortwin::workbench::ImportPanel</name>
@@ -4896,6 +4924,92 @@ Den vises i Spektrum-visningen.</translation>
     <message>
         <source>The 3D view could not be drawn: no OpenGL on this display</source>
         <translation>3D-visningen kunne ikke tegnes: ingen OpenGL på denne skjermen</translation>
+    </message>
+</context>
+<context>
+    <name>QPlatformTheme</name>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Lagre</translation>
+    </message>
+    <message>
+        <source>Save All</source>
+        <translation>Lagre alle</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Åpne</translation>
+    </message>
+    <message>
+        <source>&amp;Yes</source>
+        <translation>&amp;Ja</translation>
+    </message>
+    <message>
+        <source>Yes to &amp;All</source>
+        <translation>Ja til &amp;alle</translation>
+    </message>
+    <message>
+        <source>&amp;No</source>
+        <translation>&amp;Nei</translation>
+    </message>
+    <message>
+        <source>N&amp;o to All</source>
+        <translation>N&amp;ei til alle</translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation>Avbryt</translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation>Prøv igjen</translation>
+    </message>
+    <message>
+        <source>Ignore</source>
+        <translation>Ignorer</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Lukk</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Avbryt</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Forkast</translation>
+    </message>
+    <message>
+        <source>Help</source>
+        <translation>Hjelp</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Bruk</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>Tilbakestill</translation>
+    </message>
+    <message>
+        <source>Restore Defaults</source>
+        <translation>Gjenopprett standardverdier</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::TornadoView</name>
+    <message>
+        <source>low</source>
+        <translation>lav</translation>
+    </message>
+    <message>
+        <source>high</source>
+        <translation>høy</translation>
     </message>
 </context>
 </TS>

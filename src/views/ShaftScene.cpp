@@ -17,14 +17,6 @@ constexpr double kAssumedDiskDensityKgPerM3 = 7850.0;
 constexpr double kAssumedDiskWidthM = 0.025;
 } // namespace
 
-double ShaftGeometry::maxDiameterM() const
-{
-  double d = 0.0;
-  for (const auto& s : sections)
-    d = std::max({ d, s.outerDiameterStartM, s.outerDiameterEndM });
-  return d;
-}
-
 ShaftGeometry ShaftGeometry::fromRotor(const model::Rotor& rotor, const model::Mesh& mesh)
 {
   ShaftGeometry g;

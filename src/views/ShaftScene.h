@@ -6,6 +6,7 @@
 
 #include <QString>
 
+#include <algorithm>
 #include <complex>
 #include <vector>
 
@@ -66,7 +67,13 @@ struct ShaftGeometry
   std::vector<double> nodePositionsM;
 
   double lengthM() const { return sections.empty() ? 0.0 : sections.back().zEndM; }
-  double maxDiameterM() const;
+  double maxDiameterM() const
+  {
+    double d = 0.0;
+    for (const auto& s : sections)
+      d = std::max({ d, s.outerDiameterStartM, s.outerDiameterEndM });
+    return d;
+  }
 
   /// The geometry of a rotor and its mesh. A disk given by mass only (no geometry) is drawn as a
   /// steel disk (7850 kg/m^3) 25 mm wide of the diameter that mass needs.

@@ -1,7 +1,6 @@
 #include "views/ShaftView.h"
 
-#include "views/ShaftActors.h"
-#include "views/VtkOpenGLWidget.h"
+#include "views/ShaftRenderBackend.h"
 
 #include <QCheckBox>
 #include <QDateTime>
@@ -10,6 +9,7 @@
 #include <QHBoxLayout>
 #include <QImageWriter>
 #include <QLabel>
+#include <QOpenGLWidget>
 #include <QSaveFile>
 #include <QTimer>
 #include <QToolButton>
@@ -62,10 +62,11 @@ std::complex<double> interpolate(const std::vector<double>& z,
 
 ShaftView::ShaftView(QWidget* parent)
   : QWidget(parent)
-  , m_render(new VtkOpenGLWidget(this))
-  , m_actors(std::make_unique<ShaftActors>(m_render->renderer()))
   , m_timer(new QTimer(this))
 {
+  QString moduleError;
+  m_backend = createShaftRenderBackend(this, &moduleError);
+  m_render = m_backend ? m_backend->widget() : nullptr;
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
@@ -115,8 +116,18 @@ ShaftView::ShaftView(QWidget* parent)
   bar->addWidget(reset);
   bar->addWidget(m_label, 1);
   layout->addLayout(bar);
-  layout->addWidget(m_render, 1);
-  m_render->installEventFilter(this);
+  if (m_render)
+  {
+    layout->addWidget(m_render, 1);
+    m_render->installEventFilter(this);
+  }
+  else
+  {
+    auto* missing = new QLabel(moduleError, this);
+    missing->setWordWrap(true);
+    missing->setAlignment(Qt::AlignCenter);
+    layout->addWidget(missing, 1);
+  }
 
   m_timer->setInterval(kFrameIntervalMs);
   connect(m_timer, &QTimer::timeout, this, [this] { advance(); });
@@ -131,8 +142,11 @@ void ShaftView::setShaft(const ShaftGeometry& geometry)
   if (geometry == m_geometry && !geometry.sections.empty())
     return;
   m_geometry = geometry;
-  m_actors->build(m_geometry);
-  m_actors->setTrailsVisible(m_trails);
+  if (m_backend)
+  {
+    m_backend->build(m_geometry);
+    m_backend->setTrailsVisible(m_trails);
+  }
   resetCamera();
   updateScene();
 }
@@ -212,10 +226,12 @@ void ShaftView::setAmplitudeScale(double scale)
 void ShaftView::setTrailsVisible(bool visible)
 {
   m_trails = visible;
-  m_actors->setTrailsVisible(visible);
+  if (m_backend)
+    m_backend->setTrailsVisible(visible);
   const QSignalBlocker block(m_trailsBox);
   m_trailsBox->setChecked(visible);
-  m_render->update();
+  if (m_render)
+    m_render->update();
 }
 
 void ShaftView::setAnimationPhase(double phase)
@@ -228,7 +244,7 @@ void ShaftView::setAnimationPhase(double phase)
 
 double ShaftView::viewAspect() const
 {
-  return m_render->height() > 0 ? double(m_render->width()) / m_render->height() : 1.0;
+  return m_render && m_render->height() > 0 ? double(m_render->width()) / m_render->height() : 1.0;
 }
 
 void ShaftView::resetCamera()
@@ -236,20 +252,24 @@ void ShaftView::resetCamera()
   // Room for the deflection drawn at the automatic scale (the largest displacement is drawn
   // at kAutoScaleFraction of the shaft length), whether or not a motion is shown yet.
   const double extra = kAutoScaleFraction * std::max(m_geometry.lengthM(), 0.0);
-  m_actors->resetCamera(viewAspect(), extra);
   m_cameraAtHome = true;
+  if (!m_backend)
+    return;
+  m_backend->resetCamera(viewAspect(), extra);
   m_render->update();
 }
 
 QRectF ShaftView::projectedRotorBounds() const
 {
-  const auto b = m_actors->projectedBounds(viewAspect());
+  if (!m_backend)
+    return {};
+  const auto b = m_backend->projectedBounds(viewAspect());
   return QRectF(QPointF(b[0], b[1]), QPointF(b[2], b[3]));
 }
 
 bool ShaftView::eventFilter(QObject* watched, QEvent* event)
 {
-  if (watched == m_render)
+  if (m_render && watched == m_render)
   {
     switch (event->type())
     {
@@ -271,7 +291,7 @@ bool ShaftView::eventFilter(QObject* watched, QEvent* event)
 
 QImage ShaftView::renderImage()
 {
-  return m_render->grabFramebuffer();
+  return m_render ? m_render->grabFramebuffer() : QImage();
 }
 
 bool ShaftView::exportPng(const QString& path, QString* error)
@@ -362,11 +382,13 @@ void ShaftView::updateScene()
   if (m_motion.kind != ShaftMotion::Kind::None)
     text += tr("   scale x%1").arg(m_scale, 0, 'g', 3);
 
-  m_actors->setDeflection(x, y);
-  m_actors->setTrails(trails);
-  m_actors->setLabel(text);
   m_label->setText(text);
   m_label->setToolTip(text);
+  if (!m_backend)
+    return;
+  m_backend->setDeflection(x, y);
+  m_backend->setTrails(trails);
+  m_backend->setLabel(text);
   m_render->update();
 }
 

@@ -4,7 +4,9 @@
 /// shape or an operating deflection with play, pause, speed and amplitude scale, orbit trails at
 /// the probes, mouse rotate (left drag) and zoom (wheel). Exports PNG.
 ///
-/// Panels talk to this class only; the VTK types stay in its .cpp files.
+/// Panels talk to this class only; the VTK types stay in the module it loads when the first
+/// view is made (ShaftRenderBackend.h). When the module cannot be loaded, the view says so in
+/// place of the picture.
 
 #include "views/ShaftScene.h"
 
@@ -19,12 +21,12 @@ class QSlider;
 class QTimer;
 class QToolButton;
 class QCheckBox;
+class QOpenGLWidget;
 
 namespace rotortwin::views
 {
 
-class VtkOpenGLWidget;
-class ShaftActors;
+class ShaftRenderBackend;
 
 class ShaftView : public QWidget
 {
@@ -69,7 +71,8 @@ public:
   QImage renderImage();
   bool exportPng(const QString& path, QString* error = nullptr);
 
-  VtkOpenGLWidget* renderWidget() const { return m_render; }
+  /// The OpenGL widget showing the scene (nullptr when the 3D module could not be loaded).
+  QOpenGLWidget* renderWidget() const { return m_render; }
 
   static constexpr double kAutoScaleFraction = 0.08;
 
@@ -84,8 +87,8 @@ private:
 
   ShaftGeometry m_geometry;
   ShaftMotion m_motion;
-  VtkOpenGLWidget* m_render = nullptr;
-  std::unique_ptr<ShaftActors> m_actors;
+  std::unique_ptr<ShaftRenderBackend> m_backend;
+  QOpenGLWidget* m_render = nullptr;
   QTimer* m_timer = nullptr;
   QToolButton* m_playButton = nullptr;
   QDoubleSpinBox* m_speedBox = nullptr;

@@ -10,6 +10,8 @@
 ///
 /// With ROTORTWIN_SCREENSHOT_DIR set, screenshots of the window and the report's plots are saved
 /// there for a person to look at.
+#include "GuiTestSupport.h"
+#include "StallProbe.h"
 #include "TestSupport.h"
 
 #include "views/BodeView.h"
@@ -23,6 +25,7 @@
 #include "workbench/RotorSchematicWidget.h"
 #include "workbench/SimulationPanel.h"
 #include "workbench/WorkbenchApplication.h"
+#include <QOpenGLWidget>
 
 #include <QApplication>
 #include <QChart>
@@ -40,31 +43,23 @@
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTemporaryDir>
+#include <QToolButton>
 #include <QtTest>
 
 using namespace rotortwin;
 using namespace rotortwin::workbench;
+using rotortwin::test::chooseByKeys;
+using rotortwin::test::screenshot;
+using rotortwin::test::waitLive;
 
 namespace
 {
+/// How long the window may take to settle after an edit or import on a loaded machine.
+constexpr int kLiveTimeoutMs = 300000;
 const QString kModel = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis.rotor.json");
 const QString kSample = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis-simulated-sample.csv");
 const QString kNoKeyphasorLog =
   QStringLiteral(ROTORTWIN_TEST_DATA_DIR "/real/cwru-bearing/12k_Drive_End_IR007_0_105.mat");
-
-bool waitLive(MainWindow& w, int timeoutMs = 300000)
-{
-  QElapsedTimer t;
-  t.start();
-  while (t.elapsed() < timeoutMs)
-  {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    if (!w.liveTuner()->isBusy() &&
-        (!w.liveResult().speedsRpm.empty() || !w.liveResult().error.empty()))
-      return true;
-  }
-  return false;
-}
 
 QString readText(const QString& path)
 {
@@ -111,15 +106,6 @@ bool inkOnBorder(const QImage& image)
   return false;
 }
 
-/// Picks a combo box entry by its text with the keyboard (Home, then Down), as a user would.
-bool chooseByKeys(QComboBox* combo, const QString& text)
-{
-  combo->setFocus();
-  QTest::keyClick(combo, Qt::Key_Home);
-  for (int i = 0; i < combo->count() && combo->currentText() != text; ++i)
-    QTest::keyClick(combo, Qt::Key_Down);
-  return combo->currentText() == text;
-}
 } // namespace
 
 class ReportViewsGuiTest : public QObject
@@ -128,19 +114,14 @@ class ReportViewsGuiTest : public QObject
 
 private:
   std::unique_ptr<MainWindow> m_window;
+  /// The longest event-loop gap of each test function, logged (issue 9: none over 50 ms).
+  test::StallProbe m_stall;
   QTemporaryDir m_dir;
 
-  void screenshot(const QString& name, QWidget* widget)
-  {
-    const QString dir = qEnvironmentVariable("ROTORTWIN_SCREENSHOT_DIR");
-    if (dir.isEmpty())
-      return;
-    QCoreApplication::processEvents();
-    QTest::qWait(150);
-    widget->grab().save(dir + QLatin1Char('/') + name + QStringLiteral(".png"));
-  }
-
 private Q_SLOTS:
+  void init() { m_stall.start(); }
+  void cleanup() { m_stall.stop(QString::fromLatin1(QTest::currentTestFunction())); }
+
   void initTestCase()
   {
     QStandardPaths::setTestModeEnabled(true);
@@ -151,7 +132,7 @@ private Q_SLOTS:
     m_window->show();
     QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
     QVERIFY(m_window->openModel(kModel, true));
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
   }
 
   void reportComparisonNamesTheLogItsNumbersComeFrom()
@@ -160,14 +141,14 @@ private Q_SLOTS:
     // and becomes the active log; the report was written then.
     QVERIFY(m_window->importLogDirect(kSample, true));
     const QString sampleName = m_window->activeLogName();
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     QTest::qWait(100);
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     QCOMPARE(m_window->comparePanel()->rows().size(), 6);
     QVERIFY(m_window->importLogDirect(kNoKeyphasorLog, true));
     const QString otherName = m_window->activeLogName();
     QVERIFY(otherName != sampleName);
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     QString error;
     const QString first = m_dir.filePath(QStringLiteral("first.html"));
     QVERIFY2(m_window->exportReport(first, &error), qPrintable(error));
@@ -182,9 +163,9 @@ private Q_SLOTS:
     QVERIFY(combo);
     QVERIFY(chooseByKeys(combo, sampleName));
     QCOMPARE(m_window->activeLogName(), sampleName);
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     QTest::qWait(100);
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     const QString second = m_dir.filePath(QStringLiteral("second.html"));
     QVERIFY2(m_window->exportReport(second, &error), qPrintable(error));
     section = comparisonSection(readText(second));
@@ -252,7 +233,7 @@ private Q_SLOTS:
     QTRY_VERIFY_WITH_TIMEOUT(sim->runButton()->isEnabled(), 120000);
     QTest::mouseClick(sim->runButton(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(m_window->document()->project().runs.size() == before + 2, 120000);
-    QVERIFY(waitLive(*m_window));
+    QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     const auto& runs = m_window->document()->project().runs;
     const QString a = runs[before].name;
     const QString b = runs[before + 1].name;
@@ -304,19 +285,41 @@ private Q_SLOTS:
       }
       screenshot(QStringLiteral("schematic-") + tag, schematic);
 
-      m_window->viewTabs()->setCurrentIndex(MainWindow::ShaftTab);
+      // As found: the 3D tab clicked, the view as it first shows, then turned with a left drag
+      // and Reset view clicked; both times the whole rotor is inside the view.
+      test::clickTab(m_window->viewTabs(), MainWindow::ShaftTab);
+      QCOMPARE(m_window->viewTabs()->currentIndex(), int(MainWindow::ShaftTab));
       QTest::qWait(200);
       views::ShaftView* shaft = m_window->shaftView();
-      shaft->resetCamera();
+      auto checkBounds = [&](const char* when)
+      {
+        const QRectF b = shaft->projectedRotorBounds();
+        QVERIFY2(b.left() >= 0.0 && b.right() <= 1.0 && b.top() >= 0.0 && b.bottom() <= 1.0,
+                 qPrintable(QStringLiteral("%1, %2: x %3..%4, y %5..%6")
+                              .arg(tag, QLatin1String(when))
+                              .arg(b.left())
+                              .arg(b.right())
+                              .arg(b.top())
+                              .arg(b.bottom())));
+      };
+      checkBounds("first shown");
+      QWidget* gl = shaft->renderWidget();
+      const QPoint centre(gl->width() / 2, gl->height() / 2);
+      QTest::mousePress(gl, Qt::LeftButton, {}, centre);
+      for (int i = 1; i <= 8; ++i)
+      {
+        QTest::mouseMove(gl, centre + QPoint(20 * i, 8 * i));
+        QTest::qWait(20);
+      }
+      QTest::mouseRelease(gl, Qt::LeftButton, {}, centre + QPoint(160, 64));
+      QToolButton* reset = nullptr;
+      for (QToolButton* b : shaft->findChildren<QToolButton*>())
+        if (b->text() == QStringLiteral("Reset view"))
+          reset = b;
+      QVERIFY(reset);
+      QTest::mouseClick(reset, Qt::LeftButton);
       QCoreApplication::processEvents();
-      const QRectF b = shaft->projectedRotorBounds();
-      QVERIFY2(b.left() >= 0.0 && b.right() <= 1.0 && b.top() >= 0.0 && b.bottom() <= 1.0,
-               qPrintable(QStringLiteral("%1: x %2..%3, y %4..%5")
-                            .arg(tag)
-                            .arg(b.left())
-                            .arg(b.right())
-                            .arg(b.top())
-                            .arg(b.bottom())));
+      checkBounds("after a drag and Reset view");
       screenshot(QStringLiteral("window-3d-") + tag, m_window.get());
       screenshot(QStringLiteral("shaft-3d-") + tag, shaft);
     }

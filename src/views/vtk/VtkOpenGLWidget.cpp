@@ -1,7 +1,7 @@
 // vtk_glew.h must come before any Qt OpenGL header (QOpenGLWidget pulls in GL/gl.h).
 #include <vtk_glew.h>
 
-#include "views/VtkOpenGLWidget.h"
+#include "views/vtk/VtkOpenGLWidget.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>

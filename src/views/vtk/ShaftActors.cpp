@@ -1,4 +1,4 @@
-#include "views/ShaftActors.h"
+#include "views/vtk/ShaftActors.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
