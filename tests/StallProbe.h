@@ -7,6 +7,11 @@
 ///
 /// A gap includes whatever the test itself does synchronously between event-loop turns (a grab,
 /// a wait on a worker), so the figure is an upper bound of what the window makes a person wait.
+///
+/// On a loaded machine a gap also includes the time the GUI thread waited for a core while it
+/// was ready to run. The probe therefore also records the GUI thread's own CPU time between two
+/// ticks (CLOCK_THREAD_CPUTIME_ID): the longest such busy stretch is the work of the longest
+/// event, whatever the load ("busy" in the log line).
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -14,6 +19,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <ctime>
 
 namespace rotortwin::test
 {
@@ -32,9 +38,11 @@ public:
   void start()
   {
     m_longestGapMs = 0.0;
+    m_longestBusyMs = 0.0;
     m_ticks = 0;
     m_clock.start();
     m_lastNs = 0;
+    m_lastCpuNs = threadCpuNs();
     m_timer.start();
   }
 
@@ -43,15 +51,19 @@ public:
   {
     tick();
     m_timer.stop();
-    qInfo("stall probe: %s: longest event-loop gap %.1f ms (%lld ticks in %.0f ms)",
+    qInfo("stall probe: %s: longest event-loop gap %.1f ms, longest GUI-thread busy stretch %.1f "
+          "ms (%lld ticks in %.0f ms)",
           qPrintable(scenario),
           m_longestGapMs,
+          m_longestBusyMs,
           static_cast<long long>(m_ticks),
           m_clock.nsecsElapsed() * 1e-6);
     return m_longestGapMs;
   }
 
   double longestGapMs() const { return m_longestGapMs; }
+  /// The most CPU time the GUI thread spent between two ticks [ms].
+  double longestBusyMs() const { return m_longestBusyMs; }
 
 private:
   void tick()
@@ -59,14 +71,26 @@ private:
     const qint64 now = m_clock.nsecsElapsed();
     m_longestGapMs = std::max(m_longestGapMs, (now - m_lastNs) * 1e-6);
     m_lastNs = now;
+    const qint64 cpu = threadCpuNs();
+    m_longestBusyMs = std::max(m_longestBusyMs, (cpu - m_lastCpuNs) * 1e-6);
+    m_lastCpuNs = cpu;
     ++m_ticks;
+  }
+
+  static qint64 threadCpuNs()
+  {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<qint64>(t.tv_sec) * 1000000000 + t.tv_nsec;
   }
 
   QTimer m_timer;
   QElapsedTimer m_clock;
   qint64 m_lastNs = 0;
   qint64 m_ticks = 0;
+  qint64 m_lastCpuNs = 0;
   double m_longestGapMs = 0.0;
+  double m_longestBusyMs = 0.0;
 };
 
 } // namespace rotortwin::test

@@ -48,8 +48,8 @@ void TornadoView::rebuild()
   // Categories run bottom to top on a horizontal bar chart: append in reverse so the first
   // bar (largest swing) is at the top.
   QStringList labels;
-  auto* low = new QBarSet(m_data.lowName);
-  auto* high = new QBarSet(m_data.highName);
+  auto* low = new QBarSet(m_data.lowName.isEmpty() ? tr("low") : m_data.lowName);
+  auto* high = new QBarSet(m_data.highName.isEmpty() ? tr("high") : m_data.highName);
   low->setColor(curveColour(0).lighter(130));
   high->setColor(curveColour(0).darker(130));
   low->setBorderColor(Qt::transparent);
@@ -106,8 +106,10 @@ QString TornadoView::csvText() const
 {
   QString out;
   QTextStream ts(&out);
-  ts << "case," << csvField(m_data.lowName + QStringLiteral(" [") + m_data.unit + ']') << ','
-     << csvField(m_data.highName + QStringLiteral(" [") + m_data.unit + ']') << '\n';
+  const QString lowName = m_data.lowName.isEmpty() ? tr("low") : m_data.lowName;
+  const QString highName = m_data.highName.isEmpty() ? tr("high") : m_data.highName;
+  ts << "case," << csvField(lowName + QStringLiteral(" [") + m_data.unit + ']') << ','
+     << csvField(highName + QStringLiteral(" [") + m_data.unit + ']') << '\n';
   for (const TornadoBar& b : m_data.bars)
     ts << csvField(b.label) << ',' << csvNumber(b.low) << ',' << csvNumber(b.high) << '\n';
   return out;

@@ -29,8 +29,9 @@ struct TornadoData
   QString title;
   QString quantity = QStringLiteral("Change of 1x amplitude");
   QString unit = QStringLiteral("%");
-  QString lowName = QStringLiteral("low");
-  QString highName = QStringLiteral("high");
+  /// Legend names of the two bar sets (empty: "low" and "high" in the user's language).
+  QString lowName;
+  QString highName;
   std::vector<TornadoBar> bars; ///< first bar at the top
 };
 

@@ -21,6 +21,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QHash>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
@@ -58,6 +59,21 @@ using sim::faults::HarmonicMeasurement;
 using sim::faults::OrderIdentification;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// The thesis load cases' descriptions (sim::faults::thesisLoadCases, English in the library)
+/// in the user's language; another description is shown as it is.
+QString thesisCaseDescription(const std::string& name, const std::string& description)
+{
+  const QHash<QString, QString> known = {
+    { QStringLiteral("LC1"), FaultsPanel::tr("both bearings, kxx and kyy (k1 = k2)") },
+    { QStringLiteral("LC2"), FaultsPanel::tr("bearing 1 (index 0) kxx") },
+    { QStringLiteral("LC3"), FaultsPanel::tr("bearing 2 (index 1) kxx") },
+    { QStringLiteral("LC4"), FaultsPanel::tr("bearing 1 (index 0) kyy") },
+    { QStringLiteral("LC5"), FaultsPanel::tr("bearing 2 (index 1) kyy") },
+  };
+  const QString key = QString::fromStdString(name);
+  return known.contains(key) ? known.value(key) : QString::fromStdString(description);
+}
 
 double wrapDeg(double deg)
 {
@@ -945,7 +961,7 @@ void FaultsPanel::setThesisCases()
         paths << QString::fromStdString(p);
       addCase(QString::fromStdString(c.name),
               paths.join(QStringLiteral(", ")),
-              QString::fromStdString(c.description));
+              thesisCaseDescription(c.name, c.description));
     }
     setPageMessage(LoadCasePage, QString(), false);
   }

@@ -55,6 +55,7 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -66,6 +67,8 @@
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QStyle>
+#include <QStyleOptionTab>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTimer>
@@ -456,7 +459,28 @@ void MainWindow::fitDocks()
   if (!left || !right)
     return;
   const int w = std::max(width(), 1000);
-  resizeDocks({ left, right }, { w * 30 / 100, w * 22 / 100 }, Qt::Horizontal);
+  // The right column shows its dock tabs (Simulation, Compare, History) whole where 30 % of the
+  // width allows it: the Norwegian titles need about 310 px, 22 % of 1280 px is 281.
+  int rightWidth = w * 22 / 100;
+  for (QTabBar* bar : findChildren<QTabBar*>(Qt::FindDirectChildrenOnly))
+  {
+    bool isRight = false;
+    int tabsPx = 24; // the dock area's frame and the splitter handle
+    QStyleOptionTab opt;
+    opt.initFrom(bar);
+    opt.shape = bar->shape();
+    const int padding = bar->style()->pixelMetric(QStyle::PM_TabBarTabHSpace, &opt, bar);
+    for (int i = 0; i < bar->count(); ++i)
+    {
+      isRight = isRight || (bar->tabText(i) == right->windowTitle() && !bar->tabText(i).isEmpty());
+      tabsPx += bar->fontMetrics().horizontalAdvance(bar->tabText(i)) + padding;
+    }
+    if (isRight)
+      rightWidth = std::max(rightWidth, std::min(tabsPx, w * 30 / 100));
+  }
+  // What the right column takes beyond its 22 % comes from the left one: the views keep theirs.
+  const int leftWidth = std::max(w * 30 / 100 - (rightWidth - w * 22 / 100), 300);
+  resizeDocks({ left, right }, { leftWidth, rightWidth }, Qt::Horizontal);
 }
 
 void MainWindow::showEvent(QShowEvent* event)
@@ -1063,7 +1087,7 @@ bool MainWindow::offerRecovery(std::optional<bool> accept)
                                 tr("Recover unsaved work?"),
                                 tr("RotorTwin did not close normally. Recover the project as it "
                                    "was at the last autosave (%1)?")
-                                  .arg(offer->written.toString()),
+                                  .arg(QLocale().toString(offer->written, QLocale::ShortFormat)),
                                 QMessageBox::Yes | QMessageBox::No) == QMessageBox::Yes;
   if (!yes)
   {

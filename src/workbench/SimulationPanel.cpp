@@ -115,7 +115,10 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
 
   auto* form = new QFormLayout;
   m_form = form;
-  form->addRow(tr("Analysis:"), m_analysis);
+  // The analysis names are the longest texts of the panel ("Ubalanserespons over turtall"): the
+  // drop-down gets the panel's whole width, below its label, so that no name is cut at 1280 px.
+  form->addRow(new QLabel(tr("Analysis:"), this));
+  form->addRow(m_analysis);
   form->addRow(tr("Speed from:"), m_from);
   form->addRow(tr("Speed to:"), m_to);
   form->addRow(tr("Speed steps:"), m_count);

@@ -24,6 +24,10 @@ target_compile_definitions(FirstPaintGuardTest PRIVATE
   ROTORTWIN_GUI_BINARY="$<TARGET_FILE:rotortwin>")
 add_dependencies(FirstPaintGuardTest rotortwin)
 include(panels.cmake)
+# Issue 9: the window in Norwegian as LANG=nb_NO.UTF-8 starts it; every tab, panel and dialog
+# shown with the mouse, no text cut, message-box buttons in Norwegian. Needs a display.
+rotortwin_add_test(NAME NorwegianScreensGuiTest SOURCES NorwegianScreensGuiTest.cpp
+  LIBS rotortwin_workbench LABELS gui TIMEOUT 900)
 include(recovery.cmake)
 include(live.cmake)
 include(measured.cmake)
@@ -32,4 +36,5 @@ include(measured.cmake)
 # runs ctest -j inside one server) two of them at once take focus from each other, so they run
 # one at a time. Seen: LivePanelGuiTest's qWaitForWindowActive failed beside WorkbenchGuiTest.
 set_tests_properties(WorkbenchGuiTest FaultsPanelTest BalancingPanelGuiTest PanelBehaviourGuiTest
-                     RecoveryGuiTest LivePanelGuiTest PROPERTIES RESOURCE_LOCK x11_active_window)
+                     RecoveryGuiTest LivePanelGuiTest NorwegianScreensGuiTest
+                     PROPERTIES RESOURCE_LOCK x11_active_window)
