@@ -10,6 +10,11 @@
 /// 0.005, second peak within 2 %, 1X amplitude within 15 % and phase within 15 deg rms over the
 /// run-up (against the raw per-revolution vectors).
 ///
+/// The same figures for the twin fitted through the run-up at its measured rate (the
+/// per-revolution 1X of the swept, transient response, RunUpFit::transientResponses), checked
+/// first against the steady state on a slow sweep (Lewis 1932: the departure scales with
+/// alpha / (zeta omega)^2).
+///
 /// A second check uses data the fit never saw: the dwell-speed vectors of features-train.csv
 /// (runout-compensated 1X at four probes, ~1005 and ~1206 rpm) and their known added
 /// unbalances. The measured response to an added mass (the condition's 1X minus the mean BASE
@@ -92,6 +97,158 @@ void report(const RunUpFitResult& r, const RunUpComparison& c)
 class RunUpFitTest : public QObject
 {
   Q_OBJECT
+
+private:
+  struct DwellFigures
+  {
+    std::size_t responses = 0;
+    int large = 0; ///< responses to U >= 24 g mm
+    double theta0 = 0, median = 0, rmsLog = 0, phaseRms = 0, fitShare = 0;
+    int sense = 1;
+  };
+
+  /// A fitted model against the campaign's dwell-speed responses to the known added unbalances
+  /// (features-train.csv), which the run-up fit never saw.
+  static DwellFigures dwellCheck(const model::Rotor& fitted)
+  {
+    const io::VectorTable t =
+      io::readVectorTable(test::dataPath("real/rk4-unbalance-campaign/features-train.csv"));
+    struct Group
+    {
+      double rpm = 0.0;
+      int rows = 0;
+      std::complex<double> u[2];
+      std::map<std::string, std::complex<double>> sum;
+    };
+    std::map<std::string, Group> groups; // condition/speed
+    std::vector<std::size_t> rowsSeen;
+    for (const auto& v : t.vectors)
+    {
+      const std::string cond = t.rowAttributes[v.row][0], speed = t.rowAttributes[v.row][3];
+      Group& g = groups[cond + "/" + speed];
+      if (v.probe == "X1")
+      {
+        g.rpm += v.speedRpm;
+        ++g.rows;
+        // added unbalance in g mm (file: re/im of the mass's angle) -> kg m
+        for (int d = 0; d < 2; ++d)
+          g.u[d] = 1e-6 * std::complex<double>(
+                            t.attributeNumber(v.row, d == 0 ? "U1_re" : "U2_re").value_or(0),
+                            t.attributeNumber(v.row, d == 0 ? "U1_im" : "U2_im").value_or(0));
+      }
+      g.sum[v.probe] += v.phasorM;
+    }
+    const std::vector<std::string> probes = { "X1", "Y1", "X2", "Y2" };
+    struct Case
+    {
+      std::complex<double> measured, model;
+      double addedGmm;
+      std::complex<double> u[2];
+      std::complex<double> h[2];
+      std::string key;
+    };
+    std::vector<Case> cases;
+    for (const auto& [key, g] : groups)
+    {
+      if (key.rfind("BASE/", 0) == 0)
+        continue;
+      const std::string speed = key.substr(key.find('/') + 1);
+      const Group& base = groups.at("BASE/" + speed);
+      const double rpm = g.rpm / g.rows;
+      for (const auto& p : probes)
+      {
+        const auto probe = std::find_if(fitted.probes.begin(),
+                                        fitted.probes.end(),
+                                        [&](const model::Probe& q) { return q.name == p; });
+        if (probe == fitted.probes.end())
+          throw std::runtime_error("the fitted model has no probe " + p);
+        const auto h = RunUpFit::diskResponses(fitted, probe->positionM, { rpm });
+        const double a = probe->angleDeg * kPi / 180;
+        Case c;
+        c.key = key + "/" + p;
+        c.measured = g.sum.at(p) / double(g.rows) - base.sum.at(p) / double(base.rows);
+        c.addedGmm = 1e6 * std::sqrt(std::norm(g.u[0]) + std::norm(g.u[1]));
+        for (int d = 0; d < 2; ++d)
+        {
+          c.u[d] = g.u[d];
+          c.h[d] = std::cos(a) * h.x(0, d) + std::sin(a) * h.y(0, d);
+        }
+        cases.push_back(c);
+      }
+    }
+    // The hole angles' zero and sense relative to the keyphasor are not published: one
+    // rotation e^{i theta0} and one sense s (U = |U| e^{i (s angle + theta0)}) for the whole
+    // campaign, by least squares.
+    double bestCost = 1e300, theta0 = 0;
+    int sense = 1;
+    for (int s : { 1, -1 })
+    {
+      std::complex<double> num = 0;
+      for (auto& c : cases)
+      {
+        const std::complex<double> g = (s > 0 ? c.u[0] : std::conj(c.u[0])) * c.h[0] +
+                                       (s > 0 ? c.u[1] : std::conj(c.u[1])) * c.h[1];
+        num += std::conj(g) * c.measured;
+      }
+      const double th = std::arg(num);
+      double cost = 0;
+      for (auto& c : cases)
+      {
+        const std::complex<double> g = (s > 0 ? c.u[0] : std::conj(c.u[0])) * c.h[0] +
+                                       (s > 0 ? c.u[1] : std::conj(c.u[1])) * c.h[1];
+        cost += std::norm(c.measured - std::polar(1.0, th) * g);
+      }
+      if (cost < bestCost)
+      {
+        bestCost = cost;
+        theta0 = th;
+        sense = s;
+      }
+    }
+    double sumLog2 = 0, sumPhase2 = 0, sumRel2 = 0, sumMeas2 = 0;
+    std::vector<double> ratios;
+    int n = 0;
+    for (auto& c : cases)
+    {
+      const std::complex<double> g = (sense > 0 ? c.u[0] : std::conj(c.u[0])) * c.h[0] +
+                                     (sense > 0 ? c.u[1] : std::conj(c.u[1])) * c.h[1];
+      c.model = std::polar(1.0, theta0) * g;
+      sumRel2 += std::norm(c.measured - c.model);
+      sumMeas2 += std::norm(c.measured);
+      if (c.addedGmm < 24) // as the published phase error: U >= 24 g mm
+        continue;
+      const double ratio = std::abs(c.model) / std::abs(c.measured);
+      ratios.push_back(ratio);
+      sumLog2 += std::pow(std::log(ratio), 2);
+      sumPhase2 += std::pow(std::arg(c.model / c.measured) * 180 / kPi, 2);
+      ++n;
+    }
+    std::sort(ratios.begin(), ratios.end());
+    const double median = ratios[ratios.size() / 2];
+    const double phaseRms = std::sqrt(sumPhase2 / n);
+    const double fitShare = 1 - sumRel2 / sumMeas2;
+    DwellFigures f;
+    f.responses = cases.size();
+    f.large = n;
+    f.theta0 = theta0;
+    f.sense = sense;
+    f.median = median;
+    f.rmsLog = std::sqrt(sumLog2 / n);
+    f.phaseRms = phaseRms;
+    f.fitShare = fitShare;
+    qInfo("dwell check: %zu responses (conditions x speeds x probes), hole angle zero %.1f deg, "
+          "sense %+d; U >= 24 g mm (%d): |model|/|measured| median %.3f, rms log ratio %.3f, "
+          "phase rms %.1f deg; share of the measured response explained 1 - |e|^2/|m|^2 = %.3f",
+          f.responses,
+          f.theta0 * 180 / kPi,
+          f.sense,
+          f.large,
+          f.median,
+          f.rmsLog,
+          f.phaseRms,
+          f.fitShare);
+    return f;
+  }
 
 private slots:
   /// The 1X through a run-up (RunUpFit::transientResponses) in its quasi-static limit: swept
@@ -210,14 +367,14 @@ private slots:
     QVERIFY2(c.phaseRmsDegSmoothed <= 15.0,
              qPrintable(QString("phase rms %1").arg(c.phaseRmsDegSmoothed)));
     QEXPECT_FAIL("",
-                 "the second (split) peak is not reached: the twin's second mode stays below "
-                 "1740 rpm and merges with the first. In every fit the stiff direction's bearing "
-                 "stiffness went to its bound (the mode approaches the rigid-support limit of "
-                 "the 10 mm shaft with the disks where they are); tried: bounds x100 (diverged "
-                 "to 5e8 / 2.3e3 N/m, worse), the channel direction (went to its 0 deg bound), "
-                 "Young's modulus (not identifiable), bearing damping per direction. Missing "
-                 "physics: a stiffer second-mode path (tilt stiffness of the bushings and the "
-                 "motor coupling, not in the model) and a damping per mode.",
+                 "the second (split) peak is not reached by a steady-state response, and it is "
+                 "not a mode: it is the beat of the free vibration the run-up's passage through "
+                 "the first critical excites (8.3 rpm per revolution) with the 1X; the twin "
+                 "fitted through the run-up at its rate reaches it (1777 rpm, "
+                 "fitThroughTheRunUpAtItsRate). Tried before that, in the steady state: bounds "
+                 "x100 (diverged to 5e8 / 2.3e3 N/m, worse), the channel direction (went to its "
+                 "0 deg bound), Young's modulus (not identifiable), bearing damping per "
+                 "direction.",
                  Continue);
     // A peak is a local maximum inside the 1740-1800 rpm window, not the window's edge on the
     // first resonance's flank.
@@ -226,11 +383,79 @@ private slots:
              qPrintable(QString("second peak %1 rpm").arg(c.modelSecond.peakRpm)));
     QEXPECT_FAIL("",
                  "1X amplitude rms against the 15-point average is about 22 %: the misfit sits "
-                 "in the split-peak region (dip 1731, second peak 1770, notch 1806 rpm) the "
-                 "twin does not reproduce (see the second peak)",
+                 "in the beat region (dip 1731, second peak 1770, notch 1806 rpm) that no "
+                 "steady-state response has (see the second peak)",
                  Continue);
     QVERIFY2(c.amplitudeRmsRelativeSmoothed <= 0.15,
              qPrintable(QString("amplitude rms %1").arg(c.amplitudeRmsRelativeSmoothed)));
+  }
+
+  /// Issue 11, item 3: the twin fitted to the 1X through the run-up at its measured rate
+  /// (RunUpFitSettings::transient), judged on the same per-revolution 1X. The campaign's
+  /// run-up passes the first critical at about 8.3 rpm per revolution (230 rpm/s): the free
+  /// vibration the passage excites rings on at the natural frequency and beats with the 1X,
+  /// and that beat is the "second (split) peak" near 1770 rpm: with one lateral resonance the
+  /// fitted twin puts its beat maxima at 1777, 1837 and 1889 rpm and its notches at 1738, 1806
+  /// and 1866 rpm where the measurement has them (1770, 1837, 1889; 1738, 1806, 1866; see
+  /// rotortwin-cli fit-runup --transient --table-out). Its own (steady-state) resonance lies
+  /// lower (about 1583 rpm): the published 1648 rpm and 0.040 are those of the swept response.
+  /// Expected figures and tolerances as fitToTheRunUp (README, issue 11); amplitude and phase
+  /// are judged against the raw per-revolution vectors, which a swept response follows ripple
+  /// for ripple (a 15-point average would take the ripples out of the measurement only).
+  void fitThroughTheRunUpAtItsRate()
+  {
+    const model::Rotor nominal = model::readModelFile(test::modelPath("rk4-two-disk.rotor.json"));
+    const auto samples = runUp(1037, 2610);
+    RunUpFitSettings s = campaignSettings();
+    s.transient = true;
+    const RunUpFit fit(nominal, samples, s);
+    const RunUpFitResult r = fit.run();
+    const RunUpComparison c = compareRunUpTransient(r, samples, "X1");
+    report(r, c);
+    const RunUpComparison steady = compareRunUp(r, samples, "X1");
+    qInfo("  the fitted twin's own steady-state resonance %.1f rpm, half-power zeta %.4f",
+          steady.modelFirstRaw.peakRpm,
+          steady.modelFirstRaw.dampingRatio);
+    QVERIFY(r.costAfter < r.costBefore);
+    RT_COMPARE_REL(c.modelFirst.peakRpm, 1648.0, 0.005);
+    QVERIFY2(std::abs(c.modelFirst.dampingRatio - 0.040) <= 0.005,
+             qPrintable(QString("damping ratio %1").arg(c.modelFirst.dampingRatio)));
+    // A peak is a local maximum inside the 1740-1800 rpm window, not the window's edge.
+    const bool secondIsPeak = c.modelSecond.peakRpm > 1741 && c.modelSecond.peakRpm < 1799;
+    QVERIFY2(secondIsPeak && std::abs(c.modelSecond.peakRpm - 1770.0) <= 0.02 * 1770.0,
+             qPrintable(QString("second peak %1 rpm").arg(c.modelSecond.peakRpm)));
+    QEXPECT_FAIL("",
+                 "phase rms against the raw vectors about 16 deg (15.7 against the 15-point "
+                 "average): the swept twin's phase lag differs from the measured by 30-55 deg "
+                 "over the first beat (1730-1792 rpm; within 10 deg by the third beat), where "
+                 "the measured amplitude is 1-10 um; one modal damping ratio for the whole "
+                 "model cannot shape the beat and the main peak together",
+                 Continue);
+    QVERIFY2(c.phaseRmsDeg <= 15.0, qPrintable(QString("phase rms %1").arg(c.phaseRmsDeg)));
+    QEXPECT_FAIL("",
+                 "1X amplitude rms against the raw vectors is about 51 % (23.5 % against the "
+                 "15-point average): relative errors of the raw vectors where they fall to 1-4 "
+                 "um (the beat notches, and above 2000 rpm where the raw 1X is runout plus "
+                 "noise) dominate the rms; from 1500 to 1690 rpm the swept twin is within 7 % "
+                 "of each revolution, 14-31 % on the falling flank (1699-1723 rpm)",
+                 Continue);
+    QVERIFY2(c.amplitudeRmsRelative <= 0.15,
+             qPrintable(QString("amplitude rms %1").arg(c.amplitudeRmsRelative)));
+    // The dwell-speed responses to the added masses, not fitted (as dwellVectorsNotFitted).
+    const DwellFigures d = dwellCheck(r.fitted);
+    QVERIFY(d.responses >= 4 * 2 * 60);
+    QEXPECT_FAIL("",
+                 "the swept fit explains less of the dwell-speed responses than the steady one "
+                 "(1 - |e|^2/|m|^2 = 0.32 against 0.55; median |model|/|measured| 1.79 against "
+                 "1.65, phase rms 36.5 deg): it puts the twin's own resonance at 1583 rpm with "
+                 "the vertical bearing stiffness on its lower bound (23 kN/m), so at 1005 and "
+                 "1206 rpm the twin is closer to resonance and its influence coefficients "
+                 "larger. The run-up of one channel fixes the swept peak, not how stiffness and "
+                 "modal mass share it; the dwell data would have to enter the fit",
+                 Continue);
+    QVERIFY2(d.fitShare > 0.5, qPrintable(QString::number(d.fitShare)));
+    QEXPECT_FAIL("", "as above: median ratio 1.79", Continue);
+    QVERIFY2(d.median > 1 / 1.5 && d.median < 1.5, qPrintable(QString::number(d.median)));
   }
 
   void dwellVectorsNotFitted()
@@ -239,133 +464,9 @@ private slots:
     // unbalances (features-train.csv), which the fit never saw.
     const model::Rotor fitted =
       model::readModelFile(test::modelPath("rk4-two-disk-fitted.rotor.json"));
-    const io::VectorTable t =
-      io::readVectorTable(test::dataPath("real/rk4-unbalance-campaign/features-train.csv"));
-    struct Group
-    {
-      double rpm = 0.0;
-      int rows = 0;
-      std::complex<double> u[2];
-      std::map<std::string, std::complex<double>> sum;
-    };
-    std::map<std::string, Group> groups; // condition/speed
-    std::vector<std::size_t> rowsSeen;
-    for (const auto& v : t.vectors)
-    {
-      const std::string cond = t.rowAttributes[v.row][0], speed = t.rowAttributes[v.row][3];
-      Group& g = groups[cond + "/" + speed];
-      if (v.probe == "X1")
-      {
-        g.rpm += v.speedRpm;
-        ++g.rows;
-        // added unbalance in g mm (file: re/im of the mass's angle) -> kg m
-        for (int d = 0; d < 2; ++d)
-          g.u[d] = 1e-6 * std::complex<double>(
-                            t.attributeNumber(v.row, d == 0 ? "U1_re" : "U2_re").value_or(0),
-                            t.attributeNumber(v.row, d == 0 ? "U1_im" : "U2_im").value_or(0));
-      }
-      g.sum[v.probe] += v.phasorM;
-    }
-    const std::vector<std::string> probes = { "X1", "Y1", "X2", "Y2" };
-    struct Case
-    {
-      std::complex<double> measured, model;
-      double addedGmm;
-      std::complex<double> u[2];
-      std::complex<double> h[2];
-      std::string key;
-    };
-    std::vector<Case> cases;
-    for (const auto& [key, g] : groups)
-    {
-      if (key.rfind("BASE/", 0) == 0)
-        continue;
-      const std::string speed = key.substr(key.find('/') + 1);
-      const Group& base = groups.at("BASE/" + speed);
-      const double rpm = g.rpm / g.rows;
-      for (const auto& p : probes)
-      {
-        const auto probe = std::find_if(fitted.probes.begin(),
-                                        fitted.probes.end(),
-                                        [&](const model::Probe& q) { return q.name == p; });
-        QVERIFY(probe != fitted.probes.end());
-        const auto h = RunUpFit::diskResponses(fitted, probe->positionM, { rpm });
-        const double a = probe->angleDeg * kPi / 180;
-        Case c;
-        c.key = key + "/" + p;
-        c.measured = g.sum.at(p) / double(g.rows) - base.sum.at(p) / double(base.rows);
-        c.addedGmm = 1e6 * std::sqrt(std::norm(g.u[0]) + std::norm(g.u[1]));
-        for (int d = 0; d < 2; ++d)
-        {
-          c.u[d] = g.u[d];
-          c.h[d] = std::cos(a) * h.x(0, d) + std::sin(a) * h.y(0, d);
-        }
-        cases.push_back(c);
-      }
-    }
-    QVERIFY(cases.size() >= 4 * 2 * 60);
-    // The hole angles' zero and sense relative to the keyphasor are not published: one
-    // rotation e^{i theta0} and one sense s (U = |U| e^{i (s angle + theta0)}) for the whole
-    // campaign, by least squares.
-    double bestCost = 1e300, theta0 = 0;
-    int sense = 1;
-    for (int s : { 1, -1 })
-    {
-      std::complex<double> num = 0;
-      for (auto& c : cases)
-      {
-        const std::complex<double> g = (s > 0 ? c.u[0] : std::conj(c.u[0])) * c.h[0] +
-                                       (s > 0 ? c.u[1] : std::conj(c.u[1])) * c.h[1];
-        num += std::conj(g) * c.measured;
-      }
-      const double th = std::arg(num);
-      double cost = 0;
-      for (auto& c : cases)
-      {
-        const std::complex<double> g = (s > 0 ? c.u[0] : std::conj(c.u[0])) * c.h[0] +
-                                       (s > 0 ? c.u[1] : std::conj(c.u[1])) * c.h[1];
-        cost += std::norm(c.measured - std::polar(1.0, th) * g);
-      }
-      if (cost < bestCost)
-      {
-        bestCost = cost;
-        theta0 = th;
-        sense = s;
-      }
-    }
-    double sumLog2 = 0, sumPhase2 = 0, sumRel2 = 0, sumMeas2 = 0;
-    std::vector<double> ratios;
-    int n = 0;
-    for (auto& c : cases)
-    {
-      const std::complex<double> g = (sense > 0 ? c.u[0] : std::conj(c.u[0])) * c.h[0] +
-                                     (sense > 0 ? c.u[1] : std::conj(c.u[1])) * c.h[1];
-      c.model = std::polar(1.0, theta0) * g;
-      sumRel2 += std::norm(c.measured - c.model);
-      sumMeas2 += std::norm(c.measured);
-      if (c.addedGmm < 24) // as the published phase error: U >= 24 g mm
-        continue;
-      const double ratio = std::abs(c.model) / std::abs(c.measured);
-      ratios.push_back(ratio);
-      sumLog2 += std::pow(std::log(ratio), 2);
-      sumPhase2 += std::pow(std::arg(c.model / c.measured) * 180 / kPi, 2);
-      ++n;
-    }
-    std::sort(ratios.begin(), ratios.end());
-    const double median = ratios[ratios.size() / 2];
-    const double phaseRms = std::sqrt(sumPhase2 / n);
-    const double fitShare = 1 - sumRel2 / sumMeas2;
-    qInfo("dwell check: %zu responses (conditions x speeds x probes), hole angle zero %.1f deg, "
-          "sense %+d; U >= 24 g mm (%d): |model|/|measured| median %.3f, rms log ratio %.3f, "
-          "phase rms %.1f deg; share of the measured response explained 1 - |e|^2/|m|^2 = %.3f",
-          cases.size(),
-          theta0 * 180 / kPi,
-          sense,
-          n,
-          median,
-          std::sqrt(sumLog2 / n),
-          phaseRms,
-          fitShare);
+    const DwellFigures d = dwellCheck(fitted);
+    QVERIFY(d.responses >= 4 * 2 * 60);
+    const double fitShare = d.fitShare, median = d.median;
     // What must hold whatever the fit quality: with one rotation for the whole campaign, the
     // twin's influence coefficients (not fitted to these data) explain more of the measured
     // responses than they leave (1 - |e|^2 / |m|^2 > 0.5), and the amplitudes are of the
@@ -377,7 +478,9 @@ private slots:
                  "1.65 times the measured at U >= 24 g mm, phase rms 38 deg): the run-up fit "
                  "put both bearing stiffnesses on their bounds (horizontal 5e5, vertical 2.3e6 "
                  "N/m), so the probes' influence coefficients at 0.6-0.73 of the critical speed "
-                 "are too large; the same missing physics as the second peak",
+                 "are too large: the run-up of one channel fixes the resonance, not how "
+                 "stiffness and modal mass share it (the dwell data would have to enter the "
+                 "fit); the swept fit does worse (fitThroughTheRunUpAtItsRate)",
                  Continue);
     QVERIFY2(median > 1 / 1.5 && median < 1.5, qPrintable(QString::number(median)));
   }
