@@ -67,6 +67,7 @@ void SpectrumView::rebuild()
 {
   clearSeries(0);
   m_curves.clear();
+  m_drawn.clear();
   m_harmonics.clear();
   for (auto* item : m_harmonicLabels)
     delete item;
@@ -138,9 +139,9 @@ void SpectrumView::rebuild()
     auto* s = new QLineSeries;
     s->setName(c.name);
     s->setPen(curvePen(static_cast<int>(i), c.origin, 1.2));
-    QList<QPointF> pts;
+    Drawn drawn;
     const std::size_t n = std::min(c.frequencyHz.size(), c.amplitude.size());
-    pts.reserve(static_cast<qsizetype>(n));
+    drawn.points.reserve(n);
     for (std::size_t k = 0; k < n; ++k)
     {
       double a = dB ? c.amplitude[k] : std::abs(c.amplitude[k]);
@@ -148,11 +149,14 @@ void SpectrumView::rebuild()
         continue;
       if (logAxis)
         a = std::max(a, floor);
-      pts.append(QPointF(c.frequencyHz[k], a));
+      drawn.points.emplace_back(c.frequencyHz[k], a);
     }
-    s->replace(pts);
+    drawn.decimated = drawn.points.size() > kRawPointLimit;
+    if (!drawn.decimated)
+      s->replace(QList<QPointF>(drawn.points.begin(), drawn.points.end()));
     addSeries(0, s);
     m_curves.push_back(s);
+    m_drawn.push_back(std::move(drawn));
 
     // Peak labels: the highest strict local maxima of this curve (display only).
     std::vector<std::size_t> maxima;
@@ -227,11 +231,66 @@ void SpectrumView::rebuild()
   const double homeMax = !full && content > 0.0 ? std::min(fMax, span) : fMax;
   setHomeRange(0, AxisRange{ fMin, homeMax > fMin ? homeMax : fMax, yLo, yHi });
   resetZoom();
+  redecimate();
 }
 
 void SpectrumView::onViewRangeChanged(int)
 {
+  redecimate();
   placeLabels();
+}
+
+void SpectrumView::redecimate()
+{
+  // Min and max of each pixel column of the visible frequency range (two columns per pixel),
+  // and the points just outside it so the line reaches the edges. The points are sorted by
+  // frequency (a spectrum's grid).
+  const AxisRange range = visibleRange(0);
+  const double widthPx = std::max(chart()->plotArea().width(), 800.0);
+  const std::size_t columns = static_cast<std::size_t>(2.0 * widthPx);
+  for (std::size_t i = 0; i < m_drawn.size() && i < m_curves.size(); ++i)
+  {
+    const Drawn& d = m_drawn[i];
+    if (!d.decimated)
+      continue;
+    const auto byX = [](const QPointF& p, double x) { return p.x() < x; };
+    auto first = std::lower_bound(d.points.begin(), d.points.end(), range.xMin, byX);
+    auto last = std::lower_bound(first, d.points.end(), range.xMax, byX);
+    if (first != d.points.begin())
+      --first;
+    if (last != d.points.end())
+      ++last;
+    QList<QPointF> out;
+    const auto count = static_cast<std::size_t>(last - first);
+    if (count <= 2 * columns)
+      out = QList<QPointF>(first, last);
+    else
+    {
+      out.reserve(static_cast<qsizetype>(2 * columns + 2));
+      const double x0 = first->x(), dx = ((last - 1)->x() - x0) / static_cast<double>(columns);
+      auto it = first;
+      for (std::size_t col = 0; col < columns && it != last; ++col)
+      {
+        const double edge = col + 1 == columns ? (last - 1)->x() : x0 + dx * (col + 1);
+        auto lo = it, hi = it;
+        for (; it != last && (it->x() <= edge || it == lo); ++it)
+        {
+          if (it->y() < lo->y())
+            lo = it;
+          if (it->y() > hi->y())
+            hi = it;
+        }
+        // In frequency order, so the line runs left to right.
+        if (lo == hi)
+          out.append(*lo);
+        else if (lo->x() < hi->x())
+          out << *lo << *hi;
+        else
+          out << *hi << *lo;
+      }
+    }
+    m_curves[i]->replace(out);
+  }
 }
 
 void SpectrumView::placeLabels()

@@ -5,7 +5,10 @@
 #include "views/ChartViewBase.h"
 #include "views/ViewData.h"
 
+#include <QPointF>
 #include <QStringList>
+
+#include <vector>
 
 class QLineSeries;
 class QValueAxis;
@@ -56,6 +59,19 @@ private:
   SpectrumData m_data;
   bool m_log = false;
   std::vector<QLineSeries*> m_curves;
+  /// Drawn values of a curve (amplitude or dB, floored on the log axis) and whether it is long
+  /// enough to be drawn decimated: min and max per pixel column of the visible frequency range
+  /// (a 12 kHz log's 7.5 k lines, a LabVIEW export's 150 k). Peaks, CSV and readers use the
+  /// data; only the series is decimated.
+  struct Drawn
+  {
+    std::vector<QPointF> points;
+    bool decimated = false;
+  };
+  std::vector<Drawn> m_drawn;
+  /// Curves longer than this are decimated to the visible range.
+  static constexpr std::size_t kRawPointLimit = 4096;
+  void redecimate();
   std::vector<QLineSeries*> m_harmonics;
   std::vector<QGraphicsSimpleTextItem*> m_harmonicLabels;
   std::vector<Peak> m_peaks;
