@@ -11,8 +11,8 @@ seconds="${1:-25}"
 # zero, read by matio as MAT v4) on which Mat_Open allocates and clears about 1.4 GB before any
 # check of ours runs (30 s, 6 s of CPU); run it by hand: build/fuzz/tests/fuzz/fuzz_mat
 # tests/fuzz/corpus/mat. Put it back in this list once MatFileLayout refuses such a header.
-targets=(csv lvm uff channelmap model wav)
-built=(csv lvm uff channelmap model wav mat)
+targets=(csv lvm uff channelmap model wav vectortable vectormapping vectorsfile project)
+built=(csv lvm uff channelmap model wav mat vectortable vectormapping vectorsfile project)
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz -j "$(nproc)" --target "${built[@]/#/fuzz_}"
 passed=0

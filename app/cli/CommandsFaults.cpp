@@ -19,6 +19,7 @@
 #include "CommandRegistry.h"
 #include "core/Conventions.h"
 #include "io/AtomicFile.h"
+#include "io/MeasuredVectorsFile.h"
 #include "model/JsonErrorText.h"
 
 #include "io/RigLogReader.h"
@@ -368,55 +369,33 @@ int runUpdate(const Args& args)
   return 0;
 }
 
-/// Vectors file: {"vectors": [{"speed_rpm": 1200, "order": 1, "probe": "X1",
-/// "amplitude_m": 2.9e-5, "phase_deg": 40}, ...]}; amplitude zero-to-peak, phase lag.
+/// Vectors file (io/MeasuredVectorsFile.h): the file is checked by the reader, the probes here
+/// against the model's.
 std::vector<HarmonicMeasurement> readVectors(const std::string& path, const model::Rotor& rotor)
 {
   std::map<std::pair<double, int>, HarmonicMeasurement> sets;
-  try
+  for (const io::MeasuredVectorEntry& v : io::readMeasuredVectors(path))
   {
-    const auto j = nlohmann::json::parse(readText(path));
-    const auto& arr = j.at("vectors");
-    for (std::size_t k = 0; k < arr.size(); ++k)
+    std::size_t p = 0;
+    while (p < rotor.probes.size() && rotor.probes[p].name != v.probe)
+      ++p;
+    if (p == rotor.probes.size())
+      throw std::runtime_error(path + ": " + v.pointer + "/probe: '" + v.probe +
+                               "' is not a model probe");
+    auto& set = sets[{ v.speedRpm, v.order }];
+    if (set.probePhasors.size() == 0)
     {
-      const auto& v = arr[k];
-      const std::string where = "/vectors/" + std::to_string(k);
-      const double rpm = v.at("speed_rpm").get<double>();
-      const int order = v.value("order", 1);
-      const std::string probe = v.at("probe").get<std::string>();
-      const double a = v.at("amplitude_m").get<double>();
-      const double ph = v.value("phase_deg", 0.0);
-      if (!std::isfinite(a) || a < 0.0 || !std::isfinite(ph))
-        throw std::invalid_argument(where + ": amplitude_m and phase_deg must be finite");
-      std::size_t p = 0;
-      while (p < rotor.probes.size() && rotor.probes[p].name != probe)
-        ++p;
-      if (p == rotor.probes.size())
-        throw std::invalid_argument(where + "/probe: '" + probe + "' is not a model probe");
-      auto& set = sets[{ rpm, order }];
-      if (set.probePhasors.size() == 0)
-      {
-        set.speedRpm = rpm;
-        set.order = order;
-        set.probePhasors = Eigen::VectorXcd::Constant(
-          static_cast<Eigen::Index>(rotor.probes.size()), std::complex<double>(NAN, NAN));
-      }
-      set.probePhasors(static_cast<Eigen::Index>(p)) = phasorFromAmplitudePhase(a, ph);
+      set.speedRpm = v.speedRpm;
+      set.order = v.order;
+      set.probePhasors = Eigen::VectorXcd::Constant(static_cast<Eigen::Index>(rotor.probes.size()),
+                                                    std::complex<double>(NAN, NAN));
     }
-  }
-  catch (const nlohmann::json::exception& e)
-  {
-    throw std::runtime_error(path + ": " + model::plainJsonError(e.what()));
-  }
-  catch (const std::invalid_argument& e)
-  {
-    throw std::runtime_error(path + ": " + e.what());
+    set.probePhasors(static_cast<Eigen::Index>(p)) =
+      phasorFromAmplitudePhase(v.amplitudeM, v.phaseLagDeg);
   }
   std::vector<HarmonicMeasurement> out;
   for (auto& [key, m] : sets)
     out.push_back(m);
-  if (out.empty())
-    throw std::runtime_error(path + ": no vectors");
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -188,6 +189,19 @@ public:
       checkHdf5();
     else if (version == 0x0100)
       checkLevel5(order);
+    else
+    {
+      // matio reads any other version as a level-4 file, taking the text header for matrix
+      // headers: found by fuzz_mat, a 2.4 KB file with version 0 made it allocate and clear
+      // about 1.4 GB before failing.
+      char text[8];
+      std::snprintf(text, sizeof text, "0x%04x", static_cast<unsigned>(version));
+      throw RigLogError(m_path,
+                        std::string("the MATLAB header gives version ") + text +
+                          " (level 5 files say 0x0100, v7.3 files 0x0200): not a MAT file this "
+                          "program reads",
+                        at(124));
+    }
   }
 
 private:

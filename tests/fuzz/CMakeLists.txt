@@ -20,9 +20,15 @@ target_compile_options(rotortwin_io_fuzz PUBLIC ${fuzz_flags})
 target_link_options(rotortwin_io_fuzz PUBLIC -fsanitize=address,undefined)
 target_link_libraries(rotortwin_io_fuzz PUBLIC PkgConfig::MATIO PkgConfig::SNDFILE ZLIB::ZLIB
   nlohmann_json::nlohmann_json Threads::Threads)
-foreach(parser Csv Lvm Uff ChannelMap Model Mat Wav VectorTable VectorMapping)
+foreach(parser Csv Lvm Uff ChannelMap Model Mat Wav VectorTable VectorMapping VectorsFile)
   string(TOLOWER ${parser} lower)
   add_executable(fuzz_${lower} ${CMAKE_CURRENT_LIST_DIR}/Fuzz${parser}.cpp)
   target_link_libraries(fuzz_${lower} PRIVATE rotortwin_io_fuzz)
   target_link_options(fuzz_${lower} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The project file: the workbench's reader (Qt Core JSON; the embedded model through the model
+# reader above), compiled here on its own so that no GUI library is needed.
+add_executable(fuzz_project ${CMAKE_CURRENT_LIST_DIR}/FuzzProject.cpp
+  ${RT_ROOT}/src/workbench/Project.cpp)
+target_link_libraries(fuzz_project PRIVATE rotortwin_io_fuzz Qt6::Core)
+target_link_options(fuzz_project PRIVATE -fsanitize=fuzzer)

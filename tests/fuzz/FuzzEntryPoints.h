@@ -2,12 +2,14 @@
 /// One entry point per parser, shared by the libFuzzer targets (tests/fuzz/Fuzz*.cpp, built
 /// with the `fuzz` preset) and by the corpus replay test (tests/io/FuzzCorpusReplayTest.cpp,
 /// built with the normal compiler). Bad input must end in RigLogError; anything else escaping
-/// (another exception, a crash, a sanitizer report) is a bug.
+/// (another exception, a crash, a sanitizer report) is a bug. Each returns whether the input
+/// read (the replay test checks that every seed does).
 
 #include "io/ChannelMap.h"
 #include "io/CsvReader.h"
 #include "io/LvmReader.h"
 #include "io/MatReader.h"
+#include "io/MeasuredVectorsFile.h"
 #include "io/RigLogError.h"
 #include "io/UffFile.h"
 #include "io/VectorTable.h"
@@ -30,7 +32,7 @@ inline std::string_view asText(const std::uint8_t* data, std::size_t size)
   return { reinterpret_cast<const char*>(data), size };
 }
 
-inline void fuzzCsv(const std::uint8_t* data, std::size_t size)
+inline bool fuzzCsv(const std::uint8_t* data, std::size_t size)
 {
   io::ReadOptions options;
   // Half the inputs with a stated rate, so both rate paths are reached.
@@ -41,10 +43,12 @@ inline void fuzzCsv(const std::uint8_t* data, std::size_t size)
   }
   catch (const io::RigLogError&)
   {
+    return false;
   }
+  return true;
 }
 
-inline void fuzzLvm(const std::uint8_t* data, std::size_t size)
+inline bool fuzzLvm(const std::uint8_t* data, std::size_t size)
 {
   try
   {
@@ -52,10 +56,12 @@ inline void fuzzLvm(const std::uint8_t* data, std::size_t size)
   }
   catch (const io::RigLogError&)
   {
+    return false;
   }
+  return true;
 }
 
-inline void fuzzUff(const std::uint8_t* data, std::size_t size)
+inline bool fuzzUff(const std::uint8_t* data, std::size_t size)
 {
   try
   {
@@ -67,10 +73,12 @@ inline void fuzzUff(const std::uint8_t* data, std::size_t size)
   }
   catch (const io::RigLogError&)
   {
+    return false;
   }
+  return true;
 }
 
-inline void fuzzChannelMap(const std::uint8_t* data, std::size_t size)
+inline bool fuzzChannelMap(const std::uint8_t* data, std::size_t size)
 {
   try
   {
@@ -85,7 +93,9 @@ inline void fuzzChannelMap(const std::uint8_t* data, std::size_t size)
   }
   catch (const io::RigLogError&)
   {
+    return false;
   }
+  return true;
 }
 
 /// The readers of binary formats (matio, libsndfile) read from a path: the input goes to a file
@@ -100,41 +110,47 @@ inline std::string inputFile(const std::uint8_t* data, std::size_t size, const c
 }
 
 /// MAT v5 and v7.3 (HDF5) files through matio.
-inline void fuzzMat(const std::uint8_t* data, std::size_t size)
+inline bool fuzzMat(const std::uint8_t* data, std::size_t size)
 {
   io::ReadOptions options;
   // Half the inputs (by length, so a mutation keeps most of them where they were) with a rate.
   options.sampleRateHz = size % 2 == 0 ? 12000.0 : 0.0;
   const std::string path = inputFile(data, size, "mat");
+  bool read = false;
   try
   {
     io::readMat(path, options);
+    read = true;
   }
   catch (const io::RigLogError&)
   {
   }
   ::unlink(path.c_str());
+  return read;
 }
 
 /// WAV files through libsndfile; what was read must write and read back.
-inline void fuzzWav(const std::uint8_t* data, std::size_t size)
+inline bool fuzzWav(const std::uint8_t* data, std::size_t size)
 {
   const std::string path = inputFile(data, size, "wav");
+  bool read = false;
   try
   {
     const io::RigLog log = io::readWav(path);
     io::writeWav(path, log);
     io::readWav(path);
+    read = true;
   }
   catch (const io::RigLogError&)
   {
   }
   ::unlink(path.c_str());
+  return read;
 }
 
 /// The model reader: a model that reads must also mesh (or be refused by the mesher with a
 /// ModelError) and write back to text that reads again.
-inline void fuzzModel(const std::uint8_t* data, std::size_t size)
+inline bool fuzzModel(const std::uint8_t* data, std::size_t size)
 {
   try
   {
@@ -144,16 +160,18 @@ inline void fuzzModel(const std::uint8_t* data, std::size_t size)
   }
   catch (const model::ModelError&)
   {
+    return false;
   }
+  return true;
 }
 
 /// The vector-table import (io/VectorTable.h): the first byte picks the mapping (detected from
 /// the header, or one of the shipped ones), the rest is the CSV text. A table that reads must
 /// write in the RotorTwin layout and read back with the same number of vectors.
-inline void fuzzVectorTable(const std::uint8_t* data, std::size_t size)
+inline bool fuzzVectorTable(const std::uint8_t* data, std::size_t size)
 {
   if (size == 0)
-    return;
+    return false;
   const auto names = io::shippedVectorMappingNames();
   const std::size_t pick = data[0] % (names.size() + 1);
   const std::string_view text = asText(data + 1, size - 1);
@@ -172,11 +190,13 @@ inline void fuzzVectorTable(const std::uint8_t* data, std::size_t size)
   }
   catch (const io::RigLogError&)
   {
+    return false;
   }
+  return true;
 }
 
 /// A vector-table column mapping file (JSON).
-inline void fuzzVectorMapping(const std::uint8_t* data, std::size_t size)
+inline bool fuzzVectorMapping(const std::uint8_t* data, std::size_t size)
 {
   try
   {
@@ -184,7 +204,26 @@ inline void fuzzVectorMapping(const std::uint8_t* data, std::size_t size)
   }
   catch (const io::RigLogError&)
   {
+    return false;
   }
+  return true;
+}
+
+/// The measured-vectors side file (io/MeasuredVectorsFile.h) of identify-faults --vectors.
+inline bool fuzzVectorsFile(const std::uint8_t* data, std::size_t size)
+{
+  try
+  {
+    for (const io::MeasuredVectorEntry& e :
+         io::parseMeasuredVectors(asText(data, size), "fuzz.json"))
+      if (!(e.amplitudeM >= 0.0) || e.order < 1 || e.probe.empty())
+        __builtin_trap();
+  }
+  catch (const io::RigLogError&)
+  {
+    return false;
+  }
+  return true;
 }
 
 } // namespace rotortwin::fuzz

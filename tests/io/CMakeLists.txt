@@ -10,8 +10,13 @@ rotortwin_add_test(NAME io_wav_test SOURCES WavReaderTest.cpp
   LIBS rotortwin_io PkgConfig::SNDFILE LABELS unit)
 rotortwin_add_test(NAME io_channelmap_test SOURCES ChannelMapTest.cpp LIBS rotortwin_io
   LABELS unit)
-rotortwin_add_test(NAME io_fuzz_corpus_test SOURCES FuzzCorpusReplayTest.cpp LIBS rotortwin_io rotortwin_model
+# The corpus replay also takes the project file: the workbench's reader is compiled in here
+# (it needs only Qt Core), so that the replay runs in builds without the GUI layers.
+rotortwin_add_test(NAME io_fuzz_corpus_test SOURCES FuzzCorpusReplayTest.cpp
+  ${PROJECT_SOURCE_DIR}/src/workbench/Project.cpp LIBS rotortwin_io rotortwin_model Qt6::Core
   LABELS unit)
+rotortwin_add_test(NAME io_measured_vectors_test SOURCES MeasuredVectorsFileTest.cpp
+  LIBS rotortwin_io LABELS unit)
 rotortwin_add_test(NAME io_atomic_file_test SOURCES AtomicFileTest.cpp LIBS rotortwin_io
   LABELS unit)
 # Every reader on files cut at many byte offsets (real files and written ones): a named error or

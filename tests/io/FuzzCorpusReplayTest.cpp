@@ -5,6 +5,9 @@
 
 #include "TestSupport.h"
 #include "fuzz/FuzzEntryPoints.h"
+#include "fuzz/FuzzProjectEntryPoint.h"
+
+#include <QFileInfo>
 
 #include <filesystem>
 #include <fstream>
@@ -15,7 +18,7 @@ using namespace rotortwin;
 
 namespace
 {
-using EntryPoint = void (*)(const std::uint8_t*, std::size_t);
+using EntryPoint = bool (*)(const std::uint8_t*, std::size_t);
 
 /// Corpus folder name -> the entry point its inputs go through.
 const std::map<QString, EntryPoint>& entryPoints()
@@ -30,6 +33,8 @@ const std::map<QString, EntryPoint>& entryPoints()
     { "model", fuzz::fuzzModel },
     { "vectortable", fuzz::fuzzVectorTable },
     { "vectormapping", fuzz::fuzzVectorMapping },
+    { "vectorsfile", fuzz::fuzzVectorsFile },
+    { "project", fuzz::fuzzProject },
   };
   return table;
 }
@@ -86,7 +91,10 @@ private slots:
     {
       const auto entry = entryPoints().find(parser);
       QVERIFY2(entry != entryPoints().end(), qPrintable("no entry point for " + parser));
-      entry->second(data, bytes.size());
+      const bool read = entry->second(data, bytes.size());
+      // A seed is a valid file of its format: one that no longer reads seeds nothing.
+      if (QFileInfo(file).fileName().startsWith(QLatin1String("seed-")))
+        QVERIFY2(read, qPrintable(file + " is a seed but does not read"));
     }
     catch (const std::exception& e)
     {
