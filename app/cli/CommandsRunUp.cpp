@@ -55,12 +55,19 @@ std::optional<io::VectorColumnMapping> mappingArg(const Args& args)
 }
 
 /// `path` (relative to the current folder) as the written model names it: relative to the
-/// folder of `modelPath`.
+/// folder of `modelPath` when it lies there or one folder up (a model and its data moved
+/// together keep working), else absolute.
 std::string relativeTo(const std::string& modelPath, const std::string& path)
 {
   namespace fs = std::filesystem;
   const fs::path folder = fs::absolute(fs::path(modelPath)).parent_path();
-  return fs::absolute(fs::path(path)).lexically_normal().lexically_relative(folder).string();
+  const fs::path target = fs::absolute(fs::path(path)).lexically_normal();
+  const fs::path rel = target.lexically_relative(folder);
+  int up = 0;
+  for (const auto& part : rel)
+    if (part == "..")
+      ++up;
+  return rel.empty() || up > 1 ? target.string() : rel.string();
 }
 
 /// The fitted model's measurements: the nominal's (re-anchored at the written file) and the
@@ -142,7 +149,17 @@ int runFitRunUp(const Args& args)
   {
     model::Rotor fitted = r.fitted;
     fitted.name = args.value("name").value_or(rotor.name + " (fitted to a run-up)");
-    for (const auto& n : sim::updating::runUpFitNotes(r, c, tablePath, s.probe, s.fitChannelAngle))
+    // A swept fit is judged, and its figures noted, through the run-up at the measured rate.
+    const RunUpComparison judged =
+      s.transient ? sim::updating::compareRunUpTransient(r, samples, s.probe) : c;
+    if (s.transient)
+      fitted.notes.push_back(
+        "Fitted through the run-up at its measured rate (rotortwin-cli fit-runup --transient): the "
+        "model's 1X is the per-revolution 1X of its transient response to the measured speed "
+        "profile; the figures below are of that swept response. The model's own steady-state "
+        "resonance lies lower (the passage's ringing shifts the swept peak up).");
+    for (const auto& n :
+         sim::updating::runUpFitNotes(r, judged, tablePath, s.probe, s.fitChannelAngle))
       fitted.notes.push_back(n);
     // The mapping as the written model names it: a shipped one by name, a file by its path.
     std::string mappingRef = table.mappingName;

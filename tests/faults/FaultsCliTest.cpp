@@ -4,12 +4,14 @@
 #include "CliRun.h"
 #include "TestSupport.h"
 
+#include "model/MeasurementReference.h"
 #include "model/ModelFile.h"
 #include "sim/RotorAssembler.h"
 #include "sim/faults/ProbeReceptance.h"
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QProcess>
 #include <QTemporaryDir>
 
@@ -44,6 +46,59 @@ class FaultsCliTest : public QObject
 {
   Q_OBJECT
 private Q_SLOTS:
+  /// fit-runup --out names the run-up it was fitted to in the written model's `measurements`
+  /// (docs/model-format.md): relative to the written file when the table lies beside it or one
+  /// folder up, with the mapping it was read with and the fitted runout of the probe.
+  void fitRunUpNamesItsMeasurementInTheFittedModel()
+  {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("data")));
+    QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("models")));
+    const QString table = dir.filePath(QStringLiteral("data/runup.csv"));
+    QVERIFY(QFile::copy(
+      QString::fromStdString(test::dataPath("real/rk4-unbalance-campaign/runup_bode.csv")), table));
+    const QString out = dir.filePath(QStringLiteral("models/fitted.rotor.json"));
+    const auto r =
+      test::runCli(QStringLiteral(ROTORTWIN_CLI),
+                   { QStringLiteral("fit-runup"),
+                     QString::fromStdString(test::modelPath("rk4-two-disk.rotor.json")),
+                     table,
+                     QStringLiteral("--from-rpm"),
+                     QStringLiteral("1037"),
+                     QStringLiteral("--to-rpm"),
+                     QStringLiteral("2610"),
+                     QStringLiteral("--iterations"),
+                     QStringLiteral("2"),
+                     QStringLiteral("--out"),
+                     out });
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const auto refs = model::readMeasurementReferences(out.toStdString());
+    QCOMPARE(refs.size(), std::size_t(1));
+    QCOMPARE(refs[0].vectorsPath, std::string("../data/runup.csv"));
+    QCOMPARE(refs[0].mapping, std::string("rk4-campaign-runup"));
+    QCOMPARE(refs[0].runout1x.size(), std::size_t(1));
+    QCOMPARE(refs[0].runout1x[0].probe, std::string("X1"));
+    QVERIFY(refs[0].runout1x[0].amplitudeM > 0.0);
+    // Written far from the table (three folders up from the written file): the path is absolute.
+    QTemporaryDir other;
+    QVERIFY(QDir(other.path()).mkpath(QStringLiteral("a/b")));
+    const QString far = other.filePath(QStringLiteral("a/b/fitted.rotor.json"));
+    const auto r2 =
+      test::runCli(QStringLiteral(ROTORTWIN_CLI),
+                   { QStringLiteral("fit-runup"),
+                     QString::fromStdString(test::modelPath("rk4-two-disk.rotor.json")),
+                     table,
+                     QStringLiteral("--iterations"),
+                     QStringLiteral("1"),
+                     QStringLiteral("--out"),
+                     far });
+    QVERIFY2(r2.exitCode == 0, r2.err.constData());
+    const auto farRefs = model::readMeasurementReferences(far.toStdString());
+    QCOMPARE(farRefs.size(), std::size_t(1));
+    QCOMPARE(QString::fromStdString(farRefs[0].vectorsPath), QFileInfo(table).absoluteFilePath());
+  }
+
   void sweepShardsMergeByteIdentical()
   {
     QTemporaryDir dir;
