@@ -57,6 +57,10 @@ expect=(
   /usr/bin/rotortwin /usr/bin/rotortwin-cli /usr/bin/rotortwin-bench
   /usr/share/rotortwin/models/rk4-thesis.rotor.json
   /usr/share/rotortwin/models/rk4-two-disk.rotor.json
+  /usr/share/rotortwin/models/rk4-two-disk-fitted.rotor.json
+  /usr/share/rotortwin/models/rk4-unbalance-campaign/runup_bode.csv
+  /usr/share/rotortwin/models/rk4-unbalance-campaign/features-train.csv
+  /usr/share/rotortwin/models/rk4-unbalance-campaign/LICENSE
   /usr/share/rotortwin/models/rk4-thesis-simulated-sample.csv
   /usr/share/rotortwin/translations/rotortwin_nb.qm
   /usr/share/rotortwin/translations/rotortwin_en.qm
