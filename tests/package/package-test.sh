@@ -73,11 +73,14 @@ expect=(
   /usr/share/man/man1/rotortwin-bench.1.gz
   /usr/share/bash-completion/completions/rotortwin-cli
   /usr/share/doc/rotortwin/copyright /usr/share/doc/rotortwin/changelog.gz
+  /usr/lib/rotortwin/librotortwin_views_vtk.so
 )
 for f in "${expect[@]}"; do
   grep -qx "$f" "$work/files" && ok "has $f" || fail "missing $f"
 done
-if grep -E '\.(a|h|hpp|o)$|/(lib|include)/|Test$|/tests?/' "$work/files"; then
+# The one library is the 3D view's private module (loaded at run time, src/views/vtk).
+if grep -E '\.(a|h|hpp|o)$|/(lib|include)/|Test$|/tests?/' "$work/files" |
+  grep -vx /usr/lib/rotortwin/librotortwin_views_vtk.so; then
   fail "static libraries, headers or test programs in the package (above)"
 else
   ok "no static library, header or test program"
