@@ -440,11 +440,13 @@ VectorTable parseVectorTable(std::string_view text,
   VectorTable table;
   table.sourcePath = source;
   std::size_t pos = 0, lineNo = 0;
+  bool lineHasBreak = true;
   auto nextLine = [&](std::string_view& line) -> bool
   {
     if (pos >= text.size())
       return false;
     const std::size_t end = text.find('\n', pos);
+    lineHasBreak = end != std::string_view::npos;
     line = text.substr(pos, end == std::string_view::npos ? text.size() - pos : end - pos);
     if (!line.empty() && line.back() == '\r')
       line.remove_suffix(1);
@@ -626,6 +628,11 @@ VectorTable parseVectorTable(std::string_view text,
       v.phasorM = r.conjugated ? std::conj(p) : p;
       table.vectors.push_back(std::move(v));
     }
+    // As the CSV log reader: a file cut inside its last row may have lost digits of a value.
+    if (!lineHasBreak)
+      table.notes.push_back(source + ":" + std::to_string(lineNo) +
+                            ": the last line has no line break at its end; if the file was cut "
+                            "short, the last value of that line may have lost digits");
   }
   if (table.vectors.empty())
     throw RigLogError(source, "no data rows after the header", { headerLine, 0 });

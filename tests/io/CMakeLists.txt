@@ -22,7 +22,7 @@ rotortwin_add_test(NAME io_atomic_file_test SOURCES AtomicFileTest.cpp LIBS roto
 # Every reader on files cut at many byte offsets (real files and written ones): a named error or
 # an exact prefix of the whole file, never filled-in samples.
 rotortwin_add_test(NAME io_truncation_test SOURCES TruncationTest.cpp
-  LIBS rotortwin_io PkgConfig::MATIO PkgConfig::SNDFILE LABELS unit data TIMEOUT 600)
+  LIBS rotortwin_io rotortwin_model PkgConfig::MATIO PkgConfig::SNDFILE LABELS unit data TIMEOUT 600)
 # The readers through rotortwin-cli (cut files refused, the rate asked for with --rate).
 if(TARGET rotortwin-cli)
   rotortwin_add_test(NAME io_cli_test SOURCES IoCliTest.cpp

@@ -13,9 +13,13 @@
 // counts per reader are printed (qInfo) for the note.
 
 #include "TestSupport.h"
+#include "io/ChannelMap.h"
+#include "io/MeasuredVectorsFile.h"
 #include "io/RigLogReader.h"
 #include "io/UffFile.h"
+#include "io/VectorTable.h"
 #include "io/WavReader.h"
+#include "model/ModelFile.h"
 
 #include <matio.h>
 #include <sndfile.h>
@@ -24,8 +28,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -196,6 +202,121 @@ void cutAndCheck(const std::string& source,
   }
 }
 
+/// Cuts a copy of a side file (vector table, channel map, vectors file, model) at every offset
+/// of cutOffsets. `read` returns a comparable text of what was read, or throws; `errorFile`
+/// gives the file an error names. A cut file must be refused naming the cut file, or read to
+/// what the whole file reads to, or (`prefixOk`) to a prefix of it where `prefixOk` says so.
+template<typename Read, typename ErrorFile, typename PrefixOk>
+void cutSideFile(const std::string& source,
+                 const std::string& reader,
+                 Read read,
+                 ErrorFile errorFile,
+                 PrefixOk prefixOk)
+{
+  const std::string whole = read(source);
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  const std::string cut =
+    dir.filePath(QString::fromStdString(fs::path(source).filename())).toStdString();
+  fs::copy_file(source, cut);
+  const auto size = fs::file_size(source);
+  Tally& tally = tallies()[reader];
+  for (const std::uint64_t offset : cutOffsets(size))
+  {
+    fs::resize_file(cut, offset);
+    ++tally.offsets;
+    std::string part;
+    bool threw = false;
+    try
+    {
+      part = read(cut);
+    }
+    catch (const std::exception& e)
+    {
+      threw = true;
+      const std::string named = errorFile(e);
+      QVERIFY2(
+        named == cut,
+        qPrintable(QStringLiteral("%1 cut at byte %2: the error names '%3', not the file: %4")
+                     .arg(source.c_str())
+                     .arg(offset)
+                     .arg(named.c_str())
+                     .arg(e.what())));
+      ++tally.errors;
+    }
+    if (threw)
+      continue;
+    if (part == whole)
+      ++tally.wholeReads;
+    else
+    {
+      QVERIFY2(prefixOk(part, whole),
+               qPrintable(QStringLiteral("%1 cut at byte %2 of %3 read to something the whole "
+                                         "file does not say:\n%4")
+                            .arg(source.c_str())
+                            .arg(offset)
+                            .arg(size)
+                            .arg(QString::fromStdString(part).left(600))));
+      ++tally.partialReads;
+    }
+  }
+}
+
+/// The vectors of a table as text, one per line (speed, probe, order, phasor to 17 digits),
+/// then "NOTE" when the reader said the last line had no line break.
+std::string vectorTableText(const std::string& path)
+{
+  const io::VectorTable t = io::readVectorTable(path);
+  std::string out;
+  char buf[160];
+  for (const auto& v : t.vectors)
+  {
+    std::snprintf(buf,
+                  sizeof buf,
+                  "%zu %.17g %s %d %.17g %.17g\n",
+                  v.row,
+                  v.speedRpm,
+                  v.probe.c_str(),
+                  v.order,
+                  v.phasorM.real(),
+                  v.phasorM.imag());
+    out += buf;
+  }
+  for (const auto& n : t.notes)
+    if (n.find("no line break") != std::string::npos)
+      out += "NOTE\n";
+  return out;
+}
+
+/// A cut table's vectors: every line a line of the whole table's, in order, except that the
+/// vectors of the last row may differ when the reader noted the missing line break.
+bool vectorTablePrefix(const std::string& part, const std::string& whole)
+{
+  std::vector<std::string> p, w;
+  for (auto [text, lines] : { std::pair{ &part, &p }, std::pair{ &whole, &w } })
+  {
+    std::size_t a = 0;
+    while (a < text->size())
+    {
+      const std::size_t b = text->find('\n', a);
+      lines->push_back(text->substr(a, b - a));
+      a = b + 1;
+    }
+  }
+  const bool noted = !p.empty() && p.back() == "NOTE";
+  if (noted)
+    p.pop_back();
+  if (!w.empty() && w.back() == "NOTE")
+    w.pop_back();
+  if (p.size() > w.size())
+    return false;
+  const std::string lastRow = p.empty() ? "" : p.back().substr(0, p.back().find(' '));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p[i] != w[i] && !(noted && p[i].substr(0, p[i].find(' ')) == lastRow))
+      return false;
+  return true;
+}
+
 void writeMatVector(const std::string& path,
                     int version,
                     matio_compression compression,
@@ -355,6 +476,82 @@ private slots:
     const std::string v73 = dir.filePath("v73.mat").toStdString();
     writeMatVector(v73, MAT_FT_MAT73, MAT_COMPRESSION_NONE, ch, 1000.0);
     cutAndCheck(v73, "MAT v7.3");
+  }
+
+  // The RK 4 campaign's run-up excerpt as a vector table (its shipped mapping, by its header).
+  void rk4VectorTable()
+  {
+    cutSideFile(
+      test::dataPath("real/rk4-unbalance-campaign/runup_bode_excerpt.csv"),
+      "vector table",
+      vectorTableText,
+      [](const std::exception& e)
+      {
+        const auto* r = dynamic_cast<const io::RigLogError*>(&e);
+        return r ? r->file() : std::string("(not a RigLogError) ") + e.what();
+      },
+      vectorTablePrefix);
+  }
+
+  // The shipped models: a cut model is refused (JSON), naming the file.
+  void shippedModels()
+  {
+    for (const char* name : { "rk4-thesis.rotor.json", "rk4-two-disk.rotor.json" })
+      cutSideFile(
+        std::string(ROTORTWIN_MODELS_DIR) + "/" + name,
+        "model file",
+        [](const std::string& path) { return model::writeModelJson(model::readModelFile(path)); },
+        [](const std::exception& e)
+        {
+          const auto* m = dynamic_cast<const model::ModelError*>(&e);
+          return m ? m->fileName() : std::string("(not a ModelError) ") + e.what();
+        },
+        [](const std::string&, const std::string&) { return false; });
+  }
+
+  // A channel map and a measured-vectors file written here (no real one is shared).
+  void channelMapAndVectorsFile()
+  {
+    QTemporaryDir dir;
+    const std::string map = dir.filePath("rig.channels.json").toStdString();
+    std::ofstream(map) << R"({"rig": "RK 4", "channels": [
+  {"channel": "ai0", "probe": "X1", "unit": "mm", "scale": 0.127},
+  {"channel": "ai1", "probe": "Y1", "unit": "mm", "scale": 0.127},
+  {"channel": "kp", "keyphasor": true}
+]}
+)";
+    auto ruleFile = [](const std::exception& e)
+    {
+      const auto* r = dynamic_cast<const io::RigLogError*>(&e);
+      return r ? r->file() : std::string("(not a RigLogError) ") + e.what();
+    };
+    cutSideFile(
+      map,
+      "channel map",
+      [](const std::string& path) { return io::ChannelMap::load(path).toJson(); },
+      ruleFile,
+      [](const std::string&, const std::string&) { return false; });
+    const std::string vectors = dir.filePath("measured.json").toStdString();
+    std::ofstream(vectors) << R"({"vectors": [
+  {"speed_rpm": 1200, "order": 1, "probe": "X1", "amplitude_m": 2.9e-5, "phase_deg": 40.25},
+  {"speed_rpm": 1200, "order": 1, "probe": "Y1", "amplitude_m": 3.1e-5, "phase_deg": 130.5},
+  {"speed_rpm": 1500, "order": 2, "probe": "X1", "amplitude_m": 4.0e-6, "phase_deg": 12}
+]}
+)";
+    cutSideFile(
+      vectors,
+      "vectors file",
+      [](const std::string& path)
+      {
+        std::string out;
+        for (const auto& e : io::readMeasuredVectors(path))
+          out += e.pointer + " " + std::to_string(e.speedRpm) + " " + e.probe + " " +
+                 std::to_string(e.order) + " " + std::to_string(e.amplitudeM) + " " +
+                 std::to_string(e.phaseLagDeg) + "\n";
+        return out;
+      },
+      ruleFile,
+      [](const std::string&, const std::string&) { return false; });
   }
 
   void cleanupTestCase()
