@@ -26,6 +26,10 @@ if(TARGET rotortwin_workbench)
   target_link_libraries(rotortwin-bench PRIVATE rotortwin_workbench)
   target_compile_definitions(rotortwin-bench PRIVATE ROTORTWIN_BENCH_GUI)
 endif()
+# Timings under a sanitizer say nothing; the sanitizer pass (scripts/test.sh) does not build it.
+if(ROTORTWIN_SANITIZER)
+  set_target_properties(rotortwin-bench PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 
 if(ROTORTWIN_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)

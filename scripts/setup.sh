@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  cmake g++ pkg-config ninja-build clang clang-format libclang-rt-14-dev
+  cmake g++ pkg-config ninja-build ccache clang clang-format libclang-rt-14-dev
   # numerics
   libeigen3-dev libspectra-dev libfftw3-dev nlohmann-json3-dev libcli11-dev
   # rig-log formats

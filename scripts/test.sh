@@ -1,29 +1,60 @@
 #!/usr/bin/env bash
-# Set up a Debian 12 machine, build the release preset, run every test through ctest.
-# GUI and render tests need a display: the whole suite runs inside one Xvfb server.
+# Set up a Debian 12 machine, build the release preset, run every test through ctest, then the
+# non-GUI suites again under AddressSanitizer and UndefinedBehaviorSanitizer (what CI runs).
+# GUI and render tests need a display: the release suite runs inside one Xvfb server.
 #
-#   ./scripts/test.sh [CTEST ARGS]     release build, the whole suite (what CI runs)
-#   ./scripts/test.sh --sanitizers     `dev` preset (Debug, AddressSanitizer and
-#                                      UndefinedBehaviorSanitizer, LeakSanitizer with the
-#                                      commented suppressions of tests/sanitizers/lsan.supp),
-#                                      the non-GUI suites (labels unit and data)
+#   ./scripts/test.sh [CTEST ARGS]     release build and the whole suite, then the sanitizer
+#                                      pass below (CTEST ARGS apply to both)
+#   ./scripts/test.sh --sanitizers [CTEST ARGS]
+#                                      only the sanitizer pass: `dev` preset (Debug, ASan and
+#                                      UBSan, LeakSanitizer with the commented suppressions of
+#                                      tests/sanitizers/lsan.supp) without the GUI layers, the
+#                                      non-GUI suites (labels unit and data)
+#   ./scripts/test.sh --release-only [CTEST ARGS]
+#                                      the release suite without the sanitizer pass
+#
+# Both builds go through ccache when it is installed (CCACHE_DIR is honoured), so a CI machine
+# that keeps its cache rebuilds only what changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 ./scripts/format.sh --check
-if [ "${1:-}" = "--sanitizers" ]; then
-  shift
-  # The GUI layers are not built: their suites are not part of this mode.
-  cmake --preset dev -DROTORTWIN_BUILD_GUI=OFF >/dev/null
+
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+
+run_sanitizers() {
+  # The GUI layers are not configured: their suites are not part of this pass (Qt Widgets and
+  # VTK under ASan take hours on 2 cores); the benchmark is left out of the build as well.
+  cmake --preset dev -DROTORTWIN_BUILD_GUI=OFF "${launcher[@]}" >/dev/null
   cmake --build --preset dev -j "$(nproc)"
-  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"
+  # detect_leaks: LeakSanitizer at exit. halt_on_error: the first UB report fails the test.
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  cd build/dev
-  ctest --output-on-failure --timeout 900 -j "$(nproc)" -L "unit|data" "$@"
-  exit 0
+  # Debug code under ASan runs 5-20x slower than release: each test's ctest TIMEOUT is 8x its
+  # release value in this build (tests/CMakeLists.txt), and that is the limit; QtTest's own
+  # watchdog (300 s by default, and in Qt 6.4 it also fired on the sum of a suite's functions)
+  # is moved out of its way.
+  export QTEST_FUNCTION_TIMEOUT=86400000
+  (cd build/dev && ctest --output-on-failure -j "$(nproc)" -L "unit|data" "$@")
+}
+
+mode=all
+case "${1:-}" in
+  --sanitizers) mode=sanitizers; shift ;;
+  --release-only) mode=release; shift ;;
+esac
+
+if [ "$mode" != sanitizers ]; then
+  cmake --preset release "${launcher[@]}" >/dev/null
+  cmake --build --preset release -j "$(nproc)"
+  (cd build/release && xvfb-run -a -s "-screen 0 1600x1000x24" \
+    ctest --output-on-failure --timeout 600 -j "$(nproc)" "$@")
 fi
-./scripts/build.sh release
-cd build/release
-xvfb-run -a -s "-screen 0 1600x1000x24" \
-  ctest --output-on-failure --timeout 600 -j "$(nproc)" "$@"
+if [ "$mode" != release ]; then
+  echo "test.sh: the non-GUI suites under AddressSanitizer and UndefinedBehaviorSanitizer"
+  run_sanitizers "$@"
+fi

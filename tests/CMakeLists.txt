@@ -24,6 +24,11 @@ function(rotortwin_add_test)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  # Debug code under AddressSanitizer runs 5-20x slower than the release build: the sanitizer
+  # pass (scripts/test.sh --sanitizers) gives each test that much more time.
+  if(ROTORTWIN_SANITIZER)
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 8")
+  endif()
   set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
