@@ -36,12 +36,11 @@ find_package(Threads REQUIRED)
 # Qt is needed by the tests (QtTest) even without the GUI.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
 if(ROTORTWIN_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Charts OpenGL OpenGLWidgets Svg
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Charts Svg
     PrintSupport LinguistTools)
   # Only the VTK modules the 3D view uses (keeps the build and CI lean).
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersSources
-    FiltersCore FiltersGeneral RenderingCore RenderingOpenGL2 RenderingFreeType
-    InteractionStyle)
+    FiltersCore FiltersGeneral RenderingCore RenderingOpenGL2 RenderingFreeType)
 endif()
 
 add_subdirectory(src/core)

@@ -5,25 +5,24 @@
 # (ShaftRenderBackend.h): the programs do not link VTK, so its 30-odd libraries are neither
 # loaded nor relocated before the window's first paint.
 rotortwin_add_layer(rotortwin_views
-  PUBLIC_LIBS rotortwin_model Qt6::Widgets Qt6::Charts Qt6::OpenGLWidgets Qt6::Svg
+  PUBLIC_LIBS rotortwin_model Qt6::Widgets Qt6::Charts Qt6::Svg
   EXCLUDE_DIRS vtk)
 set_target_properties(rotortwin_views PROPERTIES AUTOMOC ON)
 target_compile_definitions(rotortwin_views PUBLIC QT_NO_KEYWORDS)
 
 add_library(rotortwin_views_vtk MODULE vtk/ShaftActors.cpp vtk/ShaftActors.h
-  vtk/VtkOpenGLWidget.cpp vtk/VtkOpenGLWidget.h vtk/VtkShaftRenderBackend.cpp
   vtk/VtkShaftFrameBackend.cpp)
 target_include_directories(rotortwin_views_vtk PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rotortwin_views_vtk PRIVATE Qt6::Widgets Qt6::OpenGLWidgets
+target_link_libraries(rotortwin_views_vtk PRIVATE Qt6::Gui
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::FiltersCore VTK::FiltersGeneral
-  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 target_compile_definitions(rotortwin_views_vtk PRIVATE QT_NO_KEYWORDS)
 set_target_properties(rotortwin_views_vtk PROPERTIES AUTOMOC ON PREFIX "lib"
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 rotortwin_target_defaults(rotortwin_views_vtk)
 vtk_module_autoinit(TARGETS rotortwin_views_vtk MODULES VTK::CommonCore VTK::CommonDataModel
   VTK::FiltersSources VTK::FiltersCore VTK::FiltersGeneral VTK::RenderingCore
-  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType)
 install(TARGETS rotortwin_views_vtk LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/rotortwin)
 
 # Where the views find the module: installed (relative to the program's folder), else here.

@@ -32,9 +32,25 @@ ShaftFrameRenderer::~ShaftFrameRenderer() = default;
 
 void ShaftFrameRenderer::render(const ShaftFrameRequest& r)
 {
+  double ms = 0.0;
+  bool first = false;
+  const QImage image = draw(r, &ms, &first);
+  if (!image.isNull())
+    Q_EMIT frameReady(image, ms, first, r.serial);
+}
+
+std::array<double, 4> ShaftFrameRenderer::projectedBounds(double aspect) const
+{
+  if (!m_impl->backend || !m_impl->rendered)
+    return { 0.0, 0.0, 0.0, 0.0 };
+  return m_impl->backend->projectedBounds(aspect);
+}
+
+QImage ShaftFrameRenderer::draw(const ShaftFrameRequest& r, double* renderMs, bool* firstFrame)
+{
   Impl& d = *m_impl;
   if (r.sizePx.width() < 8 || r.sizePx.height() < 8 || d.failed)
-    return;
+    return {};
   QElapsedTimer clock;
   clock.start();
   if (!d.backend)
@@ -46,7 +62,7 @@ void ShaftFrameRenderer::render(const ShaftFrameRequest& r)
     {
       d.failed = true;
       Q_EMIT failed(tr("The 3D view could not be drawn: no OpenGL on this display"));
-      return;
+      return {};
     }
     QString error;
     d.backend = createShaftFrameBackend(&error);
@@ -54,7 +70,7 @@ void ShaftFrameRenderer::render(const ShaftFrameRequest& r)
     {
       d.failed = true;
       Q_EMIT failed(error);
-      return;
+      return {};
     }
   }
   const QImage image = d.backend->render(r);
@@ -62,11 +78,14 @@ void ShaftFrameRenderer::render(const ShaftFrameRequest& r)
   {
     d.failed = true;
     Q_EMIT failed(tr("The 3D view could not be drawn: no OpenGL on this display"));
-    return;
+    return {};
   }
-  const bool first = !d.rendered;
+  if (firstFrame)
+    *firstFrame = !d.rendered;
   d.rendered = true;
-  Q_EMIT frameReady(image, clock.nsecsElapsed() * 1e-6, first);
+  if (renderMs)
+    *renderMs = clock.nsecsElapsed() * 1e-6;
+  return image;
 }
 
 void ShaftFrameRenderer::lowerPriority()

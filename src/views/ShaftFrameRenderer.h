@@ -9,8 +9,8 @@
 /// surface on the GUI thread, measured) happens on the renderer's thread. Every VTK object is
 /// made, used and destroyed on that thread.
 ///
-/// The label text is not drawn into the image (VTK's FreeType text is not safe beside the GUI
-/// thread's own 3D view): the widget shows it.
+/// The label text is not drawn into the image: the widget shows it (as Qt text, crisp at any
+/// scale, and translated with the rest of the window).
 
 #include "views/ShaftScene.h"
 
@@ -40,6 +40,10 @@ struct ShaftFrameRequest
   QSize sizePx;
   /// Extra radius the camera fit leaves for the deflection [m].
   double extraRadiusM = 0.0;
+  bool trailsVisible = true;
+  /// Increasing number of the request; the frame carries it back (a frame drawn for an older
+  /// request than the one shown is dropped).
+  quint64 serial = 0;
   bool resetCamera = false;
   /// Camera moves: turn about the view up and the horizontal axis [deg], zoom factor (> 1 in).
   double azimuthDeg = 0.0, elevationDeg = 0.0, zoom = 1.0;
@@ -56,6 +60,13 @@ public:
   /// On the renderer's thread: draw the request and emit frameReady, or failed when there is no
   /// OpenGL.
   void render(const ShaftFrameRequest& request);
+  /// On the renderer's thread: draw the request and return the image (null when there is no
+  /// OpenGL); frameReady is not emitted. For a caller that waits for the frame (export).
+  QImage draw(const ShaftFrameRequest& request, double* renderMs = nullptr, bool* first = nullptr);
+  /// On the renderer's thread: the visible parts' bounding box projected with the current
+  /// camera, in fractions (0..1, origin bottom left) of a viewport of width / height `aspect`
+  /// (left, bottom, right, top); all zero before the first frame.
+  std::array<double, 4> projectedBounds(double aspect) const;
   /// On the renderer's thread, before its first render: lower its priority (nice kNice on
   /// Linux), so that software OpenGL's rendering yields the processor to the GUI thread and the
   /// live session's worker.
@@ -67,7 +78,7 @@ public:
 Q_SIGNALS:
   /// The frame; renderMs is the wall time of the render; first marks the first frame (VTK's
   /// first render loads the driver and compiles its shaders).
-  void frameReady(const QImage& image, double renderMs, bool first);
+  void frameReady(const QImage& image, double renderMs, bool first, quint64 serial);
   void failed(const QString& reason);
 
 private:

@@ -12,7 +12,6 @@ namespace rotortwin::views
 {
 namespace
 {
-using CreateFunction = ShaftRenderBackend* (*)(QWidget*);
 using CreateFrameFunction = ShaftFrameBackend* (*)();
 
 /// Where the module is: installed beside the program, else in the build tree.
@@ -28,15 +27,14 @@ QStringList moduleCandidates()
 
 struct LoadedModule
 {
-  CreateFunction create = nullptr;
   CreateFrameFunction createFrame = nullptr;
   QString error;
 };
 
 LoadedModule& module()
 {
-  // Loaded on first use (the GUI thread for a view, the renderer's thread for a frame
-  // backend; the static's initialisation is thread-safe), and kept.
+  // Loaded on first use (on a renderer's thread; the static's initialisation is thread-safe),
+  // and kept.
   static LoadedModule loaded = []
   {
     LoadedModule m;
@@ -45,7 +43,8 @@ LoadedModule& module()
     {
       if (!QFileInfo::exists(path))
         continue;
-      auto* library = new QLibrary(path); // never unloaded: its widgets live until exit
+      auto* library =
+        new QLibrary(path); // never unloaded: its backends live until their threads end
       library->setLoadHints(QLibrary::ResolveAllSymbolsHint);
       if (!library->load())
       {
@@ -53,13 +52,10 @@ LoadedModule& module()
         delete library;
         continue;
       }
-      m.create = reinterpret_cast<CreateFunction>(library->resolve(kShaftRenderBackendEntry));
       m.createFrame =
         reinterpret_cast<CreateFrameFunction>(library->resolve(kShaftFrameBackendEntry));
-      if (m.create && m.createFrame)
+      if (m.createFrame)
         return m;
-      m.create = nullptr;
-      m.createFrame = nullptr;
       problems << QCoreApplication::translate("rotortwin::views::ShaftView",
                                               "%1 is not the 3D view's module")
                     .arg(path);
@@ -76,20 +72,6 @@ LoadedModule& module()
 
 std::atomic<bool> g_loaded{ false };
 } // namespace
-
-std::unique_ptr<ShaftRenderBackend> createShaftRenderBackend(QWidget* parent, QString* error)
-{
-  LoadedModule& m = module();
-  if (m.create)
-    g_loaded = true;
-  if (!m.create)
-  {
-    if (error)
-      *error = m.error;
-    return nullptr;
-  }
-  return std::unique_ptr<ShaftRenderBackend>(m.create(parent));
-}
 
 std::unique_ptr<ShaftFrameBackend> createShaftFrameBackend(QString* error)
 {

@@ -1,72 +1,29 @@
 #include "views/ShaftView.h"
 
-#include "views/ShaftRenderBackend.h"
+#include "views/ThreadedShaftView.h"
 
 #include <QCheckBox>
-#include <QDateTime>
 #include <QDoubleSpinBox>
-#include <QEvent>
 #include <QHBoxLayout>
-#include <QImageWriter>
 #include <QLabel>
-#include <QOpenGLWidget>
 #include <QSaveFile>
-#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace rotortwin::views
 {
 
-namespace
-{
-constexpr int kFrameIntervalMs = 33;
-/// Points of a harmonic orbit trail (one full cycle), and samples of a time-response trail.
-constexpr int kHarmonicTrailPoints = 73;
-constexpr std::size_t kTimeTrailSamples = 400;
-
-double interpolate(const std::vector<double>& z, const std::vector<double>& v, double at)
-{
-  if (z.empty() || v.size() < z.size())
-    return 0.0;
-  if (at <= z.front())
-    return v.front();
-  if (at >= z.back())
-    return v[z.size() - 1];
-  const std::size_t i =
-    static_cast<std::size_t>(std::upper_bound(z.begin(), z.end(), at) - z.begin());
-  const double u = (at - z[i - 1]) / (z[i] - z[i - 1]);
-  return v[i - 1] + u * (v[i] - v[i - 1]);
-}
-
-std::complex<double> interpolate(const std::vector<double>& z,
-                                 const std::vector<std::complex<double>>& v,
-                                 double at)
-{
-  if (z.empty() || v.size() < z.size())
-    return {};
-  if (at <= z.front())
-    return v.front();
-  if (at >= z.back())
-    return v[z.size() - 1];
-  const std::size_t i =
-    static_cast<std::size_t>(std::upper_bound(z.begin(), z.end(), at) - z.begin());
-  const double u = (at - z[i - 1]) / (z[i] - z[i - 1]);
-  return v[i - 1] + u * (v[i] - v[i - 1]);
-}
-} // namespace
+static_assert(ShaftView::kAutoScaleFraction == ThreadedShaftView::kAutoScaleFraction);
 
 ShaftView::ShaftView(QWidget* parent)
   : QWidget(parent)
-  , m_timer(new QTimer(this))
+  , m_render(new ThreadedShaftView(this))
 {
-  QString moduleError;
-  m_backend = createShaftRenderBackend(this, &moduleError);
-  m_render = m_backend ? m_backend->widget() : nullptr;
+  // Plays on Play only (a software OpenGL frame costs a processor for ~0.1 s).
+  m_render->setAnimated(false);
+  m_render->setCaptionVisible(false);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
@@ -79,7 +36,7 @@ ShaftView::ShaftView(QWidget* parent)
   m_speedBox = new QDoubleSpinBox(this);
   m_speedBox->setRange(0.01, 100.0);
   m_speedBox->setDecimals(2);
-  m_speedBox->setValue(m_speed);
+  m_speedBox->setValue(m_render->playbackSpeed());
   m_speedBox->setToolTip(
     tr("Playback speed: cycles per second (harmonic) or recorded seconds per second (time)"));
   connect(
@@ -87,18 +44,18 @@ ShaftView::ShaftView(QWidget* parent)
   m_scaleBox = new QDoubleSpinBox(this);
   m_scaleBox->setRange(0.0, 1e9);
   m_scaleBox->setDecimals(1);
-  m_scaleBox->setValue(m_scale);
+  m_scaleBox->setValue(m_render->amplitudeScale());
   m_scaleBox->setToolTip(tr("Amplitude scale: drawn displacement / true displacement"));
   connect(m_scaleBox,
           &QDoubleSpinBox::valueChanged,
           this,
           [this](double v)
           {
-            m_autoScale = false;
+            m_render->setAutoScale(false);
             setAmplitudeScale(v);
           });
   m_trailsBox = new QCheckBox(tr("Orbit trails"), this);
-  m_trailsBox->setChecked(m_trails);
+  m_trailsBox->setChecked(m_render->trailsVisible());
   connect(m_trailsBox, &QCheckBox::toggled, this, [this](bool on) { setTrailsVisible(on); });
   auto* reset = new QToolButton(this);
   reset->setText(tr("Reset view"));
@@ -107,6 +64,7 @@ ShaftView::ShaftView(QWidget* parent)
   // The motion's description is clipped rather than widening the window (full text in the
   // tooltip).
   m_label->setMinimumWidth(40);
+  m_label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   bar->addWidget(m_playButton);
   bar->addWidget(new QLabel(tr("Speed"), this));
   bar->addWidget(m_speedBox);
@@ -116,21 +74,8 @@ ShaftView::ShaftView(QWidget* parent)
   bar->addWidget(reset);
   bar->addWidget(m_label, 1);
   layout->addLayout(bar);
-  if (m_render)
-  {
-    layout->addWidget(m_render, 1);
-    m_render->installEventFilter(this);
-  }
-  else
-  {
-    auto* missing = new QLabel(moduleError, this);
-    missing->setWordWrap(true);
-    missing->setAlignment(Qt::AlignCenter);
-    layout->addWidget(missing, 1);
-  }
-
-  m_timer->setInterval(kFrameIntervalMs);
-  connect(m_timer, &QTimer::timeout, this, [this] { advance(); });
+  layout->addWidget(m_render, 1);
+  connect(m_render, &ThreadedShaftView::phaseChanged, this, [this] { updateLabel(); });
 }
 
 ShaftView::~ShaftView() = default;
@@ -138,165 +83,134 @@ ShaftView::~ShaftView() = default;
 void ShaftView::setShaft(const ShaftGeometry& geometry)
 {
   // A model edit that leaves the geometry as it was (live tuning of a bearing) keeps the
-  // actors and the user's camera.
-  if (geometry == m_geometry && !geometry.sections.empty())
-    return;
-  m_geometry = geometry;
-  if (m_backend)
-  {
-    m_backend->build(m_geometry);
-    m_backend->setTrailsVisible(m_trails);
-  }
-  resetCamera();
-  updateScene();
+  // user's camera; a new geometry goes back to the home view.
+  m_render->setShaft(geometry);
+}
+
+const ShaftGeometry& ShaftView::shaft() const
+{
+  return m_render->shaft();
 }
 
 void ShaftView::setMotion(const ShaftMotion& motion)
 {
-  m_motion = motion;
-  if (m_autoScale)
+  m_render->setMotion(motion);
   {
-    double maxDisp = 0.0;
-    if (m_motion.kind == ShaftMotion::Kind::Harmonic)
-    {
-      for (const auto& v : m_motion.x)
-        maxDisp = std::max(maxDisp, std::abs(v));
-      for (const auto& v : m_motion.y)
-        maxDisp = std::max(maxDisp, std::abs(v));
-    }
-    else if (m_motion.kind == ShaftMotion::Kind::TimeSamples)
-    {
-      for (const auto& row : m_motion.xSamples)
-        for (double v : row)
-          maxDisp = std::max(maxDisp, std::abs(v));
-      for (const auto& row : m_motion.ySamples)
-        for (double v : row)
-          maxDisp = std::max(maxDisp, std::abs(v));
-    }
-    if (maxDisp > 0.0 && std::isfinite(maxDisp))
-      m_scale = kAutoScaleFraction * std::max(m_geometry.lengthM(), 1e-3) / maxDisp;
     const QSignalBlocker block(m_scaleBox);
-    m_scaleBox->setValue(m_scale);
+    m_scaleBox->setValue(m_render->amplitudeScale());
   }
-  m_phase = 0.0;
-  updateScene();
+  m_render->setAnimationPhase(0.0);
+  if (motion.kind == ShaftMotion::Kind::None)
+    pause();
+  updateLabel();
+}
+
+const ShaftMotion& ShaftView::motion() const
+{
+  return m_render->motion();
 }
 
 void ShaftView::play()
 {
-  if (m_motion.kind == ShaftMotion::Kind::None)
+  if (motion().kind == ShaftMotion::Kind::None)
     return;
-  m_lastTickMs = QDateTime::currentMSecsSinceEpoch();
-  m_timer->start();
+  m_render->setAnimated(true);
   updateControls();
 }
 
 void ShaftView::pause()
 {
-  m_timer->stop();
+  m_render->setAnimated(false);
   updateControls();
 }
 
 bool ShaftView::isPlaying() const
 {
-  return m_timer->isActive();
+  return m_render->isAnimated();
 }
 
 void ShaftView::setPlaybackSpeed(double speed)
 {
   if (!(speed > 0.0) || !std::isfinite(speed))
     return;
-  m_speed = speed;
+  m_render->setPlaybackSpeed(speed);
   const QSignalBlocker block(m_speedBox);
   m_speedBox->setValue(speed);
+}
+
+double ShaftView::playbackSpeed() const
+{
+  return m_render->playbackSpeed();
 }
 
 void ShaftView::setAmplitudeScale(double scale)
 {
   if (!(scale >= 0.0) || !std::isfinite(scale))
     return;
-  m_scale = scale;
+  m_render->setAmplitudeScale(scale);
   {
     const QSignalBlocker block(m_scaleBox);
     m_scaleBox->setValue(scale);
   }
-  updateScene();
+  updateLabel();
+}
+
+double ShaftView::amplitudeScale() const
+{
+  return m_render->amplitudeScale();
+}
+
+void ShaftView::setAutoScale(bool on)
+{
+  m_render->setAutoScale(on);
 }
 
 void ShaftView::setTrailsVisible(bool visible)
 {
-  m_trails = visible;
-  if (m_backend)
-    m_backend->setTrailsVisible(visible);
+  m_render->setTrailsVisible(visible);
   const QSignalBlocker block(m_trailsBox);
   m_trailsBox->setChecked(visible);
-  if (m_render)
-    m_render->update();
+}
+
+bool ShaftView::trailsVisible() const
+{
+  return m_render->trailsVisible();
 }
 
 void ShaftView::setAnimationPhase(double phase)
 {
-  if (!std::isfinite(phase))
-    return;
-  m_phase = phase - std::floor(phase);
-  updateScene();
+  m_render->setAnimationPhase(phase);
 }
 
-double ShaftView::viewAspect() const
+double ShaftView::animationPhase() const
 {
-  return m_render && m_render->height() > 0 ? double(m_render->width()) / m_render->height() : 1.0;
+  return m_render->animationPhase();
 }
 
 void ShaftView::resetCamera()
 {
-  // Room for the deflection drawn at the automatic scale (the largest displacement is drawn
-  // at kAutoScaleFraction of the shaft length), whether or not a motion is shown yet.
-  const double extra = kAutoScaleFraction * std::max(m_geometry.lengthM(), 0.0);
-  m_cameraAtHome = true;
-  if (!m_backend)
-    return;
-  m_backend->resetCamera(viewAspect(), extra);
-  m_render->update();
+  m_render->resetCamera();
 }
 
 QRectF ShaftView::projectedRotorBounds() const
 {
-  if (!m_backend)
-    return {};
-  const auto b = m_backend->projectedBounds(viewAspect());
-  return QRectF(QPointF(b[0], b[1]), QPointF(b[2], b[3]));
+  return m_render->projectedRotorBounds();
 }
 
-bool ShaftView::eventFilter(QObject* watched, QEvent* event)
+QWidget* ShaftView::renderWidget() const
 {
-  if (m_render && watched == m_render)
-  {
-    switch (event->type())
-    {
-      case QEvent::MouseButtonPress:
-      case QEvent::Wheel:
-        m_cameraAtHome = false;
-        break;
-      case QEvent::Resize:
-        // The home view follows the window's shape until the user moves the camera.
-        if (m_cameraAtHome)
-          resetCamera();
-        break;
-      default:
-        break;
-    }
-  }
-  return QWidget::eventFilter(watched, event);
+  return m_render;
 }
 
 QImage ShaftView::renderImage()
 {
-  return m_render ? m_render->grabFramebuffer() : QImage();
+  return m_render->renderNow();
 }
 
 bool ShaftView::exportPng(const QString& path, QString* error)
 {
-  const QImage image = renderImage();
+  // The image shown (what the user sees; no wait for the renderer), or the first one.
+  const QImage image = m_render->frame().isNull() ? m_render->renderNow() : m_render->frame();
   QSaveFile file(path);
   const bool ok =
     !image.isNull() && file.open(QIODevice::WriteOnly) && image.save(&file, "PNG") && file.commit();
@@ -306,90 +220,23 @@ bool ShaftView::exportPng(const QString& path, QString* error)
   return ok;
 }
 
-void ShaftView::advance()
+void ShaftView::updateLabel()
 {
-  const qint64 now = QDateTime::currentMSecsSinceEpoch();
-  const double elapsedS = std::clamp((now - m_lastTickMs) / 1000.0, 0.0, 0.25);
-  m_lastTickMs = now;
-  double loopS = 1.0; // one harmonic cycle
-  if (m_motion.kind == ShaftMotion::Kind::TimeSamples && m_motion.sampleRateHz > 0.0)
-    loopS = std::max(1e-6, static_cast<double>(m_motion.sampleCount()) / m_motion.sampleRateHz);
-  setAnimationPhase(m_phase + elapsedS * m_speed / loopS);
-}
-
-void ShaftView::updateScene()
-{
-  const std::vector<double>& z = m_geometry.nodePositionsM;
-  const std::size_t n = z.size();
-  std::vector<double> x(n, 0.0), y(n, 0.0);
-  std::vector<std::vector<std::array<double, 2>>> trails(m_geometry.probes.size());
-  QString text = m_motion.label;
-
-  if (m_motion.kind == ShaftMotion::Kind::Harmonic && m_motion.x.size() >= n &&
-      m_motion.y.size() >= n)
+  const ShaftMotion& m = motion();
+  QString text = m.label;
+  const double phase = animationPhase();
+  if (m.kind == ShaftMotion::Kind::Harmonic)
+    text += tr("   phase %1°").arg(360.0 * phase, 0, 'f', 0);
+  else if (m.kind == ShaftMotion::Kind::TimeSamples && m.sampleCount() > 0 && m.sampleRateHz > 0.0)
   {
-    const double theta = 2.0 * std::numbers::pi * m_phase;
-    const std::complex<double> e = std::polar(1.0, theta);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      x[i] = m_scale * (m_motion.x[i] * e).real();
-      y[i] = m_scale * (m_motion.y[i] * e).real();
-    }
-    for (std::size_t p = 0; p < m_geometry.probes.size(); ++p)
-    {
-      const double zp = m_geometry.probes[p].positionM;
-      const auto X = interpolate(z, m_motion.x, zp);
-      const auto Y = interpolate(z, m_motion.y, zp);
-      for (int k = 0; k < kHarmonicTrailPoints; ++k)
-      {
-        const auto ek = std::polar(1.0, 2.0 * std::numbers::pi * k / (kHarmonicTrailPoints - 1));
-        trails[p].push_back({ m_scale * (X * ek).real(), m_scale * (Y * ek).real() });
-      }
-    }
-    text += tr("   phase %1°").arg(360.0 * m_phase, 0, 'f', 0);
+    const std::size_t count = m.sampleCount();
+    const std::size_t k = std::min(count - 1, static_cast<std::size_t>(phase * count));
+    text += tr("   t = %1 s").arg(k / m.sampleRateHz, 0, 'f', 4);
   }
-  else if (m_motion.kind == ShaftMotion::Kind::TimeSamples && m_motion.sampleCount() > 0)
-  {
-    const std::size_t count = m_motion.sampleCount();
-    const std::size_t k = std::min(count - 1, static_cast<std::size_t>(m_phase * count));
-    auto row =
-      [&](const std::vector<std::vector<double>>& s, std::size_t j, std::vector<double>& out)
-    {
-      for (std::size_t i = 0; i < n && i < s[j].size(); ++i)
-        out[i] = m_scale * s[j][i];
-    };
-    row(m_motion.xSamples, k, x);
-    if (k < m_motion.ySamples.size())
-      row(m_motion.ySamples, k, y);
-    const std::size_t first = k >= kTimeTrailSamples ? k - kTimeTrailSamples : 0;
-    std::vector<double> xs(n), ys(n);
-    for (std::size_t j = first; j <= k; ++j)
-    {
-      std::fill(xs.begin(), xs.end(), 0.0);
-      std::fill(ys.begin(), ys.end(), 0.0);
-      row(m_motion.xSamples, j, xs);
-      if (j < m_motion.ySamples.size())
-        row(m_motion.ySamples, j, ys);
-      for (std::size_t p = 0; p < m_geometry.probes.size(); ++p)
-      {
-        const double zp = m_geometry.probes[p].positionM;
-        trails[p].push_back({ interpolate(z, xs, zp), interpolate(z, ys, zp) });
-      }
-    }
-    if (m_motion.sampleRateHz > 0.0)
-      text += tr("   t = %1 s").arg(k / m_motion.sampleRateHz, 0, 'f', 4);
-  }
-  if (m_motion.kind != ShaftMotion::Kind::None)
-    text += tr("   scale x%1").arg(m_scale, 0, 'g', 3);
-
+  if (m.kind != ShaftMotion::Kind::None)
+    text += tr("   scale x%1").arg(amplitudeScale(), 0, 'g', 3);
   m_label->setText(text);
   m_label->setToolTip(text);
-  if (!m_backend)
-    return;
-  m_backend->setDeflection(x, y);
-  m_backend->setTrails(trails);
-  m_backend->setLabel(text);
-  m_render->update();
 }
 
 void ShaftView::updateControls()

@@ -21,8 +21,22 @@ namespace rotortwin::views
 
 namespace
 {
-/// Points of a harmonic orbit trail (one full cycle).
+/// Points of a harmonic orbit trail (one full cycle), and samples of a time-response trail.
 constexpr int kTrailPoints = 73;
+constexpr std::size_t kTimeTrailSamples = 400;
+
+double interpolate(const std::vector<double>& z, const std::vector<double>& v, double at)
+{
+  if (z.empty() || v.size() < z.size())
+    return 0.0;
+  if (at <= z.front())
+    return v.front();
+  if (at >= z.back())
+    return v[z.size() - 1];
+  const auto i = static_cast<std::size_t>(std::upper_bound(z.begin(), z.end(), at) - z.begin());
+  const double u = (at - z[i - 1]) / (z[i] - z[i - 1]);
+  return v[i - 1] + u * (v[i] - v[i - 1]);
+}
 
 std::complex<double> interpolate(const std::vector<double>& z,
                                  const std::vector<std::complex<double>>& v,
@@ -58,7 +72,14 @@ ThreadedShaftView::ThreadedShaftView(QWidget* parent)
 
   m_renderer = new ShaftFrameRenderer;
   m_renderer->moveToThread(&m_thread);
-  connect(m_renderer, &ShaftFrameRenderer::frameReady, this, &ThreadedShaftView::onFrame);
+  connect(m_renderer,
+          &ShaftFrameRenderer::frameReady,
+          this,
+          [this](const QImage& image, double renderMs, bool first, quint64 serial)
+          {
+            m_busy = false;
+            onFrame(image, renderMs, first, serial);
+          });
   connect(m_renderer,
           &ShaftFrameRenderer::failed,
           this,
@@ -81,8 +102,13 @@ ThreadedShaftView::ThreadedShaftView(QWidget* parent)
             const qint64 now = QDateTime::currentMSecsSinceEpoch();
             const double dt = std::clamp((now - m_lastTickMs) / 1000.0, 0.0, 0.25);
             m_lastTickMs = now;
-            m_phase = std::fmod(m_phase + dt * m_cyclesPerS, 1.0);
-            if (isVisible() && m_motion.kind == ShaftMotion::Kind::Harmonic)
+            double loopS = 1.0; // one harmonic cycle
+            if (m_motion.kind == ShaftMotion::Kind::TimeSamples && m_motion.sampleRateHz > 0.0)
+              loopS =
+                std::max(1e-6, static_cast<double>(m_motion.sampleCount()) / m_motion.sampleRateHz);
+            m_phase = std::fmod(m_phase + dt * m_cyclesPerS / loopS, 1.0);
+            Q_EMIT phaseChanged(m_phase);
+            if (isVisible() && m_motion.kind != ShaftMotion::Kind::None)
               requestFrame();
           });
   m_lastTickMs = QDateTime::currentMSecsSinceEpoch();
@@ -120,7 +146,16 @@ void ThreadedShaftView::setMotion(const ShaftMotion& motion)
     for (const auto& v : m_motion.y)
       maxDisp = std::max(maxDisp, std::abs(v));
   }
-  if (maxDisp > 0.0 && std::isfinite(maxDisp))
+  else if (m_motion.kind == ShaftMotion::Kind::TimeSamples)
+  {
+    for (const auto& row : m_motion.xSamples)
+      for (double v : row)
+        maxDisp = std::max(maxDisp, std::abs(v));
+    for (const auto& row : m_motion.ySamples)
+      for (double v : row)
+        maxDisp = std::max(maxDisp, std::abs(v));
+  }
+  if (m_autoScale && maxDisp > 0.0 && std::isfinite(maxDisp))
     m_scale = kAutoScaleFraction * std::max(m_geometry.lengthM(), 1e-3) / maxDisp;
   const QString text = m_motion.label.isEmpty()
                          ? QString()
@@ -132,7 +167,98 @@ void ThreadedShaftView::setMotion(const ShaftMotion& motion)
 
 void ThreadedShaftView::setAnimated(bool on)
 {
+  if (on && !m_timer->isActive())
+    m_lastTickMs = QDateTime::currentMSecsSinceEpoch();
   on ? m_timer->start() : m_timer->stop();
+}
+
+bool ThreadedShaftView::isAnimated() const
+{
+  return m_timer->isActive();
+}
+
+void ThreadedShaftView::setPlaybackSpeed(double speed)
+{
+  if (speed > 0.0 && std::isfinite(speed))
+    m_cyclesPerS = speed;
+}
+
+void ThreadedShaftView::setAnimationPhase(double phase)
+{
+  if (!std::isfinite(phase))
+    return;
+  m_phase = phase - std::floor(phase);
+  Q_EMIT phaseChanged(m_phase);
+  requestFrame();
+}
+
+void ThreadedShaftView::setAmplitudeScale(double scale)
+{
+  if (!(scale >= 0.0) || !std::isfinite(scale))
+    return;
+  m_scale = scale;
+  requestFrame();
+}
+
+void ThreadedShaftView::setTrailsVisible(bool visible)
+{
+  m_trailsVisible = visible;
+  requestFrame();
+}
+
+void ThreadedShaftView::setCaptionVisible(bool visible)
+{
+  m_label->setVisible(visible);
+  requestFrame();
+}
+
+void ThreadedShaftView::resetCamera()
+{
+  m_resetCamera = true;
+  m_cameraAtHome = true;
+  m_azimuthDeg = m_elevationDeg = 0.0;
+  m_zoom = 1.0;
+  requestFrame();
+}
+
+QImage ThreadedShaftView::renderNow()
+{
+  if (!m_renderer || !m_failure.isEmpty() || m_geometry.sections.empty())
+    return m_image;
+  ShaftFrameRequest r = takeRequest();
+  m_wanted = false;
+  QImage image;
+  double ms = 0.0;
+  bool first = false;
+  ShaftFrameRenderer* renderer = m_renderer;
+  // Queued behind a frame being drawn; that frame's image is then older than this one and
+  // dropped when it arrives.
+  QMetaObject::invokeMethod(
+    renderer,
+    [renderer, &r, &image, &ms, &first] { image = renderer->draw(r, &ms, &first); },
+    Qt::BlockingQueuedConnection);
+  if (!image.isNull())
+    onFrame(image, ms, first, r.serial);
+  return image;
+}
+
+QRectF ThreadedShaftView::projectedRotorBounds()
+{
+  renderNow();
+  std::array<double, 4> b{};
+  const double aspect = imageAspect();
+  ShaftFrameRenderer* renderer = m_renderer;
+  QMetaObject::invokeMethod(
+    renderer,
+    [renderer, aspect, &b] { b = renderer->projectedBounds(aspect); },
+    Qt::BlockingQueuedConnection);
+  return QRectF(QPointF(b[0], b[1]), QPointF(b[2], b[3]));
+}
+
+double ThreadedShaftView::imageAspect() const
+{
+  const QRect area = imageRect();
+  return area.height() > 0 ? double(area.width()) / area.height() : 1.0;
 }
 
 QRect ThreadedShaftView::imageRect() const
@@ -165,10 +291,19 @@ void ThreadedShaftView::dispatch()
   // While hidden only the first frame is drawn (it compiles VTK's shaders, so the view is
   // ready when it is first shown).
   // Nothing is drawn before there is a shaft (the first frame shows it, the note stays until).
-  if (!m_renderer || !m_wanted || !m_failure.isEmpty() || m_geometry.sections.empty() ||
+  if (!m_renderer || m_busy || !m_wanted || !m_failure.isEmpty() || m_geometry.sections.empty() ||
       (!isVisible() && m_framesShown > 0))
     return;
   m_wanted = false;
+  ShaftFrameRequest r = takeRequest();
+  m_busy = true;
+  ShaftFrameRenderer* renderer = m_renderer;
+  QMetaObject::invokeMethod(
+    renderer, [renderer, r = std::move(r)] { renderer->render(r); }, Qt::QueuedConnection);
+}
+
+ShaftFrameRequest ThreadedShaftView::takeRequest()
+{
   ShaftFrameRequest r;
   r.geometry = std::move(m_newGeometry);
   m_newGeometry.reset();
@@ -176,6 +311,8 @@ void ThreadedShaftView::dispatch()
   r.azimuthDeg = m_azimuthDeg;
   r.elevationDeg = m_elevationDeg;
   r.zoom = m_zoom;
+  r.trailsVisible = m_trailsVisible;
+  r.serial = ++m_serial;
   m_resetCamera = false;
   m_azimuthDeg = m_elevationDeg = 0.0;
   m_zoom = 1.0;
@@ -210,15 +347,47 @@ void ThreadedShaftView::dispatch()
       }
     }
   }
-  m_busy = true;
-  ShaftFrameRenderer* renderer = m_renderer;
-  QMetaObject::invokeMethod(
-    renderer, [renderer, r = std::move(r)] { renderer->render(r); }, Qt::QueuedConnection);
+  else if (m_motion.kind == ShaftMotion::Kind::TimeSamples && m_motion.sampleCount() > 0)
+  {
+    // Sample k of the loop at this phase; the trails hold the last kTimeTrailSamples samples.
+    const std::size_t count = m_motion.sampleCount();
+    const std::size_t k = std::min(count - 1, static_cast<std::size_t>(m_phase * count));
+    auto row =
+      [&](const std::vector<std::vector<double>>& s, std::size_t j, std::vector<double>& out)
+    {
+      for (std::size_t i = 0; i < n && i < s[j].size(); ++i)
+        out[i] = m_scale * s[j][i];
+    };
+    row(m_motion.xSamples, k, r.x);
+    if (k < m_motion.ySamples.size())
+      row(m_motion.ySamples, k, r.y);
+    const std::size_t first = k >= kTimeTrailSamples ? k - kTimeTrailSamples : 0;
+    std::vector<double> xs(n), ys(n);
+    for (std::size_t j = first; j <= k; ++j)
+    {
+      std::fill(xs.begin(), xs.end(), 0.0);
+      std::fill(ys.begin(), ys.end(), 0.0);
+      row(m_motion.xSamples, j, xs);
+      if (j < m_motion.ySamples.size())
+        row(m_motion.ySamples, j, ys);
+      for (std::size_t p = 0; p < m_geometry.probes.size(); ++p)
+      {
+        const double zp = m_geometry.probes[p].positionM;
+        r.trails[p].push_back({ interpolate(z, xs, zp), interpolate(z, ys, zp) });
+      }
+    }
+  }
+  return r;
 }
 
-void ThreadedShaftView::onFrame(const QImage& image, double renderMs, bool first)
+void ThreadedShaftView::onFrame(const QImage& image, double renderMs, bool first, quint64 serial)
 {
-  m_busy = false;
+  if (serial < m_shownSerial)
+  {
+    dispatch();
+    return;
+  }
+  m_shownSerial = serial;
   m_image = image;
   ++m_framesShown;
   if (first)
@@ -256,6 +425,9 @@ void ThreadedShaftView::paintEvent(QPaintEvent*)
 void ThreadedShaftView::resizeEvent(QResizeEvent* event)
 {
   QWidget::resizeEvent(event);
+  // The home view follows the view's shape until the user moves the camera.
+  if (m_cameraAtHome)
+    m_resetCamera = true;
   requestFrame();
 }
 
@@ -268,6 +440,7 @@ void ThreadedShaftView::showEvent(QShowEvent* event)
 void ThreadedShaftView::mousePressEvent(QMouseEvent* event)
 {
   m_dragFrom = event->position().toPoint();
+  m_cameraAtHome = false;
   event->accept();
 }
 
@@ -287,10 +460,7 @@ void ThreadedShaftView::mouseMoveEvent(QMouseEvent* event)
 
 void ThreadedShaftView::mouseDoubleClickEvent(QMouseEvent* event)
 {
-  m_resetCamera = true;
-  m_azimuthDeg = m_elevationDeg = 0.0;
-  m_zoom = 1.0;
-  requestFrame();
+  resetCamera();
   event->accept();
 }
 
@@ -300,6 +470,7 @@ void ThreadedShaftView::wheelEvent(QWheelEvent* event)
   if (delta == 0)
     return;
   m_zoom *= std::pow(1.1, delta / 120.0);
+  m_cameraAtHome = false;
   requestFrame();
   event->accept();
 }

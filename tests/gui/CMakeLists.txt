@@ -4,6 +4,9 @@ rotortwin_add_test(NAME WorkbenchGuiTest SOURCES WorkbenchGuiTest.cpp
   LIBS rotortwin_workbench LABELS gui TIMEOUT 600)
 rotortwin_add_test(NAME ReportViewsGuiTest SOURCES ReportViewsGuiTest.cpp
   LIBS rotortwin_workbench LABELS gui TIMEOUT 600)
+# Issue 9: the 3D shaft tab opened with the mouse (its picture rendered off the GUI thread).
+rotortwin_add_test(NAME ShaftTabGuiTest SOURCES ShaftTabGuiTest.cpp
+  LIBS rotortwin_workbench LABELS gui TIMEOUT 300)
 rotortwin_add_test(NAME WorkbenchUnitTest SOURCES WorkbenchUnitTest.cpp
   LIBS rotortwin_workbench LABELS gui)
 set_tests_properties(WorkbenchUnitTest PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -25,7 +25,6 @@
 #include "workbench/RotorSchematicWidget.h"
 #include "workbench/SimulationPanel.h"
 #include "workbench/WorkbenchApplication.h"
-#include <QOpenGLWidget>
 
 #include <QApplication>
 #include <QChart>

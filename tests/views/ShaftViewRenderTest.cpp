@@ -11,7 +11,6 @@
 /// Run under an X server with GLX (xvfb-run); a QOpenGLWidget has no context on the offscreen
 /// platform.
 #include "views/ShaftView.h"
-#include <QOpenGLWidget>
 
 #include <QApplication>
 #include <QDir>

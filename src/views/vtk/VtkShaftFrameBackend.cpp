@@ -44,10 +44,8 @@ public:
     }
     const double aspect = double(r.sizePx.width()) / r.sizePx.height();
     if (r.geometry)
-    {
       m_actors->build(*r.geometry);
-      m_actors->setTrailsVisible(true);
-    }
+    m_actors->setTrailsVisible(r.trailsVisible);
     m_actors->setDeflection(r.x, r.y);
     m_actors->setTrails(r.trails);
     m_actors->setLabel(QString());
@@ -84,6 +82,13 @@ public:
                   src + static_cast<std::size_t>(row) * w * 4,
                   static_cast<std::size_t>(w) * 4);
     return image;
+  }
+
+  std::array<double, 4> projectedBounds(double aspect) const override
+  {
+    if (!m_actors)
+      return { 0.0, 0.0, 0.0, 0.0 };
+    return m_actors->projectedBounds(aspect);
   }
 
   void release() override
