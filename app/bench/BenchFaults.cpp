@@ -12,12 +12,12 @@
 #include "core/Conventions.h"
 
 #include "model/ModelFile.h"
+#include "sim/ParameterPath.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RotorAssembler.h"
 #include "sim/faults/FaultForceIdentifier.h"
 #include "sim/faults/LoadCaseStudy.h"
-#include "sim/faults/ProbeReceptance.h"
 #include "sim/updating/ModelUpdater.h"
-#include "sim/updating/ParameterPath.h"
 
 #include <time.h>
 
@@ -65,12 +65,12 @@ std::vector<updating::UpdateTarget> updateTargets(const std::vector<std::string>
                                                   model::Rotor& truth)
 {
   for (std::size_t k = 0; k < paths.size(); ++k)
-    updating::ParameterPath(paths[k], truth).scale(truth, factors[k]);
+    sim::ParameterPath(paths[k], truth).scale(truth, factors[k]);
   RotorAssembler assembler(truth);
   std::vector<updating::UpdateTarget> targets;
   for (double rpm : { 900.0, 1800.0 })
   {
-    const Eigen::VectorXcd r = faults::unbalanceProbePhasors(assembler, rpm);
+    const Eigen::VectorXcd r = sim::unbalanceProbePhasors(assembler, rpm);
     for (Eigen::Index p = 0; p < r.size(); ++p)
     {
       updating::UpdateTarget t;
@@ -107,10 +107,10 @@ nlohmann::json updateBench(bool plain)
   const Timing t = timeBest(plain ? 1 : 3, [&] { res = updater.run(options); });
   double worst = 0.0;
   for (std::size_t k = 0; k < kUpdatePaths.size(); ++k)
-    worst = std::max(worst,
-                     std::abs(res.parameters[k].value /
-                                updating::ParameterPath(kUpdatePaths[k], truth).value(truth) -
-                              1.0));
+    worst = std::max(
+      worst,
+      std::abs(res.parameters[k].value / sim::ParameterPath(kUpdatePaths[k], truth).value(truth) -
+               1.0));
   return nlohmann::json{ { "milliseconds", t.wallMs },
                          { "cpu_ms", t.cpuMs },
                          { "goal_ms", 1000 },
@@ -127,7 +127,7 @@ std::vector<faults::HarmonicMeasurement> identifyData(const RotorAssembler& asse
 {
   std::vector<faults::HarmonicMeasurement> data;
   for (double rpm : { 900.0, 1200.0, 1500.0, 1800.0, 2400.0 })
-    data.push_back({ rpm, 1, faults::unbalanceProbePhasors(assembler, rpm) });
+    data.push_back({ rpm, 1, sim::unbalanceProbePhasors(assembler, rpm) });
   return data;
 }
 

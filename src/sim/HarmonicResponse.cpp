@@ -1,5 +1,7 @@
 #include "sim/HarmonicResponse.h"
 
+#include "sim/DynamicStiffness.h"
+
 #include <Eigen/LU>
 
 #include <cmath>
@@ -59,16 +61,13 @@ std::vector<int> HarmonicResponseSolver::orders() const
 
 namespace
 {
-/// Z = K(Omega) - (n Omega)^2 M + i n Omega (C(Omega) + Omega G).
+/// Z(n, Omega) of the system at spin speed omega (DynamicStiffness.h).
 Eigen::MatrixXcd dynamicStiffness(const ResponseSystem& system, double omega, int order)
 {
-  const Eigen::Index n = system.size();
   Eigen::MatrixXd K, C;
   system.stiffnessDampingAt(omega, K, C);
-  const double w = order * omega;
-  Eigen::MatrixXcd Z(n, n);
-  Z.real() = K - (w * w) * system.mass();
-  Z.imag() = w * (C + omega * system.gyroscopic());
+  Eigen::MatrixXcd Z;
+  formDynamicStiffness(system.mass(), C, system.gyroscopic(), K, omega, order, Z);
   return Z;
 }
 } // namespace

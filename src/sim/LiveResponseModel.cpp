@@ -1,12 +1,12 @@
 #include "sim/LiveResponseModel.h"
 #include "core/Conventions.h"
 
-#include "sim/IllinoisRoot.h"
-
 #include "sim/BearingElement.h"
+#include "sim/DynamicStiffness.h"
 #include "sim/HarmonicLoad.h"
 #include "sim/MacTracking.h"
 #include "sim/ModalAnalysis.h"
+#include "sim/ModeTracking.h"
 #include "sim/ResponseBasis.h"
 #include "sim/ResponseSystem.h"
 #include "sim/RigidDiskElement.h"
@@ -209,9 +209,8 @@ Eigen::VectorXcd LiveResponseModel::Impl::solve(double speedRpm) const
   const double w = speedRpm * kRpmToRadPerS;
   Eigen::MatrixXd K, C;
   stiffnessDamping(speedRpm, K, C);
-  Eigen::MatrixXcd Z(r, r);
-  Z.real() = K - (w * w) * Mr;
-  Z.imag() = w * (C + w * Gr);
+  Eigen::MatrixXcd Z;
+  formDynamicStiffness(Mr, C, Gr, K, w, 1, Z);
   const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(Z);
   Eigen::VectorXcd p = lu.solve((w * w) * forceR);
   if (!p.allFinite())
@@ -583,9 +582,8 @@ PlaneInfluence LiveResponseModel::planeInfluenceAt(double speedRpm) const
   const double w = speedRpm * kRpmToRadPerS;
   Eigen::MatrixXd K, C;
   m.stiffnessDamping(speedRpm, K, C);
-  Eigen::MatrixXcd Z(m.r, m.r);
-  Z.real() = K - (w * w) * m.Mr;
-  Z.imag() = w * (C + w * m.Gr);
+  Eigen::MatrixXcd Z;
+  formDynamicStiffness(m.Mr, C, m.Gr, K, w, 1, Z);
   const auto disks = static_cast<Eigen::Index>(m.diskRows.size());
   // Forward unit unbalance at disk d: F_x = Omega^2, F_y = -i Omega^2 (HarmonicLoad.h).
   Eigen::MatrixXcd forcing(m.r, disks);
@@ -712,6 +710,60 @@ void LiveResponseModel::computeSweep(const LiveResponseRequest& request, LiveRes
   out.responseMs = msSince(t0);
 }
 
+namespace
+{
+/// The live model's reduced modes for the one tracking routine (ModeTracking.h): on the compact
+/// basis (Campbell) or the whole reduced basis (critical speeds), continued between trial speeds
+/// by inverse iteration.
+class LiveModes : public ModeSource
+{
+public:
+  LiveModes(const LiveResponseModel::Impl& model, const Eigen::MatrixXd* compact)
+    : m_model(model)
+    , m_compact(compact)
+  {
+  }
+
+  std::vector<ComplexMode> modesAt(double speedRpm, std::size_t count) const override
+  {
+    std::vector<ComplexMode> out;
+    for (const ReducedMode& r : m_model.modes(speedRpm, count, m_compact))
+      out.push_back(modeOf(r));
+    return out;
+  }
+
+  ComplexMode follow(double speedRpm,
+                     const ComplexMode& from,
+                     std::size_t candidates) const override
+  {
+    ReducedMode next{ from.eigenvalue, from.coordinates };
+    if (m_model.continueMode(speedRpm, next))
+      return modeOf(next);
+    return ModeSource::follow(speedRpm, from, candidates);
+  }
+
+private:
+  ComplexMode modeOf(const ReducedMode& r) const
+  {
+    ComplexMode m;
+    m.eigenvalue = r.lambda;
+    const double wn = std::abs(r.lambda);
+    m.naturalFrequencyHz = wn / kTwoPi;
+    m.dampedFrequencyHz = r.lambda.imag() / kTwoPi;
+    m.dampingRatio = -r.lambda.real() / wn;
+    m.logDecrement = std::abs(m.dampingRatio) >= 1.0
+                       ? std::numeric_limits<double>::infinity()
+                       : kTwoPi * m.dampingRatio / std::sqrt(1.0 - m.dampingRatio * m.dampingRatio);
+    m.whirl = m_model.whirlOf(r.p, &m.whirlIndex);
+    m.coordinates = r.p;
+    return m;
+  }
+
+  const LiveResponseModel::Impl& m_model;
+  const Eigen::MatrixXd* m_compact;
+};
+} // namespace
+
 void LiveResponseModel::computeCampbell(const LiveResponseRequest& request, LiveResponse& out) const
 {
   const Impl& m = *m_impl;
@@ -725,173 +777,41 @@ void LiveResponseModel::computeCampbell(const LiveResponseRequest& request, Live
     if (!std::isfinite(s) || s < 0 || !covers(s))
       throw std::invalid_argument("live response: Campbell speed " + std::to_string(s) +
                                   " rpm is outside 0 .. the model's maximum speed");
-  CampbellDiagram& d = out.campbell;
-  d.speedsRpm = request.campbellSpeedsRpm;
   Eigen::MatrixXd psi;
   if (request.compactCampbell)
   {
-    const auto [lo, hi] = std::minmax_element(d.speedsRpm.begin(), d.speedsRpm.end());
+    const auto [lo, hi] =
+      std::minmax_element(request.campbellSpeedsRpm.begin(), request.campbellSpeedsRpm.end());
     psi = m.compactBasis(0.5 * (*lo + *hi), request.campbellModes + request.extraCandidates);
   }
-  const Eigen::MatrixXd* compact = request.compactCampbell ? &psi : nullptr;
-  std::vector<Eigen::VectorXcd> tracked;
-  auto point = [&](const ReducedMode& mode, double mac)
-  {
-    CampbellPoint pt;
-    const double wn = std::abs(mode.lambda);
-    pt.naturalFrequencyHz = wn / kTwoPi;
-    pt.dampedFrequencyHz = mode.lambda.imag() / kTwoPi;
-    pt.dampingRatio = -mode.lambda.real() / wn;
-    pt.logDecrement =
-      std::abs(pt.dampingRatio) >= 1.0
-        ? std::numeric_limits<double>::infinity()
-        : kTwoPi * pt.dampingRatio / std::sqrt(1.0 - pt.dampingRatio * pt.dampingRatio);
-    pt.whirl = m.whirlOf(mode.p, nullptr);
-    pt.mac = mac;
-    return pt;
-  };
-  for (std::size_t s = 0; s < d.speedsRpm.size(); ++s)
-  {
-    if (cancelled(request))
-    {
-      out.cancelled = true;
-      return;
-    }
-    const double speed = campbellAnalysisSpeed(d.speedsRpm[s]);
-    if (s == 0)
-    {
-      for (const auto& mode : m.modes(speed, request.campbellModes, compact))
-      {
-        CampbellTrack t;
-        t.points.push_back(point(mode, 1.0));
-        t.coordinates.push_back(mode.p);
-        t.whirl = t.points.back().whirl;
-        d.tracks.push_back(std::move(t));
-        tracked.push_back(mode.p);
-      }
-      continue;
-    }
-    const auto modes = m.modes(speed, request.campbellModes + request.extraCandidates, compact);
-    std::vector<Eigen::VectorXcd> current;
-    for (const auto& mode : modes)
-      current.push_back(mode.p);
-    const auto matches = matchByMac(tracked, current);
-    for (std::size_t t = 0; t < d.tracks.size(); ++t)
-    {
-      if (matches[t].current < 0)
-        throw std::runtime_error("live response: fewer modes than Campbell tracks at " +
-                                 std::to_string(d.speedsRpm[s]) + " rpm");
-      const auto& mode = modes[static_cast<std::size_t>(matches[t].current)];
-      auto& track = d.tracks[t];
-      track.points.push_back(point(mode, matches[t].mac));
-      track.coordinates.push_back(mode.p);
-      track.whirl = track.points.back().whirl;
-      tracked[t] = mode.p;
-    }
-  }
-  out.campbellMs = msSince(t0);
+  const LiveModes source(m, request.compactCampbell ? &psi : nullptr);
+  out.campbell = trackCampbell(source,
+                               request.campbellSpeedsRpm,
+                               { request.campbellModes, request.extraCandidates },
+                               "live response",
+                               request.cancel,
+                               &out.cancelled);
+  if (!out.cancelled)
+    out.campbellMs = msSince(t0);
 }
 
 void LiveResponseModel::computeCriticalSpeeds(const LiveResponseRequest& request,
                                               LiveResponse& out) const
 {
-  const Impl& m = *m_impl;
   const auto t0 = std::chrono::steady_clock::now();
   out.criticalSpeeds.clear();
   const CampbellDiagram& d = out.campbell;
   if (!request.criticalSpeeds || d.tracks.empty() || d.speedsRpm.size() < 2 || out.cancelled)
     return;
-  if (!(request.criticalToleranceRpm > 0))
-    throw std::invalid_argument("live response: critical-speed tolerance must be positive");
-  const std::size_t candidates = request.campbellModes + request.extraCandidates;
-
-  // The tracked mode at a trial speed, continued from `mode` (inverse iteration; a full reduced
-  // eigen solve matched by MAC when that fails).
-  auto modeAt = [&](double speedRpm, const ReducedMode& from)
-  {
-    ReducedMode next = from;
-    if (m.continueMode(campbellAnalysisSpeed(speedRpm), next))
-      return next;
-    const auto modes = m.modes(campbellAnalysisSpeed(speedRpm), candidates);
-    double best = -1.0;
-    for (const auto& c : modes)
-      if (const double mac = modalAssuranceCriterion(from.p, c.p); mac > best)
-      {
-        best = mac;
-        next = c;
-      }
-    if (best < 0)
-      throw std::runtime_error("live response: no mode to track at " + std::to_string(speedRpm) +
-                               " rpm");
-    return next;
-  };
-  auto lambdaOf = [](const CampbellPoint& pt)
-  {
-    const double wn = kTwoPi * pt.naturalFrequencyHz;
-    return std::complex<double>(-pt.dampingRatio * wn, kTwoPi * pt.dampedFrequencyHz);
-  };
-
-  for (std::size_t t = 0; t < d.tracks.size(); ++t)
-    for (const int n : request.criticalOrders)
-    {
-      if (n < 1)
-        throw std::invalid_argument("live response: critical-speed orders must be positive");
-      const auto& track = d.tracks[t];
-      auto gridG = [&](std::size_t i)
-      { return 60.0 * track.points[i].dampedFrequencyHz - n * d.speedsRpm[i]; };
-      for (std::size_t i = 0; i + 1 < d.speedsRpm.size(); ++i)
-      {
-        if (cancelled(request))
-        {
-          out.cancelled = true;
-          return;
-        }
-        double a = d.speedsRpm[i], b = d.speedsRpm[i + 1], ga = gridG(i), gb = gridG(i + 1);
-        if (ga == 0.0 && i > 0)
-          continue;
-        if (ga * gb > 0 || (ga == 0.0 && gb == 0.0))
-          continue;
-        ReducedMode mode{ lambdaOf(track.points[i + 1]), track.coordinates[i + 1] };
-        double root = gb == 0.0 ? b : a;
-        if (ga == 0.0)
-          mode = { lambdaOf(track.points[i]), track.coordinates[i] };
-        if (ga != 0.0 && gb != 0.0)
-        {
-          // g(s) = 60 f_d(s) - n s [rpm], the mode followed from each point to the next.
-          root = illinoisRoot(a,
-                              b,
-                              ga,
-                              gb,
-                              request.criticalToleranceRpm,
-                              [&](double c)
-                              {
-                                mode = modeAt(c, mode);
-                                return 60.0 * mode.lambda.imag() / kTwoPi - n * c;
-                              });
-        }
-        CriticalSpeed cs;
-        cs.order = n;
-        cs.track = t;
-        cs.speedRpm = root;
-        cs.reducedSpeedRpm = root;
-        const double wn = std::abs(mode.lambda);
-        cs.frequencyHz = mode.lambda.imag() / kTwoPi;
-        cs.dampingRatio = -mode.lambda.real() / wn;
-        cs.logDecrement =
-          std::abs(cs.dampingRatio) >= 1.0
-            ? std::numeric_limits<double>::infinity()
-            : kTwoPi * cs.dampingRatio / std::sqrt(1.0 - cs.dampingRatio * cs.dampingRatio);
-        cs.whirl = m.whirlOf(mode.p, nullptr);
-        const double lo = d.speedsRpm.front(), hi = d.speedsRpm.back();
-        if (root >= std::min(lo, hi) - request.criticalToleranceRpm &&
-            root <= std::max(lo, hi) + request.criticalToleranceRpm)
-          out.criticalSpeeds.push_back(cs);
-      }
-    }
-  std::sort(out.criticalSpeeds.begin(),
-            out.criticalSpeeds.end(),
-            [](const CriticalSpeed& x, const CriticalSpeed& y) { return x.speedRpm < y.speedRpm; });
-  out.criticalMs = msSince(t0);
+  CriticalSearch search; // bracketCriticalSpeeds checks the tolerance and the orders
+  search.orders = request.criticalOrders;
+  search.toleranceRpm = request.criticalToleranceRpm;
+  search.candidates = request.campbellModes + request.extraCandidates;
+  search.cancel = request.cancel;
+  out.criticalSpeeds =
+    bracketCriticalSpeeds(LiveModes(*m_impl, nullptr), d, search, &out.cancelled);
+  if (!out.cancelled)
+    out.criticalMs = msSince(t0);
 }
 
 LiveResponse LiveResponseModel::evaluate(const LiveResponseRequest& request) const

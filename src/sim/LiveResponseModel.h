@@ -179,8 +179,11 @@ public:
   /// Station names as in PlaneInfluence: the disks, then the bearings.
   std::vector<std::string> stationNames() const;
 
-private:
+  /// The reduced model's state (defined in the .cpp; named here so that its mode source for the
+  /// tracking routine, ModeTracking.h, can refer to it).
   struct Impl;
+
+private:
   std::unique_ptr<Impl> m_impl;
 };
 

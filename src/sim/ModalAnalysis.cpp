@@ -1,5 +1,6 @@
 #include "sim/ModalAnalysis.h"
 #include "core/Conventions.h"
+#include "sim/SparseFullModel.h"
 
 #include <Eigen/SparseLU>
 
@@ -289,25 +290,64 @@ std::vector<ComplexMode> ModalAnalysis::modesWith(double speedRpm,
   return modes;
 }
 
+SparseFullModel::SparseFullModel(const RotorAssembler& assembler)
+  : m_assembler(assembler)
+  , m_base(SparseSystem::fromDense(assembler.speedIndependent()))
+{
+  if (assembler.hasRotatingDamping())
+    m_circulatory = assembler.circulatoryPerRadPerS().sparseView();
+}
+
+SparseSystem SparseFullModel::at(double speedRpm, const std::vector<BearingStamp>& bearings) const
+{
+  const auto n = m_base.K.rows();
+  std::vector<Eigen::Triplet<double>> k, c;
+  for (const auto& s : bearings)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+      {
+        const auto r = static_cast<int>(s.dofs[static_cast<std::size_t>(i)]);
+        const auto col = static_cast<int>(s.dofs[static_cast<std::size_t>(j)]);
+        if (s.K(i, j) != 0.0)
+          k.emplace_back(r, col, s.K(i, j));
+        if (s.C(i, j) != 0.0)
+          c.emplace_back(r, col, s.C(i, j));
+      }
+  SparseMatrixD dk(n, n), dc(n, n);
+  dk.setFromTriplets(k.begin(), k.end());
+  dc.setFromTriplets(c.begin(), c.end());
+  SparseSystem out{
+    m_base.M, SparseMatrixD(m_base.C + dc), m_base.G, SparseMatrixD(m_base.K + dk)
+  };
+  if (m_circulatory.size() != 0)
+    out.K = SparseMatrixD(out.K + rpmToRadPerS(speedRpm) * m_circulatory);
+  return out;
+}
+
 ComplexMode refineWithFullModel(const RotorAssembler& assembler,
                                 double speedRpm,
                                 const std::vector<BearingStamp>& bearings,
                                 const ComplexMode& approximate)
 {
+  return refineWithFullModel(SparseFullModel(assembler), speedRpm, bearings, approximate);
+}
+
+ComplexMode refineWithFullModel(const SparseFullModel& model,
+                                double speedRpm,
+                                const std::vector<BearingStamp>& bearings,
+                                const ComplexMode& approximate)
+{
+  const RotorAssembler& assembler = model.assembler();
   if (approximate.shape.size() != static_cast<Eigen::Index>(assembler.layout().size()))
     throw std::invalid_argument("refineWithFullModel: the approximate mode has no shape");
-  SystemMatrices m = assembler.speedIndependent();
-  addStamps(m, bearings);
+  const SparseSystem m = model.at(speedRpm, bearings);
   const double omega = rpmToRadPerS(speedRpm);
-  if (assembler.hasRotatingDamping())
-    m.K += omega * assembler.circulatoryPerRadPerS();
   // The finite-element matrices are banded (node-major DOFs, each element couples two nodes,
   // a bearing one node): Q is solved by a sparse LU, its pattern analysed once.
   using SparseComplex = Eigen::SparseMatrix<std::complex<double>>;
-  const Eigen::MatrixXd damping = m.C + omega * m.G;
-  const SparseComplex D = damping.sparseView().cast<std::complex<double>>();
-  const SparseComplex M = m.M.sparseView().cast<std::complex<double>>();
-  const SparseComplex K = m.K.sparseView().cast<std::complex<double>>();
+  const SparseComplex D = SparseMatrixD(m.C + omega * m.G).cast<std::complex<double>>();
+  const SparseComplex M = m.M.cast<std::complex<double>>();
+  const SparseComplex K = m.K.cast<std::complex<double>>();
   Eigen::SparseLU<SparseComplex, Eigen::COLAMDOrdering<int>> lu;
   bool analysed = false;
   std::complex<double> lambda = approximate.eigenvalue;

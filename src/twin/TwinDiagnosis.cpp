@@ -5,6 +5,7 @@
 #include "signal/ProbePair.h"
 #include "sim/faults/FaultModel.h"
 #include "twin/ProbeStations.h"
+#include "twin/ResidualFindings.h"
 
 #include <algorithm>
 #include <cmath>
@@ -308,7 +309,7 @@ TwinDiagnosisResult diagnoseAgainstTwin(const TwinDiagnosisInput& input,
       out.notes.push_back("Residual monitor: every probe and order within its threshold (the "
                           "log agrees with the twin at " +
                           fixed(out.speedRpm, 0) + " rpm).");
-    for (auto& f : sim::faults::residualFindings(out.residuals, out.speedRpm))
+    for (auto& f : residualFindings(out.residuals, out.speedRpm))
       out.findings.push_back({ f, FindingSource::TwinResidual });
   }
   else

@@ -2,9 +2,9 @@
 #include "core/Conventions.h"
 
 #include "signal/Diagnosis.h"
+#include "sim/ParameterPath.h"
 #include "sim/RotorAssembler.h"
 #include "sim/faults/FaultModel.h"
-#include "sim/updating/ParameterPath.h"
 #include "twin/NxVectors.h"
 #include "twin/TwinDiagnosis.h"
 #include "views/ResidualMapView.h"
@@ -179,7 +179,7 @@ std::vector<PathChoice> parameterChoices(const model::Rotor& rotor)
   {
     try
     {
-      const sim::updating::ParameterPath p(path.toStdString(), rotor);
+      const sim::ParameterPath p(path.toStdString(), rotor);
       out.push_back(
         { path, QStringLiteral("%1  (%2 = %3)").arg(path, what).arg(p.value(rotor), 0, 'g', 5) });
     }
@@ -614,7 +614,7 @@ QWidget* FaultsPanel::buildUpdatingPage()
               return;
             try
             {
-              sim::updating::ParameterPath(path.toStdString(), m_document->rotor());
+              sim::ParameterPath(path.toStdString(), m_document->rotor());
             }
             catch (const std::exception& e)
             {
@@ -851,7 +851,7 @@ void FaultsPanel::setUpdateParameters(const QStringList& paths)
     {
       try
       {
-        sim::updating::ParameterPath pp(p.toStdString(), rotor);
+        sim::ParameterPath pp(p.toStdString(), rotor);
         choices.push_back(
           { p, QStringLiteral("%1  (= %2)").arg(p).arg(pp.value(rotor), 0, 'g', 5) });
       }

@@ -63,10 +63,10 @@ private Q_SLOTS:
       { "twin", { "model", "io", "signal", "sim" } },
       { "views", { "model" } },
     };
-    // Known, reported (issue 10 item 7): sim/faults/ResidualMonitor.h includes a signal header
-    // while rotortwin_sim does not link rotortwin_signal. The test fails when this list is
-    // wrong either way, so a fix must remove the entry.
-    const QStringList known{ QStringLiteral("sim/faults/ResidualMonitor.h -> signal") };
+    // Known violations: none. sim/faults/ResidualMonitor.h included a signal header while
+    // rotortwin_sim does not link rotortwin_signal (issue 10 item 7); its findings are now made
+    // in the twin layer (twin/ResidualFindings.h). A new violation fails the comparison below.
+    const QStringList known;
     const QRegularExpression include(
       QStringLiteral("^\\s*#\\s*include\\s*\"(model|signal|sim|io|twin|views|workbench)/"),
       QRegularExpression::MultilineOption);

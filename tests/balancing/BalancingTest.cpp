@@ -1,7 +1,7 @@
 /// Balancing arithmetic (src/sim/balancing) against references nobody here wrote:
 ///  - a two-plane balancing of a simulated unbalance on the shipped RK 4 twin removes at least
 ///    95 % of the 1X response (issue 12's figure), with the rotor simulated by the full finite-
-///    element harmonic solution (faults::unbalanceProbePhasors), not by the reduced basis the
+///    element harmonic solution (sim::unbalanceProbePhasors), not by the reduced basis the
 ///    model-based matrix uses;
 ///  - the ICM on noise-free runs recovers the influence matrix exactly (it is a linear system:
 ///    relative error at rounding level, 1e-9 allowed), and with one reference and one trial per
@@ -18,12 +18,12 @@
 #include "balancing/SimulatedRig.h"
 
 #include "model/ModelFile.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RotorAssembler.h"
 #include "sim/balancing/BalanceQuality.h"
 #include "sim/balancing/BalancingCalibration.h"
 #include "sim/balancing/BalancingPlan.h"
 #include "sim/balancing/TrialWeight.h"
-#include "sim/faults/ProbeReceptance.h"
 
 #include <cmath>
 #include <random>

@@ -1,12 +1,12 @@
 #pragma once
 /// A simulated rig for the balancing tests: the 1X at every probe and speed of a rotor state
-/// from the full finite-element harmonic solution (faults::unbalanceProbePhasors), not from the
+/// from the full finite-element harmonic solution (sim::unbalanceProbePhasors), not from the
 /// reduced basis the model-based influence matrix uses.
 
 #include "model/Rotor.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RotorAssembler.h"
 #include "sim/balancing/InfluenceMatrix.h"
-#include "sim/faults/ProbeReceptance.h"
 
 #include <string>
 #include <vector>
@@ -50,7 +50,7 @@ inline sim::balancing::BalancingRun simulateRun(const model::Rotor& base,
   run.addedKgM = addedKgM;
   for (double s : simulatedSpeedsRpm())
   {
-    const Eigen::VectorXcd p = sim::faults::unbalanceProbePhasors(assembler, s);
+    const Eigen::VectorXcd p = sim::unbalanceProbePhasors(assembler, s);
     for (Eigen::Index k = 0; k < p.size(); ++k)
       run.repeatsM.push_back({ p(k) });
   }

@@ -2,7 +2,7 @@
 /// A simulated run of the RK 4 two-disk kit (models/rk4-two-disk.rotor.json) for the tracking
 /// tests, one record per revolution, computed WITHOUT the tracking twin's reduced basis: the
 /// 1x phasors are the steady-state response of the full finite-element model (the dense
-/// dynamic stiffness of all DOFs, faults::solveHarmonic) to the true unbalance at that moment,
+/// dynamic stiffness of all DOFs, sim::solveHarmonic) to the true unbalance at that moment,
 /// plus circular Gaussian noise per probe and revolution.
 ///
 /// Noise level: 0.46 um (sqrt of E|v|^2), the revolution-to-revolution scatter of the real
@@ -14,8 +14,8 @@
 
 #include "model/ModelFile.h"
 #include "sim/HarmonicLoad.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RotorAssembler.h"
-#include "sim/faults/ProbeReceptance.h"
 
 #include <Eigen/Dense>
 
@@ -54,7 +54,7 @@ public:
     : m_assembler(rotor)
     , m_rotor(rotor)
   {
-    m_probeRows = sim::faults::allProbeRows(m_assembler).cast<std::complex<double>>();
+    m_probeRows = sim::allProbeRows(m_assembler).cast<std::complex<double>>();
   }
 
   /// Probe phasors, and the stations' x and y phasors (the disks, then the bearings). The
@@ -107,7 +107,7 @@ private:
              Eigen::VectorXcd& stationY) const
   {
     const auto n = static_cast<Eigen::Index>(m_assembler.layout().size());
-    const double w = sim::faults::radPerSFromRpm(speedRpm);
+    const double w = rotortwin::radPerSFromRpm(speedRpm);
     // Forward unbalance: F_x = m e Omega^2 e^{i phi}, F_y = -i F_x (HarmonicLoad.h).
     Eigen::VectorXcd f = Eigen::VectorXcd::Zero(n);
     for (std::size_t d = 0; d < m_rotor.disks.size(); ++d)
@@ -118,7 +118,7 @@ private:
       f(static_cast<Eigen::Index>(m_assembler.dofAt(z, sim::Dof::Y))) +=
         std::complex<double>(0, -1) * fx;
     }
-    const Eigen::VectorXcd q = sim::faults::solveHarmonic(m_assembler.at(speedRpm), f, w, 1);
+    const Eigen::VectorXcd q = sim::solveHarmonic(m_assembler.at(speedRpm), f, w, 1);
     probes = m_probeRows * q;
     std::vector<double> z;
     for (const auto& d : m_rotor.disks)

@@ -8,10 +8,10 @@
 
 #include "sim/HarmonicLoad.h"
 #include "sim/NewmarkIntegrator.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RotorAssembler.h"
 #include "sim/TimeResponse.h"
 #include "sim/faults/BreathingCrack.h"
-#include "sim/faults/ProbeReceptance.h"
 #include "sim/faults/TimeSeriesForce.h"
 
 #include <cmath>
@@ -23,7 +23,7 @@ using namespace rotortwin::sim::faults;
 
 namespace
 {
-// kPi: rotortwin::kPi (core/Conventions.h, through sim/faults/ProbeReceptance.h).
+// kPi: rotortwin::kPi (core/Conventions.h, through sim/ProbeReceptance.h).
 
 /// nx amplitude of a signal over its last `revs` whole revolutions (DFT at n Omega).
 double orderAmplitude(const CrackRun& run, int probe, double speedRpm, int order, int revs)

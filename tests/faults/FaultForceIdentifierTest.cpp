@@ -10,9 +10,9 @@
 #include "sim/HarmonicResponse.h"
 #include "sim/ResponseSystem.h"
 #include "sim/RotorAssembler.h"
+#include "sim/SparseHarmonicSolver.h"
 #include "sim/UnbalanceResponse.h"
 #include "sim/faults/FaultForceIdentifier.h"
-#include "sim/faults/SparseHarmonicSolver.h"
 
 #include <random>
 

@@ -4,11 +4,11 @@
 #include "model/ModelFile.h"
 #include "sim/HarmonicLoad.h"
 #include "sim/HarmonicResponse.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/ResponseSystem.h"
 #include "sim/RotorAssembler.h"
 #include "sim/UnbalanceResponse.h"
 #include "sim/faults/FaultModel.h"
-#include "sim/faults/ProbeReceptance.h"
 
 using namespace rotortwin;
 using namespace rotortwin::sim;
@@ -16,7 +16,7 @@ using namespace rotortwin::sim::faults;
 
 namespace
 {
-// kPi: rotortwin::kPi (core/Conventions.h, through sim/faults/ProbeReceptance.h).
+// kPi: rotortwin::kPi (core/Conventions.h, through sim/ProbeReceptance.h).
 
 model::Rotor thesisRotor()
 {

@@ -6,8 +6,8 @@
 
 #include "model/MeasurementReference.h"
 #include "model/ModelFile.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RotorAssembler.h"
-#include "sim/faults/ProbeReceptance.h"
 
 #include <QDir>
 #include <QFile>
@@ -208,7 +208,7 @@ private Q_SLOTS:
     nlohmann::json vectors = nlohmann::json::array();
     for (double rpm : { 900.0, 1500.0, 2100.0 })
     {
-      const Eigen::VectorXcd r = sim::faults::unbalanceProbePhasors(a, rpm);
+      const Eigen::VectorXcd r = sim::unbalanceProbePhasors(a, rpm);
       for (Eigen::Index p = 0; p < r.size(); ++p)
         vectors.push_back({ { "speed_rpm", rpm },
                             { "order", 1 },
@@ -245,7 +245,7 @@ private Q_SLOTS:
     nlohmann::json vectors = nlohmann::json::array();
     for (double rpm : { 900.0, 1500.0, 1800.0, 2400.0, 3600.0, 4800.0, 6000.0 })
     {
-      const Eigen::VectorXcd r = sim::faults::unbalanceProbePhasors(a, rpm);
+      const Eigen::VectorXcd r = sim::unbalanceProbePhasors(a, rpm);
       for (Eigen::Index p = 0; p < r.size(); ++p)
       {
         const std::complex<double> v = r(p) * std::complex<double>(1.0 + gauss(rng), gauss(rng));

@@ -4,12 +4,12 @@
 #include "model/ModelFile.h"
 #include "sim/HarmonicLoad.h"
 #include "sim/HarmonicResponse.h"
+#include "sim/ParameterPath.h"
 #include "sim/ResponseSystem.h"
 #include "sim/RotorAssembler.h"
 #include "sim/UnbalanceResponse.h"
 #include "sim/faults/LoadCaseStudy.h"
 #include "sim/faults/MonteCarloStudy.h"
-#include "sim/updating/ParameterPath.h"
 
 using namespace rotortwin;
 using namespace rotortwin::sim;
@@ -202,9 +202,9 @@ private Q_SLOTS:
   {
     const model::Rotor rotor = thesisRotor();
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             updating::ParameterPath("bearings/7/kxx_n_per_m", rotor));
+                             sim::ParameterPath("bearings/7/kxx_n_per_m", rotor));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             updating::ParameterPath("bearings/0/stiffness", rotor));
+                             sim::ParameterPath("bearings/0/stiffness", rotor));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                              parseMonteCarloSpec("{\"speeds_rpm\": [1200], \"parameters\": "
                                                  "[{\"path\": \"x\", \"distribution\": \"beta\"}]}",

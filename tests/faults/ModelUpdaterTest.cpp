@@ -2,10 +2,10 @@
 #include "TestSupport.h"
 
 #include "model/ModelFile.h"
+#include "sim/ParameterPath.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RotorAssembler.h"
-#include "sim/faults/ProbeReceptance.h"
 #include "sim/updating/ModelUpdater.h"
-#include "sim/updating/ParameterPath.h"
 
 #include <algorithm>
 #include <random>
@@ -40,7 +40,7 @@ private Q_SLOTS:
     std::vector<UpdateTarget> targets;
     for (double rpm : { 900.0, 1500.0, 2100.0 })
     {
-      const Eigen::VectorXcd r = faults::unbalanceProbePhasors(assembler, rpm);
+      const Eigen::VectorXcd r = sim::unbalanceProbePhasors(assembler, rpm);
       for (Eigen::Index p = 0; p < 4; ++p)
       {
         const std::complex<double> noisy = r(p) * std::complex<double>(1 + gauss(rng), gauss(rng));
@@ -199,7 +199,7 @@ private Q_SLOTS:
     std::vector<UpdateTarget> targets;
     for (double rpm : { 900.0, 1800.0 })
     {
-      const Eigen::VectorXcd r = faults::unbalanceProbePhasors(assembler, rpm);
+      const Eigen::VectorXcd r = sim::unbalanceProbePhasors(assembler, rpm);
       for (Eigen::Index p = 0; p < r.size(); ++p)
       {
         UpdateTarget t;
@@ -290,7 +290,7 @@ private Q_SLOTS:
     std::vector<UpdateTarget> targets;
     for (double rpm : { 900.0, 1500.0, 2100.0 })
     {
-      const Eigen::VectorXcd r = faults::unbalanceProbePhasors(assembler, rpm);
+      const Eigen::VectorXcd r = sim::unbalanceProbePhasors(assembler, rpm);
       for (Eigen::Index p = 0; p < 4; ++p)
       {
         UpdateTarget t;

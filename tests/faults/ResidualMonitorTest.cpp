@@ -9,11 +9,13 @@
 #include "signal/OrderTracking.h"
 #include "sim/faults/FaultModel.h"
 #include "sim/faults/ResidualMonitor.h"
+#include "twin/ResidualFindings.h"
 
 #include <random>
 
 using namespace rotortwin;
 using namespace rotortwin::sim::faults;
+using rotortwin::twin::residualFindings;
 
 namespace
 {

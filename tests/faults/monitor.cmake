@@ -1,2 +1,2 @@
 rotortwin_add_test(NAME test_faults_monitor SOURCES ResidualMonitorTest.cpp
-  LIBS rotortwin_sim rotortwin_signal LABELS unit)
+  LIBS rotortwin_sim rotortwin_signal rotortwin_twin LABELS unit)

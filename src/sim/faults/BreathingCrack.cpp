@@ -2,9 +2,9 @@
 #include "core/Conventions.h"
 
 #include "sim/HarmonicLoad.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RotorAssembler.h"
 #include "sim/TimoshenkoBeamElement.h"
-#include "sim/faults/ProbeReceptance.h"
 #include "sim/faults/TimeSeriesForce.h"
 
 #include <algorithm>

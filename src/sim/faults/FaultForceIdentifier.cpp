@@ -1,8 +1,8 @@
 #include "sim/faults/FaultForceIdentifier.h"
 #include "core/Conventions.h"
 
-#include "sim/faults/ProbeReceptance.h"
-#include "sim/faults/SparseHarmonicSolver.h"
+#include "sim/ProbeReceptance.h"
+#include "sim/SparseHarmonicSolver.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 #include "core/Conventions.h"
 
 #include "sim/HarmonicLoad.h"
-#include "sim/faults/ProbeReceptance.h"
+#include "sim/ProbeReceptance.h"
 
 #include <algorithm>
 #include <cmath>

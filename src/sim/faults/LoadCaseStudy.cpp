@@ -9,9 +9,9 @@
 
 #include "sim/BearingElement.h"
 #include "sim/HarmonicLoad.h"
+#include "sim/ParameterPath.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RotorAssembler.h"
-#include "sim/faults/ProbeReceptance.h"
-#include "sim/updating/ParameterPath.h"
 
 #include <nlohmann/json.hpp>
 
@@ -114,7 +114,7 @@ LoadCaseStudy::LoadCaseStudy(model::Rotor rotor, SweepConfig config)
     bool fast = true;
     for (const std::string& p : c.paths)
     {
-      updating::ParameterPath(p, m_rotor); // validates
+      sim::ParameterPath(p, m_rotor); // validates
       fast = fast && onlyBearingsOrUnbalance(p);
     }
     m_caseFast.push_back(fast);
@@ -146,7 +146,7 @@ model::Rotor LoadCaseStudy::scaledRotor(std::size_t index, SweepItem& item) cons
     item.caseIndex = static_cast<std::ptrdiff_t>(c);
     item.factor = m_config.increments[j];
     for (const std::string& p : m_config.cases[c].paths)
-      updating::ParameterPath(p, rotor).scale(rotor, item.factor);
+      sim::ParameterPath(p, rotor).scale(rotor, item.factor);
   }
   return rotor;
 }

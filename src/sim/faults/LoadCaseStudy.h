@@ -22,8 +22,8 @@
 /// increment j is item 1 + c * increments + j.
 
 #include "model/Rotor.h"
+#include "sim/SparseHarmonicSolver.h"
 #include "sim/faults/Shard.h"
-#include "sim/faults/SparseHarmonicSolver.h"
 
 #include <memory>
 #include <optional>

@@ -6,11 +6,11 @@
 #include "sim/faults/MonteCarloStudy.h"
 #include "model/JsonErrorText.h"
 
+#include "sim/IncrementalAssembly.h"
+#include "sim/ParameterPath.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RotorAssembler.h"
-#include "sim/faults/ProbeReceptance.h"
-#include "sim/faults/SparseHarmonicSolver.h"
-#include "sim/updating/IncrementalAssembly.h"
-#include "sim/updating/ParameterPath.h"
+#include "sim/SparseHarmonicSolver.h"
 
 #include <nlohmann/json.hpp>
 
@@ -90,7 +90,7 @@ MonteCarloStudy::MonteCarloStudy(model::Rotor rotor, MonteCarloSpec spec)
   , m_spec(std::move(spec))
 {
   for (const auto& d : m_spec.parameters)
-    updating::ParameterPath(d.path, m_rotor);
+    sim::ParameterPath(d.path, m_rotor);
   if (m_spec.samples == 0)
     throw std::invalid_argument("montecarlo: samples must be >= 1");
   for (const auto& p : m_rotor.probes)
@@ -98,8 +98,8 @@ MonteCarloStudy::MonteCarloStudy(model::Rotor rotor, MonteCarloSpec spec)
   std::vector<std::string> paths;
   for (const auto& d : m_spec.parameters)
     paths.push_back(d.path);
-  if (updating::IncrementalAssembly::covers(paths))
-    m_incremental = std::make_shared<const updating::IncrementalAssembly>(m_rotor);
+  if (sim::IncrementalAssembly::covers(paths))
+    m_incremental = std::make_shared<const sim::IncrementalAssembly>(m_rotor);
 }
 
 model::Rotor MonteCarloStudy::sampledRotor(std::size_t index, MonteCarloSample& s) const
@@ -125,7 +125,7 @@ model::Rotor MonteCarloStudy::sampledRotor(std::size_t index, MonteCarloSample& 
                                   std::to_string(f) + " for '" + d.path +
                                   "' is not positive (narrow the distribution or use lognormal)");
     s.factors.push_back(f);
-    updating::ParameterPath(d.path, rotor).scale(rotor, f);
+    sim::ParameterPath(d.path, rotor).scale(rotor, f);
   }
   return rotor;
 }
@@ -148,7 +148,7 @@ MonteCarloSample MonteCarloStudy::runSample(std::size_t index) const
     else
       r = allProbeRows(*own).cast<std::complex<double>>() *
           SparseHarmonicFactorization(SparseSystem::fromDense(own->at(rpm)), omega, 1)
-            .solve(updating::IncrementalAssembly::unbalanceLoadOf(*own, rotor, omega));
+            .solve(sim::IncrementalAssembly::unbalanceLoadOf(*own, rotor, omega));
     std::vector<double> amp;
     for (Eigen::Index p = 0; p < r.size(); ++p)
       amp.push_back(std::abs(r(p)));

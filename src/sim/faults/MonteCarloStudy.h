@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace rotortwin::sim::updating
+namespace rotortwin::sim
 {
 class IncrementalAssembly;
 }
@@ -80,7 +80,7 @@ public:
   MonteCarloSample runSamplePlain(std::size_t index) const;
   /// True when the samples take the fast path: every parameter leaves the mesh and the shaft
   /// alone (bearing coefficients, disk mass/inertia, unbalance magnitude/phase), so the shaft
-  /// is assembled once and each sample only restamps those (updating/IncrementalAssembly.h)
+  /// is assembled once and each sample only restamps those (sim/IncrementalAssembly.h)
   /// and solves sparsely (SparseHarmonicSolver.h). Otherwise each sample re-assembles.
   bool fastPath() const { return m_incremental != nullptr; }
 
@@ -88,7 +88,7 @@ private:
   model::Rotor m_rotor;
   MonteCarloSpec m_spec;
   std::vector<std::string> m_probes;
-  std::shared_ptr<const updating::IncrementalAssembly> m_incremental;
+  std::shared_ptr<const sim::IncrementalAssembly> m_incremental;
 
   model::Rotor sampledRotor(std::size_t index, MonteCarloSample& sample) const;
 };

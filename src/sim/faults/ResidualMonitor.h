@@ -1,7 +1,7 @@
 #pragma once
 /// Residual monitor: compares measured nx vectors with the twin's at the same speed, per probe
-/// and harmonic order, against thresholds learned from a healthy reference, and turns the
-/// exceedances into findings (signal/Finding.h).
+/// and harmonic order, against thresholds learned from a healthy reference. The twin layer
+/// turns the exceedances into findings (twin/ResidualFindings.h, by the rules below).
 ///
 /// Phasors follow the Bently convention shared by model and measurement (HarmonicLoad.h,
 /// signal/OrderTracking.h): P = A e^{-i phi}, A zero-to-peak [m], phi the phase lag in degrees.
@@ -23,8 +23,6 @@
 /// same mass), and the finding names the phase as its evidence. Confidence rises with the
 /// exceedance ratio x = max(e / threshold, |dphi| / phase threshold): c = 1 - 1 / x (0 at the
 /// threshold, 0.5 at twice it), weighted by the share of probes that exceed.
-
-#include "signal/Finding.h"
 
 #include <complex>
 #include <map>
@@ -104,10 +102,5 @@ private:
 /// the response's probe order (0 for an order it does not have).
 struct FaultResponse;
 NxRecord twinRecord(const FaultResponse& response, const std::vector<int>& orders);
-
-/// Findings from the exceedances (one per order with any exceedance, the worst probe as
-/// evidence), most confident first.
-std::vector<signal::Finding> residualFindings(const std::vector<ProbeOrderResidual>& residuals,
-                                              double speedRpm);
 
 } // namespace rotortwin::sim::faults

@@ -1,8 +1,8 @@
 #include "sim/faults/RubFault.h"
 
 #include "sim/HarmonicLoad.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RotorAssembler.h"
-#include "sim/faults/ProbeReceptance.h"
 
 #include <cmath>
 #include <stdexcept>

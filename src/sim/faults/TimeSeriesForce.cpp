@@ -2,9 +2,9 @@
 #include "core/Conventions.h"
 
 #include "sim/HarmonicLoad.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/ResponseBasis.h"
 #include "sim/UnbalanceResponse.h"
-#include "sim/faults/ProbeReceptance.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,14 +4,14 @@
 #define JSON_DIAGNOSTICS 1
 
 #include "sim/updating/ModelUpdater.h"
+#include "core/Conventions.h"
 #include "model/JsonErrorText.h"
 
+#include "sim/IncrementalAssembly.h"
 #include "sim/ModalAnalysis.h"
+#include "sim/ParameterPath.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RotorAssembler.h"
-#include "sim/faults/FaultForceIdentifier.h"
-#include "sim/faults/ProbeReceptance.h"
-#include "sim/updating/IncrementalAssembly.h"
-#include "sim/updating/ParameterPath.h"
 
 #include <nlohmann/json.hpp>
 
@@ -255,21 +255,20 @@ Eigen::VectorXd ModelUpdater::residualsOf(const Eigen::VectorXd& p,
         Eigen::VectorXcd phasors;
         if (m_fastAssembly)
         {
-          const double omega = faults::radPerSFromRpm(t.speedRpm);
-          const faults::SparseHarmonicFactorization lu(
-            m_incremental->at(rotor, t.speedRpm), omega, 1);
+          const double omega = rotortwin::radPerSFromRpm(t.speedRpm);
+          const sim::SparseHarmonicFactorization lu(m_incremental->at(rotor, t.speedRpm), omega, 1);
           phasors =
             m_incremental->probeRows() * lu.solve(m_incremental->unbalanceLoad(rotor, omega));
         }
         else
-          phasors = faults::unbalanceProbePhasors(*assembler, t.speedRpm);
+          phasors = sim::unbalanceProbePhasors(*assembler, t.speedRpm);
         it = vectorsBySpeed.emplace(t.speedRpm, phasors).first;
       }
       std::size_t probe = 0;
       while (rotor.probes[probe].name != t.probe)
         ++probe;
       const std::complex<double> model = it->second(static_cast<Eigen::Index>(probe));
-      const std::complex<double> meas = faults::phasorFromAmplitudePhase(t.amplitudeM, t.phaseDeg);
+      const std::complex<double> meas = phasorFromLag(t.amplitudeM, t.phaseDeg);
       const std::complex<double> d = (model - meas) / std::abs(meas) * t.weight;
       r(row++) = d.real();
       r(row++) = d.imag();
@@ -418,15 +417,15 @@ Eigen::MatrixXd ModelUpdater::jacobianReporting(const Eigen::VectorXd& p,
     auto it = dPhasorsBySpeed.find(t.speedRpm);
     if (it == dPhasorsBySpeed.end())
     {
-      const double omega = faults::radPerSFromRpm(t.speedRpm);
-      const faults::SparseHarmonicFactorization lu(m_incremental->at(rotor, t.speedRpm), omega, 1);
+      const double omega = rotortwin::radPerSFromRpm(t.speedRpm);
+      const sim::SparseHarmonicFactorization lu(m_incremental->at(rotor, t.speedRpm), omega, 1);
       const Eigen::VectorXcd q = lu.solve(m_incremental->unbalanceLoad(rotor, omega));
       Eigen::MatrixXcd rhs(q.size(), n);
       for (Eigen::Index k = 0; k < n; ++k)
       {
         checkCancel();
         const auto ku = static_cast<std::size_t>(k);
-        const faults::SparseMatrixC dz =
+        const sim::SparseMatrixC dz =
           (m_incremental->at(plus[ku], t.speedRpm).dynamicStiffness(omega, 1) -
            m_incremental->at(minus[ku], t.speedRpm).dynamicStiffness(omega, 1)) /
           std::complex<double>(2.0 * h);
@@ -440,8 +439,7 @@ Eigen::MatrixXd ModelUpdater::jacobianReporting(const Eigen::VectorXd& p,
     std::size_t probe = 0;
     while (rotor.probes[probe].name != t.probe)
       ++probe;
-    const double scale =
-      t.weight / std::abs(faults::phasorFromAmplitudePhase(t.amplitudeM, t.phaseDeg));
+    const double scale = t.weight / std::abs(phasorFromLag(t.amplitudeM, t.phaseDeg));
     for (Eigen::Index k = 0; k < n; ++k)
     {
       const std::complex<double> d = it->second(static_cast<Eigen::Index>(probe), k) * scale;

@@ -33,10 +33,13 @@
 #include <string>
 #include <vector>
 
+namespace rotortwin::sim
+{
+class IncrementalAssembly;
+}
+
 namespace rotortwin::sim::updating
 {
-
-class IncrementalAssembly;
 
 struct UpdateTarget
 {

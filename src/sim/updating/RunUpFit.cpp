@@ -2,11 +2,11 @@
 #include "core/Conventions.h"
 
 #include "sim/HarmonicLoad.h"
+#include "sim/ParameterPath.h"
 #include "sim/ResponseBasis.h"
 #include "sim/ResponseSystem.h"
 #include "sim/RotorAssembler.h"
 #include "sim/UnbalanceResponse.h"
-#include "sim/updating/ParameterPath.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,10 @@
 #pragma once
+/// Dense harmonic solves of the assembled rotor (the sparse ones: SparseHarmonicSolver.h).
 /// Probe receptances of the assembled rotor at one spin speed and harmonic order: the complex
 /// matrix P (probes x DOFs) that maps a phasor load vector F at order n to the probe phasors,
 ///
-///     R = P F,   P = Cp Z^-1,   Z(n, Omega) = K + i n Omega (C + Omega G) - (n Omega)^2 M,
+///     R = P F,   P = Cp Z^-1,   Z(n, Omega) = K + i n Omega (C + Omega G) - (n Omega)^2 M
+///     (DynamicStiffness.h),
 ///
 /// for M q'' + (C + Omega G) q' + K q = Re(F e^{i n Omega t}) (RotorSystem.h signs, phasor
 /// convention of HarmonicLoad.h). Cp holds the probe rows (reading = x cos a + y sin a).
@@ -11,17 +13,15 @@
 /// Order 0 is the static case (Z = K).
 
 #include "core/Conventions.h"
+#include "sim/DynamicStiffness.h"
 #include "sim/RotorAssembler.h"
 
 #include <Eigen/Dense>
 
 #include <complex>
 
-namespace rotortwin::sim::faults
+namespace rotortwin::sim
 {
-
-/// Z(n, Omega) from the matrices at that speed.
-Eigen::MatrixXcd dynamicStiffness(const SystemMatrices& matrices, double omegaRadPerS, int order);
 
 /// P = Cp Z^-1 (probes x DOFs). Throws std::runtime_error when Z is singular.
 Eigen::MatrixXcd probeReceptance(const SystemMatrices& matrices,
@@ -42,7 +42,4 @@ Eigen::VectorXcd unbalanceProbePhasors(const RotorAssembler& assembler, double s
 /// The probe rows of every model probe (probes x DOFs).
 Eigen::MatrixXd allProbeRows(const RotorAssembler& assembler);
 
-/// Spin speed in rad/s from rpm (the one definition: core/Conventions.h).
-using rotortwin::radPerSFromRpm;
-
-} // namespace rotortwin::sim::faults
+} // namespace rotortwin::sim

@@ -1,9 +1,9 @@
-#include "sim/updating/ParameterPath.h"
+#include "sim/ParameterPath.h"
 
 #include <sstream>
 #include <stdexcept>
 
-namespace rotortwin::sim::updating
+namespace rotortwin::sim
 {
 
 namespace
@@ -207,4 +207,4 @@ void ParameterPath::set(model::Rotor& rotor, double value) const
   }
 }
 
-} // namespace rotortwin::sim::updating
+} // namespace rotortwin::sim

@@ -1,4 +1,4 @@
-#include "sim/faults/ProbeReceptance.h"
+#include "sim/ProbeReceptance.h"
 
 #include "sim/HarmonicLoad.h"
 
@@ -6,21 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-namespace rotortwin::sim::faults
+namespace rotortwin::sim
 {
-
-Eigen::MatrixXcd dynamicStiffness(const SystemMatrices& m, double omega, int order)
-{
-  const double w = order * omega;
-  const std::complex<double> i(0.0, 1.0);
-  Eigen::MatrixXcd z = m.K.cast<std::complex<double>>();
-  if (order != 0)
-  {
-    z += (i * w) * (m.C + omega * m.G).cast<std::complex<double>>();
-    z -= (w * w) * m.M.cast<std::complex<double>>();
-  }
-  return z;
-}
 
 namespace
 {
@@ -90,4 +77,4 @@ Eigen::VectorXcd unbalanceProbePhasors(const RotorAssembler& assembler, double s
   return Eigen::VectorXcd::Zero(rows.rows());
 }
 
-} // namespace rotortwin::sim::faults
+} // namespace rotortwin::sim

@@ -1,7 +1,7 @@
 #pragma once
 /// Sparse factorization of the dynamic stiffness for the fault studies.
 ///
-///     Z(n, Omega) = K + i n Omega (C + Omega G) - (n Omega)^2 M      (ProbeReceptance.h)
+///     Z(n, Omega) = K + i n Omega (C + Omega G) - (n Omega)^2 M      (DynamicStiffness.h)
 ///
 /// The FE matrices of RotorAssembler are banded (node-major DOFs, each shaft element couples two
 /// neighbouring nodes, disks and bearings act on one node; the torsional drive adds the motor
@@ -23,7 +23,7 @@
 #include <complex>
 #include <memory>
 
-namespace rotortwin::sim::faults
+namespace rotortwin::sim
 {
 
 using SparseMatrixD = Eigen::SparseMatrix<double>;
@@ -69,4 +69,4 @@ Eigen::MatrixXcd sparseProbeReceptance(const SparseSystem& system,
                                        double omegaRadPerS,
                                        int order);
 
-} // namespace rotortwin::sim::faults
+} // namespace rotortwin::sim

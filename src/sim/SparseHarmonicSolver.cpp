@@ -1,4 +1,6 @@
-#include "sim/faults/SparseHarmonicSolver.h"
+#include "sim/SparseHarmonicSolver.h"
+
+#include "sim/DynamicStiffness.h"
 
 #include <cmath>
 #include <cstdio>
@@ -6,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace rotortwin::sim::faults
+namespace rotortwin::sim
 {
 
 namespace
@@ -35,15 +37,8 @@ SparseSystem SparseSystem::fromDense(const SystemMatrices& m)
 
 SparseMatrixC SparseSystem::dynamicStiffness(double omega, int order) const
 {
-  SparseMatrixC z = K.cast<std::complex<double>>();
-  if (order != 0)
-  {
-    const double w = order * omega;
-    const std::complex<double> iw(0.0, w);
-    const SparseMatrixD damping = C + omega * G;
-    z += iw * damping.cast<std::complex<double>>();
-    z -= (w * w) * M.cast<std::complex<double>>();
-  }
+  SparseMatrixC z;
+  formDynamicStiffness(M, C, G, K, omega, order, z);
   return z;
 }
 
@@ -122,4 +117,4 @@ Eigen::MatrixXcd sparseProbeReceptance(const SparseSystem& system,
   return lu.solve(probeRows.transpose().cast<std::complex<double>>()).transpose();
 }
 
-} // namespace rotortwin::sim::faults
+} // namespace rotortwin::sim

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-namespace rotortwin::sim::updating
+namespace rotortwin::sim
 {
 
 class ParameterPath
@@ -52,4 +52,4 @@ private:
   std::vector<Address> m_addresses;
 };
 
-} // namespace rotortwin::sim::updating
+} // namespace rotortwin::sim

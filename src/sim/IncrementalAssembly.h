@@ -12,13 +12,13 @@
 
 #include "model/Rotor.h"
 #include "sim/RotorAssembler.h"
-#include "sim/faults/SparseHarmonicSolver.h"
+#include "sim/SparseHarmonicSolver.h"
 
 #include <memory>
 #include <string>
 #include <vector>
 
-namespace rotortwin::sim::updating
+namespace rotortwin::sim
 {
 
 class IncrementalAssembly
@@ -32,7 +32,7 @@ public:
   static bool covers(const std::vector<std::string>& paths);
 
   /// M, C, G, K of `rotor` (the reference with covered parameters changed) at speedRpm.
-  faults::SparseSystem at(const model::Rotor& rotor, double speedRpm) const;
+  sim::SparseSystem at(const model::Rotor& rotor, double speedRpm) const;
   /// The 1x unbalance load vector of `rotor` at omega (forward pattern, HarmonicLoad.h).
   Eigen::VectorXcd unbalanceLoad(const model::Rotor& rotor, double omegaRadPerS) const;
   /// The same on any assembler whose mesh has nodes at the rotor's unbalances.
@@ -46,9 +46,9 @@ public:
 private:
   model::Rotor m_reference;
   std::unique_ptr<RotorAssembler> m_assembler;
-  faults::SparseSystem m_shaft; ///< reference speed-independent part (shaft, disks)
+  sim::SparseSystem m_shaft; ///< reference speed-independent part (shaft, disks)
   std::vector<std::size_t> m_diskNodes;
   Eigen::MatrixXcd m_probeRows;
 };
 
-} // namespace rotortwin::sim::updating
+} // namespace rotortwin::sim

@@ -1,23 +1,23 @@
-#include "sim/updating/IncrementalAssembly.h"
+#include "sim/IncrementalAssembly.h"
 #include "core/Conventions.h"
 
 #include "sim/BearingElement.h"
 #include "sim/HarmonicLoad.h"
+#include "sim/ProbeReceptance.h"
 #include "sim/RigidDiskElement.h"
-#include "sim/faults/ProbeReceptance.h"
 
 #include <stdexcept>
 
 #include <cmath>
 
-namespace rotortwin::sim::updating
+namespace rotortwin::sim
 {
 
 IncrementalAssembly::IncrementalAssembly(const model::Rotor& reference)
   : m_reference(reference)
   , m_assembler(std::make_unique<RotorAssembler>(reference))
-  , m_shaft(faults::SparseSystem::fromDense(m_assembler->speedIndependent()))
-  , m_probeRows(faults::allProbeRows(*m_assembler).cast<std::complex<double>>())
+  , m_shaft(sim::SparseSystem::fromDense(m_assembler->speedIndependent()))
+  , m_probeRows(sim::allProbeRows(*m_assembler).cast<std::complex<double>>())
 {
   for (const auto& d : reference.disks)
     m_diskNodes.push_back(m_assembler->nodeAt(d.positionM));
@@ -46,7 +46,7 @@ bool IncrementalAssembly::covers(const std::vector<std::string>& paths)
   return true;
 }
 
-faults::SparseSystem IncrementalAssembly::at(const model::Rotor& rotor, double speedRpm) const
+SparseSystem IncrementalAssembly::at(const model::Rotor& rotor, double speedRpm) const
 {
   if (rotor.disks.size() != m_reference.disks.size() ||
       rotor.bearings.size() != m_reference.bearings.size())
@@ -99,13 +99,13 @@ faults::SparseSystem IncrementalAssembly::at(const model::Rotor& rotor, double s
         if (kc(r, c) != 0.0)
           tk.emplace_back(static_cast<int>(r), static_cast<int>(c), omega * kc(r, c));
   }
-  auto plus = [n](const faults::SparseMatrixD& base, const std::vector<Eigen::Triplet<double>>& t)
+  auto plus = [n](const sim::SparseMatrixD& base, const std::vector<Eigen::Triplet<double>>& t)
   {
     if (t.empty())
       return base;
-    faults::SparseMatrixD add(n, n);
+    sim::SparseMatrixD add(n, n);
     add.setFromTriplets(t.begin(), t.end());
-    return faults::SparseMatrixD(base + add);
+    return sim::SparseMatrixD(base + add);
   };
   return { plus(m_shaft.M, tm), plus(m_shaft.C, tc), plus(m_shaft.G, tg), plus(m_shaft.K, tk) };
 }
@@ -128,4 +128,4 @@ Eigen::VectorXcd IncrementalAssembly::unbalanceLoadOf(const RotorAssembler& asse
   return Eigen::VectorXcd::Zero(n);
 }
 
-} // namespace rotortwin::sim::updating
+} // namespace rotortwin::sim
