@@ -21,6 +21,9 @@ namespace
 enum class PlanKind
 {
   RealForward,
+  /// The same transform planned on SIMD-aligned arrays (no FFTW_UNALIGNED): about twice as
+  /// fast, used when input and output have FFTW's alignment (fftw_alignment_of == 0).
+  RealForwardAligned,
   RealInverse,
   ComplexForward,
   ComplexInverse
@@ -140,6 +143,9 @@ private:
       case PlanKind::RealForward:
         plan = fftw_plan_dft_r2c_1d(len, r, c, FFTW_ESTIMATE | FFTW_UNALIGNED);
         break;
+      case PlanKind::RealForwardAligned:
+        plan = fftw_plan_dft_r2c_1d(len, r, c, FFTW_ESTIMATE);
+        break;
       case PlanKind::RealInverse:
         plan = fftw_plan_dft_c2r_1d(len, c, r, FFTW_ESTIMATE | FFTW_UNALIGNED);
         break;
@@ -181,9 +187,16 @@ void realFft(const double* x, std::size_t n, std::vector<std::complex<double>>& 
     throw std::invalid_argument("realFft: empty input");
   out.resize(n / 2 + 1);
   // An out-of-place r2c plan preserves its input (FFTW_PRESERVE_INPUT is the default for r2c),
-  // so the const_cast does not let FFTW write to x.
-  fftw_execute_dft_r2c(PlanCache::instance().get(PlanKind::RealForward, n).get(),
-                       const_cast<double*>(x),
+  // so the const_cast does not let FFTW write to x. Arrays with FFTW's SIMD alignment (heap
+  // blocks usually are) take the plan made for aligned arrays; any other pointer (a segment
+  // inside a record) the plan that accepts every alignment.
+  double* in = const_cast<double*>(x);
+  const bool aligned =
+    fftw_alignment_of(in) == 0 && fftw_alignment_of(reinterpret_cast<double*>(out.data())) == 0;
+  fftw_execute_dft_r2c(PlanCache::instance()
+                         .get(aligned ? PlanKind::RealForwardAligned : PlanKind::RealForward, n)
+                         .get(),
+                       in,
                        asFftw(out.data()));
 }
 

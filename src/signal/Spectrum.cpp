@@ -6,6 +6,9 @@
 #include <cctype>
 #include <cmath>
 #include <complex>
+#include <cstdint>
+#include <memory>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <thread>
@@ -72,12 +75,50 @@ void checkInput(std::span<const double> x, double fs, const char* what)
                                   " is not finite");
 }
 
+/// The window of a spectrum, computed once per (window, length) and shared: a Hann window of
+/// 75000 samples costs as much as two of its FFTs, and a multi-channel log asks for the same
+/// window for every channel. A few recent windows are kept (least recently used first out).
+std::shared_ptr<const std::vector<double>> cachedWindow(const WindowSpec& spec, std::size_t n)
+{
+  struct Entry
+  {
+    WindowSpec spec;
+    std::size_t length = 0;
+    std::shared_ptr<const std::vector<double>> window;
+    std::uint64_t lastUse = 0;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> entries;
+  static std::uint64_t clock = 0;
+  constexpr std::size_t kKept = 8;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (auto& e : entries)
+      if (e.length == n && e.spec.type == spec.type &&
+          e.spec.forceWidthFraction == spec.forceWidthFraction &&
+          e.spec.exponentialTauFraction == spec.exponentialTauFraction)
+      {
+        e.lastUse = ++clock;
+        return e.window;
+      }
+  }
+  auto window = std::make_shared<const std::vector<double>>(makeWindow(spec, n));
+  std::lock_guard<std::mutex> lock(mutex);
+  if (entries.size() >= kKept)
+    entries.erase(std::min_element(entries.begin(),
+                                   entries.end(),
+                                   [](const Entry& a, const Entry& b)
+                                   { return a.lastUse < b.lastUse; }));
+  entries.push_back({ spec, n, window, ++clock });
+  return window;
+}
+
 /// Accumulates |X|^2 (power mode) or max |X| (peak hold) over segments.
 struct SegmentAccumulator
 {
   Segmentation seg;
   std::size_t fftLength = 0;
-  std::vector<double> window;
+  std::shared_ptr<const std::vector<double>> windowSamples;
   double sumW = 0.0;
   double sumW2 = 0.0;
   std::vector<double> acc;
@@ -86,7 +127,8 @@ struct SegmentAccumulator
   {
     seg = segmentationFor(x.size(), o);
     fftLength = seg.length * std::max<std::size_t>(1, o.zeroPadFactor);
-    window = makeWindow(o.window, seg.length);
+    windowSamples = cachedWindow(o.window, seg.length);
+    const std::vector<double>& window = *windowSamples;
     for (double v : window)
     {
       sumW += v;
