@@ -90,8 +90,15 @@ std::vector<double> parseRange(const std::string& text, const std::string& what)
   const double from = parseNumber(text.substr(0, a), what + " (start)");
   const double to = parseNumber(text.substr(a + 1, b - a - 1), what + " (end)");
   const double countValue = parseNumber(text.substr(b + 1), what + " (count)");
-  if (countValue < 1 || countValue != std::floor(countValue) || countValue > 1e7)
+  // Each speed of a range is one solution (a modal analysis or a harmonic solve, milliseconds
+  // on the shipped models): 1e7 of them ran for hours without a word (issue 13). 1e5 speeds
+  // are minutes; a finer grid than 1e5 points over any speed range says nothing more.
+  constexpr double kMaxSpeeds = 1e5;
+  if (countValue < 1 || countValue != std::floor(countValue))
     throw UsageError(what + ": count must be a whole number >= 1");
+  if (countValue > kMaxSpeeds)
+    throw UsageError(what + ": " + text.substr(b + 1) +
+                     " speeds would be as many solutions, hours of work; at most 100000");
   const auto count = static_cast<std::size_t>(countValue);
   std::vector<double> values(count);
   for (std::size_t i = 0; i < count; ++i)

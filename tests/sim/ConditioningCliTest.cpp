@@ -65,6 +65,24 @@ private Q_SLOTS:
       RT_COMPARE_REL(b[i].toDouble(), a[i].toDouble(), 1e-6);
   }
 
+  /// Found by hand-made bad inputs (issue 13): a speed range of 1e7 points ran campbell and
+  /// unbalance for hours without a word (one modal solution per speed, about 3 ms each on the
+  /// shipped model). More than 1e5 speeds is refused before any work, with the count given.
+  void hugeSpeedRangeIsRefusedAtOnce()
+  {
+    for (const char* command : { "campbell", "unbalance" })
+    {
+      const auto r = run({ command, shipped(), "--speeds-rpm", "0:6000:10000000" });
+      QCOMPARE(r.exitCode, 2);
+      QVERIFY2(r.err.contains("--speeds-rpm: 10000000 speeds would be as many solutions"),
+               r.err.constData());
+      QVERIFY2(r.err.contains("at most 100000"), r.err.constData());
+    }
+    // The largest allowed count still parses (one speed is enough to see it accepted).
+    const auto ok = run({ "campbell", shipped(), "--speeds-rpm", "1000:1000:1" });
+    QCOMPARE(ok.exitCode, 0);
+  }
+
   void rotorWithoutBearingsIsWarned()
   {
     const QString path =
