@@ -281,6 +281,7 @@ NB = {
 "Identified %1 = %2 N/m and %3 = %4 N s/m into %5": "Identifisert %1 = %2 N/m og %3 = %4 N s/m i %5",
 " This result has no damping ratio: the damping was left as it was.": " Dette resultatet har ikke noe dempningsforhold: dempingen ble stående som den var.",
 " The damping was left as it was.": " Dempingen ble stående som den var.",
+'%1 is a table of measured 1X vectors (speed, amplitude and phase per row; RotorTwin reads it with its layout "%2"), not a log of samples over time, so there is nothing to import as a log and no sample rate to enter. To see the model against it, name it in the "measurements" list of the model file and open that model, as models/rk4-two-disk-fitted.rotor.json does with its copy of the RK 4 campaign\'s tables. To balance with it, choose it as a vector table in Analysis > Balancing.': '%1 er en tabell over målte 1X-vektorer (turtall, amplitude og fase per rad; RotorTwin leser den med oppsettet «%2»), ikke en logg med sampler over tid, så det er ingenting å importere som logg og ingen samplingsrate å skrive inn. For å se modellen mot den, før den opp i listen "measurements" i modellfilen og åpne den modellen, slik models/rk4-two-disk-fitted.rotor.json gjør med sin kopi av RK 4-kampanjens tabeller. For å balansere med den, velg den som vektortabell i Analyse > Balansering.',
 }
 PLURAL = {
 "%n channel(s)": ("%n kanal", "%n kanaler"),

@@ -117,6 +117,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../src/workbench/LogLoader.cpp" line="103"/>
+        <source>%1 is a table of measured 1X vectors (speed, amplitude and phase per row; RotorTwin reads it with its layout "%2"), not a log of samples over time, so there is nothing to import as a log and no sample rate to enter. To see the model against it, name it in the "measurements" list of the model file and open that model, as models/rk4-two-disk-fitted.rotor.json does with its copy of the RK 4 campaign's tables. To balance with it, choose it as a vector table in Analysis &gt; Balancing.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <location filename="../src/workbench/LogLoader.cpp" line="68"/>
         <source>. Enter the sample rate in the Sample rate field above.</source>
         <translation type="unfinished"></translation>

@@ -853,6 +853,11 @@
         <translation>%1: enheten «%2» er ikke en lengde; koble den med en skala til mm eller m</translation>
     </message>
     <message>
+        <location filename="../src/workbench/LogLoader.cpp" line="103"/>
+        <source>%1 is a table of measured 1X vectors (speed, amplitude and phase per row; RotorTwin reads it with its layout "%2"), not a log of samples over time, so there is nothing to import as a log and no sample rate to enter. To see the model against it, name it in the "measurements" list of the model file and open that model, as models/rk4-two-disk-fitted.rotor.json does with its copy of the RK 4 campaign's tables. To balance with it, choose it as a vector table in Analysis &gt; Balancing.</source>
+        <translation>%1 er en tabell over målte 1X-vektorer (turtall, amplitude og fase per rad; RotorTwin leser den med oppsettet «%2»), ikke en logg med sampler over tid, så det er ingenting å importere som logg og ingen samplingsrate å skrive inn. For å se modellen mot den, før den opp i listen "measurements" i modellfilen og åpne den modellen, slik models/rk4-two-disk-fitted.rotor.json gjør med sin kopi av RK 4-kampanjens tabeller. For å balansere med den, velg den som vektortabell i Analyse &gt; Balansering.</translation>
+    </message>
+    <message>
         <location filename="../src/workbench/LogLoader.cpp" line="68"/>
         <source>. Enter the sample rate in the Sample rate field above.</source>
         <translation>. Skriv inn samplingsraten i feltet Samplingsrate over.</translation>

@@ -1,7 +1,9 @@
 #include "workbench/LogLoader.h"
 
 #include "io/RigLogReader.h"
+#include "io/VectorTable.h"
 
+#include <QFile>
 #include <QFileInfo>
 #include <QSet>
 
@@ -55,12 +57,59 @@ LoadedLog loadLog(const LogReference& reference)
   return mapLog(readRawLog(reference.path, reference.sampleRateHz), reference);
 }
 
+std::optional<std::string> vectorTableLayoutOf(const QString& path)
+{
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly))
+    return std::nullopt;
+  // The header is the first line that is not a '#' comment (io/VectorTable.h); a few kB of
+  // comments at most are looked at.
+  for (int lines = 0; lines < 64 && !file.atEnd(); ++lines)
+  {
+    const QString line = QString::fromUtf8(file.readLine(64 * 1024)).trimmed();
+    if (line.isEmpty() || line.startsWith(QLatin1Char('#')))
+      continue;
+    QStringList best;
+    for (const QChar separator : { QLatin1Char(','), QLatin1Char(';'), QLatin1Char('\t') })
+      if (const QStringList fields = line.split(separator); fields.size() > best.size())
+        best = fields;
+    std::vector<std::string> header;
+    for (QString field : best)
+    {
+      field = field.trimmed();
+      if (field.size() >= 2 && field.startsWith(QLatin1Char('"')) &&
+          field.endsWith(QLatin1Char('"')))
+        field = field.mid(1, field.size() - 2);
+      header.push_back(field.toStdString());
+    }
+    if (const auto mapping = io::detectVectorMapping(header))
+      return mapping->name;
+    return std::nullopt;
+  }
+  return std::nullopt;
+}
+
 QString logErrorText(const std::exception& error, LogErrorPlace place)
 {
   const auto* rigError = dynamic_cast<const io::RigLogError*>(&error);
   QString text = QString::fromStdString(error.what());
   if (!rigError)
     return text;
+  // A table of synchronous vectors (speed, amplitude, phase per row) is no log: read as one it
+  // has no time column (runup_bode.csv) or text in a number column (the feature table's file
+  // names); asking for its sample rate or naming a cell would mislead.
+  if (rigError->problem() != io::RigLogProblem::Truncated)
+    if (const auto layout = vectorTableLayoutOf(QString::fromStdString(rigError->file())))
+      return QObject::tr(
+               "%1 is a table of measured 1X vectors (speed, amplitude and phase per row; "
+               "RotorTwin reads it with its layout \"%2\"), not a log of samples over time, "
+               "so there is nothing to import as a log and no sample rate to enter. To see "
+               "the model against it, name it in the \"measurements\" list of the model file "
+               "and open that model, as models/rk4-two-disk-fitted.rotor.json does with its "
+               "copy of the RK 4 campaign's tables. To balance with it, "
+               "choose it as a vector table in Analysis > Balancing.")
+        .arg(QFileInfo(QString::fromStdString(rigError->file())).fileName(),
+             QString::fromStdString(*layout));
   switch (rigError->problem())
   {
     case io::RigLogProblem::SampleRateMissing:

@@ -12,6 +12,8 @@
 #include <QString>
 
 #include <exception>
+#include <optional>
+#include <string>
 
 namespace rotortwin::workbench
 {
@@ -46,6 +48,10 @@ enum class LogErrorPlace
   /// Anywhere else (a log given on the command line, a project reopened).
   Elsewhere,
 };
+
+/// The shipped vector-table layout (io::detectVectorMapping) whose columns the header of the
+/// CSV file `path` holds, if any: the file is a table of synchronous vectors, not a time log.
+std::optional<std::string> vectorTableLayoutOf(const QString& path);
 
 /// The text to show for an error from reading or mapping a log: the io message (file, place,
 /// what is wrong) and, by its kind, what to do about it in the window, in the user's words.

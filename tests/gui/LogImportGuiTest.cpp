@@ -8,9 +8,12 @@
 #include "StallProbe.h"
 #include "TestSupport.h"
 
+#include "io/RigLogError.h"
+#include "io/RigLogReader.h"
 #include "views/SpectrumView.h"
 #include "views/TimeTraceView.h"
 #include "workbench/ImportPanel.h"
+#include "workbench/LogLoader.h"
 #include "workbench/MainWindow.h"
 #include "workbench/WorkbenchApplication.h"
 
@@ -249,6 +252,70 @@ private Q_SLOTS:
     clickTab(MainWindow::SpectrumTab);
     QCOMPARE(m_window->viewTabs()->currentIndex(), int(MainWindow::SpectrumTab));
     screenshot(QStringLiteral("spectrum-lvm"), m_window->viewTabs());
+  }
+
+  // The RK 4 campaign's run-up table (rpm, amp_1x, phase_1x_deg per row) and its feature table
+  // (4 probes' 1X per acquisition), as shipped beside the fitted model, given as a log. Before:
+  // "the file has no time column and states no sample rate ... enter its sample rate", which
+  // has no answer for a table of vectors. Now, in the Import panel and for a file named on the
+  // command line (the same text), the user reads that it is a table of measured 1X vectors,
+  // which layout reads it, and where it is used (the model's measurements, Balancing); no
+  // sample rate is asked for and nothing is added. A CSV of two plain columns without a time
+  // column is still asked for its rate (the vector rule must not swallow real logs).
+  void vectorTableIsNamedAsOneNotAskedForARate()
+  {
+    ImportPanel* panel = m_window->importPanel();
+    dockOf(*m_window, panel)->raise();
+    const std::size_t logsBefore = m_window->document()->logs().size();
+    const struct
+    {
+      QString file;
+      QString layout;
+    } tables[] = {
+      { QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-unbalance-campaign/runup_bode.csv"),
+        QStringLiteral("rk4-campaign-runup") },
+      { QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-unbalance-campaign/features-train.csv"),
+        QStringLiteral("rk4-campaign-features") },
+    };
+    for (const auto& table : tables)
+    {
+      typePath(panel, table.file);
+      QString error = panel->errorText();
+      const auto checkText = [&](const QString& text)
+      {
+        QVERIFY2(text.contains(QFileInfo(table.file).fileName()), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("table of measured 1X vectors")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("\"") + table.layout + QStringLiteral("\"")),
+                 qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("\"measurements\"")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("rk4-two-disk-fitted.rotor.json")), qPrintable(text));
+        QVERIFY2(!text.contains(QStringLiteral("no time column")), qPrintable(text));
+        QVERIFY2(!text.contains(QStringLiteral("Sample rate field")), qPrintable(text));
+        verifyNoCodeNames(text);
+      };
+      checkText(error);
+      QVERIFY(!panel->importButton()->isEnabled());
+      QCOMPARE(m_window->document()->logs().size(), logsBefore);
+      // A file named on the command line is read without the panel; its error gets this text.
+      try
+      {
+        readRawLog(table.file, 0.0);
+        QFAIL("a vector table read as a log");
+      }
+      catch (const io::RigLogError& e)
+      {
+        checkText(logErrorText(e, LogErrorPlace::Elsewhere));
+      }
+    }
+    const QString plain = m_dir.filePath(QStringLiteral("two-columns.csv"));
+    {
+      std::ofstream out(plain.toStdString());
+      out << "x1,y1\n0.1,0.2\n0.3,0.4\n";
+    }
+    typePath(panel, plain);
+    QVERIFY2(panel->errorText().contains(QStringLiteral("Sample rate field")),
+             qPrintable(panel->errorText()));
+    QVERIFY(!vectorTableLayoutOf(plain));
   }
 
   void cleanupTestCase() { m_window.reset(); }
