@@ -6,6 +6,7 @@ import sys
 import xml.etree.ElementTree as ET
 
 NB = {
+"automatic (what the data supports best)": "automatisk (det dataene best gir)", "log decrement (a decay)": "logaritmisk dekrement (en utsvingning)", "damped sine fit (a decay)": "dempet sinustilpasning (en utsvingning)", "Method:": "Metode:", "Identification cancelled; nothing was changed.": "Identifikasjonen ble avbrutt; ingenting ble endret.", "This log has no channel to identify.": "Denne loggen har ingen kanal å identifisere.", "Identifying %1 ...": "Identifiserer %1 ...", "Stabilisation diagram: choose the method LSCF": "Stabiliseringsdiagram: velg metoden LSCF", "No mode found in the band.": "Ingen svingeform funnet i båndet.", "peak": "topp", "damped sine fit": "dempet sinustilpasning",
 "&File": "&Fil", "&Edit": "R&ediger", "&View": "&Vis", "&Analysis": "&Analyse", "&Help": "&Hjelp",
 "Open &recent": "Åpne &nylige",
 "Time traces": "Tidsforløp", "Orbits": "Baner", "Spectrum": "Spektrum", "Bode": "Bode", "Polar": "Polar",

@@ -4348,6 +4348,58 @@ Den vises i Spektrum-visningen.</translation>
 <context>
     <name>rotortwin::workbench::ModalPanel</name>
     <message>
+        <source>Cancel</source>
+        <translation>Avbryt</translation>
+    </message>
+    <message>
+        <source>automatic (what the data supports best)</source>
+        <translation>automatisk (det dataene best gir)</translation>
+    </message>
+    <message>
+        <source>LSCF</source>
+        <translation>LSCF</translation>
+    </message>
+    <message>
+        <source>log decrement (a decay)</source>
+        <translation>logaritmisk dekrement (en utsvingning)</translation>
+    </message>
+    <message>
+        <source>damped sine fit (a decay)</source>
+        <translation>dempet sinustilpasning (en utsvingning)</translation>
+    </message>
+    <message>
+        <source>Method:</source>
+        <translation>Metode:</translation>
+    </message>
+    <message>
+        <source>Identification cancelled; nothing was changed.</source>
+        <translation>Identifikasjonen ble avbrutt; ingenting ble endret.</translation>
+    </message>
+    <message>
+        <source>This log has no channel to identify.</source>
+        <translation>Denne loggen har ingen kanal å identifisere.</translation>
+    </message>
+    <message>
+        <source>Identifying %1 ...</source>
+        <translation>Identifiserer %1 ...</translation>
+    </message>
+    <message>
+        <source>Stabilisation diagram: choose the method LSCF</source>
+        <translation>Stabiliseringsdiagram: velg metoden LSCF</translation>
+    </message>
+    <message>
+        <source>No mode found in the band.</source>
+        <translation>Ingen svingeform funnet i båndet.</translation>
+    </message>
+    <message>
+        <source>peak</source>
+        <translation>topp</translation>
+    </message>
+    <message>
+        <source>damped sine fit</source>
+        <translation>dempet sinustilpasning</translation>
+    </message>
+    <message>
         <location filename="../src/workbench/ModalPanel.cpp" line="50"/>
         <source>also damping</source>
         <translation>også demping</translation>

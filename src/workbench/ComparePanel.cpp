@@ -2,6 +2,7 @@
 
 #include "core/Conventions.h"
 
+#include "twin/Comparison.h"
 #include "workbench/AppSettings.h"
 
 #include <QBarCategoryAxis>
@@ -40,16 +41,18 @@ QVector<ComparisonRow> compareProbes(const MeasurementSummary& measured,
                     .arg(QString::fromStdString(m.probe), QString::fromStdString(m.unit));
       continue;
     }
+    // The one comparison rule of both front ends (twin/Comparison.h): measured minus model.
+    const twin::ProbeComparison c =
+      twin::compareProbe(m.probe, m.oneX * toMetres, model.operatingProbePhasors[k]);
     ComparisonRow row;
-    row.probe = QString::fromStdString(m.probe);
-    row.measuredM = std::abs(m.oneX) * toMetres;
-    row.modelM = std::abs(model.operatingProbePhasors[k]);
-    row.measuredPhaseDeg = phaseLagDeg(m.oneX);
-    row.modelPhaseDeg = phaseLagDeg(model.operatingProbePhasors[k]);
-    row.errorPercent = (row.modelM - row.measuredM) / row.measuredM * 100.0;
-    row.chi = row.modelM > 0 ? row.measuredM / row.modelM : std::nan("");
-    // Measured minus model, like the residual monitor (core/Conventions.h).
-    row.phaseErrorDeg = phaseDifferenceDeg(row.measuredPhaseDeg, row.modelPhaseDeg);
+    row.probe = QString::fromStdString(c.probe);
+    row.measuredM = c.measuredM;
+    row.modelM = c.modelM;
+    row.measuredPhaseDeg = c.measuredPhaseDeg;
+    row.modelPhaseDeg = c.modelPhaseDeg;
+    row.errorPercent = c.errorPercent;
+    row.chi = c.chi;
+    row.phaseErrorDeg = c.phaseDifferenceDeg;
     rows.append(row);
   }
   return rows;

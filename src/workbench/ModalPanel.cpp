@@ -1,11 +1,6 @@
 #include "workbench/ModalPanel.h"
 
-#include "signal/modal/FrfEstimator.h"
-#include "signal/modal/HalfPowerBandwidth.h"
-#include "signal/modal/LogDecrement.h"
-#include "signal/modal/Lscf.h"
 #include "signal/modal/ModalResult.h"
-#include "signal/modal/PeakPicking.h"
 #include "signal/modal/StabilisationDiagram.h"
 #include "views/SpectrumView.h"
 #include "views/TimeTraceView.h"
@@ -20,6 +15,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QScatterSeries>
 #include <QScrollArea>
@@ -35,6 +31,46 @@ namespace rotortwin::workbench
 namespace
 {
 constexpr const char* kSpectrumPrefix = "[spectrum] ";
+
+/// The method names of twin::ModeIdentificationOptions::method, in the method combo's order
+/// after "automatic".
+const char* const kMethods[] = { "halfpower", "peak", "lscf", "logdec", "fit" };
+
+QString methodLabel(signal::ModalMethod method)
+{
+  switch (method)
+  {
+    case signal::ModalMethod::Peak:
+      return ModalPanel::tr("peak");
+    case signal::ModalMethod::HalfPower:
+      return ModalPanel::tr("peak + half power");
+    case signal::ModalMethod::LogDecrement:
+      return ModalPanel::tr("log decrement");
+    case signal::ModalMethod::DampedSineFit:
+      return ModalPanel::tr("damped sine fit");
+    case signal::ModalMethod::Lscf:
+      return ModalPanel::tr("LSCF stable pole");
+  }
+  return {};
+}
+} // namespace
+
+ModalRequest modalRequestOf(const LoadedLog& log,
+                            const QString& channelText,
+                            double bandLowHz,
+                            double bandHighHz,
+                            const QString& method)
+{
+  ModalRequest request;
+  request.log = log.log;
+  const QString channel = channelText.startsWith(QLatin1String(kSpectrumPrefix))
+                            ? channelText.mid(int(strlen(kSpectrumPrefix)))
+                            : channelText;
+  request.options.channels = { channel.toStdString() };
+  request.options.bandLowHz = bandLowHz;
+  request.options.bandHighHz = bandHighHz;
+  request.options.method = method.toStdString();
+  return request;
 }
 
 ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
@@ -48,8 +84,11 @@ ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
   , m_bearing(new QComboBox(this))
   , m_direction(new QComboBox(this))
   , m_applyDamping(new QCheckBox(tr("also damping"), this))
+  , m_method(new QComboBox(this))
   , m_identify(new QPushButton(QIcon(QStringLiteral(":/icons/modal.svg")), tr("&Identify"), this))
+  , m_cancel(new QPushButton(QIcon(QStringLiteral(":/icons/cancel.svg")), tr("Cancel"), this))
   , m_accept(new QPushButton(tr("&Accept into model"), this))
+  , m_progress(new QProgressBar(this))
   , m_decay(new views::TimeTraceView(this))
   , m_spectrum(new views::SpectrumView(this))
   , m_stabilisation(new QChartView(this))
@@ -65,6 +104,19 @@ ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
   }
   m_low->setValue(5.0);
   m_high->setValue(200.0);
+  m_method->setObjectName(QStringLiteral("modalMethod"));
+  m_method->addItem(tr("automatic (what the data supports best)"));
+  m_method->addItem(tr("peak + half power"));
+  m_method->addItem(tr("peak"));
+  m_method->addItem(tr("LSCF"));
+  m_method->addItem(tr("log decrement (a decay)"));
+  m_method->addItem(tr("damped sine fit (a decay)"));
+  m_cancel->setObjectName(QStringLiteral("modalCancel"));
+  m_cancel->setEnabled(false);
+  m_progress->setRange(0, 1000);
+  m_progress->setValue(0);
+  m_progress->setTextVisible(false);
+  m_progress->setMaximumHeight(8);
   // The thesis used 16 kg (the rig's whole base, an equivalent value, see the digest).
   m_mass->setRange(1e-3, 1e4);
   m_mass->setDecimals(3);
@@ -101,6 +153,7 @@ ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
   band->addWidget(new QLabel(QStringLiteral("–"), this));
   band->addWidget(m_high);
   form->addRow(tr("Band:"), band);
+  form->addRow(tr("Method:"), m_method);
   form->addRow(tr("Mass:"), m_mass);
   auto* target = new QHBoxLayout;
   target->addWidget(m_bearing, 1);
@@ -109,6 +162,7 @@ ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
   form->addRow(tr("Into bearing:"), target);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(m_identify);
+  buttons->addWidget(m_cancel);
   buttons->addWidget(m_accept);
   auto* split = new QSplitter(Qt::Vertical, this);
   split->addWidget(m_decay);
@@ -126,6 +180,7 @@ ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
   auto* layout = new QVBoxLayout(content);
   layout->addLayout(form);
   layout->addLayout(buttons);
+  layout->addWidget(m_progress);
   layout->addWidget(m_message);
   layout->addWidget(split, 1);
   auto* scroll = new QScrollArea(this);
@@ -154,6 +209,17 @@ ModalPanel::ModalPanel(ProjectDocument* document, QWidget* parent)
           });
   connect(m_log, &QComboBox::currentTextChanged, this, &ModalPanel::refreshChannels);
   connect(m_identify, &QPushButton::clicked, this, &ModalPanel::identify);
+  connect(m_cancel, &QPushButton::clicked, this, &ModalPanel::cancelIdentification);
+  connect(&m_job, &JobRunner::progress, m_progress, &QProgressBar::setValue);
+  connect(&m_job,
+          &JobRunner::cancelled,
+          this,
+          [this]
+          {
+            setRunning(false);
+            m_message->setText(tr("Identification cancelled; nothing was changed."));
+            Q_EMIT identificationEnded();
+          });
   connect(m_accept, &QPushButton::clicked, this, &ModalPanel::acceptSelected);
   connect(m_mass, &QDoubleSpinBox::valueChanged, this, &ModalPanel::updateEquivalents);
   refreshLogs();
@@ -185,8 +251,6 @@ void ModalPanel::refreshChannels()
 
 bool ModalPanel::identify()
 {
-  m_peaks.clear();
-  m_results->setRowCount(0);
   const LoadedLog* log = m_document->findLog(m_log->currentText());
   if (!log)
   {
@@ -194,146 +258,165 @@ bool ModalPanel::identify()
     return false;
   }
   const QString channelText = m_channel->currentText();
-  const double low = m_low->value(), high = m_high->value();
-  std::vector<double> f;
-  std::vector<std::complex<double>> h;
-  bool complexData = true;
-  QString unit;
-  try
+  if (channelText.isEmpty())
   {
-    if (channelText.startsWith(QLatin1String(kSpectrumPrefix)))
+    m_message->setText(tr("This log has no channel to identify."));
+    return false;
+  }
+  const int methodIndex = m_method->currentIndex();
+  const QString method =
+    methodIndex > 0 ? QString::fromLatin1(kMethods[methodIndex - 1]) : QString();
+  ModalRequest request = modalRequestOf(*log, channelText, m_low->value(), m_high->value(), method);
+  const QString logName = m_log->currentText();
+  setRunning(true);
+  m_message->setText(tr("Identifying %1 ...").arg(channelText));
+  m_job.start<twin::ModeIdentificationResult>(
+    [request = std::move(request)](const JobContext& context)
     {
-      const auto* s =
-        log->log->findSpectrum(channelText.mid(int(strlen(kSpectrumPrefix))).toStdString());
-      if (!s)
-        throw std::invalid_argument("spectrum not found");
-      f = s->frequencyHz;
-      complexData = !s->magnitudeOnly;
-      unit = QString::fromStdString(s->unit);
-      for (const auto& v : s->values)
-        h.push_back(s->decibel ? std::complex<double>(std::pow(10.0, v.real() / 20.0), 0.0) : v);
-      m_decay->setData({});
-    }
-    else
+      twin::JobControl control;
+      control.progress = [&context](double f) { context.setProgress(f); };
+      control.check = [&context] { context.throwIfCancelled(); };
+      return twin::identifyModes(
+        std::vector<const io::RigLog*>{ request.log.get() }, request.options, control);
+    },
+    [this, channelText, logName](twin::ModeIdentificationResult result)
     {
-      const auto* c = log->log->find(channelText.toStdString());
-      if (!c)
-        throw std::invalid_argument("channel not found");
-      unit = QString::fromStdString(c->unit);
-      const auto est = signal::decaySpectrum(c->samples, c->sampleRateHz);
-      f = est.frequencyHz;
-      h = est.h1;
-      views::TimeTraceData decay;
-      decay.quantity = tr("Decay");
+      setRunning(false);
+      m_resultLog = logName;
+      m_resultChannel = channelText;
+      showResult(result, channelText);
+      Q_EMIT identificationEnded();
+    },
+    [this](const QString& error)
+    {
+      setRunning(false);
+      m_peaks.clear();
+      m_results->setRowCount(0);
+      m_message->setText(tr("Identification failed: %1").arg(error));
+      Q_EMIT identificationEnded();
+    });
+  return true;
+}
+
+void ModalPanel::cancelIdentification()
+{
+  m_job.cancel();
+}
+
+bool ModalPanel::isIdentifying() const
+{
+  return m_job.isRunning();
+}
+
+void ModalPanel::setRunning(bool running)
+{
+  m_identify->setEnabled(!running);
+  m_cancel->setEnabled(running);
+  m_progress->setValue(0);
+}
+
+void ModalPanel::showResult(const twin::ModeIdentificationResult& result,
+                            const QString& channelText)
+{
+  m_peaks.clear();
+  m_results->setRowCount(0);
+  const bool spectrum = channelText.startsWith(QLatin1String(kSpectrumPrefix));
+  const QString label = methodLabel(result.method);
+  if (!result.rows.empty())
+    for (const auto& row : result.rows.front())
+      m_peaks.push_back({ row.frequencyHz, row.dampingRatio, label });
+  const QString unit = result.test.channels.empty()
+                         ? QString()
+                         : QString::fromStdString(result.test.channels.front().unit);
+
+  // The decay (time channels), read from the log the results are of.
+  m_decay->setVisible(!spectrum);
+  if (!spectrum)
+  {
+    views::TimeTraceData decay;
+    decay.quantity = tr("Decay");
+    const LoadedLog* log = m_document->findLog(m_resultLog);
+    if (const io::Channel* c = log ? log->log->find(channelText.toStdString()) : nullptr)
       decay.channels.push_back({ QString::fromStdString(c->name),
                                  unit,
                                  c->sampleRateHz,
                                  c->startOffsetS,
                                  c->samples,
                                  views::CurveOrigin::Measured });
-      m_decay->setData(std::move(decay));
-    }
-    std::vector<double> magnitude;
-    for (const auto& v : h)
-      magnitude.push_back(std::abs(v));
-    signal::PeakPickingOptions po;
-    po.minFrequencyHz = low;
-    po.maxFrequencyHz = high;
-    po.maxPeaks = 5;
-    const auto picked = signal::pickPeaks(f, magnitude, po);
-    views::SpectrumData sd;
-    sd.unit = unit;
-    sd.peakLabelCount = static_cast<int>(picked.size());
+    m_decay->setData(std::move(decay));
+  }
+  else
+    m_decay->setData({});
+
+  // What the identification looked at, with its modes labelled.
+  views::SpectrumData sd;
+  sd.unit = unit;
+  sd.peakLabelCount = static_cast<int>(m_peaks.size());
+  const twin::ChannelView* view = result.views.empty() ? nullptr : &result.views.front();
+  if (view)
+  {
     views::SpectrumCurve curve;
     curve.name = channelText;
-    for (std::size_t k = 0; k < f.size(); ++k)
-      if (f[k] >= low && f[k] <= high)
-      {
-        curve.frequencyHz.push_back(f[k]);
-        curve.amplitude.push_back(magnitude[k]);
-      }
+    curve.frequencyHz = view->frequencyHz;
+    curve.amplitude = view->magnitude;
     sd.curves.push_back(std::move(curve));
-    m_spectrum->setData(std::move(sd));
-    for (const auto& p : picked)
-    {
-      const auto hp = signal::halfPowerBandwidth(f, magnitude, p.index);
-      m_peaks.push_back({ hp ? hp->frequencyHz : p.frequencyHz,
-                          hp ? hp->dampingRatio : std::nan(""),
-                          tr("peak + half power") });
-    }
-    // Logarithmic decrement of the decay, band-limited around the strongest peak.
-    if (!channelText.startsWith(QLatin1String(kSpectrumPrefix)) && !picked.empty())
-    {
-      const auto strongest =
-        *std::max_element(picked.begin(),
-                          picked.end(),
-                          [](const auto& a, const auto& b) { return a.magnitude < b.magnitude; });
-      signal::LogDecrementOptions lo;
-      lo.bandLowHz = strongest.frequencyHz * 0.7;
-      lo.bandHighHz = strongest.frequencyHz * 1.3;
-      const auto* c = log->log->find(channelText.toStdString());
-      if (const auto ld = signal::logDecrement(c->samples, c->sampleRateHz, lo))
-        m_peaks.push_back({ ld->frequencyHz, ld->dampingRatio, tr("log decrement") });
-    }
-    // LSCF stabilisation diagram on complex data.
-    auto* chart = new QChart;
-    chart->setTitle(tr("Stabilisation diagram (LSCF)"));
-    if (complexData)
-    {
-      const std::size_t maxOrder = 24;
-      signal::LscfEstimator lscf(f, { h }, low, high, maxOrder);
-      const auto diagram = signal::buildStabilisationDiagram(lscf, 4, 2);
-      auto* stable = new QScatterSeries;
-      stable->setName(tr("stable"));
-      stable->setColor(QColor(30, 140, 60));
-      stable->setMarkerSize(7);
-      auto* other = new QScatterSeries;
-      other->setName(tr("not stable"));
-      other->setColor(QColor(170, 170, 170));
-      other->setMarkerSize(5);
-      for (const auto& order : diagram.orders)
-        for (const auto& p : order.poles)
-          (p.stable() ? stable : other)->append(p.pole.frequencyHz(), double(order.order));
-      chart->addSeries(other);
-      chart->addSeries(stable);
-      auto* x = new QValueAxis;
-      x->setRange(low, high);
-      x->setTitleText(tr("Frequency [Hz]"));
-      auto* y = new QValueAxis;
-      y->setRange(0, double(maxOrder + 2));
-      y->setTitleText(tr("Model order"));
-      chart->addAxis(x, Qt::AlignBottom);
-      chart->addAxis(y, Qt::AlignLeft);
-      for (auto* s : { stable, other })
-      {
-        s->attachAxis(x);
-        s->attachAxis(y);
-      }
-      chart->setTitle(tr("Stabilisation diagram (LSCF)"));
-      for (const auto& pole : signal::selectStablePoles(diagram))
-        m_peaks.push_back({ pole.frequencyHz(), pole.dampingRatio(), tr("LSCF stable pole") });
-    }
-    if (!complexData)
-      chart->setTitle(tr("Stabilisation diagram: needs complex data (a decay or an FRF); this "
-                         "spectrum is magnitude only"));
-    m_decay->setVisible(!channelText.startsWith(QLatin1String(kSpectrumPrefix)));
-    QChart* old = m_stabilisation->chart();
-    m_stabilisation->setChart(chart);
-    delete old;
   }
-  catch (const std::exception& e)
+  m_spectrum->setData(std::move(sd));
+
+  // The LSCF stabilisation diagram, when the method made one.
+  auto* chart = new QChart;
+  if (view && view->diagram)
   {
-    m_message->setText(tr("Identification failed: %1").arg(QString::fromStdString(e.what())));
-    return false;
+    chart->setTitle(tr("Stabilisation diagram (LSCF)"));
+    auto* stable = new QScatterSeries;
+    stable->setName(tr("stable"));
+    stable->setColor(QColor(30, 140, 60));
+    stable->setMarkerSize(7);
+    auto* other = new QScatterSeries;
+    other->setName(tr("not stable"));
+    other->setColor(QColor(170, 170, 170));
+    other->setMarkerSize(5);
+    std::size_t maxOrder = 0;
+    for (const auto& order : view->diagram->orders)
+    {
+      maxOrder = std::max(maxOrder, order.order);
+      for (const auto& p : order.poles)
+        (p.stable() ? stable : other)->append(p.pole.frequencyHz(), double(order.order));
+    }
+    chart->addSeries(other);
+    chart->addSeries(stable);
+    auto* x = new QValueAxis;
+    const double low = view->frequencyHz.empty() ? m_low->value() : view->frequencyHz.front();
+    const double high = view->frequencyHz.empty() ? m_high->value() : view->frequencyHz.back();
+    x->setRange(low, high);
+    x->setTitleText(tr("Frequency [Hz]"));
+    auto* y = new QValueAxis;
+    y->setRange(0, double(maxOrder + 2));
+    y->setTitleText(tr("Model order"));
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    for (auto* s : { stable, other })
+    {
+      s->attachAxis(x);
+      s->attachAxis(y);
+    }
   }
+  else
+    chart->setTitle(result.input == twin::HammerInput::MagnitudeSpectrum
+                      ? tr("Stabilisation diagram: needs complex data (a decay or an FRF); this "
+                           "spectrum is magnitude only")
+                      : tr("Stabilisation diagram: choose the method LSCF"));
+  QChart* old = m_stabilisation->chart();
+  m_stabilisation->setChart(chart);
+  delete old;
+
   m_message->setText(
     m_peaks.empty()
-      ? tr("No peak found in the band.")
+      ? tr("No mode found in the band.")
       : tr("%n result(s); select one and accept it.", nullptr, static_cast<int>(m_peaks.size())));
   updateEquivalents();
   if (!m_peaks.empty())
     m_results->selectRow(0);
-  return !m_peaks.empty();
 }
 
 void ModalPanel::updateEquivalents()
@@ -394,8 +477,8 @@ bool ModalPanel::acceptSelected()
     return false;
   }
   IdentifiedMode mode;
-  mode.logName = m_log->currentText();
-  mode.channelName = m_channel->currentText();
+  mode.logName = m_resultLog;
+  mode.channelName = m_resultChannel;
   mode.naturalFrequencyHz = p.frequencyHz;
   mode.dampingRatio = zeta;
   mode.massKg = m_mass->value();

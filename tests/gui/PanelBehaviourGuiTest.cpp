@@ -483,6 +483,8 @@ private Q_SLOTS:
     typeInto(modal->bandLowSpin(), 3.0);
     typeInto(modal->bandHighSpin(), 150.0);
     QTest::mouseClick(modal->identifyButton(), Qt::LeftButton);
+    // The identification runs on a worker (JobRunner); the results arrive when it ends.
+    QTRY_VERIFY_WITH_TIMEOUT(!modal->isIdentifying(), 60000);
     QVERIFY2(!modal->peaks().empty(), qPrintable(modal->messageText()));
     // A result with a damping ratio (peak + half power gives one), chosen with a click.
     int row = -1;

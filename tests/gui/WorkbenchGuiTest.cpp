@@ -422,6 +422,8 @@ private Q_SLOTS:
     modal->bandLowSpin()->setValue(3.0);
     modal->bandHighSpin()->setValue(150.0);
     QTest::mouseClick(modal->identifyButton(), Qt::LeftButton);
+    // The identification runs on a worker (JobRunner); the results arrive when it ends.
+    QTRY_VERIFY_WITH_TIMEOUT(!modal->isIdentifying(), 60000);
     QVERIFY2(!modal->peaks().empty(), qPrintable(modal->messageText()));
     for (double expected : { 6.62, 41.4, 117.5 })
     {

@@ -4,15 +4,19 @@
 /// twinDiagnosisInputOf) on the same file finds the same numbers (issue 10). Files: the shipped
 /// sample (models/rk4-thesis-simulated-sample.csv, a `rotortwin-cli simulate` run of the RK 4
 /// thesis model at 1200 rpm with a keyphasor) and the CWRU drive-end inner-race record
-/// (tests/data/real/cwru-bearing, no keyphasor, about 1797 rpm). Tolerance 1e-9 relative: both
-/// front ends make the same library calls on the same samples; only text formatting differs.
+/// (tests/data/real/cwru-bearing, no keyphasor, about 1797 rpm), and for the modal use case the
+/// cantilever hammer-test FFT (tests/data/real/cantilever-impulse-fft). Tolerance 1e-9 relative:
+/// both front ends make the same library calls on the same samples; only text formatting differs.
 #include "CliRun.h"
 #include "TestSupport.h"
 
 #include "model/ModelFile.h"
+#include "twin/Comparison.h"
+#include "twin/ModeIdentification.h"
 #include "twin/TwinDiagnosis.h"
 #include "workbench/LogLoader.h"
 #include "workbench/MeasurementSummary.h"
+#include "workbench/ModalPanel.h"
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +30,8 @@ namespace
 const QString kCli = QStringLiteral(ROTORTWIN_CLI);
 const QString kModel = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis.rotor.json");
 const QString kSample = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis-simulated-sample.csv");
+const QString kCantilever =
+  QStringLiteral(ROTORTWIN_TEST_DATA_DIR "/real/cantilever-impulse-fft/FFT_data.lvm");
 const QString kInnerRace =
   QStringLiteral(ROTORTWIN_TEST_DATA_DIR "/real/cwru-bearing/12k_Drive_End_IR007_0_105.mat");
 
@@ -172,6 +178,91 @@ private Q_SLOTS:
       QVERIFY2(why.contains(QStringLiteral("no keyphasor")), qPrintable(why));
       QVERIFY2(QString::fromUtf8(refused.err).contains(QStringLiteral("no keyphasor")),
                refused.err.constData());
+    }
+  }
+
+  void comparisonOfTheSampleIsTheSameInBoth()
+  {
+    // The shipped sample is the RK 4 thesis model's own simulated run at 1200 rpm (rotortwin-cli
+    // simulate), so the model must match it: amplitude ratio chi within 2 % of 1 and the phase
+    // difference (measured minus model) within 2 degrees at every probe whose 1x is above
+    // 1 um. The CLI (compare --json) and the workbench path (the log as imported, the twin's
+    // compareWithModel) agree to 1e-9.
+    const model::Rotor rotor = model::readModelFile(kModel.toStdString());
+    const LoadedLog log = importAsTheWorkbenchDoes(kSample, rotor);
+    twin::ComparisonOptions options;
+    options.vectors.keyphasorChannel = "KP";
+    const twin::ComparisonResult gui =
+      twin::compareWithModel(*log.log, rotor, options, {}, log.reference.name.toStdString());
+    const nlohmann::json cli = cliJson({ QStringLiteral("compare"),
+                                         kSample,
+                                         QStringLiteral("--model"),
+                                         kModel,
+                                         QStringLiteral("--keyphasor"),
+                                         QStringLiteral("KP"),
+                                         QStringLiteral("--json") });
+    QVERIFY(gui.withPhase);
+    QVERIFY(std::abs(gui.speedRpm - 1200.0) < 0.5);
+    RT_COMPARE_REL(gui.speedRpm, cli.at("speed_rpm").get<double>(), 1e-12);
+    const auto& rows = cli.at("probes");
+    QCOMPARE(rows.size(), gui.rows.size());
+    QVERIFY(!gui.rows.empty());
+    for (std::size_t i = 0; i < rows.size(); ++i)
+    {
+      const auto& g = gui.rows[i];
+      QCOMPARE(rows[i].at("probe").get<std::string>(), g.probe);
+      RT_COMPARE_REL(g.measuredM, rows[i].at("measured_m").get<double>(), 1e-9);
+      RT_COMPARE_REL(g.modelM, rows[i].at("model_m").get<double>(), 1e-9);
+      QVERIFY(std::abs(g.phaseDifferenceDeg - rows[i].at("phase_difference_deg").get<double>()) <
+              1e-7);
+      if (g.modelM > 1e-6)
+      {
+        QVERIFY2(std::abs(g.chi - 1.0) < 0.02, qPrintable(QString::number(g.chi)));
+        QVERIFY2(std::abs(g.phaseDifferenceDeg) < 2.0,
+                 qPrintable(QString::number(g.phaseDifferenceDeg)));
+      }
+    }
+  }
+
+  void modesOfTheCantileverAreTheSameInBoth()
+  {
+    // The real hammer-test FFT of a steel cantilever (tests/data/real/cantilever-impulse-fft,
+    // LabVIEW .lvm, magnitude in dB; its source states natural frequencies 6.62, 41.4 and
+    // 117.5 Hz). The workbench path: the log as the Import panel maps it, the request the Modal
+    // panel builds from its widgets (spectrum channel, band 3-150 Hz, automatic method), the use
+    // case. The CLI: identify with the same band. Same numbers to 1e-9 relative (the same library
+    // calls on the same values); the three source frequencies within 1 % (about a line at 6.6 Hz).
+    const model::Rotor rotor = model::readModelFile(kModel.toStdString());
+    const LoadedLog log = importAsTheWorkbenchDoes(kCantilever, rotor);
+    QVERIFY(!log.log->spectra.empty());
+    const QString channel =
+      QStringLiteral("[spectrum] ") + QString::fromStdString(log.log->spectra.front().name);
+    const ModalRequest request = modalRequestOf(log, channel, 3.0, 150.0);
+    const twin::ModeIdentificationResult gui =
+      twin::identifyModes(std::vector<const io::RigLog*>{ request.log.get() }, request.options);
+    const nlohmann::json cli = cliJson({ QStringLiteral("identify"),
+                                         kCantilever,
+                                         QStringLiteral("--band"),
+                                         QStringLiteral("3:150"),
+                                         QStringLiteral("--json") });
+    QCOMPARE(cli.at("method").get<std::string>(), signal::toString(gui.method));
+    QCOMPARE(cli.at("input").get<std::string>(), twin::toString(gui.input));
+    QCOMPARE(gui.rows.size(), std::size_t(1));
+    const auto& modes = cli.at("channels").at(0).at("modes");
+    QCOMPARE(modes.size(), gui.rows.front().size());
+    for (std::size_t i = 0; i < modes.size(); ++i)
+    {
+      const auto& row = gui.rows.front()[i];
+      RT_COMPARE_REL(row.frequencyHz, modes[i].at("frequency_hz").get<double>(), 1e-9);
+      RT_COMPARE_REL(row.dampingRatio, modes[i].at("damping_ratio").get<double>(), 1e-9);
+      RT_COMPARE_REL(row.amplitude, modes[i].at("amplitude").get<double>(), 1e-9);
+    }
+    for (const double expected : { 6.62, 41.4, 117.5 })
+    {
+      double best = 1e9;
+      for (const auto& row : gui.rows.front())
+        best = std::min(best, std::abs(row.frequencyHz - expected));
+      QVERIFY2(best <= 0.01 * expected, qPrintable(QString::number(expected)));
     }
   }
 };
