@@ -7,10 +7,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-25}"
-# fuzz_mat is built but not run here yet: within seconds it finds a 2.4 KB file (version bytes
-# zero, read by matio as MAT v4) on which Mat_Open allocates and clears about 1.4 GB before any
-# check of ours runs (30 s, 6 s of CPU); run it by hand: build/fuzz/tests/fuzz/fuzz_mat
-# tests/fuzz/corpus/mat. Put it back in this list once MatFileLayout refuses such a header.
+# fuzz_mat is built but not run here: its findings in RotorTwin are fixed (a header version
+# matio read as MAT v4 and allocated 1.4 GB for; a v7.3 dataset claiming 4.7 TB; both in the
+# corpus) and HDF5's leak on a corrupted object header is suppressed (tests/sanitizers/lsan.supp),
+# but within 20 s it still finds a heap-use-after-free inside libhdf5 1.10.8 itself
+# (H5O__attr_open_by_name under matio's Mat_VarReadNextInfo on a corrupted v7.3 file), which no
+# check of ours before matio can rule out yet. Run it by hand: build/fuzz/tests/fuzz/fuzz_mat
+# tests/fuzz/corpus/mat (with LSAN_OPTIONS as below).
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 targets=(csv lvm uff channelmap model wav vectortable vectormapping vectorsfile project)
 built=(csv lvm uff channelmap model wav mat vectortable vectormapping vectorsfile project)
 cmake --preset fuzz >/dev/null

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -194,6 +195,7 @@ RigLog readMat(const std::string& path, const ReadOptions& options)
   {
     std::string name;
     matio_classes cls;
+    double claimedBytes = 0.0; ///< dims x element size, as the header says (not yet read)
   };
   std::vector<Info> infos;
   while (true)
@@ -201,8 +203,17 @@ RigLog readMat(const std::string& path, const ReadOptions& options)
     VarPtr info(Mat_VarReadNextInfo(mat.get()));
     if (!info)
       break;
-    infos.push_back({ info->name ? info->name : "", info->class_type });
+    double bytes =
+      static_cast<double>(Mat_SizeOfClass(info->class_type)) * (info->isComplex ? 2.0 : 1.0);
+    for (int d = 0; d < info->rank && info->dims; ++d)
+      bytes *= static_cast<double>(info->dims[d]);
+    infos.push_back({ info->name ? info->name : "", info->class_type, bytes });
   }
+  // zlib (MAT v5 compressed, v7.3 deflate) packs at most about 1032:1: a variable whose
+  // dimensions claim more than that of the file is a damaged header, and matio would try to
+  // allocate it (fuzz_mat: a v7.3 dataset claiming 4.7 TB in a 4 KB file).
+  std::error_code sizeError;
+  const double fileBytes = static_cast<double>(std::filesystem::file_size(path, sizeError));
   if (infos.empty())
     throw RigLogError(path,
                       "no variables in the MATLAB file (empty, truncated or not a MAT "
@@ -224,6 +235,16 @@ RigLog readMat(const std::string& path, const ReadOptions& options)
         throw RigLogError(path, what, RigLogProblem::UnsupportedContent);
       log.warnings.push_back(path + ": " + what + "; skipped");
       continue;
+    }
+    if (!sizeError && inf.claimedBytes > 1032.0 * fileBytes + 1048576.0)
+    {
+      char claimed[32];
+      std::snprintf(claimed, sizeof claimed, "%.3g", inf.claimedBytes);
+      throw RigLogError(path,
+                        "variable \"" + inf.name + "\" claims " + claimed +
+                          " bytes, more than a file of " +
+                          std::to_string(static_cast<std::uint64_t>(fileBytes)) +
+                          " bytes can hold even compressed (a damaged file)");
     }
     t_lastMatioMessage.clear();
     VarPtr v(Mat_VarRead(mat.get(), inf.name.c_str()));
