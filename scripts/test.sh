@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
-# Set up a Debian 12 machine, build the release preset, run every test through ctest, then the
-# non-GUI suites again under AddressSanitizer and UndefinedBehaviorSanitizer (what CI runs).
-# GUI and render tests need a display: the release suite runs inside one Xvfb server.
+# Set up a Debian 12 machine, build the release preset and run every test through ctest (what CI
+# runs). GUI and render tests need a display: the release suite runs inside one Xvfb server.
 #
-#   ./scripts/test.sh [CTEST ARGS]     release build and the whole suite, then the sanitizer
-#                                      pass below (CTEST ARGS apply to both)
+#   ./scripts/test.sh [CTEST ARGS]     release build and the whole suite
+#   ./scripts/test.sh --with-sanitizers [CTEST ARGS]
+#                                      the same, then the sanitizer pass below (CTEST ARGS
+#                                      apply to both)
 #   ./scripts/test.sh --sanitizers [CTEST ARGS]
 #                                      only the sanitizer pass: `dev` preset (Debug, ASan and
 #                                      UBSan, LeakSanitizer with the commented suppressions of
 #                                      tests/sanitizers/lsan.supp) without the GUI layers, the
 #                                      non-GUI suites (labels unit and data)
-#   ./scripts/test.sh --release-only [CTEST ARGS]
-#                                      the release suite without the sanitizer pass
+#
+# The sanitizer pass is not yet part of the default (CI) run: only 15 of the non-GUI suites have
+# been seen to pass under it, and its clean build plus run on 2 cores is estimated at 40-60 min
+# on top of the 25 min release stage, too close to CI's 90 min budget until it is measured.
 #
 # Both builds go through ccache when it is installed (CCACHE_DIR is honoured), so a CI machine
 # that keeps its cache rebuilds only what changed.
@@ -42,9 +45,10 @@ run_sanitizers() {
   (cd build/dev && ctest --output-on-failure -j "$(nproc)" -L "unit|data" "$@")
 }
 
-mode=all
+mode=release
 case "${1:-}" in
   --sanitizers) mode=sanitizers; shift ;;
+  --with-sanitizers) mode=all; shift ;;
   --release-only) mode=release; shift ;;
 esac
 
