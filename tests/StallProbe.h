@@ -10,9 +10,13 @@
 ///
 /// On a loaded machine a gap also includes the time the GUI thread waited for a core while it
 /// was ready to run. The probe therefore also records the GUI thread's own CPU time between two
-/// ticks (CLOCK_THREAD_CPUTIME_ID): the longest such busy stretch is the work of the longest
-/// event, whatever the load ("busy" in the log line).
+/// ticks (CLOCK_THREAD_CPUTIME_ID): the longest such busy stretch is the work of the events
+/// delivered between two ticks, whatever the load ("busy" in the log line); with an
+/// EventCpuApplication as the test's application it also logs the longest single event.
 
+#include "EventCpuApplication.h"
+
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QObject>
 #include <QString>
@@ -43,6 +47,8 @@ public:
     m_clock.start();
     m_lastNs = 0;
     m_lastCpuNs = threadCpuNs();
+    if (auto* app = dynamic_cast<EventCpuApplication*>(QCoreApplication::instance()))
+      app->resetLongest();
     m_timer.start();
   }
 
@@ -58,6 +64,13 @@ public:
           m_longestBusyMs,
           static_cast<long long>(m_ticks),
           m_clock.nsecsElapsed() * 1e-6);
+    if (auto* app = dynamic_cast<EventCpuApplication*>(QCoreApplication::instance()))
+      qInfo("stall probe: %s: longest single GUI-thread event %.1f ms of its CPU (%s, event "
+            "type %d)",
+            qPrintable(scenario),
+            app->longestEventMs(),
+            qPrintable(app->longestReceiver()),
+            app->longestEventType());
     return m_longestGapMs;
   }
 

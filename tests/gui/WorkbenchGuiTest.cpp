@@ -831,7 +831,7 @@ private Q_SLOTS:
 int main(int argc, char** argv)
 {
   rotortwin::workbench::prepareApplication();
-  QApplication app(argc, argv);
+  rotortwin::test::EventCpuApplication app(argc, argv);
   WorkbenchGuiTest test;
   return QTest::qExec(&test, argc, argv);
 }
