@@ -44,8 +44,9 @@ deb=$(ls "$work"/out/rotortwin_*.deb)
 echo "package $(basename "$deb"): $(stat -c %s "$deb") bytes, built in $(($(date +%s) - start)) s"
 dpkg-deb -f "$deb" Package Version Architecture Installed-Size Depends
 depends=$(dpkg-deb -f "$deb" Depends)
+# No Qt OpenGL widgets: the 3D views render with VTK's offscreen window on a thread of their own.
 for lib in libc6 libstdc++6 libqt6core6 libqt6gui6 libqt6widgets6 libqt6charts6 libqt6svg6 \
-  libqt6openglwidgets6 libvtk9.1 libfftw3-double3 libmatio11 libsndfile1; do
+  libvtk9.1 libfftw3-double3 libmatio11 libsndfile1; do
   if [[ ",$depends" == *", $lib"* || ",$depends" == *",$lib"* ]]; then ok "depends on $lib"
   else fail "Depends lacks $lib: $depends"; fi
 done
@@ -79,7 +80,8 @@ for f in "${expect[@]}"; do
   grep -qx "$f" "$work/files" && ok "has $f" || fail "missing $f"
 done
 # The one library is the 3D view's private module (loaded at run time, src/views/vtk).
-if grep -E '\.(a|h|hpp|o)$|/(lib|include)/|Test$|/tests?/' "$work/files" |
+# Directory entries (ending in /) are not files: /usr/lib/ and /usr/lib/rotortwin/ hold the module.
+if grep -E '\.(a|h|hpp|o)$|/(lib|include)/|Test$|/tests?/' "$work/files" | grep -v '/$' |
   grep -vx /usr/lib/rotortwin/librotortwin_views_vtk.so; then
   fail "static libraries, headers or test programs in the package (above)"
 else
