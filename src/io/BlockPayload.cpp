@@ -146,6 +146,11 @@ SampleBlock decodeJson(std::span<const std::uint8_t> payload)
   {
     throw std::runtime_error("JSON block: not valid JSON at byte " + std::to_string(e.byte));
   }
+  catch (const nlohmann::json::exception&)
+  {
+    // The library's out_of_range while parsing: a number too large for a double.
+    throw std::runtime_error("JSON block: a number is too large for a double");
+  }
   if (!j.is_object())
     throw std::runtime_error("JSON block: the payload is not a JSON object");
   if (auto f = j.find("format"); f != j.end() && *f != "rotortwin-block")

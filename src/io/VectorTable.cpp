@@ -3,6 +3,7 @@
 
 #include "io/RigLogError.h"
 #include "io/TextNumbers.h"
+#include "model/JsonErrorText.h"
 
 #include <nlohmann/json.hpp>
 
@@ -269,7 +270,13 @@ VectorColumnMapping parseVectorMapping(std::string_view jsonText, const std::str
   }
   catch (const json::parse_error& e)
   {
-    mappingError(file, std::string("malformed JSON: ") + e.what());
+    mappingError(file, "malformed JSON: " + model::plainJsonError(e.what(), jsonText));
+  }
+  catch (const json::exception& e)
+  {
+    // A number too large for a double ("name": 1e400) is the library's out_of_range, thrown
+    // while parsing.
+    mappingError(file, model::plainJsonError(e.what(), jsonText));
   }
   if (!j.is_object())
     mappingError(file, "a vector mapping must be a JSON object");

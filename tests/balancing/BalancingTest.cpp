@@ -401,6 +401,19 @@ private slots:
     {
       QVERIFY(QString(e.what()).contains("cal.json") && QString(e.what()).contains("angle_sense"));
     }
+    try
+    {
+      // 1e400 does not fit a double: the JSON library throws out_of_range while parsing.
+      sb::readCalibrationJson(R"({"format":"rotortwin-balancing-calibration","x":1e400})",
+                              "cal.json");
+      QFAIL("a number too large for a double was accepted");
+    }
+    catch (const std::runtime_error& e)
+    {
+      QVERIFY2(QString(e.what()).contains("cal.json") &&
+                 !QString(e.what()).contains("json.exception"),
+               e.what());
+    }
     QCOMPARE(sb::calibrationPathFor("models/a.rotor.json"), std::string("models/a.balancing.json"));
   }
 };

@@ -163,6 +163,19 @@ private slots:
     {
       QVERIFY2(std::string(e.what()).find("'rate_hz' is missing") != std::string::npos, e.what());
     }
+    // A number too large for a double (JSON allows it, a double does not) is the JSON library's
+    // out_of_range while parsing; it must arrive as the block's own error, not end the stream.
+    const std::string hugeRate = R"({"sequence": 1, "rate_hz": 1e400, "channels": []})";
+    try
+    {
+      io::decodeBlock(
+        std::span(reinterpret_cast<const std::uint8_t*>(hugeRate.data()), hugeRate.size()));
+      QFAIL("a block with rate 1e400 was accepted");
+    }
+    catch (const std::runtime_error& e)
+    {
+      QVERIFY2(std::string(e.what()).find("too large") != std::string::npos, e.what());
+    }
   }
 
   /// The shipped simulated run (31 blocks of 0.1 s, 7 channels) published as binary blocks

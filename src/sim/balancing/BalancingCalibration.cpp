@@ -1,5 +1,7 @@
 #include "sim/balancing/BalancingCalibration.h"
 
+#include "model/JsonErrorText.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -95,7 +97,12 @@ BalancingCalibration readCalibrationJson(const std::string& text, const std::str
   }
   catch (const nlohmann::json::parse_error& e)
   {
-    fail(file, std::string("not a JSON file (") + e.what() + ")");
+    fail(file, "not a JSON file (" + model::plainJsonError(e.what(), text) + ")");
+  }
+  catch (const nlohmann::json::exception& e)
+  {
+    // A number too large for a double is the library's out_of_range, thrown while parsing.
+    fail(file, model::plainJsonError(e.what(), text));
   }
   if (!j.is_object() || j.value("format", "") != "rotortwin-balancing-calibration")
     fail(file, "not a RotorTwin balancing calibration (field 'format')");
