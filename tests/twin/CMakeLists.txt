@@ -13,3 +13,7 @@ endif()
 # Issue 11: the measurements a model names (the shipped fitted model's run-up and dwell tables).
 rotortwin_add_test(NAME test_twin_attached_measurements SOURCES AttachedMeasurementsTest.cpp
   LIBS rotortwin_twin LABELS unit data)
+# Issue 10 item 2: the run document, every result type written and read back, and refused
+# documents naming the field.
+rotortwin_add_test(NAME test_twin_run_document SOURCES RunDocumentTest.cpp
+  LIBS rotortwin_twin LABELS unit data)
