@@ -10,9 +10,11 @@
 /// The gyroscopic term goes with the spin speed Omega, inertia and damping with the excitation
 /// frequency n Omega. Order 0 is the static case, Z = K. The same template forms Z for dense and
 /// sparse matrices, full or reduced (projected) models: the harmonic solvers (HarmonicResponse.h,
-/// ProbeReceptance.h, SparseHarmonicSolver.h) and the live model (LiveResponseModel.h) all call
-/// it with the matrices of their model at that speed.
+/// ProbeReceptance.h, SparseHarmonicSolver.h), the live model (LiveResponseModel.h) and the
+/// run-up fit's reduced model (updating/RunUpFit.h) all call it with the matrices of their model
+/// at that speed.
 
+#include "sim/ResponseSystem.h"
 #include "sim/RotorSystem.h"
 
 #include <Eigen/Dense>
@@ -50,6 +52,19 @@ inline Eigen::MatrixXcd dynamicStiffness(const SystemMatrices& matrices,
 {
   Eigen::MatrixXcd z;
   formDynamicStiffness(matrices.M, matrices.C, matrices.G, matrices.K, omegaRadPerS, order, z);
+  return z;
+}
+
+/// Z(n, Omega) of a piecewise-linear response system (full or projected) at spin speed
+/// omegaRadPerS: its K(Omega) and C(Omega) interpolated there, its circulatory term included.
+inline Eigen::MatrixXcd dynamicStiffness(const ResponseSystem& system,
+                                         double omegaRadPerS,
+                                         int order)
+{
+  Eigen::MatrixXd K, C;
+  system.stiffnessDampingAt(omegaRadPerS, K, C);
+  Eigen::MatrixXcd z;
+  formDynamicStiffness(system.mass(), C, system.gyroscopic(), K, omegaRadPerS, order, z);
   return z;
 }
 

@@ -59,19 +59,6 @@ std::vector<int> HarmonicResponseSolver::orders() const
   return o;
 }
 
-namespace
-{
-/// Z(n, Omega) of the system at spin speed omega (DynamicStiffness.h).
-Eigen::MatrixXcd dynamicStiffness(const ResponseSystem& system, double omega, int order)
-{
-  Eigen::MatrixXd K, C;
-  system.stiffnessDampingAt(omega, K, C);
-  Eigen::MatrixXcd Z;
-  formDynamicStiffness(system.mass(), C, system.gyroscopic(), K, omega, order, Z);
-  return Z;
-}
-} // namespace
-
 const HarmonicForcing* HarmonicResponseSolver::forcingOf(int order) const
 {
   const HarmonicForcing* forcing = nullptr;

@@ -3,6 +3,7 @@
 
 #include "sim/BearingElement.h"
 #include "sim/HarmonicLoad.h"
+#include "sim/ParameterPath.h"
 #include "sim/ProbeReceptance.h"
 #include "sim/RigidDiskElement.h"
 
@@ -25,25 +26,10 @@ IncrementalAssembly::IncrementalAssembly(const model::Rotor& reference)
 
 bool IncrementalAssembly::covers(const std::vector<std::string>& paths)
 {
-  for (const std::string& path : paths)
-  {
-    std::size_t start = 0;
-    while (start <= path.size())
-    {
-      std::size_t end = path.find('+', start);
-      if (end == std::string::npos)
-        end = path.size();
-      const std::string part = path.substr(start, end - start);
-      const bool ok = part.rfind("bearings/", 0) == 0 ||
-                      (part.rfind("disks/", 0) == 0 && !part.ends_with("/position_m")) ||
-                      (part.rfind("unbalances/", 0) == 0 &&
-                       (part.ends_with("/magnitude_kg_m") || part.ends_with("/phase_deg")));
-      if (!ok)
-        return false;
-      start = end + 1;
-    }
-  }
-  return true;
+  return everyAddressAffectsOnly(paths,
+                                 { AddressEffect::BearingCoefficients,
+                                   AddressEffect::DiskInertia,
+                                   AddressEffect::UnbalanceLoad });
 }
 
 SparseSystem IncrementalAssembly::at(const model::Rotor& rotor, double speedRpm) const

@@ -1,24 +1,105 @@
 #include "sim/ParameterPath.h"
 
-#include <sstream>
+#include <algorithm>
+#include <span>
 #include <stdexcept>
 
 namespace rotortwin::sim
 {
 
-namespace
-{
-std::vector<std::string> split(const std::string& text, char sep)
+std::vector<std::string> tiedAddresses(std::string_view path)
 {
   std::vector<std::string> parts;
-  std::stringstream ss(text);
-  std::string part;
-  while (std::getline(ss, part, sep))
-    parts.push_back(part);
-  return parts;
+  std::size_t start = 0;
+  while (true)
+  {
+    const std::size_t end = std::min(path.find('+', start), path.size());
+    parts.emplace_back(path.substr(start, end - start));
+    if (end == path.size())
+      return parts;
+    start = end + 1;
+  }
 }
 
-std::size_t collectionSize(const model::Rotor& r, const std::string& c)
+AddressEffect addressEffect(std::string_view a)
+{
+  if (a.starts_with("bearings/"))
+    return AddressEffect::BearingCoefficients;
+  if (a.starts_with("disks/") && !a.ends_with("/position_m"))
+    return AddressEffect::DiskInertia;
+  if (a.starts_with("unbalances/") && (a.ends_with("/magnitude_kg_m") || a.ends_with("/phase_deg")))
+    return AddressEffect::UnbalanceLoad;
+  return AddressEffect::Other;
+}
+
+bool everyAddressAffectsOnly(const std::vector<std::string>& paths,
+                             std::initializer_list<AddressEffect> allowed)
+{
+  for (const std::string& path : paths)
+    for (const std::string& a : tiedAddresses(path))
+      if (std::find(allowed.begin(), allowed.end(), addressEffect(a)) == allowed.end())
+        return false;
+  return true;
+}
+
+namespace
+{
+/// One key of a record and the member it addresses (the model file's JSON key, SI unit).
+template<class Record>
+struct FieldKey
+{
+  std::string_view key;
+  double Record::*member;
+};
+
+constexpr FieldKey<model::BearingCoefficients> kBearingKeys[] = {
+  { "kxx_n_per_m", &model::BearingCoefficients::kxxNPerM },
+  { "kyy_n_per_m", &model::BearingCoefficients::kyyNPerM },
+  { "kxy_n_per_m", &model::BearingCoefficients::kxyNPerM },
+  { "kyx_n_per_m", &model::BearingCoefficients::kyxNPerM },
+  { "cxx_n_s_per_m", &model::BearingCoefficients::cxxNsPerM },
+  { "cyy_n_s_per_m", &model::BearingCoefficients::cyyNsPerM },
+  { "k_rot_x_n_m_per_rad", &model::BearingCoefficients::kRotXNmPerRad },
+  { "k_rot_y_n_m_per_rad", &model::BearingCoefficients::kRotYNmPerRad },
+  { "c_rot_x_n_m_s_per_rad", &model::BearingCoefficients::cRotXNmsPerRad },
+  { "c_rot_y_n_m_s_per_rad", &model::BearingCoefficients::cRotYNmsPerRad },
+};
+
+constexpr FieldKey<model::Disk> kDiskKeys[] = {
+  { "mass_kg", &model::Disk::massKg },
+  { "polar_inertia_kg_m2", &model::Disk::polarInertiaKgM2 },
+  { "diametral_inertia_kg_m2", &model::Disk::diametralInertiaKgM2 },
+  { "position_m", &model::Disk::positionM },
+};
+
+constexpr FieldKey<model::Unbalance> kUnbalanceKeys[] = {
+  { "magnitude_kg_m", &model::Unbalance::magnitudeKgM },
+  { "phase_deg", &model::Unbalance::phaseDeg },
+  { "position_m", &model::Unbalance::positionM },
+};
+
+constexpr FieldKey<model::Material> kMaterialKeys[] = {
+  { "youngs_modulus_pa", &model::Material::youngsModulusPa },
+  { "density_kg_per_m3", &model::Material::densityKgPerM3 },
+  { "rayleigh_alpha_per_s", &model::Material::rayleighAlphaPerS },
+  { "rayleigh_beta_s", &model::Material::rayleighBetaS },
+  { "loss_factor", &model::Material::lossFactor },
+};
+
+/// The member of `record` that `key` addresses; nullptr for a key the table does not have.
+template<class Record>
+double* fieldOf(Record& record, std::span<const FieldKey<Record>> table, std::string_view key)
+{
+  for (const auto& f : table)
+    if (f.key == key)
+      return &(record.*f.member);
+  return nullptr;
+}
+
+/// The collections a path may name, in the order the error lists them.
+constexpr std::string_view kCollections[] = { "bearings", "disks", "unbalances", "materials" };
+
+std::size_t collectionSize(const model::Rotor& r, std::string_view c)
 {
   if (c == "bearings")
     return r.bearings.size();
@@ -26,51 +107,41 @@ std::size_t collectionSize(const model::Rotor& r, const std::string& c)
     return r.disks.size();
   if (c == "unbalances")
     return r.unbalances.size();
-  if (c == "materials")
-    return r.materials.size();
-  return 0;
+  return r.materials.size();
 }
 
-double* bearingField(model::BearingCoefficients& b, const std::string& key)
+/// The parts of one address between '/', empty ones kept ("a//b" has three).
+std::vector<std::string> slashParts(std::string_view address)
 {
-  if (key == "kxx_n_per_m")
-    return &b.kxxNPerM;
-  if (key == "kyy_n_per_m")
-    return &b.kyyNPerM;
-  if (key == "kxy_n_per_m")
-    return &b.kxyNPerM;
-  if (key == "kyx_n_per_m")
-    return &b.kyxNPerM;
-  if (key == "cxx_n_s_per_m")
-    return &b.cxxNsPerM;
-  if (key == "cyy_n_s_per_m")
-    return &b.cyyNsPerM;
-  if (key == "k_rot_x_n_m_per_rad")
-    return &b.kRotXNmPerRad;
-  if (key == "k_rot_y_n_m_per_rad")
-    return &b.kRotYNmPerRad;
-  if (key == "c_rot_x_n_m_s_per_rad")
-    return &b.cRotXNmsPerRad;
-  if (key == "c_rot_y_n_m_s_per_rad")
-    return &b.cRotYNmsPerRad;
-  return nullptr;
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true)
+  {
+    const std::size_t end = std::min(address.find('/', start), address.size());
+    parts.emplace_back(address.substr(start, end - start));
+    if (end == address.size())
+      return parts;
+    start = end + 1;
+  }
 }
 } // namespace
 
 ParameterPath::ParameterPath(std::string text, const model::Rotor& rotor)
   : m_text(std::move(text))
 {
-  for (const std::string& one : split(m_text, '+'))
+  if (m_text.empty())
+    throw std::invalid_argument("empty parameter path");
+  for (const std::string& one : tiedAddresses(m_text))
   {
-    const auto parts = split(one, '/');
+    const auto parts = slashParts(one);
     if (parts.size() != 3)
       throw std::invalid_argument("parameter path '" + one +
                                   "': expected COLLECTION/INDEX/KEY, e.g. bearings/0/kxx_n_per_m");
-    const std::size_t n = collectionSize(rotor, parts[0]);
-    if (parts[0] != "bearings" && parts[0] != "disks" && parts[0] != "unbalances" &&
-        parts[0] != "materials")
+    if (std::find(std::begin(kCollections), std::end(kCollections), parts[0]) ==
+        std::end(kCollections))
       throw std::invalid_argument("parameter path '" + one + "': unknown collection '" + parts[0] +
                                   "' (bearings, disks, unbalances, materials)");
+    const std::size_t n = collectionSize(rotor, parts[0]);
     std::vector<std::size_t> indices;
     if (parts[1] == "*")
     {
@@ -110,8 +181,6 @@ ParameterPath::ParameterPath(std::string text, const model::Rotor& rotor)
       m_addresses.push_back(a);
     }
   }
-  if (m_addresses.empty())
-    throw std::invalid_argument("empty parameter path");
 }
 
 std::size_t ParameterPath::tableSize(const model::Rotor& rotor, const Address& a) const
@@ -126,50 +195,16 @@ double* ParameterPath::locate(model::Rotor& r, const Address& a, std::size_t ent
     auto& table = r.bearings.at(a.index).coefficients;
     if (entry >= table.size())
       return nullptr;
-    return bearingField(table[entry], a.key);
+    return fieldOf<model::BearingCoefficients>(table[entry], kBearingKeys, a.key);
   }
   if (a.collection == "disks")
-  {
-    auto& d = r.disks.at(a.index);
-    if (a.key == "mass_kg")
-      return &d.massKg;
-    if (a.key == "polar_inertia_kg_m2")
-      return &d.polarInertiaKgM2;
-    if (a.key == "diametral_inertia_kg_m2")
-      return &d.diametralInertiaKgM2;
-    if (a.key == "position_m")
-      return &d.positionM;
-    return nullptr;
-  }
+    return fieldOf<model::Disk>(r.disks.at(a.index), kDiskKeys, a.key);
   if (a.collection == "unbalances")
-  {
-    auto& u = r.unbalances.at(a.index);
-    if (a.key == "magnitude_kg_m")
-      return &u.magnitudeKgM;
-    if (a.key == "phase_deg")
-      return &u.phaseDeg;
-    if (a.key == "position_m")
-      return &u.positionM;
-    return nullptr;
-  }
+    return fieldOf<model::Unbalance>(r.unbalances.at(a.index), kUnbalanceKeys, a.key);
   if (a.collection == "materials")
-  {
-    auto& m = r.materials.at(a.index);
-    if (a.key == "youngs_modulus_pa")
-      return &m.youngsModulusPa;
-    if (a.key == "density_kg_per_m3")
-      return &m.densityKgPerM3;
-    if (a.key == "rayleigh_alpha_per_s")
-      return &m.rayleighAlphaPerS;
-    if (a.key == "rayleigh_beta_s")
-      return &m.rayleighBetaS;
-    if (a.key == "loss_factor")
-      return &m.lossFactor;
-    return nullptr;
-  }
+    return fieldOf<model::Material>(r.materials.at(a.index), kMaterialKeys, a.key);
   return nullptr;
 }
-
 double ParameterPath::value(const model::Rotor& rotor) const
 {
   model::Rotor& r = const_cast<model::Rotor&>(rotor); // locate only reads here

@@ -17,11 +17,35 @@
 
 #include "model/Rotor.h"
 
+#include <initializer_list>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace rotortwin::sim
 {
+
+/// The single addresses of a tied path: the parts between the '+' signs, in order. Text that
+/// starts or ends with '+', or has two in a row, gives an empty part there (which no address
+/// matches). This is the one place the '+' of the grammar is read.
+std::vector<std::string> tiedAddresses(std::string_view path);
+
+/// What a change of one address touches in the assembled linear model (RotorSystem.h), which
+/// decides whether a study may update the matrices incrementally instead of assembling anew.
+enum class AddressEffect
+{
+  BearingCoefficients, ///< bearings/...: the bearing stamps K_b, C_b only
+  DiskInertia,         ///< disks/I/ mass or inertia: the disk's M and G blocks only
+  UnbalanceLoad,       ///< unbalances/I/ magnitude_kg_m or phase_deg: the forcing only
+  Other,               ///< the mesh or the shaft matrices (positions, materials) or unknown
+};
+
+/// The effect of one single address ("disks/0/mass_kg"), read from its text alone.
+AddressEffect addressEffect(std::string_view address);
+
+/// True when every address of every path has one of the `allowed` effects.
+bool everyAddressAffectsOnly(const std::vector<std::string>& paths,
+                             std::initializer_list<AddressEffect> allowed);
 
 class ParameterPath
 {

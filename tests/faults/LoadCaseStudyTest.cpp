@@ -4,6 +4,7 @@
 #include "model/ModelFile.h"
 #include "sim/HarmonicLoad.h"
 #include "sim/HarmonicResponse.h"
+#include "sim/IncrementalAssembly.h"
 #include "sim/ParameterPath.h"
 #include "sim/ResponseSystem.h"
 #include "sim/RotorAssembler.h"
@@ -196,6 +197,56 @@ private Q_SLOTS:
         QVERIFY2(d < 1e-6, qPrintable(QString("item %1 probe %2: %3 deg").arg(i).arg(p).arg(d)));
       }
     }
+  }
+
+  void tiedPathGrammarIsReadInOnePlace()
+  {
+    // The grammar of ParameterPath.h: addresses joined by '+' form one tied parameter. The split
+    // keeps empty parts (which no address matches), so a stray '+' is an error, not ignored.
+    QCOMPARE(tiedAddresses("bearings/0/kxx_n_per_m"),
+             std::vector<std::string>{ "bearings/0/kxx_n_per_m" });
+    QCOMPARE(tiedAddresses("bearings/0/kxx_n_per_m+bearings/1/kyy_n_per_m"),
+             (std::vector<std::string>{ "bearings/0/kxx_n_per_m", "bearings/1/kyy_n_per_m" }));
+    QCOMPARE(tiedAddresses("a++b"), (std::vector<std::string>{ "a", "", "b" }));
+    QCOMPARE(tiedAddresses("a+"), (std::vector<std::string>{ "a", "" }));
+
+    // What an address touches decides the incremental (fast) paths of the studies.
+    QCOMPARE(addressEffect("bearings/1/cxx_n_s_per_m"), AddressEffect::BearingCoefficients);
+    QCOMPARE(addressEffect("disks/0/mass_kg"), AddressEffect::DiskInertia);
+    QCOMPARE(addressEffect("disks/0/position_m"), AddressEffect::Other);
+    QCOMPARE(addressEffect("unbalances/0/phase_deg"), AddressEffect::UnbalanceLoad);
+    QCOMPARE(addressEffect("unbalances/0/position_m"), AddressEffect::Other);
+    QCOMPARE(addressEffect("materials/0/youngs_modulus_pa"), AddressEffect::Other);
+    QVERIFY(IncrementalAssembly::covers(
+      { "bearings/0/kxx_n_per_m+disks/0/mass_kg", "unbalances/0/magnitude_kg_m" }));
+    QVERIFY(!IncrementalAssembly::covers({ "bearings/0/kxx_n_per_m+disks/0/position_m" }));
+    QVERIFY(!IncrementalAssembly::covers({ "bearings/0/kxx_n_per_m+" }));
+    QVERIFY(!everyAddressAffectsOnly(
+      { "bearings/0/kxx_n_per_m+disks/0/mass_kg" },
+      { AddressEffect::BearingCoefficients, AddressEffect::UnbalanceLoad }));
+
+    // A tied path scales every address it names, and only those (exact: one multiplication).
+    const model::Rotor rotor = thesisRotor();
+    QVERIFY(rotor.bearings.size() >= 2);
+    model::Rotor scaled = rotor;
+    ParameterPath("bearings/0/kxx_n_per_m+bearings/1/kxx_n_per_m", rotor).scale(scaled, 1.25);
+    for (std::size_t b = 0; b < 2; ++b)
+    {
+      QCOMPARE(scaled.bearings[b].coefficients.front().kxxNPerM,
+               1.25 * rotor.bearings[b].coefficients.front().kxxNPerM);
+      QCOMPARE(scaled.bearings[b].coefficients.front().kyyNPerM,
+               rotor.bearings[b].coefficients.front().kyyNPerM);
+    }
+    QCOMPARE(ParameterPath("disks/0/polar_inertia_kg_m2", rotor).value(rotor),
+             rotor.disks[0].polarInertiaKgM2);
+    QCOMPARE(ParameterPath("materials/0/loss_factor", rotor).value(rotor),
+             rotor.materials[0].lossFactor);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             ParameterPath("bearings/0/kxx_n_per_m+", rotor));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             ParameterPath("bearings/0/kxx_n_per_m/", rotor));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, ParameterPath("", rotor));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, ParameterPath("shafts/0/kxx_n_per_m", rotor));
   }
 
   void badPathsAndSpecs()

@@ -66,27 +66,6 @@ MeasuredAmplitudes digestMeasured20Hz()
 
 namespace
 {
-/// True when every address of the path leaves the mesh and the shaft/disk matrices alone:
-/// bearing coefficients, unbalance magnitude and phase.
-bool onlyBearingsOrUnbalance(const std::string& path)
-{
-  std::size_t start = 0;
-  while (start <= path.size())
-  {
-    std::size_t end = path.find('+', start);
-    if (end == std::string::npos)
-      end = path.size();
-    const std::string part = path.substr(start, end - start);
-    const bool bearing = part.rfind("bearings/", 0) == 0;
-    const bool unbalance = part.rfind("unbalances/", 0) == 0 &&
-                           (part.ends_with("/magnitude_kg_m") || part.ends_with("/phase_deg"));
-    if (!bearing && !unbalance)
-      return false;
-    start = end + 1;
-  }
-  return true;
-}
-
 void phasorsToItem(const Eigen::VectorXcd& r, SweepItem& item)
 {
   for (Eigen::Index p = 0; p < r.size(); ++p)
@@ -115,7 +94,8 @@ LoadCaseStudy::LoadCaseStudy(model::Rotor rotor, SweepConfig config)
     for (const std::string& p : c.paths)
     {
       sim::ParameterPath(p, m_rotor); // validates
-      fast = fast && onlyBearingsOrUnbalance(p);
+      fast = fast && everyAddressAffectsOnly(
+                       { p }, { AddressEffect::BearingCoefficients, AddressEffect::UnbalanceLoad });
     }
     m_caseFast.push_back(fast);
   }

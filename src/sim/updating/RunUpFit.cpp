@@ -1,6 +1,7 @@
 #include "sim/updating/RunUpFit.h"
 #include "core/Conventions.h"
 
+#include "sim/DynamicStiffness.h"
 #include "sim/HarmonicLoad.h"
 #include "sim/ParameterPath.h"
 #include "sim/ResponseBasis.h"
@@ -298,16 +299,10 @@ RunUpFit::DiskResponses RunUpFit::diskResponses(const model::Rotor& rotor,
   DiskResponses out;
   out.x.resize(static_cast<Eigen::Index>(speedsRpm.size()), D);
   out.y.resize(static_cast<Eigen::Index>(speedsRpm.size()), D);
-  Eigen::MatrixXd K, C;
-  const Complex i(0.0, 1.0);
   for (std::size_t k = 0; k < speedsRpm.size(); ++k)
   {
     const double w = speedsRpm[k] * kRpmToRadPerS;
-    reduced.stiffnessDampingAt(w, K, C);
-    const Eigen::MatrixXcd Z = K.cast<Complex>() +
-                               i * w * (C + w * reduced.gyroscopic()).cast<Complex>() -
-                               (w * w) * reduced.mass().cast<Complex>();
-    const Eigen::MatrixXcd Q = Z.partialPivLu().solve((w * w) * Fr);
+    const Eigen::MatrixXcd Q = dynamicStiffness(reduced, w, 1).partialPivLu().solve((w * w) * Fr);
     out.x.row(static_cast<Eigen::Index>(k)) = cx.cast<Complex>() * Q;
     out.y.row(static_cast<Eigen::Index>(k)) = cy.cast<Complex>() * Q;
   }
@@ -355,10 +350,7 @@ RunUpFit::TransientResponses RunUpFit::transientResponses(const model::Rotor& ro
   // Start in the steady state at the first speed (far below the first critical, the transient
   // of the speeds before has died out): z = Q e^{i theta}, theta = 0 at t = 0.
   const double w0 = revolutionRpm.front() * kRpmToRadPerS;
-  S.stiffnessDampingAt(w0, K, C);
-  const Eigen::MatrixXcd Z0 =
-    K.cast<Complex>() + I * w0 * (C + w0 * S.gyroscopic()).cast<Complex>() - (w0 * w0) * Mc;
-  Eigen::MatrixXcd q = Z0.partialPivLu().solve((w0 * w0) * m.forcing);
+  Eigen::MatrixXcd q = dynamicStiffness(S, w0, 1).partialPivLu().solve((w0 * w0) * m.forcing);
   Eigen::MatrixXcd v = I * w0 * q;
   Eigen::MatrixXcd acc = -(w0 * w0) * q;
 
