@@ -1511,871 +1511,415 @@ It is shown in the Spectrum view.</source>
     </message>
 </context>
 <context>
-    <name>rotortwin::workbench::FaultsPanel</name>
+    <name>rotortwin::workbench::DiagnosisPage</name>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="352"/>
-        <source>Cancel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="364"/>
-        <source>Load cases</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="365"/>
-        <source>Updating</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="366"/>
-        <source>Fault identification</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="367"/>
-        <source>Diagnosis</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="369"/>
-        <source>The measured run the studies compare the model with (it needs probe channels and a keyphasor)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="377"/>
-        <source>Measured log:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="420"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1320"/>
-        <source>Case</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="420"/>
-        <source>Parameter paths (comma-separated, scaled together)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="420"/>
-        <source>Description</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="427"/>
-        <source>Checked cases are run; every path of a case is multiplied by the same increment</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="432"/>
-        <source>Any model parameter path, e.g. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="434"/>
-        <source>Add case</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="435"/>
-        <source>Remove case</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="436"/>
-        <source>Thesis LC1–LC5</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="438"/>
-        <source>Factors on the nominal value, separated by commas</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="440"/>
-        <source>Selected log (1x at its measured speed)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="441"/>
-        <source>Thesis digest, 20 Hz run (1200 rpm)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="442"/>
-        <source>None (amplitudes only, at the speed below)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="446"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="731"/>
-        <source> rpm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="449"/>
-        <source>&amp;Run study</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="450"/>
-        <source>Export CSV...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="453"/>
-        <source>largest change (any probe)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="467"/>
-        <source>Increments:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="468"/>
-        <source>Measured run:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="469"/>
-        <source>Speed:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="474"/>
-        <source>Tornado for:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="502"/>
-        <source>Case %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="518"/>
-        <source>Export load-case table</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="518"/>
-        <source>CSV table (*.csv)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="527"/>
-        <source>Table written to %1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="542"/>
-        <source>Checked parameters are fitted (log-parametrised, so they stay positive)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="545"/>
-        <source>another parameter path, e.g. disks/*/mass_kg</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="546"/>
-        <source>Add</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="548"/>
-        <source>Target</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="548"/>
-        <source>Value</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="548"/>
-        <source>Weight</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="551"/>
-        <source>&amp;Run update</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="552"/>
-        <source>Apply to model</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="554"/>
-        <source>One undoable model edit (Ctrl+Z restores the model)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="567"/>
-        <source>Parameters:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="576"/>
-        <source>Targets (identified modes, measured 1x vectors):</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="586"/>
-        <source>Parameters</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="587"/>
-        <source>Correlation</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="588"/>
-        <source>Residuals</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="630"/>
-        <source>1x as an unbalance</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="632"/>
-        <source>2x as</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="635"/>
-        <source>force (e.g. misalignment)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="636"/>
-        <source>force and moment</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="637"/>
-        <source>Monte Carlo baseline (thesis), samples per node:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="643"/>
-        <source>&amp;Identify</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="680"/>
-        <source> % of the twin (at least 2 µm)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="681"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="61"/>
         <source>&amp;Diagnose</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="694"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="68"/>
         <source>Bearing defects (envelope analysis)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="698"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="93"/>
+        <source> % of the twin (at least 2 µm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="101"/>
         <source>Checked: the spectral rules also look for outer-race, inner-race, ball and cage defect lines of this bearing</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="711"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="110"/>
         <source>Any length unit, the same for the element and the pitch diameter</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="722"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="116"/>
         <source>Rolling elements:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="723"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="117"/>
         <source>Element diameter:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="724"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="118"/>
         <source>Pitch diameter:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="725"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="119"/>
         <source>Contact angle:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="732"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="123"/>
+        <source> rpm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="124"/>
         <source>from the keyphasor or the file</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="734"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="126"/>
         <source>Shaft speed for the spectral and bearing rules of a log without a keyphasor</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="740"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="130"/>
         <source>Residual threshold:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="741"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="131"/>
         <source>Shaft speed:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="742"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="132"/>
         <source>Spectral rules on:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="754"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="144"/>
         <source>Findings (residual monitor and spectral rules):</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="772"/>
-        <source>A run produced by the twin itself, not a measurement</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="787"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="164"/>
         <source>every channel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="867"/>
-        <source>%1 — cannot be fitted: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="877"/>
-        <source>Not in this model, left out: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="920"/>
-        <source>Natural frequency (%1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="921"/>
-        <source>%1 Hz</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="927"/>
-        <source>Damping ratio of the %1 Hz mode (%2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="937"/>
-        <source>1x vector at %1 (selected log)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="938"/>
-        <source>from the log</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1024"/>
-        <source>Running %1 ...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1089"/>
-        <source>Cancelling: the optimiser stops at its next model evaluation; the previous result stays ...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1091"/>
-        <source>Cancelling ...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1106"/>
-        <source>iteration %1 of at most %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1108"/>
-        <source>Running model update: iteration %1 (at most %2), cost %3 (start %4) ...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1128"/>
-        <source>Cancelled: %1 after %2 iteration(s); the previous result stays.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1132"/>
-        <source>Cancelled: %1; nothing was changed.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1137"/>
-        <source>Failed: %1 (the message is shown on its page).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1143"/>
-        <source>Done: %1 in %2 ms (CPU %3 ms).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1202"/>
-        <source>The model has no probes: the study reports the 1x amplitude at each probe (add probes in the Model panel).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1207"/>
-        <source>The model has no unbalance: the study scales the model&apos;s unbalance response (add one in the Model panel).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1226"/>
-        <source>Case &apos;%1&apos; has no parameter path.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1230"/>
-        <source>No load case is checked.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1238"/>
-        <source>Increment &apos;%1&apos; is not a positive number.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1243"/>
-        <source>No increment given (e.g. 1.05, 1.10, ... 1.30).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1272"/>
-        <source>load-case study</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1320"/>
-        <source>Factor</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1324"/>
-        <source>%1 [µm]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1326"/>
-        <source>%1 error [%]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1336"/>
-        <source>baseline</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1381"/>
-        <source>Change of 1x amplitude</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1382"/>
-        <source>Sensitivity at %1 rpm (probe with the largest change)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1384"/>
-        <source>Sensitivity at %1 rpm, probe %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1420"/>
-        <source>No load-case result to export: run the study first.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1427"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1434"/>
-        <source>Cannot write %1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1453"/>
-        <source>No parameter is checked.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1468"/>
-        <source>The weight of &apos;%1&apos; is not a positive number.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1496"/>
-        <source>No target is checked.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1505"/>
-        <source>The model has no unbalance: 1x vector targets compare the model&apos;s unbalance response with the log (add one, or uncheck them).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1514"/>
-        <source>model update</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1584"/>
-        <source>%1 µm ∠%2° at %3 rpm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1601"/>
-        <source>Parameter</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1602"/>
-        <source>Initial</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1603"/>
-        <source>Updated</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1604"/>
-        <source>Change [%]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1605"/>
-        <source>Std dev</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1606"/>
-        <source>Std dev [%]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1607"/>
-        <source>Identifiable</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1622"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2278"/>
-        <source>yes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1622"/>
-        <source>NO</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1655"/>
-        <source>Residual</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1655"/>
-        <source>Before</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1655"/>
-        <source>After</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1668"/>
-        <source>cost |r|²</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1674"/>
-        <source>%1 after %2 iterations; cost %3 → %4.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1675"/>
-        <source>Converged</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1675"/>
-        <source>Not converged</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1680"/>
-        <source>Warning: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1693"/>
-        <source>The model changed after the update ran; run the update again before applying it.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1700"/>
-        <source>Model updating: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1709"/>
-        <source>The updated model is not valid; nothing was changed:
-%1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1712"/>
-        <source>Applied to the model (Edit &gt; Undo restores it).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1733"/>
-        <source>Check 1x, 2x or both.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1742"/>
-        <source>fault identification</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1811"/>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2261"/>
-        <source>Order</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1812"/>
-        <source>Method</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1813"/>
-        <source>Load</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1814"/>
-        <source>Best z [mm]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1815"/>
-        <source>At</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1816"/>
-        <source>Magnitude</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1817"/>
-        <source>Angle / phase [deg]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1818"/>
-        <source>Relative residual</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1819"/>
-        <source>Equations / evaluations</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1822"/>
-        <source>Residual map at %1 rpm (%2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1836"/>
-        <source>Monte Carlo (thesis)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1836"/>
-        <source>least squares</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1852"/>
-        <source>%1x Monte Carlo (thesis)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1853"/>
-        <source>%1x least squares (%2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1862"/>
-        <source> MC</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1978"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="194"/>
         <source>Bearing defects: %1 (enter the geometry from the bearing&apos;s table, or uncheck the group).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1998"/>
-        <source>Without a keyphasor a bearing diagnosis still runs: check &quot;Bearing defects&quot;, enter the bearing&apos;s geometry and the shaft speed, then Diagnose.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2003"/>
-        <source>entered</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2008"/>
-        <source>file variable %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2012"/>
-        <source>Shaft speed: log &apos;%1&apos; has no keyphasor and states no speed; enter the shaft speed in rpm.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2028"/>
-        <source>Log &apos;%1&apos; has no sampled channel to diagnose.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2032"/>
-        <source>bearing diagnosis</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2069"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="239"/>
         <source>diagnosis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2184"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="257"/>
         <source>The diagnosis of &apos;%1&apos; finished after the log was changed to &apos;%2&apos;; it is not shown. Diagnose again.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2218"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="293"/>
         <source>Diagnosis of &apos;%1&apos; at %2 rpm (speed: %3):</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2224"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="299"/>
         <source>Finding</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2225"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="300"/>
         <source>Confidence</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2226"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="301"/>
         <source>Channel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2227"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="302"/>
         <source>Frequency [Hz]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2228"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="303"/>
         <source>Source</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2229"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="304"/>
         <source>Evidence</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2251"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="326"/>
         <source>No finding at %1 rpm: the log agrees with the twin within the thresholds and no spectral rule fired.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2260"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="333"/>
         <source>Probe</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2262"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="334"/>
+        <source>Order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="335"/>
         <source>Measured [µm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2263"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="336"/>
         <source>Twin [µm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2264"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="337"/>
         <source>Residual [µm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2265"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="338"/>
         <source>Threshold [µm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2266"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="339"/>
         <source>Exceeded</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2278"/>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="351"/>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/DiagnosisPage.cpp" line="351"/>
         <source>no</source>
         <translation type="unfinished"></translation>
     </message>
+</context>
+<context>
+    <name>rotortwin::workbench::FaultIdentificationPage</name>
     <message>
-        <source>both bearings, kxx and kyy (k1 = k2)</source>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="44"/>
+        <source>disk %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>bearing 1 (index 0) kxx</source>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="47"/>
+        <source>bearing %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>bearing 2 (index 1) kxx</source>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="48"/>
+        <source>node %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>bearing 1 (index 0) kyy</source>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="87"/>
+        <source>unbalance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>bearing 2 (index 1) kyy</source>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="89"/>
+        <source>force</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="91"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="216"/>
+        <source>force and moment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="103"/>
+        <source>%1 g mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="157"/>
+        <source>The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 µm): the 2x fit describes noise, not a fault.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="194"/>
+        <source>1x as an unbalance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="195"/>
+        <source>2x as</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="197"/>
+        <source>Monte Carlo baseline (thesis), samples per node:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="199"/>
+        <source>&amp;Identify</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="215"/>
+        <source>force (e.g. misalignment)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="274"/>
+        <source>Check 1x, 2x or both.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="280"/>
+        <source>fault identification</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="299"/>
+        <source>Order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="300"/>
+        <source>Method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="301"/>
+        <source>Load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="302"/>
+        <source>Best z [mm]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="303"/>
+        <source>At</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="304"/>
+        <source>Magnitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="305"/>
+        <source>Angle / phase [deg]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="306"/>
+        <source>Relative residual</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="307"/>
+        <source>Equations / evaluations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="309"/>
+        <source>Residual map at %1 rpm (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="322"/>
+        <source>Monte Carlo (thesis)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="322"/>
+        <source>least squares</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="337"/>
+        <source>%1x Monte Carlo (thesis)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="338"/>
+        <source>%1x least squares (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="347"/>
+        <source> MC</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::FaultsJobStrip</name>
+    <message>
+        <location filename="../src/workbench/FaultsJobStrip.cpp" line="16"/>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsJobStrip.cpp" line="62"/>
+        <source>Running %1 ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsJobStrip.cpp" line="71"/>
+        <source>Done: %1 in %2 ms (CPU %3 ms).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsJobStrip.cpp" line="81"/>
+        <source>Failed: %1 (the message is shown on its page).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsJobStrip.cpp" line="109"/>
+        <source>Cancelling ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsJobStrip.cpp" line="122"/>
+        <source>Cancelled: %1; nothing was changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::FaultsPanel</name>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="34"/>
+        <source>Load cases</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="35"/>
+        <source>Updating</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="36"/>
+        <source>Fault identification</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="37"/>
+        <source>Diagnosis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="39"/>
+        <source>The measured run the studies compare the model with (it needs probe channels and a keyphasor)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="42"/>
+        <source>Measured log:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/FaultsPanel.cpp" line="91"/>
+        <source>A run produced by the twin itself, not a measurement</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2838,6 +2382,236 @@ It is shown in the Spectrum view.</source>
     <message>
         <location filename="../src/workbench/LiveSessionWorker.cpp" line="655"/>
         <source>Block at %1 s not processed: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::LoadCasePage</name>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="41"/>
+        <source>both bearings, kxx and kyy (k1 = k2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="42"/>
+        <source>bearing 1 (index 0) kxx</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="43"/>
+        <source>bearing 2 (index 1) kxx</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="44"/>
+        <source>bearing 1 (index 0) kyy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="45"/>
+        <source>bearing 2 (index 1) kyy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="70"/>
+        <source>&amp;Run study</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="71"/>
+        <source>Export CSV...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="89"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="396"/>
+        <source>Case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="89"/>
+        <source>Parameter paths (comma-separated, scaled together)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="89"/>
+        <source>Description</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="96"/>
+        <source>Checked cases are run; every path of a case is multiplied by the same increment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="100"/>
+        <source>Any model parameter path, e.g. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="102"/>
+        <source>Add case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="103"/>
+        <source>Remove case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="104"/>
+        <source>Thesis LC1–LC5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="105"/>
+        <source>Factors on the nominal value, separated by commas</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="106"/>
+        <source>Selected log (1x at its measured speed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="107"/>
+        <source>Thesis digest, 20 Hz run (1200 rpm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="108"/>
+        <source>None (amplitudes only, at the speed below)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="111"/>
+        <source> rpm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="114"/>
+        <source>largest change (any probe)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="125"/>
+        <source>Increments:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="126"/>
+        <source>Measured run:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="127"/>
+        <source>Speed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="132"/>
+        <source>Tornado for:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="160"/>
+        <source>Case %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="176"/>
+        <source>Export load-case table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="176"/>
+        <source>CSV table (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="185"/>
+        <source>Table written to %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="273"/>
+        <source>Case &apos;%1&apos; has no parameter path.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="280"/>
+        <source>No load case is checked.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="290"/>
+        <source>Increment &apos;%1&apos; is not a positive number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="297"/>
+        <source>No increment given (e.g. 1.05, 1.10, ... 1.30).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="311"/>
+        <source>The model has no probes: the study reports the 1x amplitude at each probe (add probes in the Model panel).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="315"/>
+        <source>The model has no unbalance: the study scales the model&apos;s unbalance response (add one in the Model panel).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="348"/>
+        <source>load-case study</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="396"/>
+        <source>Factor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="400"/>
+        <source>%1 [µm]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="402"/>
+        <source>%1 error [%]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="412"/>
+        <source>baseline</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="457"/>
+        <source>Change of 1x amplitude</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="458"/>
+        <source>Sensitivity at %1 rpm (probe with the largest change)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="460"/>
+        <source>Sensitivity at %1 rpm, probe %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="496"/>
+        <source>No load-case result to export: run the study first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="503"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="510"/>
+        <source>Cannot write %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -4041,6 +3815,270 @@ It is shown in the Spectrum view.</source>
     </message>
     <message>
         <source>high</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::UpdatingPage</name>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="52"/>
+        <source>&amp;Run update</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="53"/>
+        <source>Apply to model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="70"/>
+        <source>Checked parameters are fitted (log-parametrised, so they stay positive)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="72"/>
+        <source>another parameter path, e.g. disks/*/mass_kg</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="73"/>
+        <source>Add</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="74"/>
+        <source>Target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="74"/>
+        <source>Value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="74"/>
+        <source>Weight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="78"/>
+        <source>One undoable model edit (Ctrl+Z restores the model)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="87"/>
+        <source>Parameters:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="96"/>
+        <source>Targets (identified modes, measured 1x vectors):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="106"/>
+        <source>Parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="107"/>
+        <source>Correlation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="108"/>
+        <source>Residuals</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="197"/>
+        <source>%1 — cannot be fitted: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="206"/>
+        <source>Not in this model, left out: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="248"/>
+        <source>Natural frequency (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="249"/>
+        <source>%1 Hz</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="255"/>
+        <source>Damping ratio of the %1 Hz mode (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="265"/>
+        <source>1x vector at %1 (selected log)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="266"/>
+        <source>from the log</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="283"/>
+        <source>No parameter is checked.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="296"/>
+        <source>The weight of &apos;%1&apos; is not a positive number.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="325"/>
+        <source>No target is checked.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="333"/>
+        <source>The model has no unbalance: 1x vector targets compare the model&apos;s unbalance response with the log (add one, or uncheck them).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="342"/>
+        <source>model update</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="345"/>
+        <source>Cancelling: the optimiser stops at its next model evaluation; the previous result stays ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="349"/>
+        <source>Cancelled: %1 after %2 iteration(s); the previous result stays.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="434"/>
+        <source>iteration %1 of at most %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="435"/>
+        <source>Running model update: iteration %1 (at most %2), cost %3 (start %4) ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="452"/>
+        <source>%1 µm ∠%2° at %3 rpm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="466"/>
+        <source>Parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="467"/>
+        <source>Initial</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="468"/>
+        <source>Updated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="469"/>
+        <source>Change [%]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="470"/>
+        <source>Std dev</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="471"/>
+        <source>Std dev [%]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="472"/>
+        <source>Identifiable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="487"/>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="487"/>
+        <source>NO</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="520"/>
+        <source>Residual</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="520"/>
+        <source>Before</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="520"/>
+        <source>After</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="533"/>
+        <source>cost |r|²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="539"/>
+        <source>%1 after %2 iterations; cost %3 → %4.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="540"/>
+        <source>Converged</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="540"/>
+        <source>Not converged</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="545"/>
+        <source>Warning: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="556"/>
+        <source>The model changed after the update ran; run the update again before applying it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="563"/>
+        <source>Model updating: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="571"/>
+        <source>The updated model is not valid; nothing was changed:
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="573"/>
+        <source>Applied to the model (Edit &gt; Undo restores it).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

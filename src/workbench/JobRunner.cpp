@@ -46,8 +46,12 @@ void JobRunner::startErased(std::function<std::function<void()>(const JobContext
           {
             std::function<void()> deliver = watcher->result();
             watcher->deleteLater();
+            --m_activeWorkers;
             if (generation != m_generation)
-              return; // superseded or cancelled: reported already
+            {
+              Q_EMIT workerEnded(); // superseded or cancelled: reported already
+              return;
+            }
             m_current.reset();
             m_poll.stop();
             if (running->cancel->load() || !deliver)
@@ -55,7 +59,9 @@ void JobRunner::startErased(std::function<std::function<void()>(const JobContext
             else
               deliver();
             Q_EMIT finished();
+            Q_EMIT workerEnded();
           });
+  ++m_activeWorkers;
   watcher->setFuture(
     QtConcurrent::run(workerPool(),
                       [work = std::move(work), running]

@@ -123,6 +123,9 @@ public:
   /// its next check and its result is dropped.
   void cancel();
   bool isRunning() const { return static_cast<bool>(m_current); }
+  /// Workers of this runner that have not returned yet: a cancelled or superseded job's worker
+  /// runs on until its next check of the token, after isRunning() has turned false.
+  int activeWorkers() const { return m_activeWorkers; }
   /// Block in a local event loop (the window keeps painting and taking input) until no job
   /// runs; returns at once when none does.
   void waitInEventLoop();
@@ -133,6 +136,9 @@ Q_SIGNALS:
   /// The job ended: its callback (done or failed) has run, or it was cancelled.
   void finished();
   void cancelled();
+  /// A worker of this runner returned (its result delivered, dropped or cancelled); see
+  /// activeWorkers().
+  void workerEnded();
 
 private:
   struct Running
@@ -146,6 +152,7 @@ private:
   std::shared_ptr<Running> m_current;
   QTimer m_poll;
   quint64 m_generation = 0;
+  int m_activeWorkers = 0;
 };
 
 /// How a job run with runWithProgressDialog ended.

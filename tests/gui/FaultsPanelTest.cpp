@@ -13,9 +13,13 @@
 #include "model/ModelFile.h"
 #include "views/ResidualMapView.h"
 #include "views/TornadoView.h"
+#include "workbench/DiagnosisPage.h"
+#include "workbench/FaultIdentificationPage.h"
 #include "workbench/FaultsPanel.h"
+#include "workbench/LoadCasePage.h"
 #include "workbench/LogLoader.h"
 #include "workbench/ProjectDocument.h"
+#include "workbench/UpdatingPage.h"
 #include "workbench/WorkbenchApplication.h"
 
 #include <QAction>
@@ -45,6 +49,7 @@
 
 using namespace rotortwin;
 using namespace rotortwin::workbench;
+using rotortwin::test::childNamed;
 using rotortwin::test::screenshot;
 
 namespace
@@ -66,6 +71,56 @@ LoadedLog loadSample(const model::Rotor& rotor, bool withKeyphasor = true)
       if (c.role == ChannelMapping::Role::Keyphasor)
         c.role = ChannelMapping::Role::Unused;
   return mapLog(raw, ref);
+}
+
+QTabWidget* pagesOf(FaultsPanel& panel)
+{
+  return rotortwin::test::faultsPages(&panel);
+}
+
+/// The message shown in place on a page (errors name what is missing); empty when none.
+QString pageMessage(FaultsPanel& panel, int page)
+{
+  return rotortwin::test::faultsPageMessage(&panel, page);
+}
+
+QString statusText(FaultsPanel& panel)
+{
+  return childNamed<QLabel>(&panel, QStringLiteral("faultsStatus"))->text();
+}
+
+QProgressBar* progressBar(FaultsPanel& panel)
+{
+  return childNamed<QProgressBar>(&panel, QStringLiteral("faultsProgress"));
+}
+
+QPushButton* button(FaultsPanel& panel, const char* name)
+{
+  return childNamed<QPushButton>(&panel, QLatin1String(name));
+}
+
+/// The optimiser iteration the progress bar shows ("iteration N of at most M"); -1 otherwise.
+int updateIteration(FaultsPanel& panel)
+{
+  static const QRegularExpression shown(QStringLiteral("^iteration (\\d+) of"));
+  const QRegularExpressionMatch m = shown.match(progressBar(panel)->text());
+  return m.hasMatch() ? m.captured(1).toInt() : -1;
+}
+
+/// Replaces a line edit's text with keys, as a user does.
+void typeText(QLineEdit* edit, const QString& text)
+{
+  edit->setFocus();
+  edit->selectAll();
+  QTest::keyClick(edit, Qt::Key_Backspace);
+  QTest::keyClicks(edit, text);
+}
+
+/// Shows a page by clicking its tab, then clicks one of its buttons.
+void clickOnPage(FaultsPanel& panel, int page, const char* buttonName)
+{
+  rotortwin::test::clickTab(pagesOf(panel), page);
+  QTest::mouseClick(button(panel, buttonName), Qt::LeftButton);
 }
 
 bool waitIdle(FaultsPanel& panel, int timeoutMs = 300000)
@@ -107,7 +162,7 @@ private Q_SLOTS:
     m_window->resize(1280, 900);
     m_window->show();
     QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-    QCOMPARE(m_panel->logCombo()->count(), 1);
+    QCOMPARE(childNamed<QComboBox>(m_panel, QStringLiteral("faultsLog"))->count(), 1);
   }
 
   void errorsNameWhatIsMissing()
@@ -116,18 +171,20 @@ private Q_SLOTS:
     ProjectDocument empty;
     empty.resetToModel(m_original, kModel);
     FaultsPanel noLog(&empty);
-    noLog.runIdentification();
+    noLog.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&noLog));
+    clickOnPage(noLog, FaultsPanel::IdentificationPage, "runIdentification");
     QVERIFY(!noLog.isRunning());
-    QVERIFY2(noLog.pageMessage(FaultsPanel::IdentificationPage).contains(QStringLiteral("No log")),
-             qPrintable(noLog.pageMessage(FaultsPanel::IdentificationPage)));
-    noLog.runDiagnosis();
-    QVERIFY(noLog.pageMessage(FaultsPanel::DiagnosisPage).contains(QStringLiteral("No log")));
+    QVERIFY2(pageMessage(noLog, FaultsPanel::IdentificationPage).contains(QStringLiteral("No log")),
+             qPrintable(pageMessage(noLog, FaultsPanel::IdentificationPage)));
+    clickOnPage(noLog, FaultsPanel::DiagnosisPage, "runDiagnosis");
+    QVERIFY(pageMessage(noLog, FaultsPanel::DiagnosisPage).contains(QStringLiteral("No log")));
 
     // A log without keyphasor: named, and the keyphasor is what is missing.
     empty.addLog(loadSample(m_original, false));
-    noLog.runIdentification();
+    clickOnPage(noLog, FaultsPanel::IdentificationPage, "runIdentification");
     QVERIFY(!noLog.isRunning());
-    const QString kp = noLog.pageMessage(FaultsPanel::IdentificationPage);
+    const QString kp = pageMessage(noLog, FaultsPanel::IdentificationPage);
     QVERIFY2(kp.contains(QStringLiteral("keyphasor")) &&
                kp.contains(QStringLiteral("sample without keyphasor")),
              qPrintable(kp));
@@ -145,15 +202,21 @@ private Q_SLOTS:
       doc.resetToModel(m_original, kModel);
       doc.addLog(nanLog);
       FaultsPanel panel(&doc);
-      panel.monteCarloCheck()->setChecked(false);
-      panel.runIdentification();
+      panel.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&panel));
+      rotortwin::test::clickTab(pagesOf(panel), FaultsPanel::IdentificationPage);
+      QTest::mouseClick(childNamed<QCheckBox>(&panel, QStringLiteral("monteCarlo")),
+                        Qt::LeftButton);
+      QVERIFY(!childNamed<QCheckBox>(&panel, QStringLiteral("monteCarlo"))->isChecked());
+      clickOnPage(panel, FaultsPanel::IdentificationPage, "runIdentification");
       QVERIFY(waitIdle(panel));
-      const QString note = panel.pageMessage(FaultsPanel::IdentificationPage);
+      const QString note = pageMessage(panel, FaultsPanel::IdentificationPage);
       qInfo("NaN log: %s", qPrintable(note));
       QVERIFY2(note.contains(QStringLiteral("X1")) && note.contains(QStringLiteral("NaN")),
                qPrintable(note));
-      QVERIFY(panel.identification().has_value());
-      QCOMPARE(panel.identification()->leastSquares.front().measurementCount, std::size_t(5));
+      QVERIFY(panel.identification()->result().has_value());
+      QCOMPARE(panel.identification()->result()->leastSquares.front().measurementCount,
+               std::size_t(5));
     }
 
     // A model without probes.
@@ -162,44 +225,52 @@ private Q_SLOTS:
     ProjectDocument bare;
     bare.resetToModel(noProbes, kModel);
     FaultsPanel noProbePanel(&bare);
-    noProbePanel.runLoadCases();
-    QVERIFY(noProbePanel.pageMessage(FaultsPanel::LoadCasePage).contains(QStringLiteral("probes")));
+    noProbePanel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&noProbePanel));
+    clickOnPage(noProbePanel, FaultsPanel::LoadCasePage, "runLoadCases");
+    QVERIFY(
+      pageMessage(noProbePanel, FaultsPanel::LoadCasePage).contains(QStringLiteral("probes")));
 
     // A bad increment and an unknown parameter path are refused before anything runs.
-    m_panel->incrementsEdit()->setText(QStringLiteral("1.05, abc"));
-    m_panel->runLoadCases();
+    typeText(childNamed<QLineEdit>(m_panel, QStringLiteral("increments")),
+             QStringLiteral("1.05, abc"));
+    clickOnPage(*m_panel, FaultsPanel::LoadCasePage, "runLoadCases");
     QVERIFY(!m_panel->isRunning());
-    QVERIFY(m_panel->pageMessage(FaultsPanel::LoadCasePage).contains(QStringLiteral("abc")));
-    m_panel->incrementsEdit()->setText(QStringLiteral("1.05, 1.10, 1.15, 1.20, 1.25, 1.30"));
-    const int row = m_panel->caseTable()->rowCount();
-    m_panel->caseTable()->insertRow(row);
+    QVERIFY(pageMessage(*m_panel, FaultsPanel::LoadCasePage).contains(QStringLiteral("abc")));
+    typeText(childNamed<QLineEdit>(m_panel, QStringLiteral("increments")),
+             QStringLiteral("1.05, 1.10, 1.15, 1.20, 1.25, 1.30"));
+    const int row = childNamed<QTableWidget>(m_panel, QStringLiteral("caseTable"))->rowCount();
+    childNamed<QTableWidget>(m_panel, QStringLiteral("caseTable"))->insertRow(row);
     auto* name = new QTableWidgetItem(QStringLiteral("bad"));
     name->setCheckState(Qt::Checked);
-    m_panel->caseTable()->setItem(row, 0, name);
-    m_panel->caseTable()->setItem(
-      row, 1, new QTableWidgetItem(QStringLiteral("bearings/7/kxx_n_per_m")));
-    m_panel->runLoadCases();
+    childNamed<QTableWidget>(m_panel, QStringLiteral("caseTable"))->setItem(row, 0, name);
+    childNamed<QTableWidget>(m_panel, QStringLiteral("caseTable"))
+      ->setItem(row, 1, new QTableWidgetItem(QStringLiteral("bearings/7/kxx_n_per_m")));
+    clickOnPage(*m_panel, FaultsPanel::LoadCasePage, "runLoadCases");
     QVERIFY(!m_panel->isRunning());
-    QVERIFY2(m_panel->pageMessage(FaultsPanel::LoadCasePage).contains(QStringLiteral("bearings/7")),
-             qPrintable(m_panel->pageMessage(FaultsPanel::LoadCasePage)));
-    m_panel->caseTable()->removeRow(row);
+    QVERIFY2(
+      pageMessage(*m_panel, FaultsPanel::LoadCasePage).contains(QStringLiteral("bearings/7")),
+      qPrintable(pageMessage(*m_panel, FaultsPanel::LoadCasePage)));
+    childNamed<QTableWidget>(m_panel, QStringLiteral("caseTable"))->removeRow(row);
   }
 
   void loadCaseStudyFillsTableAndTornado()
   {
-    m_panel->pages()->setCurrentIndex(FaultsPanel::LoadCasePage);
-    m_panel->measuredSourceCombo()->setCurrentIndex(
-      m_panel->measuredSourceCombo()->findData(FaultsPanel::MeasuredFromLog));
-    QCOMPARE(m_panel->caseTable()->rowCount(), 5); // LC1..LC5 preset
-    QTest::mouseClick(m_panel->loadCaseRunButton(), Qt::LeftButton);
+    rotortwin::test::clickTab(pagesOf(*m_panel), FaultsPanel::LoadCasePage);
+    auto* source = childNamed<QComboBox>(m_panel, QStringLiteral("measuredSource"));
+    QVERIFY(rotortwin::test::chooseByKeys(
+      source, source->itemText(source->findData(LoadCasePage::MeasuredFromLog))));
+    QCOMPARE(childNamed<QTableWidget>(m_panel, QStringLiteral("caseTable"))->rowCount(),
+             5); // LC1..LC5 preset
+    QTest::mouseClick(button(*m_panel, "runLoadCases"), Qt::LeftButton);
     QVERIFY(m_panel->isRunning());
     QVERIFY(waitIdle(*m_panel));
-    qInfo("%s", qPrintable(m_panel->statusText()));
-    QVERIFY2(m_panel->sweepResult().has_value(),
-             qPrintable(m_panel->pageMessage(FaultsPanel::LoadCasePage) + m_panel->statusText()));
+    qInfo("%s", qPrintable(statusText(*m_panel)));
+    QVERIFY2(m_panel->loadCases()->result().has_value(),
+             qPrintable(pageMessage(*m_panel, FaultsPanel::LoadCasePage) + statusText(*m_panel)));
 
     // Baseline + 5 cases x 6 increments; case, factor, then amplitude and error per probe.
-    QTableWidget* table = m_panel->loadCaseTable();
+    QTableWidget* table = childNamed<QTableWidget>(m_panel, QStringLiteral("loadCaseTable"));
     QCOMPARE(table->rowCount(), 1 + 5 * 6);
     QCOMPARE(table->columnCount(), 2 + 6 * 2);
     QCOMPARE(table->item(0, 0)->text(), QStringLiteral("baseline"));
@@ -207,7 +278,7 @@ private Q_SLOTS:
     QCOMPARE(table->item(30, 0)->text(), QStringLiteral("LC5"));
     QCOMPARE(table->item(30, 1)->text(), QStringLiteral("1.30"));
     // The baseline is the model the sample was simulated from: errors within 2 % (see top).
-    const auto& r = *m_panel->sweepResult();
+    const auto& r = *m_panel->loadCases()->result();
     QCOMPARE(r.errorPercent.front().size(), std::size_t(6));
     for (std::size_t p = 0; p < 6; ++p)
       QVERIFY2(std::abs(r.errorPercent.front()[p]) < 2.0,
@@ -217,7 +288,8 @@ private Q_SLOTS:
     QCOMPARE(r.config.speedRpm > 1190.0 && r.config.speedRpm < 1210.0, true); // keyphasor speed
 
     // Tornado: one pair of bars per case, ordered by the study's swing (largest first, on top).
-    views::TornadoView* tornado = m_panel->tornadoView();
+    views::TornadoView* tornado =
+      childNamed<views::TornadoView>(m_panel, QStringLiteral("TornadoView"));
     QCOMPARE(tornado->barCount(), 5);
     QCOMPARE(tornado->categoryAxis()->count(), 5);
     QCOMPARE(tornado->series()->count(), 2);
@@ -230,7 +302,7 @@ private Q_SLOTS:
 
     const QString csv = m_dir.filePath(QStringLiteral("loadcases.csv"));
     QString error;
-    QVERIFY2(m_panel->exportLoadCaseCsv(csv, &error), qPrintable(error));
+    QVERIFY2(m_panel->loadCases()->exportCsv(csv, &error), qPrintable(error));
     QFile f(csv);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QCOMPARE(f.readAll().count('\n'), 1 + 31);
@@ -248,15 +320,17 @@ private Q_SLOTS:
 
   void identificationFindsTheUnbalancedDisk()
   {
-    m_panel->pages()->setCurrentIndex(FaultsPanel::IdentificationPage);
-    m_panel->monteCarloCheck()->setChecked(true);
-    m_panel->monteCarloSamples()->setValue(500);
-    QTest::mouseClick(m_panel->identificationRunButton(), Qt::LeftButton);
+    rotortwin::test::clickTab(pagesOf(*m_panel), FaultsPanel::IdentificationPage);
+    if (auto* mc = childNamed<QCheckBox>(m_panel, QStringLiteral("monteCarlo")); !mc->isChecked())
+      QTest::mouseClick(mc, Qt::LeftButton);
+    rotortwin::test::typeInto(childNamed<QSpinBox>(m_panel, QStringLiteral("monteCarloSamples")),
+                              500);
+    QTest::mouseClick(button(*m_panel, "runIdentification"), Qt::LeftButton);
     QVERIFY(waitIdle(*m_panel));
-    qInfo("%s", qPrintable(m_panel->statusText()));
-    QVERIFY2(m_panel->identification().has_value(),
-             qPrintable(m_panel->pageMessage(FaultsPanel::IdentificationPage)));
-    const auto& run = *m_panel->identification();
+    qInfo("%s", qPrintable(statusText(*m_panel)));
+    QVERIFY2(m_panel->identification()->result().has_value(),
+             qPrintable(pageMessage(*m_panel, FaultsPanel::IdentificationPage)));
+    const auto& run = *m_panel->identification()->result();
     QCOMPARE(run.leastSquares.size(), std::size_t(2)); // 1x and 2x
     QCOMPARE(run.monteCarlo.size(), std::size_t(2));
     const auto& oneX = run.leastSquares.front();
@@ -272,13 +346,14 @@ private Q_SLOTS:
     RT_COMPARE_REL(std::abs(u), 3.0e-5, 0.05);
     QVERIFY2(std::abs(std::remainder(std::arg(u) * 180.0 / M_PI, 360.0)) < 5.0,
              oneX.describeBest().c_str());
-    QTableWidget* table = m_panel->identificationTable();
+    QTableWidget* table = childNamed<QTableWidget>(m_panel, QStringLiteral("identificationTable"));
     QCOMPARE(table->rowCount(), 4); // 1x LS, 1x MC, 2x LS, 2x MC
     QVERIFY(table->item(0, 4)->text().contains(QStringLiteral("D2")));
     QVERIFY(table->item(0, 5)->text().contains(QStringLiteral("g mm")));
 
     // The residual map: every node of each curve, the 3 disks and 2 bearings marked.
-    views::ResidualMapView* map = m_panel->residualMapView();
+    views::ResidualMapView* map =
+      childNamed<views::ResidualMapView>(m_panel, QStringLiteral("ResidualMapView"));
     QCOMPARE(static_cast<int>(map->data().curves.size()), 4);
     QCOMPARE(map->curveSeries(0)->count(), static_cast<int>(oneX.candidates.size()));
     QVERIFY(oneX.candidates.size() > 60);
@@ -296,18 +371,21 @@ private Q_SLOTS:
   {
     // A Monte Carlo baseline of 200000 samples per node runs for many seconds: Cancel ends it
     // between nodes and the previous identification stays shown.
-    const double before = m_panel->identification()->leastSquares.front().bestFit().positionM;
-    m_panel->monteCarloSamples()->setValue(200000);
-    m_panel->runIdentification();
+    const double before =
+      m_panel->identification()->result()->leastSquares.front().bestFit().positionM;
+    rotortwin::test::typeInto(childNamed<QSpinBox>(m_panel, QStringLiteral("monteCarloSamples")),
+                              200000);
+    clickOnPage(*m_panel, FaultsPanel::IdentificationPage, "runIdentification");
     QVERIFY(m_panel->isRunning());
     QTest::qWait(300);
-    QTest::mouseClick(m_panel->cancelButton(), Qt::LeftButton);
+    QTest::mouseClick(button(*m_panel, "faultsCancel"), Qt::LeftButton);
     QVERIFY(waitIdle(*m_panel, 60000));
-    QVERIFY2(m_panel->statusText().startsWith(QStringLiteral("Cancelled")),
-             qPrintable(m_panel->statusText()));
-    QCOMPARE(m_panel->identification()->leastSquares.front().bestFit().positionM, before);
-    QCOMPARE(m_panel->progressBar()->value(), 0);
-    m_panel->monteCarloSamples()->setValue(500);
+    QVERIFY2(statusText(*m_panel).startsWith(QStringLiteral("Cancelled")),
+             qPrintable(statusText(*m_panel)));
+    QCOMPARE(m_panel->identification()->result()->leastSquares.front().bestFit().positionM, before);
+    QCOMPARE(progressBar(*m_panel)->value(), 0);
+    rotortwin::test::typeInto(childNamed<QSpinBox>(m_panel, QStringLiteral("monteCarloSamples")),
+                              500);
   }
 
   void updateAndApplyIsOneUndoableEdit()
@@ -317,29 +395,30 @@ private Q_SLOTS:
     model::Rotor doubled = m_original;
     doubled.unbalances[0].magnitudeKgM *= 2.0;
     QVERIFY(m_document->editRotor(doubled, QStringLiteral("double the unbalance")).empty());
-    m_panel->pages()->setCurrentIndex(FaultsPanel::UpdatingPage);
-    m_panel->setUpdateParameters({ QStringLiteral("unbalances/0/magnitude_kg_m") });
-    QTableWidget* targets = m_panel->updateTargetTable();
+    rotortwin::test::clickTab(pagesOf(*m_panel), FaultsPanel::UpdatingPage);
+    m_panel->updating()->setUpdateParameters({ QStringLiteral("unbalances/0/magnitude_kg_m") });
+    QTableWidget* targets = childNamed<QTableWidget>(m_panel, QStringLiteral("updateTargets"));
     QCOMPARE(targets->rowCount(), 6); // one 1x vector per probe, no identified modes
-    QTest::mouseClick(m_panel->updateRunButton(), Qt::LeftButton);
+    QTest::mouseClick(button(*m_panel, "runUpdate"), Qt::LeftButton);
     QVERIFY(waitIdle(*m_panel));
-    qInfo("%s", qPrintable(m_panel->statusText()));
-    QVERIFY2(m_panel->updateResult().has_value(),
-             qPrintable(m_panel->pageMessage(FaultsPanel::UpdatingPage)));
-    const auto& result = *m_panel->updateResult();
+    qInfo("%s", qPrintable(statusText(*m_panel)));
+    QVERIFY2(m_panel->updating()->result().has_value(),
+             qPrintable(pageMessage(*m_panel, FaultsPanel::UpdatingPage)));
+    const auto& result = *m_panel->updating()->result();
     QCOMPARE(result.parameters.size(), std::size_t(1));
     RT_COMPARE_REL(result.parameters[0].initial, 6.0e-5, 1e-12);
     RT_COMPARE_REL(result.parameters[0].value, 3.0e-5, 0.02);
     QVERIFY(std::isfinite(result.parameters[0].standardDeviation));
     QVERIFY(result.costAfter < 1e-2 * result.costBefore);
-    QCOMPARE(m_panel->updateEstimateTable()->rowCount(), 1);
-    QCOMPARE(m_panel->correlationTable()->rowCount(), 1);
-    QCOMPARE(m_panel->updateResidualTable()->rowCount(), 12 + 1); // re/im per probe + cost
-    QVERIFY(m_panel->applyButton()->isEnabled());
+    QCOMPARE(childNamed<QTableWidget>(m_panel, QStringLiteral("updateEstimates"))->rowCount(), 1);
+    QCOMPARE(childNamed<QTableWidget>(m_panel, QStringLiteral("updateCorrelation"))->rowCount(), 1);
+    QCOMPARE(childNamed<QTableWidget>(m_panel, QStringLiteral("updateResiduals"))->rowCount(),
+             12 + 1); // re/im per probe + cost
+    QVERIFY(button(*m_panel, "applyUpdate")->isEnabled());
     screenshot(QStringLiteral("faults-updating"), m_panel);
 
     const int undoCount = m_document->undoStack()->count();
-    QTest::mouseClick(m_panel->applyButton(), Qt::LeftButton);
+    QTest::mouseClick(button(*m_panel, "applyUpdate"), Qt::LeftButton);
     QCOMPARE(m_document->undoStack()->count(), undoCount + 1);
     RT_COMPARE_REL(m_document->rotor().unbalances[0].magnitudeKgM, 3.0e-5, 0.02);
 
@@ -365,18 +444,18 @@ private Q_SLOTS:
     mode.naturalFrequencyHz = 31.6;
     mode.dampingRatio = 0.02;
     m_document->addMode(mode);
-    QTableWidget* targets = m_panel->updateTargetTable();
+    QTableWidget* targets = childNamed<QTableWidget>(m_panel, QStringLiteral("updateTargets"));
     QCOMPARE(targets->rowCount(), 6 + 2);
     for (int r = 0; r < targets->rowCount(); ++r)
       targets->item(r, 0)->setCheckState(r == 0 ? Qt::Checked : Qt::Unchecked);
     QVERIFY(targets->item(0, 0)->text().contains(QStringLiteral("synthetic hammer test")));
-    m_panel->setUpdateParameters({ QStringLiteral("materials/0/youngs_modulus_pa") });
-    m_panel->runUpdate();
+    m_panel->updating()->setUpdateParameters({ QStringLiteral("materials/0/youngs_modulus_pa") });
+    clickOnPage(*m_panel, FaultsPanel::UpdatingPage, "runUpdate");
     QVERIFY(waitIdle(*m_panel));
-    qInfo("%s", qPrintable(m_panel->statusText()));
-    QVERIFY2(m_panel->updateResult().has_value(),
-             qPrintable(m_panel->pageMessage(FaultsPanel::UpdatingPage)));
-    const auto& result = *m_panel->updateResult();
+    qInfo("%s", qPrintable(statusText(*m_panel)));
+    QVERIFY2(m_panel->updating()->result().has_value(),
+             qPrintable(pageMessage(*m_panel, FaultsPanel::UpdatingPage)));
+    const auto& result = *m_panel->updating()->result();
     QCOMPARE(result.modelAfter.size(), std::size_t(1));
     qInfo("E %.4g -> %.4g Pa, f %.4f -> %.4f Hz",
           result.parameters[0].initial,
@@ -399,39 +478,40 @@ private Q_SLOTS:
     // between it and the click). The status then says Cancelled with the iteration count, the
     // previous result (the 31.6 Hz fit of the test before) stays shown and applicable, and the
     // bar is back at 0.
-    QVERIFY(m_panel->updateResult().has_value());
-    const sim::updating::UpdateResult before = *m_panel->updateResult();
-    const QString estimateBefore = m_panel->updateEstimateTable()->item(0, 2)->text();
+    QVERIFY(m_panel->updating()->result().has_value());
+    const sim::updating::UpdateResult before = *m_panel->updating()->result();
+    const QString estimateBefore =
+      childNamed<QTableWidget>(m_panel, QStringLiteral("updateEstimates"))->item(0, 2)->text();
     IdentifiedMode mode;
     mode.logName = QStringLiteral("synthetic hammer test");
     mode.naturalFrequencyHz = 34.0;
     mode.dampingRatio = 0.02;
     m_document->addMode(mode);
-    QTableWidget* targets = m_panel->updateTargetTable();
+    QTableWidget* targets = childNamed<QTableWidget>(m_panel, QStringLiteral("updateTargets"));
     for (int r = 0; r < targets->rowCount(); ++r)
       targets->item(r, 0)->setCheckState(r == 0 ? Qt::Checked : Qt::Unchecked);
-    m_panel->setUpdateParameters({ QStringLiteral("materials/0/youngs_modulus_pa") });
-    m_panel->pages()->setCurrentIndex(FaultsPanel::UpdatingPage);
-    QTest::mouseClick(m_panel->updateRunButton(), Qt::LeftButton);
+    m_panel->updating()->setUpdateParameters({ QStringLiteral("materials/0/youngs_modulus_pa") });
+    rotortwin::test::clickTab(pagesOf(*m_panel), FaultsPanel::UpdatingPage);
+    QTest::mouseClick(button(*m_panel, "runUpdate"), Qt::LeftButton);
     QVERIFY(m_panel->isRunning());
-    QVERIFY(m_panel->cancelButton()->isEnabled());
-    QTRY_VERIFY_WITH_TIMEOUT(m_panel->updateIteration() >= 1 || !m_panel->isRunning(), 60000);
-    QVERIFY2(m_panel->isRunning(), qPrintable(m_panel->statusText()));
-    const int seen = m_panel->updateIteration();
-    QVERIFY(m_panel->progressBar()->value() > 0);
-    QVERIFY2(m_panel->progressBar()->text().startsWith(QStringLiteral("iteration ")),
-             qPrintable(m_panel->progressBar()->text()));
-    QVERIFY2(m_panel->statusText().contains(QStringLiteral("iteration %1").arg(seen)),
-             qPrintable(m_panel->statusText()));
+    QVERIFY(button(*m_panel, "faultsCancel")->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(updateIteration(*m_panel) >= 1 || !m_panel->isRunning(), 60000);
+    QVERIFY2(m_panel->isRunning(), qPrintable(statusText(*m_panel)));
+    const int seen = updateIteration(*m_panel);
+    QVERIFY(progressBar(*m_panel)->value() > 0);
+    QVERIFY2(progressBar(*m_panel)->text().startsWith(QStringLiteral("iteration ")),
+             qPrintable(progressBar(*m_panel)->text()));
+    QVERIFY2(statusText(*m_panel).contains(QStringLiteral("iteration %1").arg(seen)),
+             qPrintable(statusText(*m_panel)));
     // QTRY polls every 50 ms, so several iterations may have been reported since `seen`: take
     // the reports already queued before the click, so the bound below measures the cancel, not
     // the poll interval.
     QCoreApplication::processEvents();
-    QVERIFY2(m_panel->isRunning(), qPrintable(m_panel->statusText()));
-    const int seenAtClick = m_panel->updateIteration();
-    QTest::mouseClick(m_panel->cancelButton(), Qt::LeftButton);
+    QVERIFY2(m_panel->isRunning(), qPrintable(statusText(*m_panel)));
+    const int seenAtClick = updateIteration(*m_panel);
+    QTest::mouseClick(button(*m_panel, "faultsCancel"), Qt::LeftButton);
     QVERIFY(waitIdle(*m_panel, 60000));
-    const QString status = m_panel->statusText();
+    const QString status = statusText(*m_panel);
     qInfo("%s", qPrintable(status));
     QVERIFY2(status.startsWith(QStringLiteral("Cancelled")), qPrintable(status));
     const QRegularExpression after(QStringLiteral("after (\\d+) iteration"));
@@ -440,59 +520,62 @@ private Q_SLOTS:
     QVERIFY2(
       match.captured(1).toInt() <= seenAtClick + 1,
       qPrintable(QStringLiteral("clicked at iteration %1: %2").arg(seenAtClick).arg(status)));
-    QVERIFY(m_panel->updateResult().has_value());
-    QCOMPARE(m_panel->updateResult()->parameters[0].value, before.parameters[0].value);
-    QCOMPARE(m_panel->updateResult()->modelAfter, before.modelAfter);
-    QCOMPARE(m_panel->updateEstimateTable()->item(0, 2)->text(), estimateBefore);
-    QCOMPARE(m_panel->progressBar()->value(), 0);
-    QVERIFY(m_panel->updateRunButton()->isEnabled());
-    QVERIFY(!m_panel->cancelButton()->isEnabled());
-    QVERIFY(m_panel->applyButton()->isEnabled());
+    QVERIFY(m_panel->updating()->result().has_value());
+    QCOMPARE(m_panel->updating()->result()->parameters[0].value, before.parameters[0].value);
+    QCOMPARE(m_panel->updating()->result()->modelAfter, before.modelAfter);
+    QCOMPARE(
+      childNamed<QTableWidget>(m_panel, QStringLiteral("updateEstimates"))->item(0, 2)->text(),
+      estimateBefore);
+    QCOMPARE(progressBar(*m_panel)->value(), 0);
+    QVERIFY(button(*m_panel, "runUpdate")->isEnabled());
+    QVERIFY(!button(*m_panel, "faultsCancel")->isEnabled());
+    QVERIFY(button(*m_panel, "applyUpdate")->isEnabled());
 
     // The same update again, to its end (a cancelled run leaves nothing behind): the screenshot
     // is taken while it runs; E alone reproduces the target within 0.1 % (one residual, one
     // parameter: exact), and the bar text is the percentage again.
-    QTest::mouseClick(m_panel->updateRunButton(), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(m_panel->updateIteration() >= 1 || !m_panel->isRunning(), 60000);
+    QTest::mouseClick(button(*m_panel, "runUpdate"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(updateIteration(*m_panel) >= 1 || !m_panel->isRunning(), 60000);
     qInfo("during the run: bar %d/1000 '%s', status '%s'",
-          m_panel->progressBar()->value(),
-          qPrintable(m_panel->progressBar()->text()),
-          qPrintable(m_panel->statusText()));
+          progressBar(*m_panel)->value(),
+          qPrintable(progressBar(*m_panel)->text()),
+          qPrintable(statusText(*m_panel)));
     if (const QString dir = qEnvironmentVariable("ROTORTWIN_SCREENSHOT_DIR"); !dir.isEmpty())
       m_panel->grab().save(dir + QStringLiteral("/faults-updating-running.png"));
     QVERIFY(waitIdle(*m_panel, 60000));
-    qInfo("%s", qPrintable(m_panel->statusText()));
-    QVERIFY2(m_panel->statusText().startsWith(QStringLiteral("Done")),
-             qPrintable(m_panel->statusText()));
-    QVERIFY(m_panel->updateResult().has_value());
+    qInfo("%s", qPrintable(statusText(*m_panel)));
+    QVERIFY2(statusText(*m_panel).startsWith(QStringLiteral("Done")),
+             qPrintable(statusText(*m_panel)));
+    QVERIFY(m_panel->updating()->result().has_value());
     qInfo("E %.4g -> %.4g Pa, f %.4f -> %.4f Hz, %d iterations",
-          m_panel->updateResult()->parameters[0].initial,
-          m_panel->updateResult()->parameters[0].value,
-          m_panel->updateResult()->modelBefore[0],
-          m_panel->updateResult()->modelAfter[0],
-          m_panel->updateResult()->iterations);
-    RT_COMPARE_REL(m_panel->updateResult()->modelAfter[0], 34.0, 1e-3);
-    QCOMPARE(m_panel->progressBar()->value(), 1000);
-    QCOMPARE(m_panel->progressBar()->text(), QStringLiteral("100%"));
+          m_panel->updating()->result()->parameters[0].initial,
+          m_panel->updating()->result()->parameters[0].value,
+          m_panel->updating()->result()->modelBefore[0],
+          m_panel->updating()->result()->modelAfter[0],
+          m_panel->updating()->result()->iterations);
+    RT_COMPARE_REL(m_panel->updating()->result()->modelAfter[0], 34.0, 1e-3);
+    QCOMPARE(progressBar(*m_panel)->value(), 1000);
+    QCOMPARE(progressBar(*m_panel)->text(), QStringLiteral("100%"));
     m_document->clearModes();
   }
 
   void diagnosisListsFindings()
   {
-    m_panel->pages()->setCurrentIndex(FaultsPanel::DiagnosisPage);
-    QTest::mouseClick(m_panel->diagnosisRunButton(), Qt::LeftButton);
+    rotortwin::test::clickTab(pagesOf(*m_panel), FaultsPanel::DiagnosisPage);
+    QTest::mouseClick(button(*m_panel, "runDiagnosis"), Qt::LeftButton);
     QVERIFY(waitIdle(*m_panel));
-    qInfo("%s", qPrintable(m_panel->statusText()));
-    QVERIFY2(m_panel->diagnosis().has_value(),
-             qPrintable(m_panel->pageMessage(FaultsPanel::DiagnosisPage)));
-    const auto& run = *m_panel->diagnosis();
+    qInfo("%s", qPrintable(statusText(*m_panel)));
+    QVERIFY2(m_panel->diagnosis()->result().has_value(),
+             qPrintable(pageMessage(*m_panel, FaultsPanel::DiagnosisPage)));
+    const auto& run = *m_panel->diagnosis()->result();
     // The residual monitor: 6 probes x orders 1, 2; the sample is the twin itself, so no
     // residual exceeds 25 % of the twin (2 % seen by the compare test).
     QCOMPARE(run.residuals.size(), std::size_t(12));
     for (const auto& r : run.residuals)
       QVERIFY2(!r.exceeded, r.probe.c_str());
-    QCOMPARE(m_panel->monitorTable()->rowCount(), 12);
-    QCOMPARE(m_panel->findingsTable()->rowCount(), static_cast<int>(run.findings.size()));
+    QCOMPARE(childNamed<QTableWidget>(m_panel, QStringLiteral("monitorTable"))->rowCount(), 12);
+    QCOMPARE(childNamed<QTableWidget>(m_panel, QStringLiteral("findingsTable"))->rowCount(),
+             static_cast<int>(run.findings.size()));
     for (const auto& f : run.findings)
       qInfo("finding %s %.2f [%s] %s",
             f.kind.c_str(),

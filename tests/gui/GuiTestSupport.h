@@ -17,6 +17,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMainWindow>
 #include <QSlider>
@@ -29,6 +30,30 @@
 
 namespace rotortwin::test
 {
+
+/// The child of `root` with this objectName (a test finds widgets as a person's script would,
+/// by name); the test stops with the name when there is none.
+template<class Widget>
+Widget* childNamed(const QObject* root, const QString& name)
+{
+  Widget* w = root ? root->findChild<Widget*>(name) : nullptr;
+  if (!w)
+    qFatal("no %s named '%s'", Widget::staticMetaObject.className(), qPrintable(name));
+  return w;
+}
+
+/// The Faults window's tabs (objectName "faultsPages").
+inline QTabWidget* faultsPages(const QWidget* faultsPanel)
+{
+  return childNamed<QTabWidget>(faultsPanel, QStringLiteral("faultsPages"));
+}
+
+/// The message a Faults page shows in place (its "pageMessage" line); empty when none.
+inline QString faultsPageMessage(const QWidget* faultsPanel, int page)
+{
+  QWidget* w = faultsPages(faultsPanel)->widget(page);
+  return childNamed<QLabel>(w, QStringLiteral("pageMessage"))->text();
+}
 
 /// Waits until the window has settled: the active log's measured views computed (on a worker),
 /// the live model's response computed (on the tuner's worker) and shown, with an answer (speeds)

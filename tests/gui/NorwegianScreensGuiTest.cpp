@@ -290,8 +290,8 @@ private Q_SLOTS:
     FaultsPanel* panel = m_window->faultsPanel();
     for (int page = 0; page < FaultsPanel::PageCount; ++page)
     {
-      test::clickTab(panel->pages(), page);
-      QCOMPARE(panel->pages()->currentIndex(), page);
+      test::clickTab(test::faultsPages(panel), page);
+      QCOMPARE(test::faultsPages(panel)->currentIndex(), page);
       look(QStringLiteral("faults-page%1").arg(page), faults);
     }
     faults->hide();

@@ -19,6 +19,7 @@
 #include "views/TimeTraceView.h"
 #include "views/WaterfallView.h"
 #include "workbench/CriticalSpeedTable.h"
+#include "workbench/DiagnosisPage.h"
 #include "workbench/FaultsPanel.h"
 #include "workbench/LiveTuner.h"
 #include "workbench/MainWindow.h"
@@ -319,12 +320,12 @@ private Q_SLOTS:
     FaultsPanel* panel = m_window->faultsPanel();
     for (int page = 0; page < FaultsPanel::PageCount; ++page)
     {
-      panel->pages()->setCurrentIndex(page);
-      QPushButton* run = page == FaultsPanel::LoadCasePage   ? panel->loadCaseRunButton()
-                         : page == FaultsPanel::UpdatingPage ? panel->updateRunButton()
-                         : page == FaultsPanel::IdentificationPage
-                           ? panel->identificationRunButton()
-                           : panel->diagnosisRunButton();
+      test::faultsPages(panel)->setCurrentIndex(page);
+      const char* runName = page == FaultsPanel::LoadCasePage         ? "runLoadCases"
+                            : page == FaultsPanel::UpdatingPage       ? "runUpdate"
+                            : page == FaultsPanel::IdentificationPage ? "runIdentification"
+                                                                      : "runDiagnosis";
+      auto* run = test::childNamed<QPushButton>(panel, QLatin1String(runName));
       QTest::qWait(50);
       scroll->ensureWidgetVisible(run);
       QTest::qWait(50);
@@ -340,39 +341,48 @@ private Q_SLOTS:
   void diagnosisForgetsThePreviousLogsFindings()
   {
     FaultsPanel* panel = m_window->faultsPanel();
-    panel->pages()->setCurrentIndex(FaultsPanel::DiagnosisPage);
+    test::faultsPages(panel)->setCurrentIndex(FaultsPanel::DiagnosisPage);
     // The shipped sample (a twin run with keyphasor): findings for it.
     QVERIFY(m_window->importLogDirect(kSample, true));
-    QCOMPARE(panel->logCombo()->currentText(), QStringLiteral("rk4-thesis-simulated-sample.csv"));
-    QTest::mouseClick(panel->diagnosisRunButton(), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(!panel->isRunning() && panel->diagnosis().has_value(), 300000);
-    QVERIFY(panel->findingsTable()->rowCount() > 0);
-    QVERIFY(panel->diagnosisSubject().contains(QStringLiteral("rk4-thesis-simulated-sample")));
+    QCOMPARE(test::childNamed<QComboBox>(panel, QStringLiteral("faultsLog"))->currentText(),
+             QStringLiteral("rk4-thesis-simulated-sample.csv"));
+    QTest::mouseClick(test::childNamed<QPushButton>(panel, QStringLiteral("runDiagnosis")),
+                      Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->isRunning() && panel->diagnosis()->result().has_value(),
+                             300000);
+    QVERIFY(test::childNamed<QTableWidget>(panel, QStringLiteral("findingsTable"))->rowCount() > 0);
+    QVERIFY(panel->diagnosis()->subject().contains(QStringLiteral("rk4-thesis-simulated-sample")));
 
     // A new log (the CWRU record, no keyphasor): the sample's findings go.
     QVERIFY(m_window->importLogDirect(kInnerRace, true));
-    QCOMPARE(panel->logCombo()->currentText(), QStringLiteral("12k_Drive_End_IR007_0_105.mat"));
-    QVERIFY(!panel->diagnosis().has_value());
-    QCOMPARE(panel->findingsTable()->rowCount(), 0);
-    QCOMPARE(panel->monitorTable()->rowCount(), 0);
-    QVERIFY(panel->diagnosisSubject().isEmpty());
+    QCOMPARE(test::childNamed<QComboBox>(panel, QStringLiteral("faultsLog"))->currentText(),
+             QStringLiteral("12k_Drive_End_IR007_0_105.mat"));
+    QVERIFY(!panel->diagnosis()->result().has_value());
+    QCOMPARE(test::childNamed<QTableWidget>(panel, QStringLiteral("findingsTable"))->rowCount(), 0);
+    QCOMPARE(test::childNamed<QTableWidget>(panel, QStringLiteral("monitorTable"))->rowCount(), 0);
+    QVERIFY(panel->diagnosis()->subject().isEmpty());
 
     // Back to the sample, diagnose, then to the CWRU log and Diagnose without a geometry: the
     // error is shown in place, naming the log and what is missing, and no findings stay.
-    panel->logCombo()->setFocus();
-    QVERIFY(chooseByKeys(panel->logCombo(), QStringLiteral("rk4-thesis-simulated-sample.csv")));
-    QTest::mouseClick(panel->diagnosisRunButton(), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(!panel->isRunning() && panel->diagnosis().has_value(), 300000);
-    QVERIFY(chooseByKeys(panel->logCombo(), QStringLiteral("12k_Drive_End_IR007_0_105.mat")));
-    QTest::mouseClick(panel->diagnosisRunButton(), Qt::LeftButton);
+    test::childNamed<QComboBox>(panel, QStringLiteral("faultsLog"))->setFocus();
+    QVERIFY(chooseByKeys(test::childNamed<QComboBox>(panel, QStringLiteral("faultsLog")),
+                         QStringLiteral("rk4-thesis-simulated-sample.csv")));
+    QTest::mouseClick(test::childNamed<QPushButton>(panel, QStringLiteral("runDiagnosis")),
+                      Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->isRunning() && panel->diagnosis()->result().has_value(),
+                             300000);
+    QVERIFY(chooseByKeys(test::childNamed<QComboBox>(panel, QStringLiteral("faultsLog")),
+                         QStringLiteral("12k_Drive_End_IR007_0_105.mat")));
+    QTest::mouseClick(test::childNamed<QPushButton>(panel, QStringLiteral("runDiagnosis")),
+                      Qt::LeftButton);
     QVERIFY(!panel->isRunning());
-    const QString error = panel->pageMessage(FaultsPanel::DiagnosisPage);
+    const QString error = test::faultsPageMessage(panel, FaultsPanel::DiagnosisPage);
     QVERIFY2(error.contains(QStringLiteral("12k_Drive_End_IR007_0_105.mat")) &&
                error.contains(QStringLiteral("keyphasor")),
              qPrintable(error));
-    QVERIFY(!panel->diagnosis().has_value());
-    QCOMPARE(panel->findingsTable()->rowCount(), 0);
-    QVERIFY(panel->diagnosisSubject().isEmpty());
+    QVERIFY(!panel->diagnosis()->result().has_value());
+    QCOMPARE(test::childNamed<QTableWidget>(panel, QStringLiteral("findingsTable"))->rowCount(), 0);
+    QVERIFY(panel->diagnosis()->subject().isEmpty());
   }
 
   void bearingDiagnosisWithoutKeyphasorAgreesWithTheCli()
@@ -382,9 +392,10 @@ private Q_SLOTS:
     // BPFI = 5.4152 x shaft speed = 162.19 Hz.
     FaultsPanel* panel = m_window->faultsPanel();
     m_window->faultsDock()->show();
-    panel->pages()->setCurrentIndex(FaultsPanel::DiagnosisPage);
-    QCOMPARE(panel->logCombo()->currentText(), QStringLiteral("12k_Drive_End_IR007_0_105.mat"));
-    QGroupBox* bearing = panel->bearingGroup();
+    test::faultsPages(panel)->setCurrentIndex(FaultsPanel::DiagnosisPage);
+    QCOMPARE(test::childNamed<QComboBox>(panel, QStringLiteral("faultsLog"))->currentText(),
+             QStringLiteral("12k_Drive_End_IR007_0_105.mat"));
+    QGroupBox* bearing = test::childNamed<QGroupBox>(panel, QStringLiteral("diagnosisBearing"));
     auto* scroll = qobject_cast<QScrollArea*>(m_window->faultsDock()->widget());
     if (scroll)
       scroll->ensureWidgetVisible(bearing);
@@ -392,24 +403,31 @@ private Q_SLOTS:
     clickGroupCheck(bearing);
     QVERIFY(bearing->isChecked());
     // An impossible geometry first: refused in place, naming the field; nothing runs.
-    typeInto(panel->bearingElementsSpin(), 9);
-    typeInto(panel->bearingElementDiameterSpin(), 1.537);
-    typeInto(panel->bearingPitchDiameterSpin(), 0.3126);
-    QTest::mouseClick(panel->diagnosisRunButton(), Qt::LeftButton);
+    typeInto(test::childNamed<QSpinBox>(panel, QStringLiteral("bearingElements")), 9);
+    typeInto(test::childNamed<QDoubleSpinBox>(panel, QStringLiteral("bearingElementDiameter")),
+             1.537);
+    typeInto(test::childNamed<QDoubleSpinBox>(panel, QStringLiteral("bearingPitchDiameter")),
+             0.3126);
+    QTest::mouseClick(test::childNamed<QPushButton>(panel, QStringLiteral("runDiagnosis")),
+                      Qt::LeftButton);
     QVERIFY(!panel->isRunning());
-    QVERIFY2(panel->pageMessage(FaultsPanel::DiagnosisPage).contains(QStringLiteral("pitch")),
-             qPrintable(panel->pageMessage(FaultsPanel::DiagnosisPage)));
-    typeInto(panel->bearingElementDiameterSpin(), 0.3126);
-    typeInto(panel->bearingPitchDiameterSpin(), 1.537);
-    typeInto(panel->bearingContactAngleSpin(), 0.0);
-    typeInto(panel->diagnosisSpeedSpin(), 1797.0);
+    QVERIFY2(
+      test::faultsPageMessage(panel, FaultsPanel::DiagnosisPage).contains(QStringLiteral("pitch")),
+      qPrintable(test::faultsPageMessage(panel, FaultsPanel::DiagnosisPage)));
+    typeInto(test::childNamed<QDoubleSpinBox>(panel, QStringLiteral("bearingElementDiameter")),
+             0.3126);
+    typeInto(test::childNamed<QDoubleSpinBox>(panel, QStringLiteral("bearingPitchDiameter")),
+             1.537);
+    typeInto(test::childNamed<QDoubleSpinBox>(panel, QStringLiteral("bearingContactAngle")), 0.0);
+    typeInto(test::childNamed<QDoubleSpinBox>(panel, QStringLiteral("diagnosisSpeed")), 1797.0);
     // The worker stops running before its finished signal reaches the panel: wait for that.
     QSignalSpy finished(panel, &FaultsPanel::jobFinished);
-    QTest::mouseClick(panel->diagnosisRunButton(), Qt::LeftButton);
+    QTest::mouseClick(test::childNamed<QPushButton>(panel, QStringLiteral("runDiagnosis")),
+                      Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 300000);
-    QVERIFY2(panel->diagnosis().has_value(),
-             qPrintable(panel->pageMessage(FaultsPanel::DiagnosisPage)));
-    const FaultDiagnosisRun& run = *panel->diagnosis();
+    QVERIFY2(panel->diagnosis()->result().has_value(),
+             qPrintable(test::faultsPageMessage(panel, FaultsPanel::DiagnosisPage)));
+    const FaultDiagnosisRun& run = *panel->diagnosis()->result();
     QCOMPARE(run.speedRpm, 1797.0);
     QVERIFY(run.residuals.empty());
     for (const auto& f : run.findings)
@@ -432,8 +450,10 @@ private Q_SLOTS:
     // multiple 5.4152 x 1797 / 60 = 162.19 Hz (tolerance 1e-4: the README rounds to 5 digits).
     // The measured line itself was found within the 2 % slip window around it.
     RT_COMPARE_REL(*inner->frequencyHz, 5.4152 * 1797.0 / 60.0, 1e-4);
-    QCOMPARE(panel->findingsTable()->rowCount(), int(run.findings.size()));
-    QVERIFY(panel->diagnosisSubject().contains(QStringLiteral("12k_Drive_End_IR007_0_105.mat")));
+    QCOMPARE(test::childNamed<QTableWidget>(panel, QStringLiteral("findingsTable"))->rowCount(),
+             int(run.findings.size()));
+    QVERIFY(
+      panel->diagnosis()->subject().contains(QStringLiteral("12k_Drive_End_IR007_0_105.mat")));
     screenshot(QStringLiteral("faults-bearing-diagnosis"), m_window->faultsDock());
 
     // The CLI on the same file with the same geometry and speed: the same findings, in the same

@@ -623,9 +623,9 @@ private Q_SLOTS:
     QVERIFY(faultsDock->isFloating());
     // Opened on the shipped two-bearing model: the thesis load cases are there, no error, and
     // the window still fits the screen.
-    QCOMPARE(panel->caseTable()->rowCount(), 5);
-    QVERIFY2(panel->pageMessage(FaultsPanel::LoadCasePage).isEmpty(),
-             qPrintable(panel->pageMessage(FaultsPanel::LoadCasePage)));
+    QCOMPARE(test::childNamed<QTableWidget>(panel, QStringLiteral("caseTable"))->rowCount(), 5);
+    QVERIFY2(test::faultsPageMessage(panel, FaultsPanel::LoadCasePage).isEmpty(),
+             qPrintable(test::faultsPageMessage(panel, FaultsPanel::LoadCasePage)));
     QVERIFY(m_window->height() <= 1000);
     QVERIFY2(faultsDock->height() > m_window->height() / 2,
              qPrintable(QString::number(faultsDock->height())));
