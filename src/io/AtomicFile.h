@@ -1,39 +1,16 @@
 #pragma once
-/// Writing a file so that a reader never sees half of it and a failure leaves the old file as it
-/// was: the text goes to a temporary file beside the target, made by mkstemp (a unique name,
-/// created with O_EXCL, so it never follows a symlink planted at that name and two writers never
-/// share one), is flushed to disk, then renamed over the target (rename replaces a symlink at
-/// the target itself, it does not write through it). On any failure the temporary file is
-/// removed and the error names the file and the system's reason.
+/// The atomic file writer, as the io layer offers it: the one writer of the project is
+/// model/AtomicFile.h (mkstemp beside the target, no symlink followed, flushed, renamed over the
+/// target; on failure the temporary is removed and the error names the file and the system's
+/// reason). These names let io and its users call it as io::writeFileAtomically.
 
-#include <stdexcept>
-#include <string>
-#include <string_view>
+#include "model/AtomicFile.h"
 
 namespace rotortwin::io
 {
 
-/// Thrown when an output file cannot be written; what() is "PATH: what failed: reason".
-class FileWriteError : public std::runtime_error
-{
-public:
-  FileWriteError(const std::string& path, const std::string& reason)
-    : std::runtime_error(path.empty() ? reason : path + ": " + reason)
-    , m_reason(reason)
-  {
-  }
-  /// What failed and the system's reason, without the file name.
-  const std::string& reason() const { return m_reason; }
-
-private:
-  std::string m_reason;
-};
-
-/// Replace (or create) `path` with `data` atomically. The new file gets mode 0644 less the
-/// process umask. Throws FileWriteError.
-void writeFileAtomically(const std::string& path, std::string_view data);
-
-/// The temporary name pattern beside `path` (for tests): "<path>.tmp-XXXXXX".
-std::string temporaryPatternFor(const std::string& path);
+using model::FileWriteError;
+using model::temporaryPatternFor;
+using model::writeFileAtomically;
 
 } // namespace rotortwin::io

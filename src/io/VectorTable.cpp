@@ -1,6 +1,7 @@
 #include "io/VectorTable.h"
 #include "core/Conventions.h"
 
+#include "io/AtomicFile.h"
 #include "io/RigLogError.h"
 #include "io/TextNumbers.h"
 #include "model/JsonErrorText.h"
@@ -684,25 +685,13 @@ std::string formatVectorTable(const VectorTable& table)
 
 void writeVectorTable(const VectorTable& table, const std::string& path)
 {
-  const std::string tmp = path + ".tmp-rotortwin";
+  try
   {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw RigLogError(path, "cannot write the file");
-    out << formatVectorTable(table);
-    out.flush();
-    if (!out)
-    {
-      std::filesystem::remove(tmp);
-      throw RigLogError(path, "writing failed (disk full?)");
-    }
+    writeFileAtomically(path, formatVectorTable(table));
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec)
+  catch (const FileWriteError& e)
   {
-    std::filesystem::remove(tmp);
-    throw RigLogError(path, "cannot replace the file: " + ec.message());
+    throw RigLogError(path, e.reason());
   }
 }
 

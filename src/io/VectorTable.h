@@ -164,8 +164,8 @@ VectorTable parseVectorTable(std::string_view text,
 ///   # rotortwin vector table; keyphasor: ...
 ///   run,speed_rpm,probe,order,amplitude_um_pk,phase_lag_deg
 /// (micrometres zero-to-peak, Bently lag), numbers with 17 significant digits so that reading
-/// gives the same vectors. Writes to a temporary file and renames it over `path`; throws
-/// RigLogError when the file cannot be written.
+/// gives the same vectors. Written atomically (io/AtomicFile.h); throws RigLogError naming the
+/// file and the system's reason when it cannot be written.
 void writeVectorTable(const VectorTable& table, const std::string& path);
 std::string formatVectorTable(const VectorTable& table);
 

@@ -1,4 +1,5 @@
 #include "model/ModelFile.h"
+#include "model/AtomicFile.h"
 #include "model/MeasurementReference.h"
 
 #include "model/MeshLimits.h"
@@ -16,10 +17,6 @@
 #include <map>
 #include <set>
 #include <sstream>
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace rotortwin::model
 {
@@ -1418,47 +1415,7 @@ void writeModelFile(const Rotor& rotor,
                     const std::string& path,
                     const std::vector<MeasurementReference>& measurements)
 {
-  const std::string text = writeModelJson(rotor, measurements);
-  std::string temp = path + ".tmp-XXXXXX";
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0)
-    throw std::runtime_error(path +
-                             ": cannot create a temporary file beside it: " + std::strerror(errno));
-  auto fail = [&](const char* what)
-  {
-    const std::string reason = std::strerror(errno);
-    ::close(fd);
-    ::unlink(temp.c_str());
-    throw std::runtime_error(path + ": " + what + ": " + reason);
-  };
-  std::size_t written = 0;
-  while (written < text.size())
-  {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0)
-    {
-      if (errno == EINTR)
-        continue;
-      fail("write failed");
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  // mkstemp creates the file 0600; a model file is an ordinary document.
-  ::fchmod(fd, 0644);
-  if (::fsync(fd) != 0)
-    fail("fsync failed");
-  if (::close(fd) != 0)
-  {
-    const std::string reason = std::strerror(errno);
-    ::unlink(temp.c_str());
-    throw std::runtime_error(path + ": close failed: " + reason);
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0)
-  {
-    const std::string reason = std::strerror(errno);
-    ::unlink(temp.c_str());
-    throw std::runtime_error(path + ": cannot replace the file: " + reason);
-  }
+  writeFileAtomically(path, writeModelJson(rotor, measurements));
 }
 
 } // namespace rotortwin::model

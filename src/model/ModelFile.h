@@ -43,8 +43,10 @@ Rotor readModelJson(const std::string& jsonText, const std::string& fileName = "
 Rotor readModelFile(const std::string& path);
 /// Serialise to JSON text (pretty-printed, SI units, stable key order).
 std::string writeModelJson(const Rotor& rotor);
-/// Write atomically: to a temporary file beside `path`, then rename, so a failed write never
-/// destroys the previous file. Throws std::runtime_error naming the file on failure.
+/// Write atomically (model/AtomicFile.h): to a temporary file beside `path`, then rename, so a
+/// failed write never destroys the previous file. Throws FileWriteError (a std::runtime_error)
+/// naming the file and the system's reason, or std::runtime_error naming the field of a value
+/// that cannot be written (NaN, infinity).
 void writeModelFile(const Rotor& rotor, const std::string& path);
 
 } // namespace rotortwin::model

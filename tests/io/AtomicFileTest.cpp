@@ -1,9 +1,13 @@
-/// io::writeFileAtomically, the one writer every CLI output goes through. Each case is a way a
-/// write went wrong before (issue 13): a fixed temporary name followed through a planted
-/// symlink (it overwrote an unrelated file), two runs to one --out failing spuriously ("cannot
-/// replace the file: Success": errno was overwritten before it was printed), and temporary
+/// io::writeFileAtomically (model/AtomicFile.h), the one writer every output goes through. Each
+/// case is a way a write went wrong before (issue 13): a fixed temporary name followed through a
+/// planted symlink (it overwrote an unrelated file), two runs to one --out failing spuriously
+/// ("cannot replace the file: Success": errno was overwritten before it was printed), and temporary
 /// files left behind after a failure.
 #include "io/AtomicFile.h"
+#include "io/RigLogError.h"
+#include "io/VectorTable.h"
+#include "model/ModelFile.h"
+#include "model/Rotor.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -182,6 +186,66 @@ private Q_SLOTS:
     QCOMPARE(contentOf(out), std::string("old content\n"));
 
     const QStringList left = strays(root, { "folder.csv", "old.csv" });
+    QVERIFY2(left.isEmpty(), qPrintable(left.join(", ")));
+  }
+
+  /// The older writers (the model file, the vector table) are the same atomic writer now: a
+  /// symlink planted at the fixed temporary name the vector table used (".tmp-rotortwin") is not
+  /// followed, and a failure names the file and the system's reason (the vector table said only
+  /// "cannot write the file" before), with nothing left behind.
+  void modelAndVectorTableWritersAreTheAtomicOne()
+  {
+    QTemporaryDir dir;
+    const fs::path root(dir.path().toStdString());
+    const fs::path victim = root / "victim.txt";
+    put(victim, "precious\n");
+
+    const fs::path table = root / "vectors.csv";
+    fs::create_symlink(victim, fs::path(table.string() + ".tmp-rotortwin"));
+    io::VectorTable t;
+    io::writeVectorTable(t, table.string());
+    QCOMPARE(contentOf(victim), std::string("precious\n"));
+    QCOMPARE(contentOf(table), io::formatVectorTable(t));
+    fs::remove(fs::path(table.string() + ".tmp-rotortwin"));
+
+    const fs::path model = root / "m.rotor.json";
+    fs::create_symlink(victim, model);
+    model::Rotor rotor;
+    rotor.name = "atomic";
+    model::writeModelFile(rotor, model.string());
+    QCOMPARE(contentOf(victim), std::string("precious\n"));
+    QVERIFY(!fs::is_symlink(model));
+    QCOMPARE(contentOf(model), model::writeModelJson(rotor));
+    const mode_t mask = ::umask(022);
+    ::umask(mask);
+    QCOMPARE(static_cast<int>(fs::status(model).permissions()) & 0777,
+             0666 & ~static_cast<int>(mask));
+
+    const std::string missingTable = (root / "no" / "vectors.csv").string();
+    try
+    {
+      io::writeVectorTable(t, missingTable);
+      QFAIL("expected an error for a missing folder");
+    }
+    catch (const io::RigLogError& e)
+    {
+      const std::string message = e.what();
+      QVERIFY2(message.find(missingTable) != std::string::npos, message.c_str());
+      QVERIFY2(message.find("No such file or directory") != std::string::npos, message.c_str());
+    }
+    const std::string missingModel = (root / "no" / "m.rotor.json").string();
+    try
+    {
+      model::writeModelFile(rotor, missingModel);
+      QFAIL("expected an error for a missing folder");
+    }
+    catch (const io::FileWriteError& e)
+    {
+      const std::string message = e.what();
+      QVERIFY2(message.find(missingModel) != std::string::npos, message.c_str());
+      QVERIFY2(message.find("No such file or directory") != std::string::npos, message.c_str());
+    }
+    const QStringList left = strays(root, { "victim.txt", "vectors.csv", "m.rotor.json" });
     QVERIFY2(left.isEmpty(), qPrintable(left.join(", ")));
   }
 };

@@ -18,6 +18,7 @@ rotortwin_add_test(NAME io_fuzz_corpus_test SOURCES FuzzCorpusReplayTest.cpp
 rotortwin_add_test(NAME io_measured_vectors_test SOURCES MeasuredVectorsFileTest.cpp
   LIBS rotortwin_io LABELS unit)
 rotortwin_add_test(NAME io_atomic_file_test SOURCES AtomicFileTest.cpp LIBS rotortwin_io
+  rotortwin_model
   LABELS unit)
 # Every reader on files cut at many byte offsets (real files and written ones): a named error or
 # an exact prefix of the whole file, never filled-in samples.

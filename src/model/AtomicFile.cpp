@@ -1,4 +1,4 @@
-#include "io/AtomicFile.h"
+#include "model/AtomicFile.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-namespace rotortwin::io
+namespace rotortwin::model
 {
 
 namespace
@@ -80,4 +80,4 @@ void writeFileAtomically(const std::string& path, std::string_view data)
     fail("cannot replace the file", errno, false);
 }
 
-} // namespace rotortwin::io
+} // namespace rotortwin::model

@@ -1,0 +1,43 @@
+#pragma once
+/// Writing a file so that a reader never sees half of it and a failure leaves the old file as it
+/// was: the text goes to a temporary file beside the target, made by mkstemp (a unique name,
+/// created with O_EXCL, so it never follows a symlink planted at that name and two writers never
+/// share one), is flushed to disk, then renamed over the target (rename replaces a symlink at
+/// the target itself, it does not write through it). On any failure the temporary file is
+/// removed and the error names the file and the system's reason.
+///
+/// The one atomic writer of the project: the model file, the vector table, the channel map, UFF,
+/// recovery files and every file the CLI writes go through it. It lives in the lowest layer that
+/// writes files (model) so that every layer above can use it; io re-exports it (io/AtomicFile.h).
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace rotortwin::model
+{
+
+/// Thrown when an output file cannot be written; what() is "PATH: what failed: reason".
+class FileWriteError : public std::runtime_error
+{
+public:
+  FileWriteError(const std::string& path, const std::string& reason)
+    : std::runtime_error(path.empty() ? reason : path + ": " + reason)
+    , m_reason(reason)
+  {
+  }
+  /// What failed and the system's reason, without the file name.
+  const std::string& reason() const { return m_reason; }
+
+private:
+  std::string m_reason;
+};
+
+/// Replace (or create) `path` with `data` atomically. The new file gets mode 0644 less the
+/// process umask. Throws FileWriteError.
+void writeFileAtomically(const std::string& path, std::string_view data);
+
+/// The temporary name pattern beside `path` (for tests): "<path>.tmp-XXXXXX".
+std::string temporaryPatternFor(const std::string& path);
+
+} // namespace rotortwin::model
