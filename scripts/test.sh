@@ -7,14 +7,13 @@
 #                                      the same, then the sanitizer pass below (CTEST ARGS
 #                                      apply to both)
 #   ./scripts/test.sh --sanitizers [CTEST ARGS]
-#                                      only the sanitizer pass: `dev` preset (Debug, ASan and
-#                                      UBSan, LeakSanitizer with the commented suppressions of
-#                                      tests/sanitizers/lsan.supp) without the GUI layers, the
-#                                      non-GUI suites (labels unit and data)
+#                                      only the sanitizer pass: the `asan` preset (-O1 -g1 with
+#                                      AddressSanitizer, LeakSanitizer and UndefinedBehavior-
+#                                      Sanitizer, without the GUI layers and the benchmark) and
+#                                      every suite it builds (labels unit and data)
 #
-# The sanitizer pass is not yet part of the default (CI) run: only 15 of the non-GUI suites have
-# been seen to pass under it, and its clean build plus run on 2 cores is estimated at 40-60 min
-# on top of the 25 min release stage, too close to CI's 90 min budget until it is measured.
+# The sanitizer pass is not yet part of the default (CI) run until it has been measured in full
+# on a cold build (see README, Builds).
 #
 # Both builds go through ccache when it is installed (CCACHE_DIR is honoured), so a CI machine
 # that keeps its cache rebuilds only what changed.
@@ -31,18 +30,37 @@ fi
 run_sanitizers() {
   # The GUI layers are not configured: their suites are not part of this pass (Qt Widgets and
   # VTK under ASan take hours on 2 cores); the benchmark is left out of the build as well.
-  cmake --preset dev -DROTORTWIN_BUILD_GUI=OFF "${launcher[@]}" >/dev/null
-  cmake --build --preset dev -j "$(nproc)"
-  # detect_leaks: LeakSanitizer at exit. halt_on_error: the first UB report fails the test.
-  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
+  # -O1 rather than the `dev` preset's -O0: Eigen code unoptimised runs 10-50x slower, and -g1
+  # (line tables) is all a sanitizer's stack trace needs; both keep the cold build cheap.
+  cmake --preset asan "${launcher[@]}" >/dev/null
+  echo "test.sh: building the asan preset (CPU time below)"
+  time cmake --build --preset asan -j "$(nproc)"
+  # Every report of every process (a test, or a rotortwin-cli a test starts, whose exit code
+  # the test may expect to be non-zero) is written to a file here, and any file fails the pass.
+  local reports=$PWD/build/asan/sanitizer-reports
+  rm -rf "$reports"
+  mkdir -p "$reports"
+  # detect_leaks: LeakSanitizer at exit (suppressions: library singletons only, each with its
+  # reason). halt_on_error: the first UB report stops the process.
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:log_path=$reports/asan"
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
-  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  # Debug code under ASan runs 5-20x slower than release: each test's ctest TIMEOUT is 8x its
-  # release value in this build (tests/CMakeLists.txt), and that is the limit; QtTest's own
-  # watchdog (300 s by default, and in Qt 6.4 it also fired on the sum of a suite's functions)
-  # is moved out of its way.
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan"
+  # QtTest's own watchdog (300 s by default) is moved out of the way of ctest's TIMEOUT.
   export QTEST_FUNCTION_TIMEOUT=86400000
-  (cd build/dev && ctest --output-on-failure -j "$(nproc)" -L "unit|data" "$@")
+  local status=0
+  echo "test.sh: the suites under the sanitizers (CPU time below)"
+  time (cd build/asan && ctest --output-on-failure -j "$(nproc)" -L "unit|data" "$@") || status=$?
+  local report
+  for report in "$reports"/*; do
+    [ -e "$report" ] || continue
+    echo "test.sh: sanitizer report $(basename "$report"):"
+    cat "$report"
+    status=1
+  done
+  if [ "$status" -eq 0 ]; then
+    echo "test.sh: sanitizer pass clean (no report)"
+  fi
+  return "$status"
 }
 
 mode=release
