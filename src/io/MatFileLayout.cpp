@@ -508,8 +508,18 @@ private:
           break;
         }
       }
-      if (!order || order->u32(head.data() + 16) > 4096)
+      if (!order && index == 1)
         return; // not a level-4 file: matio will say what it is not
+      if (!order)
+        inconsistent(pos,
+                     "matrix " + std::to_string(index) +
+                       " does not start with a level-4 matrix header (a damaged file)");
+      // matio allocates the name before reading it (fuzz_mat: a second header naming
+      // 0x608b0000 bytes cost 1.6 GB and 20 s); MATLAB names are at most 63 characters.
+      if (order->u32(head.data() + 16) > 4096)
+        inconsistent(pos,
+                     "matrix " + std::to_string(index) + " claims a name of " +
+                       std::to_string(order->u32(head.data() + 16)) + " bytes (a damaged file)");
       const std::uint32_t type = order->u32(head.data());
       const std::uint64_t rows = order->u32(head.data() + 4);
       const std::uint64_t cols = order->u32(head.data() + 8);
@@ -594,6 +604,19 @@ void checkMatFileLayout(const std::string& path)
   if (bytes == 0)
     throw RigLogError(path, "empty file", RigLogProblem::Truncated);
   MatLayoutChecker(path, bytes).run();
+}
+
+bool isMatHdf5File(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  unsigned char header[128];
+  if (!in.read(reinterpret_cast<char*>(header), sizeof header))
+    return false;
+  const bool im = header[126] == 'I' && header[127] == 'M';
+  const bool mi = header[126] == 'M' && header[127] == 'I';
+  if (!im && !mi)
+    return false;
+  return ByteOrder(mi).u16(header + 124) == 0x0200;
 }
 
 } // namespace rotortwin::io

@@ -27,4 +27,8 @@ namespace rotortwin::io
 /// header that contradicts itself) naming the variable and the byte offset of its element.
 void checkMatFileLayout(const std::string& path);
 
+/// Whether the file's 128-byte MATLAB header says v7.3 (version 0x0200, in either byte order),
+/// i.e. matio hands it to libhdf5. False for a file too short or unreadable.
+bool isMatHdf5File(const std::string& path);
+
 } // namespace rotortwin::io

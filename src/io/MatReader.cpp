@@ -1,138 +1,20 @@
 #include "io/MatReader.h"
 
+#include "io/MatContents.h"
 #include "io/MatFileLayout.h"
-
-#include <matio.h>
+#include "io/MatIsolatedReader.h"
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
-#include <mutex>
 #include <regex>
 
 namespace rotortwin::io
 {
 namespace
 {
-
-thread_local std::string t_lastMatioMessage;
-
-void matioLog(int /*level*/, char* message)
-{
-  t_lastMatioMessage = message ? message : "";
-}
-
-void installMatioLogger()
-{
-  static std::once_flag once;
-  std::call_once(once, [] { Mat_LogInitFunc("rotortwin", &matioLog); });
-}
-
-struct MatCloser
-{
-  void operator()(mat_t* m) const { Mat_Close(m); }
-};
-struct VarFreer
-{
-  void operator()(matvar_t* v) const { Mat_VarFree(v); }
-};
-using MatPtr = std::unique_ptr<mat_t, MatCloser>;
-using VarPtr = std::unique_ptr<matvar_t, VarFreer>;
-
-const char* className(matio_classes c)
-{
-  switch (c)
-  {
-    case MAT_C_CELL:
-      return "cell array";
-    case MAT_C_STRUCT:
-      return "struct";
-    case MAT_C_OBJECT:
-      return "object";
-    case MAT_C_CHAR:
-      return "char array";
-    case MAT_C_SPARSE:
-      return "sparse matrix";
-    case MAT_C_FUNCTION:
-      return "function handle";
-    case MAT_C_OPAQUE:
-      return "opaque object";
-    case MAT_C_EMPTY:
-      return "empty";
-    default:
-      return "numeric";
-  }
-}
-
-bool isNumericClass(matio_classes c)
-{
-  switch (c)
-  {
-    case MAT_C_DOUBLE:
-    case MAT_C_SINGLE:
-    case MAT_C_INT8:
-    case MAT_C_UINT8:
-    case MAT_C_INT16:
-    case MAT_C_UINT16:
-    case MAT_C_INT32:
-    case MAT_C_UINT32:
-    case MAT_C_INT64:
-    case MAT_C_UINT64:
-      return true;
-    default:
-      return false;
-  }
-}
-
-template<class T>
-void copyAs(const void* src, std::size_t n, std::vector<double>& out)
-{
-  const T* p = static_cast<const T*>(src);
-  out.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    out[i] = static_cast<double>(p[i]);
-}
-
-/// Element data of class c at src as doubles.
-void toDoubles(matio_classes c, const void* src, std::size_t n, std::vector<double>& out)
-{
-  switch (c)
-  {
-    case MAT_C_DOUBLE:
-      return copyAs<double>(src, n, out);
-    case MAT_C_SINGLE:
-      return copyAs<float>(src, n, out);
-    case MAT_C_INT8:
-      return copyAs<std::int8_t>(src, n, out);
-    case MAT_C_UINT8:
-      return copyAs<std::uint8_t>(src, n, out);
-    case MAT_C_INT16:
-      return copyAs<std::int16_t>(src, n, out);
-    case MAT_C_UINT16:
-      return copyAs<std::uint16_t>(src, n, out);
-    case MAT_C_INT32:
-      return copyAs<std::int32_t>(src, n, out);
-    case MAT_C_UINT32:
-      return copyAs<std::uint32_t>(src, n, out);
-    case MAT_C_INT64:
-      return copyAs<std::int64_t>(src, n, out);
-    case MAT_C_UINT64:
-      return copyAs<std::uint64_t>(src, n, out);
-    default:
-      out.clear();
-  }
-}
-
-struct NumericVar
-{
-  std::string name;
-  std::size_t rows = 0, cols = 0;
-  bool complex = false;
-  std::vector<double> re, im; // column-major, rows x cols
-};
 
 bool isFrequencyName(const std::string& n)
 {
@@ -177,111 +59,24 @@ std::optional<double> knownDatasetSampleRateHz(const std::string& path,
 
 RigLog readMat(const std::string& path, const ReadOptions& options)
 {
-  installMatioLogger();
-  t_lastMatioMessage.clear();
   if (!std::filesystem::exists(path))
     throw RigLogError(path, "no such file");
   // matio reads a variable that the file cuts short as if it were whole (zeros or stale memory
   // in place of the missing samples): refuse such a file before matio sees it.
   checkMatFileLayout(path);
-  MatPtr mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
-  if (!mat)
-    throw RigLogError(path,
-                      "not a readable MATLAB file" +
-                        (t_lastMatioMessage.empty() ? "" : " (" + t_lastMatioMessage + ")"));
-
-  // First pass: names and classes only.
-  struct Info
-  {
-    std::string name;
-    matio_classes cls;
-    double claimedBytes = 0.0; ///< dims x element size, as the header says (not yet read)
-  };
-  std::vector<Info> infos;
-  while (true)
-  {
-    VarPtr info(Mat_VarReadNextInfo(mat.get()));
-    if (!info)
-      break;
-    double bytes =
-      static_cast<double>(Mat_SizeOfClass(info->class_type)) * (info->isComplex ? 2.0 : 1.0);
-    for (int d = 0; d < info->rank && info->dims; ++d)
-      bytes *= static_cast<double>(info->dims[d]);
-    infos.push_back({ info->name ? info->name : "", info->class_type, bytes });
-  }
-  // zlib (MAT v5 compressed, v7.3 deflate) packs at most about 1032:1: a variable whose
-  // dimensions claim more than that of the file is a damaged header, and matio would try to
-  // allocate it (fuzz_mat: a v7.3 dataset claiming 4.7 TB in a 4 KB file).
-  std::error_code sizeError;
-  const double fileBytes = static_cast<double>(std::filesystem::file_size(path, sizeError));
-  if (infos.empty())
-    throw RigLogError(path,
-                      "no variables in the MATLAB file (empty, truncated or not a MAT "
-                      "file)" +
-                        (t_lastMatioMessage.empty() ? "" : ": " + t_lastMatioMessage));
+  // libhdf5 can crash or corrupt memory on a damaged v7.3 file (fuzz_mat: a use-after-free in
+  // H5O__attr_open_by_name): those files are read in a child process (MatIsolatedReader.h).
+  MatContents contents;
+  if (isMatHdf5File(path))
+    readMatContentsIsolated(path, options, contents);
+  else
+    readMatContents(path, options.skipUnsupported, contents);
 
   RigLog log;
   log.sourcePath = path;
-  std::vector<NumericVar> vars;
-  std::vector<std::string> names;
-  for (const auto& inf : infos)
-  {
-    names.push_back(inf.name);
-    if (!isNumericClass(inf.cls))
-    {
-      const std::string what = std::string("variable \"") + inf.name + "\" is a " +
-                               className(inf.cls) + ", which cannot be a channel";
-      if (!options.skipUnsupported)
-        throw RigLogError(path, what, RigLogProblem::UnsupportedContent);
-      log.warnings.push_back(path + ": " + what + "; skipped");
-      continue;
-    }
-    if (!sizeError && inf.claimedBytes > 1032.0 * fileBytes + 1048576.0)
-    {
-      char claimed[32];
-      std::snprintf(claimed, sizeof claimed, "%.3g", inf.claimedBytes);
-      throw RigLogError(path,
-                        "variable \"" + inf.name + "\" claims " + claimed +
-                          " bytes, more than a file of " +
-                          std::to_string(static_cast<std::uint64_t>(fileBytes)) +
-                          " bytes can hold even compressed (a damaged file)");
-    }
-    t_lastMatioMessage.clear();
-    VarPtr v(Mat_VarRead(mat.get(), inf.name.c_str()));
-    if (!v || (!v->data && Mat_VarGetSize(v.get()) > 0))
-      throw RigLogError(path,
-                        "cannot read variable \"" + inf.name + "\" (truncated file?)" +
-                          (t_lastMatioMessage.empty() ? "" : ": " + t_lastMatioMessage));
-    if (v->rank > 2)
-    {
-      const std::string what = "variable \"" + inf.name + "\" has " + std::to_string(v->rank) +
-                               " dimensions; only vectors and matrices become channels";
-      if (!options.skipUnsupported)
-        throw RigLogError(path, what, RigLogProblem::UnsupportedContent);
-      log.warnings.push_back(path + ": " + what + "; skipped");
-      continue;
-    }
-    NumericVar nv;
-    nv.name = inf.name;
-    nv.rows = v->dims[0];
-    nv.cols = v->rank > 1 ? v->dims[1] : 1;
-    const std::size_t n = nv.rows * nv.cols;
-    if (n == 0)
-    {
-      log.warnings.push_back(path + ": variable \"" + inf.name + "\" is empty; skipped");
-      continue;
-    }
-    nv.complex = v->isComplex != 0;
-    if (nv.complex)
-    {
-      const auto* split = static_cast<const mat_complex_split_t*>(v->data);
-      toDoubles(v->class_type, split->Re, n, nv.re);
-      toDoubles(v->class_type, split->Im, n, nv.im);
-    }
-    else
-      toDoubles(v->class_type, v->data, n, nv.re);
-    vars.push_back(std::move(nv));
-  }
+  log.warnings = std::move(contents.warnings);
+  std::vector<MatVariable>& vars = contents.variables;
+  const std::vector<std::string>& names = contents.variableNames;
 
   // Scalars (and the sample rate among them).
   std::optional<double> fileRate;
@@ -300,7 +95,7 @@ RigLog readMat(const std::string& path, const ReadOptions& options)
     }
 
   // Frequency vectors: real vectors with a frequency name.
-  const NumericVar* freq = nullptr;
+  const MatVariable* freq = nullptr;
   for (const auto& v : vars)
     if (!v.complex && std::min(v.rows, v.cols) == 1 && v.rows * v.cols > 1 &&
         isFrequencyName(v.name))

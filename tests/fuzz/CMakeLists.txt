@@ -32,3 +32,17 @@ add_executable(fuzz_project ${CMAKE_CURRENT_LIST_DIR}/FuzzProject.cpp
   ${RT_ROOT}/src/workbench/Project.cpp)
 target_link_libraries(fuzz_project PRIVATE rotortwin_io_fuzz Qt6::Core)
 target_link_options(fuzz_project PRIVATE -fsanitize=fuzzer)
+# MAT v7.3 files are read in a child process (src/io/MatIsolatedReader.h): fuzz_mat starts this
+# build of the reader program. It is built like the release one, without sanitizers: what it
+# prints goes nowhere and its crash becomes the parent's "file is damaged" error, so what the
+# fuzzer checks is the parent (the layout check, the pipe's answer, the channels made from it)
+# against whatever libhdf5 returns, as in a release build; and an ASan child costs twice the
+# start-up time per input (66 against 31 ms CPU measured here).
+add_executable(fuzz_mat73_reader ${RT_ROOT}/src/io/mat73reader/Mat73ReaderMain.cpp
+  ${RT_ROOT}/src/io/MatContents.cpp ${RT_ROOT}/src/io/MatIsolatedReader.cpp)
+target_include_directories(fuzz_mat73_reader PRIVATE ${RT_ROOT}/src)
+target_compile_features(fuzz_mat73_reader PRIVATE cxx_std_20)
+target_link_libraries(fuzz_mat73_reader PRIVATE PkgConfig::MATIO)
+target_compile_definitions(rotortwin_io_fuzz PRIVATE
+  ROTORTWIN_MAT73_READER_BUILD_PATH="$<TARGET_FILE:fuzz_mat73_reader>")
+add_dependencies(rotortwin_io_fuzz fuzz_mat73_reader)

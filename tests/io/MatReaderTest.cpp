@@ -9,9 +9,13 @@
 
 #include <QTemporaryDir>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 using namespace rotortwin;
 
@@ -163,6 +167,111 @@ private slots:
     QVERIFY(h);
     QCOMPARE(h->frequencyHz, f);
     QCOMPARE(h->values[3], std::complex<double>(4.0, -1.5));
+  }
+
+  // MAT v7.3 files are read by a child process (MatIsolatedReader.h), so that libhdf5 failing
+  // on a damaged file (fuzz_mat: a use-after-free inside HDF5 1.10.8) cannot take the program
+  // with it. Shown with stand-in reader programs named by ROTORTWIN_MAT73_READER: one that dies
+  // of SIGSEGV, one that stops after half an answer, one that never answers (cancelled), and a
+  // missing one; each must be an error naming the file, never a crash or a partial log. The
+  // file itself is valid, so the in-process path would have read it: the errors prove that the
+  // child is used. Then the real reader keeps the reader's own errors and warnings across the
+  // pipe (a char variable: UnsupportedContent, or skipped with a warning).
+  void v73IsReadInAChildProcess()
+  {
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("v73-child.mat").toStdString();
+    {
+      mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT73);
+      QVERIFY(mat);
+      writeReal(mat, "x", { 1.0, 2.0, 3.0, 4.0 });
+      writeReal(mat, "fs", { 100.0 });
+      writeChar(mat, "operator_name", "puja");
+      Mat_Close(mat);
+    }
+    auto script = [&](const char* name, const char* body)
+    {
+      const std::string file = dir.filePath(name).toStdString();
+      std::ofstream(file) << "#!/bin/sh\n" << body << "\n";
+      std::filesystem::permissions(file, std::filesystem::perms::owner_all);
+      return file;
+    };
+    auto errorOf = [&](const io::ReadOptions& options) -> std::string
+    {
+      try
+      {
+        io::readRigLog(path, options);
+      }
+      catch (const io::RigLogError& e)
+      {
+        if (e.file() != path)
+          return "wrong file in: " + std::string(e.what());
+        return e.what();
+      }
+      return "read without error";
+    };
+    struct EnvGuard
+    {
+      ~EnvGuard() { ::unsetenv("ROTORTWIN_MAT73_READER"); }
+    } guard;
+    io::ReadOptions skip;
+    skip.skipUnsupported = true;
+
+    ::setenv("ROTORTWIN_MAT73_READER", script("segv.sh", "kill -SEGV $$").c_str(), 1);
+    std::string what = errorOf(skip);
+    QVERIFY2(what.find("MAT v7.3 (HDF5) file is damaged") != std::string::npos, what.c_str());
+    QVERIFY2(what.find("Segmentation fault") != std::string::npos, what.c_str());
+
+    ::setenv("ROTORTWIN_MAT73_READER", script("half.sh", "printf 'RTMAT73\\n'").c_str(), 1);
+    what = errorOf(skip);
+    QVERIFY2(what.find("file is damaged") != std::string::npos, what.c_str());
+    QVERIFY2(what.find("incomplete") != std::string::npos, what.c_str());
+
+    ::setenv("ROTORTWIN_MAT73_READER", script("hang.sh", "exec sleep 600").c_str(), 1);
+    std::atomic<bool> cancel{ false };
+    io::ReadOptions cancelled = skip;
+    cancelled.cancel = &cancel;
+    std::thread canceller(
+      [&]
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        cancel = true;
+      });
+    bool wasCancelled = false;
+    try
+    {
+      io::readRigLog(path, cancelled);
+    }
+    catch (const io::ImportCancelled&)
+    {
+      wasCancelled = true;
+    }
+    canceller.join();
+    QVERIFY(wasCancelled);
+
+    ::setenv("ROTORTWIN_MAT73_READER", dir.filePath("no-such-program").toStdString().c_str(), 1);
+    what = errorOf(skip);
+    QVERIFY2(what.find("cannot start the program that reads MAT v7.3 files") != std::string::npos,
+             what.c_str());
+
+    ::unsetenv("ROTORTWIN_MAT73_READER");
+    try
+    {
+      io::readRigLog(path);
+      QFAIL("a char variable must be reported");
+    }
+    catch (const io::RigLogError& e)
+    {
+      QCOMPARE(e.problem(), io::RigLogProblem::UnsupportedContent);
+      QVERIFY2(std::string(e.what()).find("operator_name") != std::string::npos, e.what());
+      QCOMPARE(e.file(), path);
+    }
+    const io::RigLog log = io::readRigLog(path, skip);
+    QCOMPARE(log.channels.size(), std::size_t(1));
+    QCOMPARE(log.channels[0].samples, (std::vector<double>{ 1.0, 2.0, 3.0, 4.0 }));
+    QCOMPARE(log.channels[0].sampleRateHz, 100.0);
+    QCOMPARE(log.warnings.size(), std::size_t(1));
+    QVERIFY2(log.warnings[0].find("operator_name") != std::string::npos, log.warnings[0].c_str());
   }
 
   // Unsupported variables are named in the error; with skipUnsupported they become warnings.

@@ -75,6 +75,7 @@ expect=(
   /usr/share/bash-completion/completions/rotortwin-cli
   /usr/share/doc/rotortwin/copyright /usr/share/doc/rotortwin/changelog.gz
   /usr/lib/rotortwin/librotortwin_views_vtk.so
+  /usr/libexec/rotortwin/rotortwin-mat73-reader
 )
 for f in "${expect[@]}"; do
   grep -qx "$f" "$work/files" && ok "has $f" || fail "missing $f"
