@@ -15,18 +15,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-25}"
-# fuzz_mat is built but not run here: its findings in RotorTwin are fixed (a header version
-# matio read as MAT v4 and allocated 1.4 GB for; a v7.3 dataset claiming 4.7 TB; both in the
-# corpus) and HDF5's leak on a corrupted object header is suppressed (tests/sanitizers/lsan.supp),
-# but within 20 s it still finds a heap-use-after-free inside libhdf5 1.10.8 itself
-# (H5O__attr_open_by_name under matio's Mat_VarReadNextInfo on a corrupted v7.3 file), which no
-# check of ours before matio can rule out yet. Run it by hand: build/fuzz/tests/fuzz/fuzz_mat
-# tests/fuzz/corpus/mat (with LSAN_OPTIONS as below).
+# fuzz_mat: MAT v7.3 files are read in a child process (src/io/MatIsolatedReader.h), so a crash
+# of libhdf5 1.10.8 itself on a damaged file (the heap-use-after-free in H5O__attr_open_by_name
+# that kept this target out of the list) ends the child and is the reader's "file is damaged"
+# error; each v7.3 input starts a child (about 30 ms of CPU), hence its small count.
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
-targets=(csv lvm uff channelmap model wav vectortable vectormapping vectorsfile project)
+targets=(csv lvm uff channelmap model wav mat vectortable vectormapping vectorsfile project)
 # Executions per target: about 20 s each here (2-core Debian 12 VM, clang 14).
 declare -A runs=([csv]=400000 [lvm]=250000 [uff]=350000 [channelmap]=350000 [model]=90000
-  [wav]=140000 [vectortable]=60000 [vectormapping]=200000 [vectorsfile]=350000 [project]=45000)
+  [wav]=140000 [mat]=1000 [vectortable]=60000 [vectormapping]=200000 [vectorsfile]=350000 [project]=45000)
 scale="${FUZZ_SCALE:-1}"
 seed="${FUZZ_SEED:-1}"
 built=(csv lvm uff channelmap model wav mat vectortable vectormapping vectorsfile project)
