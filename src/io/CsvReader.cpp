@@ -1,5 +1,7 @@
 #include "io/CsvReader.h"
 
+#include "io/SampleRate.h"
+
 #include "io/TextNumbers.h"
 
 #include <algorithm>
@@ -165,14 +167,23 @@ std::optional<double> rateFromComment(std::string_view line)
   while (b < l.size() && isBlank(l[b]))
     ++b;
   std::size_t e = b;
-  while (e < l.size() && (std::isdigit(static_cast<unsigned char>(l[e])) || l[e] == '.' ||
-                          l[e] == 'e' || l[e] == 'E' || l[e] == '+' || l[e] == '-'))
+  while (e < l.size() && (std::isalnum(static_cast<unsigned char>(l[e])) || l[e] == '.' ||
+                          l[e] == '+' || l[e] == '-'))
     ++e;
+  std::string_view token = std::string_view(l).substr(b, e - b);
+  if (token.size() > 2 && token.substr(token.size() - 2) == "hz")
+    token.remove_suffix(2);
   double v = 0;
-  if (text::parseNumber(std::string_view(l).substr(b, e - b), '.', v) == text::NumberStatus::Ok &&
-      v > 0)
-    return v;
-  return std::nullopt;
+  switch (text::parseNumber(token, '.', v))
+  {
+    case text::NumberStatus::Ok:
+      // Zero, negative or absurd: returned, so that the reader names the line (SampleRate.h).
+      return v;
+    case text::NumberStatus::NonFinite:
+      return std::nan("");
+    default:
+      return std::nullopt;
+  }
 }
 
 struct Sniffed
@@ -180,7 +191,8 @@ struct Sniffed
   CsvDialect dialect;
   std::vector<std::string> names, units;
   std::optional<double> commentRate;
-  std::size_t firstLineBytes = 0; ///< bytes of the head lines before the data
+  std::size_t commentRateLine = 0; ///< the comment's line, 1-based
+  std::size_t firstLineBytes = 0;  ///< bytes of the head lines before the data
   double meanDataLineBytes = 0;
   bool sawData = false;
 };
@@ -203,7 +215,10 @@ Sniffed sniff(std::string_view head, const ReadOptions& options, const std::stri
     {
       if (isComment(line))
         if (auto r = rateFromComment(line))
+        {
           s.commentRate = r;
+          s.commentRateLine = cur.lineNumber();
+        }
       ++preambleLines;
       preambleBytes = cur.position();
       continue;
@@ -408,6 +423,7 @@ public:
     m_names = s.names;
     m_units = s.units;
     m_commentRate = s.commentRate;
+    m_commentRateLine = s.commentRateLine;
     m_ncol = m_names.size();
     if (m_dialect.hasHeader)
       for (std::size_t i = 0; i < m_ncol; ++i)
@@ -480,6 +496,13 @@ public:
         throw RigLogError(m_source, "one row: a time column needs two to give a rate");
       rate = static_cast<double>(m_rows - 1) / (m_tLast - m_t0);
       start = m_t0;
+      if (auto why = implausibleSampleRate(rate))
+        throw RigLogError(m_source,
+                          "the time column (from " + rateText(m_t0) + " to " + rateText(m_tLast) +
+                            " s in " + std::to_string(m_rows) + " rows) gives a sample rate of " +
+                            rateText(rate) + " Hz, which " + *why,
+                          RigLogError::Location{ m_dialect.headerLines + 1,
+                                                 static_cast<std::size_t>(m_timeColumn) + 1 });
       if (m_options.sampleRateHz > 0.0 &&
           std::abs(m_options.sampleRateHz - rate) > 0.005 * m_options.sampleRateHz)
         throw RigLogError(m_source,
@@ -490,7 +513,14 @@ public:
     else if (m_options.sampleRateHz > 0.0)
       rate = m_options.sampleRateHz;
     else if (m_commentRate)
+    {
       rate = *m_commentRate;
+      if (auto why = implausibleSampleRate(rate))
+        throw RigLogError(m_source,
+                          "the comment states a sample rate of " + rateText(rate) + " Hz, which " +
+                            *why,
+                          RigLogError::Location{ m_commentRateLine, 0 });
+    }
     else
       throw RigLogError(m_source,
                         "the file has no time column and states no sample rate",
@@ -673,6 +703,7 @@ private:
   bool m_skipBom = false;
   std::vector<std::string> m_names, m_units;
   std::optional<double> m_commentRate;
+  std::size_t m_commentRateLine = 0;
   std::size_t m_ncol = 0;
   long m_timeColumn = -1;
   double m_timeScale = 1.0;

@@ -1,5 +1,7 @@
 #include "io/LvmReader.h"
 
+#include "io/SampleRate.h"
+
 #include "io/FileText.h"
 #include "io/TextNumbers.h"
 
@@ -61,6 +63,14 @@ struct SegmentHeader
   std::size_t channels = 0;
   std::vector<std::string> samples, yUnit, xDimension, x0, deltaX;
   std::string date, time;
+  /// The line (1-based) of each key, for errors about its values.
+  std::map<std::string, std::size_t> keyLines;
+
+  std::size_t lineOf(const std::string& key) const
+  {
+    const auto it = keyLines.find(key);
+    return it == keyLines.end() ? 0 : it->second;
+  }
 };
 
 class LvmParser
@@ -172,6 +182,7 @@ private:
       while (!values.empty() && values.back().empty())
         values.pop_back();
       sawKey = true;
+      h.keyLines[key] = m_cursor.lineNumber();
       if (key == "Channels")
       {
         double n = 0;
@@ -199,7 +210,16 @@ private:
       "segment header has no ***End_of_Header*** (truncated file?)", 0, RigLogProblem::Truncated);
   }
 
-  double headerNumber(const std::vector<std::string>& values,
+  /// Fails naming `line` (a header line) instead of the current one (0: the current one).
+  [[noreturn]] void failAt(std::size_t line, const std::string& what)
+  {
+    if (line == 0)
+      fail(what);
+    throw RigLogError(m_source, what, RigLogError::Location{ line, 0 });
+  }
+
+  double headerNumber(const SegmentHeader& h,
+                      const std::vector<std::string>& values,
                       std::size_t i,
                       const char* key,
                       double fallback)
@@ -208,7 +228,7 @@ private:
       return fallback;
     double x = 0;
     if (text::parseNumber(values[i], m_decimal, x) != text::NumberStatus::Ok)
-      fail(std::string("bad ") + key + " value \"" + values[i] + "\"");
+      failAt(h.lineOf(key), std::string("bad ") + key + " value \"" + values[i] + "\"");
     return x;
   }
 
@@ -322,7 +342,7 @@ private:
     {
       if (k < h.samples.size() && !h.samples[k].empty())
       {
-        const double stated = headerNumber(h.samples, k, "Samples", 0.0);
+        const double stated = headerNumber(h, h.samples, k, "Samples", 0.0);
         if (stated != static_cast<double>(n))
           fail("segment " + std::to_string(m_segment) + " header states " + h.samples[k] +
                  " samples for \"" + ys[k].title + "\", the data has " + std::to_string(n) +
@@ -330,10 +350,25 @@ private:
                0,
                RigLogProblem::Truncated);
       }
-      const double x0 = headerNumber(h.x0, k, "X0", haveX ? xValues.front() : 0.0);
-      double dx = headerNumber(h.deltaX, k, "Delta_X", 0.0);
-      if (dx <= 0.0 && haveX && xValues.size() > 1)
-        dx = (xValues.back() - xValues.front()) / static_cast<double>(xValues.size() - 1);
+      const double x0 = headerNumber(h, h.x0, k, "X0", haveX ? xValues.front() : 0.0);
+      // A stated Delta_X must be a usable interval; only a missing one is taken from the X
+      // column (a zero or negative one was once replaced silently).
+      const bool statedDx = k < h.deltaX.size() && !h.deltaX[k].empty();
+      double dx = headerNumber(h, h.deltaX, k, "Delta_X", 0.0);
+      if (statedDx && !(dx > 0.0))
+        failAt(h.lineOf("Delta_X"),
+               "Delta_X of \"" + ys[k].title + "\" is " + h.deltaX[k] +
+                 ": an interval between samples must be positive");
+      const bool ownX = haveX && ys[k].xColumn == ys.front().xColumn;
+      const double xStep = ownX && xValues.size() > 1 ? (xValues.back() - xValues.front()) /
+                                                          static_cast<double>(xValues.size() - 1)
+                                                      : 0.0;
+      if (!statedDx && xStep > 0.0)
+        dx = xStep;
+      if (statedDx && xStep > 0.0 && std::abs(dx - xStep) > 0.01 * xStep)
+        failAt(h.lineOf("Delta_X"),
+               "Delta_X of \"" + ys[k].title + "\" is " + h.deltaX[k] +
+                 ", but its X column steps by " + rateText(xStep) + " on average");
       const std::string unit = k < h.yUnit.size() ? h.yUnit[k] : "";
       const std::string xDim = k < h.xDimension.size() ? h.xDimension[k] : "";
       const bool spectral = containsNoCase(xDim, "freq") || containsNoCase(ys[k].title, "fft") ||
@@ -371,6 +406,10 @@ private:
       }
       if (!(dx > 0.0))
         fail("no Delta_X (sample interval) for channel \"" + ys[k].title + "\"");
+      if (auto why = implausibleSampleInterval(dx))
+        failAt(h.lineOf("Delta_X"),
+               "the sample interval of \"" + ys[k].title + "\" (Delta_X " + rateText(dx) + " s) " +
+                 *why);
       if (haveX && ys[k].xColumn == ys.front().xColumn && xValues.size() > 2)
       {
         // Uniform sampling: every X within 1 % of an interval of its ideal place.

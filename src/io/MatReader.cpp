@@ -3,6 +3,7 @@
 #include "io/MatContents.h"
 #include "io/MatFileLayout.h"
 #include "io/MatIsolatedReader.h"
+#include "io/SampleRate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -86,10 +87,10 @@ RigLog readMat(const std::string& path, const ReadOptions& options)
       log.scalars[v.name] = v.re[0];
       if (isRateName(v.name))
       {
-        if (!(v.re[0] > 0.0) || !std::isfinite(v.re[0]))
+        if (auto why = implausibleSampleRate(v.re[0]))
           throw RigLogError(path,
                             "variable \"" + v.name + "\" states a sample rate of " +
-                              std::to_string(v.re[0]) + " Hz; a rate must be a positive number");
+                              rateText(v.re[0]) + " Hz, which " + *why);
         fileRate = v.re[0];
       }
     }

@@ -18,6 +18,11 @@
 /// (RigLogProblem::Truncated), never completed with zeros or stale memory; messages name what is
 /// wrong in the file and leave the hint on how to fix it (an option, a field) to the front end,
 /// by RigLogError::problem(). tests/io/TruncationTest.cpp cuts every real file at many offsets.
+/// A sample rate or interval that a file states or implies must be plausible (SampleRate.h:
+/// finite, positive, 1e-6 to 1e10 Hz), else the error names the field and its line; channels
+/// of unequal length (separate MAT variables or UFF functions) are kept at their own lengths,
+/// never padded, and RigLog::warnings says that they differ. tests/io/InconsistencyTest.cpp
+/// checks each reader against each class of inconsistent file.
 
 #include "io/ChannelMap.h"
 #include "io/RigLog.h"

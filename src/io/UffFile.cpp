@@ -1,5 +1,7 @@
 #include "io/UffFile.h"
+
 #include "io/AtomicFile.h"
+#include "io/SampleRate.h"
 
 #include "io/FileText.h"
 #include "io/TextNumbers.h"
@@ -679,6 +681,10 @@ RigLog uffToRigLog(const UffFile& file, const std::string& sourceName)
                               "time response \"" + name + "\" is not uniformly sampled (value " +
                                 std::to_string(k + 1) + ")");
       }
+      if (auto why = implausibleSampleInterval(dt))
+        throw RigLogError(sourceName,
+                          "time response \"" + name + "\": its abscissa increment (record 7) of " +
+                            rateText(dt) + " s " + *why);
       double rate = 1.0 / dt;
       if (std::abs(rate - std::round(rate)) < 5e-6 * rate)
         rate = std::round(rate);

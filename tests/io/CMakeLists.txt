@@ -33,3 +33,7 @@ if(TARGET rotortwin-cli)
 endif()
 rotortwin_add_test(NAME io_vector_table_test SOURCES VectorTableTest.cpp LIBS rotortwin_io
   LABELS unit data)
+# Inconsistent files per reader and class (header promising more, unequal channels, bad rate
+# fields, NaN/Inf samples, time going back), made from the real files.
+rotortwin_add_test(NAME io_inconsistency_test SOURCES InconsistencyTest.cpp
+  LIBS rotortwin_io PkgConfig::MATIO LABELS unit data)
