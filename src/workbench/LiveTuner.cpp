@@ -1,31 +1,29 @@
 #include "workbench/LiveTuner.h"
 
-#include "workbench/WorkerPool.h"
-
-#include <QCoreApplication>
-#include <QtConcurrent/QtConcurrentRun>
+#include <QEventLoop>
+#include <QTimer>
 
 namespace rotortwin::workbench
 {
 
 LiveTuner::LiveTuner(QObject* parent)
   : QObject(parent)
-  , m_session(std::make_unique<SteadyStateSession>())
+  , m_session(std::make_shared<SteadyStateSession>())
 {
   qRegisterMetaType<rotortwin::workbench::SteadyStateResult>();
-  connect(&m_watcher, &QFutureWatcher<SteadyStateResult>::finished, this, &LiveTuner::finished);
+  connect(&m_runner, &JobRunner::workerEnded, this, &LiveTuner::workerReturned);
 }
 
 LiveTuner::~LiveTuner()
 {
-  m_pending.reset();
-  m_watcher.waitForFinished();
+  // The running computation keeps its share of the session and its result goes nowhere.
+  cancel();
 }
 
 void LiveTuner::request(SteadyStateRequest request)
 {
   ++m_requests;
-  if (m_running)
+  if (m_runner.activeWorkers() > 0)
   {
     if (m_pending)
       ++m_dropped;
@@ -35,34 +33,47 @@ void LiveTuner::request(SteadyStateRequest request)
   start(std::move(request));
 }
 
-void LiveTuner::start(SteadyStateRequest request)
+void LiveTuner::cancel()
 {
-  m_running = true;
-  ++m_computes;
-  m_watcher.setFuture(QtConcurrent::run(workerPool(),
-                                        [session = m_session.get(), r = std::move(request)]()
-                                        { return session->compute(r); }));
+  if (m_pending)
+    ++m_dropped;
+  m_pending.reset();
+  m_runner.cancel();
 }
 
-void LiveTuner::finished()
+void LiveTuner::start(SteadyStateRequest request)
 {
-  const SteadyStateResult result = m_watcher.result();
-  m_running = false;
-  if (m_pending)
-  {
-    auto next = std::move(*m_pending);
-    m_pending.reset();
-    start(std::move(next));
-  }
-  Q_EMIT resultReady(result);
+  ++m_computes;
+  m_runner.start<SteadyStateResult>(
+    [session = m_session, r = std::move(request)](const JobContext&)
+    { return session->compute(r); },
+    [this](SteadyStateResult result) { Q_EMIT resultReady(result); },
+    // compute() reports problems in its result; what escapes it (out of memory) is shown as one.
+    [this](const QString& error)
+    {
+      SteadyStateResult failed;
+      failed.error = error.toStdString();
+      Q_EMIT resultReady(failed);
+    });
+}
+
+void LiveTuner::workerReturned()
+{
+  if (m_runner.activeWorkers() > 0 || !m_pending)
+    return;
+  auto next = std::move(*m_pending);
+  m_pending.reset();
+  start(std::move(next));
 }
 
 void LiveTuner::waitIdle()
 {
-  while (m_running || m_pending)
+  while (isBusy())
   {
-    m_watcher.waitForFinished();
-    QCoreApplication::processEvents();
+    QEventLoop loop;
+    connect(&m_runner, &JobRunner::workerEnded, &loop, &QEventLoop::quit);
+    QTimer::singleShot(50, &loop, &QEventLoop::quit);
+    loop.exec();
   }
 }
 

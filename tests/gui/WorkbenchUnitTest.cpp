@@ -167,6 +167,42 @@ private Q_SLOTS:
     QCOMPARE(last.operatingSpeedRpm, 1009.0);
   }
 
+  void liveTunerCancelDropsTheRunningAndTheWaitingRequest()
+  {
+    // A request computing and one waiting; Cancel: neither result is ever delivered, the
+    // waiting one is never computed, and the tuner is idle once the running computation's
+    // worker has returned. A request after that computes on the same session (no new model
+    // build) and delivers its result.
+    LiveTuner tuner;
+    SteadyStateRequest r;
+    r.rotor = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
+    r.speedsRpm = linearSpeeds(0, 6000, 61);
+    std::vector<SteadyStateResult> results;
+    connect(&tuner,
+            &LiveTuner::resultReady,
+            this,
+            [&](const SteadyStateResult& res) { results.push_back(res); });
+    r.operatingSpeedRpm = 1000.0;
+    tuner.request(r);
+    r.operatingSpeedRpm = 1001.0;
+    tuner.request(r);
+    QVERIFY(tuner.isBusy());
+    tuner.cancel();
+    tuner.waitIdle();
+    QVERIFY(!tuner.isBusy());
+    QCOMPARE(tuner.computeCount(), 1);
+    QCOMPARE(tuner.droppedCount(), 1);
+    QCOMPARE(results.size(), std::size_t(0));
+    r.operatingSpeedRpm = 1002.0;
+    tuner.request(r);
+    tuner.waitIdle();
+    QCOMPARE(results.size(), std::size_t(1));
+    QVERIFY2(results[0].error.empty(), results[0].error.c_str());
+    QCOMPARE(results[0].operatingSpeedRpm, 1002.0);
+    QCOMPARE(tuner.computeCount(), 2);
+    QCOMPARE(tuner.modelBuildCount(), 1);
+  }
+
   void liveTunerKeepsItsModelBetweenEdits()
   {
     // Stiffness edits reuse the reduced model (one build); adding a disk rebuilds it. The live
