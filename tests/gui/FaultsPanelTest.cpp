@@ -8,6 +8,7 @@
 /// D2 at z = 0.36 m (models/rk4-thesis.rotor.json), which the identification must find.
 /// With ROTORTWIN_SCREENSHOT_DIR set, screenshots of the panel's pages and both views are saved.
 #include "GuiTestSupport.h"
+#include "StallProbe.h"
 #include "TestSupport.h"
 
 #include "model/ModelFile.h"
@@ -21,6 +22,7 @@
 #include "workbench/ProjectDocument.h"
 #include "workbench/UpdatingPage.h"
 #include "workbench/WorkbenchApplication.h"
+#include "workbench/WorkerPool.h"
 
 #include <QAction>
 #include <QApplication>
@@ -43,6 +45,7 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QThreadPool>
 #include <QUndoStack>
 
 #include <memory>
@@ -145,7 +148,13 @@ class FaultsPanelTest : public QObject
   model::Rotor m_original;
   QTemporaryDir m_dir;
 
+  rotortwin::test::StallProbe m_stall;
+
 private Q_SLOTS:
+  // Each test's longest event-loop gap and longest single GUI-thread event, logged.
+  void init() { m_stall.start(); }
+  void cleanup() { m_stall.stop(QString::fromLatin1(QTest::currentTestFunction())); }
+
   void initTestCase()
   {
     m_window = std::make_unique<QMainWindow>();
@@ -388,6 +397,82 @@ private Q_SLOTS:
                               500);
   }
 
+  void cancelStopsALongJobAndKeepsWhatWasShown()
+  {
+    // The Monte Carlo baseline at 1,000,000 samples per node (the field's maximum), 2000 times
+    // the identification test's: left alone, this job ran 69 s after the click here (measured
+    // with Cancel disconnected from the token, at load 10); Cancel, clicked once the bar has
+    // moved, stopped it in 0.4 s (the worker checks between nodes). Cancel must stop the worker:
+    // the strip stays busy until the worker has returned, so the job has stopped once the panel
+    // is idle within the wait below, and the workers' pool is idle. A job that ran on would end
+    // with "Done" and a new result, which the checks after it refuse. The strip says
+    // "Cancelling", then "Cancelled" naming the job, and nothing shown before is lost: the
+    // table's every cell, the residual map's curves and best fits, the page's note and the
+    // result itself, as they were before Run.
+    QVERIFY(m_panel->identification()->result().has_value());
+    const FaultIdentificationRun before = *m_panel->identification()->result();
+    auto* table = childNamed<QTableWidget>(m_panel, QStringLiteral("identificationTable"));
+    auto* map = childNamed<views::ResidualMapView>(m_panel, QStringLiteral("ResidualMapView"));
+    const auto cells = [table]
+    {
+      QStringList texts;
+      for (int r = 0; r < table->rowCount(); ++r)
+        for (int c = 0; c < table->columnCount(); ++c)
+          texts << (table->item(r, c) ? table->item(r, c)->text() : QString());
+      return texts;
+    };
+    const QStringList cellsBefore = cells();
+    QVERIFY(cellsBefore.size() >= 4 * 9);
+    const int curvesBefore = static_cast<int>(map->data().curves.size());
+    const auto firstCurveBefore = map->data().curves.front().relativeResidual;
+    const int bestBefore = map->bestSeries()->count();
+    const QString noteBefore = pageMessage(*m_panel, FaultsPanel::IdentificationPage);
+
+    rotortwin::test::clickTab(pagesOf(*m_panel), FaultsPanel::IdentificationPage);
+    rotortwin::test::typeInto(childNamed<QSpinBox>(m_panel, QStringLiteral("monteCarloSamples")),
+                              1000000);
+    QTest::mouseClick(button(*m_panel, "runIdentification"), Qt::LeftButton);
+    QVERIFY(m_panel->isRunning());
+    QVERIFY(!button(*m_panel, "runIdentification")->isEnabled());
+    QVERIFY(button(*m_panel, "faultsCancel")->isEnabled());
+    // The least-squares part is done and the baseline runs when the bar passes 5 %.
+    QTRY_VERIFY_WITH_TIMEOUT(progressBar(*m_panel)->value() > 50 || !m_panel->isRunning(), 120000);
+    QVERIFY2(m_panel->isRunning(), qPrintable(statusText(*m_panel)));
+    QVERIFY(workerPool()->activeThreadCount() > 0);
+    QElapsedTimer sinceClick;
+    sinceClick.start();
+    QTest::mouseClick(button(*m_panel, "faultsCancel"), Qt::LeftButton);
+    QVERIFY2(statusText(*m_panel).startsWith(QStringLiteral("Cancelling")),
+             qPrintable(statusText(*m_panel)));
+    QVERIFY(!button(*m_panel, "faultsCancel")->isEnabled());
+    QTRY_VERIFY_WITH_TIMEOUT(!m_panel->isRunning(), 30000);
+    qInfo("the worker returned %lld ms after Cancel; status: %s",
+          static_cast<long long>(sinceClick.elapsed()),
+          qPrintable(statusText(*m_panel)));
+    // The pool counts a thread busy until its task has returned, a moment after the worker's
+    // result (here: none) is reported.
+    QTRY_COMPARE_WITH_TIMEOUT(workerPool()->activeThreadCount(), 0, 5000);
+    QCOMPARE(statusText(*m_panel),
+             QStringLiteral("Cancelled: fault identification; nothing was changed."));
+    QCOMPARE(progressBar(*m_panel)->value(), 0);
+    QVERIFY(button(*m_panel, "runIdentification")->isEnabled());
+    QVERIFY(!button(*m_panel, "faultsCancel")->isEnabled());
+
+    QCOMPARE(cells(), cellsBefore);
+    QCOMPARE(static_cast<int>(map->data().curves.size()), curvesBefore);
+    QCOMPARE(map->data().curves.front().relativeResidual, firstCurveBefore);
+    QCOMPARE(map->bestSeries()->count(), bestBefore);
+    QCOMPARE(pageMessage(*m_panel, FaultsPanel::IdentificationPage), noteBefore);
+    const FaultIdentificationRun& after = *m_panel->identification()->result();
+    QCOMPARE(after.leastSquares.size(), before.leastSquares.size());
+    QCOMPARE(after.monteCarlo.size(), before.monteCarlo.size());
+    QCOMPARE(after.leastSquares.front().bestFit().positionM,
+             before.leastSquares.front().bestFit().positionM);
+    QCOMPARE(after.monteCarlo.front().evaluations, before.monteCarlo.front().evaluations);
+    rotortwin::test::typeInto(childNamed<QSpinBox>(m_panel, QStringLiteral("monteCarloSamples")),
+                              500);
+  }
+
   void updateAndApplyIsOneUndoableEdit()
   {
     // Double the model's unbalance (one undoable edit), then fit its magnitude back to the
@@ -601,7 +686,7 @@ private Q_SLOTS:
 int main(int argc, char** argv)
 {
   rotortwin::workbench::prepareApplication();
-  QApplication app(argc, argv);
+  rotortwin::test::EventCpuApplication app(argc, argv);
   FaultsPanelTest test;
   return QTest::qExec(&test, argc, argv);
 }
