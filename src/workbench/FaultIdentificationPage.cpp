@@ -1,8 +1,8 @@
 #include "workbench/FaultIdentificationPage.h"
 
-#include "sim/RotorAssembler.h"
 #include "views/ResidualMapView.h"
 #include "workbench/FaultsJobStrip.h"
+#include "workbench/MeasurementSummary.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -22,19 +22,10 @@ namespace rotortwin::workbench
 
 using namespace faults;
 using sim::faults::EquivalentLoad;
-using sim::faults::FaultForceIdentifier;
-using sim::faults::HarmonicMeasurement;
 using sim::faults::OrderIdentification;
 
 namespace
 {
-
-/// The identification with the notes of the measurement.
-struct IdentificationJob
-{
-  FaultIdentificationRun run;
-  QStringList notes;
-};
 
 /// The disk or bearing at a position (within 1 mm), else the node.
 QString elementAt(const model::Rotor& rotor, double zM, std::size_t node)
@@ -46,37 +37,6 @@ QString elementAt(const model::Rotor& rotor, double zM, std::size_t node)
     if (std::abs(b.positionM - zM) < 1e-3)
       return FaultIdentificationPage::tr("bearing %1").arg(QString::fromStdString(b.name));
   return FaultIdentificationPage::tr("node %1").arg(node);
-}
-
-/// Monte Carlo baseline one node at a time, so the worker reports progress and sees Cancel
-/// between nodes. Node k draws from seed + k (reproducible, independent of the others).
-OrderIdentification monteCarloByNode(const FaultForceIdentifier& identifier,
-                                     const OrderIdentification& leastSquares,
-                                     const sim::faults::MonteCarloSearchOptions& options,
-                                     const JobContext& ctx,
-                                     double progressFrom,
-                                     double progressTo)
-{
-  OrderIdentification out;
-  out.order = leastSquares.order;
-  out.load = leastSquares.load;
-  const std::size_t n = leastSquares.candidates.size();
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    ctx.throwIfCancelled();
-    sim::faults::MonteCarloSearchOptions o = options;
-    o.seed = options.seed + k;
-    const OrderIdentification one =
-      identifier.monteCarlo(out.order, out.load, o, { leastSquares.candidates[k].node });
-    out.candidates.push_back(one.bestFit());
-    out.evaluations += one.evaluations;
-    out.measurementCount = one.measurementCount;
-    out.method = one.method;
-    if (out.candidates.back().relativeResidual < out.candidates[out.best].relativeResidual)
-      out.best = out.candidates.size() - 1;
-    ctx.setProgress(progressFrom + (progressTo - progressFrom) * double(k + 1) / double(n));
-  }
-  return out;
 }
 
 QString loadName(EquivalentLoad load)
@@ -120,66 +80,6 @@ void describeFit(const OrderIdentification& id, QString& magnitude, QString& ang
   }
   magnitude = m.join(QStringLiteral(", "));
   angle = a.join(QStringLiteral(", "));
-}
-
-/// Runs on the worker: the measured 1x and 2x vectors of the log, then per order the least
-/// squares fit at every node and, when asked for, the Monte Carlo baseline.
-IdentificationJob identify(const model::Rotor& rotor,
-                           const LoadedLog& log,
-                           const FaultIdentificationOptions& options,
-                           const JobContext& ctx)
-{
-  IdentificationJob job;
-  const MeasuredVectors v = measuredVectors(log, rotor);
-  job.notes = v.notes;
-  job.run.speedRpm = v.speedRpm;
-  std::vector<HarmonicMeasurement> data;
-  for (const auto& [order, load] : options.orders)
-  {
-    HarmonicMeasurement h;
-    h.speedRpm = v.speedRpm;
-    h.order = order;
-    const auto& src = order == 1 ? v.oneX : v.twoX;
-    h.probePhasors.resize(static_cast<Eigen::Index>(src.size()));
-    for (std::size_t p = 0; p < src.size(); ++p)
-      h.probePhasors(static_cast<Eigen::Index>(p)) = src[p];
-    data.push_back(h);
-  }
-  double max1 = 0.0, max2 = 0.0;
-  for (std::size_t p = 0; p < v.probes.size(); ++p)
-    if (finite(v.oneX[p]))
-    {
-      max1 = std::max(max1, std::abs(v.oneX[p]));
-      max2 = std::max(max2, std::abs(v.twoX[p]));
-    }
-  for (const auto& [order, load] : options.orders)
-    if (order == 2 && max2 < 0.01 * max1)
-      job.notes << FaultIdentificationPage::tr("The measured 2x (at most %1 µm) is below 1 % of "
-                                               "the 1x (%2 µm): the 2x fit describes noise, not "
-                                               "a fault.")
-                     .arg(max2 * 1e6, 0, 'g', 2)
-                     .arg(max1 * 1e6, 0, 'g', 3);
-  ctx.throwIfCancelled();
-  ctx.setProgress(0.02);
-  const sim::RotorAssembler assembler(rotor);
-  const FaultForceIdentifier identifier(assembler, data);
-  const bool mc = options.monteCarlo;
-  const double share = 1.0 / double(options.orders.size());
-  for (std::size_t k = 0; k < options.orders.size(); ++k)
-  {
-    ctx.throwIfCancelled();
-    const auto [order, load] = options.orders[k];
-    job.run.leastSquares.push_back(identifier.leastSquares(order, load));
-    ctx.setProgress(share * (double(k) + (mc ? 0.1 : 1.0)));
-    if (mc)
-      job.run.monteCarlo.push_back(monteCarloByNode(identifier,
-                                                    job.run.leastSquares.back(),
-                                                    options.monteCarloOptions,
-                                                    ctx,
-                                                    share * (double(k) + 0.1),
-                                                    share * double(k + 1)));
-  }
-  return job;
 }
 
 } // namespace
@@ -247,9 +147,10 @@ void FaultIdentificationPage::setRunning(bool running)
   m_run->setEnabled(!running);
 }
 
-FaultIdentificationOptions FaultIdentificationPage::optionsFromWidgets() const
+twin::FaultIdentificationOptions FaultIdentificationPage::optionsFromWidgets() const
 {
-  FaultIdentificationOptions options;
+  twin::FaultIdentificationOptions options;
+  options.orders.clear();
   if (m_order1->isChecked())
     options.orders.emplace_back(1, EquivalentLoad::Unbalance);
   if (m_order2->isChecked())
@@ -269,21 +170,41 @@ void FaultIdentificationPage::run()
   const QString missing = missingForMeasured(*m_context.document, logName);
   if (!missing.isEmpty())
     return m_message->say(missing, true);
-  const FaultIdentificationOptions options = optionsFromWidgets();
+  const twin::FaultIdentificationOptions options = optionsFromWidgets();
   if (options.orders.empty())
     return m_message->say(tr("Check 1x, 2x or both."), true);
   const model::Rotor rotor = m_context.document->rotor();
   const LoadedLog log = *m_context.document->findLog(logName);
 
-  m_context.jobs->start<IdentificationJob>(
+  m_context.jobs->start<twin::FaultIdentificationResult>(
     m_page,
     { tr("fault identification"), {}, {} },
-    [rotor, log, options](const JobContext& ctx) { return identify(rotor, log, options, ctx); },
-    [this, logName](IdentificationJob job)
+    [rotor, log, options](const JobContext& ctx)
     {
-      m_identification = std::move(job.run);
+      twin::JobControl control;
+      control.progress = [&ctx](double f) { ctx.setProgress(f); };
+      control.check = [&ctx] { ctx.throwIfCancelled(); };
+      return twin::identifyFaults(*log.log,
+                                  "log '" + log.reference.name.toStdString() + "'",
+                                  rotor,
+                                  probeChannelsOf(log),
+                                  options,
+                                  control);
+    },
+    [this, logName, options](twin::FaultIdentificationResult result)
+    {
+      QStringList notes;
+      for (const auto& n : result.notes)
+        notes << QString::fromStdString(n);
+      for (const auto& [order, load] : options.orders)
+        if (order == 2 && result.largestTwoXM < 0.01 * result.largestOneXM)
+          notes << tr("The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 µm): the 2x "
+                      "fit describes noise, not a fault.")
+                     .arg(result.largestTwoXM * 1e6, 0, 'g', 2)
+                     .arg(result.largestOneXM * 1e6, 0, 'g', 3);
+      m_identification = std::move(result);
       m_identifiedLog = logName;
-      m_message->say(job.notes.join(QLatin1Char('\n')), false);
+      m_message->say(notes.join(QLatin1Char('\n')), false);
       showIdentification();
     },
     [this](const QString& error) { m_message->say(error, true); });
@@ -293,7 +214,7 @@ void FaultIdentificationPage::showIdentification()
 {
   if (!m_identification)
     return;
-  const FaultIdentificationRun& run = *m_identification;
+  const twin::FaultIdentificationResult& run = *m_identification;
   const model::Rotor& rotor = m_context.document->rotor();
   prepareTable(m_table,
                { tr("Order"),

@@ -410,7 +410,7 @@ private Q_SLOTS:
     // table's every cell, the residual map's curves and best fits, the page's note and the
     // result itself, as they were before Run.
     QVERIFY(m_panel->identification()->result().has_value());
-    const FaultIdentificationRun before = *m_panel->identification()->result();
+    const twin::FaultIdentificationResult before = *m_panel->identification()->result();
     auto* table = childNamed<QTableWidget>(m_panel, QStringLiteral("identificationTable"));
     auto* map = childNamed<views::ResidualMapView>(m_panel, QStringLiteral("ResidualMapView"));
     const auto cells = [table]
@@ -463,7 +463,7 @@ private Q_SLOTS:
     QCOMPARE(map->data().curves.front().relativeResidual, firstCurveBefore);
     QCOMPARE(map->bestSeries()->count(), bestBefore);
     QCOMPARE(pageMessage(*m_panel, FaultsPanel::IdentificationPage), noteBefore);
-    const FaultIdentificationRun& after = *m_panel->identification()->result();
+    const twin::FaultIdentificationResult& after = *m_panel->identification()->result();
     QCOMPARE(after.leastSquares.size(), before.leastSquares.size());
     QCOMPARE(after.monteCarlo.size(), before.monteCarlo.size());
     QCOMPARE(after.leastSquares.front().bestFit().positionM,
