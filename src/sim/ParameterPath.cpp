@@ -7,18 +7,27 @@
 namespace rotortwin::sim
 {
 
-std::vector<std::string> tiedAddresses(std::string_view path)
+namespace
+{
+/// The parts of `text` between `separator`s, empty ones kept ("a++b" has three).
+std::vector<std::string> partsKeepingEmpty(std::string_view text, char separator)
 {
   std::vector<std::string> parts;
   std::size_t start = 0;
   while (true)
   {
-    const std::size_t end = std::min(path.find('+', start), path.size());
-    parts.emplace_back(path.substr(start, end - start));
-    if (end == path.size())
+    const std::size_t end = std::min(text.find(separator, start), text.size());
+    parts.emplace_back(text.substr(start, end - start));
+    if (end == text.size())
       return parts;
     start = end + 1;
   }
+}
+} // namespace
+
+std::vector<std::string> tiedAddresses(std::string_view path)
+{
+  return partsKeepingEmpty(path, '+');
 }
 
 AddressEffect addressEffect(std::string_view a)
@@ -110,20 +119,6 @@ std::size_t collectionSize(const model::Rotor& r, std::string_view c)
   return r.materials.size();
 }
 
-/// The parts of one address between '/', empty ones kept ("a//b" has three).
-std::vector<std::string> slashParts(std::string_view address)
-{
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  while (true)
-  {
-    const std::size_t end = std::min(address.find('/', start), address.size());
-    parts.emplace_back(address.substr(start, end - start));
-    if (end == address.size())
-      return parts;
-    start = end + 1;
-  }
-}
 } // namespace
 
 ParameterPath::ParameterPath(std::string text, const model::Rotor& rotor)
@@ -133,7 +128,7 @@ ParameterPath::ParameterPath(std::string text, const model::Rotor& rotor)
     throw std::invalid_argument("empty parameter path");
   for (const std::string& one : tiedAddresses(m_text))
   {
-    const auto parts = slashParts(one);
+    const auto parts = partsKeepingEmpty(one, '/');
     if (parts.size() != 3)
       throw std::invalid_argument("parameter path '" + one +
                                   "': expected COLLECTION/INDEX/KEY, e.g. bearings/0/kxx_n_per_m");
