@@ -81,6 +81,21 @@ double parseNumber(const std::string& text, const std::string& what)
   return v;
 }
 
+std::vector<int> parseOrderList(const std::string& text, const std::string& what)
+{
+  std::vector<int> orders;
+  for (const auto& item : splitList(text))
+  {
+    const double v = parseNumber(item, what);
+    if (v < 1 || v != std::floor(v) || v > 100)
+      throw UsageError(what + ": '" + item + "' is not a whole order from 1 to 100");
+    orders.push_back(static_cast<int>(v));
+  }
+  if (orders.empty())
+    throw UsageError(what + ": give at least one order, e.g. 1,2,3");
+  return orders;
+}
+
 std::vector<double> parseRange(const std::string& text, const std::string& what)
 {
   const auto a = text.find(':');

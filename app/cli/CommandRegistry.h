@@ -106,6 +106,9 @@ std::vector<double> parseRange(const std::string& text, const std::string& what)
 std::string shortNumber(double value);
 /// The non-empty items of a comma-separated list ("X1,Y1,,X2" gives X1, Y1, X2).
 std::vector<std::string> splitList(const std::string& text);
+/// Harmonic orders "1,2,3" (whole numbers from 1 to 100, at least one); throws UsageError
+/// naming `what` ("--orders") and the item that is wrong.
+std::vector<int> parseOrderList(const std::string& text, const std::string& what);
 
 struct Command
 {

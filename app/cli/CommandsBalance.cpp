@@ -2,6 +2,7 @@
 /// `rotortwin-cli balance-campaign`: the identification of a labelled campaign's known
 /// unbalances by the three methods, scored (the table in docs/balancing.md).
 #include "BalanceInput.h"
+#include "CommandOutput.h"
 #include "CommandRegistry.h"
 #include "io/AtomicFile.h"
 #include "model/ModelFile.h"
@@ -27,13 +28,6 @@ namespace
 namespace sb = sim::balancing;
 using nlohmann::ordered_json;
 using Complex = std::complex<double>;
-
-std::string fmt(const char* format, double v)
-{
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
 
 double lagDeg(Complex projectPhasor)
 {
@@ -186,7 +180,7 @@ int runBalance(const Args& args)
                             { "grade_after_mm_s", plan.gradeAfter.gradeMmPerS },
                             { "equivalent_after_mm_s", plan.gradeAfter.equivalentMmPerS } };
     j["channels_without_calibration"] = missing;
-    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j, JsonLayout::Compact);
     return 0;
   }
 
@@ -402,7 +396,7 @@ int runBalanceCampaign(const Args& args)
       cj.push_back({ { "condition", c.name }, { "config", c.config }, { "estimates", e } });
     }
     j["conditions"] = cj;
-    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j, JsonLayout::Compact);
   }
   else
   {

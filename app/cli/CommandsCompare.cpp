@@ -3,7 +3,9 @@
 /// (twin/Comparison.h, shared with the Compare panel): amplitude error (model - measured) /
 /// measured, the accuracy ratio chi = measured / model, and the phase difference measured minus
 /// model in (-180, 180] degrees when the log has a keyphasor.
+#include "CommandOutput.h"
 #include "CommandRegistry.h"
+#include "OptionBinding.h"
 
 #include "io/RigLogReader.h"
 #include "model/ModelFile.h"
@@ -22,19 +24,13 @@ namespace
 {
 using Json = nlohmann::ordered_json;
 
-Json number(double v)
-{
-  return std::isfinite(v) ? Json(v) : Json(nullptr);
-}
-
 int runCompare(const Args& args)
 {
   const std::string logPath = args.positional(0, "LOG");
   const model::Rotor rotor = model::readModelFile(args.required("model"));
   twin::ComparisonOptions options;
-  options.vectors.speedRpm = args.number("rpm", options.vectors.speedRpm);
-  options.vectors.keyphasorChannel = args.value("keyphasor").value_or("");
-  options.modelSpeedRpm = args.number("model-rpm", options.modelSpeedRpm);
+  readOptions(args, twin::nxVectorOptionTable(), options.vectors);
+  readOptions(args, twin::comparisonOptionTable(), options);
   const io::RigLog log = io::readRigLog(logPath);
   twin::ComparisonResult r;
   try
@@ -58,17 +54,18 @@ int runCompare(const Args& args)
                             "in (-180, 180]";
     Json rows = Json::array();
     for (const auto& c : r.rows)
-      rows.push_back({ { "probe", c.probe },
-                       { "measured_m", c.measuredM },
-                       { "model_m", c.modelM },
-                       { "error_percent", number(c.errorPercent) },
-                       { "chi", number(c.chi) },
-                       { "measured_phase_deg", r.withPhase ? number(c.measuredPhaseDeg) : nullptr },
-                       { "model_phase_deg", number(c.modelPhaseDeg) },
-                       { "phase_difference_deg", number(c.phaseDifferenceDeg) } });
+      rows.push_back(
+        { { "probe", c.probe },
+          { "measured_m", c.measuredM },
+          { "model_m", c.modelM },
+          { "error_percent", jsonNumber(c.errorPercent) },
+          { "chi", jsonNumber(c.chi) },
+          { "measured_phase_deg", r.withPhase ? jsonNumber(c.measuredPhaseDeg) : nullptr },
+          { "model_phase_deg", jsonNumber(c.modelPhaseDeg) },
+          { "phase_difference_deg", jsonNumber(c.phaseDifferenceDeg) } });
     j["probes"] = rows;
     j["notes"] = r.notes;
-    std::cout << j.dump(2) << "\n";
+    printJson(j);
     return 0;
   }
   std::printf("compare %s with %s: measured at %.1f rpm, model at %.1f rpm%s\n",
@@ -105,9 +102,8 @@ const CommandRegistrar kCompare{
     {
       line.positional("LOG", "the measured rig log");
       line.requiredValue("model", "MODEL", "the model (*.rotor.json)");
-      line.value("rpm", "R", "shaft speed [rpm]; default from the keyphasor");
-      line.value("keyphasor", "NAME", "keyphasor channel; default the one the log names");
-      line.value("model-rpm", "R", "speed of the model's response [rpm]; default the measured");
+      declareOptions(line, twin::nxVectorOptionTable());
+      declareOptions(line, twin::comparisonOptionTable());
       line.json();
     },
     &runCompare }

@@ -16,7 +16,9 @@
 ///     phase (sim/faults/ResidualMonitor.h); without one, amplitudes only.
 /// Amplitudes are zero-to-peak [m] in JSON, mm in the text tables. Findings use the signal
 /// layer's Finding entries (kind, evidence, confidence, channel, frequency_hz).
+#include "CommandOutput.h"
 #include "CommandRegistry.h"
+#include "OptionBinding.h"
 #include "core/Conventions.h"
 #include "io/AtomicFile.h"
 #include "io/MeasuredVectorsFile.h"
@@ -85,15 +87,6 @@ Shard shardOf(const Args& args)
   {
     throw UsageError(std::string("--shard: ") + e.what());
   }
-}
-
-std::string fmt(const char* f, double v)
-{
-  if (!std::isfinite(v))
-    return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
 }
 
 /// Measured amplitudes file: {"speed_rpm": 1200, "amplitude_kind": "zero_to_peak"|"peak_to_peak",
@@ -598,7 +591,7 @@ int runIdentify(const Args& args)
                      { "channel", f.channel },
                      { "frequency_hz", nullptr } });
     j["findings"] = fj;
-    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j);
     return 0;
   }
   for (const auto& id : ids)
@@ -625,8 +618,8 @@ int runDiagnoseTwin(const Args& args)
   const std::string logPath = args.positional(0, "LOG");
   const model::Rotor rotor = model::readModelFile(args.required("model"));
   twin::TwinDiagnosisOptions options;
-  options.vectors.speedRpm = args.number("rpm", 0.0);
-  options.vectors.keyphasorChannel = args.value("keyphasor").value_or("");
+  readOptions(args, twin::nxVectorOptionTable(), options.vectors);
+  readOptions(args, twin::twinDiagnosisOptionTable(), options);
   const io::RigLog log = io::readRigLog(logPath);
   std::optional<io::RigLog> reference;
   if (auto ref = args.value("reference"))
@@ -719,7 +712,7 @@ int runDiagnoseTwin(const Args& args)
     }
     j["findings"] = fj;
     j["notes"] = r.notes;
-    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j);
     return 0;
   }
   std::cout << logPath << " against the twin " << rotor.name << " at " << fmt("%.1f", r.speedRpm)
@@ -841,8 +834,8 @@ const CommandRegistrar kDiagnoseTwin{
     {
       line.positional("LOG", "the measured rig log");
       line.requiredValue("model", "MODEL", "the twin (*.rotor.json)");
-      line.value("rpm", "R", "shaft speed [rpm]; default from the keyphasor");
-      line.value("keyphasor", "NAME", "keyphasor channel; default the one the log names");
+      declareOptions(line, twin::nxVectorOptionTable());
+      declareOptions(line, twin::twinDiagnosisOptionTable());
       line.value("reference", "LOG", "a healthy log: residuals relative to it");
       line.json();
     },

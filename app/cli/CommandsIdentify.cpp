@@ -5,7 +5,9 @@
 /// mode is reported as mean and spread over the valid hits, invalid hits are listed with the
 /// reason. The pipeline is the twin's (twin::identifyModes, shared with the Modal panel); this
 /// file parses the options and prints. Prints a table, or with --json one document on stdout.
+#include "CommandOutput.h"
 #include "CommandRegistry.h"
+#include "OptionBinding.h"
 
 #include "io/RigLogReader.h"
 #include "twin/ModeIdentification.h"
@@ -25,26 +27,12 @@ namespace
 using nlohmann::ordered_json;
 namespace sig = rotortwin::signal;
 
-ordered_json number(double v)
-{
-  return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
-}
-
-std::string fmt(const char* format, double v)
-{
-  if (!std::isfinite(v))
-    return "-";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
-
 ordered_json spreadJson(const sig::Spread& s)
 {
-  return { { "mean", number(s.mean) },
-           { "std", number(s.standardDeviation) },
-           { "min", number(s.minimum) },
-           { "max", number(s.maximum) },
+  return { { "mean", jsonNumber(s.mean) },
+           { "std", jsonNumber(s.standardDeviation) },
+           { "min", jsonNumber(s.minimum) },
+           { "max", jsonNumber(s.maximum) },
            { "count", s.count } };
 }
 
@@ -53,12 +41,25 @@ int runIdentify(const Args& args)
   if (args.positionals().empty())
     throw UsageError("missing argument LOG");
   const bool json = args.flag("json");
-  const std::optional<double> mass =
-    args.value("mass") ? std::optional<double>(args.number("mass", 0.0)) : std::nullopt;
-  if (mass && !(*mass > 0.0))
-    throw UsageError("--mass must be a positive mass in kg");
-  const std::vector<std::string> wanted =
-    args.value("channels") ? splitList(*args.value("channels")) : std::vector<std::string>{};
+  // Every option of the use case comes from its table (defaults, ranges, help); --channels,
+  // --band (the two band rows in one) and --rate are the command line's own.
+  twin::ModeIdentificationOptions opt;
+  readOptions(args, twin::modeIdentificationOptionTable(), opt);
+  if (args.value("channels"))
+    opt.channels = splitList(*args.value("channels"));
+  if (auto band = args.value("band"))
+  {
+    if (args.value("band-low") || args.value("band-high"))
+      throw UsageError("give --band or --band-low and --band-high, not both");
+    const auto colon = band->find(':');
+    if (colon == std::string::npos)
+      throw UsageError("--band must be LOW:HIGH in Hz (got '" + *band + "')");
+    opt.bandLowHz = parseNumber(band->substr(0, colon), "--band low");
+    opt.bandHighHz = parseNumber(band->substr(colon + 1), "--band high");
+    if (!(opt.bandLowHz >= 0.0 && opt.bandHighHz > opt.bandLowHz))
+      throw UsageError("--band needs 0 <= LOW < HIGH");
+  }
+  const bool mass = opt.massKg > 0.0;
 
   io::ReadOptions ro;
   ro.sampleRateHz = args.number("rate", 0.0);
@@ -68,34 +69,6 @@ int runIdentify(const Args& args)
   std::vector<io::RigLog> logs;
   for (const auto& path : args.positionals())
     logs.push_back(io::readRigLog(path, ro));
-
-  twin::ModeIdentificationOptions opt;
-  opt.channels = wanted;
-  if (auto band = args.value("band"))
-  {
-    const auto colon = band->find(':');
-    if (colon == std::string::npos)
-      throw UsageError("--band must be LOW:HIGH in Hz (got '" + *band + "')");
-    opt.bandLowHz = parseNumber(band->substr(0, colon), "--band low");
-    opt.bandHighHz = parseNumber(band->substr(colon + 1), "--band high");
-    if (!(opt.bandLowHz >= 0.0 && opt.bandHighHz > opt.bandLowHz))
-      throw UsageError("--band needs 0 <= LOW < HIGH");
-  }
-  const double modes = args.number("modes", opt.maxModes);
-  if (!(modes >= 1.0 && modes <= 100.0))
-    throw UsageError("--modes must be between 1 and 100");
-  opt.maxModes = static_cast<int>(modes);
-  opt.prominenceDb = args.number("prominence", opt.prominenceDb);
-  opt.exponentialTauS = args.number("tau", opt.exponentialTauS);
-  if (opt.exponentialTauS < 0.0)
-    throw UsageError("--tau must be a positive time constant in s");
-  opt.minForcePeak = args.number("min-force", opt.minForcePeak);
-  opt.recordLengthS = args.number("record", opt.recordLengthS);
-  if (auto f = args.value("force"))
-    opt.forceChannel = *f;
-  if (auto m = args.value("method"))
-    opt.method = *m;
-  opt.massKg = mass.value_or(0.0);
 
   twin::ModeIdentificationResult rep;
   try
@@ -120,7 +93,7 @@ int runIdentify(const Args& args)
     doc["input"] = twin::toString(kind);
     doc["method"] = sig::toString(method);
     if (mass)
-      doc["mass_kg"] = *mass;
+      doc["mass_kg"] = opt.massKg;
     ordered_json hits = ordered_json::array();
     for (std::size_t i = 0; i < res.hits.size(); ++i)
     {
@@ -136,7 +109,7 @@ int runIdentify(const Args& args)
       {
         hj["start_sample"] = h.hit.triggerSample;
         if (kind == twin::HammerInput::Impact)
-          hj["force_peak"] = number(h.hit.forcePeak);
+          hj["force_peak"] = jsonNumber(h.hit.forcePeak);
       }
       hits.push_back(hj);
     }
@@ -148,28 +121,28 @@ int runIdentify(const Args& args)
       const auto& ch = res.channels[c];
       ordered_json cj = { { "name", ch.name }, { "unit", ch.unit } };
       if (method == sig::ModalMethod::Lscf)
-        cj["fit_error"] = number(ch.fitError);
+        cj["fit_error"] = jsonNumber(ch.fitError);
       ordered_json modes = ordered_json::array();
       for (std::size_t r = 0; r < ch.modes.size(); ++r)
       {
         const auto& m = ch.modes[r];
         const twin::IdentifiedModeRow& row = rep.rows[c][r];
         ordered_json mj = { { "mode", r + 1 },
-                            { "frequency_hz", number(row.frequencyHz) },
-                            { "damping_ratio", number(row.dampingRatio) } };
-        mj["stiffness_n_per_m"] = number(row.stiffnessNPerM); // null without --mass
-        mj["damping_n_s_per_m"] = number(row.dampingNsPerM);
-        mj["amplitude"] = number(row.amplitude);
+                            { "frequency_hz", jsonNumber(row.frequencyHz) },
+                            { "damping_ratio", jsonNumber(row.dampingRatio) } };
+        mj["stiffness_n_per_m"] = jsonNumber(row.stiffnessNPerM); // null without --mass
+        mj["damping_n_s_per_m"] = jsonNumber(row.dampingNsPerM);
+        mj["amplitude"] = jsonNumber(row.amplitude);
         mj["unit"] = ch.amplitudeUnit;
-        mj["phase_deg"] = number(m.reference.phaseDeg);
+        mj["phase_deg"] = jsonNumber(m.reference.phaseDeg);
         mj["spread"] = { { "frequency_hz", spreadJson(m.frequencyHz) },
                          { "damping_ratio", spreadJson(m.dampingRatio) },
                          { "amplitude", spreadJson(m.amplitude) } };
         ordered_json per = ordered_json::array();
         for (const auto& e : m.perHit)
-          per.push_back({ { "frequency_hz", number(e.frequencyHz) },
-                          { "damping_ratio", number(e.dampingRatio) },
-                          { "amplitude", number(e.amplitude) } });
+          per.push_back({ { "frequency_hz", jsonNumber(e.frequencyHz) },
+                          { "damping_ratio", jsonNumber(e.dampingRatio) },
+                          { "amplitude", jsonNumber(e.amplitude) } });
         mj["hits"] = per;
         modes.push_back(mj);
       }
@@ -177,7 +150,7 @@ int runIdentify(const Args& args)
       channels.push_back(cj);
     }
     doc["channels"] = channels;
-    std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(doc);
     return res.validHits > 0 ? 0 : 1;
   }
 
@@ -245,18 +218,9 @@ const CommandRegistrar kIdentify{
                       "hammer tests, free decays, FRFs or spectra; several logs of one test "
                       "count as repeated hits",
                       Arity::OneOrMore);
-      line.value("mass", "KG", "modal mass [kg]: also report k = wn^2 m and c = 2 m zeta wn");
+      declareOptions(line, twin::modeIdentificationOptionTable());
       line.value("channels", "A,B", "response channels; default every channel but the force");
-      line.value("force", "C", "the hammer's force channel (an impact test)");
-      line.value("method",
-                 "peak|halfpower|logdec|fit|lscf",
-                 "identification method; default what the data supports best");
-      line.value("band", "LO:HI", "frequency band searched [Hz]");
-      line.value("modes", "N", "modes at most, 1 to 100; default 8");
-      line.value("tau", "S", "time constant of an exponential window [s]; default none");
-      line.value("min-force", "N", "smallest force peak that counts as a hit");
-      line.value("record", "S", "record length after each hit [s]; default to the next hit");
-      line.value("prominence", "DB", "how far a peak must stand out [dB]; default 10");
+      line.value("band", "LO:HI", "frequency band searched [Hz], low and high end in one");
       line.value("rate", "HZ", "sample rate [Hz] for a log that does not store one");
       line.json();
     },

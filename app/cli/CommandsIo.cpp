@@ -2,6 +2,7 @@
 /// length, duration, min/max/RMS; spectra with frequency range and resolution; scalars and
 /// the reader's warnings. A table, or with --json one document on stdout.
 
+#include "CommandOutput.h"
 #include "CommandRegistry.h"
 
 #include "io/ChannelMap.h"
@@ -108,7 +109,7 @@ int runInfo(const Args& args)
     doc["spectra"] = std::move(spectra);
     doc["scalars"] = log.scalars;
     doc["warnings"] = log.warnings;
-    std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(doc);
     return 0;
   }
 

@@ -12,6 +12,7 @@
 /// batch's mean 1X and 2X against it, the per-revolution threshold learned from the first
 /// --learn-s seconds, and whether any revolution of the batch exceeded it. A finding (an
 /// unbalance change, a 2X change) is a line of its own as it occurs.
+#include "CommandOutput.h"
 #include "CommandRegistry.h"
 
 #include "io/MqttStream.h"
@@ -50,18 +51,6 @@ std::atomic<bool> g_interrupted{ false };
 extern "C" void onInterrupt(int)
 {
   g_interrupted = true;
-}
-
-std::string fmt(const char* format, double v)
-{
-  char b[64];
-  std::snprintf(b, sizeof b, format, v);
-  return b;
-}
-
-ordered_json number(double v)
-{
-  return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
 }
 
 /// The twin's 1X at a speed for each model probe, cached per 0.1 rpm (a steady run asks for the
@@ -177,8 +166,8 @@ ordered_json trackingJson(const twin::LiveTwinRevolution& last)
   t["updated"] = last.updated;
   if (!last.note.empty())
     t["note"] = last.note;
-  t["innovation_chi_square"] = number(last.innovationChiSquare);
-  t["cusum"] = number(last.cusum);
+  t["innovation_chi_square"] = jsonNumber(last.innovationChiSquare);
+  t["cusum"] = jsonNumber(last.cusum);
   auto planes = ordered_json::array();
   for (const auto& e : last.planes)
   {
@@ -188,7 +177,7 @@ ordered_json trackingJson(const twin::LiveTwinRevolution& last)
     o["unbalance_g_mm"] = e.magnitudeKgM * 1e6;
     o["angle_deg"] = e.angleDeg;
     o["std_g_mm"] = e.stdKgM * 1e6;
-    o["angle_std_deg"] = number(e.angleStdDeg);
+    o["angle_std_deg"] = jsonNumber(e.angleStdDeg);
     planes.push_back(o);
   }
   t["planes"] = planes;
@@ -237,7 +226,7 @@ void printFinding(const sim::estimation::TrackingFinding& f, bool json)
     j["settled"] = f.settled;
     j["confidence"] = f.confidence;
     j["evidence"] = f.evidence;
-    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j, JsonLayout::Compact);
   }
   else
     std::cout << "[finding] " << f.kind << " at " << f.location << fmt(", t %.3f s: ", f.timeS)
@@ -284,10 +273,12 @@ void printBatch(const Batch& batch, TwinPrediction& twin, bool json)
     o["two_x_amplitude_m"] = std::abs(two);
     o["two_x_phase_deg"] = signal::phaseLagDegOf(two);
     const bool havePrediction = std::isfinite(predicted.real());
-    o["predicted_amplitude_m"] = havePrediction ? number(std::abs(predicted)) : nullptr;
-    o["predicted_phase_deg"] = havePrediction ? number(signal::phaseLagDegOf(predicted)) : nullptr;
-    o["residual_amplitude_m"] = havePrediction ? number(std::abs(residual)) : nullptr;
-    o["residual_phase_deg"] = havePrediction ? number(signal::phaseLagDegOf(residual)) : nullptr;
+    o["predicted_amplitude_m"] = havePrediction ? jsonNumber(std::abs(predicted)) : nullptr;
+    o["predicted_phase_deg"] =
+      havePrediction ? jsonNumber(signal::phaseLagDegOf(predicted)) : nullptr;
+    o["residual_amplitude_m"] = havePrediction ? jsonNumber(std::abs(residual)) : nullptr;
+    o["residual_phase_deg"] =
+      havePrediction ? jsonNumber(signal::phaseLagDegOf(residual)) : nullptr;
     // The tracking twin: the healthy twin at the measured speed and the residuals against it.
     if (!batch.tracked.empty())
     {
@@ -311,13 +302,13 @@ void printBatch(const Batch& batch, TwinPrediction& twin, bool json)
         healthy /= static_cast<double>(batch.tracked.size());
         healthy2 /= static_cast<double>(batch.tracked.size());
         const auto& last = batch.tracked.back().probes[k];
-        o["healthy_twin_amplitude_m"] = number(std::abs(healthy));
-        o["healthy_twin_phase_deg"] = number(signal::phaseLagDegOf(healthy));
-        o["healthy_residual_m"] = number(std::abs(one - healthy));
-        o["threshold_m"] = number(last.oneXThresholdM);
+        o["healthy_twin_amplitude_m"] = jsonNumber(std::abs(healthy));
+        o["healthy_twin_phase_deg"] = jsonNumber(signal::phaseLagDegOf(healthy));
+        o["healthy_residual_m"] = jsonNumber(std::abs(one - healthy));
+        o["threshold_m"] = jsonNumber(last.oneXThresholdM);
         o["exceeded"] = exceeded;
-        o["two_x_residual_m"] = number(std::abs(two - healthy2));
-        o["two_x_threshold_m"] = number(last.twoXThresholdM);
+        o["two_x_residual_m"] = jsonNumber(std::abs(two - healthy2));
+        o["two_x_threshold_m"] = jsonNumber(last.twoXThresholdM);
         o["two_x_exceeded"] = exceeded2;
       }
     }
@@ -341,7 +332,7 @@ void printBatch(const Batch& batch, TwinPrediction& twin, bool json)
               fmt(" +- %.2f g mm", e.stdKgM * 1e6) + fmt(" @ %5.1f deg", e.angleDeg);
   }
   if (json)
-    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j, JsonLayout::Compact);
   else
     std::cout << text << "\n";
   std::cout.flush();
@@ -354,11 +345,11 @@ void printEvent(const io::StreamEvent& e, bool json)
     ordered_json j;
     j["type"] = "event";
     j["kind"] = io::eventKindName(e.kind);
-    j["time_s"] = number(e.streamTimeS);
+    j["time_s"] = jsonNumber(e.streamTimeS);
     if (e.blocks)
       j["blocks"] = e.blocks;
     j["message"] = e.message;
-    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j, JsonLayout::Compact);
   }
   else
     std::cout << "[" << io::eventKindName(e.kind) << "] " << e.message << "\n";
@@ -526,7 +517,7 @@ int runLive(const Args& args)
     summary["events_file"] = rec->eventsPath();
   }
   if (json)
-    std::cout << summary.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(summary, JsonLayout::Compact);
   else
   {
     std::cout << "live: " << revolutions << " revolutions from " << s.blocksTaken << " blocks ("

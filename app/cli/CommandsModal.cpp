@@ -5,6 +5,7 @@
 ///   critical-speed-map MODEL [--kmin K] [--kmax K] [--points N] [--json]
 /// Frequencies in Hz, speeds in rpm; JSON names: frequency_hz (natural), damped_frequency_hz,
 /// damping_ratio, log_dec (null when overdamped), whirl, critical_speeds_rpm.
+#include "CommandOutput.h"
 #include "CommandRegistry.h"
 #include "ModelWarnings.h"
 
@@ -30,20 +31,6 @@ namespace
 {
 using Json = nlohmann::ordered_json;
 
-Json number(double v)
-{
-  return std::isfinite(v) ? Json(v) : Json(nullptr);
-}
-
-std::string fmt(const char* format, double v)
-{
-  if (!std::isfinite(v))
-    return "-";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
-
 std::size_t countOption(const Args& args, const std::string& name, double fallback)
 {
   const double v = args.number(name, fallback);
@@ -54,19 +41,7 @@ std::size_t countOption(const Args& args, const std::string& name, double fallba
 
 std::vector<int> parseOrders(const Args& args)
 {
-  std::vector<int> orders;
-  std::stringstream in(args.value("orders").value_or("1"));
-  std::string item;
-  while (std::getline(in, item, ','))
-  {
-    const double v = parseNumber(item, "--orders");
-    if (v < 1 || v != std::floor(v) || v > 100)
-      throw UsageError("--orders: '" + item + "' is not a whole number from 1 to 100");
-    orders.push_back(static_cast<int>(v));
-  }
-  if (orders.empty())
-    throw UsageError("--orders: empty list");
-  return orders;
+  return parseOrderList(args.value("orders").value_or("1"), "--orders");
 }
 
 Json criticalJson(const std::vector<sim::CriticalSpeed>& crit)
@@ -81,7 +56,7 @@ Json criticalJson(const std::vector<sim::CriticalSpeed>& crit)
                        { "whirl", sim::toString(c.whirl) },
                        { "damped_frequency_hz", c.frequencyHz },
                        { "damping_ratio", c.dampingRatio },
-                       { "log_dec", number(c.logDecrement) },
+                       { "log_dec", jsonNumber(c.logDecrement) },
                        { "refined_on_full_model", c.refinedOnFullModel } });
   }
   return Json{ { "critical_speeds_rpm", rpm }, { "critical_speeds", detail } };
@@ -138,7 +113,7 @@ int runModal(const Args& args)
                        { "frequency_hz", m.naturalFrequencyHz },
                        { "damped_frequency_hz", m.dampedFrequencyHz },
                        { "damping_ratio", m.dampingRatio },
-                       { "log_dec", number(m.logDecrement) },
+                       { "log_dec", jsonNumber(m.logDecrement) },
                        { "whirl", sim::toString(m.whirl) },
                        { "whirl_index", m.whirlIndex },
                        { "overdamped", m.overdamped },
@@ -150,7 +125,7 @@ int runModal(const Args& args)
               { "dofs", asmb.layout().size() },
               { "modes", list },
               { "warnings", modelWarningsJson(warnings) } };
-    std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(doc);
     return 0;
   }
   std::cout << path << ": complex modes at " << fmt("%g", speed) << " rpm ("
@@ -214,7 +189,7 @@ int runCampbell(const Args& args)
         f.push_back(p.naturalFrequencyHz);
         fd.push_back(p.dampedFrequencyHz);
         z.push_back(p.dampingRatio);
-        ld.push_back(number(p.logDecrement));
+        ld.push_back(jsonNumber(p.logDecrement));
         w.push_back(sim::toString(p.whirl));
       }
       tracks.push_back({ { "mode", t + 1 },
@@ -233,7 +208,7 @@ int runCampbell(const Args& args)
     const Json critical = criticalJson(crit);
     for (const auto& [k, v] : critical.items())
       doc[k] = v;
-    std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(doc);
     return 0;
   }
   std::cout << path
@@ -280,7 +255,7 @@ int runCriticalSpeeds(const Args& args)
     const Json critical = criticalJson(crit);
     for (const auto& [k, v] : critical.items())
       doc[k] = v;
-    std::cout << doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(doc);
     return 0;
   }
   std::cout << path << ": 0 - " << fmt("%g", o.maxRpm) << " rpm\n";
@@ -307,7 +282,7 @@ int runCriticalSpeedMap(const Args& args)
     {
       Json row = Json::array();
       for (const double v : r)
-        row.push_back(number(v));
+        row.push_back(jsonNumber(v));
       rows.push_back(row);
     }
     std::cout << Json{ { "model", path },

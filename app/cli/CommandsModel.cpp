@@ -1,4 +1,5 @@
 /// `validate MODEL [--json]`: read and check a *.rotor.json file and summarise the rotor.
+#include "CommandOutput.h"
 #include "CommandRegistry.h"
 
 #include "model/Mesh.h"
@@ -16,13 +17,6 @@ namespace rotortwin::cli
 namespace
 {
 using model::Rotor;
-
-std::string fmt(const char* format, double v)
-{
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
 
 nlohmann::ordered_json issuesJson(const std::vector<model::ModelIssue>& issues)
 {
@@ -146,7 +140,7 @@ int runValidate(const Args& args)
       out["valid"] = false;
       out["file"] = path;
       out["issues"] = issuesJson(e.issues());
-      std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+      printJson(out);
     }
     else
       std::cerr << path << ": invalid (" << e.issues().size() << " issue"

@@ -18,6 +18,7 @@
 /// fault section, so these faults are CLI options.
 /// Amplitudes are zero-to-peak in metres, phases are lags in degrees 0..360 from the keyphasor
 /// (shaft angle zero at t = 0) to the next positive peak of the 1x signal (sim/HarmonicLoad.h).
+#include "CommandOutput.h"
 #include "CommandRegistry.h"
 #include "MemoryBudget.h"
 #include "ModelWarnings.h"
@@ -57,13 +58,7 @@ namespace
 {
 constexpr double kRpm = radPerSFromRpm(1.0);
 
-std::string fmt(const char* format, double v)
-{
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
-
+using cli::fmt; // the number form (CommandOutput.h) beside the text form below
 std::string fmt(const char* format, const std::string& text)
 {
   char buffer[128];
@@ -172,7 +167,7 @@ int runUnbalance(const Args& args)
       orders.push_back(o);
     }
     out["orders"] = orders;
-    std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(out);
     return 0;
   }
 
@@ -608,7 +603,7 @@ int runSimulate(const Args& args)
   }
   summary["probes"] = probes;
   if (json)
-    std::cout << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(summary);
   else
   {
     std::cout << "wrote " << outPath << ": " << traces.timeS.size() << " samples of "

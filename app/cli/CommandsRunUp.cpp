@@ -2,9 +2,12 @@
 /// print every fitted value with its standard deviation and the figures it is judged by
 /// (first critical and damping ratio, second peak, amplitude and phase rms); --out writes the
 /// fitted model with all of it in its notes.
+#include "CommandOutput.h"
 #include "CommandRegistry.h"
+#include "CommandsVectors.h"
 
 #include "core/Conventions.h"
+#include "io/AtomicFile.h"
 #include "io/VectorTable.h"
 #include "model/MeasurementReference.h"
 #include "model/ModelFile.h"
@@ -30,29 +33,6 @@ namespace
 using nlohmann::ordered_json;
 using sim::updating::RunUpComparison;
 using sim::updating::RunUpFitResult;
-
-std::string fmt(const char* format, double v)
-{
-  char buffer[96];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
-
-std::optional<io::VectorColumnMapping> mappingArg(const Args& args)
-{
-  const auto m = args.value("mapping");
-  if (!m)
-    return std::nullopt;
-  for (const auto& n : io::shippedVectorMappingNames())
-    if (n == *m)
-      return io::shippedVectorMapping(n);
-  std::ifstream in(*m, std::ios::binary);
-  if (!in)
-    throw UsageError("--mapping: '" + *m + "' is neither a mapping file nor a shipped mapping");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return io::parseVectorMapping(text.str(), *m);
-}
 
 /// `path` (relative to the current folder) as the written model names it: relative to the
 /// folder of `modelPath` when it lies there or one folder up (a model and its data moved
@@ -114,7 +94,7 @@ int runFitRunUp(const Args& args)
   const std::string modelPath = args.positional(0, "MODEL");
   const std::string tablePath = args.positional(1, "TABLE");
   model::Rotor rotor = model::readModelFile(modelPath);
-  const io::VectorTable table = io::readVectorTable(tablePath, mappingArg(args));
+  const io::VectorTable table = io::readVectorTable(tablePath, vectorMappingOption(args));
   sim::updating::RunUpFitSettings s;
   s.probe = args.value("probe").value_or("X1");
   const double from = args.number("from-rpm", 0.0), to = args.number("to-rpm", 1e9);
@@ -215,7 +195,7 @@ int runFitRunUp(const Args& args)
     j["phase_rms_deg"] = c.phaseRmsDeg;
     j["amplitude_rms_relative_smoothed"] = c.amplitudeRmsRelativeSmoothed;
     j["phase_rms_deg_smoothed"] = c.phaseRmsDegSmoothed;
-    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j, JsonLayout::Compact);
     return 0;
   }
   std::cout << "fit of " << modelPath << " to " << tablePath << " (" << s.probe << ", "
@@ -246,9 +226,7 @@ int runFitRunUp(const Args& args)
       speeds.push_back(v.speedRpm);
     const auto steady = sim::updating::RunUpFit::predict(r, s.probe, speeds);
     const auto swept = sim::updating::RunUpFit::predictTransient(r, s.probe, speeds);
-    std::ofstream o(*file);
-    if (!o)
-      throw UsageError("--table-out: cannot write " + *file);
+    std::ostringstream o;
     o << "speed_rpm,measured_um,measured_lag_deg,steady_um,steady_lag_deg,transient_um,"
          "transient_lag_deg\n";
     for (std::size_t k = 0; k < speeds.size(); ++k)
@@ -257,6 +235,7 @@ int runFitRunUp(const Args& args)
         << fmt("%.4f", 1e6 * std::abs(steady[k])) << ',' << fmt("%.2f", phaseLagDeg(steady[k]))
         << ',' << fmt("%.4f", 1e6 * std::abs(swept[k])) << ',' << fmt("%.2f", phaseLagDeg(swept[k]))
         << '\n';
+    io::writeFileAtomically(*file, o.str());
   }
   if (args.flag("transient"))
   {

@@ -1,6 +1,7 @@
 /// Signal-processing commands: `spectrum`, `orbit`, `vectors`, `diagnose`. Each reads a rig
 /// log with io::readRigLog, hands plain sample vectors to src/signal and prints a table, or
 /// with --json one JSON document on stdout.
+#include "CommandOutput.h"
 #include "CommandRegistry.h"
 #include "CommandsVectors.h"
 #include "MemoryBudget.h"
@@ -29,22 +30,9 @@ namespace
 {
 using nlohmann::ordered_json;
 
-std::string fmt(const char* format, double v)
-{
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
-
 std::string padRight(const std::string& text, std::size_t width)
 {
   return text.size() >= width ? text : text + std::string(width - text.size(), ' ');
-}
-
-/// JSON has no NaN or infinity: such values become null.
-ordered_json number(double v)
-{
-  return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr);
 }
 
 io::RigLog loadLog(const Args& args)
@@ -80,21 +68,6 @@ const io::Channel& channelOf(const io::RigLog& log, const std::string& name)
     throw std::runtime_error(log.sourcePath + ": channel '" + name +
                              "' has no samples or no sample rate");
   return *c;
-}
-
-std::vector<int> parseOrders(const std::string& text)
-{
-  std::vector<int> orders;
-  for (const auto& item : splitList(text))
-  {
-    const double v = parseNumber(item, "--orders");
-    if (v < 1 || v != std::floor(v) || v > 100)
-      throw UsageError("--orders: '" + item + "' is not a whole order from 1 to 100");
-    orders.push_back(static_cast<int>(v));
-  }
-  if (orders.empty())
-    throw UsageError("--orders: give at least one order, e.g. 1,2,3");
-  return orders;
 }
 
 signal::KeyphasorPulses pulsesOf(const io::Channel& kp, const Args& args)
@@ -192,7 +165,7 @@ int runSpectrum(const Args& args)
       }
     j["frequency_hz"] = f;
     j["amplitude"] = a;
-    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j, JsonLayout::Compact);
     return 0;
   }
   std::cout << log.sourcePath << ": " << c.name << " (" << fmt("%.6g", c.sampleRateHz) << " Hz, "
@@ -294,7 +267,7 @@ int runOrbit(const Args& args)
     j["keyphasor_indices"] = orbit.keyphasorIndices;
     j["keyphasor_x"] = orbit.keyphasorX;
     j["keyphasor_y"] = orbit.keyphasorY;
-    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j, JsonLayout::Compact);
     return 0;
   }
   std::cout << log.sourcePath << ": orbit " << cx.name << "/" << cy.name << ", "
@@ -335,7 +308,8 @@ int runVectors(const Args& args)
     throw UsageError("--rows is for a vector table, not a raw log");
   const io::RigLog log = loadLog(args);
   const io::Channel& kp = channelOf(log, args.required("keyphasor"));
-  const std::vector<int> orders = parseOrders(args.value("orders").value_or("1,2,3"));
+  const std::vector<int> orders =
+    parseOrderList(args.value("orders").value_or("1,2,3"), "--orders");
   std::vector<std::string> names;
   if (auto list = args.value("channels"))
     names = splitList(*list);
@@ -450,9 +424,9 @@ int runVectors(const Args& args)
     j["rejected_glitches"] = pulses.rejectedGlitches;
     j["speed_rpm"] = speed.meanRpm();
     j["phase_convention"] = "lag from the keyphasor pulse to the next positive peak, degrees";
-    j["slow_roll_rpm"] = number(slowRoll > 0.0 ? slowRoll : NAN);
+    j["slow_roll_rpm"] = jsonNumber(slowRoll > 0.0 ? slowRoll : NAN);
     j["channels"] = channels;
-    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j, JsonLayout::Compact);
     return 0;
   }
   std::cout << log.sourcePath << ": keyphasor " << kp.name << ", " << pulses.timesS.size()
@@ -557,7 +531,7 @@ int runDiagnose(const Args& args)
     ordered_json j;
     j["channel"] = c->name;
     j["unit"] = c->unit;
-    j["rms_velocity_mm_per_s"] = d.rmsVelocityMmPerS ? number(*d.rmsVelocityMmPerS) : nullptr;
+    j["rms_velocity_mm_per_s"] = d.rmsVelocityMmPerS ? jsonNumber(*d.rmsVelocityMmPerS) : nullptr;
     j["zone"] = d.zone ? ordered_json(signal::toString(*d.zone)) : ordered_json(nullptr);
     auto orders = ordered_json::array();
     for (std::size_t h = 0; h < 3; ++h)
@@ -618,11 +592,11 @@ int runDiagnose(const Args& args)
                       { "evidence", f.evidence },
                       { "confidence", f.confidence },
                       { "channel", f.channel } };
-      e["frequency_hz"] = f.frequencyHz ? number(*f.frequencyHz) : nullptr;
+      e["frequency_hz"] = f.frequencyHz ? jsonNumber(*f.frequencyHz) : nullptr;
       fj.push_back(e);
     }
     j["findings"] = fj;
-    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j);
     return 0;
   }
   std::cout << log.sourcePath << ": speed " << fmt("%.1f", rpm) << " rpm (" << speedSource

@@ -4,6 +4,7 @@
 /// every vector, --out writes the RotorTwin table (which reads back the same vectors).
 #include "CommandsVectors.h"
 
+#include "CommandOutput.h"
 #include "CommandRegistry.h"
 #include "io/RigLogError.h"
 
@@ -23,14 +24,27 @@ namespace
 {
 using nlohmann::ordered_json;
 
-std::string fmt(const char* format, double v)
+std::string firstLineOf(const std::string& path)
 {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#')
+      return line;
+  return {};
+}
+} // namespace
+
+io::AmplitudeUnit displacementUnitOf(const std::string& channel, const std::string& unit)
+{
+  if (auto u = io::parseAmplitudeUnit(unit))
+    return *u;
+  throw std::runtime_error("channel '" + channel + "' is in '" + unit +
+                           "', not a displacement (m, mm, um, mil): scale it with a channel "
+                           "map before writing a vector table");
 }
 
-std::optional<io::VectorColumnMapping> mappingOf(const Args& args)
+std::optional<io::VectorColumnMapping> vectorMappingOption(const Args& args)
 {
   const auto m = args.value("mapping");
   if (!m)
@@ -50,26 +64,6 @@ std::optional<io::VectorColumnMapping> mappingOf(const Args& args)
   std::ostringstream text;
   text << in.rdbuf();
   return io::parseVectorMapping(text.str(), *m);
-}
-
-std::string firstLineOf(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty() && line[0] != '#')
-      return line;
-  return {};
-}
-} // namespace
-
-io::AmplitudeUnit displacementUnitOf(const std::string& channel, const std::string& unit)
-{
-  if (auto u = io::parseAmplitudeUnit(unit))
-    return *u;
-  throw std::runtime_error("channel '" + channel + "' is in '" + unit +
-                           "', not a displacement (m, mm, um, mil): scale it with a channel "
-                           "map before writing a vector table");
 }
 
 bool isVectorTableCall(const Args& args)
@@ -110,7 +104,7 @@ int runVectorTable(const Args& args)
   if (args.flag("per-revolution"))
     throw UsageError("--per-revolution is for a raw log, not a vector table");
   const std::string path = args.positional(0, "TABLE");
-  io::VectorTable table = io::readVectorTable(path, mappingOf(args));
+  io::VectorTable table = io::readVectorTable(path, vectorMappingOption(args));
   if (auto probe = args.value("probe"))
   {
     const auto names = table.probes();
@@ -193,7 +187,7 @@ int runVectorTable(const Args& args)
                        { "phase_lag_deg", v.phaseLagDeg() } });
       j["vectors"] = vj;
     }
-    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+    printJson(j, JsonLayout::Compact);
     return 0;
   }
   std::cout << path << ": vector table (mapping " << table.mappingName << "), "

@@ -5,6 +5,7 @@
 #include "CommandRegistry.h"
 #include "io/VectorTable.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ namespace rotortwin::cli
 /// True when the command line asks for a vector table rather than a raw log: a --mapping is
 /// given, or there is no --keyphasor and the file's header matches a shipped mapping.
 bool isVectorTableCall(const Args& args);
+/// The column mapping `--mapping NAME|FILE` names: a shipped mapping by name or a mapping file;
+/// nullopt without the option. Throws UsageError when it is neither.
+std::optional<io::VectorColumnMapping> vectorMappingOption(const Args& args);
 /// `vectors TABLE [--mapping NAME|FILE] [--probe P] [--order N] [--rows] [--out FILE] [--json]`.
 int runVectorTable(const Args& args);
 /// A displacement unit of a rig-log channel ("m", "mm", "um", "mil"); throws a readable error

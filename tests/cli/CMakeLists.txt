@@ -1,7 +1,8 @@
 # rotortwin-cli's own command line: every command's --help, the man pages and the bash
 # completion come from the parser that reads the arguments.
 if(TARGET rotortwin-cli)
-  rotortwin_add_test(NAME test_cli_help SOURCES CliHelpTest.cpp LIBS Qt6::Core LABELS unit)
+  rotortwin_add_test(NAME test_cli_help SOURCES CliHelpTest.cpp LIBS Qt6::Core rotortwin_twin
+    LABELS unit)
   target_compile_definitions(test_cli_help PRIVATE
     ROTORTWIN_CLI_PATH="$<TARGET_FILE:rotortwin-cli>")
   add_dependencies(test_cli_help rotortwin-cli)

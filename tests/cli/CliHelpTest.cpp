@@ -11,6 +11,7 @@
 /// The expected option lists are not written here: they are read from the program's help, and
 /// the test checks that the parser, the man page and the completion agree with it.
 #include "CliRun.h"
+#include "twin/ModeIdentification.h"
 
 #include <QRegularExpression>
 #include <QSet>
@@ -26,6 +27,7 @@ private Q_SLOTS:
   void helpListsExactlyWhatTheParserTakes();
   void manPageAndCompletionAgreeWithHelp();
   void mistakesAreNamedInTheUsersWords();
+  void identifyHelpIsTheTwinOptionTable();
 
 private:
   static rotortwin::test::CliRun cli(const QStringList& args)
@@ -174,6 +176,48 @@ void CliHelpTest::mistakesAreNamedInTheUsersWords()
     QVERIFY2(r.err.contains(c.expected), qPrintable(c.args.join(' ') + ": " + r.err));
     QVERIFY2(!r.err.contains("CLI") && !r.err.contains("The following"), r.err.constData());
   }
+}
+
+/// `identify` binds the twin's option table (twin::modeIdentificationOptionTable, the one
+/// definition of the options of identifyModes): every row is an option whose help is the row's
+/// help with its unit and its default read from a default-constructed options struct, and a
+/// value out of the row's range is refused with the option and the field named. The expected
+/// text is read from the table here, so a default changed in the twin changes the help.
+void CliHelpTest::identifyHelpIsTheTwinOptionTable()
+{
+  const auto r = cli({ QStringLiteral("identify"), QStringLiteral("--help") });
+  QCOMPARE(r.exitCode, 0);
+  const QString help = QString::fromUtf8(r.out).simplified();
+  const QStringList options = helpOptions(r.out);
+  const auto& table = rotortwin::twin::modeIdentificationOptionTable();
+  QVERIFY(table.size() >= 8);
+  for (const auto& row : table)
+  {
+    const QString name = QStringLiteral("--") + QString::fromUtf8(row.name.data(), row.name.size());
+    QVERIFY2(options.contains(name), qPrintable(name));
+    const QString fallback = QString::fromStdString(rotortwin::twin::defaultText(row));
+    if (!fallback.isEmpty())
+    {
+      // The default follows the row's help on the option's own line.
+      const QString firstWords =
+        QString::fromUtf8(row.help.data(), row.help.size()).section(';', 0, 0).simplified();
+      const qsizetype at =
+        help.indexOf(name + QLatin1Char(' '), help.indexOf(QStringLiteral("options:")));
+      QVERIFY2(at >= 0, qPrintable(name));
+      const QString rest = help.mid(at, 200);
+      QVERIFY2(rest.contains(firstWords), qPrintable(name + ": " + rest));
+      QVERIFY2(rest.contains(QStringLiteral("; default ") + fallback),
+               qPrintable(name + ": " + rest));
+    }
+  }
+  QVERIFY(help.contains(QStringLiteral("modes at most, the strongest; default 8")));
+
+  const auto bad = cli({ QStringLiteral("identify"),
+                         QStringLiteral("hit.csv"),
+                         QStringLiteral("--modes"),
+                         QStringLiteral("0") });
+  QCOMPARE(bad.exitCode, 2);
+  QVERIFY2(bad.err.contains("--modes: Modes: 0 is below 1"), bad.err.constData());
 }
 
 QTEST_GUILESS_MAIN(CliHelpTest)
