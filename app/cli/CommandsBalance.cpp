@@ -4,6 +4,7 @@
 #include "BalanceInput.h"
 #include "CommandOutput.h"
 #include "CommandRegistry.h"
+#include "core/Conventions.h"
 #include "io/AtomicFile.h"
 #include "model/ModelFile.h"
 #include "sim/balancing/BalancingCalibration.h"
@@ -28,14 +29,6 @@ namespace
 namespace sb = sim::balancing;
 using nlohmann::ordered_json;
 using Complex = std::complex<double>;
-
-double lagDeg(Complex projectPhasor)
-{
-  double a = -std::arg(projectPhasor) * 180.0 / std::acos(-1.0);
-  if (a < 0.0)
-    a += 360.0;
-  return a;
-}
 
 std::vector<std::string> planesOf(const Args& args, const model::Rotor& rotor)
 {
@@ -168,9 +161,9 @@ int runBalance(const Args& args)
       vj.push_back({ { "probe", p.channel.probe },
                      { "speed_rpm", p.channel.speedRpm },
                      { "before_um", std::abs(p.beforeM) * 1e6 },
-                     { "before_phase_lag_deg", lagDeg(p.beforeM) },
+                     { "before_phase_lag_deg", phaseLagDeg(p.beforeM) },
                      { "after_um", std::abs(p.afterM) * 1e6 },
-                     { "after_phase_lag_deg", lagDeg(p.afterM) } });
+                     { "after_phase_lag_deg", phaseLagDeg(p.afterM) } });
     j["predicted"] = vj;
     if (plan.gradeKnown)
       j["iso_21940_11"] = { { "rotor_mass_kg", rotorMassKg },
@@ -216,8 +209,9 @@ int runBalance(const Args& args)
   for (const auto& p : plan.predictions)
     std::cout << "  " << p.channel.probe << " " << fmt("%6.0f", p.channel.speedRpm)
               << " rpm: " << fmt("%7.3f", std::abs(p.beforeM) * 1e6) << " at "
-              << fmt("%5.1f", lagDeg(p.beforeM)) << " -> " << fmt("%7.3f", std::abs(p.afterM) * 1e6)
-              << " at " << fmt("%5.1f", lagDeg(p.afterM)) << "\n";
+              << fmt("%5.1f", phaseLagDeg(p.beforeM)) << " -> "
+              << fmt("%7.3f", std::abs(p.afterM) * 1e6) << " at "
+              << fmt("%5.1f", phaseLagDeg(p.afterM)) << "\n";
   if (!missing.empty())
   {
     std::cout << "Not in the calibration (left out):";
