@@ -15,6 +15,8 @@
 /// and the file holds channels, RigLogError says that the rate is missing and how to give it.
 /// Cut or inconsistent files: the layout is checked against the headers before matio reads
 /// anything (MatFileLayout.h), because matio fills a cut variable with zeros or stale memory.
+/// v7.3 (HDF5) files are read by matio in a child process (MatIsolatedReader.h): libhdf5 can
+/// crash or corrupt memory on a damaged file, and that must end the child, not the program.
 /// Units: CWRU acceleration channels (`XnnnDE_time`, `XnnnFE_time`, `XnnnBA_time`) are in g
 /// by that dataset's convention; other channels have no unit.
 
