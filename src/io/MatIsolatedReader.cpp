@@ -218,17 +218,29 @@ public:
     m_fd = -1;
   }
 
-  /// Waits for the child to end; its wait status.
-  int wait()
+  /// Waits for the child to end (its pipe is closed first, so a writing child ends too); one
+  /// still running after graceMs is killed. Returns its wait status (-1 if unknown).
+  int wait(int graceMs)
   {
     closePipe();
     int status = 0;
-    while (::waitpid(m_pid, &status, 0) < 0)
-      if (errno != EINTR)
+    for (int waitedMs = 0;; ++waitedMs)
+    {
+      const pid_t r = ::waitpid(m_pid, &status, waitedMs < graceMs ? WNOHANG : 0);
+      if (r == m_pid)
+        break;
+      if (r < 0 && errno != EINTR)
       {
         status = -1;
         break;
       }
+      if (r == 0)
+      {
+        if (waitedMs + 1 == graceMs)
+          ::kill(m_pid, SIGKILL);
+        ::usleep(1000);
+      }
+    }
     m_pid = -1;
     return status;
   }
@@ -539,7 +551,9 @@ void readMatContentsIsolated(const std::string& path,
     PipeReader in(child.fd(), path, options, fileBytes);
     answer = readAnswer(in, fileBytes, received);
   }
-  const int status = child.wait();
+  // After a complete answer or the end of the pipe the child is ending; one that is not within
+  // 5 s (an answer that made no sense while it still ran) is killed.
+  const int status = child.wait(5000);
   const bool clean = status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
   if (!answer.complete || answer.malformed || !clean)
     throw RigLogError(path,
