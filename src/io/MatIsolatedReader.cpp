@@ -15,10 +15,20 @@
 #include <poll.h>
 #include <spawn.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 extern char** environ;
+
+// Address space cannot be limited under AddressSanitizer (its shadow memory is reserved up front).
+#if defined(__SANITIZE_ADDRESS__)
+#define ROTORTWIN_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ROTORTWIN_ASAN 1
+#endif
+#endif
 
 #ifndef ROTORTWIN_MAT73_READER_FROM_BINDIR
 #define ROTORTWIN_MAT73_READER_FROM_BINDIR "../libexec/rotortwin/rotortwin-mat73-reader"
@@ -593,6 +603,27 @@ int runMat73ReaderChild(int argc, char** argv)
   }
   if (path.empty())
     return 2;
+  // Memory: libhdf5 sizes buffers from the file's own headers (fuzz_mat: a damaged 4.4 KB file
+  // made it take 4.2 GB and 42 s). The child may use 1 GiB plus 32 times the file's size (a
+  // whole uncompressed variable, matio's copy of it and ours, with room for compression up to
+  // about 16:1), at most three quarters of the computer's memory.
+  std::uint64_t limitBytes = 0;
+  struct stat st
+  {
+  };
+  if (::stat(path.c_str(), &st) == 0)
+  {
+    limitBytes = (1ull << 30) + 32ull * static_cast<std::uint64_t>(st.st_size);
+    const long pages = ::sysconf(_SC_PHYS_PAGES), pageBytes = ::sysconf(_SC_PAGESIZE);
+    if (pages > 0 && pageBytes > 0)
+      limitBytes = std::min<std::uint64_t>(limitBytes,
+                                           static_cast<std::uint64_t>(pages) *
+                                             static_cast<std::uint64_t>(pageBytes) / 4 * 3);
+#ifndef ROTORTWIN_ASAN
+    const rlimit memory{ static_cast<rlim_t>(limitBytes), static_cast<rlim_t>(limitBytes) };
+    ::setrlimit(RLIMIT_AS, &memory);
+#endif
+  }
   FdWriter out(1);
   out.bytes(kMagic, sizeof kMagic);
   out.value(kProtocolVersion);
@@ -614,7 +645,9 @@ int runMat73ReaderChild(int argc, char** argv)
     writeError(out,
                RigLogProblem::General,
                {},
-               "its variables need more memory than this computer has free");
+               "reading it needs more than the " + std::to_string(limitBytes >> 20) +
+                 " MB allowed for a file of its size (a damaged file, or data compressed more "
+                 "than about 16:1)");
   }
   catch (const std::exception& e)
   {

@@ -11,7 +11,9 @@
 /// read by a child that did not finish cleanly is used.
 ///
 /// The child: no standard input, standard error discarded, no core file, at most
-/// kMat73ReaderCpuSeconds of CPU time (HDF5 looping on a damaged file is stopped). It is
+/// kMat73ReaderCpuSeconds of CPU time (HDF5 looping on a damaged file is stopped) and 1 GiB
+/// plus 32 times the file's size of address space (at most 3/4 of the memory; not in an
+/// AddressSanitizer build): libhdf5 sizes buffers from a damaged header (4.2 GB for 4.4 KB). It is
 /// started with posix_spawn (no code runs between fork and exec, so it is safe from any thread
 /// of the workbench). Cancel (ReadOptions::cancel or progress returning false) kills it.
 ///
