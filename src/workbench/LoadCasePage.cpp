@@ -2,6 +2,7 @@
 
 #include "views/TornadoView.h"
 #include "workbench/FaultsJobStrip.h"
+#include "workbench/MeasurementSummary.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -47,13 +48,6 @@ QString thesisCaseDescription(const std::string& name, const std::string& descri
   const QString key = QString::fromStdString(name);
   return known.contains(key) ? known.value(key) : QString::fromStdString(description);
 }
-
-/// The study's result with the notes of the measurement it was compared with.
-struct SweepJob
-{
-  sim::faults::SweepResult result;
-  QStringList notes;
-};
 
 } // namespace
 
@@ -319,15 +313,15 @@ void LoadCasePage::run()
   if (!config)
     return;
 
+  twin::LoadCaseSweepOptions options;
+  options.sweep = *config;
   const int source = m_measuredSource->currentData().toInt();
-  std::optional<sim::faults::MeasuredAmplitudes> measured;
+  options.measured = source == MeasuredThesisDigest
+                       ? twin::LoadCaseSweepOptions::Measured::ThesisDigest
+                     : source == MeasuredFromLog ? twin::LoadCaseSweepOptions::Measured::Log
+                                                 : twin::LoadCaseSweepOptions::Measured::None;
   std::optional<LoadedLog> log;
-  if (source == MeasuredThesisDigest)
-  {
-    measured = sim::faults::digestMeasured20Hz();
-    config->speedRpm = measured->speedRpm;
-  }
-  else if (source == MeasuredFromLog)
+  if (options.measured == twin::LoadCaseSweepOptions::Measured::Log)
   {
     const QString missing = missingForMeasured(*m_context.document, m_context.logName());
     if (!missing.isEmpty())
@@ -343,45 +337,29 @@ void LoadCasePage::run()
     return m_message->say(QString::fromStdString(e.what()), true);
   }
 
-  m_context.jobs->start<SweepJob>(
+  m_context.jobs->start<twin::LoadCaseSweepResult>(
     m_page,
     { tr("load-case study"), {}, {} },
-    [rotor, config = *config, measured, log](const JobContext& ctx)
+    [rotor, options, log](const JobContext& ctx)
     {
-      SweepJob job;
-      sim::faults::SweepConfig c = config;
-      std::optional<sim::faults::MeasuredAmplitudes> m = measured;
-      if (log)
-      {
-        const MeasuredVectors v = measuredVectors(*log, rotor);
-        job.notes = v.notes;
-        c.speedRpm = v.speedRpm;
-        sim::faults::MeasuredAmplitudes a;
-        a.speedRpm = v.speedRpm;
-        for (std::size_t p = 0; p < v.probes.size(); ++p)
-          if (finite(v.oneX[p]))
-          {
-            a.probes.push_back(v.probes[p]);
-            a.amplitudeM.push_back(std::abs(v.oneX[p]));
-          }
-        m = a;
-      }
-      const sim::faults::LoadCaseStudy study(rotor, c);
-      std::vector<sim::faults::SweepItem> items;
-      const std::size_t n = study.itemCount();
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        ctx.throwIfCancelled();
-        items.push_back(study.runItem(i));
-        ctx.setProgress(double(i + 1) / double(n));
-      }
-      job.result = sim::faults::finishSweep(c, study.probeNames(), std::move(items), m);
-      return job;
+      twin::JobControl control;
+      control.progress = [&ctx](double f) { ctx.setProgress(f); };
+      control.check = [&ctx] { ctx.throwIfCancelled(); };
+      return twin::runLoadCaseSweep(rotor,
+                                    options,
+                                    log ? log->log.get() : nullptr,
+                                    log ? "log '" + log->reference.name.toStdString() + "'"
+                                        : std::string(),
+                                    log ? probeChannelsOf(*log) : std::vector<twin::ProbeChannel>{},
+                                    control);
     },
-    [this](SweepJob job)
+    [this](twin::LoadCaseSweepResult result)
     {
-      m_sweep = std::move(job.result);
-      m_message->say(job.notes.join(QLatin1Char('\n')), false);
+      QStringList notes;
+      for (const auto& n : result.notes)
+        notes << QString::fromStdString(n);
+      m_sweep = std::move(result.sweep);
+      m_message->say(notes.join(QLatin1Char('\n')), false);
       showSweep();
     },
     [this](const QString& error) { m_message->say(error, true); });

@@ -1,11 +1,12 @@
 #pragma once
 /// The Faults window's load-case page: the thesis' sensitivity study (LC1..LC5 or any
-/// ParameterPath) as an editor of its options (sim::faults::SweepConfig: cases, increments,
-/// speed) and the measured run it is compared with; its typed result
+/// ParameterPath) as an editor of the twin's options (twin::LoadCaseSweepOptions: cases,
+/// increments, speed, and the measured run it is compared with); its typed result
 /// (sim::faults::SweepResult) as a table of per-probe 1x amplitude and error against the
 /// measured run (CSV export) and the sensitivities as a tornado chart.
 
 #include "sim/faults/LoadCaseStudy.h"
+#include "twin/LoadCaseSweep.h"
 #include "workbench/FaultsPageSupport.h"
 
 #include <QWidget>
