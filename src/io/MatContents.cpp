@@ -181,8 +181,11 @@ void readMatContents(const std::string& path, bool skipUnsupported, MatContentsS
   {
     if (!isNumericClass(inf.cls))
     {
-      const std::string what = std::string("variable \"") + inf.name + "\" is a " +
-                               className(inf.cls) + ", which cannot be a channel";
+      const std::string what =
+        std::string("variable \"") + inf.name + "\" " +
+        (inf.cls == MAT_C_EMPTY ? std::string("is empty")
+                                : std::string("is a ") + className(inf.cls)) +
+        ", which cannot be a channel";
       if (!skipUnsupported)
         throw RigLogError(path, what, RigLogProblem::UnsupportedContent);
       sink.warning(path + ": " + what + "; skipped");
