@@ -18,9 +18,14 @@ namespace
 
 thread_local std::string t_lastMatioMessage;
 
+/// matio's last message, first line only: libhdf5's error stack follows it line by line
+/// ("file : ../../../src/H5FDint.c:182", "major: ..."), which says nothing to a user.
 void matioLog(int /*level*/, char* message)
 {
   t_lastMatioMessage = message ? message : "";
+  const auto end = t_lastMatioMessage.find('\n');
+  if (end != std::string::npos)
+    t_lastMatioMessage.resize(end);
 }
 
 void installMatioLogger()
