@@ -3,8 +3,11 @@
 ///   campbell MODEL --speeds-rpm A:B:N [--orders 1,2] [--modes N] [--json]
 ///   critical-speeds MODEL [--max-rpm R] [--orders 1] [--modes N] [--json]
 ///   critical-speed-map MODEL [--kmin K] [--kmax K] [--points N] [--json]
-/// Frequencies in Hz, speeds in rpm; JSON names: frequency_hz (natural), damped_frequency_hz,
-/// damping_ratio, log_dec (null when overdamped), whirl, critical_speeds_rpm.
+/// Frequencies in Hz, speeds in rpm. The --json answer of modal, campbell and critical-speeds is
+/// a run document (twin/RunDocument.h, docs/run-format.md: "format": "rotortwin-run",
+/// "schema_version", "analysis" and the result's fields: frequency_hz (natural),
+/// damped_frequency_hz, damping_ratio, log_dec (null when overdamped), whirl,
+/// critical_speeds_rpm, ...) with "model" and "warnings" added; the workbench opens it as a run.
 #include "CommandOutput.h"
 #include "CommandRegistry.h"
 #include "ModelWarnings.h"
@@ -15,10 +18,13 @@
 #include "sim/CriticalSpeeds.h"
 #include "sim/ModalAnalysis.h"
 #include "sim/RotorAssembler.h"
+#include "twin/RunDocument.h"
+#include "twin/RunFromSim.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -44,22 +50,21 @@ std::vector<int> parseOrders(const Args& args)
   return parseOrderList(args.value("orders").value_or("1"), "--orders");
 }
 
-Json criticalJson(const std::vector<sim::CriticalSpeed>& crit)
+/// Milliseconds since `start` (the compute_ms of a run document).
+double msSince(std::chrono::steady_clock::time_point start)
 {
-  Json rpm = Json::array(), detail = Json::array();
-  for (const auto& c : crit)
-  {
-    rpm.push_back(c.speedRpm);
-    detail.push_back({ { "speed_rpm", c.speedRpm },
-                       { "order", c.order },
-                       { "mode", c.track + 1 },
-                       { "whirl", sim::toString(c.whirl) },
-                       { "damped_frequency_hz", c.frequencyHz },
-                       { "damping_ratio", c.dampingRatio },
-                       { "log_dec", jsonNumber(c.logDecrement) },
-                       { "refined_on_full_model", c.refinedOnFullModel } });
-  }
-  return Json{ { "critical_speeds_rpm", rpm }, { "critical_speeds", detail } };
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
+}
+
+/// The run document of `result` with the CLI's own fields (the model file, its warnings), on
+/// standard output.
+void printRunDocument(const twin::RunResult& result, const std::string& path, Json warnings)
+{
+  Json doc = twin::writeRunDocument(result);
+  doc["model"] = path;
+  doc["warnings"] = std::move(warnings);
+  printJson(doc);
 }
 
 /// A damping ratio as printed: |zeta| below 1e-9 is the round-off of an undamped model and
@@ -96,38 +101,21 @@ int runModal(const Args& args)
   const sim::RotorAssembler asmb(rotor, options);
   const auto solver = args.flag("full") ? sim::ModalSolver::Full : sim::ModalSolver::Reduced;
   const sim::ModalAnalysis analysis(asmb, solver);
-  const auto modes = analysis.modesAt(speed, count, false);
   const auto warnings = sim::conditioningWarnings(asmb);
   printModelWarnings("modal", warnings);
+  if (args.flag("json"))
+  {
+    // With the shapes per node, so that the workbench draws the run it opens.
+    const auto start = std::chrono::steady_clock::now();
+    twin::ModesRun run = twin::modesRunOf(analysis, speed, count, true);
+    run.computeMs = msSince(start);
+    printRunDocument(run, path, modelWarningsJson(warnings));
+    return 0;
+  }
+  const auto modes = analysis.modesAt(speed, count, false);
   // A free-free rotor's rigid-body modes: 0 Hz, their damping ratio is round-off.
   const bool free = sim::laterallyFree(asmb);
   auto rigidBody = [&](const sim::ComplexMode& m) { return free && m.naturalFrequencyHz < 0.01; };
-  if (args.flag("json"))
-  {
-    Json list = Json::array();
-    for (std::size_t i = 0; i < modes.size(); ++i)
-    {
-      const auto& m = modes[i];
-      list.push_back({ { "mode", i + 1 },
-                       { "rigid_body", rigidBody(m) },
-                       { "frequency_hz", m.naturalFrequencyHz },
-                       { "damped_frequency_hz", m.dampedFrequencyHz },
-                       { "damping_ratio", m.dampingRatio },
-                       { "log_dec", jsonNumber(m.logDecrement) },
-                       { "whirl", sim::toString(m.whirl) },
-                       { "whirl_index", m.whirlIndex },
-                       { "overdamped", m.overdamped },
-                       { "eigenvalue", { m.eigenvalue.real(), m.eigenvalue.imag() } } });
-    }
-    Json doc{ { "model", path },
-              { "speed_rpm", speed },
-              { "solver", solver == sim::ModalSolver::Full ? "full" : "reduced" },
-              { "dofs", asmb.layout().size() },
-              { "modes", list },
-              { "warnings", modelWarningsJson(warnings) } };
-    printJson(doc);
-    return 0;
-  }
   std::cout << path << ": complex modes at " << fmt("%g", speed) << " rpm ("
             << (solver == sim::ModalSolver::Full ? "full model" : "reduced basis") << ", "
             << asmb.layout().size() << " DOF)\n"
@@ -160,6 +148,7 @@ int runCampbell(const Args& args)
   const sim::ModalAnalysis analysis(asmb);
   const auto warnings = sim::conditioningWarnings(asmb);
   printModelWarnings("campbell", warnings);
+  const auto start = std::chrono::steady_clock::now();
   const auto d = sim::computeCampbell(analysis, speeds, { count, 4 });
   std::vector<sim::CriticalSpeed> crit;
   // A range given downwards (6000:0:5) has the same critical speeds as upwards.
@@ -179,36 +168,9 @@ int runCampbell(const Args& args)
   }
   if (args.flag("json"))
   {
-    Json tracks = Json::array();
-    for (std::size_t t = 0; t < d.tracks.size(); ++t)
-    {
-      Json f = Json::array(), fd = Json::array(), z = Json::array(), ld = Json::array(),
-           w = Json::array();
-      for (const auto& p : d.tracks[t].points)
-      {
-        f.push_back(p.naturalFrequencyHz);
-        fd.push_back(p.dampedFrequencyHz);
-        z.push_back(p.dampingRatio);
-        ld.push_back(jsonNumber(p.logDecrement));
-        w.push_back(sim::toString(p.whirl));
-      }
-      tracks.push_back({ { "mode", t + 1 },
-                         { "whirl", sim::toString(d.tracks[t].whirl) },
-                         { "frequency_hz", f },
-                         { "damped_frequency_hz", fd },
-                         { "damping_ratio", z },
-                         { "log_dec", ld },
-                         { "whirl_per_speed", w } });
-    }
-    Json doc{
-      { "model", path }, { "speeds_rpm", speeds }, { "orders", orders }, { "modes", tracks }
-    };
-    doc["warnings"] = modelWarningsJson(warnings);
-    // Bound to a name: a range-for over items() of a temporary would dangle (before C++23).
-    const Json critical = criticalJson(crit);
-    for (const auto& [k, v] : critical.items())
-      doc[k] = v;
-    printJson(doc);
+    twin::CampbellRun run = twin::campbellRunOf(d, orders, crit);
+    run.computeMs = msSince(start);
+    printRunDocument(run, path, modelWarningsJson(warnings));
     return 0;
   }
   std::cout << path
@@ -246,16 +208,14 @@ int runCriticalSpeeds(const Args& args)
   const sim::ModalAnalysis analysis(asmb);
   const auto warnings = sim::conditioningWarnings(asmb);
   printModelWarnings("critical-speeds", warnings);
+  const auto start = std::chrono::steady_clock::now();
   const auto crit = sim::findCriticalSpeeds(analysis, o);
   if (args.flag("json"))
   {
-    Json doc{ { "model", path }, { "max_rpm", o.maxRpm }, { "orders", o.orders } };
-    doc["warnings"] = modelWarningsJson(warnings);
-    // Bound to a name: a range-for over items() of a temporary would dangle (before C++23).
-    const Json critical = criticalJson(crit);
-    for (const auto& [k, v] : critical.items())
-      doc[k] = v;
-    printJson(doc);
+    const twin::CriticalSpeedsRun run{
+      o.minRpm, o.maxRpm, o.orders, twin::runCriticalSpeedsOf(crit), msSince(start)
+    };
+    printRunDocument(run, path, modelWarningsJson(warnings));
     return 0;
   }
   std::cout << path << ": 0 - " << fmt("%g", o.maxRpm) << " rpm\n";

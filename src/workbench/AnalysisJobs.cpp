@@ -7,6 +7,7 @@
 #include "sim/ModalAnalysis.h"
 #include "sim/RotorAssembler.h"
 #include "sim/SpeedControlledRun.h"
+#include "twin/RunFromSim.h"
 #include "workbench/ProbeStations.h"
 #include "workbench/SteadyStateModel.h"
 
@@ -24,19 +25,16 @@ namespace rotortwin::workbench
 namespace
 {
 
-QJsonArray toArray(const std::vector<double>& v)
+double elapsedMs(const QElapsedTimer& timer)
 {
-  QJsonArray a;
-  for (double x : v)
-    a.append(x);
-  return a;
+  return static_cast<double>(timer.nsecsElapsed()) * 1e-6;
 }
 
-/// Unbalance sweep: the sim library's 1x response at every probe over the speed range, in
-/// chunks so the worker can report progress and honour Cancel between them.
-QJsonObject runUnbalance(const model::Rotor& rotor,
-                         const AnalysisParameters& p,
-                         const AnalysisContext& ctx)
+/// Unbalance sweep: the sim library's 1x response at every probe over the speed range
+/// (computeSteadyState: sim::UnbalanceResponse with its refined grid).
+twin::RunResult runUnbalance(const model::Rotor& rotor,
+                             const AnalysisParameters& p,
+                             const AnalysisContext& ctx)
 {
   SteadyStateRequest request;
   request.rotor = rotor;
@@ -51,119 +49,62 @@ QJsonObject runUnbalance(const model::Rotor& rotor,
   ctx.check();
   if (!r.error.empty())
     throw std::runtime_error(r.error);
-  QJsonObject data;
-  data[QStringLiteral("speeds_rpm")] = toArray(r.speedsRpm);
-  QJsonArray probes;
+  twin::UnbalanceRun run;
+  run.speedsRpm = r.speedsRpm;
   for (std::size_t k = 0; k < r.probeNames.size(); ++k)
   {
-    QJsonObject probe;
-    probe[QStringLiteral("name")] = QString::fromStdString(r.probeNames[k]);
-    std::vector<double> amplitude, phase;
+    twin::RunProbeResponse probe;
+    probe.name = r.probeNames[k];
     for (const auto& row : r.probePhasors)
     {
-      amplitude.push_back(std::abs(row[k]));
-      phase.push_back(phaseLagDeg(row[k]));
+      probe.amplitudeM.push_back(std::abs(row[k]));
+      probe.phaseLagDeg.push_back(phaseLagDeg(row[k]));
     }
-    probe[QStringLiteral("amplitude_m")] = toArray(amplitude);
-    probe[QStringLiteral("phase_lag_deg")] = toArray(phase);
-    const auto op = r.operatingProbePhasors.at(k);
-    probe[QStringLiteral("operating_re_m")] = op.real();
-    probe[QStringLiteral("operating_im_m")] = op.imag();
-    probes.append(probe);
+    probe.operatingPhasorM = r.operatingProbePhasors.at(k);
+    run.probes.push_back(std::move(probe));
   }
-  data[QStringLiteral("probes")] = probes;
-  data[QStringLiteral("peak_speeds_rpm")] = toArray(r.peakSpeedsRpm);
-  data[QStringLiteral("operating_speed_rpm")] = r.operatingSpeedRpm;
-  data[QStringLiteral("compute_ms")] = r.computeMs;
+  run.peakSpeedsRpm = r.peakSpeedsRpm;
+  run.operatingSpeedRpm = r.operatingSpeedRpm;
+  run.computeMs = r.computeMs;
   if (ctx.progress)
     ctx.progress(1.0);
-  return data;
-}
-
-QString whirlName(sim::Whirl w)
-{
-  return QString::fromStdString(sim::toString(w));
-}
-
-QJsonArray shapeArray(const Eigen::VectorXcd& shape, const sim::DofLayout& layout, sim::Dof dof)
-{
-  QJsonArray a;
-  for (std::size_t n = 0; n < layout.nodeCount; ++n)
-  {
-    const auto i = static_cast<Eigen::Index>(layout.index(n, dof));
-    const std::complex<double> v = i < shape.size() ? shape(i) : 0.0;
-    a.append(QJsonArray{ v.real(), v.imag() });
-  }
-  return a;
+  return run;
 }
 
 /// Complex modes at the operating speed (sim::ModalAnalysis), with their shapes per node.
-QJsonObject runModes(const model::Rotor& rotor,
-                     const AnalysisParameters& p,
-                     const AnalysisContext& ctx)
+twin::RunResult runModes(const model::Rotor& rotor,
+                         const AnalysisParameters& p,
+                         const AnalysisContext& ctx)
 {
   QElapsedTimer timer;
   timer.start();
   sim::RotorAssembler assembler(rotor);
   ctx.check();
   sim::ModalAnalysis analysis(assembler);
-  const auto modes =
-    analysis.modesAt(p.operatingSpeedRpm, static_cast<std::size_t>(p.modeCount), true);
+  twin::ModesRun run =
+    twin::modesRunOf(analysis, p.operatingSpeedRpm, static_cast<std::size_t>(p.modeCount), true);
   ctx.check();
-  QJsonObject data;
-  QJsonArray nodes;
-  for (double z : assembler.mesh().nodePositionsM)
-    nodes.append(z);
-  data[QStringLiteral("node_positions_m")] = nodes;
-  QJsonArray list;
-  for (const auto& m : modes)
-  {
-    QJsonObject o;
-    o[QStringLiteral("natural_frequency_hz")] = m.naturalFrequencyHz;
-    o[QStringLiteral("damped_frequency_hz")] = m.dampedFrequencyHz;
-    o[QStringLiteral("damping_ratio")] = m.dampingRatio;
-    o[QStringLiteral("whirl")] = whirlName(m.whirl);
-    o[QStringLiteral("overdamped")] = m.overdamped;
-    o[QStringLiteral("shape_x")] = shapeArray(m.shape, assembler.layout(), sim::Dof::X);
-    o[QStringLiteral("shape_y")] = shapeArray(m.shape, assembler.layout(), sim::Dof::Y);
-    list.append(o);
-  }
-  data[QStringLiteral("modes")] = list;
-  data[QStringLiteral("speed_rpm")] = p.operatingSpeedRpm;
-  data[QStringLiteral("compute_ms")] = timer.nsecsElapsed() * 1e-6;
+  run.computeMs = elapsedMs(timer);
   if (ctx.progress)
     ctx.progress(1.0);
-  return data;
+  return run;
 }
 
-QJsonArray criticalSpeedArray(const sim::ModalAnalysis& analysis, const AnalysisParameters& p)
+/// The 1x and 2x critical speeds over the panel's speed range.
+sim::CriticalSpeedOptions criticalSpeedOptions(const AnalysisParameters& p)
 {
   sim::CriticalSpeedOptions o;
   o.minRpm = p.speedFromRpm;
   o.maxRpm = p.speedToRpm;
   o.orders = { 1, 2 };
   o.modeCount = static_cast<std::size_t>(p.modeCount);
-  QJsonArray out;
-  for (const auto& c : sim::findCriticalSpeeds(analysis, o))
-    out.append(QJsonObject{ { QStringLiteral("label"),
-                              QStringLiteral("%1x %2 %3 rpm")
-                                .arg(c.order)
-                                .arg(whirlName(c.whirl))
-                                .arg(c.speedRpm, 0, 'f', 0) },
-                            { QStringLiteral("speed_rpm"), c.speedRpm },
-                            { QStringLiteral("frequency_hz"), c.frequencyHz },
-                            { QStringLiteral("order"), c.order },
-                            // 1-based Campbell track of the mode (sim::CriticalSpeed::track)
-                            { QStringLiteral("mode"), static_cast<int>(c.track) + 1 },
-                            { QStringLiteral("whirl"), whirlName(c.whirl) },
-                            { QStringLiteral("damping_ratio"), c.dampingRatio } });
-  return out;
+  return o;
 }
 
 /// Campbell diagram over the speed range (MAC-tracked modes) with the 1x and 2x critical speeds.
-QJsonObject runCampbell(const model::Rotor& rotor,
-                        const AnalysisParameters& p,
-                        const AnalysisContext& ctx)
+twin::RunResult runCampbell(const model::Rotor& rotor,
+                            const AnalysisParameters& p,
+                            const AnalysisContext& ctx)
 {
   QElapsedTimer timer;
   timer.start();
@@ -177,49 +118,36 @@ QJsonObject runCampbell(const model::Rotor& rotor,
     ctx.progress(0.05);
   const sim::CampbellDiagram diagram = sim::computeCampbell(analysis, speeds, options);
   ctx.check();
-  QJsonObject data;
-  QJsonArray speedArray;
-  for (double s : diagram.speedsRpm)
-    speedArray.append(s);
-  data[QStringLiteral("speeds_rpm")] = speedArray;
-  QJsonArray curves;
-  for (std::size_t t = 0; t < diagram.tracks.size(); ++t)
-  {
-    const auto& track = diagram.tracks[t];
-    QJsonArray f;
-    for (const auto& pt : track.points)
-      f.append(pt.dampedFrequencyHz);
-    curves.append(
-      QJsonObject{ { QStringLiteral("name"),
-                     QStringLiteral("mode %1 (%2)").arg(t + 1).arg(whirlName(track.whirl)) },
-                   { QStringLiteral("whirl"), whirlName(track.whirl) },
-                   { QStringLiteral("frequency_hz"), f } });
-  }
-  data[QStringLiteral("curves")] = curves;
   if (ctx.progress)
     ctx.progress(0.9);
-  data[QStringLiteral("critical_speeds")] = criticalSpeedArray(analysis, p);
-  data[QStringLiteral("compute_ms")] = timer.nsecsElapsed() * 1e-6;
+  const sim::CriticalSpeedOptions o = criticalSpeedOptions(p);
+  twin::CampbellRun run =
+    twin::campbellRunOf(diagram, o.orders, sim::findCriticalSpeeds(analysis, o));
+  run.computeMs = elapsedMs(timer);
   if (ctx.progress)
     ctx.progress(1.0);
-  return data;
+  return run;
 }
 
-QJsonObject runCriticalSpeeds(const model::Rotor& rotor,
-                              const AnalysisParameters& p,
-                              const AnalysisContext& ctx)
+twin::RunResult runCriticalSpeeds(const model::Rotor& rotor,
+                                  const AnalysisParameters& p,
+                                  const AnalysisContext& ctx)
 {
   QElapsedTimer timer;
   timer.start();
   sim::RotorAssembler assembler(rotor);
   sim::ModalAnalysis analysis(assembler);
   ctx.check();
-  QJsonObject data;
-  data[QStringLiteral("critical_speeds")] = criticalSpeedArray(analysis, p);
-  data[QStringLiteral("compute_ms")] = timer.nsecsElapsed() * 1e-6;
+  const sim::CriticalSpeedOptions o = criticalSpeedOptions(p);
+  twin::CriticalSpeedsRun run;
+  run.minRpm = o.minRpm;
+  run.maxRpm = o.maxRpm;
+  run.orders = o.orders;
+  run.criticalSpeeds = twin::runCriticalSpeedsOf(sim::findCriticalSpeeds(analysis, o));
+  run.computeMs = elapsedMs(timer);
   if (ctx.progress)
     ctx.progress(1.0);
-  return data;
+  return run;
 }
 
 constexpr double kRadPerSPerRpm = radPerSFromRpm(1.0);
@@ -232,9 +160,9 @@ constexpr double kRadPerSPerRpm = radPerSFromRpm(1.0);
 /// The library has no progress or cancel hook of its own; it calls the reference speed function
 /// once per integration step (plus 102 times around the start), so the job counts those calls
 /// for the progress bar and throws AnalysisCancelled from there, which unwinds the run.
-QJsonObject runSpeedControl(const model::Rotor& rotor,
-                            const AnalysisParameters& p,
-                            const AnalysisContext& ctx)
+twin::RunResult runSpeedControl(const model::Rotor& rotor,
+                                const AnalysisParameters& p,
+                                const AnalysisContext& ctx)
 {
   QElapsedTimer timer;
   timer.start();
@@ -295,37 +223,27 @@ QJsonObject runSpeedControl(const model::Rotor& rotor,
       v[static_cast<std::size_t>(i)] = w[i] / kRadPerSPerRpm;
     return v;
   };
-  QJsonObject data;
-  data[QStringLiteral("sample_rate_hz")] = p.sampleRateHz;
-  data[QStringLiteral("duration_s")] = p.durationS;
+  twin::SpeedControlRun data;
+  data.sampleRateHz = p.sampleRateHz;
+  data.durationS = p.durationS;
   std::vector<std::vector<double>> traces;
-  QJsonArray probes;
   for (std::size_t j = 0; j < system.probeNames.size(); ++j)
   {
     traces.push_back(column(static_cast<Eigen::Index>(j)));
-    probes.append(
-      QJsonObject{ { QStringLiteral("name"), QString::fromStdString(system.probeNames[j]) },
-                   { QStringLiteral("samples_m"), toArray(traces.back()) } });
+    data.probes.push_back({ system.probeNames[j], traces.back() });
   }
-  data[QStringLiteral("probes")] = probes;
-  const std::vector<double> shaftRpm = toRpm(run.shaftSpeedRadPerS);
-  data[QStringLiteral("shaft_speed_rpm")] = toArray(shaftRpm);
-  data[QStringLiteral("reference_rpm")] = toArray(toRpm(run.referenceRadPerS));
-  data[QStringLiteral("motor_torque_nm")] =
-    toArray(std::vector<double>(run.motorTorqueNm.begin(), run.motorTorqueNm.end()));
-  data[QStringLiteral("controller")] =
-    QJsonObject{ { QStringLiteral("kp_nms_per_rad"), run.controller.kp },
-                 { QStringLiteral("ki_nm_per_rad"), run.controller.ki },
-                 { QStringLiteral("torque_limit_nm"), run.controller.torqueLimitNm },
-                 { QStringLiteral("drive_inertia_kg_m2"), J } };
-  data[QStringLiteral("final_speed_rpm")] = shaftRpm.empty() ? 0.0 : shaftRpm.back();
-  data[QStringLiteral("lateral_basis_size")] = static_cast<qint64>(run.lateralBasisSize);
+  data.shaftSpeedRpm = toRpm(run.shaftSpeedRadPerS);
+  data.referenceRpm = toRpm(run.referenceRadPerS);
+  data.motorTorqueNm.assign(run.motorTorqueNm.begin(), run.motorTorqueNm.end());
+  data.controller = { run.controller.kp, run.controller.ki, run.controller.torqueLimitNm, J };
+  data.finalSpeedRpm = data.shaftSpeedRpm.empty() ? 0.0 : data.shaftSpeedRpm.back();
+  data.lateralBasisSize = run.lateralBasisSize;
   if (ctx.progress)
     ctx.progress(0.92);
 
   std::vector<double> shaftRad(run.shaftSpeedRadPerS.begin(), run.shaftSpeedRadPerS.end());
   const signal::KeyphasorPulses pulses = pulsesFromShaftSpeed(shaftRad, p.sampleRateHz);
-  data[QStringLiteral("keyphasor_times_s")] = toArray(pulses.timesS);
+  data.keyphasorTimesS = pulses.timesS;
   std::optional<signal::SpeedProfile> profile;
   if (pulses.timesS.size() >= 2)
     profile = signal::speedProfile(pulses);
@@ -337,7 +255,6 @@ QJsonObject runSpeedControl(const model::Rotor& rotor,
         return j;
     return std::nullopt;
   };
-  QJsonArray orbits, maps;
   for (const ProbeStation& st : probeStations(rotor))
   {
     const auto a = indexOf(st.first);
@@ -351,32 +268,25 @@ QJsonObject runSpeedControl(const model::Rotor& rotor,
                                        profile ? &pulses : nullptr,
                                        QString::fromStdString(st.first + "/" + st.second),
                                        views::CurveOrigin::Model))
-      orbits.append(orbitToJson(c));
-    maps.append(waterfallToJson(runUpMap(traces[*a],
-                                         p.sampleRateHz,
-                                         profile ? &*profile : nullptr,
-                                         QString::fromStdString(st.first),
-                                         QStringLiteral("m"))));
+      data.orbits.push_back(runOrbitOf(c));
+    data.waterfalls.push_back(runWaterfallOf(runUpMap(traces[*a],
+                                                      p.sampleRateHz,
+                                                      profile ? &*profile : nullptr,
+                                                      QString::fromStdString(st.first),
+                                                      QStringLiteral("m"))));
     ctx.check();
   }
-  data[QStringLiteral("orbits")] = orbits;
-  data[QStringLiteral("waterfalls")] = maps;
   if (ctx.progress)
     ctx.progress(0.97);
 
-  QJsonArray spectra;
   for (std::size_t j = 0; j < traces.size(); ++j)
   {
     signal::SpectrumOptions so;
     so.averages = traces[j].size() > 4096 ? 4 : 1;
     const signal::Spectrum s = signal::amplitudeSpectrum(traces[j], p.sampleRateHz, so, "m");
-    spectra.append(
-      QJsonObject{ { QStringLiteral("name"), QString::fromStdString(system.probeNames[j]) },
-                   { QStringLiteral("frequency_hz"), toArray(s.frequencyHz) },
-                   { QStringLiteral("amplitude_m"), toArray(s.values) } });
+    data.spectra.push_back({ system.probeNames[j], s.frequencyHz, s.values });
   }
-  data[QStringLiteral("spectra")] = spectra;
-  data[QStringLiteral("compute_ms")] = timer.nsecsElapsed() * 1e-6;
+  data.computeMs = elapsedMs(timer);
   if (ctx.progress)
     ctx.progress(1.0);
   return data;

@@ -1,9 +1,10 @@
 #pragma once
 /// The analyses the simulation panel runs, each a call into the sim library on a worker
-/// thread, with progress and cancellation. A job turns the library's result into a RunRecord
-/// (JSON), which the project keeps and the views and the compare panel read.
+/// thread, with progress and cancellation. A job turns the library's result into a typed run
+/// result (twin/RunResults.h), which the project keeps and the views read.
 
 #include "model/Rotor.h"
+#include "twin/RunResults.h"
 #include "workbench/Project.h"
 
 #include <QJsonObject>
@@ -72,7 +73,8 @@ struct AnalysisKind
   QString id;   ///< RunRecord::analysis
   QString name; ///< shown in the panel
   /// Runs on the worker thread. Throws std::exception with a message on failure.
-  std::function<QJsonObject(const model::Rotor&, const AnalysisParameters&, const AnalysisContext&)>
+  std::function<
+    twin::RunResult(const model::Rotor&, const AnalysisParameters&, const AnalysisContext&)>
     run;
 };
 

@@ -1,11 +1,12 @@
 #include "workbench/CriticalSpeedTable.h"
 
+#include "twin/RunDocument.h"
+
 #include <QAction>
 #include <QApplication>
 #include <QClipboard>
 #include <QEvent>
 #include <QHeaderView>
-#include <QJsonArray>
 #include <QKeyEvent>
 
 #include <cmath>
@@ -49,20 +50,19 @@ QTableWidgetItem* textItem(const QString& text)
 }
 } // namespace
 
-std::vector<CriticalSpeedRow> criticalSpeedRows(const QJsonObject& runData, const QString& source)
+std::vector<CriticalSpeedRow> criticalSpeedRows(const std::vector<twin::RunCriticalSpeed>& speeds,
+                                                const QString& source)
 {
   std::vector<CriticalSpeedRow> out;
-  constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
-  for (const auto& v : runData.value(QStringLiteral("critical_speeds")).toArray())
+  for (const twin::RunCriticalSpeed& c : speeds)
   {
-    const QJsonObject c = v.toObject();
     CriticalSpeedRow r;
-    r.speedRpm = c.value(QStringLiteral("speed_rpm")).toDouble(kUnknown);
-    r.order = c.value(QStringLiteral("order")).toInt(0);
-    r.mode = c.value(QStringLiteral("mode")).toInt(0);
-    r.whirl = c.value(QStringLiteral("whirl")).toString();
-    r.dampingRatio = c.value(QStringLiteral("damping_ratio")).toDouble(kUnknown);
-    r.frequencyHz = c.value(QStringLiteral("frequency_hz")).toDouble(kUnknown);
+    r.speedRpm = c.speedRpm;
+    r.order = c.order;
+    r.mode = static_cast<int>(c.track) + 1;
+    r.whirl = QString::fromStdString(twin::whirlName(c.whirl));
+    r.dampingRatio = c.dampingRatio;
+    r.frequencyHz = c.dampedFrequencyHz;
     r.source = source;
     out.push_back(std::move(r));
   }

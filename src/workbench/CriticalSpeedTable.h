@@ -5,7 +5,8 @@
 /// column (numbers as numbers); Ctrl+C (or the context menu) copies the selected rows, or the
 /// whole table when none is selected, as tab-separated text with the header line.
 
-#include <QJsonObject>
+#include "twin/RunResults.h"
+
 #include <QTableWidget>
 
 #include <vector>
@@ -25,9 +26,9 @@ struct CriticalSpeedRow
   QString source;            ///< the run's name, or the live model
 };
 
-/// The rows of a run's `critical_speeds` array (AnalysisJobs: campbell and critical-speeds
-/// runs); keys a run of an older version lacks are left unknown, never guessed.
-std::vector<CriticalSpeedRow> criticalSpeedRows(const QJsonObject& runData, const QString& source);
+/// The rows of a run's critical speeds (campbell and critical-speeds runs).
+std::vector<CriticalSpeedRow> criticalSpeedRows(const std::vector<twin::RunCriticalSpeed>& speeds,
+                                                const QString& source);
 
 class CriticalSpeedTable : public QTableWidget
 {

@@ -1,5 +1,7 @@
 #include "workbench/MainWindow.h"
+
 #include "core/Conventions.h"
+#include "twin/RunDocument.h"
 
 #include "model/Mesh.h"
 #include "model/ModelFile.h"
@@ -1411,60 +1413,56 @@ void MainWindow::refreshSignalViews()
   const auto& runs = m_document->project().runs;
   for (int index : m_simulation->checkedRuns())
   {
-    if (index >= runs.size() || runs[index].analysis != QLatin1String("speed-control"))
+    const auto* d = index < runs.size() ? runResultAs<twin::SpeedControlRun>(runs[index]) : nullptr;
+    if (!d)
       continue;
-    const QJsonObject& d = runs[index].data;
     const QString run = runs[index].name;
-    const double rate = d.value(QStringLiteral("sample_rate_hz")).toDouble();
-    auto samples = [](const QJsonValue& v, double factor)
+    auto scaled = [](const std::vector<double>& v, double factor)
     {
-      std::vector<double> out;
-      for (const auto& e : v.toArray())
-        out.push_back(e.toDouble() * factor);
+      std::vector<double> out(v.size());
+      for (std::size_t i = 0; i < v.size(); ++i)
+        out[i] = v[i] * factor;
       return out;
     };
-    for (const auto& pv : d.value(QStringLiteral("probes")).toArray())
+    for (const twin::RunTrace& p : d->probes)
     {
-      const QJsonObject p = pv.toObject();
       views::TraceChannel tc;
-      tc.name = QStringLiteral("%1 %2").arg(p.value(QStringLiteral("name")).toString(), run);
+      tc.name = QStringLiteral("%1 %2").arg(QString::fromStdString(p.name), run);
       tc.unit = unit.symbol;
-      tc.sampleRateHz = rate;
+      tc.sampleRateHz = d->sampleRateHz;
       tc.origin = views::CurveOrigin::Model;
-      tc.samples = samples(p.value(QStringLiteral("samples_m")), unit.perMetre);
+      tc.samples = scaled(p.values, unit.perMetre);
       trace.channels.push_back(std::move(tc));
     }
-    for (const auto& [key, label] :
-         { std::pair{ QStringLiteral("shaft_speed_rpm"), tr("shaft speed") },
-           std::pair{ QStringLiteral("reference_rpm"), tr("reference speed") } })
+    for (const auto& [values, label] : { std::pair{ &d->shaftSpeedRpm, tr("shaft speed") },
+                                         std::pair{ &d->referenceRpm, tr("reference speed") } })
     {
       views::TraceChannel tc;
       tc.name = QStringLiteral("%1 %2").arg(label, run);
       tc.unit = QStringLiteral("rpm");
-      tc.sampleRateHz = rate;
+      tc.sampleRateHz = d->sampleRateHz;
       tc.origin = views::CurveOrigin::Model;
       tc.rightAxis = true;
-      tc.samples = samples(d.value(key), 1.0);
+      tc.samples = *values;
       trace.channels.push_back(std::move(tc));
     }
     // A file's own spectra (dB levels, FRF magnitudes) do not share an axis with a run's
     // displacement spectra: those show when the active log is a time-domain one.
     const bool fileSpectraShown = spectrum.decibel || !spectrum.amplitudeTitle.isEmpty();
-    for (const auto& sv :
-         fileSpectraShown ? QJsonArray() : d.value(QStringLiteral("spectra")).toArray())
+    if (!fileSpectraShown)
+      for (const twin::RunSpectrum& so : d->spectra)
+      {
+        views::SpectrumCurve c;
+        c.name = QStringLiteral("%1 %2").arg(QString::fromStdString(so.name), run);
+        c.origin = views::CurveOrigin::Model;
+        c.frequencyHz = so.frequencyHz;
+        c.amplitude = scaled(so.amplitudeM, unit.perMetre);
+        spectrum.unit = unit.symbol;
+        spectrum.curves.push_back(std::move(c));
+      }
+    for (const twin::RunWaterfall& wv : d->waterfalls)
     {
-      const QJsonObject so = sv.toObject();
-      views::SpectrumCurve c;
-      c.name = QStringLiteral("%1 %2").arg(so.value(QStringLiteral("name")).toString(), run);
-      c.origin = views::CurveOrigin::Model;
-      c.frequencyHz = samples(so.value(QStringLiteral("frequency_hz")), 1.0);
-      c.amplitude = samples(so.value(QStringLiteral("amplitude_m")), unit.perMetre);
-      spectrum.unit = unit.symbol;
-      spectrum.curves.push_back(std::move(c));
-    }
-    for (const auto& wv : d.value(QStringLiteral("waterfalls")).toArray())
-    {
-      views::WaterfallData w = waterfallFromJson(wv.toObject());
+      views::WaterfallData w = waterfallOfRun(wv);
       w.name = QStringLiteral("%1 %2").arg(w.name, run);
       w.unit = unit.symbol;
       for (auto& row : w.amplitude)
@@ -1542,24 +1540,20 @@ void MainWindow::refreshModelViews()
   const auto& runs = m_document->project().runs;
   for (int index : m_simulation->checkedRuns())
   {
-    if (index >= runs.size() || runs[index].analysis != QLatin1String("unbalance"))
+    const auto* d = index < runs.size() ? runResultAs<twin::UnbalanceRun>(runs[index]) : nullptr;
+    if (!d)
       continue;
-    const QJsonObject& d = runs[index].data;
-    const QJsonArray speeds = d.value(QStringLiteral("speeds_rpm")).toArray();
-    for (const auto& pv : d.value(QStringLiteral("probes")).toArray())
+    for (const twin::RunProbeResponse& p : d->probes)
     {
-      const QJsonObject p = pv.toObject();
       views::VectorCurve c;
-      c.name =
-        QStringLiteral("%1 %2").arg(p.value(QStringLiteral("name")).toString(), runs[index].name);
+      c.name = QStringLiteral("%1 %2").arg(QString::fromStdString(p.name), runs[index].name);
       c.origin = views::CurveOrigin::Model;
-      const QJsonArray a = p.value(QStringLiteral("amplitude_m")).toArray();
-      const QJsonArray ph = p.value(QStringLiteral("phase_lag_deg")).toArray();
-      for (int s = 0; s < speeds.size() && s < a.size() && s < ph.size(); ++s)
+      // The document's reader checked one amplitude and one phase per speed.
+      c.speedRpm = d->speedsRpm;
+      for (std::size_t s = 0; s < d->speedsRpm.size(); ++s)
       {
-        c.speedRpm.push_back(speeds[s].toDouble());
-        c.amplitude.push_back(a[s].toDouble() * unit.perMetre);
-        c.phaseLagDeg.push_back(ph[s].toDouble());
+        c.amplitude.push_back(p.amplitudeM[s] * unit.perMetre);
+        c.phaseLagDeg.push_back(p.phaseLagDeg[s]);
       }
       vectors.curves.push_back(std::move(c));
     }
@@ -1643,11 +1637,12 @@ void MainWindow::refreshModelViews()
   }
   for (int index : m_simulation->checkedRuns())
   {
-    if (index >= runs.size() || runs[index].analysis != QLatin1String("speed-control"))
+    const auto* d = index < runs.size() ? runResultAs<twin::SpeedControlRun>(runs[index]) : nullptr;
+    if (!d)
       continue;
-    for (const auto& ov : runs[index].data.value(QStringLiteral("orbits")).toArray())
+    for (const twin::RunOrbit& ov : d->orbits)
     {
-      views::OrbitCurve c = orbitFromJson(ov.toObject());
+      views::OrbitCurve c = orbitOfRun(ov);
       c.name = QStringLiteral("%1 %2").arg(c.name, runs[index].name);
       for (double& v : c.x)
         v *= unit.perMetre;
@@ -1676,38 +1671,26 @@ void MainWindow::refreshModelViews()
   }
   for (int index : m_simulation->checkedRuns())
   {
-    if (index >= runs.size() || runs[index].analysis != QLatin1String("modes"))
+    const auto* d = index < runs.size() ? runResultAs<twin::ModesRun>(runs[index]) : nullptr;
+    if (!d)
       continue;
-    const QJsonObject& d = runs[index].data;
-    const QJsonArray nodes = d.value(QStringLiteral("node_positions_m")).toArray();
     // Mode shapes are normalised (largest translation 1): they replace the live deflection.
     shape.curves.clear();
     shape.unit = tr("normalised");
-    shape.title =
-      tr("Modes at %1 rpm").arg(d.value(QStringLiteral("speed_rpm")).toDouble(), 0, 'f', 0);
-    shape.nodePositionsM.clear();
-    for (const auto& z : nodes)
-      shape.nodePositionsM.push_back(z.toDouble());
+    shape.title = tr("Modes at %1 rpm").arg(d->speedRpm, 0, 'f', 0);
+    shape.nodePositionsM = d->nodePositionsM;
     int m = 0;
-    for (const auto& mv : d.value(QStringLiteral("modes")).toArray())
+    for (const twin::RunMode& mo : d->modes)
     {
-      const QJsonObject mo = mv.toObject();
       if (++m > 4)
         break;
       views::ModeShapeCurve c;
       c.name = tr("mode %1: %2 Hz %3")
                  .arg(m)
-                 .arg(mo.value(QStringLiteral("damped_frequency_hz")).toDouble(), 0, 'f', 2)
-                 .arg(mo.value(QStringLiteral("whirl")).toString());
-      auto read = [](const QJsonArray& a)
-      {
-        std::vector<std::complex<double>> v;
-        for (const auto& e : a)
-          v.emplace_back(e.toArray().at(0).toDouble(), e.toArray().at(1).toDouble());
-        return v;
-      };
-      c.x = read(mo.value(QStringLiteral("shape_x")).toArray());
-      c.y = read(mo.value(QStringLiteral("shape_y")).toArray());
+                 .arg(mo.dampedFrequencyHz, 0, 'f', 2)
+                 .arg(QString::fromStdString(twin::whirlName(mo.whirl)));
+      c.x = mo.shapeX;
+      c.y = mo.shapeY;
       shape.curves.push_back(std::move(c));
     }
   }
@@ -1738,35 +1721,34 @@ void MainWindow::refreshCampbell()
   const auto& runs = m_document->project().runs;
   for (int index : m_simulation->checkedRuns())
   {
-    if (index >= runs.size() || (runs[index].analysis != QLatin1String("campbell") &&
-                                 runs[index].analysis != QLatin1String("critical-speeds")))
+    if (index >= runs.size())
       continue;
-    const QJsonObject& d = runs[index].data;
-    const QJsonArray speeds = d.value(QStringLiteral("speeds_rpm")).toArray();
-    for (const auto& cv : d.value(QStringLiteral("curves")).toArray())
-    {
-      const QJsonObject c = cv.toObject();
-      views::CampbellCurve curve;
-      curve.name = c.value(QStringLiteral("name")).toString();
-      const QString whirl = c.value(QStringLiteral("whirl")).toString();
-      curve.whirl = whirl == QLatin1String("forward")    ? views::WhirlDirection::Forward
-                    : whirl == QLatin1String("backward") ? views::WhirlDirection::Backward
-                                                         : views::WhirlDirection::Unknown;
-      const QJsonArray f = c.value(QStringLiteral("frequency_hz")).toArray();
-      for (int s = 0; s < speeds.size() && s < f.size(); ++s)
+    const auto* campbell = runResultAs<twin::CampbellRun>(runs[index]);
+    const auto* crit = runResultAs<twin::CriticalSpeedsRun>(runs[index]);
+    if (!campbell && !crit)
+      continue;
+    if (campbell)
+      for (std::size_t t = 0; t < campbell->tracks.size(); ++t)
       {
-        curve.speedRpm.push_back(speeds[s].toDouble());
-        curve.frequencyHz.push_back(f[s].toDouble());
+        const twin::RunCampbellTrack& track = campbell->tracks[t];
+        const QString whirl = QString::fromStdString(twin::whirlName(track.whirl));
+        views::CampbellCurve curve;
+        curve.name = QStringLiteral("mode %1 (%2)").arg(t + 1).arg(whirl);
+        curve.whirl = track.whirl == sim::Whirl::Forward    ? views::WhirlDirection::Forward
+                      : track.whirl == sim::Whirl::Backward ? views::WhirlDirection::Backward
+                                                            : views::WhirlDirection::Unknown;
+        curve.speedRpm = campbell->speedsRpm;
+        curve.frequencyHz = track.dampedFrequencyHz;
+        data.curves.push_back(std::move(curve));
       }
-      data.curves.push_back(std::move(curve));
-    }
-    for (const auto& cv : d.value(QStringLiteral("critical_speeds")).toArray())
-    {
-      const QJsonObject c = cv.toObject();
-      data.criticalSpeeds.push_back({ c.value(QStringLiteral("label")).toString(),
-                                      c.value(QStringLiteral("speed_rpm")).toDouble(),
-                                      c.value(QStringLiteral("frequency_hz")).toDouble() });
-    }
+    for (const twin::RunCriticalSpeed& c :
+         campbell ? campbell->criticalSpeeds : crit->criticalSpeeds)
+      data.criticalSpeeds.push_back({ QStringLiteral("%1x %2 %3 rpm")
+                                        .arg(c.order)
+                                        .arg(QString::fromStdString(twin::whirlName(c.whirl)))
+                                        .arg(c.speedRpm, 0, 'f', 0),
+                                      c.speedRpm,
+                                      c.dampedFrequencyHz });
   }
   if (m_live.error.empty())
   {
@@ -1790,9 +1772,18 @@ void MainWindow::refreshCampbell()
   // model's with only what it computes (speed and frequency).
   std::vector<CriticalSpeedRow> rows;
   for (int index : m_simulation->checkedRuns())
-    if (index < runs.size())
-      for (auto& r : criticalSpeedRows(runs[index].data, runs[index].name))
+  {
+    if (index >= runs.size())
+      continue;
+    const std::vector<twin::RunCriticalSpeed>* speeds = nullptr;
+    if (const auto* c = runResultAs<twin::CampbellRun>(runs[index]))
+      speeds = &c->criticalSpeeds;
+    else if (const auto* c = runResultAs<twin::CriticalSpeedsRun>(runs[index]))
+      speeds = &c->criticalSpeeds;
+    if (speeds)
+      for (auto& r : criticalSpeedRows(*speeds, runs[index].name))
         rows.push_back(std::move(r));
+  }
   if (m_live.error.empty())
     for (std::size_t c = 0; c < m_live.criticalSpeedsRpm.size(); ++c)
     {

@@ -6,8 +6,6 @@
 #include "signal/OrderTracking.h"
 #include "signal/SpectrumMap.h"
 
-#include <QJsonArray>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,22 +15,6 @@ namespace rotortwin::workbench
 {
 namespace
 {
-QJsonArray toArray(const std::vector<double>& v)
-{
-  QJsonArray a;
-  for (double x : v)
-    a.append(x);
-  return a;
-}
-
-std::vector<double> fromArray(const QJsonValue& v)
-{
-  std::vector<double> out;
-  for (const auto& e : v.toArray())
-    out.push_back(e.toDouble());
-  return out;
-}
-
 views::OrbitCurve toCurve(const signal::Orbit& o,
                           const QString& name,
                           const QString& group,
@@ -197,54 +179,37 @@ views::WaterfallData runUpMap(std::span<const double> x,
   return d;
 }
 
-QJsonObject orbitToJson(const views::OrbitCurve& c)
+twin::RunOrbit runOrbitOf(const views::OrbitCurve& c)
 {
-  QJsonArray kp;
-  for (std::size_t k : c.keyphasorIndices)
-    kp.append(static_cast<qint64>(k));
-  return {
-    { QStringLiteral("name"), c.name },         { QStringLiteral("group"), c.group },
-    { QStringLiteral("filtered"), c.filtered }, { QStringLiteral("x"), toArray(c.x) },
-    { QStringLiteral("y"), toArray(c.y) },      { QStringLiteral("keyphasor_indices"), kp }
-  };
+  return { c.name.toStdString(), c.group.toStdString(), c.filtered, c.x, c.y, c.keyphasorIndices };
 }
 
-views::OrbitCurve orbitFromJson(const QJsonObject& o)
+views::OrbitCurve orbitOfRun(const twin::RunOrbit& o)
 {
   views::OrbitCurve c;
-  c.name = o.value(QStringLiteral("name")).toString();
-  c.group = o.value(QStringLiteral("group")).toString();
-  c.filtered = o.value(QStringLiteral("filtered")).toBool();
-  c.x = fromArray(o.value(QStringLiteral("x")));
-  c.y = fromArray(o.value(QStringLiteral("y")));
-  for (const auto& k : o.value(QStringLiteral("keyphasor_indices")).toArray())
-    if (k.toInteger(-1) >= 0)
-      c.keyphasorIndices.push_back(static_cast<std::size_t>(k.toInteger()));
+  c.name = QString::fromStdString(o.name);
+  c.group = QString::fromStdString(o.group);
+  c.filtered = o.filtered;
+  c.x = o.xM;
+  c.y = o.yM;
+  c.keyphasorIndices = o.keyphasorIndices;
   c.origin = views::CurveOrigin::Model;
   return c;
 }
 
-QJsonObject waterfallToJson(const views::WaterfallData& d)
+twin::RunWaterfall runWaterfallOf(const views::WaterfallData& d)
 {
-  QJsonArray rows;
-  for (const auto& r : d.amplitude)
-    rows.append(toArray(r));
-  return { { QStringLiteral("name"), d.name },
-           { QStringLiteral("row_title"), d.rowTitle },
-           { QStringLiteral("frequency_hz"), toArray(d.frequencyHz) },
-           { QStringLiteral("rows"), toArray(d.rows) },
-           { QStringLiteral("amplitude"), rows } };
+  return { d.name.toStdString(), d.rowTitle.toStdString(), d.frequencyHz, d.rows, d.amplitude };
 }
 
-views::WaterfallData waterfallFromJson(const QJsonObject& o)
+views::WaterfallData waterfallOfRun(const twin::RunWaterfall& w)
 {
   views::WaterfallData d;
-  d.name = o.value(QStringLiteral("name")).toString();
-  d.rowTitle = o.value(QStringLiteral("row_title")).toString(d.rowTitle);
-  d.frequencyHz = fromArray(o.value(QStringLiteral("frequency_hz")));
-  d.rows = fromArray(o.value(QStringLiteral("rows")));
-  for (const auto& r : o.value(QStringLiteral("amplitude")).toArray())
-    d.amplitude.push_back(fromArray(r));
+  d.name = QString::fromStdString(w.name);
+  d.rowTitle = QString::fromStdString(w.rowTitle);
+  d.frequencyHz = w.frequencyHz;
+  d.rows = w.rows;
+  d.amplitude = w.amplitudeM;
   return d;
 }
 

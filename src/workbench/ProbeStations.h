@@ -9,9 +9,9 @@
 #include "model/Rotor.h"
 #include "signal/Keyphasor.h"
 #include "signal/ProbePair.h"
+#include "twin/RunResults.h"
 #include "views/ViewData.h"
 
-#include <QJsonObject>
 #include <QString>
 
 #include <span>
@@ -67,10 +67,11 @@ views::WaterfallData runUpMap(std::span<const double> x,
                               const QString& name,
                               const QString& unit);
 
-/// JSON forms kept in a run record (values as they are, the unit is the caller's).
-QJsonObject orbitToJson(const views::OrbitCurve& c);
-views::OrbitCurve orbitFromJson(const QJsonObject& o);
-QJsonObject waterfallToJson(const views::WaterfallData& d);
-views::WaterfallData waterfallFromJson(const QJsonObject& o);
+/// The typed forms kept in a run (twin/RunResults.h), values as they are (the unit is the
+/// caller's); read back as the model's curves.
+twin::RunOrbit runOrbitOf(const views::OrbitCurve& c);
+views::OrbitCurve orbitOfRun(const twin::RunOrbit& o);
+twin::RunWaterfall runWaterfallOf(const views::WaterfallData& d);
+views::WaterfallData waterfallOfRun(const twin::RunWaterfall& w);
 
 } // namespace rotortwin::workbench

@@ -1,7 +1,11 @@
 #include "workbench/Project.h"
 
 #include "model/ModelFile.h"
+#include "twin/RunDocument.h"
+#include "workbench/JsonBridge.h"
+#include "workbench/ProjectVersion1.h"
 
+#include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -14,7 +18,9 @@ namespace rotortwin::workbench
 {
 namespace
 {
-constexpr int kProjectVersion = 1;
+/// Version 2: runs keep their result as a run document ("result", twin/RunDocument.h).
+/// Version 1: runs kept "data" in the layout the workbench's analysis jobs wrote then.
+constexpr int kProjectVersion = 2;
 const QString kFormat = QStringLiteral("rotortwin-project");
 
 [[noreturn]] void fail(const QString& fileName, const QString& path, const QString& message)
@@ -137,20 +143,70 @@ QJsonObject runToJson(const RunRecord& r)
   o[QStringLiteral("analysis")] = r.analysis;
   o[QStringLiteral("created_utc")] = r.createdUtc;
   o[QStringLiteral("parameters")] = r.parameters;
-  o[QStringLiteral("data")] = r.data;
+  if (r.result)
+    o[QStringLiteral("result")] = toQtJson(twin::writeRunDocument(*r.result));
+  else
+    o[QStringLiteral("result_file")] = r.resultFile;
   return o;
 }
 
-RunRecord runFromJson(const QJsonObject& o, const QString& fileName, const QString& at)
+/// The run document of a project run; a RunDocumentError becomes a ProjectError naming the
+/// file and the field below `at`.
+std::shared_ptr<const twin::RunResult> resultOf(const QJsonValue& document,
+                                                const QString& analysis,
+                                                const QString& fileName,
+                                                const QString& at)
+{
+  try
+  {
+    auto result =
+      std::make_shared<const twin::RunResult>(twin::readRunDocument(fromQtJson(document)));
+    if (QString::fromStdString(twin::analysisOf(*result)) != analysis)
+      fail(fileName,
+           at + QStringLiteral("/analysis"),
+           QStringLiteral("the run is \"%1\" but its result is \"%2\"")
+             .arg(analysis, QString::fromStdString(twin::analysisOf(*result))));
+    return result;
+  }
+  catch (const twin::RunDocumentError& e)
+  {
+    // The document's paths start with "/" at the document.
+    throw ProjectError((fileName + QStringLiteral(": ") + at).toStdString() + e.what());
+  }
+}
+
+RunRecord runFromJson(const QJsonObject& o,
+                      int version,
+                      bool resultFilesAllowed,
+                      const QString& fileName,
+                      const QString& at)
 {
   RunRecord r;
   r.name = o.value(QStringLiteral("name")).toString();
   r.analysis = o.value(QStringLiteral("analysis")).toString();
   r.createdUtc = o.value(QStringLiteral("created_utc")).toString();
   r.parameters = o.value(QStringLiteral("parameters")).toObject();
-  r.data = o.value(QStringLiteral("data")).toObject();
   if (r.analysis.isEmpty())
     fail(fileName, at + QStringLiteral("/analysis"), QStringLiteral("missing the analysis type"));
+  if (version == 1)
+  {
+    r.result = runResultOfVersion1(r.analysis,
+                                   o.value(QStringLiteral("data")).toObject(),
+                                   r.parameters,
+                                   fileName,
+                                   at + QStringLiteral("/data"));
+    return r;
+  }
+  if (resultFilesAllowed && o.value(QStringLiteral("result_file")).isString() &&
+      !o.contains(QStringLiteral("result")))
+  {
+    r.resultFile = o.value(QStringLiteral("result_file")).toString();
+    return r;
+  }
+  if (!o.contains(QStringLiteral("result")))
+    fail(fileName, at + QStringLiteral("/result"), QStringLiteral("missing the run's result"));
+  r.result = resultOf(
+    o.value(QStringLiteral("result")), r.analysis, fileName, at + QStringLiteral("/result"));
   return r;
 }
 
@@ -207,7 +263,15 @@ QByteArray writeProjectJson(const Project& project)
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
-Project readProjectJson(const QByteArray& json, const QString& fileName)
+RunRecord runRecordOf(twin::RunResult result)
+{
+  RunRecord r;
+  r.analysis = QString::fromStdString(twin::analysisOf(result));
+  r.result = std::make_shared<const twin::RunResult>(std::move(result));
+  return r;
+}
+
+Project readProjectJson(const QByteArray& json, const QString& fileName, bool resultFilesAllowed)
 {
   QJsonParseError parseError{};
   const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
@@ -225,10 +289,10 @@ Project readProjectJson(const QByteArray& json, const QString& fileName)
          QStringLiteral("/format"),
          QStringLiteral("expected \"%1\" (is this a project file?)").arg(kFormat));
   const int version = root.value(QStringLiteral("version")).toInt(-1);
-  if (version != kProjectVersion)
+  if (version != kProjectVersion && version != 1)
     fail(fileName,
          QStringLiteral("/version"),
-         QStringLiteral("unsupported version %1 (this program reads %2)")
+         QStringLiteral("unsupported version %1 (this program reads 1 and %2)")
            .arg(version)
            .arg(kProjectVersion));
 
@@ -257,19 +321,50 @@ Project readProjectJson(const QByteArray& json, const QString& fileName)
       modes.at(i).toObject(), fileName, QStringLiteral("/identified_modes/%1").arg(i)));
   const QJsonArray runs = root.value(QStringLiteral("runs")).toArray();
   for (int i = 0; i < runs.size(); ++i)
-    p.runs.append(runFromJson(runs.at(i).toObject(), fileName, QStringLiteral("/runs/%1").arg(i)));
+    p.runs.append(runFromJson(runs.at(i).toObject(),
+                              version,
+                              resultFilesAllowed,
+                              fileName,
+                              QStringLiteral("/runs/%1").arg(i)));
   p.viewSettings = root.value(QStringLiteral("view_settings")).toObject();
   p.balancing = root.value(QStringLiteral("balancing")).toObject();
   return p;
 }
 
-Project readProjectFile(const QString& path)
+Project readProjectFile(const QString& path, bool resultFilesAllowed)
 {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly))
     throw ProjectError(
       (path + QStringLiteral(": cannot open: ") + file.errorString()).toStdString());
-  return readProjectJson(file.readAll(), path);
+  return readProjectJson(file.readAll(), path, resultFilesAllowed);
+}
+
+RunRecord readRunDocumentFile(const QString& path, const QString& name)
+{
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly))
+    throw ProjectError(
+      (path + QStringLiteral(": cannot open: ") + file.errorString()).toStdString());
+  try
+  {
+    RunRecord r =
+      runRecordOf(twin::readRunDocumentText(file.readAll().toStdString(), path.toStdString()));
+    r.name = name;
+    r.createdUtc = QFileInfo(path).lastModified().toUTC().toString(Qt::ISODate);
+    return r;
+  }
+  catch (const twin::RunDocumentError& e)
+  {
+    throw ProjectError(e.what());
+  }
+}
+
+QByteArray runDocumentJson(const RunRecord& run)
+{
+  if (!run.result)
+    return {};
+  return QByteArray::fromStdString(twin::writeRunDocument(*run.result).dump(2) + "\n");
 }
 
 bool writeProjectFile(const Project& project, const QString& path, const std::atomic<bool>* cancel)

@@ -1,10 +1,11 @@
 #pragma once
 /// A RotorTwin project: everything a session of the workbench works on, saved as one JSON file
-/// ("format": "rotortwin-project", "version": 1). The rotor model is embedded in the project in
+/// ("format": "rotortwin-project", "version": 2). The rotor model is embedded in the project in
 /// the model file format (docs/model-format.md); logs are referenced by path together with the
 /// channel mapping the user chose, so reopening a project re-reads them exactly as imported.
 
 #include "model/Rotor.h"
+#include "twin/RunResults.h"
 
 #include <QJsonObject>
 #include <QString>
@@ -12,6 +13,7 @@
 #include <QVector>
 
 #include <atomic>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -63,18 +65,36 @@ struct IdentifiedMode
 };
 
 /// The result of one analysis run, kept in the project so runs are listed, named and compared.
-/// `parameters` and `data` are the JSON forms written by AnalysisRun (src/workbench).
+/// `parameters` are the inputs as the simulation panel collects them (AnalysisJobs.h); the
+/// result is typed (twin/RunResults.h) and written as a run document (twin/RunDocument.h) in
+/// the project file, the same document `rotortwin-cli ... --json` prints.
 struct RunRecord
 {
   QString name;
-  QString analysis; ///< "modes", "campbell", "critical-speeds", "unbalance", "time-response"
+  /// twin::analysisOf(*result): "modes", "campbell", "critical-speeds", "unbalance",
+  /// "speed-control".
+  QString analysis;
   QString createdUtc;
   QJsonObject parameters;
-  QJsonObject data;
+  /// Shared by the copies of a project (undo, autosave snapshots): a result never changes.
+  /// Null only in a recovery copy whose result is in its own file (resultFile).
+  std::shared_ptr<const twin::RunResult> result;
   /// Names the run's data file in the recovery folder while a session lasts (RecoveryFiles);
   /// not part of the project file.
   QString storageKey;
+  /// In a recovery copy only: the file in the recovery folder that holds the result.
+  QString resultFile;
 };
+
+/// A run of `result` (analysis set from it).
+RunRecord runRecordOf(twin::RunResult result);
+
+/// The run's result when it is a T (twin::ModesRun, twin::CampbellRun, ...), else null.
+template<class T>
+const T* runResultAs(const RunRecord& run)
+{
+  return run.result ? std::get_if<T>(run.result.get()) : nullptr;
+}
 
 struct Project
 {
@@ -98,12 +118,24 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-/// Serialise / parse the project JSON. fileName is used in error messages only.
+/// Serialise / parse the project JSON. fileName is used in error messages only. Version 2 keeps
+/// each run's result as a run document ("result"); files of version 1 ("data" in the layout
+/// the workbench wrote then) are read and their runs converted (ProjectVersion1.h); another
+/// version is refused naming it. `resultFilesAllowed`: runs may name a recovery file instead of
+/// holding their result (RecoveryFiles only).
 QByteArray writeProjectJson(const Project& project);
-Project readProjectJson(const QByteArray& json, const QString& fileName);
+Project readProjectJson(const QByteArray& json,
+                        const QString& fileName,
+                        bool resultFilesAllowed = false);
+
+/// A run document (`rotortwin-cli modal|campbell|critical-speeds --json`, or a run exported by
+/// the workbench) read as a run named `name`; throws ProjectError naming the file and field.
+RunRecord readRunDocumentFile(const QString& path, const QString& name);
+/// The run's document as the CLI writes it (indented JSON).
+QByteArray runDocumentJson(const RunRecord& run);
 
 /// Read a project file; throws ProjectError naming the file on any problem.
-Project readProjectFile(const QString& path);
+Project readProjectFile(const QString& path, bool resultFilesAllowed = false);
 /// Write atomically (QSaveFile: a temporary file beside `path`, renamed on commit), so a failed
 /// write never destroys the previous file. Throws ProjectError naming the file on failure.
 /// Written to a temporary file renamed over `path` (QSaveFile): a failure, or `cancel` set

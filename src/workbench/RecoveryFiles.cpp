@@ -1,9 +1,8 @@
 #include "workbench/RecoveryFiles.h"
 
 #include "io/AtomicFile.h"
+#include "twin/RunDocument.h"
 
-#include <QCborMap>
-#include <QCborValue>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -23,7 +22,6 @@ namespace
 {
 const QString kProjectFileName = QStringLiteral("recovery.rotortwin.json");
 /// In the recovery project file, a run's data is this one key naming the run's own file.
-const QString kDataFileKey = QStringLiteral("recovery_data_file");
 const QString kOriginalKey = QStringLiteral("recovered_from");
 
 /// Guards the commit of a write against a discard running at the same time. Taken before
@@ -342,10 +340,16 @@ bool RecoveryFiles::write(const Project& snapshot, const QString& originalPath, 
     {
       if (generation != generationCounter().load())
         break;
-      writeAtomically(dir.filePath(name), QCborValue(QCborMap::fromJsonObject(run.data)).toCbor());
+      // The run document in CBOR (RFC 8949), nlohmann's binary form of the same JSON value.
+      const std::vector<std::uint8_t> cbor = twin::RunJson::to_cbor(
+        run.result ? twin::writeRunDocument(*run.result) : twin::RunJson::object());
+      writeAtomically(dir.filePath(name),
+                      QByteArray(reinterpret_cast<const char*>(cbor.data()),
+                                 static_cast<qsizetype>(cbor.size())));
       writtenNow << name;
     }
-    run.data = QJsonObject{ { kDataFileKey, name } };
+    run.result.reset();
+    run.resultFile = name;
   }
   copy.viewSettings[kOriginalKey] = originalPath;
 
@@ -375,7 +379,7 @@ RecoveryFiles::Recovered RecoveryFiles::read(const QString& setFolder,
 {
   const QString path = projectFileIn(setFolder);
   Recovered out;
-  out.project = readProjectFile(path);
+  out.project = readProjectFile(path, true);
   out.originalPath = out.project.viewSettings.value(kOriginalKey).toString();
   out.project.viewSettings.remove(kOriginalKey);
   const QDir dir(setFolder);
@@ -384,22 +388,36 @@ RecoveryFiles::Recovered RecoveryFiles::read(const QString& setFolder,
   {
     if (progress)
       progress(static_cast<double>(i) / std::max<qsizetype>(runs.size(), 1));
-    const QString name = runs[i].data.value(kDataFileKey).toString();
+    const QString name = runs[i].resultFile;
     if (name.isEmpty())
-      continue; // data kept in the project file itself
+      continue; // result kept in the project file itself
     QFile file(dir.filePath(name));
     if (!file.open(QIODevice::ReadOnly))
       fail(file.fileName(),
            QStringLiteral("the data of run \"%1\" cannot be read").arg(runs[i].name),
            file.errorString());
-    QCborParserError error{};
-    const QCborValue value = QCborValue::fromCbor(file.readAll(), &error);
-    if (error.error != QCborError::NoError || !value.isMap())
+    const QByteArray bytes = file.readAll();
+    try
+    {
+      const twin::RunJson document = twin::RunJson::from_cbor(bytes.begin(), bytes.end());
+      auto result = std::make_shared<const twin::RunResult>(twin::readRunDocument(document));
+      if (QString::fromStdString(twin::analysisOf(*result)) != runs[i].analysis)
+        throw twin::RunDocumentError("/analysis: not the run's analysis");
+      runs[i].result = std::move(result);
+    }
+    catch (const twin::RunDocumentError& e)
+    {
       fail(file.fileName(),
            QStringLiteral("the data of run \"%1\" is damaged").arg(runs[i].name),
-           error.error != QCborError::NoError ? error.errorString()
-                                              : QStringLiteral("not a table of values"));
-    runs[i].data = value.toMap().toJsonObject();
+           QString::fromUtf8(e.what()));
+    }
+    catch (const nlohmann::json::exception&)
+    {
+      fail(file.fileName(),
+           QStringLiteral("the data of run \"%1\" is damaged").arg(runs[i].name),
+           QStringLiteral("not a run document in CBOR"));
+    }
+    runs[i].resultFile.clear();
     runs[i].storageKey = name.mid(4).chopped(5); // run-KEY.cbor
   }
   if (progress)

@@ -257,7 +257,7 @@ void SimulationPanel::run()
   m_status->setText(tr("Running %1 ...").arg(kind->name));
   m_run->setEnabled(false);
   m_cancel->setEnabled(true);
-  m_job.start<QJsonObject>(
+  m_job.start<twin::RunResult>(
     [run = kind->run, rotor = m_document->rotor(), p](const JobContext& job)
     {
       AnalysisContext ctx;
@@ -272,7 +272,7 @@ void SimulationPanel::run()
         throw JobCancelled();
       }
     },
-    [this](QJsonObject data) { finished(std::move(data)); },
+    [this](twin::RunResult result) { finished(std::move(result)); },
     [this](const QString& error)
     {
       jobEnded();
@@ -295,22 +295,21 @@ void SimulationPanel::jobEnded()
   Q_EMIT runningChanged(false);
 }
 
-void SimulationPanel::finished(QJsonObject data)
+void SimulationPanel::finished(twin::RunResult result)
 {
   jobEnded();
   m_progress->setValue(1000);
-  RunRecord record;
-  record.analysis = m_runningKind;
+  const double computeMs = std::visit([](const auto& r) { return r.computeMs; }, result);
+  RunRecord record = runRecordOf(std::move(result));
+  Q_ASSERT(record.analysis == m_runningKind);
   record.parameters = parametersToJson(m_runningParameters);
   record.parameters[QLatin1String(kRunInputsKey)] = m_runningInputs;
-  record.data = data;
   const QDateTime now = QDateTime::currentDateTime();
   record.createdUtc = now.toUTC().toString(Qt::ISODate);
   // Told apart from the other runs of its kind by number, what differs and the time.
   record.name = distinctRunName(m_document->project().runs, m_runningKind, m_runningInputs, now);
   m_document->addRun(record);
-  m_status->setText(
-    tr("Done in %1 ms.").arg(data.value(QStringLiteral("compute_ms")).toDouble(), 0, 'f', 0));
+  m_status->setText(tr("Done in %1 ms.").arg(computeMs, 0, 'f', 0));
   Q_EMIT runFinished(m_document->project().runs.size() - 1);
 }
 

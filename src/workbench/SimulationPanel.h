@@ -65,7 +65,7 @@ Q_SIGNALS:
 
 private:
   /// The run's data arrived: it becomes a run of the project.
-  void finished(QJsonObject data);
+  void finished(twin::RunResult result);
   /// The run ended (done, failed or cancelled): Run is offered again.
   void jobEnded();
   void refreshRuns();

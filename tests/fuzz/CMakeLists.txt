@@ -28,9 +28,11 @@ foreach(parser Csv Lvm Uff ChannelMap Model Mat Wav VectorTable VectorMapping Ve
 endforeach()
 # The project file: the workbench's reader (Qt Core JSON; the embedded model through the model
 # reader above), compiled here on its own so that no GUI library is needed.
+# Runs are run documents (twin/RunDocument.cpp, headers of sim for the whirl and Eigen).
 add_executable(fuzz_project ${CMAKE_CURRENT_LIST_DIR}/FuzzProject.cpp
-  ${RT_ROOT}/src/workbench/Project.cpp)
-target_link_libraries(fuzz_project PRIVATE rotortwin_io_fuzz Qt6::Core)
+  ${RT_ROOT}/src/workbench/Project.cpp ${RT_ROOT}/src/workbench/ProjectVersion1.cpp
+  ${RT_ROOT}/src/workbench/JsonBridge.cpp ${RT_ROOT}/src/twin/RunDocument.cpp)
+target_link_libraries(fuzz_project PRIVATE rotortwin_io_fuzz Qt6::Core Eigen3::Eigen)
 target_link_options(fuzz_project PRIVATE -fsanitize=fuzzer)
 # MAT v7.3 files are read in a child process (src/io/MatIsolatedReader.h): fuzz_mat starts this
 # build of the reader program. It is built like the release one, without sanitizers: what it

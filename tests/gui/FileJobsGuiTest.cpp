@@ -196,16 +196,15 @@ private Q_SLOTS:
 
     // A long run (2 x 1.5 M samples: seconds of indented JSON) and an edit make the next save
     // long enough to cancel.
-    RunRecord run;
-    run.name = QStringLiteral("long run");
-    run.analysis = QStringLiteral("speed-control-torque"); // drawn by no view: only stored
-    QJsonArray a, b;
+    // Motor torque and keyphasor times: drawn by no view, only stored.
+    twin::SpeedControlRun longRun;
     for (int i = 0; i < 1500000; ++i)
     {
-      a.append(1e-3 * std::sin(0.001 * i) + 1e-12 * i);
-      b.append(i / 20000.0 + 1e-9);
+      longRun.motorTorqueNm.push_back(1e-3 * std::sin(0.001 * i) + 1e-12 * i);
+      longRun.keyphasorTimesS.push_back(i / 20000.0 + 1e-9);
     }
-    run.data = QJsonObject{ { QStringLiteral("a"), a }, { QStringLiteral("b"), b } };
+    RunRecord run = runRecordOf(std::move(longRun));
+    run.name = QStringLiteral("long run");
     doc()->addRun(run);
     QVERIFY(doc()->isModified());
     QTest::qWait(200);
@@ -229,7 +228,7 @@ private Q_SLOTS:
     QVERIFY(!doc()->isModified());
     const Project back = readProjectFile(path);
     QCOMPARE(back.runs.size(), doc()->project().runs.size());
-    QVERIFY(back.runs.back().data == run.data);
+    QVERIFY(*back.runs.back().result == *run.result);
 
     // A save that fails (the folder is gone) keeps the document unsaved and names the file.
     doc()->removeRun(doc()->project().runs.size() - 1);

@@ -34,6 +34,7 @@
 #include <unistd.h>
 
 using namespace rotortwin::workbench;
+namespace twin = rotortwin::twin;
 
 namespace
 {
@@ -266,7 +267,7 @@ class KillTest : public QObject
     }
     QCOMPARE(kxxOf(p), newKxx);
     QCOMPARE(p.runs.size(), m_project.runs.size());
-    QVERIFY(p.runs[0].data == m_project.runs[0].data);
+    QVERIFY(*p.runs[0].result == *m_project.runs[0].result);
     ++*newCount;
   }
 
@@ -307,19 +308,16 @@ private Q_SLOTS:
     // in a quantity the views do not draw, so the program starts as fast as on the model.
     m_project.rotor = rotortwin::model::readModelFile(kModel.toStdString());
     m_project.modelSourcePath = kModel;
-    RunRecord run;
-    run.name = QStringLiteral("recorded run");
-    run.analysis = QStringLiteral("speed-control");
-    run.createdUtc = QStringLiteral("2026-12-17T20:00:00Z");
-    QJsonArray torque, times;
+    twin::SpeedControlRun data;
+    data.sampleRateHz = 20000.0;
     for (int i = 0; i < 400000; ++i)
     {
-      torque.append(0.01 * std::sin(0.002 * i) + 1e-7 * i);
-      times.append(i / 20000.0 + 1e-9);
+      data.motorTorqueNm.push_back(0.01 * std::sin(0.002 * i) + 1e-7 * i);
+      data.keyphasorTimesS.push_back(i / 20000.0 + 1e-9);
     }
-    run.data = QJsonObject{ { QStringLiteral("sample_rate_hz"), 20000.0 },
-                            { QStringLiteral("motor_torque_nm"), torque },
-                            { QStringLiteral("keyphasor_times_s"), times } };
+    RunRecord run = runRecordOf(std::move(data));
+    run.name = QStringLiteral("recorded run");
+    run.createdUtc = QStringLiteral("2026-12-17T20:00:00Z");
     m_project.runs.append(run);
     m_projectPath = work(QStringLiteral("project.rotortwin.json"));
     writeProjectFile(m_project, m_projectPath);
@@ -466,7 +464,7 @@ private Q_SLOTS:
     QCOMPARE(kxxOf(shown), kxxOf(set->project));
     QVERIFY(kxxOf(shown) != kxxOf(m_project));
     QCOMPARE(shown.runs.size(), m_project.runs.size());
-    QVERIFY(shown.runs[0].data == m_project.runs[0].data);
+    QVERIFY(*shown.runs[0].result == *m_project.runs[0].result);
     QCOMPARE(shown.runs[0].name, m_project.runs[0].name);
     QCOMPARE(m_app->send(QStringLiteral("get modified")), QStringLiteral("ok 1"));
     QVERIFY(m_app->send(QStringLiteral("get title")).contains(QLatin1Char('*')));
@@ -525,10 +523,15 @@ private Q_SLOTS:
     QCOMPARE(m_app->send(QStringLiteral("cell 2 0 2 1.9e6")), QStringLiteral("ok"));
     QCOMPARE(m_app->send(QStringLiteral("set simAnalysis speed-control")), QStringLiteral("ok"));
     QCOMPARE(m_app->send(QStringLiteral("set simDuration 120")), QStringLiteral("ok"));
+    // 1 966 080 samples per probe (the most the panel allows is 2 000 000): at the default
+    // 2048 Hz the run of 120 s ends in about 1.3 s since its result is typed (it took longer
+    // while the job built a JSON tree of its samples), before the autosave below.
+    QCOMPARE(m_app->send(QStringLiteral("set simRate 16384")), QStringLiteral("ok"));
     QCOMPARE(m_app->send(QStringLiteral("trigger actRun")), QStringLiteral("ok"));
     QCOMPARE(m_app->send(QStringLiteral("get running")), QStringLiteral("ok 1"));
     // The run goes on for minutes; the autosave writes the edit meanwhile.
     QTRY_VERIFY_WITH_TIMEOUT(recoverySet() && kxxOf(recoverySet()->project) == 1.9e6, 120000);
+    qInfo("simulation panel: %s", qPrintable(m_app->send(QStringLiteral("get status"))));
     QCOMPARE(m_app->send(QStringLiteral("get running")), QStringLiteral("ok 1"));
     m_app->kill();
     countKill(false);

@@ -21,6 +21,7 @@
 #include "workbench/CriticalSpeedTable.h"
 #include "workbench/DiagnosisPage.h"
 #include "workbench/FaultsPanel.h"
+#include "workbench/JsonBridge.h"
 #include "workbench/LiveTuner.h"
 #include "workbench/MainWindow.h"
 #include "workbench/ModalPanel.h"
@@ -103,7 +104,8 @@ class PanelBehaviourGuiTest : public QObject
     QTest::mouseClick(group, Qt::LeftButton, Qt::NoModifier, box.center());
   }
 
-  /// Runs the simulation panel's analysis of this id (chosen with the keys, Run clicked).
+  /// Runs the simulation panel's analysis of this id (chosen with the keys, Run clicked); its
+  /// result as a run document (twin/RunDocument.h), empty when there is none.
   QJsonObject runAnalysis(const QString& id)
   {
     SimulationPanel* sim = m_window->simulationPanel();
@@ -125,7 +127,8 @@ class PanelBehaviourGuiTest : public QObject
     QTest::qWait(50);
     if (m_window->document()->project().runs.size() != before + 1)
       return {};
-    return m_window->document()->project().runs.back().data;
+    const RunRecord& run = m_window->document()->project().runs.back();
+    return run.result ? toQtJson(twin::writeRunDocument(*run.result)).toObject() : QJsonObject();
   }
 
 private Q_SLOTS:

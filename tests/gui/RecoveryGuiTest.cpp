@@ -5,6 +5,7 @@
 #include "StallProbe.h"
 #include "TestSupport.h"
 
+#include "twin/RunDocument.h"
 #include "workbench/LiveTuner.h"
 #include "workbench/MainWindow.h"
 #include "workbench/ModelEditorPanel.h"
@@ -29,6 +30,7 @@
 #include <memory>
 
 using namespace rotortwin::workbench;
+namespace twin = rotortwin::twin;
 
 namespace
 {
@@ -39,20 +41,17 @@ const QString kModel = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis.rotor.js
 /// in quantities the views do not draw (torque, keyphasor times): this is about storing them.
 RunRecord longSpeedControlRun()
 {
-  RunRecord run;
-  run.name = QStringLiteral("long run");
-  run.analysis = QStringLiteral("speed-control");
-  run.createdUtc = QStringLiteral("2026-12-17T20:00:00Z");
-  QJsonArray torque, times;
+  twin::SpeedControlRun data;
+  data.sampleRateHz = 20000.0;
+  data.durationS = 60.0;
   for (int i = 0; i < 1200000; ++i)
   {
-    torque.append(1e-2 * std::sin(0.001 * i) + 1e-9 * i);
-    times.append(i / 20000.0 + 1e-9);
+    data.motorTorqueNm.push_back(1e-2 * std::sin(0.001 * i) + 1e-9 * i);
+    data.keyphasorTimesS.push_back(i / 20000.0 + 1e-9);
   }
-  run.data = QJsonObject{ { QStringLiteral("sample_rate_hz"), 20000.0 },
-                          { QStringLiteral("duration_s"), 60.0 },
-                          { QStringLiteral("motor_torque_nm"), torque },
-                          { QStringLiteral("keyphasor_times_s"), times } };
+  RunRecord run = runRecordOf(std::move(data));
+  run.name = QStringLiteral("long run");
+  run.createdUtc = QStringLiteral("2026-12-17T20:00:00Z");
   return run;
 }
 
@@ -170,7 +169,7 @@ private Q_SLOTS:
     ProjectDocument::discardRecovery();
     const RunRecord run = longSpeedControlRun();
     const qint64 runJsonBytes =
-      QJsonDocument(run.data).toJson(QJsonDocument::Compact).size(); // about 40 MB
+      static_cast<qint64>(twin::writeRunDocument(*run.result).dump().size()); // about 40 MB
     doc()->addRun(run);
     QVERIFY(doc()->isModified());
     // Let the views take the new run in first: the probe below is to see the autosave only.
@@ -222,7 +221,7 @@ private Q_SLOTS:
     const RecoveryFiles::Recovered set = RecoveryFiles::read();
     QCOMPARE(set.project.rotor.bearings[0].coefficients[0].kxxNPerM, 3.1e6);
     QCOMPARE(set.project.runs.size(), doc()->project().runs.size());
-    QVERIFY(set.project.runs.back().data == run.data);
+    QVERIFY(*set.project.runs.back().result == *run.result);
     QCOMPARE(set.project.runs.back().name, run.name);
     QCOMPARE(set.project.logs.size(), doc()->project().logs.size());
 
@@ -231,7 +230,7 @@ private Q_SLOTS:
     QVERIFY(m_window->offerRecovery(true));
     QCOMPARE(kxx0(), 3.1e6);
     QCOMPARE(doc()->project().runs.size(), before.runs.size());
-    QVERIFY(doc()->project().runs.back().data == run.data);
+    QVERIFY(*doc()->project().runs.back().result == *run.result);
     QCOMPARE(doc()->project().logs.size(), before.logs.size());
     QVERIFY(doc()->isModified());
     QVERIFY(m_window->isWindowModified());

@@ -238,13 +238,15 @@ private Q_SLOTS:
     QVERIFY2(sim->statusText().startsWith(QStringLiteral("Done")), qPrintable(sim->statusText()));
     const auto& run = m_window->document()->project().runs.back();
     QCOMPARE(run.analysis, QStringLiteral("speed-control"));
-    qInfo("speed-control run: %.0f ms, final speed %.1f rpm, basis %d",
-          run.data.value(QStringLiteral("compute_ms")).toDouble(),
-          run.data.value(QStringLiteral("final_speed_rpm")).toDouble(),
-          run.data.value(QStringLiteral("lateral_basis_size")).toInt());
+    const auto* result = runResultAs<twin::SpeedControlRun>(run);
+    QVERIFY(result);
+    qInfo("speed-control run: %.0f ms, final speed %.1f rpm, basis %zu",
+          result->computeMs,
+          result->finalSpeedRpm,
+          result->lateralBasisSize);
     // A PI loop on the drive inertia is type 2: it follows a ramp without steady error, and 1 s
     // after the ramp (5 closed-loop time constants at 2 Hz) the speed is within 1 % of 2700 rpm.
-    QVERIFY(std::abs(run.data.value(QStringLiteral("final_speed_rpm")).toDouble() - 2700.0) < 27.0);
+    QVERIFY(std::abs(result->finalSpeedRpm - 2700.0) < 27.0);
 
     // Time traces: six probe traces of the run and its shaft speed on the right axis.
     auto* trace = qobject_cast<views::TimeTraceView*>(m_window->chartView(MainWindow::TimeTab));

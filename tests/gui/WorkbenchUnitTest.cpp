@@ -64,10 +64,12 @@ private Q_SLOTS:
     p.logs.append(log);
     p.modes.append(
       { QStringLiteral("hammer 2"), QStringLiteral("X1"), 36.042, 0.014847, 16.0, 8.2052e5, 0.0 });
-    RunRecord run;
+    twin::UnbalanceRun sweep;
+    sweep.speedsRpm = { 0.0, 1200.0 };
+    sweep.probes = { { "X1", { 0.0, 2.5e-5 }, { 0.0, 97.25 }, { -3.0e-6, 2.4e-5 } } };
+    sweep.operatingSpeedRpm = 1.5;
+    RunRecord run = runRecordOf(sweep);
     run.name = QStringLiteral("sweep");
-    run.analysis = QStringLiteral("unbalance");
-    run.data[QStringLiteral("x")] = 1.5;
     p.runs.append(run);
     p.viewSettings[QStringLiteral("view_tab")] = 3;
 
@@ -88,7 +90,9 @@ private Q_SLOTS:
     QCOMPARE(q.modes.size(), 1);
     QCOMPARE(q.modes[0].naturalFrequencyHz, 36.042);
     QCOMPARE(q.runs.size(), 1);
-    QCOMPARE(q.runs[0].data.value(QStringLiteral("x")).toDouble(), 1.5);
+    QCOMPARE(runResultAs<twin::UnbalanceRun>(q.runs[0])->operatingSpeedRpm, 1.5);
+    QVERIFY(*q.runs[0].result == *run.result);
+    QCOMPARE(q.runs[0].analysis, QStringLiteral("unbalance"));
     QCOMPARE(q.viewSettings.value(QStringLiteral("view_tab")).toInt(), 3);
   }
 

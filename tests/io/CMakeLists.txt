@@ -12,9 +12,12 @@ rotortwin_add_test(NAME io_channelmap_test SOURCES ChannelMapTest.cpp LIBS rotor
   LABELS unit)
 # The corpus replay also takes the project file: the workbench's reader is compiled in here
 # (it needs only Qt Core), so that the replay runs in builds without the GUI layers.
+# Its runs are run documents (twin/RunDocument.cpp, in rotortwin_twin).
 rotortwin_add_test(NAME io_fuzz_corpus_test SOURCES FuzzCorpusReplayTest.cpp
-  ${PROJECT_SOURCE_DIR}/src/workbench/Project.cpp LIBS rotortwin_io rotortwin_model Qt6::Core
-  LABELS unit)
+  ${PROJECT_SOURCE_DIR}/src/workbench/Project.cpp
+  ${PROJECT_SOURCE_DIR}/src/workbench/ProjectVersion1.cpp
+  ${PROJECT_SOURCE_DIR}/src/workbench/JsonBridge.cpp
+  LIBS rotortwin_io rotortwin_model rotortwin_twin Qt6::Core LABELS unit)
 rotortwin_add_test(NAME io_measured_vectors_test SOURCES MeasuredVectorsFileTest.cpp
   LIBS rotortwin_io LABELS unit)
 rotortwin_add_test(NAME io_atomic_file_test SOURCES AtomicFileTest.cpp LIBS rotortwin_io

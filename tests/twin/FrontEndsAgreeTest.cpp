@@ -13,13 +13,17 @@
 #include "model/ModelFile.h"
 #include "twin/Comparison.h"
 #include "twin/ModeIdentification.h"
+#include "twin/RunDocument.h"
 #include "twin/TwinDiagnosis.h"
+#include "workbench/AnalysisJobs.h"
 #include "workbench/LogLoader.h"
 #include "workbench/MeasurementSummary.h"
 #include "workbench/ModalPanel.h"
+#include "workbench/Project.h"
 
 #include <nlohmann/json.hpp>
 
+#include <QTemporaryDir>
 #include <QtTest>
 
 using namespace rotortwin;
@@ -264,6 +268,113 @@ private Q_SLOTS:
         best = std::min(best, std::abs(row.frequencyHz - expected));
       QVERIFY2(best <= 0.01 * expected, qPrintable(QString::number(expected)));
     }
+  }
+
+  /// Issue 10 item 2: `rotortwin-cli modal|campbell|critical-speeds --json` prints a run
+  /// document; read by the workbench's project code as a run (readRunDocumentFile, what opening
+  /// a CLI result does) it equals the run the simulation panel's job makes of the same analysis
+  /// on the shipped model (AnalysisJobs: the same library calls on the same speeds), and the
+  /// workbench's run written out reads back in the CLI's format. Modes and the Campbell diagram
+  /// to the last bit but for the wall time; critical speeds within 0.02 rpm (both searches stop
+  /// within sim::CriticalSpeedOptions::toleranceRpm = 0.01 rpm of the root).
+  void cliResultsOpenAsTheWorkbenchsRuns_data()
+  {
+    QTest::addColumn<QString>("analysis");
+    QTest::addColumn<QStringList>("cli");
+    QTest::newRow("modes") << QStringLiteral("modes")
+                           << QStringList{ QStringLiteral("modal"),       kModel,
+                                           QStringLiteral("--speed-rpm"), QStringLiteral("1200"),
+                                           QStringLiteral("--modes"),     QStringLiteral("8"),
+                                           QStringLiteral("--json") };
+    QTest::newRow("campbell") << QStringLiteral("campbell")
+                              << QStringList{
+                                   QStringLiteral("campbell"),     kModel,
+                                   QStringLiteral("--speeds-rpm"), QStringLiteral("0:6000:101"),
+                                   QStringLiteral("--orders"),     QStringLiteral("1,2"),
+                                   QStringLiteral("--modes"),      QStringLiteral("8"),
+                                   QStringLiteral("--json")
+                                 };
+    QTest::newRow("critical-speeds")
+      << QStringLiteral("critical-speeds")
+      << QStringList{ QStringLiteral("critical-speeds"), kModel,
+                      QStringLiteral("--max-rpm"),       QStringLiteral("6000"),
+                      QStringLiteral("--orders"),        QStringLiteral("1,2"),
+                      QStringLiteral("--modes"),         QStringLiteral("8"),
+                      QStringLiteral("--json") };
+  }
+
+  void cliResultsOpenAsTheWorkbenchsRuns()
+  {
+    QFETCH(QString, analysis);
+    QFETCH(QStringList, cli);
+    const test::CliRun r = test::runCli(kCli, cli);
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("cli-run.json"));
+    {
+      QFile file(path);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write(r.out);
+    }
+    const RunRecord opened = readRunDocumentFile(path, QStringLiteral("from the CLI"));
+    QCOMPARE(opened.analysis, analysis);
+    QCOMPARE(opened.name, QStringLiteral("from the CLI"));
+
+    // The workbench's job with the panel's settings for the same analysis: 0 to 6000 rpm, 101
+    // speeds, 8 modes, the operating speed 1200 rpm; its critical speeds are of orders 1 and 2.
+    const model::Rotor rotor = model::readModelFile(kModel.toStdString());
+    AnalysisParameters p;
+    p.speedFromRpm = 0.0;
+    p.speedToRpm = 6000.0;
+    p.speedCount = 101;
+    p.operatingSpeedRpm = 1200.0;
+    p.modeCount = 8;
+    const AnalysisKind* kind = findAnalysis(analysis);
+    QVERIFY(kind);
+    twin::RunResult gui = kind->run(rotor, p, AnalysisContext{});
+    twin::RunResult cliRun = *opened.result;
+    // The wall times differ; everything else is the library's numbers.
+    std::visit([](auto& g) { g.computeMs = 0.0; }, gui);
+    std::visit([](auto& c) { c.computeMs = 0.0; }, cliRun);
+    auto criticalOf = [](twin::RunResult& run) -> std::vector<twin::RunCriticalSpeed>*
+    {
+      if (auto* c = std::get_if<twin::CampbellRun>(&run))
+        return &c->criticalSpeeds;
+      if (auto* c = std::get_if<twin::CriticalSpeedsRun>(&run))
+        return &c->criticalSpeeds;
+      return nullptr;
+    };
+    if (auto* guiSpeeds = criticalOf(gui))
+    {
+      auto* cliSpeeds = criticalOf(cliRun);
+      QVERIFY(cliSpeeds);
+      QVERIFY(guiSpeeds->size() >= 4); // 1x and 2x, forward and backward, below 6000 rpm
+      QCOMPARE(cliSpeeds->size(), guiSpeeds->size());
+      for (std::size_t i = 0; i < guiSpeeds->size(); ++i)
+      {
+        const twin::RunCriticalSpeed& g = (*guiSpeeds)[i];
+        twin::RunCriticalSpeed& c = (*cliSpeeds)[i];
+        QVERIFY2(std::abs(c.speedRpm - g.speedRpm) <= 0.02,
+                 qPrintable(QStringLiteral("critical %1: CLI %2 rpm, workbench %3 rpm")
+                              .arg(i)
+                              .arg(c.speedRpm, 0, 'f', 4)
+                              .arg(g.speedRpm, 0, 'f', 4)));
+        QCOMPARE(c.order, g.order);
+        QCOMPARE(c.track, g.track);
+        QCOMPARE(twin::whirlName(c.whirl), twin::whirlName(g.whirl));
+        RT_COMPARE_REL(c.dampedFrequencyHz, g.dampedFrequencyHz, 1e-5);
+        c = g; // compared; the rest of the run must be equal to the bit
+      }
+    }
+    QVERIFY2(
+      cliRun == gui,
+      qPrintable(QStringLiteral("the CLI's %1 run differs from the workbench's").arg(analysis)));
+
+    // And the other way round: the workbench's run as a document reads back as the same run.
+    RunRecord workbenchRun = runRecordOf(gui);
+    const twin::RunResult back =
+      twin::readRunDocumentText(runDocumentJson(workbenchRun).toStdString(), "exported.json");
+    QVERIFY(back == gui);
   }
 };
 
