@@ -4648,6 +4648,66 @@ Den vises i Spektrum-visningen.</translation>
         <translation>Fjern kjøring</translation>
     </message>
     <message>
+        <source>Open run...</source>
+        <translation>Åpne kjøring...</translation>
+    </message>
+    <message>
+        <source>Export run...</source>
+        <translation>Eksporter kjøring...</translation>
+    </message>
+    <message>
+        <source>Add a run from a run document: the JSON answer of rotortwin-cli modal, campbell or critical-speeds, or a run exported here</source>
+        <translation>Legg til en kjøring fra et kjøringsdokument: JSON-svaret fra rotortwin-cli modal, campbell eller critical-speeds, eller en kjøring eksportert her</translation>
+    </message>
+    <message>
+        <source>Save the selected run as a run document, which rotortwin-cli and other projects read</source>
+        <translation>Lagre den valgte kjøringen som et kjøringsdokument, som rotortwin-cli og andre prosjekter leser</translation>
+    </message>
+    <message>
+        <source>Open a run</source>
+        <translation>Åpne en kjøring</translation>
+    </message>
+    <message>
+        <source>Run documents (*.json);;All files (*)</source>
+        <translation>Kjøringsdokumenter (*.json);;Alle filer (*)</translation>
+    </message>
+    <message>
+        <source>Select the run to export in the list.</source>
+        <translation>Velg kjøringen som skal eksporteres, i listen.</translation>
+    </message>
+    <message>
+        <source>Export run</source>
+        <translation>Eksporter kjøring</translation>
+    </message>
+    <message>
+        <source>Run documents (*.json)</source>
+        <translation>Kjøringsdokumenter (*.json)</translation>
+    </message>
+    <message>
+        <source>Reading %1 ...</source>
+        <translation>Leser %1 ...</translation>
+    </message>
+    <message>
+        <source>Run not opened: %1</source>
+        <translation>Kjøringen ble ikke åpnet: %1</translation>
+    </message>
+    <message>
+        <source>Opened %1 as a run.</source>
+        <translation>Åpnet %1 som en kjøring.</translation>
+    </message>
+    <message>
+        <source>Writing %1 ...</source>
+        <translation>Skriver %1 ...</translation>
+    </message>
+    <message>
+        <source>Run not exported: %1</source>
+        <translation>Kjøringen ble ikke eksportert: %1</translation>
+    </message>
+    <message>
+        <source>Exported %1 to %2.</source>
+        <translation>Eksporterte %1 til %2.</translation>
+    </message>
+    <message>
         <location filename="../src/workbench/SimulationPanel.cpp" line="118"/>
         <source>Analysis:</source>
         <translation>Analyse:</translation>

@@ -8,6 +8,8 @@
 #include <QComboBox>
 #include <QDateTime>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -16,6 +18,7 @@
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSaveFile>
 #include <QSpinBox>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
@@ -43,6 +46,8 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   , m_rate(new QDoubleSpinBox(this))
   , m_run(new QPushButton(QIcon(QStringLiteral(":/icons/run.svg")), tr("&Run"), this))
   , m_cancel(new QPushButton(QIcon(QStringLiteral(":/icons/cancel.svg")), tr("Cancel"), this))
+  , m_openRun(new QPushButton(tr("Open run..."), this))
+  , m_exportRun(new QPushButton(tr("Export run..."), this))
   , m_progress(new QProgressBar(this))
   , m_status(new QLabel(this))
   , m_runs(new QListWidget(this))
@@ -143,7 +148,18 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   layout->addWidget(m_status);
   layout->addWidget(new QLabel(tr("Runs:"), this));
   layout->addWidget(m_runs, 1);
+  auto* runButtons = new QHBoxLayout;
+  runButtons->addWidget(m_openRun);
+  runButtons->addWidget(m_exportRun);
+  runButtons->addStretch(1);
+  layout->addLayout(runButtons);
   layout->addWidget(remove, 0, Qt::AlignRight);
+  m_openRun->setObjectName(QStringLiteral("simOpenRun"));
+  m_exportRun->setObjectName(QStringLiteral("simExportRun"));
+  m_openRun->setToolTip(tr("Add a run from a run document: the JSON answer of rotortwin-cli "
+                           "modal, campbell or critical-speeds, or a run exported here"));
+  m_exportRun->setToolTip(tr("Save the selected run as a run document, which rotortwin-cli and "
+                             "other projects read"));
 
   connect(m_analysis, &QComboBox::currentIndexChanged, this, &SimulationPanel::updateRows);
   connect(m_profile, &QComboBox::currentIndexChanged, this, &SimulationPanel::updateRows);
@@ -176,6 +192,32 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
           });
   connect(
     remove, &QPushButton::clicked, this, [this] { m_document->removeRun(m_runs->currentRow()); });
+  connect(m_openRun,
+          &QPushButton::clicked,
+          this,
+          [this]
+          {
+            const QString path = QFileDialog::getOpenFileName(
+              this, tr("Open a run"), QString(), tr("Run documents (*.json);;All files (*)"));
+            if (!path.isEmpty())
+              openRunFile(path);
+          });
+  connect(m_exportRun,
+          &QPushButton::clicked,
+          this,
+          [this]
+          {
+            const int row = m_runs->currentRow();
+            if (row < 0 || row >= m_document->project().runs.size())
+            {
+              m_status->setText(tr("Select the run to export in the list."));
+              return;
+            }
+            const QString path = QFileDialog::getSaveFileName(
+              this, tr("Export run"), QString(), tr("Run documents (*.json)"));
+            if (!path.isEmpty())
+              exportRun(row, path);
+          });
   refreshRuns();
 }
 
@@ -311,6 +353,53 @@ void SimulationPanel::finished(twin::RunResult result)
   m_document->addRun(record);
   m_status->setText(tr("Done in %1 ms.").arg(computeMs, 0, 'f', 0));
   Q_EMIT runFinished(m_document->project().runs.size() - 1);
+}
+
+bool SimulationPanel::openRunFile(const QString& path)
+{
+  const QString name = QFileInfo(path).completeBaseName();
+  const auto outcome = runWithProgressDialog<RunRecord>(
+    this,
+    tr("Reading %1 ...").arg(QFileInfo(path).fileName()),
+    [path, name](const JobContext&) { return readRunDocumentFile(path, name); });
+  if (!outcome.value)
+  {
+    if (!outcome.cancelled)
+      m_status->setText(tr("Run not opened: %1").arg(outcome.error));
+    return false;
+  }
+  m_document->addRun(*outcome.value);
+  m_status->setText(tr("Opened %1 as a run.").arg(QFileInfo(path).fileName()));
+  Q_EMIT runFinished(m_document->project().runs.size() - 1);
+  return true;
+}
+
+bool SimulationPanel::exportRun(int index, const QString& path)
+{
+  if (index < 0 || index >= m_document->project().runs.size())
+    return false;
+  const RunRecord run = m_document->project().runs[index]; // shares the result
+  const auto outcome = runWithProgressDialog<bool>(
+    this,
+    tr("Writing %1 ...").arg(QFileInfo(path).fileName()),
+    [run, path](const JobContext& job)
+    {
+      const QByteArray bytes = runDocumentJson(run);
+      job.throwIfCancelled();
+      QSaveFile file(path);
+      if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
+        throw std::runtime_error(
+          (path + QStringLiteral(": cannot write: ") + file.errorString()).toStdString());
+      return true;
+    });
+  if (!outcome.value)
+  {
+    if (!outcome.cancelled)
+      m_status->setText(tr("Run not exported: %1").arg(outcome.error));
+    return false;
+  }
+  m_status->setText(tr("Exported %1 to %2.").arg(run.name, QFileInfo(path).fileName()));
+  return true;
 }
 
 void SimulationPanel::refreshRuns()

@@ -1,7 +1,9 @@
 #pragma once
 /// Simulation panel: choose an analysis and its parameters, Run it on a worker thread with a
 /// progress bar and Cancel; finished runs are listed (named, renamable, removable) and checked
-/// runs are drawn together in the views for comparison.
+/// runs are drawn together in the views for comparison. A run document (docs/run-format.md:
+/// `rotortwin-cli modal|campbell|critical-speeds --json`, or a run exported here) opens as a
+/// run, and a run is exported as one.
 
 #include "workbench/AnalysisJobs.h"
 #include "workbench/JobRunner.h"
@@ -38,6 +40,15 @@ public:
   QPushButton* runButton() const { return m_run; }
   QPushButton* cancelButton() const { return m_cancel; }
   QListWidget* runList() const { return m_runs; }
+  QPushButton* openRunButton() const { return m_openRun; }
+  QPushButton* exportRunButton() const { return m_exportRun; }
+  /// Reads the run document at `path` on a worker (a progress dialog with Cancel after 300 ms)
+  /// and adds it as a run named after the file; false, with the reason naming the file and the
+  /// field in the status line, when it cannot be read.
+  bool openRunFile(const QString& path);
+  /// Writes the run at `index` as a run document to `path` (atomically, on a worker); false
+  /// with the reason in the status line.
+  bool exportRun(int index, const QString& path);
   /// Speed-control settings (object names simProfile, simReferenceSpeed, simRampFrom,
   /// simRampTo, simRampTime, simKp, simKi, simDuration, simRate).
   QComboBox* profileCombo() const { return m_profile; }
@@ -91,6 +102,8 @@ private:
   QFormLayout* m_form = nullptr;
   QPushButton* m_run;
   QPushButton* m_cancel;
+  QPushButton* m_openRun;
+  QPushButton* m_exportRun;
   QProgressBar* m_progress;
   QLabel* m_status;
   QListWidget* m_runs;

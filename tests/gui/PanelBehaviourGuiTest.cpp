@@ -52,6 +52,7 @@
 #include <QStyleOptionGroupBox>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QTemporaryDir>
 #include <QTranslator>
 #include <QUndoStack>
 
@@ -147,6 +148,46 @@ private Q_SLOTS:
     QVERIFY(m_window->openModel(kModel, true));
     QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     QVERIFY2(m_window->liveResult().error.empty(), m_window->liveResult().error.c_str());
+  }
+
+  /// A run exported from the simulation panel opens again as a run (a run document, as
+  /// rotortwin-cli writes it): the same result, listed and drawn in the critical-speed table
+  /// under the file's name; a document with a field missing is refused naming the file and the
+  /// field, and adds nothing.
+  void runExportedAndOpenedAgainIsTheSameRun()
+  {
+    QVERIFY2(!runAnalysis(QStringLiteral("critical-speeds")).isEmpty(),
+             qPrintable(m_window->simulationPanel()->statusText()));
+    SimulationPanel* sim = m_window->simulationPanel();
+    const auto& runs = m_window->document()->project().runs;
+    const RunRecord original = runs.back();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("critical.json"));
+    QVERIFY2(sim->exportRun(runs.size() - 1, path), qPrintable(sim->statusText()));
+    QVERIFY(sim->openRunFile(path));
+    QCOMPARE(runs.back().name, QStringLiteral("critical"));
+    QVERIFY(*runs.back().result == *original.result);
+    QCOMPARE(sim->runList()->count(), runs.size());
+    int rows = 0;
+    for (const CriticalSpeedRow& r : m_window->criticalSpeedTable()->rows())
+      rows += r.source == QLatin1String("critical") ? 1 : 0;
+    QCOMPARE(rows, int(std::get<twin::CriticalSpeedsRun>(*original.result).criticalSpeeds.size()));
+
+    twin::RunJson doc = twin::writeRunDocument(*original.result);
+    doc["critical_speeds"][0].erase("damping_ratio");
+    const QString broken = dir.filePath(QStringLiteral("broken.json"));
+    {
+      QFile file(broken);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write(QByteArray::fromStdString(doc.dump()));
+    }
+    const auto before = runs.size();
+    QVERIFY(!sim->openRunFile(broken));
+    QCOMPARE(runs.size(), before);
+    QVERIFY2(
+      sim->statusText().contains(QStringLiteral("broken.json")) &&
+        sim->statusText().contains(QStringLiteral("/critical_speeds/0/damping_ratio: missing")),
+      qPrintable(sim->statusText()));
   }
 
   void criticalSpeedsShowInASortableCopyableTable()
