@@ -1,19 +1,19 @@
 #!/usr/bin/env bash
-# Set up a Debian 12 machine, build the release preset and run every test through ctest (what CI
-# runs). GUI and render tests need a display: the release suite runs inside one Xvfb server.
+# Set up a Debian 12 machine, build the release preset and run every test through ctest, then
+# the sanitizer pass (what CI runs). GUI and render tests need a display: the release suite runs
+# inside one Xvfb server.
 #
-#   ./scripts/test.sh [CTEST ARGS]     release build and the whole suite
-#   ./scripts/test.sh --with-sanitizers [CTEST ARGS]
-#                                      the same, then the sanitizer pass below (CTEST ARGS
-#                                      apply to both)
+#   ./scripts/test.sh [CTEST ARGS]     release build and the whole suite, then the sanitizer
+#                                      pass below (CTEST ARGS apply to both)
+#   ./scripts/test.sh --release-only [CTEST ARGS]
+#                                      only the release build and suite
 #   ./scripts/test.sh --sanitizers [CTEST ARGS]
 #                                      only the sanitizer pass: the `asan` preset (-O1 -g1 with
 #                                      AddressSanitizer, LeakSanitizer and UndefinedBehavior-
 #                                      Sanitizer, without the GUI layers and the benchmark) and
-#                                      every suite it builds (labels unit and data)
-#
-# The sanitizer pass is not yet part of the default (CI) run until it has been measured in full
-# on a cold build (see README, Builds).
+#                                      the suites listed in sanitizer_suites below
+#                                      (ROTORTWIN_SANITIZER_SUITES=all: every non-GUI suite)
+#   ./scripts/test.sh --with-sanitizers  the same as no option (kept for old habits)
 #
 # Both builds go through ccache when it is installed (CCACHE_DIR is honoured), so a CI machine
 # that keeps its cache rebuilds only what changed.
@@ -27,29 +27,59 @@ if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
 
+# The suites of the sanitizer pass in CI: the readers (every io suite but the CLI's and the
+# corpus replay), the signal layer and modal identification, i.e. what parses outside input or
+# indexes raw sample buffers, on top of the model, signal and io libraries only. Measured on a
+# cold cache (no ccache hits): building them about 20 CPU-minutes, running them about 3 (about
+# 12 min on CI's 2 cores). io_fuzz_corpus_test is left out: it links the twin and sim layers (the
+# project file's run documents), and scripts/fuzz.sh replays every corpus under ASan and UBSan
+# anyway. The other non-GUI suites need the sim, twin and CLI layers, whose sanitizer build is
+# estimated at 30 CPU-minutes more and has not been run in full here yet:
+# ROTORTWIN_SANITIZER_SUITES=all runs every non-GUI suite.
+sanitizer_suites=(
+  io_mat_test io_lvm_test io_csv_test io_uff_test io_wav_test io_channelmap_test
+  io_measured_vectors_test io_atomic_file_test io_truncation_test
+  io_vector_table_test io_inconsistency_test
+  test_signal_spectrum test_signal_orbit test_signal_keyphasor test_signal_overall
+  test_signal_bearing test_signal_bearing_calibration test_signal_cwru
+  modal_synthetic_test modal_hammer_test modal_realdata_test
+)
+
 run_sanitizers() {
   # The GUI layers are not configured: their suites are not part of this pass (Qt Widgets and
   # VTK under ASan take hours on 2 cores); the benchmark is left out of the build as well.
   # -O1 rather than the `dev` preset's -O0: Eigen code unoptimised runs 10-50x slower, and -g1
   # (line tables) is all a sanitizer's stack trace needs; both keep the cold build cheap.
   cmake --preset asan "${launcher[@]}" >/dev/null
+  local targets=(--target "${sanitizer_suites[@]}")
+  local select=(-R "^($(
+    IFS='|'
+    echo "${sanitizer_suites[*]}"
+  ))\$")
+  if [ "${ROTORTWIN_SANITIZER_SUITES:-}" = all ]; then
+    targets=()
+    select=(-L "unit|data")
+  fi
   echo "test.sh: building the asan preset (CPU time below)"
-  time cmake --build --preset asan -j "$(nproc)"
-  # Every report of every process (a test, or a rotortwin-cli a test starts, whose exit code
-  # the test may expect to be non-zero) is written to a file here, and any file fails the pass.
+  time cmake --build --preset asan -j "$(nproc)" "${targets[@]}"
+  # Every AddressSanitizer and LeakSanitizer report of every process (a test, or a rotortwin-cli
+  # a test starts, whose exit code the test may expect to be non-zero) is written to a file
+  # here, and any file fails the pass. UndefinedBehaviorSanitizer (GCC's runtime beside ASan
+  # writes its reports to stderr whatever log_path says) stops the process at its first report
+  # with exit code 66, which no test expects of a program.
   local reports=$PWD/build/asan/sanitizer-reports
   rm -rf "$reports"
   mkdir -p "$reports"
   # detect_leaks: LeakSanitizer at exit (suppressions: library singletons only, each with its
-  # reason). halt_on_error: the first UB report stops the process.
-  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:log_path=$reports/asan"
+  # reason).
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:log_path=$reports/asan:log_exe_name=1"
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
-  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:exitcode=66"
   # QtTest's own watchdog (300 s by default) is moved out of the way of ctest's TIMEOUT.
   export QTEST_FUNCTION_TIMEOUT=86400000
   local status=0
   echo "test.sh: the suites under the sanitizers (CPU time below)"
-  time (cd build/asan && ctest --output-on-failure -j "$(nproc)" -L "unit|data" "$@") || status=$?
+  time (cd build/asan && ctest --output-on-failure -j "$(nproc)" "${select[@]}" "$@") || status=$?
   local report
   for report in "$reports"/*; do
     [ -e "$report" ] || continue
@@ -63,7 +93,7 @@ run_sanitizers() {
   return "$status"
 }
 
-mode=release
+mode=all
 case "${1:-}" in
   --sanitizers) mode=sanitizers; shift ;;
   --with-sanitizers) mode=all; shift ;;
