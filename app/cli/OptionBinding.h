@@ -16,7 +16,8 @@ namespace rotortwin::cli
 {
 
 /// What `--help` shows as the value of a row: N for a whole number, N,N,... for a list, the
-/// unit in capitals for a number with a plain unit ("HZ", "S", "DB"), X otherwise, TEXT for text.
+/// unit in capitals for a number with a plain unit ("HZ", "S", "DB"), X otherwise, a text's
+/// fixed values ("peak|halfpower|...", which the completion offers) or TEXT for free text.
 template<class Options>
 std::string placeholderOf(const twin::OptionField<Options>& field)
 {
@@ -27,7 +28,7 @@ std::string placeholderOf(const twin::OptionField<Options>& field)
       if constexpr (std::is_same_v<T, bool>)
         return "true|false";
       else if constexpr (std::is_same_v<T, std::string>)
-        return "TEXT";
+        return field.choices.empty() ? std::string("TEXT") : std::string(field.choices);
       else if constexpr (std::is_same_v<T, std::vector<int>>)
         return "N,N,...";
       else if constexpr (std::is_same_v<T, int>)

@@ -53,6 +53,9 @@ struct OptionField
   Member member;
   double minimum = -std::numeric_limits<double>::infinity(); ///< numbers and list elements
   double maximum = std::numeric_limits<double>::infinity();
+  /// For a text: its fixed values, '|'-separated ("peak|halfpower"), which the CLI shows as the
+  /// value and its completion offers; empty for free text.
+  std::string_view choices = {};
 };
 
 template<class Options>

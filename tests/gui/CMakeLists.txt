@@ -35,9 +35,16 @@ include(recovery.cmake)
 include(live.cmake)
 include(measured.cmake)
 
-# These tests need the active window (shortcuts go to it): under one shared Xvfb (scripts/test.sh
-# runs ctest -j inside one server) two of them at once take focus from each other, so they run
-# one at a time. Seen: LivePanelGuiTest's qWaitForWindowActive failed beside WorkbenchGuiTest.
+# Every test that shows a window on the shared Xvfb (scripts/test.sh runs ctest -j inside one
+# server) runs one at a time: the tests that need the active window (shortcuts go to it) lose
+# it to any other window that appears, including the real program KillTest starts. Seen:
+# LivePanelGuiTest's qWaitForWindowActive failed beside WorkbenchGuiTest; on a clean clone
+# NorwegianScreensGuiTest (window not active, Balancing window not shown) and RecoveryGuiTest
+# (no recovery file within its wait) failed beside KillTest and passed alone. The first-paint
+# guard starts a server of its own and is not in the list.
 set_tests_properties(WorkbenchGuiTest FaultsPanelTest BalancingPanelGuiTest PanelBehaviourGuiTest
-                     RecoveryGuiTest LivePanelGuiTest NorwegianScreensGuiTest
+                     RecoveryGuiTest LivePanelGuiTest NorwegianScreensGuiTest KillTest
+                     FileJobsGuiTest ShaftTabGuiTest ReportViewsGuiTest LogImportGuiTest
+                     LogImportWorkerGuiTest MeasuredRunUpGuiTest
+                     LiveShaftViewTest LiveSoundInputTest
                      PROPERTIES RESOURCE_LOCK x11_active_window)
