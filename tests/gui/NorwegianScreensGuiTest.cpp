@@ -36,6 +36,7 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QScrollArea>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QStyle>
 #include <QStyleOptionComboBox>
@@ -225,6 +226,9 @@ private Q_SLOTS:
     QStandardPaths::setTestModeEnabled(true);
     initialiseApplication(*qobject_cast<QApplication*>(QCoreApplication::instance()));
     QDir(RecoveryFiles::root()).removeRecursively();
+    // The window and dock layout another GUI test saved in the shared test settings (ctest runs
+    // them all under one HOME) would be restored here: at 1280x800 that layout cut the dock tabs.
+    QSettings().clear();
     // As a Norwegian desktop starts it: the locale from LANG, no language in the settings.
     QCOMPARE(QLocale::system().name(), QStringLiteral("nb_NO"));
     QVERIFY(AppSettings::language().isEmpty());
