@@ -80,8 +80,14 @@ public:
   double longestRenderMs() const { return m_longestRenderMs; }
   /// Longest paint of a frame on the GUI thread [ms].
   double longestPaintMs() const { return m_longestPaintMs; }
-  /// A frame is being drawn or asked for.
+  /// A frame is being drawn or asked for. While the deflection is animated and a frame takes
+  /// longer than kFrameIntervalMs (software OpenGL on a loaded machine) this stays true.
   bool isRendering() const { return m_busy || m_wanted; }
+  /// A mark for everything set so far (camera moves, size, motion): the serial of the request
+  /// that will carry it. hasShown(mark) is true once a frame of that request or a newer one is
+  /// shown, whether or not the animation has asked for more frames since.
+  quint64 frameMark() const { return m_wanted ? m_serial + 1 : m_serial; }
+  bool hasShown(quint64 mark) const { return m_framesShown > 0 && m_shownSerial >= mark; }
   /// Why nothing is drawn (no OpenGL), empty otherwise.
   QString failure() const { return m_failure; }
   double amplitudeScale() const { return m_scale; }
