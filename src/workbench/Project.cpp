@@ -190,6 +190,15 @@ RunRecord runFromJson(const QJsonObject& o,
     fail(fileName, at + QStringLiteral("/analysis"), QStringLiteral("missing the analysis type"));
   if (version == 1)
   {
+    // A recovery set written by a build of version 1 kept each run's data in a file of its
+    // own, named by the data's one key (RecoveryFiles reads and converts it).
+    const QJsonObject data = o.value(QStringLiteral("data")).toObject();
+    if (resultFilesAllowed && data.size() == 1 &&
+        data.value(QStringLiteral("recovery_data_file")).isString())
+    {
+      r.resultFile = data.value(QStringLiteral("recovery_data_file")).toString();
+      return r;
+    }
     r.result = runResultOfVersion1(r.analysis,
                                    o.value(QStringLiteral("data")).toObject(),
                                    r.parameters,
@@ -271,7 +280,10 @@ RunRecord runRecordOf(twin::RunResult result)
   return r;
 }
 
-Project readProjectJson(const QByteArray& json, const QString& fileName, bool resultFilesAllowed)
+Project readProjectJson(const QByteArray& json,
+                        const QString& fileName,
+                        bool resultFilesAllowed,
+                        int* versionRead)
 {
   QJsonParseError parseError{};
   const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
@@ -295,6 +307,8 @@ Project readProjectJson(const QByteArray& json, const QString& fileName, bool re
          QStringLiteral("unsupported version %1 (this program reads 1 and %2)")
            .arg(version)
            .arg(kProjectVersion));
+  if (versionRead)
+    *versionRead = version;
 
   Project p;
   p.modelSourcePath = root.value(QStringLiteral("model_source")).toString();
@@ -331,13 +345,13 @@ Project readProjectJson(const QByteArray& json, const QString& fileName, bool re
   return p;
 }
 
-Project readProjectFile(const QString& path, bool resultFilesAllowed)
+Project readProjectFile(const QString& path, bool resultFilesAllowed, int* versionRead)
 {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly))
     throw ProjectError(
       (path + QStringLiteral(": cannot open: ") + file.errorString()).toStdString());
-  return readProjectJson(file.readAll(), path, resultFilesAllowed);
+  return readProjectJson(file.readAll(), path, resultFilesAllowed, versionRead);
 }
 
 RunRecord readRunDocumentFile(const QString& path, const QString& name)

@@ -122,11 +122,13 @@ public:
 /// each run's result as a run document ("result"); files of version 1 ("data" in the layout
 /// the workbench wrote then) are read and their runs converted (ProjectVersion1.h); another
 /// version is refused naming it. `resultFilesAllowed`: runs may name a recovery file instead of
-/// holding their result (RecoveryFiles only).
+/// holding their result (RecoveryFiles only: "result_file" in version 2, a "data" of the one
+/// key "recovery_data_file" in version 1); `versionRead` gets the file's version.
 QByteArray writeProjectJson(const Project& project);
 Project readProjectJson(const QByteArray& json,
                         const QString& fileName,
-                        bool resultFilesAllowed = false);
+                        bool resultFilesAllowed = false,
+                        int* versionRead = nullptr);
 
 /// A run document (`rotortwin-cli modal|campbell|critical-speeds --json`, or a run exported by
 /// the workbench) read as a run named `name`; throws ProjectError naming the file and field.
@@ -135,7 +137,9 @@ RunRecord readRunDocumentFile(const QString& path, const QString& name);
 QByteArray runDocumentJson(const RunRecord& run);
 
 /// Read a project file; throws ProjectError naming the file on any problem.
-Project readProjectFile(const QString& path, bool resultFilesAllowed = false);
+Project readProjectFile(const QString& path,
+                        bool resultFilesAllowed = false,
+                        int* versionRead = nullptr);
 /// Write atomically (QSaveFile: a temporary file beside `path`, renamed on commit), so a failed
 /// write never destroys the previous file. Throws ProjectError naming the file on failure.
 /// Written to a temporary file renamed over `path` (QSaveFile): a failure, or `cancel` set

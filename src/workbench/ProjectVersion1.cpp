@@ -143,14 +143,15 @@ QJsonObject campbellOfVersion1(const QJsonObject& data, const QString& fileName,
 
 QJsonObject criticalSpeedsOfVersion1(const QJsonObject& data,
                                      const QJsonObject& parameters,
-                                     const QString& fileName,
-                                     const QString& at)
+                                     const Version1RunPlace& place)
 {
+  const QString& fileName = place.dataFile;
+  const QString& at = place.dataAt;
   QJsonObject d;
-  const QString parametersAt =
-    at.chopped(QStringLiteral("/data").size()) + QStringLiteral("/parameters");
-  d[QStringLiteral("min_rpm")] = required(parameters, "speed_from_rpm", fileName, parametersAt);
-  d[QStringLiteral("max_rpm")] = required(parameters, "speed_to_rpm", fileName, parametersAt);
+  d[QStringLiteral("min_rpm")] =
+    required(parameters, "speed_from_rpm", place.parametersFile, place.parametersAt);
+  d[QStringLiteral("max_rpm")] =
+    required(parameters, "speed_to_rpm", place.parametersFile, place.parametersAt);
   d[QStringLiteral("orders")] = QJsonArray{ 1, 2 };
   const QJsonArray critical = criticalSpeeds(data, fileName, at);
   d[QStringLiteral("critical_speeds")] = critical;
@@ -166,13 +167,27 @@ std::shared_ptr<const twin::RunResult> runResultOfVersion1(const QString& analys
                                                            const QString& fileName,
                                                            const QString& at)
 {
+  const QString parametersAt =
+    (at.endsWith(QStringLiteral("/data")) ? at.chopped(QStringLiteral("/data").size()) : at) +
+    QStringLiteral("/parameters");
+  return runResultOfVersion1(
+    analysis, data, parameters, Version1RunPlace{ fileName, at, fileName, parametersAt });
+}
+
+std::shared_ptr<const twin::RunResult> runResultOfVersion1(const QString& analysis,
+                                                           const QJsonObject& data,
+                                                           const QJsonObject& parameters,
+                                                           const Version1RunPlace& place)
+{
+  const QString& fileName = place.dataFile;
+  const QString& at = place.dataAt;
   QJsonObject fields = data;
   if (analysis == QLatin1String("modes"))
     fields = modesOfVersion1(data, fileName, at);
   else if (analysis == QLatin1String("campbell"))
     fields = campbellOfVersion1(data, fileName, at);
   else if (analysis == QLatin1String("critical-speeds"))
-    fields = criticalSpeedsOfVersion1(data, parameters, fileName, at);
+    fields = criticalSpeedsOfVersion1(data, parameters, place);
   try
   {
     return std::make_shared<const twin::RunResult>(

@@ -25,11 +25,27 @@
 namespace rotortwin::workbench
 {
 
+/// Where a version-1 run's data and parameters stand, for the errors: a project file holds
+/// both (".../runs/N/data", ".../runs/N/parameters"); a recovery set of version 1 kept the data
+/// in a file of its own (RecoveryFiles) and the parameters in its project file.
+struct Version1RunPlace
+{
+  QString dataFile;
+  QString dataAt; ///< JSON path of the data in dataFile ("" when the file is the data)
+  QString parametersFile;
+  QString parametersAt;
+};
+
 /// Throws ProjectError naming the file and the field below `at` when a field is missing.
 std::shared_ptr<const twin::RunResult> runResultOfVersion1(const QString& analysis,
                                                            const QJsonObject& data,
                                                            const QJsonObject& parameters,
                                                            const QString& fileName,
                                                            const QString& at);
+/// The same for data and parameters at `place`; errors name the file the field is in.
+std::shared_ptr<const twin::RunResult> runResultOfVersion1(const QString& analysis,
+                                                           const QJsonObject& data,
+                                                           const QJsonObject& parameters,
+                                                           const Version1RunPlace& place);
 
 } // namespace rotortwin::workbench

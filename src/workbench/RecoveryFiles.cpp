@@ -2,7 +2,10 @@
 
 #include "io/AtomicFile.h"
 #include "twin/RunDocument.h"
+#include "workbench/ProjectVersion1.h"
 
+#include <QCborMap>
+#include <QCborValue>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -374,12 +377,79 @@ RecoveryFiles::Recovered RecoveryFiles::read(const std::function<void(double)>& 
   return read(folder(), progress);
 }
 
+namespace
+{
+/// A run's data file of a set written by this version: the run document in CBOR.
+std::shared_ptr<const twin::RunResult> runOfDocument(const QByteArray& bytes,
+                                                     const RunRecord& run,
+                                                     const QString& path)
+{
+  try
+  {
+    const twin::RunJson document = twin::RunJson::from_cbor(bytes.begin(), bytes.end());
+    auto result = std::make_shared<const twin::RunResult>(twin::readRunDocument(document));
+    if (QString::fromStdString(twin::analysisOf(*result)) != run.analysis)
+      throw twin::RunDocumentError("/analysis: not the run's analysis");
+    return result;
+  }
+  catch (const twin::RunDocumentError& e)
+  {
+    fail(path,
+         QStringLiteral("the data of run \"%1\" is damaged").arg(run.name),
+         QString::fromUtf8(e.what()));
+  }
+  catch (const nlohmann::json::exception&)
+  {
+    fail(path,
+         QStringLiteral("the data of run \"%1\" is damaged").arg(run.name),
+         QStringLiteral("not a run document in CBOR"));
+  }
+}
+
+/// A run's data file of a set written by a build of project version 1: the run's "data" (the
+/// layout of that version) as a CBOR map, converted as a project file of version 1 is
+/// (ProjectVersion1.h). Its parameters stand in the set's project file at `parametersAt`.
+std::shared_ptr<const twin::RunResult> runOfVersion1Data(const QByteArray& bytes,
+                                                         const RunRecord& run,
+                                                         const QString& path,
+                                                         const QString& projectPath,
+                                                         const QString& parametersAt)
+{
+  QCborParserError error{};
+  const QCborValue value = QCborValue::fromCbor(bytes, &error);
+  if (error.error != QCborError::NoError || !value.isMap())
+    fail(path,
+         QStringLiteral("the data of run \"%1\" is damaged").arg(run.name),
+         error.error != QCborError::NoError ? error.errorString()
+                                            : QStringLiteral("not a table of values"));
+  try
+  {
+    return runResultOfVersion1(run.analysis,
+                               value.toMap().toJsonObject(),
+                               run.parameters,
+                               Version1RunPlace{ path, QString(), projectPath, parametersAt });
+  }
+  catch (const ProjectError& e)
+  {
+    // A field of the data file: said as the other damages of a run's data are.
+    const QString text = QString::fromUtf8(e.what());
+    const QString prefix = path + QStringLiteral(": ");
+    if (!text.startsWith(prefix))
+      throw; // a parameter, in the project file
+    fail(path,
+         QStringLiteral("the data of run \"%1\" is damaged").arg(run.name),
+         text.mid(prefix.size()));
+  }
+}
+} // namespace
+
 RecoveryFiles::Recovered RecoveryFiles::read(const QString& setFolder,
                                              const std::function<void(double)>& progress)
 {
   const QString path = projectFileIn(setFolder);
   Recovered out;
-  out.project = readProjectFile(path, true);
+  int version = 0;
+  out.project = readProjectFile(path, true, &version);
   out.originalPath = out.project.viewSettings.value(kOriginalKey).toString();
   out.project.viewSettings.remove(kOriginalKey);
   const QDir dir(setFolder);
@@ -397,28 +467,20 @@ RecoveryFiles::Recovered RecoveryFiles::read(const QString& setFolder,
            QStringLiteral("the data of run \"%1\" cannot be read").arg(runs[i].name),
            file.errorString());
     const QByteArray bytes = file.readAll();
-    try
+    if (version == 1)
     {
-      const twin::RunJson document = twin::RunJson::from_cbor(bytes.begin(), bytes.end());
-      auto result = std::make_shared<const twin::RunResult>(twin::readRunDocument(document));
-      if (QString::fromStdString(twin::analysisOf(*result)) != runs[i].analysis)
-        throw twin::RunDocumentError("/analysis: not the run's analysis");
-      runs[i].result = std::move(result);
+      runs[i].result = runOfVersion1Data(
+        bytes, runs[i], file.fileName(), path, QStringLiteral("/runs/%1/parameters").arg(i));
+      // No storage key: the next autosave writes the run anew as a run document (the file of
+      // version 1 stays until that write has replaced the set's project file).
+      runs[i].storageKey.clear();
     }
-    catch (const twin::RunDocumentError& e)
+    else
     {
-      fail(file.fileName(),
-           QStringLiteral("the data of run \"%1\" is damaged").arg(runs[i].name),
-           QString::fromUtf8(e.what()));
-    }
-    catch (const nlohmann::json::exception&)
-    {
-      fail(file.fileName(),
-           QStringLiteral("the data of run \"%1\" is damaged").arg(runs[i].name),
-           QStringLiteral("not a run document in CBOR"));
+      runs[i].result = runOfDocument(bytes, runs[i], file.fileName());
+      runs[i].storageKey = name.mid(4).chopped(5); // run-KEY.cbor
     }
     runs[i].resultFile.clear();
-    runs[i].storageKey = name.mid(4).chopped(5); // run-KEY.cbor
   }
   if (progress)
     progress(1.0);

@@ -10,6 +10,13 @@
 /// the run is autosaved). Each autosave therefore writes a few kilobytes plus the runs that are
 /// new since the last one, however long the traces of the earlier runs are.
 ///
+/// A set written by a build of project version 1 (its project file of version 1, each run's
+/// "data" the one key "recovery_data_file" naming `run-KEY.cbor`, which holds that version's
+/// data as a CBOR map) is read as a project file of version 1 is: its runs converted
+/// (ProjectVersion1.h). Its files stay as they are until the user has answered: declined, the
+/// set is removed; recovered, the first autosave writes the runs anew as run documents and
+/// replaces them; a set that cannot be read is kept, and the error names the file and why.
+///
 /// Every file is written by io::writeFileAtomically (a unique temporary file beside it, flushed
 /// to disk, renamed over the old one), run files before the project file that names them, so a
 /// process killed at any point leaves the previous complete set or the new one. write() runs on a

@@ -46,5 +46,5 @@ set_tests_properties(WorkbenchGuiTest FaultsPanelTest BalancingPanelGuiTest Pane
                      RecoveryGuiTest LivePanelGuiTest NorwegianScreensGuiTest KillTest
                      FileJobsGuiTest ShaftTabGuiTest ReportViewsGuiTest LogImportGuiTest
                      LogImportWorkerGuiTest MeasuredRunUpGuiTest
-                     LiveShaftViewTest LiveSoundInputTest
+                     LiveShaftViewTest LiveSoundInputTest RecoveryVersion1GuiTest
                      PROPERTIES RESOURCE_LOCK x11_active_window)

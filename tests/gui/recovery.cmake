@@ -14,3 +14,8 @@ add_dependencies(KillTest rotortwin)
 # the time-trace charts' plot areas aligned. Needs a display (xvfb-run).
 rotortwin_add_test(NAME FileJobsGuiTest SOURCES FileJobsGuiTest.cpp
   LIBS rotortwin_workbench LABELS gui TIMEOUT 900)
+# A recovery set left by the build before project version 2 (version-1 project and run data)
+# is offered, converted and shown with its runs' numbers; a damaged one names the file and is
+# kept. Needs a display.
+rotortwin_add_test(NAME RecoveryVersion1GuiTest SOURCES RecoveryVersion1GuiTest.cpp
+  LIBS rotortwin_workbench LABELS gui TIMEOUT 600)
