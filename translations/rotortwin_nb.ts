@@ -4656,8 +4656,8 @@ Den vises i Spektrum-visningen.</translation>
         <translation>Eksporter kjøring...</translation>
     </message>
     <message>
-        <source>Add a run from a run document: the JSON answer of rotortwin-cli modal, campbell or critical-speeds, or a run exported here</source>
-        <translation>Legg til en kjøring fra et kjøringsdokument: JSON-svaret fra rotortwin-cli modal, campbell eller critical-speeds, eller en kjøring eksportert her</translation>
+        <source>Add a run from a run document: the JSON answer of rotortwin-cli modal, campbell, critical-speeds, unbalance or simulate --speed-control, or a run exported here</source>
+        <translation>Legg til en kjøring fra et kjøringsdokument: JSON-svaret fra rotortwin-cli modal, campbell, critical-speeds, unbalance eller simulate --speed-control, eller en kjøring eksportert her</translation>
     </message>
     <message>
         <source>Save the selected run as a run document, which rotortwin-cli and other projects read</source>

@@ -1,5 +1,6 @@
 /// Forced-response commands:
-///   unbalance MODEL --speeds-rpm A:B:N [--json] [--no-refine] [--full] [--modes N]
+///   unbalance MODEL --speeds-rpm A:B:N [--operating-rpm S] [--json] [--no-refine] [--full]
+///            [--modes N]
 ///   simulate MODEL --speed-rpm S --duration SEC --rate HZ --out FILE.csv [--modes N] [--full]
 ///            [--method state-space|newmark] [--speed-control [--start-rpm R] [--bandwidth-hz B]
 ///            [--torque-limit-nm T]] [--json]
@@ -16,6 +17,10 @@
 /// at DEG from +x at t = 0, is integrated by Newmark on the full system from the healthy steady
 /// state; the CSV then has the crack's open fraction as its last column. The model file has no
 /// fault section, so these faults are CLI options.
+/// The --json answer of unbalance, and of simulate --speed-control, is a run document
+/// (twin/RunDocument.h, docs/run-format.md: analysis "unbalance" or "speed-control") with the
+/// command's own fields beside it; the workbench opens it as a run (Simulation panel, Open
+/// run). The runs are the twin use cases' (twin/ModelRuns.h), as the workbench's jobs make them.
 /// Amplitudes are zero-to-peak in metres, phases are lags in degrees 0..360 from the keyphasor
 /// (shaft angle zero at t = 0) to the next positive peak of the 1x signal (sim/HarmonicLoad.h).
 #include "CommandOutput.h"
@@ -33,11 +38,14 @@
 #include "sim/UnbalanceResponse.h"
 #include "sim/faults/BreathingCrack.h"
 #include "sim/faults/TimeSeriesForce.h"
+#include "twin/ModelRuns.h"
+#include "twin/RunDocument.h"
 
 #include "io/RigLogReader.h"
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -102,34 +110,45 @@ int runUnbalance(const Args& args)
   const int modes = modeOption(args);
   const bool json = args.flag("json");
 
+  twin::UnbalanceSweepOptions sweepOptions;
+  sweepOptions.speedsRpm = speeds;
+  sweepOptions.refine = !args.flag("no-refine");
+  sweepOptions.modeCount = modes;
+  if (args.value("operating-rpm"))
+  {
+    sweepOptions.operatingSpeedRpm = parseNumber(*args.value("operating-rpm"), "--operating-rpm");
+    if (!(sweepOptions.operatingSpeedRpm >= 0) || !std::isfinite(sweepOptions.operatingSpeedRpm))
+      throw UsageError("--operating-rpm must be a finite speed >= 0");
+  }
+
   const model::Rotor rotor = model::readModelFile(path);
   requireProbesAndUnbalances(rotor, path);
-  const sim::RotorAssembler assembler(rotor);
-  const auto warnings = sim::conditioningWarnings(assembler);
+  const auto warnings = sim::conditioningWarnings(sim::RotorAssembler(rotor));
   printModelWarnings("unbalance", warnings);
-  sim::UnbalanceResponseOptions options;
-  options.refine = !args.flag("no-refine");
-  options.reduced = modes != 0;
-  if (modes > 0)
-    options.modeCount = modes;
-  double maxSpeed = 0;
-  for (double s : speeds)
-    maxSpeed = std::max(maxSpeed, s);
-  const sim::UnbalanceResponse response(assembler, sim::unbalanceLoads(rotor), maxSpeed, options);
-  const auto sweeps = response.sweep(speeds);
-  const auto& names = response.probeNames();
+  const auto start = std::chrono::steady_clock::now();
+  twin::UnbalanceSweepResult result = twin::sweepUnbalance(rotor, sweepOptions);
+  result.run.computeMs =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const auto& sweeps = result.sweeps;
+  const auto& names = result.probeNames;
+  const bool refine = sweepOptions.refine;
+  const std::size_t systemDofs = result.systemDofs;
+  const std::size_t basisSize = result.basisSize;
 
   if (json)
   {
-    nlohmann::ordered_json out;
+    // The run document (twin/RunDocument.h: the 1x run the workbench opens) with the CLI's
+    // own fields beside it: every order's rows, their added points, peaks and truncation
+    // estimate, and the probe names (the document's "probes" are the 1x responses).
+    nlohmann::ordered_json out = twin::writeRunDocument(result.run);
     out["command"] = "unbalance";
     out["model"] = path;
     out["amplitude"] = "zero-to-peak [m]";
     out["phase"] = "lag [deg] from the keyphasor to the next positive peak, 0..360";
-    out["refined"] = options.refine;
-    out["system_dofs"] = assembler.layout().size();
-    out["basis_size"] = response.basisSize();
-    out["probes"] = names;
+    out["refined"] = refine;
+    out["system_dofs"] = systemDofs;
+    out["basis_size"] = basisSize;
+    out["probe_names"] = names;
     out["warnings"] = modelWarningsJson(warnings);
     auto orders = nlohmann::ordered_json::array();
     for (const auto& sw : sweeps)
@@ -161,7 +180,7 @@ int runUnbalance(const Args& args)
                           { "amplitude_m", p.amplitudeM },
                           { "phase_deg", p.phaseDeg } });
       o["peaks"] = peaks;
-      if (response.basisSize())
+      if (basisSize)
         o["truncation_error_estimate"] = { { "relative", sw.truncationError },
                                            { "at_speed_rpm", sw.truncationErrorSpeedRpm } };
       orders.push_back(o);
@@ -171,10 +190,10 @@ int runUnbalance(const Args& args)
     return 0;
   }
 
-  std::cout << path << ": unbalance response (" << assembler.layout().size() << " DOF"
-            << (response.basisSize() ? ", reduced basis of " + std::to_string(response.basisSize())
-                                     : std::string(", full system"))
-            << (options.refine ? ", adaptive grid" : "") << ")\n"
+  std::cout << path << ": unbalance response (" << systemDofs << " DOF"
+            << (basisSize ? ", reduced basis of " + std::to_string(basisSize)
+                          : std::string(", full system"))
+            << (refine ? ", adaptive grid" : "") << ")\n"
             << "amplitude zero-to-peak [m], phase lag [deg]; * = point added by refinement\n";
   for (const auto& sw : sweeps)
   {
@@ -199,7 +218,7 @@ int runUnbalance(const Args& args)
       std::cout << "  " << names[p.probe] << " at " << fmt("%.2f", p.speedRpm)
                 << " rpm: " << fmt("%.4e", p.amplitudeM) << " m, " << fmt("%.1f", p.phaseDeg)
                 << " deg\n";
-    if (response.basisSize())
+    if (basisSize)
       std::cout << "estimated truncation error (reduced basis, residual-corrected): "
                 << fmt("%.1e", sw.truncationError) << " (largest, at "
                 << fmt("%.2f", sw.truncationErrorSpeedRpm)
@@ -412,6 +431,9 @@ int runSimulate(const Args& args)
 
   std::vector<std::string> names;
   sim::TimeSignals traces;
+  const auto start = std::chrono::steady_clock::now();
+  /// The run document of a speed-controlled run (--json): what the workbench opens as a run.
+  std::optional<twin::SpeedControlRun> speedControlRun;
   nlohmann::ordered_json summary;
   summary["command"] = "simulate";
   summary["model"] = path;
@@ -537,6 +559,12 @@ int runSimulate(const Args& args)
     if (o.torqueLimitNm < 0)
       throw UsageError("--torque-limit-nm must be > 0");
     auto run = sim::runSpeedControlled(system, o);
+    if (json && run.probes.values.allFinite())
+    {
+      speedControlRun = twin::speedControlRunOf(rotor, system, run, rate, duration);
+      speedControlRun->computeMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
     names = system.probeNames;
     traces = std::move(run.probes);
     extra.resize(traces.timeS.size(), 3);
@@ -602,7 +630,21 @@ int runSimulate(const Args& args)
     probes.push_back(p);
   }
   summary["probes"] = probes;
-  if (json)
+  if (json && speedControlRun)
+  {
+    // The run document (twin/RunDocument.h) with every key of the summary beside its fields;
+    // each probe of the document ("name", "samples_m") also carries the summary's numbers.
+    nlohmann::ordered_json doc = twin::writeRunDocument(*speedControlRun);
+    for (const auto& [key, value] : summary.items())
+      if (key != "probes" && !doc.contains(key))
+        doc[key] = value;
+    for (std::size_t j = 0; j < probes.size() && j < doc["probes"].size(); ++j)
+      for (const auto& [key, value] : probes[j].items())
+        if (!doc["probes"][j].contains(key))
+          doc["probes"][j][key] = value;
+    printJson(doc);
+  }
+  else if (json)
     printJson(summary);
   else
   {
@@ -640,6 +682,10 @@ const CommandRegistrar kUnbalance{
       line.positional("MODEL", "the rotor model (*.rotor.json) with unbalances and probes");
       line.requiredValue("speeds-rpm", "A:B:N", "N spin speeds from A to B rpm inclusive");
       line.flag("no-refine", "keep the given speeds (no extra speeds near the peaks)");
+      line.value("operating-rpm",
+                 "S",
+                 "speed of the run's operating phasors [rpm], added to the sweep; default the "
+                 "highest speed");
       declareModeChoice(line);
       line.json();
     },

@@ -1,8 +1,8 @@
 #pragma once
 /// The JSON form of a run (twin/RunResults.h): one serializer per result type, used by the
 /// project file's runs (src/workbench/Project.cpp) and by `rotortwin-cli modal|campbell|
-/// critical-speeds --json`, so a CLI result opens as a run in the workbench and a run the
-/// workbench exports reads back in the CLI.
+/// critical-speeds|unbalance --json` and `simulate --speed-control --json`, so a CLI result opens
+/// as a run in the workbench and a run the workbench exports reads back in the CLI.
 ///
 /// A run document is one JSON object:
 ///   { "format": "rotortwin-run", "schema_version": 1, "analysis": "campbell", ...fields }

@@ -1,14 +1,13 @@
 #include "workbench/AnalysisJobs.h"
 #include "core/Conventions.h"
 
-#include "signal/Spectrum.h"
 #include "sim/CampbellDiagram.h"
 #include "sim/CriticalSpeeds.h"
 #include "sim/ModalAnalysis.h"
 #include "sim/RotorAssembler.h"
 #include "sim/SpeedControlledRun.h"
+#include "twin/ModelRuns.h"
 #include "twin/RunFromSim.h"
-#include "workbench/ProbeStations.h"
 #include "workbench/SteadyStateModel.h"
 
 #include <QElapsedTimer>
@@ -30,44 +29,28 @@ double elapsedMs(const QElapsedTimer& timer)
   return static_cast<double>(timer.nsecsElapsed()) * 1e-6;
 }
 
-/// Unbalance sweep: the sim library's 1x response at every probe over the speed range
-/// (computeSteadyState: sim::UnbalanceResponse with its refined grid).
+/// Unbalance sweep: the twin use case (twin::sweepUnbalance: sim::UnbalanceResponse with its
+/// refined grid, the operating speed added to it), as `rotortwin-cli unbalance` runs it.
 twin::RunResult runUnbalance(const model::Rotor& rotor,
                              const AnalysisParameters& p,
                              const AnalysisContext& ctx)
 {
-  SteadyStateRequest request;
-  request.rotor = rotor;
-  request.speedsRpm = linearSpeeds(p.speedFromRpm, p.speedToRpm, p.speedCount);
-  request.operatingSpeedRpm = p.operatingSpeedRpm;
-  request.refine = true;
-  request.campbell = false;
-  ctx.check();
-  if (ctx.progress)
-    ctx.progress(0.1);
-  const SteadyStateResult r = computeSteadyState(request);
-  ctx.check();
-  if (!r.error.empty())
-    throw std::runtime_error(r.error);
-  twin::UnbalanceRun run;
-  run.speedsRpm = r.speedsRpm;
-  for (std::size_t k = 0; k < r.probeNames.size(); ++k)
-  {
-    twin::RunProbeResponse probe;
-    probe.name = r.probeNames[k];
-    for (const auto& row : r.probePhasors)
-    {
-      probe.amplitudeM.push_back(std::abs(row[k]));
-      probe.phaseLagDeg.push_back(phaseLagDeg(row[k]));
-    }
-    probe.operatingPhasorM = r.operatingProbePhasors.at(k);
-    run.probes.push_back(std::move(probe));
-  }
-  run.peakSpeedsRpm = r.peakSpeedsRpm;
-  run.operatingSpeedRpm = r.operatingSpeedRpm;
-  run.computeMs = r.computeMs;
-  if (ctx.progress)
-    ctx.progress(1.0);
+  QElapsedTimer timer;
+  timer.start();
+  // In the workbench's words (the CLI names the model file's field instead).
+  if (rotor.unbalances.empty())
+    throw std::runtime_error("the model has no unbalance: add one in the model editor");
+  if (rotor.probes.empty())
+    throw std::runtime_error("the model has no probes: add the rig's probes in the model editor");
+  twin::UnbalanceSweepOptions options;
+  options.speedsRpm = linearSpeeds(p.speedFromRpm, p.speedToRpm, p.speedCount);
+  options.operatingSpeedRpm = p.operatingSpeedRpm;
+  options.refine = true;
+  twin::JobControl control;
+  control.check = [&ctx] { ctx.check(); };
+  control.progress = ctx.progress;
+  twin::UnbalanceRun run = twin::sweepUnbalance(rotor, options, control).run;
+  run.computeMs = elapsedMs(timer);
   return run;
 }
 
@@ -205,90 +188,13 @@ twin::RunResult runSpeedControl(const model::Rotor& rotor,
   o.torqueLimitNm = o.controller.torqueLimitNm;
   const sim::SpeedControlledRunResult run = sim::runSpeedControlled(system, o);
   ctx.check();
-  if (!run.probes.values.allFinite())
-    throw std::runtime_error("the speed-controlled run became non-finite");
-
-  const auto samples = static_cast<std::size_t>(run.probes.timeS.size());
-  auto column = [&](Eigen::Index j)
-  {
-    std::vector<double> v(samples);
-    for (std::size_t i = 0; i < samples; ++i)
-      v[i] = run.probes.values(static_cast<Eigen::Index>(i), j);
-    return v;
-  };
-  auto toRpm = [&](const Eigen::VectorXd& w)
-  {
-    std::vector<double> v(static_cast<std::size_t>(w.size()));
-    for (Eigen::Index i = 0; i < w.size(); ++i)
-      v[static_cast<std::size_t>(i)] = w[i] / kRadPerSPerRpm;
-    return v;
-  };
-  twin::SpeedControlRun data;
-  data.sampleRateHz = p.sampleRateHz;
-  data.durationS = p.durationS;
-  std::vector<std::vector<double>> traces;
-  for (std::size_t j = 0; j < system.probeNames.size(); ++j)
-  {
-    traces.push_back(column(static_cast<Eigen::Index>(j)));
-    data.probes.push_back({ system.probeNames[j], traces.back() });
-  }
-  data.shaftSpeedRpm = toRpm(run.shaftSpeedRadPerS);
-  data.referenceRpm = toRpm(run.referenceRadPerS);
-  data.motorTorqueNm.assign(run.motorTorqueNm.begin(), run.motorTorqueNm.end());
-  data.controller = { run.controller.kp, run.controller.ki, run.controller.torqueLimitNm, J };
-  data.finalSpeedRpm = data.shaftSpeedRpm.empty() ? 0.0 : data.shaftSpeedRpm.back();
-  data.lateralBasisSize = run.lateralBasisSize;
+  twin::JobControl control;
+  control.check = [&ctx] { ctx.check(); };
   if (ctx.progress)
-    ctx.progress(0.92);
-
-  std::vector<double> shaftRad(run.shaftSpeedRadPerS.begin(), run.shaftSpeedRadPerS.end());
-  const signal::KeyphasorPulses pulses = pulsesFromShaftSpeed(shaftRad, p.sampleRateHz);
-  data.keyphasorTimesS = pulses.timesS;
-  std::optional<signal::SpeedProfile> profile;
-  if (pulses.timesS.size() >= 2)
-    profile = signal::speedProfile(pulses);
-
-  auto indexOf = [&](const std::string& name) -> std::optional<std::size_t>
-  {
-    for (std::size_t j = 0; j < system.probeNames.size(); ++j)
-      if (system.probeNames[j] == name)
-        return j;
-    return std::nullopt;
-  };
-  for (const ProbeStation& st : probeStations(rotor))
-  {
-    const auto a = indexOf(st.first);
-    const auto b = indexOf(st.second);
-    if (!a || !b)
-      continue;
-    for (const auto& c : stationOrbits(st,
-                                       traces[*a],
-                                       traces[*b],
-                                       p.sampleRateHz,
-                                       profile ? &pulses : nullptr,
-                                       QString::fromStdString(st.first + "/" + st.second),
-                                       views::CurveOrigin::Model))
-      data.orbits.push_back(runOrbitOf(c));
-    data.waterfalls.push_back(runWaterfallOf(runUpMap(traces[*a],
-                                                      p.sampleRateHz,
-                                                      profile ? &*profile : nullptr,
-                                                      QString::fromStdString(st.first),
-                                                      QStringLiteral("m"))));
-    ctx.check();
-  }
-  if (ctx.progress)
-    ctx.progress(0.97);
-
-  for (std::size_t j = 0; j < traces.size(); ++j)
-  {
-    signal::SpectrumOptions so;
-    so.averages = traces[j].size() > 4096 ? 4 : 1;
-    const signal::Spectrum s = signal::amplitudeSpectrum(traces[j], p.sampleRateHz, so, "m");
-    data.spectra.push_back({ system.probeNames[j], s.frequencyHz, s.values });
-  }
+    control.progress = [&ctx](double f) { ctx.progress(0.92 + 0.08 * f); };
+  twin::SpeedControlRun data =
+    twin::speedControlRunOf(rotor, system, run, p.sampleRateHz, p.durationS, control);
   data.computeMs = elapsedMs(timer);
-  if (ctx.progress)
-    ctx.progress(1.0);
   return data;
 }
 

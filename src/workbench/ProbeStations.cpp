@@ -1,40 +1,39 @@
 #include "workbench/ProbeStations.h"
 
 #include "twin/ProbeStations.h"
-
-#include "signal/Orbit.h"
-#include "signal/OrderTracking.h"
-#include "signal/SpectrumMap.h"
-
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <numbers>
+#include "twin/RunSignals.h"
 
 namespace rotortwin::workbench
 {
 namespace
 {
-views::OrbitCurve toCurve(const signal::Orbit& o,
-                          const QString& name,
-                          const QString& group,
-                          views::CurveOrigin origin)
+views::OrbitCurve toCurve(const twin::RunOrbit& o, const QString& name, views::CurveOrigin origin)
 {
   views::OrbitCurve c;
   c.name = name;
-  c.x = o.x;
-  c.y = o.y;
+  c.x = o.xM;
+  c.y = o.yM;
   c.keyphasorIndices = o.keyphasorIndices;
-  c.filtered = o.order > 0;
+  c.filtered = o.filtered;
   c.origin = origin;
-  c.group = group;
+  c.group = QString::fromStdString(o.group);
   return c;
+}
+
+twin::ProbeStation twinStation(const ProbeStation& station)
+{
+  twin::ProbeStation t;
+  t.first = station.first;
+  t.second = station.second;
+  t.angles = station.angles;
+  t.positionM = station.positionM;
+  return t;
 }
 } // namespace
 
 QString ProbeStation::label() const
 {
-  return QStringLiteral("z = %1 m").arg(positionM, 0, 'f', 3);
+  return QString::fromStdString(twin::stationLabel(twinStation(*this)));
 }
 
 std::vector<ProbeStation> probeStations(const model::Rotor& rotor)
@@ -56,84 +55,20 @@ std::vector<views::OrbitCurve> stationOrbits(const ProbeStation& station,
                                              std::size_t revolutions)
 {
   std::vector<views::OrbitCurve> out;
-  const signal::OrthogonalSignals xy = signal::toOrthogonal(first, second, station.angles);
-  const std::size_t n = xy.x.size();
-  if (n < 2)
-    return out;
-  const QString group = station.label();
-  const bool tracked = pulses && pulses->timesS.size() >= 2 && revolutions > 0;
-  if (!tracked)
-  {
-    const auto count = std::min<std::size_t>(n, static_cast<std::size_t>(0.25 * sampleRateHz) + 1);
-    out.push_back(
-      toCurve(signal::rawOrbit(xy.x, xy.y, nullptr, n - count, count), name, group, origin));
-    return out;
-  }
-  // Whole revolutions inside the record: the last `revolutions` of them.
-  const std::size_t pulseCount = pulses->timesS.size();
-  const std::size_t revs = std::min(revolutions, pulseCount - 1);
-  const double tStart = pulses->timesS[pulseCount - 1 - revs];
-  const double tEnd = pulses->timesS[pulseCount - 1];
-  const auto firstSample = static_cast<std::size_t>(std::floor(tStart * sampleRateHz));
-  const auto lastSample = std::min(n - 1, static_cast<std::size_t>(std::ceil(tEnd * sampleRateHz)));
-  if (firstSample < lastSample)
-    out.push_back(
-      toCurve(signal::rawOrbit(xy.x, xy.y, pulses, firstSample, lastSample - firstSample + 1),
-              name,
-              group,
-              origin));
-  const std::array<int, 1> orders = { 1 };
-  const auto trackX =
-    signal::trackVectors(signal::resampleSynchronous(xy.x, sampleRateHz, *pulses, 64), orders);
-  const auto trackY =
-    signal::trackVectors(signal::resampleSynchronous(xy.y, sampleRateHz, *pulses, 64), orders);
-  const std::size_t r = std::min(trackX.revolutions(), trackY.revolutions());
-  if (r > 0)
-  {
-    const std::size_t k = std::min(revs, r);
-    const auto px = trackX.mean(1, r - k, k).phasor();
-    const auto py = trackY.mean(1, r - k, k).phasor();
-    signal::Orbit o = signal::filteredOrbit(px, py, 1, 128);
-    // Close the ellipse for drawing.
-    o.x.push_back(o.x.front());
-    o.y.push_back(o.y.front());
-    out.push_back(toCurve(o, name, group, origin));
-  }
+  for (const twin::RunOrbit& o : twin::stationOrbits(twinStation(station),
+                                                     first,
+                                                     second,
+                                                     sampleRateHz,
+                                                     pulses,
+                                                     name.toStdString(),
+                                                     revolutions))
+    out.push_back(toCurve(o, name, origin));
   return out;
 }
 
 signal::KeyphasorPulses pulsesFromShaftSpeed(std::span<const double> speed, double sampleRateHz)
 {
-  signal::KeyphasorPulses p;
-  p.sampleRateHz = sampleRateHz;
-  p.pulsesPerRevolution = 1;
-  p.polarity = signal::PulsePolarity::NegativeGoing;
-  if (speed.size() < 2 || !(sampleRateHz > 0.0))
-    return p;
-  const double h = 1.0 / sampleRateHz;
-  const double turn = 2.0 * std::numbers::pi;
-  double angle = 0.0;
-  double nextPulse = turn;
-  // t = 0 is at shaft angle zero: a pulse there when the shaft turns forwards from the start.
-  if (speed[0] > 0.0)
-  {
-    p.timesS.push_back(0.0);
-    p.sampleIndices.push_back(0);
-  }
-  for (std::size_t k = 1; k < speed.size(); ++k)
-  {
-    const double before = angle;
-    angle += 0.5 * h * (speed[k - 1] + speed[k]);
-    while (angle >= nextPulse && angle > before)
-    {
-      const double f = (nextPulse - before) / (angle - before);
-      const double t = (static_cast<double>(k - 1) + f) * h;
-      p.timesS.push_back(t);
-      p.sampleIndices.push_back(f > 0.0 ? k : k - 1);
-      nextPulse += turn;
-    }
-  }
-  return p;
+  return twin::pulsesFromShaftSpeed(speed, sampleRateHz);
 }
 
 views::WaterfallData runUpMap(std::span<const double> x,
@@ -142,40 +77,10 @@ views::WaterfallData runUpMap(std::span<const double> x,
                               const QString& name,
                               const QString& unit)
 {
-  views::WaterfallData d;
+  views::WaterfallData d =
+    waterfallOfRun(twin::runUpMap(x, sampleRateHz, speed, name.toStdString()));
   d.name = name;
   d.unit = unit;
-  const std::size_t n = x.size();
-  if (n < 64 || !(sampleRateHz > 0.0))
-    return d;
-  std::size_t block = 64;
-  while (block * 2 <= static_cast<std::size_t>(0.5 * sampleRateHz) && block * 2 <= n / 8)
-    block *= 2;
-  signal::SpectrumOptions options;
-  options.scaling = signal::AmplitudeScaling::Peak;
-  double lo = 0.0, hi = 0.0;
-  if (speed && !speed->speedRpm.empty())
-  {
-    lo = *std::min_element(speed->speedRpm.begin(), speed->speedRpm.end());
-    hi = *std::max_element(speed->speedRpm.begin(), speed->speedRpm.end());
-  }
-  const bool runUp = speed && hi > 0.0 && hi - lo > 0.05 * hi;
-  signal::SpectrumMap map;
-  if (runUp)
-  {
-    map = signal::cascade(x, sampleRateHz, block, *speed, (hi - lo) / 50.0, options);
-    d.rowTitle = QStringLiteral("Speed [rpm]");
-    d.rows = map.speedRpm;
-  }
-  else
-  {
-    const std::size_t step = std::max(block / 4, (n - block) / 60);
-    map = signal::waterfall(x, sampleRateHz, block, step, options, speed);
-    d.rowTitle = QStringLiteral("Time [s]");
-    d.rows = map.timeS;
-  }
-  d.frequencyHz = map.frequencyHz;
-  d.amplitude = map.values;
   return d;
 }
 

@@ -130,7 +130,8 @@ Project readProjectJson(const QByteArray& json,
                         bool resultFilesAllowed = false,
                         int* versionRead = nullptr);
 
-/// A run document (`rotortwin-cli modal|campbell|critical-speeds --json`, or a run exported by
+/// A run document (`rotortwin-cli modal|campbell|critical-speeds|unbalance --json`, `simulate
+/// --speed-control --json`, or a run exported by
 /// the workbench) read as a run named `name`; throws ProjectError naming the file and field.
 RunRecord readRunDocumentFile(const QString& path, const QString& name);
 /// The run's document as the CLI writes it (indented JSON).

@@ -157,7 +157,8 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   m_openRun->setObjectName(QStringLiteral("simOpenRun"));
   m_exportRun->setObjectName(QStringLiteral("simExportRun"));
   m_openRun->setToolTip(tr("Add a run from a run document: the JSON answer of rotortwin-cli "
-                           "modal, campbell or critical-speeds, or a run exported here"));
+                           "modal, campbell, critical-speeds, unbalance or simulate "
+                           "--speed-control, or a run exported here"));
   m_exportRun->setToolTip(tr("Save the selected run as a run document, which rotortwin-cli and "
                              "other projects read"));
 

@@ -2,7 +2,8 @@
 /// Simulation panel: choose an analysis and its parameters, Run it on a worker thread with a
 /// progress bar and Cancel; finished runs are listed (named, renamable, removable) and checked
 /// runs are drawn together in the views for comparison. A run document (docs/run-format.md:
-/// `rotortwin-cli modal|campbell|critical-speeds --json`, or a run exported here) opens as a
+/// `rotortwin-cli modal|campbell|critical-speeds|unbalance --json`, `simulate --speed-control
+/// --json`, or a run exported here) opens as a
 /// run, and a run is exported as one.
 
 #include "workbench/AnalysisJobs.h"

@@ -9,6 +9,13 @@ if(TARGET rotortwin-cli AND TARGET rotortwin_workbench)
   target_compile_definitions(test_twin_front_ends PRIVATE
     ROTORTWIN_CLI="$<TARGET_FILE:rotortwin-cli>")
   add_dependencies(test_twin_front_ends rotortwin-cli)
+  # unbalance and simulate --speed-control --json are run documents: schema, round trip
+  # against the twin use cases, closed forms (Jeffcott peak and phase, keyphasor period).
+  rotortwin_add_test(NAME test_twin_cli_run_documents SOURCES CliRunDocumentsTest.cpp
+    LIBS rotortwin_twin LABELS unit data)
+  target_compile_definitions(test_twin_cli_run_documents PRIVATE
+    ROTORTWIN_CLI="$<TARGET_FILE:rotortwin-cli>")
+  add_dependencies(test_twin_cli_run_documents rotortwin-cli)
 endif()
 # Issue 11: the measurements a model names (the shipped fitted model's run-up and dwell tables).
 rotortwin_add_test(NAME test_twin_attached_measurements SOURCES AttachedMeasurementsTest.cpp

@@ -270,13 +270,15 @@ private Q_SLOTS:
     }
   }
 
-  /// Issue 10 item 2: `rotortwin-cli modal|campbell|critical-speeds --json` prints a run
-  /// document; read by the workbench's project code as a run (readRunDocumentFile, what opening
-  /// a CLI result does) it equals the run the simulation panel's job makes of the same analysis
-  /// on the shipped model (AnalysisJobs: the same library calls on the same speeds), and the
-  /// workbench's run written out reads back in the CLI's format. Modes and the Campbell diagram
-  /// to the last bit but for the wall time; critical speeds within 0.02 rpm (both searches stop
-  /// within sim::CriticalSpeedOptions::toleranceRpm = 0.01 rpm of the root).
+  /// Issue 10 item 2: `rotortwin-cli modal|campbell|critical-speeds|unbalance --json` and
+  /// `simulate --speed-control --json` print a run document; read by the workbench's project code
+  /// as a run (readRunDocumentFile, what opening a CLI result does) it equals the run the
+  /// simulation panel's job makes of the same analysis on the shipped model (AnalysisJobs: the same
+  /// library calls on the same speeds), and the workbench's run written out reads back in the CLI's
+  /// format. Modes, the Campbell diagram, the unbalance sweep and the speed-controlled run (one
+  /// twin use case each, twin/ModelRuns.h) to the last bit but for the wall time; critical speeds
+  /// within 0.02 rpm (both searches stop within sim::CriticalSpeedOptions::toleranceRpm = 0.01 rpm
+  /// of the root).
   void cliResultsOpenAsTheWorkbenchsRuns_data()
   {
     QTest::addColumn<QString>("analysis");
@@ -301,15 +303,34 @@ private Q_SLOTS:
                       QStringLiteral("--orders"),        QStringLiteral("1,2"),
                       QStringLiteral("--modes"),         QStringLiteral("8"),
                       QStringLiteral("--json") };
+    // The sweep of the panel (0 to 6000 rpm, 101 speeds, refined) with its operating speed.
+    QTest::newRow("unbalance") << QStringLiteral("unbalance")
+                               << QStringList{
+                                    QStringLiteral("unbalance"),       kModel,
+                                    QStringLiteral("--speeds-rpm"),    QStringLiteral("0:6000:101"),
+                                    QStringLiteral("--operating-rpm"), QStringLiteral("1200"),
+                                    QStringLiteral("--json")
+                                  };
+    // A constant reference of 1200 rpm from 1200 rpm, 1 s at 2048 Hz, gains designed for a
+    // 2 Hz loop (the panel's Kp = Ki = 0), torque limit of 100 rad/s^2 (both defaults).
+    QTest::newRow("speed-control")
+      << QStringLiteral("speed-control")
+      << QStringList{ QStringLiteral("simulate"),        kModel,
+                      QStringLiteral("--speed-rpm"),     QStringLiteral("1200"),
+                      QStringLiteral("--duration"),      QStringLiteral("1"),
+                      QStringLiteral("--rate"),          QStringLiteral("2048"),
+                      QStringLiteral("--speed-control"), QStringLiteral("--out"),
+                      QStringLiteral("OUT.csv"),         QStringLiteral("--json") };
   }
 
   void cliResultsOpenAsTheWorkbenchsRuns()
   {
     QFETCH(QString, analysis);
     QFETCH(QStringList, cli);
+    QTemporaryDir dir;
+    cli.replaceInStrings(QStringLiteral("OUT.csv"), dir.filePath(QStringLiteral("run.csv")));
     const test::CliRun r = test::runCli(kCli, cli);
     QVERIFY2(r.exitCode == 0, r.err.constData());
-    QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("cli-run.json"));
     {
       QFile file(path);
@@ -329,6 +350,12 @@ private Q_SLOTS:
     p.speedCount = 101;
     p.operatingSpeedRpm = 1200.0;
     p.modeCount = 8;
+    p.profile = ReferenceProfile::Constant;
+    p.constantSpeedRpm = 1200.0;
+    p.kpNmsPerRad = 0.0;
+    p.kiNmPerRad = 0.0;
+    p.durationS = 1.0;
+    p.sampleRateHz = 2048.0;
     const AnalysisKind* kind = findAnalysis(analysis);
     QVERIFY(kind);
     twin::RunResult gui = kind->run(rotor, p, AnalysisContext{});
