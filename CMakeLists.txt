@@ -12,6 +12,8 @@ option(ROTORTWIN_BUILD_TESTS "Build the QtTest suites" ON)
 option(ROTORTWIN_BUILD_GUI "Build the Qt/VTK workbench" ON)
 option(ROTORTWIN_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 set(ROTORTWIN_SANITIZER "" CACHE STRING "Sanitizers for the dev build, e.g. address,undefined")
+option(ROTORTWIN_SANITIZER_STATIC_RUNTIME
+  "Link GCC's sanitizer runtimes statically into each program (UBSan log_path works)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)

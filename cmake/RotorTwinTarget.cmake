@@ -7,6 +7,18 @@ function(rotortwin_target_defaults target)
     target_compile_options(${target} PRIVATE -fsanitize=${ROTORTWIN_SANITIZER}
       -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=${ROTORTWIN_SANITIZER})
+    # GCC's runtimes linked statically into each program (`asan` preset): as the two shared
+    # libraries libasan.so interposes libubsan.so's report-path entry point, so UBSan writes its
+    # reports to standard error whatever UBSAN_OPTIONS log_path says, and the report of a
+    # program a test starts (rotortwin-cli, the MAT v7.3 child) whose standard error the test
+    # reads or discards is lost. Linked statically each has its own copy and UBSan honours
+    # log_path (checked with gcc 12.2: a signed overflow lands in log_path.<exe>.<pid>).
+    # Not with the GUI (`dev`): its VTK module, an instrumented shared object, needs the shared
+    # runtime.
+    if(ROTORTWIN_SANITIZER_STATIC_RUNTIME AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_link_options(${target} PRIVATE
+        $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-static-libasan;-static-libubsan>)
+    endif()
   endif()
 endfunction()
 

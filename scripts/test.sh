@@ -36,7 +36,11 @@ fi
 # anyway. The other non-GUI suites need the sim, twin and CLI layers, whose sanitizer build is
 # estimated at 30 CPU-minutes more and has not been run in full here yet:
 # ROTORTWIN_SANITIZER_SUITES=all runs every non-GUI suite.
+# The model file's suites (reader, mesh, validation: the model document is outside input too)
+# need only the model library, already built for io: measured 68 CPU-s to build their three
+# test files (ccache misses) and 8 CPU-s to run them, well under a minute on CI.
 sanitizer_suites=(
+  test_model_file test_model_validation test_model_mesh
   io_mat_test io_lvm_test io_csv_test io_uff_test io_wav_test io_channelmap_test
   io_measured_vectors_test io_atomic_file_test io_truncation_test
   io_vector_table_test io_inconsistency_test
@@ -44,6 +48,24 @@ sanitizer_suites=(
   test_signal_bearing test_signal_bearing_calibration test_signal_cwru
   modal_synthetic_test modal_hammer_test modal_realdata_test
 )
+
+# True for an AddressSanitizer report of the MAT v7.3 child (rotortwin-mat73-reader) whose error
+# lies inside libhdf5: the first stack frame that is not the sanitizer's own is in
+# libhdf5_serial.so. The sanitizer's frames (interceptors such as memcpy) are those in the
+# runtime's library or, linked statically, in the program without a source line (all of
+# RotorTwin's code in it has line tables, -g1). That is the library failing on a damaged file,
+# which the child exists to contain (README, "MAT v7.3 files"; the parent reports the file as
+# damaged), e.g. tests/fuzz/corpus/mat/regress-hdf5-use-after-free-in-attr-open.mat (checked:
+# its report is contained; the same report with a RotorTwin frame first, or of another program,
+# is not). Any other report of the child (RotorTwin's or matio's code, UBSan) fails the pass.
+contained_in_libhdf5() {
+  case "$(basename "$1")" in asan.rotortwin-mat73-reader.*) ;; *) return 1 ;; esac
+  local frame
+  frame=$(grep -E '^ +#[0-9]+ 0x' "$1" |
+    grep -v -E '\(/[^ ]*(/rotortwin-mat73-reader|/lib(a|ub)san\.so[.0-9]*)\+0x[0-9a-f]+\)$' |
+    head -n 1)
+  [[ "$frame" == *libhdf5* ]]
+}
 
 run_sanitizers() {
   # The GUI layers are not configured: their suites are not part of this pass (Qt Widgets and
@@ -62,11 +84,12 @@ run_sanitizers() {
   fi
   echo "test.sh: building the asan preset (CPU time below)"
   time cmake --build --preset asan -j "$(nproc)" "${targets[@]}"
-  # Every AddressSanitizer and LeakSanitizer report of every process (a test, or a rotortwin-cli
-  # a test starts, whose exit code the test may expect to be non-zero) is written to a file
-  # here, and any file fails the pass. UndefinedBehaviorSanitizer (GCC's runtime beside ASan
-  # writes its reports to stderr whatever log_path says) stops the process at its first report
-  # with exit code 66, which no test expects of a program.
+  # Every AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer report of every process
+  # (a test, or a rotortwin-cli a test starts, whose exit code the test may expect to be non-zero
+  # and whose standard error it may only search) is written to a file here, and any file fails
+  # the pass (but see contained_in_libhdf5). UBSan honours log_path because the `asan` preset
+  # links GCC's runtimes statically (ROTORTWIN_SANITIZER_STATIC_RUNTIME, cmake/RotorTwinTarget.cmake);
+  # it also stops the process at its first report with exit code 66.
   local reports=$PWD/build/asan/sanitizer-reports
   rm -rf "$reports"
   mkdir -p "$reports"
@@ -74,7 +97,7 @@ run_sanitizers() {
   # reason).
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:log_path=$reports/asan:log_exe_name=1"
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
-  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:exitcode=66"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:exitcode=66:log_path=$reports/ubsan:log_exe_name=1"
   # QtTest's own watchdog (300 s by default) is moved out of the way of ctest's TIMEOUT.
   export QTEST_FUNCTION_TIMEOUT=86400000
   local status=0
@@ -83,6 +106,11 @@ run_sanitizers() {
   local report
   for report in "$reports"/*; do
     [ -e "$report" ] || continue
+    if contained_in_libhdf5 "$report"; then
+      echo "test.sh: contained in the MAT v7.3 child (libhdf5 on a damaged file, not a failure):"
+      echo "  $(basename "$report"): $(grep -m1 '^SUMMARY' "$report" || true)"
+      continue
+    fi
     echo "test.sh: sanitizer report $(basename "$report"):"
     cat "$report"
     status=1

@@ -6,9 +6,12 @@
 set(ROTORTWIN_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(ROTORTWIN_MODELS_DIR ${PROJECT_SOURCE_DIR}/models)
 
-# rotortwin_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit ... [TIMEOUT s])
+# rotortwin_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit ... [TIMEOUT s]
+#                    [SANITIZER_TIMEOUT s])
+# SANITIZER_TIMEOUT replaces the sanitizer build's 8 x TIMEOUT for a test whose release TIMEOUT
+# is generous already (a hang should not hold the pass for 8 x 10 minutes).
 function(rotortwin_add_test)
-  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;TIMEOUT;SANITIZER_TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_link_libraries(${ARG_NAME} PRIVATE Qt6::Test ${ARG_LIBS})
   set_target_properties(${ARG_NAME} PROPERTIES AUTOMOC ON)
@@ -26,7 +29,9 @@ function(rotortwin_add_test)
   endif()
   # Debug code under AddressSanitizer runs 5-20x slower than the release build: the sanitizer
   # pass (scripts/test.sh --sanitizers) gives each test that much more time.
-  if(ROTORTWIN_SANITIZER)
+  if(ROTORTWIN_SANITIZER AND ARG_SANITIZER_TIMEOUT)
+    set(ARG_TIMEOUT ${ARG_SANITIZER_TIMEOUT})
+  elseif(ROTORTWIN_SANITIZER)
     math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 8")
   endif()
   set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})

@@ -30,10 +30,6 @@ extern char** environ;
 #endif
 #endif
 
-#ifdef ROTORTWIN_ASAN
-#include <sanitizer/common_interface_defs.h>
-#endif
-
 #ifndef ROTORTWIN_MAT73_READER_FROM_BINDIR
 #define ROTORTWIN_MAT73_READER_FROM_BINDIR "../libexec/rotortwin/rotortwin-mat73-reader"
 #endif
@@ -584,14 +580,10 @@ void readMatContentsIsolated(const std::string& path,
 
 int runMat73ReaderChild(int argc, char** argv)
 {
-#ifdef ROTORTWIN_ASAN
-  // In a sanitizer build a report here is libhdf5 failing on a damaged file, which is what
-  // this process exists to contain: it goes to the child's standard error (discarded), not to
-  // the suite's report folder (ASAN_OPTIONS log_path), and the parent names the damaged file.
-  // RotorTwin's own code in this process (MatContents.cpp) runs in-process on v5 files, where
-  // its reports count as usual.
-  __sanitizer_set_report_fd(reinterpret_cast<void*>(static_cast<std::intptr_t>(2)));
-#endif
+  // In a sanitizer build this process's reports go where ASAN_OPTIONS / UBSAN_OPTIONS log_path
+  // (inherited) say, named after this program: the sanitizer pass keeps one that lies inside
+  // libhdf5 (a damaged file, which this process exists to contain) apart from one in RotorTwin's
+  // or matio's code, which fails the pass (scripts/test.sh, contained_in_libhdf5).
   // A crash on a damaged file is expected here: no core file.
   const rlimit noCore{ 0, 0 };
   ::setrlimit(RLIMIT_CORE, &noCore);

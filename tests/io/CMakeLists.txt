@@ -25,8 +25,11 @@ rotortwin_add_test(NAME io_atomic_file_test SOURCES AtomicFileTest.cpp LIBS roto
   LABELS unit)
 # Every reader on files cut at many byte offsets (real files and written ones): a named error or
 # an exact prefix of the whole file, never filled-in samples.
+# Release: about 25 s. Sanitizer pass: about 150 CPU-s, so 1200 s rather than 8 x 600 s (a hang
+# would otherwise hold the pass for 80 minutes).
 rotortwin_add_test(NAME io_truncation_test SOURCES TruncationTest.cpp
-  LIBS rotortwin_io rotortwin_model PkgConfig::MATIO PkgConfig::SNDFILE LABELS unit data TIMEOUT 600)
+  LIBS rotortwin_io rotortwin_model PkgConfig::MATIO PkgConfig::SNDFILE LABELS unit data TIMEOUT 600
+  SANITIZER_TIMEOUT 1200)
 # The readers through rotortwin-cli (cut files refused, the rate asked for with --rate).
 if(TARGET rotortwin-cli)
   rotortwin_add_test(NAME io_cli_test SOURCES IoCliTest.cpp
