@@ -25,11 +25,12 @@ rotortwin_add_test(NAME io_atomic_file_test SOURCES AtomicFileTest.cpp LIBS roto
   LABELS unit)
 # Every reader on files cut at many byte offsets (real files and written ones): a named error or
 # an exact prefix of the whole file, never filled-in samples.
-# Release: about 25 s. Sanitizer pass: about 150 CPU-s, so 1200 s rather than 8 x 600 s (a hang
-# would otherwise hold the pass for 80 minutes).
+# Release: about 25 s. Sanitizer pass: about 150 CPU-s (2.5-3 min on CI's 2 cores), so 2400 s
+# rather than 8 x 600 s (a hang would otherwise hold the pass for 80 minutes). Not less: on this
+# 2-core machine shared by 7 sessions (load 14) it had not finished in 1200 s.
 rotortwin_add_test(NAME io_truncation_test SOURCES TruncationTest.cpp
   LIBS rotortwin_io rotortwin_model PkgConfig::MATIO PkgConfig::SNDFILE LABELS unit data TIMEOUT 600
-  SANITIZER_TIMEOUT 1200)
+  SANITIZER_TIMEOUT 2400)
 # The readers through rotortwin-cli (cut files refused, the rate asked for with --rate).
 if(TARGET rotortwin-cli)
   rotortwin_add_test(NAME io_cli_test SOURCES IoCliTest.cpp
