@@ -1,5 +1,7 @@
 #include "twin/RunDocument.h"
 
+#include "model/MemoryBudget.h"
+
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -654,6 +656,11 @@ RunResult readRunDocument(const RunJson& document)
                                       : ""));
       return readRunFields(d.text("analysis"), document, "");
     });
+}
+
+std::string runDocumentSizeProblem(std::uintmax_t fileBytes)
+{
+  return model::fileSizeProblem(fileBytes, kRunDocumentReadBytesPerFileByte);
 }
 
 RunResult readRunDocumentText(const std::string& text, const std::string& fileName)

@@ -17,6 +17,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
+
 #include <stdexcept>
 #include <string>
 
@@ -65,6 +67,19 @@ RunResult readRunDocumentText(const std::string& text, const std::string& fileNa
 /// The result of `analysis` from the fields of `body` (a document without the header, or the
 /// "data" of a project run); RunDocumentError as above, paths prefixed with `path`.
 RunResult readRunFields(const std::string& analysis, const RunJson& body, const std::string& path);
+
+/// Memory a reader of a run document holds at most per byte of the file (JSON text or CBOR):
+/// the file's bytes twice (as read, and as text for the parser), the library's tree and the
+/// typed result. The tree is the large part: measured 13.4 bytes per byte for an array of
+/// one-digit numbers (5 M of them, nlohmann 3.11, "0,1,...": 2 bytes of text and a 16-byte
+/// value each, plus the array's growth), 1.1 for 17-digit numbers; the typed result takes
+/// 8 bytes per number, at most 4 per byte of text.
+inline constexpr double kRunDocumentReadBytesPerFileByte = 20.0;
+
+/// Why a run document of `fileBytes` cannot be read on this machine ("the file is 96 GB;
+/// reading it would need about 1.92 TB of memory; this machine has 24 GB ..."), checked from the
+/// file's size before a byte of it is read; empty when it fits (model::fileSizeProblem).
+std::string runDocumentSizeProblem(std::uintmax_t fileBytes);
 
 /// "forward", "backward", "planar", "torsional".
 std::string whirlName(sim::Whirl whirl);

@@ -2,6 +2,7 @@
 
 #include "model/ModelFile.h"
 #include "twin/RunDocument.h"
+#include "workbench/FileSizeLimit.h"
 #include "workbench/JsonBridge.h"
 #include "workbench/ProjectVersion1.h"
 
@@ -351,6 +352,7 @@ Project readProjectFile(const QString& path, bool resultFilesAllowed, int* versi
   if (!file.open(QIODevice::ReadOnly))
     throw ProjectError(
       (path + QStringLiteral(": cannot open: ") + file.errorString()).toStdString());
+  refuseWhatCannotBeHeld(file, projectReadBytesPerFileByte());
   return readProjectJson(file.readAll(), path, resultFilesAllowed, versionRead);
 }
 
@@ -360,6 +362,7 @@ RunRecord readRunDocumentFile(const QString& path, const QString& name)
   if (!file.open(QIODevice::ReadOnly))
     throw ProjectError(
       (path + QStringLiteral(": cannot open: ") + file.errorString()).toStdString());
+  refuseWhatCannotBeHeld(file, twin::kRunDocumentReadBytesPerFileByte);
   try
   {
     RunRecord r =

@@ -2,6 +2,7 @@
 
 #include "io/AtomicFile.h"
 #include "twin/RunDocument.h"
+#include "workbench/FileSizeLimit.h"
 #include "workbench/ProjectVersion1.h"
 
 #include <QCborMap>
@@ -466,6 +467,11 @@ RecoveryFiles::Recovered RecoveryFiles::read(const QString& setFolder,
       fail(file.fileName(),
            QStringLiteral("the data of run \"%1\" cannot be read").arg(runs[i].name),
            file.errorString());
+    if (const QString tooLarge = fileSizeProblemOf(file, twin::kRunDocumentReadBytesPerFileByte);
+        !tooLarge.isEmpty())
+      fail(file.fileName(),
+           QStringLiteral("the data of run \"%1\" cannot be read").arg(runs[i].name),
+           tooLarge);
     const QByteArray bytes = file.readAll();
     if (version == 1)
     {

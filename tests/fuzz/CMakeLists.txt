@@ -31,7 +31,8 @@ endforeach()
 # Runs are run documents (twin/RunDocument.cpp, headers of sim for the whirl and Eigen).
 add_executable(fuzz_project ${CMAKE_CURRENT_LIST_DIR}/FuzzProject.cpp
   ${RT_ROOT}/src/workbench/Project.cpp ${RT_ROOT}/src/workbench/ProjectVersion1.cpp
-  ${RT_ROOT}/src/workbench/JsonBridge.cpp ${RT_ROOT}/src/twin/RunDocument.cpp)
+  ${RT_ROOT}/src/workbench/JsonBridge.cpp ${RT_ROOT}/src/workbench/FileSizeLimit.cpp
+  ${RT_ROOT}/src/twin/RunDocument.cpp)
 target_link_libraries(fuzz_project PRIVATE rotortwin_io_fuzz Qt6::Core Eigen3::Eigen)
 target_link_options(fuzz_project PRIVATE -fsanitize=fuzzer)
 # MAT v7.3 files are read in a child process (src/io/MatIsolatedReader.h): fuzz_mat starts this

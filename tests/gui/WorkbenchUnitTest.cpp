@@ -4,6 +4,7 @@
 /// model-vs-measurement comparison arithmetic.
 #include "TestSupport.h"
 
+#include "model/MemoryBudget.h"
 #include "model/ModelFile.h"
 #include "sim/HarmonicLoad.h"
 #include "sim/RotorAssembler.h"
@@ -13,6 +14,7 @@
 #include "workbench/LogScaleSlider.h"
 #include "workbench/Project.h"
 #include "workbench/ProjectDocument.h"
+#include "workbench/RecoveryFiles.h"
 
 #include <QApplication>
 #include <QStandardPaths>
@@ -276,6 +278,82 @@ private Q_SLOTS:
     tuner.waitIdle();
     QCOMPARE(tuner.modelBuildCount(), 2);
     QVERIFY2(results.back().error.empty(), results.back().error.c_str());
+  }
+
+  void filesLargerThanTheMachineCanHoldAreRefusedBeforeReading()
+  {
+    // A run document, a project file and a recovery run file of four times this machine's
+    // memory (sparse: no block of them is on disk) cannot be held whatever the reader does:
+    // each is refused from its size, naming the file, its size and the machine's memory,
+    // before a byte is read (reading one whole needs more memory than the machine has: the
+    // test would stop on std::bad_alloc). Issue 13 item 7.
+    const double machineBytes = model::physicalMemoryBytes();
+    QVERIFY(machineBytes > 0.0);
+    const qint64 hugeBytes = static_cast<qint64>(4.0 * machineBytes);
+    QTemporaryDir dir;
+    auto sparseFile = [&](const QString& name)
+    {
+      QFile file(dir.filePath(name));
+      if (!file.open(QIODevice::WriteOnly) || !file.resize(hugeBytes))
+        qFatal("cannot make the sparse file %s", qPrintable(file.fileName()));
+      return file.fileName();
+    };
+    const QString sizeText = QString::fromStdString(model::memoryText(double(hugeBytes)));
+    const QString machineText = QString::fromStdString(model::memoryText(machineBytes));
+    auto verifyRefusal = [&](const QString& error, const QString& file)
+    {
+      qInfo("%s", qPrintable(error));
+      QVERIFY2(error.startsWith(file + QStringLiteral(": ")), qPrintable(error));
+      QVERIFY2(error.contains(QStringLiteral("the file is ") + sizeText), qPrintable(error));
+      QVERIFY2(error.contains(QStringLiteral("this machine has ") + machineText),
+               qPrintable(error));
+    };
+
+    const QString runPath = sparseFile(QStringLiteral("big.run.json"));
+    try
+    {
+      readRunDocumentFile(runPath, QStringLiteral("big"));
+      QFAIL("a run document of four times the machine's memory was read");
+    }
+    catch (const ProjectError& e)
+    {
+      verifyRefusal(QString::fromUtf8(e.what()), runPath);
+    }
+    const QString projectPath = sparseFile(QStringLiteral("big.rotortwin.json"));
+    try
+    {
+      readProjectFile(projectPath);
+      QFAIL("a project file of four times the machine's memory was read");
+    }
+    catch (const ProjectError& e)
+    {
+      verifyRefusal(QString::fromUtf8(e.what()), projectPath);
+    }
+
+    // A recovery set whose run file is that large: the project file (small) names it.
+    Project p;
+    p.rotor = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
+    RunRecord run;
+    run.name = QStringLiteral("long run");
+    run.analysis = QStringLiteral("speed-control");
+    run.resultFile = QStringLiteral("run-big.cbor");
+    p.runs.append(run);
+    QFile project(dir.filePath(QStringLiteral("recovery.rotortwin.json")));
+    QVERIFY(project.open(QIODevice::WriteOnly));
+    QVERIFY(project.write(writeProjectJson(p)) > 0);
+    project.close();
+    const QString runFile = sparseFile(QStringLiteral("run-big.cbor"));
+    try
+    {
+      RecoveryFiles::read(dir.path());
+      QFAIL("a recovery run file of four times the machine's memory was read");
+    }
+    catch (const ProjectError& e)
+    {
+      const QString error = QString::fromUtf8(e.what());
+      verifyRefusal(error, runFile);
+      QVERIFY2(error.contains(QStringLiteral("\"long run\" cannot be read")), qPrintable(error));
+    }
   }
 
   void comparisonFollowsTheThesisDefinitions()

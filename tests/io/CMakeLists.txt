@@ -16,6 +16,7 @@ rotortwin_add_test(NAME io_channelmap_test SOURCES ChannelMapTest.cpp LIBS rotor
 rotortwin_add_test(NAME io_fuzz_corpus_test SOURCES FuzzCorpusReplayTest.cpp
   ${PROJECT_SOURCE_DIR}/src/workbench/Project.cpp
   ${PROJECT_SOURCE_DIR}/src/workbench/ProjectVersion1.cpp
+  ${PROJECT_SOURCE_DIR}/src/workbench/FileSizeLimit.cpp
   ${PROJECT_SOURCE_DIR}/src/workbench/JsonBridge.cpp
   LIBS rotortwin_io rotortwin_model rotortwin_twin Qt6::Core LABELS unit)
 rotortwin_add_test(NAME io_measured_vectors_test SOURCES MeasuredVectorsFileTest.cpp
