@@ -33,9 +33,19 @@ fi
 # cold cache (no ccache hits): building them about 20 CPU-minutes, running them about 3 (about
 # 12 min on CI's 2 cores). io_fuzz_corpus_test is left out: it links the twin and sim layers (the
 # project file's run documents), and scripts/fuzz.sh replays every corpus under ASan and UBSan
-# anyway. The other non-GUI suites need the sim, twin and CLI layers, whose sanitizer build is
-# estimated at 30 CPU-minutes more and has not been run in full here yet:
-# ROTORTWIN_SANITIZER_SUITES=all runs every non-GUI suite.
+# anyway. The other non-GUI suites need the sim, twin and CLI layers (ROTORTWIN_SANITIZER_SUITES=all
+# runs every non-GUI suite). Measured for them (gcc 12.2, asan preset, ccache misses): the sim
+# library's objects about 31 CPU-s each (12 objects in 368 CPU-s; ModalAnalysis.cpp and
+# LiveResponseModel.cpp over 65 CPU-s each), a test file with its moc unit about 23 CPU-s (the
+# three model suites: 68 CPU-s). From those: sim (55 files) about 30 CPU-min, twin (14) about 7,
+# rotortwin-cli (34 files) about 17, the other ~45 test files about 15 with their links; running
+# them about 5x their release time (the 21 suites: about 35 s release, 190 CPU-s here), about 23
+# CPU-min. Every non-GUI suite would so add about 50 min on CI's 2 cores to today's ~40 (release
+# 22, this pass 12, fuzz 6): over the 90-minute budget. The sim and twin layers without the CLI
+# (twin documents, project replay io_fuzz_corpus_test, estimation) would add about 22 min, inside
+# the ~65 min aimed at, but none of those suites has run under the sanitizers yet (this 2-core
+# machine, shared at load 14, built 14 of the 55 sim objects in an hour), and a suite goes into
+# this list only once it has run clean here.
 # The model file's suites (reader, mesh, validation: the model document is outside input too)
 # need only the model library, already built for io: measured 68 CPU-s to build their three
 # test files (ccache misses) and 8 CPU-s to run them, well under a minute on CI.
