@@ -1,5 +1,7 @@
 #include "io/BlockPayload.h"
 
+#include "model/JsonParse.h"
+
 #include <nlohmann/json.hpp>
 
 #include <bit>
@@ -137,20 +139,15 @@ double numberField(const nlohmann::json& j, const char* name)
 
 SampleBlock decodeJson(std::span<const std::uint8_t> payload)
 {
-  nlohmann::json j;
-  try
-  {
-    j = nlohmann::json::parse(payload.begin(), payload.end());
-  }
-  catch (const nlohmann::json::parse_error& e)
-  {
-    throw std::runtime_error("JSON block: not valid JSON at byte " + std::to_string(e.byte));
-  }
-  catch (const nlohmann::json::exception&)
-  {
-    // The library's out_of_range while parsing: a number too large for a double.
-    throw std::runtime_error("JSON block: a number is too large for a double");
-  }
+  const nlohmann::json j = model::parseJsonOrFail<nlohmann::json>(
+    std::string_view(reinterpret_cast<const char*>(payload.data()), payload.size()),
+    [](const model::JsonParseFailure& f)
+    {
+      // Not a syntax error: the library's out_of_range, a number too large for a double.
+      throw std::runtime_error(f.syntax
+                                 ? "JSON block: not valid JSON at byte " + std::to_string(f.byte)
+                                 : "JSON block: a number is too large for a double");
+    });
   if (!j.is_object())
     throw std::runtime_error("JSON block: the payload is not a JSON object");
   if (auto f = j.find("format"); f != j.end() && *f != "rotortwin-block")

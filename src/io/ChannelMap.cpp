@@ -7,6 +7,7 @@
 #include "core/Conventions.h"
 
 #include "io/AtomicFile.h"
+#include "io/JsonSideFile.h"
 #include "io/RigLogError.h"
 #include "model/JsonErrorText.h"
 
@@ -229,22 +230,7 @@ bool ChannelMapEntry::matches(const std::string& channelName) const
 
 ChannelMap ChannelMap::fromJson(std::string_view jsonText, const std::string& sourceName)
 {
-  nlohmann::json doc;
-  try
-  {
-    doc = nlohmann::json::parse(jsonText.begin(), jsonText.end());
-  }
-  catch (const nlohmann::json::parse_error& e)
-  {
-    RigLogError::Location where;
-    where.byteOffset = static_cast<std::int64_t>(e.byte);
-    throw RigLogError(sourceName, model::plainJsonError(e.what(), jsonText), where);
-  }
-  catch (const nlohmann::json::exception& e)
-  {
-    // A number too large for a double ({"channels": 1e400}) and the like.
-    throw RigLogError(sourceName, model::plainJsonError(e.what(), jsonText));
-  }
+  const nlohmann::json doc = parseJsonSideFile<nlohmann::json>(jsonText, sourceName);
   try
   {
     return channelMapFromDocument(doc, sourceName);

@@ -5,6 +5,7 @@
 #include "io/MeasuredVectorsFile.h"
 
 #include "io/FileText.h"
+#include "io/JsonSideFile.h"
 #include "io/RigLogError.h"
 #include "model/JsonErrorText.h"
 
@@ -100,22 +101,7 @@ std::vector<MeasuredVectorEntry> entriesOf(const json& doc, const std::string& f
 std::vector<MeasuredVectorEntry> parseMeasuredVectors(std::string_view jsonText,
                                                       const std::string& fileName)
 {
-  json doc;
-  try
-  {
-    doc = json::parse(jsonText.begin(), jsonText.end());
-  }
-  catch (const json::parse_error& e)
-  {
-    RigLogError::Location where;
-    where.byteOffset = static_cast<std::int64_t>(e.byte);
-    throw RigLogError(fileName, model::plainJsonError(e.what(), jsonText), where);
-  }
-  catch (const json::exception& e)
-  {
-    // A number too large for a double and the like.
-    throw RigLogError(fileName, model::plainJsonError(e.what(), jsonText));
-  }
+  const json doc = parseJsonSideFile<json>(jsonText, fileName);
   try
   {
     return entriesOf(doc, fileName);

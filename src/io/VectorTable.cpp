@@ -5,6 +5,7 @@
 #include "io/RigLogError.h"
 #include "io/TextNumbers.h"
 #include "model/JsonErrorText.h"
+#include "model/JsonParse.h"
 
 #include <nlohmann/json.hpp>
 
@@ -264,21 +265,14 @@ std::string formatNumber(double v)
 
 VectorColumnMapping parseVectorMapping(std::string_view jsonText, const std::string& file)
 {
-  json j;
-  try
-  {
-    j = json::parse(jsonText.begin(), jsonText.end());
-  }
-  catch (const json::parse_error& e)
-  {
-    mappingError(file, "malformed JSON: " + model::plainJsonError(e.what(), jsonText));
-  }
-  catch (const json::exception& e)
-  {
-    // A number too large for a double ("name": 1e400) is the library's out_of_range, thrown
-    // while parsing.
-    mappingError(file, model::plainJsonError(e.what(), jsonText));
-  }
+  const json j = model::parseJsonOrFail<json>(
+    jsonText,
+    [&file](const model::JsonParseFailure& f)
+    {
+      // Not a syntax error: a number too large for a double ("name": 1e400), the library's
+      // out_of_range.
+      mappingError(file, f.syntax ? "malformed JSON: " + f.message : f.message);
+    });
   if (!j.is_object())
     mappingError(file, "a vector mapping must be a JSON object");
   static const std::vector<std::string> known = { "name",       "keyphasor",   "speed_column",

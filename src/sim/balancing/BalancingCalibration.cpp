@@ -1,6 +1,7 @@
 #include "sim/balancing/BalancingCalibration.h"
 
 #include "model/JsonErrorText.h"
+#include "model/JsonParse.h"
 
 #include <nlohmann/json.hpp>
 
@@ -90,20 +91,13 @@ std::string writeCalibrationJson(const BalancingCalibration& c)
 
 BalancingCalibration readCalibrationJson(const std::string& text, const std::string& file)
 {
-  nlohmann::json j;
-  try
-  {
-    j = nlohmann::json::parse(text);
-  }
-  catch (const nlohmann::json::parse_error& e)
-  {
-    fail(file, "not a JSON file (" + model::plainJsonError(e.what(), text) + ")");
-  }
-  catch (const nlohmann::json::exception& e)
-  {
-    // A number too large for a double is the library's out_of_range, thrown while parsing.
-    fail(file, model::plainJsonError(e.what(), text));
-  }
+  const nlohmann::json j = model::parseJsonOrFail<nlohmann::json>(
+    text,
+    [&file](const model::JsonParseFailure& f)
+    {
+      // Not a syntax error: a number too large for a double, the library's out_of_range.
+      fail(file, f.syntax ? "not a JSON file (" + f.message + ")" : f.message);
+    });
   if (!j.is_object() || j.value("format", "") != "rotortwin-balancing-calibration")
     fail(file, "not a RotorTwin balancing calibration (field 'format')");
   BalancingCalibration c;
