@@ -24,6 +24,28 @@
 using namespace rotortwin;
 using namespace rotortwin::workbench;
 
+namespace
+{
+/// A live tuner asked for the shipped RK 4 rig over 0..6000 rpm in 61 speeds, keeping every
+/// result it delivers (the tuner, last member, goes first: no result arrives after `results`).
+struct Rk4LiveTuner
+{
+  SteadyStateRequest request;
+  std::vector<SteadyStateResult> results;
+  LiveTuner tuner;
+
+  Rk4LiveTuner()
+  {
+    request.rotor = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
+    request.speedsRpm = linearSpeeds(0, 6000, 61);
+    QObject::connect(&tuner,
+                     &LiveTuner::resultReady,
+                     &tuner,
+                     [this](const SteadyStateResult& res) { results.push_back(res); });
+  }
+};
+} // namespace
+
 class WorkbenchUnitTest : public QObject
 {
   Q_OBJECT
@@ -145,20 +167,9 @@ private Q_SLOTS:
   {
     // Ten requests while the first computes: one runs now, only the latest waits; the other
     // eight are replaced (never computed).
-    LiveTuner tuner;
-    SteadyStateRequest r;
-    r.rotor = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
-    r.speedsRpm = linearSpeeds(0, 6000, 61);
-    int results = 0;
-    SteadyStateResult last;
-    connect(&tuner,
-            &LiveTuner::resultReady,
-            this,
-            [&](const SteadyStateResult& res)
-            {
-              ++results;
-              last = res;
-            });
+    Rk4LiveTuner rk4;
+    LiveTuner& tuner = rk4.tuner;
+    SteadyStateRequest& r = rk4.request;
     for (int i = 0; i < 10; ++i)
     {
       r.operatingSpeedRpm = 1000.0 + i;
@@ -168,7 +179,8 @@ private Q_SLOTS:
     QCOMPARE(tuner.requestCount(), 10);
     QCOMPARE(tuner.computeCount(), 2);
     QCOMPARE(tuner.droppedCount(), 8);
-    QCOMPARE(results, 2);
+    QCOMPARE(rk4.results.size(), std::size_t(2));
+    const SteadyStateResult& last = rk4.results.back();
     QVERIFY2(last.error.empty(), last.error.c_str());
     QCOMPARE(last.operatingSpeedRpm, 1009.0);
   }
@@ -179,15 +191,10 @@ private Q_SLOTS:
     // waiting one is never computed, and the tuner is idle once the running computation's
     // worker has returned. A request after that computes on the same session (no new model
     // build) and delivers its result.
-    LiveTuner tuner;
-    SteadyStateRequest r;
-    r.rotor = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
-    r.speedsRpm = linearSpeeds(0, 6000, 61);
-    std::vector<SteadyStateResult> results;
-    connect(&tuner,
-            &LiveTuner::resultReady,
-            this,
-            [&](const SteadyStateResult& res) { results.push_back(res); });
+    Rk4LiveTuner rk4;
+    LiveTuner& tuner = rk4.tuner;
+    SteadyStateRequest& r = rk4.request;
+    const std::vector<SteadyStateResult>& results = rk4.results;
     r.operatingSpeedRpm = 1000.0;
     tuner.request(r);
     r.operatingSpeedRpm = 1001.0;
@@ -215,15 +222,10 @@ private Q_SLOTS:
     // result after a 0.1x kxx edit agrees with the full model (sim::UnbalanceResponse without
     // a basis) within 1e-3 of each probe's peak (measured 7e-5 at 5400 rpm, 64.361 vs
     // 64.365 um), and undoing the edit restores the first result exactly.
-    LiveTuner tuner;
-    SteadyStateRequest r;
-    r.rotor = model::readModelFile(test::modelPath("rk4-thesis.rotor.json"));
-    r.speedsRpm = linearSpeeds(0, 6000, 61);
-    std::vector<SteadyStateResult> results;
-    connect(&tuner,
-            &LiveTuner::resultReady,
-            this,
-            [&](const SteadyStateResult& res) { results.push_back(res); });
+    Rk4LiveTuner rk4;
+    LiveTuner& tuner = rk4.tuner;
+    SteadyStateRequest& r = rk4.request;
+    const std::vector<SteadyStateResult>& results = rk4.results;
     const double k0 = r.rotor.bearings[0].coefficients[0].kxxNPerM;
     for (double f : { 1.0, 0.1, 10.0, 1.0 })
     {
