@@ -10,6 +10,8 @@
 // temporary file a kill leaves behind (the write never got to remove it) is counted and
 // reported, never taken for the output. Figures: kill points tried, files lost (goal 0).
 
+#include "FileBytes.h"
+
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -24,18 +26,8 @@ namespace
 const QString kCli = QStringLiteral(ROTORTWIN_CLI_PATH);
 const QString kModels = QStringLiteral(ROTORTWIN_MODELS_DIR);
 
-QByteArray readBytes(const QString& path)
-{
-  QFile f(path);
-  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-void writeBytes(const QString& path, const QByteArray& bytes)
-{
-  QFile f(path);
-  QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-  QCOMPARE(f.write(bytes), bytes.size());
-}
+using rotortwin::test::readBytes;
+using rotortwin::test::writeBytes;
 
 /// Temporary files of an atomic write of `out` in its folder.
 QStringList temporaries(const QString& out)

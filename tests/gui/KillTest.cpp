@@ -11,6 +11,7 @@
 //
 // A kill "during a write" is taken when the program has a file open in the target folder
 // (/proc/PID/fd, Linux): the test polls for that and kills at once, or after a delay.
+#include "FileBytes.h"
 #include "TestSupport.h"
 
 #include "model/ModelFile.h"
@@ -42,18 +43,8 @@ const QString kModel = QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis.rotor.js
 const QString kProgram = QStringLiteral(ROTORTWIN_BINARY_DIR "/app/gui/rotortwin");
 constexpr int kAutosaveS = 1;
 
-QByteArray readBytes(const QString& path)
-{
-  QFile f(path);
-  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-void writeBytes(const QString& path, const QByteArray& bytes)
-{
-  QFile f(path);
-  QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-  QCOMPARE(f.write(bytes), bytes.size());
-}
+using rotortwin::test::readBytes;
+using rotortwin::test::writeBytes;
 
 double kxxOf(const Project& p)
 {
