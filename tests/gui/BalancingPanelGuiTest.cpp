@@ -8,6 +8,7 @@
 /// same simulated rig: issue 12 asks for at least 95 % of the 1X removed. The session is saved
 /// in the project and restores into a new panel; a bad screw mass is refused naming its row.
 /// With ROTORTWIN_SCREENSHOT_DIR set, the panel is saved as balancing-panel.png.
+#include "GuiTestSupport.h"
 #include "TestSupport.h"
 #include "balancing/SimulatedRig.h"
 
@@ -123,9 +124,9 @@ private Q_SLOTS:
     layout->addWidget(scroll);
     m_window->resize(1400, 950);
     m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get(), rotortwin::test::kWindowWaitMs));
     m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get(), rotortwin::test::kWindowWaitMs));
   }
 
   void twoPlaneBalancingThroughThePanel()

@@ -170,7 +170,7 @@ private Q_SLOTS:
     m_window->addAction(undo);
     m_window->resize(1280, 900);
     m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get(), test::kWindowWaitMs));
     QCOMPARE(childNamed<QComboBox>(m_panel, QStringLiteral("faultsLog"))->count(), 1);
   }
 
@@ -181,7 +181,7 @@ private Q_SLOTS:
     empty.resetToModel(m_original, kModel);
     FaultsPanel noLog(&empty);
     noLog.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&noLog));
+    QVERIFY(QTest::qWaitForWindowExposed(&noLog, test::kWindowWaitMs));
     clickOnPage(noLog, FaultsPanel::IdentificationPage, "runIdentification");
     QVERIFY(!noLog.isRunning());
     QVERIFY2(pageMessage(noLog, FaultsPanel::IdentificationPage).contains(QStringLiteral("No log")),
@@ -212,7 +212,7 @@ private Q_SLOTS:
       doc.addLog(nanLog);
       FaultsPanel panel(&doc);
       panel.show();
-      QVERIFY(QTest::qWaitForWindowExposed(&panel));
+      QVERIFY(QTest::qWaitForWindowExposed(&panel, test::kWindowWaitMs));
       rotortwin::test::clickTab(pagesOf(panel), FaultsPanel::IdentificationPage);
       QTest::mouseClick(childNamed<QCheckBox>(&panel, QStringLiteral("monteCarlo")),
                         Qt::LeftButton);
@@ -235,7 +235,7 @@ private Q_SLOTS:
     bare.resetToModel(noProbes, kModel);
     FaultsPanel noProbePanel(&bare);
     noProbePanel.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&noProbePanel));
+    QVERIFY(QTest::qWaitForWindowExposed(&noProbePanel, test::kWindowWaitMs));
     clickOnPage(noProbePanel, FaultsPanel::LoadCasePage, "runLoadCases");
     QVERIFY(
       pageMessage(noProbePanel, FaultsPanel::LoadCasePage).contains(QStringLiteral("probes")));
@@ -445,13 +445,15 @@ private Q_SLOTS:
     QVERIFY2(statusText(*m_panel).startsWith(QStringLiteral("Cancelling")),
              qPrintable(statusText(*m_panel)));
     QVERIFY(!button(*m_panel, "faultsCancel")->isEnabled());
-    QTRY_VERIFY_WITH_TIMEOUT(!m_panel->isRunning(), 30000);
+    // The worker stops at its next check between nodes (0.4 s seen); the wait only has to
+    // outlast one node on a loaded machine.
+    QTRY_VERIFY_WITH_TIMEOUT(!m_panel->isRunning(), 120000);
     qInfo("the worker returned %lld ms after Cancel; status: %s",
           static_cast<long long>(sinceClick.elapsed()),
           qPrintable(statusText(*m_panel)));
     // The pool counts a thread busy until its task has returned, a moment after the worker's
-    // result (here: none) is reported.
-    QTRY_COMPARE_WITH_TIMEOUT(workerPool()->activeThreadCount(), 0, 5000);
+    // result (here: none) is reported; on a loaded machine that moment can be seconds.
+    QTRY_COMPARE_WITH_TIMEOUT(workerPool()->activeThreadCount(), 0, 60000);
     QCOMPARE(statusText(*m_panel),
              QStringLiteral("Cancelled: fault identification; nothing was changed."));
     QCOMPARE(progressBar(*m_panel)->value(), 0);
@@ -509,7 +511,7 @@ private Q_SLOTS:
 
     // Ctrl+Z restores the rotor exactly, twice back to the model as opened.
     m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get(), test::kWindowWaitMs));
     QWidget* focus = QApplication::focusWidget() ? QApplication::focusWidget() : m_window.get();
     QTest::keySequence(focus, QKeySequence::Undo);
     QVERIFY(m_document->rotor() == doubled);

@@ -5,6 +5,7 @@
 /// the next start and taken over); the time-trace charts of one log (um and V) have their plot
 /// areas at the same x. Driven through the real window: QTest clicks on the progress dialog's
 /// Cancel button and on the tabs. Needs a display (xvfb-run).
+#include "GuiTestSupport.h"
 #include "StallProbe.h"
 
 #include "views/TimeTraceView.h"
@@ -136,15 +137,20 @@ private Q_SLOTS:
     m_window = std::make_unique<MainWindow>();
     m_window->resize(1600, 1000);
     m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get(), rotortwin::test::kWindowWaitMs));
     QVERIFY(m_window->openModel(kModel, true));
     // No log yet: the time traces say how to get one instead of showing empty 0..1 axes.
-    auto* trace = qobject_cast<views::TimeTraceView*>(m_window->chartView(MainWindow::TimeTab));
-    QVERIFY(trace);
-    QTRY_VERIFY2(trace->emptyNoteShown().contains(QStringLiteral("Import log")),
-                 qPrintable(trace->emptyNoteShown()));
+    // The view is read through chartView() each time: that brings it up to date with what the
+    // window has asked of it (its measured views are computed on a worker, and a view on a
+    // hidden tab takes its data later), so the wait holds however slow the machine is.
+    const auto trace = [this]
+    { return qobject_cast<views::TimeTraceView*>(m_window->chartView(MainWindow::TimeTab)); };
+    QVERIFY(trace());
+    QTRY_VERIFY2_WITH_TIMEOUT(trace()->emptyNoteShown().contains(QStringLiteral("Import log")),
+                              qPrintable(trace()->emptyNoteShown()),
+                              test::kViewWaitMs);
     QVERIFY(m_window->importLogDirect(kSample, true));
-    QTRY_VERIFY(trace->emptyNoteShown().isEmpty());
+    QTRY_VERIFY_WITH_TIMEOUT(trace()->emptyNoteShown().isEmpty(), test::kViewWaitMs);
   }
 
   void init() { m_stall.start(); }
@@ -315,29 +321,38 @@ private Q_SLOTS:
     QCOMPARE(tabs->currentIndex(), int(MainWindow::TimeTab));
     auto* view = qobject_cast<views::TimeTraceView*>(m_window->chartView(MainWindow::TimeTab));
     QVERIFY(view);
-    QTRY_VERIFY(!m_window->measuredViewsPending());
+    QTRY_VERIFY_WITH_TIMEOUT(!m_window->measuredViewsPending(), test::kViewWaitMs);
     // The sample log: six probes in um and the keyphasor in V, one chart each.
-    QTRY_COMPARE(view->shownPaneCount(), 2);
+    QTRY_COMPARE_WITH_TIMEOUT(view->shownPaneCount(), 2, test::kViewWaitMs);
     // One legend place for both, and the plot areas start and end at the same x (within a
     // pixel: Qt Charts lays out in fractions).
-    QTRY_COMPARE(view->chart(0)->legend()->alignment(), view->chart(1)->legend()->alignment());
-    QTRY_VERIFY2(std::abs(view->plotAreaPx(0).left() - view->plotAreaPx(1).left()) <= 1.0 &&
-                   std::abs(view->plotAreaPx(0).right() - view->plotAreaPx(1).right()) <= 1.0,
-                 qPrintable(QStringLiteral("plot areas %1..%2 and %3..%4")
-                              .arg(view->plotAreaPx(0).left())
-                              .arg(view->plotAreaPx(0).right())
-                              .arg(view->plotAreaPx(1).left())
-                              .arg(view->plotAreaPx(1).right())));
+    QTRY_COMPARE_WITH_TIMEOUT(view->chart(0)->legend()->alignment(),
+                              view->chart(1)->legend()->alignment(),
+                              test::kViewWaitMs);
+    QTRY_VERIFY2_WITH_TIMEOUT(
+      std::abs(view->plotAreaPx(0).left() - view->plotAreaPx(1).left()) <= 1.0 &&
+        std::abs(view->plotAreaPx(0).right() - view->plotAreaPx(1).right()) <= 1.0,
+      qPrintable(QStringLiteral("plot areas %1..%2 and %3..%4")
+                   .arg(view->plotAreaPx(0).left())
+                   .arg(view->plotAreaPx(0).right())
+                   .arg(view->plotAreaPx(1).left())
+                   .arg(view->plotAreaPx(1).right())),
+      test::kViewWaitMs);
     // Still aligned after the window is made narrower (the layout changes, the rule holds).
+    // The X server applies the resize when it gets to it: wait for the new size (a fixed wait
+    // could check the old layout on a loaded machine and pass without looking at the new one).
     m_window->resize(1280, 800);
-    QTest::qWait(100);
-    QTRY_VERIFY2(std::abs(view->plotAreaPx(0).left() - view->plotAreaPx(1).left()) <= 1.0 &&
-                   std::abs(view->plotAreaPx(0).right() - view->plotAreaPx(1).right()) <= 1.0,
-                 qPrintable(QStringLiteral("plot areas %1..%2 and %3..%4")
-                              .arg(view->plotAreaPx(0).left())
-                              .arg(view->plotAreaPx(0).right())
-                              .arg(view->plotAreaPx(1).left())
-                              .arg(view->plotAreaPx(1).right())));
+    QTRY_VERIFY_WITH_TIMEOUT(m_window->width() <= 1280 && m_window->height() <= 800,
+                             test::kWindowWaitMs);
+    QTRY_VERIFY2_WITH_TIMEOUT(
+      std::abs(view->plotAreaPx(0).left() - view->plotAreaPx(1).left()) <= 1.0 &&
+        std::abs(view->plotAreaPx(0).right() - view->plotAreaPx(1).right()) <= 1.0,
+      qPrintable(QStringLiteral("plot areas %1..%2 and %3..%4")
+                   .arg(view->plotAreaPx(0).left())
+                   .arg(view->plotAreaPx(0).right())
+                   .arg(view->plotAreaPx(1).left())
+                   .arg(view->plotAreaPx(1).right())),
+      test::kViewWaitMs);
     m_window->resize(1600, 1000);
   }
 

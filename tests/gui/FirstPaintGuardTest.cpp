@@ -1,9 +1,15 @@
 /// A guard, not a benchmark: started as a person starts it (its own X server with a window
 /// manager: Xvfb + openbox, as ../shared/tools/first-minute.sh does), the rotortwin window shows
-/// content within 10 s on each shipped model in models/. Issue 9 measured 45-60 s of black
-/// window (axis ticks built per sample before the first paint); the goal is 1 s, and the real
-/// figures go in the note. 10 s leaves room for a loaded 2-core CI machine while a return to
-/// tens of seconds fails.
+/// content on each shipped model in models/. Issue 9 measured 45-60 s of black window (axis
+/// ticks built per sample before the first paint); the goal is 1 s. The time of the first paint
+/// is logged with the program's own start-up trace (wall and GUI-thread CPU milliseconds of
+/// each phase, ROTORTWIN_STARTUP_TRACE), never asserted: a ceiling of 10 s failed on a loaded
+/// 2-core machine for no fault of the program (speed goals belong in rotortwin-bench). What
+/// is asserted holds at any speed: the window shows content (a window that stays black, blank
+/// or never appears within kGiveUpS fails), and it shows it before the program has opened the
+/// model named on the command line (the files are read after the first paint, main.cpp), seen
+/// in the trace: "first paint" comes before "files opened". The cause issue 9 found, ticks per
+/// sample, is guarded by WorkbenchGuiTest::spectrumThenBearingLogBuildsNoTickPerSample.
 ///
 /// "Content" is judged from outside the process, as first-minute.sh does: a screenshot of each
 /// visible window of the process (xdotool search --onlyvisible --pid, ImageMagick import) with
@@ -25,7 +31,10 @@
 
 namespace
 {
-constexpr double kFirstPaintLimitS = 10.0;
+/// How long the test waits for content before it gives up on the program [s]: a hang guard,
+/// not a speed goal (the program's first VTK-free paint takes about a second; at load 10 on 2
+/// cores tens of seconds were seen).
+constexpr double kGiveUpS = 300.0;
 constexpr int kContentColours = 200;
 
 /// Run a tool to its end (at most timeoutMs), return its standard output ("" on failure).
@@ -125,6 +134,7 @@ private Q_SLOTS:
     for (const char* xdg : { "XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME" })
       env.insert(QString::fromLatin1(xdg), home.filePath(QString::fromLatin1(xdg)));
     env.insert(QStringLiteral("XDG_RUNTIME_DIR"), home.path());
+    env.insert(QStringLiteral("ROTORTWIN_STARTUP_TRACE"), QStringLiteral("1"));
 
     QProcess app;
     app.setProcessEnvironment(env);
@@ -137,7 +147,7 @@ private Q_SLOTS:
     const QString shot = home.filePath(QStringLiteral("poll.png"));
     double paintedAfterS = -1.0;
     int colours = 0;
-    while (clock.elapsed() < 1000 * (kFirstPaintLimitS + 20.0) && paintedAfterS < 0.0)
+    while (clock.elapsed() < 1000 * kGiveUpS && paintedAfterS < 0.0)
     {
       QThread::msleep(200);
       QVERIFY2(
@@ -176,20 +186,43 @@ private Q_SLOTS:
       QFile::copy(shot,
                   QStringLiteral(ROTORTWIN_BINARY_DIR "/first-paint-%1.png")
                     .arg(QFileInfo(model).completeBaseName()));
+    // Content seen: let the start-up end (the model and its sample read), then stop it.
+    QElapsedTimer opening;
+    opening.start();
+    QByteArray output;
+    while (paintedAfterS >= 0.0 && !output.contains("files opened") &&
+           app.state() == QProcess::Running && opening.elapsed() < 1000 * kGiveUpS)
+    {
+      app.waitForReadyRead(200);
+      output += app.readAll();
+    }
     app.kill(); // the program we started, by its process handle
     app.waitForFinished(5000);
-    qInfo("%s: first paint after %.2f s (%d colours)",
+    output += app.readAll();
+    qInfo("%s: content seen %.2f s after the start (%d colours)",
           qPrintable(QFileInfo(model).fileName()),
           paintedAfterS,
           colours);
+    QStringList trace;
+    for (const QByteArray& line : output.split('\n'))
+      if (line.startsWith("startup "))
+        trace << QString::fromUtf8(line);
+    for (const QString& line : trace)
+      qInfo("  %s", qPrintable(line));
     QVERIFY2(paintedAfterS >= 0.0,
              qPrintable(QStringLiteral("no window content within %1 s (%2 colours at most)")
-                          .arg(kFirstPaintLimitS + 20.0)
+                          .arg(kGiveUpS)
                           .arg(colours)));
-    QVERIFY2(paintedAfterS <= kFirstPaintLimitS,
-             qPrintable(QStringLiteral("first paint after %1 s, limit %2 s")
-                          .arg(paintedAfterS, 0, 'f', 2)
-                          .arg(kFirstPaintLimitS)));
+    const auto phase = [&trace](const char* name)
+    {
+      for (int i = 0; i < trace.size(); ++i)
+        if (trace[i].endsWith(QLatin1String(name)))
+          return i;
+      return -1;
+    };
+    QVERIFY2(phase("first paint") >= 0, qPrintable(trace.join(QLatin1Char('\n'))));
+    QVERIFY2(phase("files opened") > phase("first paint"),
+             qPrintable(trace.join(QLatin1Char('\n'))));
   }
 
   void cleanupTestCase()

@@ -31,6 +31,16 @@
 namespace rotortwin::test
 {
 
+/// How long a test waits for the window system (a window exposed or made active, a resize
+/// applied) [ms]. QtTest's default of 5 s is short for a 2-core machine at load 10, where the
+/// X server and the test each get a fraction of a core; the waits return as soon as the
+/// condition holds, so a long timeout costs nothing when all is well.
+constexpr int kWindowWaitMs = 60000;
+
+/// How long a test waits for the views to take work done on a worker (a log's measured views,
+/// a view shown after its tab is clicked) [ms]; QtTest's default of 5 s is too short under load.
+constexpr int kViewWaitMs = 120000;
+
 /// The child of `root` with this objectName (a test finds widgets as a person's script would,
 /// by name); the test stops with the name when there is none.
 template<class Widget>

@@ -389,14 +389,17 @@ private Q_SLOTS:
     QVERIFY(!RecoveryFiles::exists());
     QCOMPARE(readBytes(m_projectPath), m_projectBytes);
 
-    // Kill point 2: an edit, the autosave complete, a second edit, three autosave intervals:
-    // the second edit is in the recovery set.
+    // Kill point 2: an edit, the autosave complete, a second edit and its autosave complete:
+    // the second edit is in the recovery set after the kill. What is promised is an edit older
+    // than the interval plus the time of writing it; that time is not known in advance on a
+    // loaded machine (three intervals were too few), so the test waits for the set to hold the
+    // edit, then kills.
     m_app->start({ m_projectPath });
     QVERIFY(m_app->waitStarted());
     QCOMPARE(m_app->send(QStringLiteral("cell 2 0 2 2.2e6")), QStringLiteral("ok"));
     QTRY_VERIFY_WITH_TIMEOUT(recoverySet() && kxxOf(recoverySet()->project) == 2.2e6, 120000);
     QCOMPARE(m_app->send(QStringLiteral("cell 2 0 2 2.7e6")), QStringLiteral("ok"));
-    QTest::qWait(3000 * kAutosaveS);
+    QTRY_VERIFY_WITH_TIMEOUT(recoverySet() && kxxOf(recoverySet()->project) == 2.7e6, 120000);
     m_app->kill();
     countKill(m_app->writingIn(folder));
     {

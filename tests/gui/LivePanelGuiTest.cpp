@@ -6,6 +6,7 @@
 /// of the log (float32), and the sound-card choice lists the inputs found or says there are
 /// none. The GUI thread's longest event-loop gap and the sample-to-screen latencies are logged
 /// (qInfo), not asserted (speed goals live in rotortwin-bench).
+#include "GuiTestSupport.h"
 #include "StallProbe.h"
 #include "TestSupport.h"
 #include "estimation/SampledStepRun.h"
@@ -141,7 +142,7 @@ private Q_SLOTS:
     MainWindow window;
     window.resize(1600, 1000);
     window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(QTest::qWaitForWindowExposed(&window, rotortwin::test::kWindowWaitMs));
     QVERIFY(window.openModel(QStringLiteral(ROTORTWIN_MODELS_DIR "/rk4-thesis.rotor.json"), true));
     QTRY_VERIFY_WITH_TIMEOUT(window.document()->rotor().disks.size() == 3, 60000);
     // The main window's own analysis of the model (views, Campbell) first, so that the stall
@@ -152,11 +153,12 @@ private Q_SLOTS:
       600000);
     QTest::qWait(500);
     window.activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(&window));
+    QVERIFY(QTest::qWaitForWindowActive(&window, rotortwin::test::kWindowWaitMs));
     QTest::keyClick(&window, Qt::Key_L, Qt::ControlModifier | Qt::ShiftModifier);
     LivePanel* live = nullptr;
-    QTRY_VERIFY((live = window.findChild<LivePanel*>()) != nullptr);
-    QTRY_VERIFY(live->isVisible());
+    QTRY_VERIFY_WITH_TIMEOUT((live = window.findChild<LivePanel*>()) != nullptr,
+                             test::kWindowWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(live->isVisible(), test::kWindowWaitMs);
     live->resize(1400, 860);
 
     auto* kind = live->findChild<QComboBox*>(QStringLiteral("liveSourceKind"));
@@ -206,7 +208,7 @@ private Q_SLOTS:
     clock.start();
     QTest::mouseClick(start, Qt::LeftButton);
     qInfo("Start click returned after %lld ms", clock.elapsed());
-    QTRY_VERIFY(live->isRunning());
+    QTRY_VERIFY_WITH_TIMEOUT(live->isRunning(), test::kViewWaitMs);
     QVERIFY(!start->isEnabled() && stop->isEnabled());
     // Revolutions arrive: the 3 s run at 2x takes 1.5 s of wall time after the twin is built.
     QTRY_VERIFY_WITH_TIMEOUT(live->revolutionsShown() >= 5, 120000);
@@ -228,7 +230,7 @@ private Q_SLOTS:
       clock.restart();
       clickTab(tabs, t);
       qInfo("tab %d click returned after %lld ms", t, clock.elapsed());
-      QTRY_COMPARE(tabs->currentIndex(), t);
+      QTRY_COMPARE_WITH_TIMEOUT(tabs->currentIndex(), t, test::kWindowWaitMs);
       QTest::qWait(60);
     }
     probe.stop(QStringLiteral("Live panel replay at 2x, every chart tab clicked"));
@@ -281,22 +283,26 @@ private Q_SLOTS:
     // After the run: the views hold what the run gave.
     clickTab(tabs, 0);
     auto* traces = live->findChild<views::TimeTraceView*>();
-    QTRY_VERIFY(!traces->csvText().isEmpty());
+    QTRY_VERIFY_WITH_TIMEOUT(!traces->csvText().isEmpty(), test::kViewWaitMs);
     QVERIFY2(traces->csvText().contains("X1"), qPrintable(traces->csvText().left(200)));
     clickTab(tabs, 1);
-    QTRY_VERIFY2(live->findChild<views::OrbitView*>()->groups().size() == 3,
-                 qPrintable(live->findChild<views::OrbitView*>()->groups().join(',')));
+    QTRY_VERIFY2_WITH_TIMEOUT(live->findChild<views::OrbitView*>()->groups().size() == 3,
+                              qPrintable(live->findChild<views::OrbitView*>()->groups().join(',')),
+                              test::kViewWaitMs);
     clickTab(tabs, 2);
-    QTRY_VERIFY(live->findChild<views::SpectrumView*>()->csvText().contains("Y2"));
+    QTRY_VERIFY_WITH_TIMEOUT(live->findChild<views::SpectrumView*>()->csvText().contains("Y2"),
+                             test::kViewWaitMs);
     clickTab(tabs, 3);
-    QTRY_VERIFY(live->findChild<views::WaterfallView*>()->dataSets().size() == 6);
+    QTRY_VERIFY_WITH_TIMEOUT(live->findChild<views::WaterfallView*>()->dataSets().size() == 6,
+                             test::kViewWaitMs);
     clickTab(tabs, 4);
     auto* bode = live->findChild<views::BodeView*>();
-    QTRY_VERIFY(bode->csvText().contains("measured") && bode->csvText().contains("model"));
+    QTRY_VERIFY_WITH_TIMEOUT(
+      bode->csvText().contains("measured") && bode->csvText().contains("model"), test::kViewWaitMs);
     screenshot(live, QStringLiteral("live-bode"));
     clickTab(tabs, 5);
     auto* residuals = live->findChild<views::StripChartView*>();
-    QTRY_VERIFY(!residuals->data().curves.empty());
+    QTRY_VERIFY_WITH_TIMEOUT(!residuals->data().curves.empty(), test::kViewWaitMs);
     // The thresholds were learned from the first second (the run is 3 s).
     bool thresholds = true;
     for (const auto& c : residuals->data().curves)
@@ -360,7 +366,7 @@ private Q_SLOTS:
     LivePanel panel(&document);
     panel.resize(1400, 860);
     panel.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(QTest::qWaitForWindowExposed(&panel, rotortwin::test::kWindowWaitMs));
     auto* path = panel.findChild<QLineEdit*>(QStringLiteral("liveReplayPath"));
     auto* speed = panel.findChild<QDoubleSpinBox*>(QStringLiteral("liveReplaySpeed"));
     auto* learning = panel.findChild<QDoubleSpinBox*>(QStringLiteral("liveLearning"));

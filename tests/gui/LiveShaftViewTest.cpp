@@ -5,6 +5,7 @@
 /// the first one again, pixel for pixel but for 1 % of antialiasing noise), the wheel zooms (the
 /// rotor's drawn extent grows). The GUI thread's longest event-loop gap while the first frame
 /// is rendered is logged (StallProbe), not asserted.
+#include "GuiTestSupport.h"
 #include "StallProbe.h"
 
 #include "model/Mesh.h"
@@ -78,7 +79,7 @@ private Q_SLOTS:
     view.setAnimated(false); // a still phase: frames differ only by the camera
     view.resize(900, 560);
     view.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QVERIFY(QTest::qWaitForWindowExposed(&view, rotortwin::test::kWindowWaitMs));
     // Before any frame the view says it is being prepared.
     QVERIFY(view.framesShown() == 0);
     const QImage waiting = view.grab().toImage();
@@ -91,7 +92,7 @@ private Q_SLOTS:
     probe.stop(QStringLiteral("3D shaft view: first frame rendered off the GUI thread"));
     QVERIFY2(view.failure().isEmpty(), qPrintable(view.failure()));
     // Until every frame asked for is drawn (a resize may have asked for another).
-    QTRY_VERIFY_WITH_TIMEOUT(!view.isRendering(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(!view.isRendering(), 60000);
     qInfo("first render %.0f ms on the renderer's thread", view.firstRenderMs());
     const QImage home = view.frame();
     const int homeWidth = drawnWidth(home);
@@ -104,7 +105,7 @@ private Q_SLOTS:
     for (int dx = 10; dx <= 120; dx += 10)
       QTest::mouseMove(&view, from + QPoint(dx, 0));
     QTest::mouseRelease(&view, Qt::LeftButton, {}, from + QPoint(120, 0));
-    QTRY_VERIFY_WITH_TIMEOUT(view.framesShown() > frames && !view.isRendering(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(view.framesShown() > frames && !view.isRendering(), 60000);
     const QImage turned = view.frame();
     const double turnedShare = differingShare(home, turned);
     QVERIFY2(turnedShare > 0.02, qPrintable(QString::number(turnedShare)));
@@ -112,7 +113,7 @@ private Q_SLOTS:
     // Double-click: back to the home view.
     frames = view.framesShown();
     QTest::mouseDClick(&view, Qt::LeftButton, {}, from);
-    QTRY_VERIFY_WITH_TIMEOUT(view.framesShown() > frames && !view.isRendering(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(view.framesShown() > frames && !view.isRendering(), 60000);
     const double resetShare = differingShare(home, view.frame());
     QVERIFY2(resetShare < 0.01, qPrintable(QString::number(resetShare)));
 
@@ -130,7 +131,7 @@ private Q_SLOTS:
                         false);
       QApplication::sendEvent(&view, &wheel);
     }
-    QTRY_VERIFY_WITH_TIMEOUT(view.framesShown() > frames && !view.isRendering(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(view.framesShown() > frames && !view.isRendering(), 60000);
     const int zoomedWidth = drawnWidth(view.frame());
     QVERIFY2(zoomedWidth > homeWidth * 11 / 10,
              qPrintable(QStringLiteral("%1 -> %2 px").arg(homeWidth).arg(zoomedWidth)));

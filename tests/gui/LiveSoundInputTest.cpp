@@ -7,6 +7,7 @@
 /// keyphasor pulse every 1/20 s and a 1X sine) through the Live panel's worker gives 1200 rpm
 /// and the sine's amplitude and phase. And the real Live panel, on a machine without a sound
 /// input (like the build machine), lists none and says so in plain words; Start stays off.
+#include "GuiTestSupport.h"
 #include "TestSupport.h"
 
 #include "model/ModelFile.h"
@@ -351,7 +352,7 @@ private Q_SLOTS:
     LivePanel panel(&document);
     panel.resize(1000, 700);
     panel.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QVERIFY(QTest::qWaitForWindowExposed(&panel, rotortwin::test::kWindowWaitMs));
     auto* kind = panel.findChild<QComboBox*>(QStringLiteral("liveSourceKind"));
     auto* devices = panel.findChild<QComboBox*>(QStringLiteral("liveSoundDevice"));
     auto* note = panel.findChild<QLabel*>(QStringLiteral("liveSoundNote"));

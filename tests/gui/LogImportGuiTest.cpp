@@ -136,7 +136,7 @@ private Q_SLOTS:
     m_window = std::make_unique<MainWindow>();
     m_window->resize(1600, 1000);
     m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get(), test::kWindowWaitMs));
   }
 
   // Issue 9: the CWRU 12 kHz file cut at 1 000 000 bytes (`head -c 1000000`) under another

@@ -28,6 +28,7 @@
 #include <QThreadPool>
 #include <QTimer>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <string>
@@ -121,7 +122,7 @@ private Q_SLOTS:
     m_window = std::make_unique<MainWindow>();
     m_window->resize(1600, 1000);
     m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get(), test::kWindowWaitMs));
   }
 
   void init() { m_stall.start(); }
@@ -202,6 +203,8 @@ private Q_SLOTS:
   {
     const std::size_t logsBefore = m_window->document()->logs().size();
     bool clicked = false;
+    // What the timer saw, for the message when it never clicked.
+    int polls = 0, rowsSeen = 0, visibleSeen = 0, mostProgress = -1;
     // importLogDirect waits in a local event loop; the Cancel button in the status bar is
     // clicked from a timer once the read is under way.
     QTimer poll;
@@ -211,9 +214,13 @@ private Q_SLOTS:
             this,
             [&]
             {
+              ++polls;
               auto* cancel =
                 m_window->statusBar()->findChild<QPushButton*>(QStringLiteral("cancelLogRead"));
               auto* bar = cancel ? cancel->parentWidget()->findChild<QProgressBar*>() : nullptr;
+              rowsSeen += bar ? 1 : 0;
+              visibleSeen += cancel && cancel->isVisible() ? 1 : 0;
+              mostProgress = std::max(mostProgress, bar ? bar->value() : -1);
               if (!clicked && bar && bar->value() > 0 && cancel->isVisible())
               {
                 clicked = true;
@@ -222,11 +229,24 @@ private Q_SLOTS:
             });
     poll.start();
     m_stall.start();
+    QElapsedTimer importing;
+    importing.start();
     const bool added = m_window->importLogDirect(m_big, true);
+    const qint64 importMs = importing.elapsed();
     m_stall.stop(QStringLiteral("direct import of the big file until Cancel"));
     m_stall.start();
     poll.stop();
-    QVERIFY(clicked);
+    QVERIFY2(clicked,
+             qPrintable(QStringLiteral("never clicked: the import returned %1 after %2 ms (status "
+                                       "'%3'); %4 polls, the progress row seen %5 times, Cancel "
+                                       "visible %6 times, most progress %7 per mille")
+                          .arg(added ? QStringLiteral("true") : QStringLiteral("false"))
+                          .arg(importMs)
+                          .arg(m_window->statusBar()->currentMessage())
+                          .arg(polls)
+                          .arg(rowsSeen)
+                          .arg(visibleSeen)
+                          .arg(mostProgress)));
     QVERIFY(!added);
     QCOMPARE(m_window->document()->logs().size(), logsBefore);
     QVERIFY(!m_window->statusBar()->findChild<QPushButton*>(QStringLiteral("cancelLogRead")));

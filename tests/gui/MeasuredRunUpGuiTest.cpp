@@ -157,7 +157,7 @@ private Q_SLOTS:
     m_window = std::make_unique<MainWindow>();
     m_window->resize(1600, 1000);
     m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get(), test::kWindowWaitMs));
   }
 
   void opensTheFittedModelWithItsMeasuredRunUp()
@@ -266,7 +266,7 @@ private Q_SLOTS:
     const QList<QPointF> twinBefore = amplitudePoints(*m_window, twin);
     LogScaleSlider* kyy = editor->slider(ModelEditorPanel::TunedQuantity::Kyy);
     QSlider* slider = kyy->slider();
-    QTRY_VERIFY(slider->isVisible() && slider->width() > 50);
+    QTRY_VERIFY_WITH_TIMEOUT(slider->isVisible() && slider->width() > 50, test::kWindowWaitMs);
     QSignalSpy updated(m_window.get(), &MainWindow::liveViewsUpdated);
     QPoint at = rotortwin::test::sliderHandleCentre(slider);
     const double k0 = m_window->document()->rotor().bearings[0].coefficients[0].kyyNPerM;

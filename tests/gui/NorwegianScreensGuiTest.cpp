@@ -235,7 +235,7 @@ private Q_SLOTS:
     m_window = std::make_unique<MainWindow>();
     m_window->resize(1600, 1000);
     m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get(), test::kWindowWaitMs));
     QVERIFY(m_window->openModel(kModel, true));
     QVERIFY(m_window->importLogDirect(kSample, true));
     QVERIFY(test::waitLive(*m_window, kLiveTimeoutMs));
@@ -255,6 +255,10 @@ private Q_SLOTS:
     QFETCH(QSize, size);
     const QString tag = QStringLiteral("%1x%2-").arg(size.width()).arg(size.height());
     m_window->resize(size);
+    // Wait for the X server to apply the size (a fixed wait could look at the old layout).
+    QTRY_VERIFY_WITH_TIMEOUT(m_window->width() <= size.width() &&
+                               m_window->height() <= size.height(),
+                             test::kWindowWaitMs);
     QTest::qWait(300);
     QTabWidget* tabs = m_window->viewTabs();
     for (int i = 0; i < tabs->count(); ++i)
@@ -286,10 +290,10 @@ private Q_SLOTS:
     m_window->resize(1600, 1000);
     QTest::qWait(200);
     m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get(), test::kWindowWaitMs));
     QTest::keyClick(m_window.get(), Qt::Key_F, Qt::ControlModifier | Qt::ShiftModifier);
     QDockWidget* faults = m_window->faultsDock();
-    QTRY_VERIFY(faults->isVisible());
+    QTRY_VERIFY_WITH_TIMEOUT(faults->isVisible(), test::kWindowWaitMs);
     QCOMPARE(faults->windowTitle(), QStringLiteral("Feilstudier"));
     FaultsPanel* panel = m_window->faultsPanel();
     for (int page = 0; page < FaultsPanel::PageCount; ++page)
@@ -305,7 +309,7 @@ private Q_SLOTS:
       if (d->objectName() == QLatin1String("dockBalancing"))
         balancing = d;
     QVERIFY(balancing);
-    QTRY_VERIFY(balancing->isVisible());
+    QTRY_VERIFY_WITH_TIMEOUT(balancing->isVisible(), test::kWindowWaitMs);
     look(QStringLiteral("balancing"), balancing);
     balancing->hide();
     verifyNothingCut();
@@ -314,11 +318,13 @@ private Q_SLOTS:
   void liveWindowShowsItsWholeText()
   {
     m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get(), test::kWindowWaitMs));
     QTest::keyClick(m_window.get(), Qt::Key_L, Qt::ControlModifier | Qt::ShiftModifier);
     LivePanel* live = nullptr;
-    QTRY_VERIFY((live = m_window->findChild<LivePanel*>()) != nullptr && live->isVisible());
-    QVERIFY(QTest::qWaitForWindowExposed(live));
+    QTRY_VERIFY_WITH_TIMEOUT((live = m_window->findChild<LivePanel*>()) != nullptr &&
+                               live->isVisible(),
+                             test::kWindowWaitMs);
+    QVERIFY(QTest::qWaitForWindowExposed(live, test::kWindowWaitMs));
     for (QTabWidget* t : live->findChildren<QTabWidget*>())
       for (int i = 0; i < t->count(); ++i)
       {
@@ -336,7 +342,7 @@ private Q_SLOTS:
       WhenShown<SettingsDialog> settings([this](SettingsDialog* d) { look("settings", d); },
                                          [](SettingsDialog* d) { d->reject(); });
       m_window->findChild<QAction*>(QStringLiteral("actSettings"))->trigger();
-      QTRY_VERIFY(settings.seen());
+      QTRY_VERIFY_WITH_TIMEOUT(settings.seen(), test::kWindowWaitMs);
     }
     // About (Help > About RotorTwin).
     {
@@ -350,7 +356,7 @@ private Q_SLOTS:
         },
         [](QMessageBox* box) { box->accept(); });
       m_window->findChild<QAction*>(QStringLiteral("actAbout"))->trigger();
-      QTRY_VERIFY(about.seen());
+      QTRY_VERIFY_WITH_TIMEOUT(about.seen(), test::kWindowWaitMs);
       QCOMPARE(buttons, QStringList{ QStringLiteral("OK") });
     }
     // The recovery question after a crash: an edit autosaved, offered again as at a start.
@@ -372,9 +378,9 @@ private Q_SLOTS:
       MainWindow other;
       other.resize(1280, 800);
       other.show();
-      QVERIFY(QTest::qWaitForWindowExposed(&other));
+      QVERIFY(QTest::qWaitForWindowExposed(&other, test::kWindowWaitMs));
       other.offerRecovery();
-      QTRY_VERIFY(question.seen());
+      QTRY_VERIFY_WITH_TIMEOUT(question.seen(), test::kWindowWaitMs);
       buttons.sort();
       QCOMPARE(buttons, (QStringList{ QStringLiteral("Ja"), QStringLiteral("Nei") }));
       m_window->document()->undoStack()->undo();

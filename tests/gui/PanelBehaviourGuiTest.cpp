@@ -144,7 +144,7 @@ private Q_SLOTS:
     m_window = std::make_unique<MainWindow>();
     m_window->resize(1600, 1000);
     m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get(), test::kWindowWaitMs));
     QVERIFY(m_window->openModel(kModel, true));
     QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
     QVERIFY2(m_window->liveResult().error.empty(), m_window->liveResult().error.c_str());
@@ -339,8 +339,8 @@ private Q_SLOTS:
     QVERIFY2(minimum.width() <= 1280, qPrintable(QString::number(minimum.width())));
     QVERIFY2(minimum.height() <= 770, qPrintable(QString::number(minimum.height())));
     m_window->resize(1280, 770);
-    QTest::qWait(300);
-    QCOMPARE(m_window->size(), QSize(1280, 770));
+    // The X server applies the resize when it gets to it (a fixed wait was a guess at that).
+    QTRY_COMPARE_WITH_TIMEOUT(m_window->size(), QSize(1280, 770), test::kWindowWaitMs);
 
     // The Faults window as Ctrl+Shift+F opens it: within the window, and every page's run
     // button reachable (the pages scroll).
@@ -348,9 +348,9 @@ private Q_SLOTS:
     faults->hide();
     faults->setProperty("placed", false);
     m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get(), test::kWindowWaitMs));
     QTest::keyClick(m_window.get(), Qt::Key_F, Qt::ControlModifier | Qt::ShiftModifier);
-    QTRY_VERIFY(faults->isVisible());
+    QTRY_VERIFY_WITH_TIMEOUT(faults->isVisible(), test::kWindowWaitMs);
     const QSize faultsMinimum = faults->minimumSizeHint().expandedTo(faults->minimumSize());
     qInfo("Faults window %d x %d, minimum %d x %d",
           faults->width(),
@@ -589,7 +589,7 @@ private Q_SLOTS:
     QVERIFY2(modal->messageText().contains(QStringLiteral("damping was left")),
              qPrintable(modal->messageText()));
     m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get(), test::kWindowWaitMs));
     QTest::keySequence(m_window.get(), QKeySequence::Undo);
     QCOMPARE(m_window->document()->rotor().bearings[0].coefficients[0].kxxNPerM, k0);
     QCOMPARE(m_window->document()->rotor().bearings[0].coefficients[0].cxxNsPerM, c0);
@@ -608,6 +608,7 @@ private Q_SLOTS:
     screenshot(QStringLiteral("modal-accept-both"), m_window.get());
     // One undo restores both, exactly.
     m_window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get(), test::kWindowWaitMs));
     QTest::keySequence(m_window.get(), QKeySequence::Undo);
     const auto after = m_window->document()->rotor().bearings[0].coefficients;
     QCOMPARE(after.size(), before.size());

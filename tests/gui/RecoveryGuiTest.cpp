@@ -2,6 +2,7 @@
 // recovery that shows exactly what was autosaved, the modified state, the redo keys, and
 // Escape that cancels only a running simulation. Driven with QTest keys and mouse on the real
 // widgets of a MainWindow on the shipped RK 4 model. Needs a display (xvfb-run).
+#include "GuiTestSupport.h"
 #include "StallProbe.h"
 #include "TestSupport.h"
 
@@ -83,9 +84,9 @@ private Q_SLOTS:
     m_window = std::make_unique<MainWindow>();
     m_window->resize(1600, 1000);
     m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get(), rotortwin::test::kWindowWaitMs));
     m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get(), rotortwin::test::kWindowWaitMs));
     QVERIFY(m_window->openModel(kModel, true));
     // Opening is not an edit: no unsaved mark, nothing to autosave.
     QVERIFY(!doc()->isModified());

@@ -129,7 +129,7 @@ private Q_SLOTS:
     m_window = std::make_unique<MainWindow>();
     m_window->resize(1600, 1000);
     m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get(), test::kWindowWaitMs));
     QVERIFY(m_window->openModel(kModel, true));
     QVERIFY(waitLive(*m_window, kLiveTimeoutMs));
   }
@@ -269,9 +269,13 @@ private Q_SLOTS:
     for (const QSize size : { QSize(1600, 1000), QSize(1280, 800) })
     {
       m_window->resize(size);
+      // Wait for the X server to apply the size (a fixed wait could look at the old layout).
+      QTRY_VERIFY_WITH_TIMEOUT(m_window->width() <= size.width() &&
+                                 m_window->height() <= size.height(),
+                               test::kWindowWaitMs);
       QTest::qWait(200);
       RotorSchematicWidget* schematic = m_window->modelEditor()->schematic();
-      QTRY_VERIFY(schematic->width() > 100);
+      QTRY_VERIFY_WITH_TIMEOUT(schematic->width() > 100, test::kWindowWaitMs);
       const auto labels = schematic->labels();
       const QString tag = QStringLiteral("%1x%2").arg(size.width()).arg(size.height());
       QVERIFY2(labels.size() >= 4, qPrintable(tag));

@@ -170,7 +170,7 @@ private Q_SLOTS:
     m_window = std::make_unique<MainWindow>();
     m_window->resize(1600, 1000);
     m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get(), test::kWindowWaitMs));
     QVERIFY(m_window->openModel(kModel, true));
     QVERIFY(test::waitLive(*m_window, 300000));
   }
@@ -271,6 +271,11 @@ private Q_SLOTS:
     for (const QSize size : { QSize(1600, 1000), QSize(1280, 800) })
     {
       m_window->resize(size);
+      // The X server applies the resize when it gets to it; until then the frame of the old
+      // size would pass the check below.
+      QTRY_VERIFY_WITH_TIMEOUT(m_window->width() <= size.width() &&
+                                 m_window->height() <= size.height(),
+                               test::kWindowWaitMs);
       test::clickTab(m_window->viewTabs(), MainWindow::ShaftTab);
       views::ThreadedShaftView* image = m_window->findChild<views::ThreadedShaftView*>();
       QVERIFY(image);

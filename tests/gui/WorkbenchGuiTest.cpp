@@ -102,7 +102,7 @@ private Q_SLOTS:
     m_window = std::make_unique<MainWindow>();
     m_window->resize(1600, 1000);
     m_window->show();
-    QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(m_window.get(), test::kWindowWaitMs));
   }
 
   void opensTheShippedModel()
@@ -325,7 +325,7 @@ private Q_SLOTS:
     const double k0 = m_window->document()->rotor().bearings[0].coefficients[0].kxxNPerM;
     LogScaleSlider* kxx = editor->slider(ModelEditorPanel::TunedQuantity::Kxx);
     QSlider* slider = kxx->slider();
-    QTRY_VERIFY(slider->isVisible() && slider->width() > 50);
+    QTRY_VERIFY_WITH_TIMEOUT(slider->isVisible() && slider->width() > 50, test::kWindowWaitMs);
     QSignalSpy updated(m_window.get(), &MainWindow::liveViewsUpdated);
     // The stack index: earlier undone edits are dropped by the next push, so count() may not grow.
     const int undoBefore = m_window->document()->undoStack()->index();
@@ -388,7 +388,7 @@ private Q_SLOTS:
     // One Ctrl+Z undoes the drag; the view follows. Shortcuts go to the active window:
     // activate it (no window manager under Xvfb).
     m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get(), test::kWindowWaitMs));
     QTest::keySequence(QApplication::focusWidget() ? QApplication::focusWidget() : m_window.get(),
                        QKeySequence::Undo);
     QCOMPARE(m_window->document()->rotor().bearings[0].coefficients[0].kxxNPerM, k0);
@@ -619,9 +619,9 @@ private Q_SLOTS:
     QCOMPARE(action->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
     // Shortcuts reach only the active window.
     m_window->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get(), test::kWindowWaitMs));
     QTest::keyClick(m_window.get(), Qt::Key_F, Qt::ControlModifier | Qt::ShiftModifier);
-    QTRY_VERIFY_WITH_TIMEOUT(faultsDock->isVisible(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(faultsDock->isVisible(), test::kWindowWaitMs);
     QVERIFY(faultsDock->isFloating());
     // Opened on the shipped two-bearing model: the thesis load cases are there, no error, and
     // the window still fits the screen.
@@ -661,6 +661,8 @@ private Q_SLOTS:
 
     // The smaller screen: every dock again at 1280 x 800 (the docks keep their proportions).
     m_window->resize(1280, 800);
+    QTRY_VERIFY_WITH_TIMEOUT(m_window->width() <= 1280 && m_window->height() <= 800,
+                             test::kWindowWaitMs);
     QTest::qWait(400);
     qInfo("window at 1280 x 800: %d x %d (minimum %d x %d)",
           m_window->width(),
@@ -792,18 +794,21 @@ private Q_SLOTS:
          {
            const int before = m_window->document()->project().runs.size();
            QTest::mouseClick(sim->runButton(), Qt::LeftButton);
-           QElapsedTimer t;
-           t.start();
-           while ((sim->isRunning() || m_window->document()->project().runs.size() == before) &&
-                  t.elapsed() < 120000)
-             QTest::qWait(20);
+           // The same run as runsAnAnalysisOnTheWorkerThread, with its wait (a loop that gave
+           // up silently after 2 min left the tab check below to fail for a reason it did not
+           // name).
+           QTRY_VERIFY_WITH_TIMEOUT(!sim->isRunning() &&
+                                      m_window->document()->project().runs.size() == before + 1,
+                                    300000);
            QTest::qWait(250);
          });
+    if (QTest::currentTestFailed())
+      return;
     QCOMPARE(m_window->viewTabs()->currentIndex(), int(MainWindow::BodeTab));
     ModelEditorPanel* editor = m_window->modelEditor();
     dockOf(*m_window, editor)->raise();
     QSlider* slider = editor->slider(ModelEditorPanel::TunedQuantity::Kxx)->slider();
-    QTRY_VERIFY(slider->isVisible() && slider->width() > 50);
+    QTRY_VERIFY_WITH_TIMEOUT(slider->isVisible() && slider->width() > 50, test::kWindowWaitMs);
     const double k0 = m_window->document()->rotor().bearings[0].coefficients[0].kxxNPerM;
     step(QStringLiteral("drag the kxx slider 60 px in 12 moves with the Bode view shown"),
          [&]
