@@ -230,18 +230,22 @@ private Q_SLOTS:
     m_stall.start();
     QVERIFY(m_window->saveProject(path, true));
     m_stall.stop(QStringLiteral("the save of the 3 M sample run"));
-    m_stall.start();
     QVERIFY(!doc()->isModified());
+    // The test reads the saved file back on the GUI thread: seconds for 3 M samples, the
+    // test's own work, so outside the probe (a 5.3 s gap was logged with it inside).
     const Project back = readProjectFile(path);
     QCOMPARE(back.runs.size(), doc()->project().runs.size());
     QVERIFY(*back.runs.back().result == *run.result);
 
     // A save that fails (the folder is gone) keeps the document unsaved and names the file.
+    m_stall.start();
     doc()->removeRun(doc()->project().runs.size() - 1);
     QVERIFY(doc()->isModified());
     QVERIFY(!m_window->saveProject(m_dir.filePath(QStringLiteral("gone/x.rotortwin.json")), true));
     QVERIFY(doc()->isModified());
+    m_stall.stop(QStringLiteral("removing the run and a save that fails"));
     QCOMPARE(readProjectFile(path).runs.size(), back.runs.size());
+    m_stall.start();
   }
 
   void anotherInstancesLiveSetIsNeverTouchedAndADeadOneIsOffered()

@@ -8,6 +8,7 @@
 // 62da2fb^:src/workbench/RecoveryFiles.cpp`, `.../AnalysisJobs.cpp`, `.../Project.cpp`), from
 // runs of today's analyses on the shipped RK 4 model. The question and the error are answered
 // with the mouse on the real message boxes. Needs a display (xvfb-run).
+#include "GuiTestSupport.h"
 #include "model/ModelFile.h"
 #include "twin/RunDocument.h"
 #include "workbench/AnalysisJobs.h"
@@ -268,7 +269,7 @@ class RecoveryVersion1GuiTest : public QObject
     auto window = std::make_unique<MainWindow>();
     window->resize(1280, 800);
     window->show();
-    if (!QTest::qWaitForWindowExposed(window.get()))
+    if (!QTest::qWaitForWindowExposed(window.get(), rotortwin::test::kWindowWaitMs))
       qFatal("window not exposed");
     return window;
   }
