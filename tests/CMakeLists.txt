@@ -35,6 +35,13 @@ function(rotortwin_add_test)
     math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 8")
   endif()
   set_tests_properties(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+  # QtTest's own watchdog stops a test function after 300 s (QTEST_FUNCTION_TIMEOUT); the test's
+  # TIMEOUT above is the limit that counts. KillTest::killDuringSaveKeepsTheOldOrTheNewFile (four
+  # starts of the real program) was stopped by it at load 13 with the test niced. A test that
+  # sets ENVIRONMENT itself replaces this.
+  math(EXPR function_timeout_ms "${ARG_TIMEOUT} * 1000")
+  set_property(TEST ${ARG_NAME} APPEND PROPERTY ENVIRONMENT
+               "QTEST_FUNCTION_TIMEOUT=${function_timeout_ms}")
 endfunction()
 
 # One folder per layer or feature; each owns its CMakeLists.txt.

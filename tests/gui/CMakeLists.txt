@@ -21,8 +21,10 @@ include(faults.cmake)
 
 # The first-paint guard starts its own Xvfb and openbox (a person's desktop, not xvfb-run's bare
 # server) and the real rotortwin program on each shipped model.
+# Each model's start waits for content as long as a loaded machine needs (the first paint is
+# logged, not asserted as a time).
 rotortwin_add_test(NAME FirstPaintGuardTest SOURCES FirstPaintGuardTest.cpp LABELS gui
-  TIMEOUT 300)
+  TIMEOUT 1200)
 target_compile_definitions(FirstPaintGuardTest PRIVATE
   ROTORTWIN_GUI_BINARY="$<TARGET_FILE:rotortwin>")
 add_dependencies(FirstPaintGuardTest rotortwin)

@@ -37,11 +37,14 @@ namespace
 constexpr double kGiveUpS = 300.0;
 constexpr int kContentColours = 200;
 
-/// Run a tool to its end (at most timeoutMs), return its standard output ("" on failure).
+/// Run a tool to its end (at most timeoutMs), return its standard output ("" on failure). At
+/// load 13 with the test niced, ImageMagick's import took longer than 10 s: killed each time,
+/// the poll saw content 212 s after a first paint the program traced at 17.6 s. A tool is
+/// given the time it needs; only a hung one is stopped.
 QByteArray runTool(const QString& program,
                    const QStringList& args,
                    const QProcessEnvironment& env,
-                   int timeoutMs = 10000)
+                   int timeoutMs = 120000)
 {
   QProcess p;
   p.setProcessEnvironment(env);
