@@ -5,6 +5,7 @@
 #include "CommandRegistry.h"
 #include "CommandsVectors.h"
 #include "MemoryBudget.h"
+#include "OptionBinding.h"
 
 #include "io/RigLogReader.h"
 #include "signal/Diagnosis.h"
@@ -15,6 +16,7 @@
 #include "signal/OverallValues.h"
 #include "signal/ProbePair.h"
 #include "signal/Spectrum.h"
+#include "twin/NxVectors.h"
 
 #include <nlohmann/json.hpp>
 
@@ -308,8 +310,13 @@ int runVectors(const Args& args)
     throw UsageError("--rows is for a vector table, not a raw log");
   const io::RigLog log = loadLog(args);
   const io::Channel& kp = channelOf(log, args.required("keyphasor"));
-  const std::vector<int> orders =
-    parseOrderList(args.value("orders").value_or("1,2,3"), "--orders");
+  // The twin's one measurement of nx vectors and its defaults (twin/NxVectors.h), as the
+  // workbench's Compare and Faults panels measure them.
+  const auto& optionTable = twin::nxVectorOptionTable();
+  twin::NxVectorOptions options;
+  options.keyphasorChannel = kp.name;
+  readOption(args, optionTable, "orders", options);
+  const std::vector<int>& orders = options.orders;
   std::vector<std::string> names;
   if (auto list = args.value("channels"))
     names = splitList(*list);
@@ -319,7 +326,7 @@ int runVectors(const Args& args)
         names.push_back(c.name);
   if (names.empty())
     throw UsageError("no channels to analyse besides the keyphasor");
-  const double spr = args.number("samples-per-rev", 256.0);
+  const double spr = args.number("samples-per-rev", options.samplesPerRevolution);
   if (spr < 8 || spr != std::floor(spr))
     throw UsageError("--samples-per-rev must be a whole number >= 8");
   const signal::KeyphasorPulses pulses = pulsesOf(kp, args);
@@ -332,6 +339,15 @@ int runVectors(const Args& args)
       throw UsageError("--samples-per-rev " + args.value("samples-per-rev").value_or("") +
                        " over " + std::to_string(pulses.timesS.size()) + " revolutions of " +
                        std::to_string(names.size()) + " channels " + problem);
+  }
+  readOption(args, optionTable, "samples-per-rev", options);
+  try
+  {
+    twin::checkNxVectorOptions(options);
+  }
+  catch (const twin::OptionError& e)
+  {
+    throw UsageError(std::string("--orders, --samples-per-rev: ") + e.what());
   }
   const signal::SpeedProfile speed = signal::speedProfile(pulses);
   const double slowRoll = args.number("slow-roll-rpm", 0.0);
@@ -357,10 +373,7 @@ int runVectors(const Args& args)
   for (const auto& name : names)
   {
     const io::Channel& c = channelOf(log, name);
-    const double offset = c.startOffsetS - kp.startOffsetS;
-    const auto sync = signal::resampleSynchronous(
-      c.samples, c.sampleRateHz, pulses, static_cast<std::size_t>(spr), offset);
-    signal::VectorTrack track = signal::trackVectors(sync, orders, c.unit);
+    signal::VectorTrack track = twin::trackChannelVectors(c, kp, pulses, options);
     ordered_json cj;
     cj["channel"] = c.name;
     cj["unit"] = c.unit + " pk";
@@ -697,9 +710,9 @@ const CommandRegistrar kVectors{
       line.positional("LOG|TABLE",
                       "a rig log with a keyphasor, or a processed vector table (.csv)");
       line.value("keyphasor", "C", "keyphasor channel of the log (reads it as a raw log)");
-      line.value("orders", "1,2,3", "the orders measured, whole numbers 1 to 100; default 1,2,3");
+      declareOption(line, twin::nxVectorOptionTable(), "orders");
       line.value("channels", "A,B", "the probe channels; default every channel but the keyphasor");
-      line.value("samples-per-rev", "N", "resampling per revolution; default 256");
+      declareOption(line, twin::nxVectorOptionTable(), "samples-per-rev");
       line.value("slow-roll-rpm", "R", "subtract the vectors at this speed (runout)");
       line.flag("per-revolution", "one vector per revolution instead of the average");
       declareKeyphasorDetection(line);

@@ -9,7 +9,9 @@
 #include "twin/OptionTable.h"
 
 #include <cctype>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 
 namespace rotortwin::cli
@@ -91,6 +93,48 @@ void readOptions(const Args& args, const twin::OptionTable<Options>& table, Opti
         throw UsageError("--" + std::string(field.name) + ": " + e.what());
       }
     }
+}
+
+/// The row of `table` named `name` (a command that takes only some rows of a table).
+template<class Options>
+const twin::OptionField<Options>& fieldNamed(const twin::OptionTable<Options>& table,
+                                             std::string_view name)
+{
+  for (const auto& field : table)
+    if (field.name == name)
+      return field;
+  throw std::logic_error("no option row '" + std::string(name) + "'");
+}
+
+/// Declares the row `name` of `table` as an option of the command.
+template<class Options>
+void declareOption(CommandLine& line,
+                   const twin::OptionTable<Options>& table,
+                   std::string_view name)
+{
+  const auto& field = fieldNamed(table, name);
+  line.value(std::string(field.name), placeholderOf(field), helpOf(field));
+}
+
+/// Sets the field of row `name` when the user gave it (readOptions for one row).
+template<class Options>
+void readOption(const Args& args,
+                const twin::OptionTable<Options>& table,
+                std::string_view name,
+                Options& options)
+{
+  const auto& field = fieldNamed(table, name);
+  if (const auto text = args.value(std::string(field.name)))
+  {
+    try
+    {
+      twin::setFromText(options, field, *text);
+    }
+    catch (const twin::OptionError& e)
+    {
+      throw UsageError("--" + std::string(field.name) + ": " + e.what());
+    }
+  }
 }
 
 } // namespace rotortwin::cli

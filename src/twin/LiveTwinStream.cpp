@@ -1,4 +1,5 @@
 #include "twin/LiveTwinStream.h"
+#include "twin/NxVectors.h"
 
 #include <algorithm>
 #include <span>
@@ -49,6 +50,9 @@ LiveStreamStep LiveTwinStream::push(const io::SampleBlock& block, bool continues
       io::assignLiveChannels(block.channels, m_settings.keyphasor, m_settings.probes);
     signal::RevolutionTrackerSettings ts;
     ts.keepWaveforms = m_settings.keepWaveforms;
+    // The twin's one definition of the synchronous resampling (twin/NxVectors.h), so a
+    // replayed log's vectors are those `rotortwin-cli vectors` and the Faults pages measure.
+    ts.samplesPerRevolution = static_cast<std::size_t>(NxVectorOptions{}.samplesPerRevolution);
     m_tracker =
       std::make_unique<signal::RevolutionTracker>(roles.probeNames, roles.metresPerUnit, ts);
     m_roles = std::move(roles);

@@ -85,6 +85,30 @@ const OptionTable<NxVectorOptions>& nxVectorOptionTable()
   return table;
 }
 
+void checkNxVectorOptions(const NxVectorOptions& options)
+{
+  checkOptions(options, nxVectorOptionTable());
+  for (int n : options.orders)
+    if (2 * n >= options.samplesPerRevolution)
+      throw OptionError("Orders: " + std::to_string(n) + "x needs more than " +
+                        std::to_string(2 * n) + " samples per revolution");
+}
+
+signal::VectorTrack trackChannelVectors(const io::Channel& channel,
+                                        const io::Channel& keyphasor,
+                                        const signal::KeyphasorPulses& pulses,
+                                        const NxVectorOptions& options)
+{
+  return signal::trackVectors(
+    signal::resampleSynchronous(channel.samples,
+                                channel.sampleRateHz,
+                                pulses,
+                                static_cast<std::size_t>(options.samplesPerRevolution),
+                                channel.startOffsetS - keyphasor.startOffsetS),
+    options.orders,
+    channel.unit);
+}
+
 NxVectorResult measureNxVectors(const io::RigLog& log,
                                 const model::Rotor& rotor,
                                 const NxVectorOptions& options,
@@ -93,11 +117,7 @@ NxVectorResult measureNxVectors(const io::RigLog& log,
 {
   if (source.empty())
     source = log.sourcePath;
-  checkOptions(options, nxVectorOptionTable());
-  for (int n : options.orders)
-    if (2 * n >= options.samplesPerRevolution)
-      throw OptionError("Orders: " + std::to_string(n) + "x needs more than " +
-                        std::to_string(2 * n) + " samples per revolution");
+  checkNxVectorOptions(options);
   if (rotor.probes.empty())
     throw std::runtime_error("the model has no probes: nothing to compare the channels of " +
                              source + " with");
@@ -158,14 +178,7 @@ NxVectorResult measureNxVectors(const io::RigLog& log,
     {
       if (pulses)
       {
-        const signal::VectorTrack track = signal::trackVectors(
-          signal::resampleSynchronous(ch->samples,
-                                      ch->sampleRateHz,
-                                      *pulses,
-                                      static_cast<std::size_t>(options.samplesPerRevolution),
-                                      ch->startOffsetS - kp->startOffsetS),
-          options.orders,
-          ch->unit);
+        const signal::VectorTrack track = trackChannelVectors(*ch, *kp, *pulses, options);
         for (std::size_t k = 0; k < options.orders.size(); ++k)
           pv.phasorM[k] = track.mean(options.orders[k]).phasor() * *metres;
         pv.firstOrderSpreadM = track.amplitudeSpread(options.orders.front()) * *metres;

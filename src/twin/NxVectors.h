@@ -19,6 +19,8 @@
 
 #include "io/RigLog.h"
 #include "model/Rotor.h"
+#include "signal/Keyphasor.h"
+#include "signal/OrderTracking.h"
 #include "twin/OptionTable.h"
 
 #include <complex>
@@ -28,11 +30,18 @@
 namespace rotortwin::twin
 {
 
+/// The one definition of how nx vectors are measured, read by every front end (rotortwin-cli
+/// vectors, compare, diagnose-twin; the workbench's Compare and Faults panels and its
+/// measurement summary).
 struct NxVectorOptions
 {
-  /// Orders n of the vectors (1 = 1x, the synchronous component).
+  /// Orders n of the vectors (1 = 1x, the synchronous component). 1x and 2x by default: the
+  /// orders the twin reads (unbalance and bow at 1x, misalignment and a breathing crack at 2x:
+  /// twin/TwinDiagnosis.h, twin/FaultIdentification.h, the Compare panel).
   std::vector<int> orders{ 1, 2 };
-  /// Synchronous samples per revolution (orders must stay below half of it).
+  /// Synchronous samples per revolution (orders must stay below half of it). 128 resolves the
+  /// orders up to 63x, far above the 2x..3x a rig log carries; more samples only interpolate
+  /// the same log more finely (signal::resampleSynchronous).
   int samplesPerRevolution = 128;
   /// Keyphasor channel; empty = the one the log or its channel map names.
   std::string keyphasorChannel;
@@ -76,6 +85,20 @@ struct NxVectorResult
   std::size_t measuredCount = 0;
   std::vector<std::string> notes; ///< what was left out, and why
 };
+
+/// Throws OptionError naming the field when a value is out of its row's range or an order is
+/// not below half the samples per revolution.
+void checkNxVectorOptions(const NxVectorOptions& options);
+
+/// The step measureNxVectors takes for each probe with a keyphasor: `channel` resampled to
+/// options.samplesPerRevolution samples per shaft turn between the `pulses` of `keyphasor`
+/// (the channel's time offset against the keyphasor channel kept) and its nx components per
+/// revolution at options.orders, in the channel's unit (signal::resampleSynchronous,
+/// signal::trackVectors). Throws std::invalid_argument from the signal library.
+signal::VectorTrack trackChannelVectors(const io::Channel& channel,
+                                        const io::Channel& keyphasor,
+                                        const signal::KeyphasorPulses& pulses,
+                                        const NxVectorOptions& options);
 
 /// Measure the nx vectors of `log` at every probe of `rotor`. `source` names the log in errors
 /// (the file path in the CLI, the log's name in the workbench; empty = log.sourcePath).

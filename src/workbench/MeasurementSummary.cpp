@@ -60,7 +60,8 @@ MeasurementSummary summariseMeasurement(const LoadedLog& loaded)
   summary.hasKeyphasor = true;
   summary.pulses = pulses;
   summary.speedRpm = signal::speedProfile(pulses).meanRpm();
-  const std::array<int, 2> orders = { 1, 2 };
+  // The twin's one measurement (its default orders 1x and 2x and samples per revolution).
+  const twin::NxVectorOptions options;
   for (const auto& mapping : loaded.reference.channels)
   {
     if (mapping.role != ChannelMapping::Role::Probe)
@@ -73,13 +74,7 @@ MeasurementSummary summariseMeasurement(const LoadedLog& loaded)
       continue;
     try
     {
-      const auto sync = signal::resampleSynchronous(
-        c->samples,
-        c->sampleRateHz,
-        pulses,
-        static_cast<std::size_t>(twin::NxVectorOptions{}.samplesPerRevolution),
-        c->startOffsetS - kp.startOffsetS);
-      const auto track = signal::trackVectors(sync, orders, c->unit);
+      const auto track = twin::trackChannelVectors(*c, kp, pulses, options);
       MeasuredProbe p;
       p.channel = c->name;
       p.probe = name;

@@ -10,12 +10,17 @@
 #include "CliRun.h"
 #include "TestSupport.h"
 
+#include "core/Conventions.h"
 #include "model/ModelFile.h"
+#include "sim/HarmonicLoad.h"
+#include "sim/RotorAssembler.h"
+#include "sim/UnbalanceResponse.h"
 #include "twin/Comparison.h"
 #include "twin/ModeIdentification.h"
 #include "twin/RunDocument.h"
 #include "twin/TwinDiagnosis.h"
 #include "workbench/AnalysisJobs.h"
+#include "workbench/FaultsPageSupport.h"
 #include "workbench/LogLoader.h"
 #include "workbench/MeasurementSummary.h"
 #include "workbench/ModalPanel.h"
@@ -65,6 +70,70 @@ class FrontEndsAgreeTest : public QObject
   Q_OBJECT
 
 private Q_SLOTS:
+  /// Issue 10: `rotortwin-cli vectors LOG --keyphasor C` measures through the twin's one
+  /// measurement (twin::trackChannelVectors with twin::NxVectorOptions) with its defaults, as
+  /// the workbench's Faults and Compare pages do (faults::measuredVectors ->
+  /// twin::measureNxVectors). The defaults, stated: orders 1x and 2x (the orders the twin's
+  /// diagnosis, fault identification and comparison read: unbalance and bow at 1x,
+  /// misalignment and a breathing crack at 2x) and 128 samples per revolution (orders up to
+  /// 63x; the command had 1x..3x at 256 of its own). With them the command's vectors equal the
+  /// workbench's to 1e-9 (with 256 samples per revolution the 2x differs by 1e-3 here, so a
+  /// default of its own fails this). Independent reference: the sample is a time simulation of
+  /// the model at 1200 rpm from rest, and its 1x vectors (mean over its 60 revolutions) agree
+  /// with the model's steady harmonic solution (sim::UnbalanceResponse, full model) within 1 %
+  /// and 1 deg (measured: 0.3 % and 0.3 deg; the start transient is in the mean).
+  void vectorsOfALogAreTheTwinsMeasurement()
+  {
+    const twin::NxVectorOptions defaults;
+    QCOMPARE(defaults.orders, (std::vector<int>{ 1, 2 }));
+    QCOMPARE(defaults.samplesPerRevolution, 128);
+    const model::Rotor rotor = model::readModelFile(kModel.toStdString());
+    const LoadedLog log = importAsTheWorkbenchDoes(kSample, rotor);
+    const faults::MeasuredVectors gui = faults::measuredVectors(log, rotor);
+    const nlohmann::json cli = cliJson({ QStringLiteral("vectors"),
+                                         kSample,
+                                         QStringLiteral("--keyphasor"),
+                                         QStringLiteral("KP"),
+                                         QStringLiteral("--json") });
+    RT_COMPARE_REL(cli.at("speed_rpm").get<double>(), gui.speedRpm, 1e-12);
+    const auto& channels = cli.at("channels");
+    QCOMPARE(channels.size(), gui.probes.size());
+
+    const sim::RotorAssembler assembler(rotor);
+    sim::UnbalanceResponseOptions full;
+    full.reduced = false;
+    full.refine = false;
+    const sim::HarmonicSweep steady =
+      sim::UnbalanceResponse(assembler, sim::unbalanceLoads(rotor), gui.speedRpm, full)
+        .sweep({ gui.speedRpm })
+        .front();
+    for (std::size_t p = 0; p < gui.probes.size(); ++p)
+    {
+      const auto& c = channels[p];
+      QCOMPARE(c.at("channel").get<std::string>(), gui.probes[p]);
+      QCOMPARE(c.at("unit").get<std::string>(), std::string("m pk"));
+      const auto& vectors = c.at("vectors");
+      QCOMPARE(vectors.size(), std::size_t(2)); // the default orders
+      const std::complex<double> measured[2] = { gui.oneX[p], gui.twoX[p] };
+      for (std::size_t k = 0; k < 2; ++k)
+      {
+        QCOMPARE(vectors[k].at("order").get<int>(), static_cast<int>(k + 1));
+        RT_COMPARE_REL(vectors[k].at("amplitude").get<double>(), std::abs(measured[k]), 1e-9);
+        QVERIFY2(std::abs(vectors[k].at("phase_deg").get<double>() - phaseLagDeg(measured[k])) <
+                   1e-7,
+                 gui.probes[p].c_str());
+      }
+      const auto q = static_cast<Eigen::Index>(p);
+      RT_COMPARE_REL(std::abs(gui.oneX[p]), steady.amplitudeM(0, q), 0.01);
+      const double dphi =
+        std::abs(std::remainder(phaseLagDeg(gui.oneX[p]) - steady.phaseDeg(0, q), 360.0));
+      QVERIFY2(dphi < 1.0,
+               qPrintable(QStringLiteral("%1: 1x lags %2 deg off the model's")
+                            .arg(QString::fromStdString(gui.probes[p]))
+                            .arg(dphi)));
+    }
+  }
+
   void diagnosisOfTheSampleIsTheSameInBoth()
   {
     const model::Rotor rotor = model::readModelFile(kModel.toStdString());
