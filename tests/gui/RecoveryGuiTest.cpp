@@ -101,6 +101,12 @@ private Q_SLOTS:
     QCOMPARE(kxx0(), 2.5e6);
     QVERIFY(doc()->isModified());
     QVERIFY(m_window->isWindowModified());
+    // Shortcuts reach only the active window. Opening the model showed its progress dialog when
+    // the open took longer than 300 ms (a loaded machine): that dialog was the active window,
+    // and the main window is active again only once the X server has handed it back. Seen: at
+    // load 13, Ctrl+Z went nowhere (kxx stayed 2.5e6).
+    m_window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get(), rotortwin::test::kWindowWaitMs));
     QWidget* target = m_window->modelEditor()->table(ModelEditorPanel::BearingsTab);
     target->setFocus();
     QTest::keyClick(target, Qt::Key_Z, Qt::ControlModifier);
