@@ -16,17 +16,18 @@
 #include "views/SpectrumView.h"
 #include "views/TimeTraceView.h"
 #include "views/WaterfallView.h"
+#include "workbench/AnalysisReactions.h"
 #include "workbench/AppSettings.h"
 #include "workbench/AttachedMeasurements.h"
 #include "workbench/BalancingPanel.h"
 #include "workbench/ComparePanel.h"
 #include "workbench/CriticalSpeedTable.h"
+#include "workbench/EditReactions.h"
+#include "workbench/ExportReactions.h"
 #include "workbench/FaultsPanel.h"
 #include "workbench/FileSpectra.h"
 #include "workbench/ImportPanel.h"
-#include "workbench/InstallLocations.h"
 #include "workbench/JobRunner.h"
-#include "workbench/LivePanel.h"
 #include "workbench/LiveTuner.h"
 #include "workbench/LogLoader.h"
 #include "workbench/LogReadJob.h"
@@ -34,11 +35,12 @@
 #include "workbench/ModalPanel.h"
 #include "workbench/ModelEditorPanel.h"
 #include "workbench/ProbeStations.h"
+#include "workbench/ProjectFileReactions.h"
 #include "workbench/RecoveryFiles.h"
 #include "workbench/ReportWriter.h"
-#include "workbench/SettingsDialog.h"
 #include "workbench/SimulationPanel.h"
 #include "workbench/StartupTrace.h"
+#include "workbench/ViewReactions.h"
 #include "workbench/ViewUpdateQueue.h"
 #include "workbench/WorkerPool.h"
 
@@ -49,7 +51,6 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QEventLoop>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
 #include <QHBoxLayout>
@@ -91,15 +92,6 @@ namespace
 /// Version of the saved dock layout; layouts from before the proportional docks are dropped.
 constexpr int kStateVersion = 2;
 
-bool isModelFile(const QString& path)
-{
-  return path.endsWith(QLatin1String(".rotor.json"), Qt::CaseInsensitive);
-}
-bool isProjectFile(const QString& path)
-{
-  return path.endsWith(QLatin1String(".rotortwin.json"), Qt::CaseInsensitive) ||
-         path.endsWith(QLatin1String(".rtproj"), Qt::CaseInsensitive);
-}
 qint64 nowNs()
 {
   static QElapsedTimer clock = []
@@ -246,12 +238,7 @@ MainWindow::MainWindow(QWidget* parent)
   setWindowIcon(QIcon(QStringLiteral(":/icons/rotortwin.svg")));
   setAcceptDrops(true);
   setDockNestingEnabled(true);
-  AppSettings::installTranslator(&m_translator, AppSettings::language());
-  // This window's recovery set, locked for the life of the process: another instance never
-  // writes, offers or removes it.
-  if (QString error; !RecoveryFiles::claimOwnSet(&error))
-    qWarning("%s", qPrintable(error));
-  m_document->setAutosaveIntervalMs(AppSettings::autosaveSeconds() * 1000);
+  m_settings = new SettingsReaction(this, m_document, &m_translator);
   traceStartup("window: settings and translator");
   createViews();
   traceStartup("window: views");
@@ -550,8 +537,9 @@ void MainWindow::createActions()
   auto* toolbar = addToolBar(QString());
   toolbar->setObjectName(QStringLiteral("mainToolbar"));
 
-  // An action in a menu; what it does is connected by add(), or by a reaction class
-  // (MenuReactions.h) that owns it.
+  // An action in a menu (its text comes from retranslate); what it does is owned by a reaction
+  // class (ProjectFileReactions.h, EditReactions.h, ViewReactions.h, AnalysisReactions.h,
+  // ExportReactions.h, MenuReactions.h).
   auto make =
     [this](QMenu* menu, const QString& objectName, const QString& icon, QKeySequence shortcut)
   {
@@ -563,173 +551,145 @@ void MainWindow::createActions()
     menu->addAction(a);
     return a;
   };
-  auto add =
-    [this, &make](
-      QMenu* menu, const QString& objectName, const QString& icon, QKeySequence shortcut, auto slot)
-  {
-    QAction* a = make(menu, objectName, icon, shortcut);
-    connect(a, &QAction::triggered, this, slot);
-    return a;
-  };
-  auto* openModelAct = add(m_fileMenu,
-                           QStringLiteral("actNewFromModel"),
-                           QString(),
-                           QKeySequence::New,
-                           &MainWindow::newFromModel);
-  auto* openAct = add(m_fileMenu,
-                      QStringLiteral("actOpen"),
-                      QStringLiteral(":/icons/open.svg"),
-                      QKeySequence::Open,
-                      &MainWindow::openDialog);
+  ProjectFileReactions::Actions files;
+  files.openModel = make(m_fileMenu, QStringLiteral("actNewFromModel"), {}, QKeySequence::New);
+  files.open = make(
+    m_fileMenu, QStringLiteral("actOpen"), QStringLiteral(":/icons/open.svg"), QKeySequence::Open);
   m_recentMenu = m_fileMenu->addMenu(QString());
   m_recentMenu->setObjectName(QStringLiteral("menuRecent"));
+  files.recentMenu = m_recentMenu;
   auto* importAct = make(m_fileMenu,
                          QStringLiteral("actImport"),
                          QStringLiteral(":/icons/import.svg"),
                          QKeySequence(Qt::CTRL | Qt::Key_I));
-  for (auto* d : m_docks)
-    if (d->widget() == m_import)
-      new ShowDockReaction(importAct, d, m_import->pathEdit());
+  new ShowDockReaction(importAct, dockOf(m_import), m_import->pathEdit());
   m_fileMenu->addSeparator();
-  auto* saveAct = add(m_fileMenu,
-                      QStringLiteral("actSave"),
-                      QStringLiteral(":/icons/save.svg"),
-                      QKeySequence::Save,
-                      [this]
-                      {
-                        if (m_document->filePath().isEmpty())
-                          saveAs();
-                        else
-                          saveProject(m_document->filePath());
-                      });
-  add(
-    m_fileMenu, QStringLiteral("actSaveAs"), QString(), QKeySequence::SaveAs, &MainWindow::saveAs);
+  files.save = make(
+    m_fileMenu, QStringLiteral("actSave"), QStringLiteral(":/icons/save.svg"), QKeySequence::Save);
+  files.saveAs = make(m_fileMenu, QStringLiteral("actSaveAs"), {}, QKeySequence::SaveAs);
+  m_files = new ProjectFileReactions(this, m_document, files, fileHooks());
   m_fileMenu->addSeparator();
-  auto* reportAct = add(m_fileMenu,
-                        QStringLiteral("actReport"),
-                        QStringLiteral(":/icons/report.svg"),
-                        QKeySequence(Qt::CTRL | Qt::Key_P),
-                        &MainWindow::exportReportDialog);
-  add(m_fileMenu,
-      QStringLiteral("actExportChart"),
-      QString(),
-      QKeySequence(Qt::CTRL | Qt::Key_E),
-      &MainWindow::exportChartDialog);
+  auto* reportAct = make(m_fileMenu,
+                         QStringLiteral("actReport"),
+                         QStringLiteral(":/icons/report.svg"),
+                         QKeySequence(Qt::CTRL | Qt::Key_P));
+  m_reportExport = new ReportExportReaction(reportAct, this, [this] { return reportInput(); });
+  auto* exportAct =
+    make(m_fileMenu, QStringLiteral("actExportChart"), {}, QKeySequence(Qt::CTRL | Qt::Key_E));
+  new ViewExportReaction(exportAct,
+                         this,
+                         { m_tabs,
+                           ShaftTab,
+                           [this](int tab) { return chartView(static_cast<ViewTab>(tab)); },
+                           [this] { return ensureShaftView(); } });
   m_fileMenu->addSeparator();
-  add(m_fileMenu, QStringLiteral("actQuit"), QString(), QKeySequence::Quit, &QWidget::close);
+  auto* quitAct = make(m_fileMenu, QStringLiteral("actQuit"), {}, QKeySequence::Quit);
+  connect(quitAct, &QAction::triggered, this, &QWidget::close);
 
-  QAction* undo = m_document->undoStack()->createUndoAction(this);
-  undo->setIcon(QIcon(QStringLiteral(":/icons/undo.svg")));
-  undo->setShortcut(QKeySequence::Undo);
-  undo->setObjectName(QStringLiteral("actUndo"));
-  QAction* redo = m_document->undoStack()->createRedoAction(this);
-  redo->setIcon(QIcon(QStringLiteral(":/icons/redo.svg")));
-  // Both usual redo keys on every platform (QKeySequence::Redo is only Ctrl+Shift+Z on X11).
-  redo->setShortcuts(
-    { QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z) });
-  redo->setObjectName(QStringLiteral("actRedo"));
-  m_editMenu->addAction(undo);
-  m_editMenu->addAction(redo);
+  const UndoRedoActions undoRedo(m_document->undoStack(), this);
+  m_editMenu->addAction(undoRedo.undo);
+  m_editMenu->addAction(undoRedo.redo);
   m_editMenu->addSeparator();
-  add(m_editMenu,
-      QStringLiteral("actSettings"),
-      QStringLiteral(":/icons/settings.svg"),
-      QKeySequence::Preferences,
-      &MainWindow::showSettings);
+  m_settings->setAction(make(m_editMenu,
+                             QStringLiteral("actSettings"),
+                             QStringLiteral(":/icons/settings.svg"),
+                             QKeySequence::Preferences),
+                        [this]
+                        {
+                          retranslate();
+                          refreshMeasuredViews();
+                        });
 
   for (auto* d : m_docks)
     m_viewMenu->addAction(d->toggleViewAction());
   m_viewMenu->addSeparator();
-  for (int i = 0; i < m_tabs->count(); ++i)
-  {
-    auto* a = new QAction(this);
-    a->setObjectName(QStringLiteral("actView%1").arg(i));
-    a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
-    connect(a, &QAction::triggered, this, [this, i] { m_tabs->setCurrentIndex(i); });
-    m_viewMenu->addAction(a);
-  }
-  auto* runAct = add(m_analysisMenu,
-                     QStringLiteral("actRun"),
-                     QStringLiteral(":/icons/run.svg"),
-                     QKeySequence(Qt::Key_F5),
-                     [this] { m_simulation->run(); });
-  // Escape is not the action's shortcut (a window shortcut would take the key from drop-downs,
-  // cell editors and line edits): keyPressEvent gets the Escape no widget used, and the action
-  // is enabled only while a run is going.
-  auto* cancelAct = add(m_analysisMenu,
-                        QStringLiteral("actCancel"),
-                        QStringLiteral(":/icons/cancel.svg"),
-                        QKeySequence(),
-                        [this] { m_simulation->cancel(); });
-  cancelAct->setEnabled(false);
-  connect(m_simulation, &SimulationPanel::runningChanged, cancelAct, &QAction::setEnabled);
-  auto* faultsAct = make(m_analysisMenu,
-                         QStringLiteral("actFaults"),
-                         QString(),
-                         QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
-  new FaultStudiesReaction(faultsAct, this, m_faultsDock);
-  add(m_analysisMenu,
-      QStringLiteral("actBalancing"),
-      QString(),
-      QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B),
-      [this]
-      {
-        if (m_balancingDock->isHidden() && !m_balancingDock->property("placed").toBool())
-        {
-          m_balancingDock->setFloating(true);
-          const QRect screen =
-            this->screen() ? this->screen()->availableGeometry() : QRect(0, 0, 1280, 800);
-          const QSize size(std::min({ 1250, screen.width() - 40 }),
-                           std::min({ 900, screen.height() - 90 }));
-          m_balancingDock->resize(size);
-          m_balancingDock->move(screen.center() - QPoint(size.width() / 2, size.height() / 2));
-          m_balancingDock->setProperty("placed", true);
-        }
-        m_balancingDock->show();
-        m_balancingDock->raise();
-      });
-  // Live: the running rig against the twin, in a window of its own (it wants the screen).
-  add(m_analysisMenu,
-      QStringLiteral("actLive"),
-      QString(),
-      QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L),
-      [this]
-      {
-        auto* live = findChild<LivePanel*>();
-        if (!live)
-        {
-          live = new LivePanel(m_document, this);
-          live->setWindowFlag(Qt::Window);
-          live->setWindowTitle(tr("Live"));
-          const QRect screen =
-            this->screen() ? this->screen()->availableGeometry() : QRect(0, 0, 1280, 800);
-          live->resize(std::min(1400, screen.width() - 40), std::min(860, screen.height() - 90));
-        }
-        live->show();
-        live->raise();
-        live->activateWindow();
-      });
-  auto* aboutAct =
-    make(m_helpMenu, QStringLiteral("actAbout"), QString(), QKeySequence::HelpContents);
-  new AboutReaction(aboutAct, this);
+  addShowViewTabActions(m_viewMenu, m_tabs, this);
+
+  auto* runAct = make(m_analysisMenu,
+                      QStringLiteral("actRun"),
+                      QStringLiteral(":/icons/run.svg"),
+                      QKeySequence(Qt::Key_F5));
+  auto* cancelAct =
+    make(m_analysisMenu, QStringLiteral("actCancel"), QStringLiteral(":/icons/cancel.svg"), {});
+  new AnalysisRunReaction(runAct, cancelAct, m_simulation);
+  new FloatingDockReaction(make(m_analysisMenu,
+                                QStringLiteral("actFaults"),
+                                {},
+                                QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F)),
+                           this,
+                           m_faultsDock,
+                           QSize(1300, 760),
+                           true);
+  new FloatingDockReaction(make(m_analysisMenu,
+                                QStringLiteral("actBalancing"),
+                                {},
+                                QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B)),
+                           this,
+                           m_balancingDock,
+                           QSize(1250, 900),
+                           false);
+  new LiveWindowReaction(make(m_analysisMenu,
+                              QStringLiteral("actLive"),
+                              {},
+                              QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L)),
+                         this,
+                         m_document);
+  new AboutReaction(make(m_helpMenu, QStringLiteral("actAbout"), {}, QKeySequence::HelpContents),
+                    this);
 
   m_logCombo = new QComboBox(this);
   m_logCombo->setObjectName(QStringLiteral("logCombo"));
   m_logCombo->setMinimumContentsLength(24);
   connect(m_logCombo, &QComboBox::currentTextChanged, this, &MainWindow::setActiveLog);
-  toolbar->addAction(openAct);
-  toolbar->addAction(saveAct);
+  toolbar->addAction(files.open);
+  toolbar->addAction(files.save);
   toolbar->addAction(importAct);
   toolbar->addSeparator();
-  toolbar->addAction(undo);
-  toolbar->addAction(redo);
+  toolbar->addAction(undoRedo.undo);
+  toolbar->addAction(undoRedo.redo);
   toolbar->addSeparator();
   toolbar->addAction(runAct);
   toolbar->addAction(reportAct);
   toolbar->addSeparator();
   toolbar->addWidget(m_logCombo);
-  (void)openModelAct;
-  updateRecentMenu();
+}
+
+ProjectFileReactions::WindowHooks MainWindow::fileHooks()
+{
+  ProjectFileReactions::WindowHooks hooks;
+  hooks.modelShown = [this](const model::Rotor& rotor, const QString& modelPath)
+  {
+    loadAttachedMeasurements(rotor, modelPath);
+    updateTitle();
+  };
+  hooks.projectViewRestored = [this](const QJsonObject& view)
+  {
+    const QString active = view.value(QStringLiteral("active_log")).toString();
+    if (!active.isEmpty())
+      setActiveLog(active);
+    m_tabs->setCurrentIndex(view.value(QStringLiteral("view_tab")).toInt(0));
+  };
+  hooks.logOpened = [this](const QString& path)
+  {
+    QDockWidget* dock = dockOf(m_import);
+    dock->show();
+    dock->raise();
+    m_import->startPreview(path);
+  };
+  hooks.aboutToSave = [this]
+  {
+    m_document->setViewSetting(QStringLiteral("active_log"), m_activeLog);
+    m_document->setViewSetting(QStringLiteral("view_tab"), m_tabs->currentIndex());
+  };
+  return hooks;
+}
+
+QDockWidget* MainWindow::dockOf(QWidget* panel) const
+{
+  for (auto* d : m_docks)
+    if (d->widget() == panel)
+      return d;
+  return nullptr;
 }
 
 void MainWindow::retranslate()
@@ -814,169 +774,24 @@ void MainWindow::updateTitle()
   }
 }
 
-void MainWindow::updateRecentMenu()
-{
-  m_recentMenu->clear();
-  const QStringList files = AppSettings::recentFiles();
-  for (int i = 0; i < files.size(); ++i)
-  {
-    auto* a = m_recentMenu->addAction(
-      QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(files[i]).fileName()));
-    a->setToolTip(files[i]);
-    const QString path = files[i];
-    connect(a, &QAction::triggered, this, [this, path] { openFile(path); });
-  }
-  m_recentMenu->setEnabled(!files.isEmpty());
-}
-
 bool MainWindow::openFile(const QString& path, bool quiet)
 {
-  if (isModelFile(path))
-    return openModel(path, quiet);
-  if (isProjectFile(path))
-    return openProject(path, quiet);
-  // Anything else is a log: preview it in the import panel for mapping.
-  for (auto* d : m_docks)
-    if (d->widget() == m_import)
-    {
-      d->show();
-      d->raise();
-    }
-  m_import->startPreview(path);
-  return true;
+  return m_files->openFile(path, quiet);
 }
 
 bool MainWindow::openModel(const QString& path, bool quiet)
 {
-  // Read and checked on a worker (a big or deep file takes seconds); the current model stays
-  // until the new one is read, and stays when the read fails or is cancelled.
-  const std::string file = path.toStdString();
-  auto outcome = runWithProgressDialog<model::Rotor>(
-    this,
-    tr("Opening %1 ...").arg(QFileInfo(path).fileName()),
-    [file](const JobContext&) { return model::readModelFile(file); });
-  if (!outcome.value)
-  {
-    if (outcome.cancelled)
-      statusBar()->showMessage(
-        tr("Opening %1 was cancelled; the model shown is unchanged.").arg(path), 10000);
-    else if (!quiet)
-      QMessageBox::warning(this, tr("Cannot open model"), outcome.error);
-    else
-      qWarning("%s", qPrintable(outcome.error));
-    return false;
-  }
-  m_document->resetToModel(*outcome.value, QFileInfo(path).absoluteFilePath());
-  loadAttachedMeasurements(*outcome.value, QFileInfo(path).absoluteFilePath());
-  AppSettings::addRecentFile(path);
-  updateRecentMenu();
-  updateTitle();
-  return true;
+  return m_files->openModel(path, quiet);
 }
-
-namespace
-{
-/// A project file read on a worker, with its logs read and mapped.
-struct OpenedProject
-{
-  Project project;
-  std::vector<LoadedLog> logs;
-  QStringList logProblems;
-};
-
-OpenedProject readProjectWithLogs(const QString& path, const JobContext& job)
-{
-  OpenedProject out;
-  out.project = readProjectFile(path);
-  const auto& refs = out.project.logs;
-  for (int i = 0; i < refs.size(); ++i)
-  {
-    job.throwIfCancelled();
-    job.setProgress(0.2 + 0.8 * i / refs.size());
-    try
-    {
-      out.logs.push_back(loadLog(refs[i]));
-    }
-    catch (const std::exception& e)
-    {
-      out.logProblems << logErrorText(e, LogErrorPlace::Elsewhere);
-    }
-  }
-  return out;
-}
-} // namespace
 
 bool MainWindow::openProject(const QString& path, bool quiet)
 {
-  // The file and its logs are read on a worker; the open project stays until they are, and
-  // stays when the read fails or is cancelled.
-  auto outcome = runWithProgressDialog<OpenedProject>(
-    this,
-    tr("Opening %1 and its logs ...").arg(QFileInfo(path).fileName()),
-    [path](const JobContext& job) { return readProjectWithLogs(path, job); });
-  if (!outcome.value)
-  {
-    if (outcome.cancelled)
-      statusBar()->showMessage(
-        tr("Opening %1 was cancelled; the project shown is unchanged.").arg(path), 10000);
-    else if (!quiet)
-      QMessageBox::warning(this, tr("Cannot open project"), outcome.error);
-    else
-      qWarning("%s", qPrintable(outcome.error));
-    return false;
-  }
-  OpenedProject& opened = *outcome.value;
-  const QJsonObject view = opened.project.viewSettings;
-  m_document->resetToProject(std::move(opened.project), QFileInfo(path).absoluteFilePath());
-  loadAttachedMeasurements(m_document->rotor(), QString()); // a project names no measurement
-  // addLog marks the project modified; re-reading what the file already lists is no change.
-  for (auto& log : opened.logs)
-    m_document->addLog(std::move(log));
-  m_document->markSaved();
-  if (!opened.logProblems.isEmpty())
-    statusBar()->showMessage(
-      tr("Logs not loaded: %1").arg(opened.logProblems.join(QStringLiteral("; "))), 15000);
-  const QString active = view.value(QStringLiteral("active_log")).toString();
-  if (!active.isEmpty())
-    setActiveLog(active);
-  m_tabs->setCurrentIndex(view.value(QStringLiteral("view_tab")).toInt(0));
-  AppSettings::addRecentFile(path);
-  updateRecentMenu();
-  return true;
+  return m_files->openProject(path, quiet);
 }
 
 bool MainWindow::saveProject(const QString& path, bool quiet)
 {
-  m_document->setViewSetting(QStringLiteral("active_log"), m_activeLog);
-  m_document->setViewSetting(QStringLiteral("view_tab"), m_tabs->currentIndex());
-  // The snapshot shares the project's data (implicitly shared containers and JSON trees); the
-  // worker writes the indented JSON of every run to a temporary file renamed over the old one,
-  // so a failed or cancelled save leaves the old file as it was.
-  const Project snapshot = m_document->project();
-  const quint64 changeCount = m_document->changeCount();
-  auto outcome = runWithProgressDialog<bool>(this,
-                                             tr("Saving %1 ...").arg(QFileInfo(path).fileName()),
-                                             [snapshot, path](const JobContext& job)
-                                             {
-                                               writeProjectFile(snapshot, path, job.cancelFlag());
-                                               return true;
-                                             });
-  if (!outcome.value)
-  {
-    if (outcome.cancelled)
-      statusBar()->showMessage(tr("Saving was cancelled; %1 is as it was before.").arg(path),
-                               10000);
-    else if (!quiet)
-      QMessageBox::warning(this, tr("Cannot save project"), outcome.error);
-    else
-      qWarning("%s", qPrintable(outcome.error));
-    return false;
-  }
-  m_document->savedAs(QFileInfo(path).absoluteFilePath(), changeCount);
-  AppSettings::addRecentFile(path);
-  updateRecentMenu();
-  statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
-  return true;
+  return m_files->saveProject(path, quiet);
 }
 
 bool MainWindow::importLogDirect(const QString& path, bool quiet)
@@ -1849,66 +1664,7 @@ void MainWindow::refreshCompare()
         .arg(m_activeLog.isEmpty() ? tr("No log") : m_activeLog));
 }
 
-bool MainWindow::maybeSave()
-{
-  if (!m_document->isModified())
-    return true;
-  const auto answer =
-    QMessageBox::question(this,
-                          tr("Unsaved changes"),
-                          tr("The project has unsaved changes. Save them?"),
-                          QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-  if (answer == QMessageBox::Cancel)
-    return false;
-  if (answer == QMessageBox::Save)
-  {
-    if (m_document->filePath().isEmpty())
-    {
-      saveAs();
-      return !m_document->isModified();
-    }
-    return saveProject(m_document->filePath());
-  }
-  return true;
-}
-
-void MainWindow::newFromModel()
-{
-  if (!maybeSave())
-    return;
-  const QString path = QFileDialog::getOpenFileName(this,
-                                                    tr("Open a rotor model"),
-                                                    InstallLocations::modelsDirectory(),
-                                                    tr("Rotor models (*.rotor.json)"));
-  if (!path.isEmpty())
-    openModel(path);
-}
-
-void MainWindow::openDialog()
-{
-  if (!maybeSave())
-    return;
-  const QString path = QFileDialog::getOpenFileName(
-    this,
-    tr("Open"),
-    QString(),
-    tr("Projects and models (*.rotortwin.json *.rotor.json);;All files (*)"));
-  if (!path.isEmpty())
-    openFile(path);
-}
-
-void MainWindow::saveAs()
-{
-  QString path = QFileDialog::getSaveFileName(
-    this, tr("Save project"), m_document->filePath(), tr("RotorTwin projects (*.rotortwin.json)"));
-  if (path.isEmpty())
-    return;
-  if (!isProjectFile(path))
-    path += QStringLiteral(".rotortwin.json");
-  saveProject(path);
-}
-
-bool MainWindow::exportReport(const QString& path, QString* error)
+ReportInput MainWindow::reportInput() const
 {
   ReportInput input;
   input.project = &m_document->project();
@@ -1926,75 +1682,17 @@ bool MainWindow::exportReport(const QString& path, QString* error)
                    { tr("Orbits"), m_orbit },
                    { tr("Spectrum"), m_spectrum },
                    { tr("Campbell"), m_campbell } };
-  return writeReport(input, path, error);
+  return input;
 }
 
-void MainWindow::exportReportDialog()
+bool MainWindow::exportReport(const QString& path, QString* error)
 {
-  const QString path = QFileDialog::getSaveFileName(
-    this, tr("Export report"), QString(), tr("PDF (*.pdf);;HTML (*.html)"));
-  if (path.isEmpty())
-    return;
-  QString error;
-  if (!exportReport(path, &error))
-    QMessageBox::warning(this, tr("Report"), error);
-  else
-    statusBar()->showMessage(tr("Report written to %1").arg(path), 5000);
-}
-
-void MainWindow::exportChartDialog()
-{
-  QString error;
-  const int tab = m_tabs->currentIndex();
-  if (tab == ShaftTab)
-  {
-    const QString path =
-      QFileDialog::getSaveFileName(this, tr("Export 3D view"), QString(), tr("PNG image (*.png)"));
-    if (!path.isEmpty() && !ensureShaftView()->exportPng(path, &error))
-      QMessageBox::warning(this, tr("Export"), error);
-    return;
-  }
-  auto* chart = chartView(static_cast<ViewTab>(tab));
-  if (!chart)
-    return;
-  const QString path = QFileDialog::getSaveFileName(
-    this,
-    tr("Export view"),
-    QString(),
-    tr("PNG image (*.png);;SVG image (*.svg);;PDF document (*.pdf);;CSV data (*.csv)"));
-  if (path.isEmpty())
-    return;
-  bool ok = false;
-  if (path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive))
-    ok = chart->exportSvg(path, &error);
-  else if (path.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive))
-    ok = chart->exportPdf(path, &error);
-  else if (path.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive))
-    ok = chart->exportCsv(path, &error);
-  else
-    ok = chart->exportPng(path, &error);
-  if (!ok)
-    QMessageBox::warning(this, tr("Export"), error);
-}
-
-void MainWindow::showSettings()
-{
-  SettingsDialog dialog(this);
-  if (dialog.exec() != QDialog::Accepted)
-    return;
-  AppSettings::installTranslator(&m_translator, AppSettings::language());
-  // This window's recovery set, locked for the life of the process: another instance never
-  // writes, offers or removes it.
-  if (QString error; !RecoveryFiles::claimOwnSet(&error))
-    qWarning("%s", qPrintable(error));
-  m_document->setAutosaveIntervalMs(AppSettings::autosaveSeconds() * 1000);
-  retranslate();
-  refreshMeasuredViews();
+  return m_reportExport->exportReport(path, error);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
-  if (!maybeSave())
+  if (!m_files->maybeSave())
   {
     event->ignore();
     return;

@@ -10,6 +10,8 @@
 #include "workbench/AttachedMeasurements.h"
 #include "workbench/MeasurementSummary.h"
 #include "workbench/ProjectDocument.h"
+#include "workbench/ProjectFileReactions.h"
+#include "workbench/ReportWriter.h"
 #include "workbench/SteadyStateModel.h"
 
 #include <QFutureWatcher>
@@ -53,6 +55,8 @@ class FaultsPanel;
 class LiveTuner;
 class ViewUpdateQueue;
 class AttachedMeasurementLoader;
+class SettingsReaction;
+class ReportExportReaction;
 
 /// What the views show of the active log (MainWindow::refreshMeasuredViews, on a worker).
 struct MeasuredViews
@@ -181,7 +185,6 @@ private:
   void createActions();
   void retranslate();
   void updateTitle();
-  void updateRecentMenu();
   void requestLive();
   void showLive(const SteadyStateResult& result);
   void refreshMeasuredViews();
@@ -203,17 +206,20 @@ private:
   /// path clears them).
   void loadAttachedMeasurements(const model::Rotor& rotor, const QString& filePath);
   void showAttachedMeasurements(const AttachedMeasurementData& data);
-  bool maybeSave();
-  void newFromModel();
-  void openDialog();
-  void saveAs();
-  void exportReportDialog();
-  void exportChartDialog();
-  void showSettings();
+  /// What opening and saving ask of the window (ProjectFileReactions).
+  ProjectFileReactions::WindowHooks fileHooks();
+  /// The report's input as the window shows it, every view brought up to date first.
+  ReportInput reportInput() const;
+  /// The dock that holds `panel`.
+  QDockWidget* dockOf(QWidget* panel) const;
 
   ProjectDocument* m_document;
   LiveTuner* m_tuner;
+  /// The window's language, installed by m_settings; a member so that it outlives the widgets.
   QTranslator m_translator;
+  SettingsReaction* m_settings = nullptr;
+  ProjectFileReactions* m_files = nullptr;
+  ReportExportReaction* m_reportExport = nullptr;
   QTabWidget* m_tabs = nullptr;
   ViewUpdateQueue* m_viewUpdates = nullptr;
   views::TimeTraceView* m_time = nullptr;

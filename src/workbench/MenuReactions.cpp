@@ -13,14 +13,13 @@ namespace rotortwin::workbench
 {
 
 ShowDockReaction::ShowDockReaction(QAction* action, QDockWidget* dock, QWidget* focus)
-  : QObject(action)
+  : ActionReaction(action)
   , m_dock(dock)
   , m_focus(focus)
 {
-  connect(action, &QAction::triggered, this, &ShowDockReaction::trigger);
 }
 
-void ShowDockReaction::trigger()
+void ShowDockReaction::triggered()
 {
   m_dock->show();
   m_dock->raise();
@@ -28,15 +27,20 @@ void ShowDockReaction::trigger()
     m_focus->setFocus();
 }
 
-FaultStudiesReaction::FaultStudiesReaction(QAction* action, QMainWindow* window, QDockWidget* dock)
-  : QObject(action)
+FloatingDockReaction::FloatingDockReaction(QAction* action,
+                                           QMainWindow* window,
+                                           QDockWidget* dock,
+                                           QSize maxSize,
+                                           bool withinWindow)
+  : ActionReaction(action)
   , m_window(window)
   , m_dock(dock)
+  , m_maxSize(maxSize)
+  , m_withinWindow(withinWindow)
 {
-  connect(action, &QAction::triggered, this, &FaultStudiesReaction::trigger);
 }
 
-void FaultStudiesReaction::trigger()
+void FloatingDockReaction::triggered()
 {
   // Whether it was placed is kept on the dock ("placed"), so it can be placed anew.
   if (m_dock->isHidden() && !m_dock->property("placed").toBool())
@@ -44,10 +48,13 @@ void FaultStudiesReaction::trigger()
     m_dock->setFloating(true);
     const QRect screen =
       m_window->screen() ? m_window->screen()->availableGeometry() : QRect(0, 0, 1280, 800);
-    const QSize size(std::min({ 1300, m_window->width() - 40, screen.width() - 40 }),
-                     std::min({ 760, m_window->height() - 60, screen.height() - 90 }));
+    QSize size(std::min(m_maxSize.width(), screen.width() - 40),
+               std::min(m_maxSize.height(), screen.height() - 90));
+    if (m_withinWindow)
+      size = size.boundedTo(QSize(m_window->width() - 40, m_window->height() - 60));
     m_dock->resize(size);
-    QRect placed(m_window->geometry().center() - QPoint(size.width() / 2, size.height() / 2), size);
+    const QPoint centre = m_withinWindow ? m_window->geometry().center() : screen.center();
+    QRect placed(centre - QPoint(size.width() / 2, size.height() / 2), size);
     placed.moveLeft(std::clamp(placed.left(), screen.left(), screen.right() - size.width()));
     placed.moveTop(std::clamp(placed.top(), screen.top() + 30, screen.bottom() - size.height()));
     m_dock->move(placed.topLeft());
@@ -58,22 +65,18 @@ void FaultStudiesReaction::trigger()
 }
 
 AboutReaction::AboutReaction(QAction* action, QWidget* parent)
-  : QObject(action)
+  : ActionReaction(action)
+  , m_parent(parent)
 {
-  connect(action,
-          &QAction::triggered,
-          this,
-          [parent]
-          {
-            QMessageBox::about(
-              parent,
-              QCoreApplication::translate("rotortwin::workbench::MainWindow", "About RotorTwin"),
-              QCoreApplication::translate(
-                "rotortwin::workbench::MainWindow",
-                "<b>RotorTwin</b> %1<br>Digital-twin workbench for rotor test rigs "
-                "(Bently Nevada RK 4).<br>GPL-3.0-or-later.")
-                .arg(QApplication::applicationVersion()));
-          });
+}
+
+void AboutReaction::triggered()
+{
+  QMessageBox::about(m_parent,
+                     tr("About RotorTwin"),
+                     tr("<b>RotorTwin</b> %1<br>Digital-twin workbench for rotor test rigs "
+                        "(Bently Nevada RK 4).<br>GPL-3.0-or-later.")
+                       .arg(QApplication::applicationVersion()));
 }
 
 } // namespace rotortwin::workbench
