@@ -34,6 +34,7 @@
 #include "workbench/MenuReactions.h"
 #include "workbench/ModalPanel.h"
 #include "workbench/ModelEditorPanel.h"
+#include "workbench/ModelViewData.h"
 #include "workbench/ProbeStations.h"
 #include "workbench/ProjectFileReactions.h"
 #include "workbench/RecoveryFiles.h"
@@ -225,6 +226,27 @@ MeasuredViews computeMeasuredViews(const LoadedLog& logRef,
     }
   }
   return out;
+}
+
+/// What the model-side views are made of now: the live result, the model's measurements, the
+/// active log's summary and orbits, the runs checked in the Simulation panel, the display unit.
+ModelViewData::Sources modelViewSources(const ProjectDocument& document,
+                                        const SteadyStateResult& live,
+                                        const AttachedMeasurementData& attached,
+                                        const MeasurementSummary& measured,
+                                        const std::vector<views::OrbitCurve>& measuredOrbits,
+                                        const SimulationPanel& simulation)
+{
+  ModelViewData::Sources in;
+  in.rotor = &document.rotor();
+  in.live = &live;
+  in.attached = &attached;
+  in.measured = &measured;
+  in.measuredOrbits = &measuredOrbits;
+  in.runs = &document.project().runs;
+  in.checkedRuns = simulation.checkedRuns();
+  in.unit = AppSettings::displacementDisplayUnit();
+  return in;
 }
 
 } // namespace
@@ -1221,305 +1243,32 @@ bool MainWindow::measuredViewsPending() const
 
 void MainWindow::refreshSignalViews()
 {
-  const DisplayUnit unit = AppSettings::displacementDisplayUnit();
-  views::TimeTraceData trace = m_measuredTrace;
-  views::SpectrumData spectrum = m_measuredSpectrum;
-  std::vector<views::WaterfallData> maps = m_measuredMaps;
-  const auto& runs = m_document->project().runs;
-  for (int index : m_simulation->checkedRuns())
-  {
-    const auto* d = index < runs.size() ? runResultAs<twin::SpeedControlRun>(runs[index]) : nullptr;
-    if (!d)
-      continue;
-    const QString run = runs[index].name;
-    auto scaled = [](const std::vector<double>& v, double factor)
-    {
-      std::vector<double> out(v.size());
-      for (std::size_t i = 0; i < v.size(); ++i)
-        out[i] = v[i] * factor;
-      return out;
-    };
-    for (const twin::RunTrace& p : d->probes)
-    {
-      views::TraceChannel tc;
-      tc.name = QStringLiteral("%1 %2").arg(QString::fromStdString(p.name), run);
-      tc.unit = unit.symbol;
-      tc.sampleRateHz = d->sampleRateHz;
-      tc.origin = views::CurveOrigin::Model;
-      tc.samples = scaled(p.values, unit.perMetre);
-      trace.channels.push_back(std::move(tc));
-    }
-    for (const auto& [values, label] : { std::pair{ &d->shaftSpeedRpm, tr("shaft speed") },
-                                         std::pair{ &d->referenceRpm, tr("reference speed") } })
-    {
-      views::TraceChannel tc;
-      tc.name = QStringLiteral("%1 %2").arg(label, run);
-      tc.unit = QStringLiteral("rpm");
-      tc.sampleRateHz = d->sampleRateHz;
-      tc.origin = views::CurveOrigin::Model;
-      tc.rightAxis = true;
-      tc.samples = *values;
-      trace.channels.push_back(std::move(tc));
-    }
-    // A file's own spectra (dB levels, FRF magnitudes) do not share an axis with a run's
-    // displacement spectra: those show when the active log is a time-domain one.
-    const bool fileSpectraShown = spectrum.decibel || !spectrum.amplitudeTitle.isEmpty();
-    if (!fileSpectraShown)
-      for (const twin::RunSpectrum& so : d->spectra)
-      {
-        views::SpectrumCurve c;
-        c.name = QStringLiteral("%1 %2").arg(QString::fromStdString(so.name), run);
-        c.origin = views::CurveOrigin::Model;
-        c.frequencyHz = so.frequencyHz;
-        c.amplitude = scaled(so.amplitudeM, unit.perMetre);
-        spectrum.unit = unit.symbol;
-        spectrum.curves.push_back(std::move(c));
-      }
-    for (const twin::RunWaterfall& wv : d->waterfalls)
-    {
-      views::WaterfallData w = waterfallOfRun(wv);
-      w.name = QStringLiteral("%1 %2").arg(w.name, run);
-      w.unit = unit.symbol;
-      for (auto& row : w.amplitude)
-        for (double& v : row)
-          v *= unit.perMetre;
-      maps.push_back(std::move(w));
-    }
-  }
-  m_viewUpdates->post(m_time, [this, trace = std::move(trace)] { m_time->setData(trace); });
-  m_viewUpdates->post(m_spectrum,
-                      [this, spectrum = std::move(spectrum)] { m_spectrum->setData(spectrum); });
+  ModelViewData::SignalViews views =
+    ModelViewData(
+      modelViewSources(
+        *m_document, m_live, m_attachedData, m_measured, m_measuredOrbits, *m_simulation))
+      .withRunSignals({ m_measuredTrace, m_measuredSpectrum, m_measuredMaps });
+  m_viewUpdates->post(m_time, [this, trace = std::move(views.trace)] { m_time->setData(trace); });
+  m_viewUpdates->post(
+    m_spectrum, [this, spectrum = std::move(views.spectrum)] { m_spectrum->setData(spectrum); });
   m_viewUpdates->post(m_waterfall,
-                      [this, maps = std::move(maps)] { m_waterfall->setDataSets(maps); });
+                      [this, maps = std::move(views.maps)] { m_waterfall->setDataSets(maps); });
 }
 
 void MainWindow::refreshModelViews()
 {
-  const DisplayUnit unit = AppSettings::displacementDisplayUnit();
-  // Bode and polar: the live model response, the checked runs, and the measured 1x points.
-  views::VectorResponseData vectors;
-  vectors.unit = unit.symbol;
-  const auto lag = [](std::complex<double> p) { return phaseLagDeg(p); };
-  if (m_live.error.empty())
-    for (std::size_t k = 0; k < m_live.probeNames.size(); ++k)
-    {
-      views::VectorCurve c;
-      c.name = tr("%1 model (live)").arg(QString::fromStdString(m_live.probeNames[k]));
-      c.origin = views::CurveOrigin::Model;
-      for (std::size_t s = 0; s < m_live.speedsRpm.size(); ++s)
-      {
-        c.speedRpm.push_back(m_live.speedsRpm[s]);
-        c.amplitude.push_back(std::abs(m_live.probePhasors[s][k]) * unit.perMetre);
-        c.phaseLagDeg.push_back(lag(m_live.probePhasors[s][k]));
-      }
-      vectors.curves.push_back(std::move(c));
-    }
-  // The model with the runout of a raw measured channel added, where the model names one: what
-  // that channel would read.
-  if (m_live.error.empty())
-    for (const auto& m : m_attachedData.runUps)
-    {
-      if (!m.runoutM)
-        continue;
-      const auto it =
-        std::find(m_live.probeNames.begin(), m_live.probeNames.end(), m.probe.toStdString());
-      if (it == m_live.probeNames.end())
-        continue;
-      const std::size_t k = static_cast<std::size_t>(it - m_live.probeNames.begin());
-      views::VectorCurve c;
-      c.name = tr("%1 model + runout (live)").arg(m.probe);
-      c.origin = views::CurveOrigin::Model;
-      for (std::size_t s = 0; s < m_live.speedsRpm.size(); ++s)
-      {
-        const std::complex<double> p = m_live.probePhasors[s][k] + *m.runoutM;
-        c.speedRpm.push_back(m_live.speedsRpm[s]);
-        c.amplitude.push_back(std::abs(p) * unit.perMetre);
-        c.phaseLagDeg.push_back(lag(p));
-      }
-      vectors.curves.push_back(std::move(c));
-    }
-  for (const auto& m : m_attachedData.runUps)
-  {
-    views::VectorCurve c;
-    c.name = m.name;
-    c.origin = views::CurveOrigin::Measured;
-    c.wrapPhase = true;
-    c.speedRpm = m.speedRpm;
-    for (const auto& p : m.phasorM)
-    {
-      c.amplitude.push_back(std::abs(p) * unit.perMetre);
-      c.phaseLagDeg.push_back(lag(p));
-    }
-    vectors.curves.push_back(std::move(c));
-  }
-  const auto& runs = m_document->project().runs;
-  for (int index : m_simulation->checkedRuns())
-  {
-    const auto* d = index < runs.size() ? runResultAs<twin::UnbalanceRun>(runs[index]) : nullptr;
-    if (!d)
-      continue;
-    for (const twin::RunProbeResponse& p : d->probes)
-    {
-      views::VectorCurve c;
-      c.name = QStringLiteral("%1 %2").arg(QString::fromStdString(p.name), runs[index].name);
-      c.origin = views::CurveOrigin::Model;
-      // The document's reader checked one amplitude and one phase per speed.
-      c.speedRpm = d->speedsRpm;
-      for (std::size_t s = 0; s < d->speedsRpm.size(); ++s)
-      {
-        c.amplitude.push_back(p.amplitudeM[s] * unit.perMetre);
-        c.phaseLagDeg.push_back(p.phaseLagDeg[s]);
-      }
-      vectors.curves.push_back(std::move(c));
-    }
-  }
-  if (m_measured.hasKeyphasor)
-    for (const auto& p : m_measured.probes)
-    {
-      const double toM = metresPerUnit(p.unit);
-      if (toM <= 0)
-        continue;
-      views::VectorCurve c;
-      c.name = tr("%1 measured").arg(QString::fromStdString(p.probe));
-      c.origin = views::CurveOrigin::Measured;
-      c.speedRpm = { m_measured.speedRpm };
-      c.amplitude = { std::abs(p.oneX) * toM * unit.perMetre };
-      c.phaseLagDeg = { lag(p.oneX) };
-      vectors.curves.push_back(std::move(c));
-    }
+  const ModelViewData data(modelViewSources(
+    *m_document, m_live, m_attachedData, m_measured, m_measuredOrbits, *m_simulation));
+  const views::VectorResponseData vectors = data.vectorResponses();
   m_viewUpdates->post(m_bode, [this, vectors] { m_bode->setData(vectors); });
   m_viewUpdates->post(m_polar, [this, vectors] { m_polar->setData(vectors); });
-
-  // Orbits at each probe station: the model's 1x orbit (x, y phasors at the probe's node) and
-  // the measured direct orbit from the station's two probes.
-  views::OrbitData orbits;
-  orbits.unit = unit.symbol;
-  const auto& rotor = m_document->rotor();
-  if (m_live.error.empty() && !m_live.nodePositionsM.empty())
-    for (const ProbeStation& st : probeStations(rotor))
-    {
-      std::size_t node = 0;
-      for (std::size_t n = 0; n < m_live.nodePositionsM.size(); ++n)
-        if (std::abs(m_live.nodePositionsM[n] - st.positionM) <
-            std::abs(m_live.nodePositionsM[node] - st.positionM))
-          node = n;
-      views::OrbitCurve c;
-      c.name = tr("%1/%2 model 1x (live)")
-                 .arg(QString::fromStdString(st.first), QString::fromStdString(st.second));
-      c.group = st.label();
-      c.origin = views::CurveOrigin::Model;
-      c.filtered = true;
-      const int points = 128;
-      for (int i = 0; i <= points; ++i)
-      {
-        const double theta = 2.0 * M_PI * i / points;
-        const std::complex<double> e(std::cos(theta), std::sin(theta));
-        c.x.push_back((m_live.nodeX[node] * e).real() * unit.perMetre);
-        c.y.push_back((m_live.nodeY[node] * e).real() * unit.perMetre);
-      }
-      c.keyphasorIndices = { 0 };
-      orbits.curves.push_back(std::move(c));
-    }
-  for (const auto& c : m_measuredOrbits)
-    orbits.curves.push_back(c);
-  // The model's measured 1X orbits (dwell tables): the ellipse x = Re(X e^{i theta}),
-  // y = Re(Y e^{i theta}) over one turn, the keyphasor dot at theta = 0.
-  for (const auto& m : m_attachedData.orbits)
-  {
-    const twin::DwellOrbit& o = m.orbit;
-    ProbeStation st;
-    st.first = o.first;
-    st.second = o.second;
-    st.positionM = o.positionM;
-    views::OrbitCurve c;
-    c.name = tr("%1/%2 measured 1x at %3 rpm (%4, %n acquisition(s))", "", int(o.acquisitions))
-               .arg(QString::fromStdString(o.first), QString::fromStdString(o.second))
-               .arg(o.speedRpm, 0, 'f', 0)
-               .arg(m.source);
-    c.group = st.label();
-    c.origin = views::CurveOrigin::Measured;
-    c.filtered = true;
-    const int points = 128;
-    for (int i = 0; i <= points; ++i)
-    {
-      const double theta = 2.0 * M_PI * i / points;
-      const std::complex<double> e(std::cos(theta), std::sin(theta));
-      c.x.push_back((o.xM * e).real() * unit.perMetre);
-      c.y.push_back((o.yM * e).real() * unit.perMetre);
-    }
-    c.keyphasorIndices = { 0 };
-    orbits.curves.push_back(std::move(c));
-  }
-  for (int index : m_simulation->checkedRuns())
-  {
-    const auto* d = index < runs.size() ? runResultAs<twin::SpeedControlRun>(runs[index]) : nullptr;
-    if (!d)
-      continue;
-    for (const twin::RunOrbit& ov : d->orbits)
-    {
-      views::OrbitCurve c = orbitOfRun(ov);
-      c.name = QStringLiteral("%1 %2").arg(c.name, runs[index].name);
-      for (double& v : c.x)
-        v *= unit.perMetre;
-      for (double& v : c.y)
-        v *= unit.perMetre;
-      orbits.curves.push_back(std::move(c));
-    }
-  }
-  m_viewUpdates->post(m_orbit, [this, orbits = std::move(orbits)] { m_orbit->setData(orbits); });
-
-  // Mode shapes view and 3D: the operating deflection shape at the operating speed.
-  views::ModeShapeData shape;
-  shape.title = tr("Operating deflection at %1 rpm").arg(m_live.operatingSpeedRpm, 0, 'f', 0);
-  shape.unit = unit.symbol;
-  shape.nodePositionsM = m_live.nodePositionsM;
-  if (m_live.error.empty() && !m_live.nodeX.empty())
-  {
-    views::ModeShapeCurve c;
-    c.name = tr("1x unbalance response");
-    for (std::size_t n = 0; n < m_live.nodeX.size(); ++n)
-    {
-      c.x.push_back(m_live.nodeX[n] * unit.perMetre);
-      c.y.push_back(m_live.nodeY[n] * unit.perMetre);
-    }
-    shape.curves.push_back(std::move(c));
-  }
-  for (int index : m_simulation->checkedRuns())
-  {
-    const auto* d = index < runs.size() ? runResultAs<twin::ModesRun>(runs[index]) : nullptr;
-    if (!d)
-      continue;
-    // Mode shapes are normalised (largest translation 1): they replace the live deflection.
-    shape.curves.clear();
-    shape.unit = tr("normalised");
-    shape.title = tr("Modes at %1 rpm").arg(d->speedRpm, 0, 'f', 0);
-    shape.nodePositionsM = d->nodePositionsM;
-    int m = 0;
-    for (const twin::RunMode& mo : d->modes)
-    {
-      if (++m > 4)
-        break;
-      views::ModeShapeCurve c;
-      c.name = tr("mode %1: %2 Hz %3")
-                 .arg(m)
-                 .arg(mo.dampedFrequencyHz, 0, 'f', 2)
-                 .arg(QString::fromStdString(twin::whirlName(mo.whirl)));
-      c.x = mo.shapeX;
-      c.y = mo.shapeY;
-      shape.curves.push_back(std::move(c));
-    }
-  }
-  for (const auto& b : rotor.bearings)
-    shape.markers.push_back({ QString::fromStdString(b.name), b.positionM });
-  for (const auto& d : rotor.disks)
-    shape.markers.push_back({ QString::fromStdString(d.name), d.positionM });
+  m_viewUpdates->post(m_orbit, [this, orbits = data.orbits()] { m_orbit->setData(orbits); });
   m_viewUpdates->post(m_modeShape,
-                      [this, shape = std::move(shape)] { m_modeShape->setData(shape); });
-
+                      [this, shape = data.modeShapes()] { m_modeShape->setData(shape); });
   // The 3D view is not made for an update (an OpenGL widget makes the whole window composite
   // through OpenGL, in software under Xvfb and in VMs): its data wait until its tab is shown.
   m_viewUpdates->post(m_shaftPage,
-                      [this, rotor, live = m_live]
+                      [this, rotor = m_document->rotor(), live = m_live]
                       {
                         m_pendingShaft = ShaftInput{ rotor, live };
                         if (m_shaft)
@@ -1530,94 +1279,16 @@ void MainWindow::refreshModelViews()
 
 void MainWindow::refreshCampbell()
 {
-  // Campbell data come from the modal runs (see AnalysisJobs); the live result adds the
-  // critical speeds the unbalance sweep found as markers on the 1x line.
-  views::CampbellData data;
-  const auto& runs = m_document->project().runs;
-  for (int index : m_simulation->checkedRuns())
-  {
-    if (index >= runs.size())
-      continue;
-    const auto* campbell = runResultAs<twin::CampbellRun>(runs[index]);
-    const auto* crit = runResultAs<twin::CriticalSpeedsRun>(runs[index]);
-    if (!campbell && !crit)
-      continue;
-    if (campbell)
-      for (std::size_t t = 0; t < campbell->tracks.size(); ++t)
-      {
-        const twin::RunCampbellTrack& track = campbell->tracks[t];
-        const QString whirl = QString::fromStdString(twin::whirlName(track.whirl));
-        views::CampbellCurve curve;
-        curve.name = QStringLiteral("mode %1 (%2)").arg(t + 1).arg(whirl);
-        curve.whirl = track.whirl == sim::Whirl::Forward    ? views::WhirlDirection::Forward
-                      : track.whirl == sim::Whirl::Backward ? views::WhirlDirection::Backward
-                                                            : views::WhirlDirection::Unknown;
-        curve.speedRpm = campbell->speedsRpm;
-        curve.frequencyHz = track.dampedFrequencyHz;
-        data.curves.push_back(std::move(curve));
-      }
-    for (const twin::RunCriticalSpeed& c :
-         campbell ? campbell->criticalSpeeds : crit->criticalSpeeds)
-      data.criticalSpeeds.push_back({ QStringLiteral("%1x %2 %3 rpm")
-                                        .arg(c.order)
-                                        .arg(QString::fromStdString(twin::whirlName(c.whirl)))
-                                        .arg(c.speedRpm, 0, 'f', 0),
-                                      c.speedRpm,
-                                      c.dampedFrequencyHz });
-  }
-  if (m_live.error.empty())
-  {
-    for (std::size_t t = 0; t < m_live.campbellLines.size(); ++t)
-    {
-      const auto& line = m_live.campbellLines[t];
-      views::CampbellCurve curve;
-      curve.name = tr("mode %1 %2 (live)").arg(t + 1).arg(QString::fromStdString(line.whirl));
-      curve.whirl = line.whirl == "forward"    ? views::WhirlDirection::Forward
-                    : line.whirl == "backward" ? views::WhirlDirection::Backward
-                                               : views::WhirlDirection::Unknown;
-      curve.speedRpm = m_live.campbellSpeedsRpm;
-      curve.frequencyHz = line.frequencyHz;
-      data.curves.push_back(std::move(curve));
-    }
-    for (std::size_t c = 0; c < m_live.criticalSpeedsRpm.size(); ++c)
-      data.criticalSpeeds.push_back(
-        { QStringLiteral("1x"), m_live.criticalSpeedsRpm[c], m_live.criticalFrequenciesHz[c] });
-  }
-  // The same critical speeds as rows: the runs' with mode, whirl and damping, the live
-  // model's with only what it computes (speed and frequency).
-  std::vector<CriticalSpeedRow> rows;
-  for (int index : m_simulation->checkedRuns())
-  {
-    if (index >= runs.size())
-      continue;
-    const std::vector<twin::RunCriticalSpeed>* speeds = nullptr;
-    if (const auto* c = runResultAs<twin::CampbellRun>(runs[index]))
-      speeds = &c->criticalSpeeds;
-    else if (const auto* c = runResultAs<twin::CriticalSpeedsRun>(runs[index]))
-      speeds = &c->criticalSpeeds;
-    if (speeds)
-      for (auto& r : criticalSpeedRows(*speeds, runs[index].name))
-        rows.push_back(std::move(r));
-  }
-  if (m_live.error.empty())
-    for (std::size_t c = 0; c < m_live.criticalSpeedsRpm.size(); ++c)
-    {
-      CriticalSpeedRow r;
-      r.speedRpm = m_live.criticalSpeedsRpm[c];
-      r.frequencyHz = m_live.criticalFrequenciesHz[c];
-      r.dampingRatio = std::nan("");
-      r.source = tr("live model");
-      rows.push_back(std::move(r));
-    }
-  data.orders = { 1.0, 2.0 };
+  const ModelViewData data(modelViewSources(
+    *m_document, m_live, m_attachedData, m_measured, m_measuredOrbits, *m_simulation));
   const auto params = m_simulation->parameters();
-  data.minSpeedRpm = params.speedFromRpm;
-  data.maxSpeedRpm = params.speedToRpm;
   // One update for the tab's page: the diagram and its table change together.
   m_viewUpdates->post(m_campbellPage,
-                      [this, data = std::move(data), rows = std::move(rows)]
+                      [this,
+                       campbell = data.campbell(params.speedFromRpm, params.speedToRpm),
+                       rows = data.criticalSpeedTableRows()]
                       {
-                        m_campbell->setData(data);
+                        m_campbell->setData(campbell);
                         m_criticalSpeeds->setRows(rows);
                       });
 }
