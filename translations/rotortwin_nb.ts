@@ -4839,6 +4839,10 @@ Den vises i Spektrum-visningen.</translation>
         <source>The 3D view could not be drawn: no OpenGL on this display</source>
         <translation>3D-visningen kunne ikke tegnes: ingen OpenGL på denne skjermen</translation>
     </message>
+    <message>
+        <source>The 3D view could not be drawn at %1 x %2 pixels: the OpenGL driver did not return the image (tried twice)</source>
+        <translation>3D-visningen kunne ikke tegnes med %1 x %2 piksler: OpenGL-driveren leverte ikke bildet (prøvd to ganger)</translation>
+    </message>
 </context>
 <context>
     <name>QPlatformTheme</name>

@@ -19,6 +19,8 @@ namespace rotortwin::views
 struct ShaftFrameRenderer::Impl
 {
   std::unique_ptr<ShaftFrameBackend> backend;
+  /// The geometry the backend's actors show, for a backend made again after a failed frame.
+  std::optional<ShaftGeometry> geometry;
   bool rendered = false;
   bool failed = false;
 };
@@ -73,11 +75,35 @@ QImage ShaftFrameRenderer::draw(const ShaftFrameRequest& r, double* renderMs, bo
       return {};
     }
   }
-  const QImage image = d.backend->render(r);
+  if (r.geometry)
+    d.geometry = r.geometry;
+  QImage image = d.backend->render(r);
+  if (image.isNull() && d.rendered)
+  {
+    // A frame failed after others were drawn (the driver did not hand back the image of the
+    // new size): OpenGL works here, so the render window is made once more and the frame drawn
+    // again, from the home view, before the view gives up.
+    d.backend->release();
+    QString error;
+    d.backend = createShaftFrameBackend(&error);
+    if (d.backend)
+    {
+      ShaftFrameRequest again = r;
+      again.geometry = d.geometry;
+      again.resetCamera = true;
+      again.azimuthDeg = again.elevationDeg = 0.0;
+      again.zoom = 1.0;
+      image = d.backend->render(again);
+    }
+  }
   if (image.isNull())
   {
     d.failed = true;
-    Q_EMIT failed(tr("The 3D view could not be drawn: no OpenGL on this display"));
+    Q_EMIT failed(d.rendered ? tr("The 3D view could not be drawn at %1 x %2 pixels: the OpenGL "
+                                  "driver did not return the image (tried twice)")
+                                 .arg(r.sizePx.width())
+                                 .arg(r.sizePx.height())
+                             : tr("The 3D view could not be drawn: no OpenGL on this display"));
     return {};
   }
   if (firstFrame)

@@ -261,6 +261,21 @@ double ThreadedShaftView::imageAspect() const
   return area.height() > 0 ? double(area.width()) / area.height() : 1.0;
 }
 
+QString ThreadedShaftView::renderState() const
+{
+  return QStringLiteral("%1 frames shown (newest of request %2, %3 x %4 px), last request %5, "
+                        "drawing %6, asked %7, visible %8, failure \"%9\"")
+    .arg(m_framesShown)
+    .arg(m_shownSerial)
+    .arg(m_image.width())
+    .arg(m_image.height())
+    .arg(m_serial)
+    .arg(m_busy ? QStringLiteral("yes") : QStringLiteral("no"))
+    .arg(m_wanted ? QStringLiteral("yes") : QStringLiteral("no"))
+    .arg(isVisible() ? QStringLiteral("yes") : QStringLiteral("no"))
+    .arg(m_failure);
+}
+
 QRect ThreadedShaftView::imageRect() const
 {
   const int top = m_label->isVisible() ? m_label->height() : 0;

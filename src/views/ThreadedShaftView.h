@@ -88,6 +88,9 @@ public:
   /// shown, whether or not the animation has asked for more frames since.
   quint64 frameMark() const { return m_wanted ? m_serial + 1 : m_serial; }
   bool hasShown(quint64 mark) const { return m_framesShown > 0 && m_shownSerial >= mark; }
+  /// The frame pipeline's state in words (frames and serials shown and asked for, busy, asked,
+  /// visible, failure), for a test's failure message and a bug report.
+  QString renderState() const;
   /// Why nothing is drawn (no OpenGL), empty otherwise.
   QString failure() const { return m_failure; }
   double amplitudeScale() const { return m_scale; }

@@ -191,13 +191,17 @@ private Q_SLOTS:
     views::ThreadedShaftView* image = m_window->findChild<views::ThreadedShaftView*>();
     QVERIFY(image);
     // The first frame comes from the renderer's thread (about a second with software OpenGL).
-    QTRY_VERIFY_WITH_TIMEOUT(image->framesShown() > 0 || !image->failure().isEmpty(), 60000);
+    QTRY_VERIFY2_WITH_TIMEOUT(image->framesShown() > 0 || !image->failure().isEmpty(),
+                              qPrintable(image->renderState()),
+                              test::kViewWaitMs);
     QVERIFY2(image->failure().isEmpty(), qPrintable(image->failure()));
-    // Every frame asked for so far is drawn (a resize may have asked for another). The
-    // deflection is animated: on a loaded machine a frame takes longer than the animation's
-    // interval, so the view is never idle; wait for the frame of what was set, not for idle.
+    // The frame of everything set so far is shown (showing the tab asked for one at the view's
+    // size; a resize may have asked for another). Waiting for that request, not for an idle
+    // renderer, holds even while the deflection plays.
     const quint64 settled = image->frameMark();
-    QTRY_VERIFY_WITH_TIMEOUT(image->hasShown(settled), 30000);
+    QTRY_VERIFY2_WITH_TIMEOUT(
+      image->hasShown(settled), qPrintable(image->renderState()), test::kViewWaitMs);
+    QVERIFY2(image->failure().isEmpty(), qPrintable(image->renderState()));
     probe.stop(QStringLiteral("3D tab clicked until its first frame is shown"));
     cpuProbe.stop(QStringLiteral("3D tab clicked until its first frame is shown"));
     qInfo("3D tab: first frame rendered in %.0f ms, later frames up to %.0f ms (renderer's "
@@ -234,7 +238,9 @@ private Q_SLOTS:
     }
     QTest::mouseRelease(image, Qt::LeftButton, {}, c + QPoint(120, 40));
     const quint64 dragged = image->frameMark();
-    QTRY_VERIFY_WITH_TIMEOUT(image->framesShown() > shown && image->hasShown(dragged), 30000);
+    QTRY_VERIFY2_WITH_TIMEOUT(image->framesShown() > shown && image->hasShown(dragged),
+                              qPrintable(image->renderState()),
+                              test::kViewWaitMs);
     probe.stop(QStringLiteral("3D tab: 120 px left drag"));
     cpuProbe.stop(QStringLiteral("3D tab: 120 px left drag"));
     const double turned = changedPixelFraction(home, image->frame());
@@ -280,11 +286,13 @@ private Q_SLOTS:
       views::ThreadedShaftView* image = m_window->findChild<views::ThreadedShaftView*>();
       QVERIFY(image);
       // Wait for the frame of the new size (the home view follows the view's shape).
-      QTRY_VERIFY_WITH_TIMEOUT(image->frame().size() == image->size() * image->devicePixelRatioF(),
-                               30000);
-      // Then the frame of everything set by now (the animation may keep the view busy).
+      QTRY_VERIFY2_WITH_TIMEOUT(image->frame().size() == image->size() * image->devicePixelRatioF(),
+                                qPrintable(image->renderState()),
+                                test::kViewWaitMs);
+      // Then the frame of everything set by now.
       const quint64 settled = image->frameMark();
-      QTRY_VERIFY_WITH_TIMEOUT(image->hasShown(settled), 30000);
+      QTRY_VERIFY2_WITH_TIMEOUT(
+        image->hasShown(settled), qPrintable(image->renderState()), test::kViewWaitMs);
       const QRectF b = m_window->shaftView()->projectedRotorBounds();
       const QString tag = QStringLiteral("%1x%2").arg(size.width()).arg(size.height());
       QVERIFY2(b.left() >= 0.0 && b.right() <= 1.0 && b.top() >= 0.0 && b.bottom() <= 1.0,
