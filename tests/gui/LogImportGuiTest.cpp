@@ -21,6 +21,8 @@
 #include <QChart>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
 #include <QPushButton>
@@ -99,6 +101,28 @@ private:
   {
     test::typePath(panel, path);
     QVERIFY(test::waitImportIdle(panel, 60000));
+    // What the panel shows after the preview, for a failure that cannot be reproduced here
+    // (CI once saw an empty error text after every typed path but the first file's).
+    QString label = QStringLiteral("(no error label)");
+    bool labelVisible = false;
+    for (const QLabel* l : panel->findChildren<QLabel*>())
+      if (l->styleSheet().contains(QLatin1String("#b00020")))
+      {
+        label = l->text();
+        labelVisible = l->isVisible();
+      }
+    const auto* rate = panel->findChild<QDoubleSpinBox*>();
+    qInfo("typed %s: path field \"%s\", busy %d, panel visible %d, window active %d, rate %g, "
+          "rows %d, error label visible %d: \"%s\"",
+          qPrintable(QFileInfo(path).fileName()),
+          qPrintable(panel->pathEdit()->text()),
+          int(panel->isBusy()),
+          int(panel->isVisible()),
+          int(m_window->isActiveWindow()),
+          rate ? rate->value() : -1.0,
+          panel->channelTable()->rowCount(),
+          int(labelVisible),
+          qPrintable(label.left(160)));
   }
 
   /// Types a rate into the panel's sample-rate field and presses Return.
