@@ -333,30 +333,27 @@ private Q_SLOTS:
     QTRY_COMPARE_WITH_TIMEOUT(view->chart(0)->legend()->alignment(),
                               view->chart(1)->legend()->alignment(),
                               test::kViewWaitMs);
-    QTRY_VERIFY2_WITH_TIMEOUT(
-      std::abs(view->plotAreaPx(0).left() - view->plotAreaPx(1).left()) <= 1.0 &&
-        std::abs(view->plotAreaPx(0).right() - view->plotAreaPx(1).right()) <= 1.0,
-      qPrintable(QStringLiteral("plot areas %1..%2 and %3..%4")
-                   .arg(view->plotAreaPx(0).left())
-                   .arg(view->plotAreaPx(0).right())
-                   .arg(view->plotAreaPx(1).left())
-                   .arg(view->plotAreaPx(1).right())),
-      test::kViewWaitMs);
+    const auto plotAreasAligned = [view]
+    {
+      return std::abs(view->plotAreaPx(0).left() - view->plotAreaPx(1).left()) <= 1.0 &&
+             std::abs(view->plotAreaPx(0).right() - view->plotAreaPx(1).right()) <= 1.0;
+    };
+    const auto plotAreas = [view]
+    {
+      return QStringLiteral("plot areas %1..%2 and %3..%4")
+        .arg(view->plotAreaPx(0).left())
+        .arg(view->plotAreaPx(0).right())
+        .arg(view->plotAreaPx(1).left())
+        .arg(view->plotAreaPx(1).right());
+    };
+    QTRY_VERIFY2_WITH_TIMEOUT(plotAreasAligned(), qPrintable(plotAreas()), test::kViewWaitMs);
     // Still aligned after the window is made narrower (the layout changes, the rule holds).
     // The X server applies the resize when it gets to it: wait for the new size (a fixed wait
     // could check the old layout on a loaded machine and pass without looking at the new one).
     m_window->resize(1280, 800);
     QTRY_VERIFY_WITH_TIMEOUT(m_window->width() <= 1280 && m_window->height() <= 800,
                              test::kWindowWaitMs);
-    QTRY_VERIFY2_WITH_TIMEOUT(
-      std::abs(view->plotAreaPx(0).left() - view->plotAreaPx(1).left()) <= 1.0 &&
-        std::abs(view->plotAreaPx(0).right() - view->plotAreaPx(1).right()) <= 1.0,
-      qPrintable(QStringLiteral("plot areas %1..%2 and %3..%4")
-                   .arg(view->plotAreaPx(0).left())
-                   .arg(view->plotAreaPx(0).right())
-                   .arg(view->plotAreaPx(1).left())
-                   .arg(view->plotAreaPx(1).right())),
-      test::kViewWaitMs);
+    QTRY_VERIFY2_WITH_TIMEOUT(plotAreasAligned(), qPrintable(plotAreas()), test::kViewWaitMs);
     m_window->resize(1600, 1000);
   }
 
