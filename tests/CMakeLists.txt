@@ -23,7 +23,10 @@ function(rotortwin_add_test)
     ROTORTWIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ROTORTWIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
   rotortwin_target_defaults(${ARG_NAME})
-  add_test(NAME ${ARG_NAME} COMMAND ${ARG_NAME})
+  # A home of its own for each test, emptied before it starts (run-in-fresh-home.sh says why).
+  add_test(NAME ${ARG_NAME}
+           COMMAND ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/run-in-fresh-home.sh
+                   ${PROJECT_BINARY_DIR}/test-homes/${ARG_NAME} $<TARGET_FILE:${ARG_NAME}>)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()

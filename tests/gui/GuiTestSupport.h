@@ -106,6 +106,53 @@ inline QDockWidget* dockOf(QMainWindow& window, QWidget* panel)
   return nullptr;
 }
 
+/// What a dock looks like now, for a failure message: hidden or shown, floating, its area, and
+/// for a dock in a tab group the group's titles with the current one marked.
+inline QString dockState(QMainWindow& window, QDockWidget* dock)
+{
+  QString s = QStringLiteral("dock \"%1\": %2, %3, area %4, widget %5")
+                .arg(dock->windowTitle(),
+                     dock->isHidden() ? QStringLiteral("hidden") : QStringLiteral("not hidden"),
+                     dock->isFloating() ? QStringLiteral("floating") : QStringLiteral("docked"))
+                .arg(int(window.dockWidgetArea(dock)))
+                .arg(dock->widget() && dock->widget()->isVisible() ? QStringLiteral("visible")
+                                                                   : QStringLiteral("not visible"));
+  for (QTabBar* bar : window.findChildren<QTabBar*>(Qt::FindDirectChildrenOnly))
+    for (int i = 0; i < bar->count(); ++i)
+      if (bar->tabText(i) == dock->windowTitle())
+      {
+        QStringList titles;
+        for (int j = 0; j < bar->count(); ++j)
+          titles << (j == bar->currentIndex() ? QStringLiteral("[%1]") : QStringLiteral("%1"))
+                      .arg(bar->tabText(j));
+        s += QStringLiteral("; tab group: ") + titles.join(QStringLiteral(", "));
+      }
+  return s;
+}
+
+/// Brings a docked panel to the front as a user does: shows a closed dock (as its View menu
+/// entry does) and clicks its tab when it shares a tab group, then waits until its panel is
+/// visible. Empty when it is; else what the dock looked like (QWidget::raise() alone does not
+/// switch the tab when the dock is already its window's last child).
+inline QString showDock(QMainWindow& window, QDockWidget* dock)
+{
+  if (dock->isHidden())
+    dock->show();
+  for (QTabBar* bar : window.findChildren<QTabBar*>(Qt::FindDirectChildrenOnly))
+  {
+    if (!bar->isVisible())
+      continue;
+    for (int i = 0; i < bar->count(); ++i)
+      if (bar->tabText(i) == dock->windowTitle() && bar->currentIndex() != i)
+        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(i).center());
+  }
+  QElapsedTimer t;
+  t.start();
+  while (!(dock->widget() && dock->widget()->isVisible()) && t.elapsed() < kWindowWaitMs)
+    QTest::qWait(20);
+  return dock->widget() && dock->widget()->isVisible() ? QString() : dockState(window, dock);
+}
+
 /// Types a path into the Import panel's file field and presses Return, as a user does (the
 /// panel starts reading the file on its worker; this does not wait).
 inline void typePath(workbench::ImportPanel* panel, const QString& path)

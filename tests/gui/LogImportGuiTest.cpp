@@ -99,6 +99,16 @@ private:
   /// waits until the panel has read the file on its worker.
   void typePath(ImportPanel* panel, const QString& path)
   {
+    // CI twice read an empty error text because the panel was not visible (its label counts
+    // only when shown); the state of its dock then goes into the log and the dock is brought
+    // to the front as a user would, so the test checks what it is about.
+    QDockWidget* dock = dockOf(*m_window, panel);
+    if (!panel->isVisible())
+      qWarning("before typing %s the Import panel was not visible: %s",
+               qPrintable(QFileInfo(path).fileName()),
+               qPrintable(test::dockState(*m_window, dock)));
+    const QString shown = test::showDock(*m_window, dock);
+    QVERIFY2(shown.isEmpty(), qPrintable(shown));
     test::typePath(panel, path);
     QVERIFY(test::waitImportIdle(panel, 60000));
     // What the panel shows after the preview, for a failure that cannot be reproduced here
@@ -171,7 +181,8 @@ private Q_SLOTS:
   void cutMatIsRefusedAndNothingIsAdded()
   {
     ImportPanel* panel = m_window->importPanel();
-    dockOf(*m_window, panel)->raise();
+    QVERIFY2(test::showDock(*m_window, dockOf(*m_window, panel)).isEmpty(),
+             qPrintable(test::dockState(*m_window, dockOf(*m_window, panel))));
     const QString cut = m_dir.filePath(QStringLiteral("IR007_copy.mat"));
     std::filesystem::copy_file(kCwru.toStdString(), cut.toStdString());
     std::filesystem::resize_file(cut.toStdString(), 1000000);
@@ -238,7 +249,8 @@ private Q_SLOTS:
     RT_COMPARE_REL(peakHz, 6.62 * std::pow(10.99554 / 1.87510, 2), 0.02);
 
     ImportPanel* panel = m_window->importPanel();
-    dockOf(*m_window, panel)->raise();
+    QVERIFY2(test::showDock(*m_window, dockOf(*m_window, panel)).isEmpty(),
+             qPrintable(test::dockState(*m_window, dockOf(*m_window, panel))));
     typePath(panel, kLvm);
     QVERIFY2(panel->errorText().isEmpty(), qPrintable(panel->errorText()));
     QVERIFY(panel->importButton()->isEnabled());
@@ -289,7 +301,8 @@ private Q_SLOTS:
   void vectorTableIsNamedAsOneNotAskedForARate()
   {
     ImportPanel* panel = m_window->importPanel();
-    dockOf(*m_window, panel)->raise();
+    QVERIFY2(test::showDock(*m_window, dockOf(*m_window, panel)).isEmpty(),
+             qPrintable(test::dockState(*m_window, dockOf(*m_window, panel))));
     const std::size_t logsBefore = m_window->document()->logs().size();
     const struct
     {

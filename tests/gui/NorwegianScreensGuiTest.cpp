@@ -303,6 +303,10 @@ private Q_SLOTS:
       look(QStringLiteral("faults-page%1").arg(page), faults);
     }
     faults->hide();
+    // The shortcut reaches only the active window. Without a window manager (CI's Xvfb) the
+    // hidden Faults window hands the focus back to nobody: CI waited 180 s for Balancing.
+    m_window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(m_window.get(), test::kWindowWaitMs));
     QTest::keyClick(m_window.get(), Qt::Key_B, Qt::ControlModifier | Qt::ShiftModifier);
     QDockWidget* balancing = nullptr;
     for (auto* d : m_window->findChildren<QDockWidget*>())
