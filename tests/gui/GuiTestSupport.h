@@ -110,13 +110,14 @@ inline QDockWidget* dockOf(QMainWindow& window, QWidget* panel)
 /// for a dock in a tab group the group's titles with the current one marked.
 inline QString dockState(QMainWindow& window, QDockWidget* dock)
 {
-  QString s = QStringLiteral("dock \"%1\": %2, %3, area %4, widget %5")
+  QString s = QStringLiteral("main window %6; dock \"%1\": %2, %3, area %4, widget %5")
                 .arg(dock->windowTitle(),
                      dock->isHidden() ? QStringLiteral("hidden") : QStringLiteral("not hidden"),
                      dock->isFloating() ? QStringLiteral("floating") : QStringLiteral("docked"))
                 .arg(int(window.dockWidgetArea(dock)))
                 .arg(dock->widget() && dock->widget()->isVisible() ? QStringLiteral("visible")
-                                                                   : QStringLiteral("not visible"));
+                                                                   : QStringLiteral("not visible"))
+                .arg(window.isVisible() ? QStringLiteral("shown") : QStringLiteral("closed"));
   for (QTabBar* bar : window.findChildren<QTabBar*>(Qt::FindDirectChildrenOnly))
     for (int i = 0; i < bar->count(); ++i)
       if (bar->tabText(i) == dock->windowTitle())

@@ -16,8 +16,13 @@
 set -euo pipefail
 build=$(realpath "$1")
 src=$(realpath "$2")
-if [ -z "${DISPLAY:-}" ]; then
-  exec xvfb-run -a -s "-screen 0 1600x1000x24" bash "$0" "$@"
+# Always an X server of its own: the window manager and the installed GUI started below would
+# otherwise arrive on the display the GUI tests share (ctest runs inside one xvfb-run, two tests
+# at a time). There openbox took over the test windows running beside it (reparenting them,
+# moving the focus) and, when it quit, left them without focus: CI's ShaftTabGuiTest,
+# LogImportGuiTest and NorwegianScreensGuiTest failed each time they ran beside this test.
+if [ -z "${ROTORTWIN_PACKAGE_TEST_DISPLAY:-}" ]; then
+  ROTORTWIN_PACKAGE_TEST_DISPLAY=1 exec xvfb-run -a -s "-screen 0 1600x1000x24" bash "$0" "$@"
 fi
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/rotortwin-package.XXXXXX")
