@@ -57,6 +57,14 @@ sanitizer_suites=(
   test_signal_spectrum test_signal_orbit test_signal_keyphasor test_signal_overall
   test_signal_bearing test_signal_bearing_calibration test_signal_cwru
   modal_synthetic_test modal_hammer_test modal_realdata_test
+  test_sim_beam test_sim_modal test_sim_damping test_sim_conditioning
+  test_response_harmonic test_response_time test_response_speed_control test_response_rotor
+  test_response_live
+  test_faults_identify test_faults_models test_faults_rub test_faults_monitor test_faults_study
+  test_faults_timeforce test_faults_crack test_faults_updating test_faults_runup_fit
+  test_estimation_tracking test_estimation_mqtt test_estimation_live_twin test_balancing
+  test_twin_conventions test_twin_attached_measurements test_twin_run_document
+  live_revolution_tracker_test live_stream_test live_mqtt_test io_fuzz_corpus_test
 )
 
 # True for an AddressSanitizer report of the MAT v7.3 child (rotortwin-mat73-reader) whose error

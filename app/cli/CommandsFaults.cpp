@@ -8,7 +8,8 @@
 ///         [--measured FILE|digest] [--shard K/N] [--out FILE] [--csv FILE] [--json]
 ///   montecarlo MODEL --spec FILE --samples N [--seed S] [--shard K/N] [--out FILE] [--json]
 ///   merge FILES... --out FILE
-///   update MODEL --targets FILE --params P1,P2,... [--out MODEL2] [--json]
+///   update MODEL --params P1,P2,... [--targets FILE] [--log LOG --vector-probes P1,...]
+///          [--max-iterations N] [--out MODEL2] [--json]
 ///   identify-faults MODEL --vectors FILE [--method ls|montecarlo|both] [--faults 1|2|auto]
 ///                   [--alpha A] [--samples N] [--json]
 ///   diagnose-twin LOG --model MODEL [--rpm R] [--keyphasor NAME] [--reference LOG] [--json]
@@ -39,6 +40,8 @@
 #include "sim/faults/ResidualMonitor.h"
 #include "sim/faults/Shard.h"
 #include "sim/updating/ModelUpdater.h"
+#include "twin/FaultIdentification.h"
+#include "twin/ModelUpdate.h"
 #include "twin/TwinDiagnosis.h"
 
 #include <nlohmann/json.hpp>
@@ -49,6 +52,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace rotortwin::cli
@@ -314,22 +318,53 @@ int runUpdate(const Args& args)
 {
   const std::string modelPath = args.positional(0, "MODEL");
   const model::Rotor rotor = model::readModelFile(modelPath);
-  const std::string targetsPath = args.required("targets");
-  const auto targets = sim::updating::parseUpdateTargets(readText(targetsPath), targetsPath);
-  const auto params = splitList(args.required("params"));
-  sim::updating::UpdateOptions o;
-  o.maxIterations = static_cast<int>(args.number("max-iterations", 50));
+  twin::ModelUpdateInput input;
+  std::string targetsPath;
+  if (auto t = args.value("targets"))
+  {
+    targetsPath = *t;
+    input.targets = sim::updating::parseUpdateTargets(readText(targetsPath), targetsPath);
+  }
+  input.parameterPaths = splitList(args.required("params"));
+  std::optional<io::RigLog> log;
+  if (auto logPath = args.value("log"))
+  {
+    log = io::readRigLog(*logPath);
+    input.log = &*log;
+    input.logSource = *logPath;
+    const auto probes = splitList(args.value("vector-probes").value_or(""));
+    if (probes.empty())
+      throw UsageError("update: --log needs --vector-probes P1,P2,... (the probes whose 1x "
+                       "vectors are fitted)");
+    for (const auto& p : probes)
+      input.logVectors.push_back({ p, 1.0 });
+    readOption(args, twin::nxVectorOptionTable(), "keyphasor", input.vectors);
+    readOption(args, twin::nxVectorOptionTable(), "samples-per-rev", input.vectors);
+  }
+  else if (args.value("vector-probes") || args.value("keyphasor") || args.value("samples-per-rev"))
+    throw UsageError("update: --vector-probes, --keyphasor and --samples-per-rev need --log LOG "
+                     "(the log the vectors are measured on)");
+  if (targetsPath.empty() && !log)
+    throw UsageError("update: give --targets FILE, --log LOG --vector-probes P1,..., or both");
+  twin::ModelUpdateOptions options;
+  readOptions(args, twin::modelUpdateOptionTable(), options);
   if (auto out = args.value("out"))
     if (std::filesystem::exists(*out) &&
         std::filesystem::equivalent(std::filesystem::path(*out), std::filesystem::path(modelPath)))
       throw UsageError("update: --out must not overwrite the input model " + modelPath);
-  sim::updating::ModelUpdater updater(rotor, params, targets);
-  const auto r = updater.run(o);
+  const twin::ModelUpdateRun run = twin::updateModel(rotor, input, options);
+  for (const auto& n : run.notes)
+    std::cerr << "note: " << n << "\n";
+  const sim::updating::UpdateResult& r = run.result;
+  std::string against = targetsPath;
+  if (log)
+    against +=
+      (against.empty() ? "" : " and ") + std::string("the 1x vectors of ") + input.logSource;
   if (auto out = args.value("out"))
   {
     model::Rotor updated = r.updated;
     updated.notes.push_back("Updated by rotortwin-cli update from " + modelPath + " against " +
-                            targetsPath + " (Levenberg-Marquardt, " + std::to_string(r.iterations) +
+                            against + " (Levenberg-Marquardt, " + std::to_string(r.iterations) +
                             " iterations).");
     model::writeModelFile(updated, *out);
   }
@@ -535,10 +570,13 @@ int runIdentify(const Args& args)
     EquivalentLoad load = FaultForceIdentifier::defaultLoadFor(order);
     if (args.flag("moments") && order != 1)
       load = EquivalentLoad::ForceAndMoment;
+    // The random search node by node, node k from seed + k: the workbench's search
+    // (twin::monteCarloByNode), so both front ends give the same candidates for one seed.
+    const OrderIdentification leastSquares = identifier.leastSquares(order, load);
     if (method != "montecarlo")
-      ids.push_back(identifier.leastSquares(order, load));
+      ids.push_back(leastSquares);
     if (method != "ls")
-      ids.push_back(identifier.monteCarlo(order, load, mc));
+      ids.push_back(twin::monteCarloByNode(identifier, leastSquares, mc));
     if (faultCount != "1")
     {
       try
@@ -798,9 +836,15 @@ const CommandRegistrar kUpdate{
     [](CommandLine& line)
     {
       line.positional("MODEL", "the rotor model (*.rotor.json)");
-      line.requiredValue("targets", "FILE", "the measured targets (JSON)");
+      line.value("targets", "FILE", "the measured targets (JSON: modes, vectors)");
       line.requiredValue("params", "P1,P2,...", "the model parameters updated (JSON pointers)");
-      line.value("max-iterations", "N", "iterations at most; default 50");
+      line.value("log", "LOG", "a rig log with a keyphasor: its 1x vectors are targets too");
+      line.value("vector-probes",
+                 "P1,P2,...",
+                 "with --log: the probes whose measured 1x vectors are fitted");
+      declareOption(line, twin::nxVectorOptionTable(), "keyphasor");
+      declareOption(line, twin::nxVectorOptionTable(), "samples-per-rev");
+      declareOptions(line, twin::modelUpdateOptionTable());
       line.value("out", "MODEL2", "write the updated model");
       line.json();
     },
@@ -821,7 +865,7 @@ const CommandRegistrar kIdentify{
       line.value("faults", "1|2|auto", "faults sought at once; default 1");
       line.value("alpha", "A", "significance level of the test for a second fault; default 0.01");
       line.value("samples", "N", "random search: samples per node; default 3000");
-      line.value("seed", "S", "random search: seed; default 1");
+      line.value("seed", "S", "random search: node k draws from S + k; default 1");
       line.json();
     },
     &runIdentify }

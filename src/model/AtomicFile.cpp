@@ -1,9 +1,12 @@
 #include "model/AtomicFile.h"
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <filesystem>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -37,10 +40,44 @@ std::string temporaryPatternFor(const std::string& path)
   return path + ".tmp-XXXXXX";
 }
 
+void removeStaleTemporaries(const std::string& path)
+{
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const std::string prefix = target.filename().string() + ".tmp-";
+  const std::size_t nameLength = prefix.size() + 6; // mkstemp's six characters
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  fs::directory_iterator it(folder, ec);
+  if (ec)
+    return;
+  const auto now = fs::file_time_type::clock::now();
+  for (const fs::directory_entry& entry : it)
+  {
+    const std::string name = entry.path().filename().string();
+    if (name.size() != nameLength || name.compare(0, prefix.size(), prefix) != 0)
+      continue;
+    std::error_code e;
+    if (!entry.is_regular_file(e) || entry.is_symlink(e))
+      continue;
+    const auto changed = fs::last_write_time(entry.path(), e);
+    if (e || now - changed < std::chrono::seconds(kStaleTemporaryAgeS))
+      continue;
+    const int fd = ::open(entry.path().c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+    if (fd < 0)
+      continue;
+    // Held by a live writer: LOCK_NB fails with EWOULDBLOCK and the file stays.
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0)
+      ::unlink(entry.path().c_str());
+    ::close(fd);
+  }
+}
+
 void writeFileAtomically(const std::string& path, std::string_view data)
 {
   if (path.empty())
     throw FileWriteError("", "no output file name given");
+  removeStaleTemporaries(path);
   std::string temp = temporaryPatternFor(path);
   const int fd = ::mkostemp(temp.data(), O_CLOEXEC);
   if (fd < 0)
@@ -49,6 +86,9 @@ void writeFileAtomically(const std::string& path, std::string_view data)
     throw FileWriteError(
       path, std::string("cannot create a temporary file beside it: ") + std::strerror(err));
   }
+  // Marks the temporary as in use until the rename (removeStaleTemporaries); released by the
+  // kernel when this process dies. Where flock is not supported the age alone protects it.
+  ::flock(fd, LOCK_EX | LOCK_NB);
   // Every failure below: keep errno before anything else can change it, remove the temporary.
   const auto fail = [&](const char* what, int err, bool open)
   {

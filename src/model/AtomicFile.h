@@ -34,8 +34,21 @@ private:
 };
 
 /// Replace (or create) `path` with `data` atomically. The new file gets mode 0644 less the
-/// process umask. Throws FileWriteError.
+/// process umask. Throws FileWriteError. Removes the temporaries of earlier writes of `path`
+/// that were killed before their rename (removeStaleTemporaries).
 void writeFileAtomically(const std::string& path, std::string_view data);
+
+/// How long a temporary must have been left unchanged before a later write may remove it [s].
+inline constexpr int kStaleTemporaryAgeS = 60;
+
+/// A write killed before its rename (kill -9, a crash, power loss) leaves its temporary
+/// "<path>.tmp-XXXXXX" beside the file. A writer holds an exclusive flock on its temporary
+/// from its creation to its rename, and the kernel releases it when the writer dies, so a
+/// temporary nobody holds a lock on and unchanged for kStaleTemporaryAgeS is such a leftover
+/// (the age also covers the instant between a writer's mkstemp and its flock). Those are
+/// removed; temporaries in use and anything not named like one are left alone. Errors
+/// (an unreadable folder) are ignored: this only tidies.
+void removeStaleTemporaries(const std::string& path);
 
 /// The temporary name pattern beside `path` (for tests): "<path>.tmp-XXXXXX".
 std::string temporaryPatternFor(const std::string& path);

@@ -1,6 +1,7 @@
 #include "model/ModelFile.h"
 #include "model/AtomicFile.h"
 #include "model/MeasurementReference.h"
+#include "model/MemoryBudget.h"
 
 #include "model/MeshLimits.h"
 
@@ -1234,6 +1235,12 @@ std::string fileText(const std::string& path)
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw ModelError(path, { { "", "is a folder, not a model file" } });
+  // Read whole and parsed into a tree first: refused from its size alone when that would not
+  // fit (issue 13: nothing bounded a model file's size).
+  if (const auto bytes = std::filesystem::file_size(path, ec); !ec)
+    if (const std::string tooLarge = fileSizeProblem(bytes, kModelReadBytesPerFileByte);
+        !tooLarge.empty())
+      throw ModelError(path, { { "", tooLarge } });
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw ModelError(path, { { "", std::string("cannot open: ") + std::strerror(errno) } });

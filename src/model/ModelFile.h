@@ -39,7 +39,13 @@ std::vector<ModelIssue> validate(const Rotor& rotor);
 
 /// Parse a model from JSON text; fileName is used in error messages only. Throws ModelError.
 Rotor readModelJson(const std::string& jsonText, const std::string& fileName = "<memory>");
-/// Read a model file. Throws ModelError (also for a missing or unreadable file).
+/// Memory the model reader holds at most per byte of the file: the text, nlohmann's tree (13.4
+/// bytes per byte measured for an array of one-digit numbers, kRunDocumentReadBytesPerFileByte
+/// in twin/RunDocument.h says how) and the rotor parsed from it (at most 4 per byte).
+inline constexpr double kModelReadBytesPerFileByte = 20.0;
+
+/// Read a model file. Throws ModelError (also for a missing or unreadable file, and for one too
+/// large for this machine's memory, model::fileSizeProblem, refused before it is read).
 Rotor readModelFile(const std::string& path);
 /// Serialise to JSON text (pretty-printed, SI units, stable key order).
 std::string writeModelJson(const Rotor& rotor);

@@ -20,6 +20,8 @@ bool finite(std::complex<double> z)
   return std::isfinite(z.real()) && std::isfinite(z.imag());
 }
 
+} // namespace
+
 OrderIdentification monteCarloByNode(const FaultForceIdentifier& identifier,
                                      const OrderIdentification& leastSquares,
                                      const sim::faults::MonteCarloSearchOptions& options,
@@ -48,8 +50,6 @@ OrderIdentification monteCarloByNode(const FaultForceIdentifier& identifier,
   }
   return out;
 }
-
-} // namespace
 
 FaultIdentificationResult identifyFaults(const io::RigLog& log,
                                          const std::string& source,

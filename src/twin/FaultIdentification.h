@@ -46,6 +46,19 @@ struct FaultIdentificationResult
   std::vector<std::string> notes; ///< the measurement's notes: what was left out, and why
 };
 
+/// The thesis' Monte Carlo search at each node of `leastSquares` (its candidates, in their
+/// order) one node at a time: node k draws its samples from options.seed + k, so a node's
+/// answer does not depend on which other nodes were searched, and `control` sees progress
+/// (from progressFrom to progressTo) and may cancel between nodes. The one Monte Carlo of
+/// rotortwin-cli identify-faults and the workbench's Faults > Identification page.
+sim::faults::OrderIdentification monteCarloByNode(
+  const sim::faults::FaultForceIdentifier& identifier,
+  const sim::faults::OrderIdentification& leastSquares,
+  const sim::faults::MonteCarloSearchOptions& options,
+  const JobControl& control = {},
+  double progressFrom = 0.0,
+  double progressTo = 1.0);
+
 /// Identify the fault loads behind `log` (named `source` in errors) on `rotor`. `mapping` gives
 /// the log channel of each probe (empty: channels named like the probes). Throws
 /// std::runtime_error naming the log and what is missing (no keyphasor, no probe measured,

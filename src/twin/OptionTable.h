@@ -89,6 +89,15 @@ inline void checkRange(std::string_view label, double v, double lo, double hi)
 } // namespace detail
 
 /// The field's value in `options` as text (a comma list for a list of integers).
+// GCC 12 at -O2 warns (-Warray-bounds) in the std::visit below for an options struct smaller
+// than a std::string (ModelUpdateOptions: one int): after inlining it checks the visitor's
+// alternatives for member types the struct does not have, reads that the variant's index rules
+// out at run time. The warning is off for these templates only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#endif
+
 template<class Options>
 std::string valueText(const Options& options, const OptionField<Options>& f)
 {
@@ -212,5 +221,9 @@ const OptionField<Options>* findField(const OptionTable<Options>& table, std::st
       return &f;
   return nullptr;
 }
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 } // namespace rotortwin::twin

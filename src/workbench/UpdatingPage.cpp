@@ -1,7 +1,9 @@
 #include "workbench/UpdatingPage.h"
 
 #include "sim/ParameterPath.h"
+#include "twin/ModelUpdate.h"
 #include "workbench/FaultsJobStrip.h"
+#include "workbench/MeasurementSummary.h"
 
 #include <QApplication>
 #include <QHBoxLayout>
@@ -357,39 +359,24 @@ void UpdatingPage::run()
     std::move(texts),
     [rotor, paths, fixedTargets, vectorProbes, log, self, iterationsAtCancel](const JobContext& ctx)
     {
-      UpdateJob job;
-      std::vector<sim::updating::UpdateTarget> targets = fixedTargets;
+      twin::ModelUpdateInput input;
+      input.parameterPaths = paths;
+      input.targets = fixedTargets;
       if (log)
       {
-        const MeasuredVectors v = measuredVectors(*log, rotor);
-        job.notes = v.notes;
+        input.log = log->log.get();
+        input.logSource = "log '" + log->reference.name.toStdString() + "'";
+        input.mapping = probeChannelsOf(*log);
         for (const auto& [probe, weight] : vectorProbes)
-        {
-          const auto it = std::find(v.probes.begin(), v.probes.end(), probe);
-          const std::size_t p = static_cast<std::size_t>(it - v.probes.begin());
-          if (it == v.probes.end() || !finite(v.oneX[p]) || !(std::abs(v.oneX[p]) > 0.0))
-            continue;
-          sim::updating::UpdateTarget t;
-          t.kind = sim::updating::UpdateTarget::Kind::Vector;
-          t.weight = weight;
-          t.probe = probe;
-          t.speedRpm = v.speedRpm;
-          t.amplitudeM = std::abs(v.oneX[p]);
-          t.phaseDeg = degOf(std::conj(v.oneX[p])); // phasor A e^{-i phi}
-          targets.push_back(t);
-        }
+          input.logVectors.push_back({ probe, weight });
       }
-      if (targets.empty())
-        throw std::runtime_error("no usable target: the log has none of the checked probes");
-      job.targets = targets;
-      const sim::updating::ModelUpdater updater(rotor, paths, targets);
       // The optimiser polls the token per model evaluation (each trial step, each Jacobian
       // parameter), so Cancel ends the run within one iteration; it reports every iteration,
       // delivered to the page on the GUI thread (the application object outlives the page;
       // the page is looked at there only).
-      sim::updating::UpdateOptions options;
-      options.cancelRequested = [&ctx] { return ctx.isCancelled(); };
-      options.progress = [self, &ctx](const sim::updating::UpdateProgress& u)
+      twin::ModelUpdateControl control;
+      control.cancelRequested = [&ctx] { return ctx.isCancelled(); };
+      control.progress = [self, &ctx](const sim::updating::UpdateProgress& u)
       {
         ctx.setProgress(u.fraction);
         QMetaObject::invokeMethod(
@@ -401,9 +388,15 @@ void UpdatingPage::run()
           },
           Qt::QueuedConnection);
       };
+      UpdateJob job;
       try
       {
-        job.result = updater.run(options);
+        twin::ModelUpdateRun run =
+          twin::updateModel(rotor, input, twin::ModelUpdateOptions{}, control);
+        job.result = std::move(run.result);
+        job.targets = std::move(run.targets);
+        for (const auto& n : run.notes)
+          job.notes << QString::fromStdString(n);
       }
       catch (const sim::updating::UpdateCancelled& e)
       {

@@ -14,13 +14,16 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
+#include <sys/file.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
@@ -147,6 +150,79 @@ private Q_SLOTS:
   }
 
   /// Failures name the file and the system's reason, and leave nothing behind.
+  /// Issue 13: a write killed before its rename left "<file>.tmp-XXXXXX" behind for good. The
+  /// next write of the same file removes such a leftover: here a child process makes its
+  /// temporary as the writer does (mkstemp, flock) and is killed with SIGKILL, and the file is
+  /// dated two minutes back. Left alone: a temporary whose writer is alive (this process holds
+  /// its lock, dated back too), one younger than kStaleTemporaryAgeS (its writer may be between
+  /// mkstemp and flock), and a file of another name pattern.
+  void killedWritersTemporaryIsRemovedByTheNextWrite()
+  {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const fs::path target = fs::path(dir.path().toStdString()) / "model.rotor.json";
+    put(target, "old");
+    const auto makeTemporary = [&]
+    {
+      std::string name = io::temporaryPatternFor(target.string());
+      const int fd = ::mkstemp(name.data());
+      return std::make_pair(fd, fs::path(name));
+    };
+    const auto ageBy = [](const fs::path& p, int seconds)
+    { fs::last_write_time(p, fs::last_write_time(p) - std::chrono::seconds(seconds)); };
+
+    int pipeFds[2];
+    QCOMPARE(::pipe(pipeFds), 0);
+    const pid_t child = ::fork();
+    QVERIFY(child >= 0);
+    if (child == 0)
+    {
+      auto [fd, name] = makeTemporary();
+      ::flock(fd, LOCK_EX);
+      if (::write(fd, "half", 4) != 4)
+        ::_exit(2);
+      const std::string text = name.string();
+      if (::write(pipeFds[1], text.data(), text.size()) != static_cast<ssize_t>(text.size()))
+        ::_exit(2);
+      ::close(pipeFds[1]);
+      ::pause(); // killed here, holding the lock
+      ::_exit(0);
+    }
+    ::close(pipeFds[1]);
+    char buffer[4096];
+    const ssize_t n = ::read(pipeFds[0], buffer, sizeof buffer);
+    ::close(pipeFds[0]);
+    QVERIFY(n > 0);
+    const fs::path killed(std::string(buffer, static_cast<std::size_t>(n)));
+    QCOMPARE(::kill(child, SIGKILL), 0);
+    int status = 0;
+    QCOMPARE(::waitpid(child, &status, 0), child);
+    QVERIFY(WIFSIGNALED(status));
+    QVERIFY(fs::exists(killed));
+    ageBy(killed, 2 * model::kStaleTemporaryAgeS);
+
+    auto [liveFd, live] = makeTemporary();
+    QCOMPARE(::flock(liveFd, LOCK_EX | LOCK_NB), 0);
+    ageBy(live, 2 * model::kStaleTemporaryAgeS);
+    auto [youngFd, young] = makeTemporary();
+    ::close(youngFd);
+    const fs::path other = target.string() + ".tmp-old-notes.txt";
+    put(other, "mine");
+    ageBy(other, 2 * model::kStaleTemporaryAgeS);
+
+    io::writeFileAtomically(target.string(), "new");
+    QCOMPARE(contentOf(target), std::string("new"));
+    QVERIFY2(!fs::exists(killed), killed.c_str());
+    QVERIFY2(fs::exists(live), live.c_str());
+    QVERIFY2(fs::exists(young), young.c_str());
+    QCOMPARE(contentOf(other), std::string("mine"));
+    ::close(liveFd);
+    // Its writer gone (the lock released with the descriptor), the next write removes it too.
+    io::writeFileAtomically(target.string(), "newer");
+    QVERIFY2(!fs::exists(live), live.c_str());
+    QVERIFY(fs::exists(young));
+  }
+
   void failuresGiveTheReasonAndCleanUp()
   {
     QTemporaryDir dir;

@@ -3,6 +3,7 @@
 /// writing. Expected values are hand computations stated beside each check.
 #include "model/ModelFile.h"
 #include "model/MeasurementReference.h"
+#include "model/MemoryBudget.h"
 
 #include "TestSupport.h"
 
@@ -345,6 +346,50 @@ private Q_SLOTS:
       QVERIFY2(what.find("is a folder, not a model file") != std::string::npos, e.what());
       QVERIFY2(what.find("malformed") == std::string::npos, e.what());
       QCOMPARE(e.fileName(), dir.path().toStdString());
+    }
+  }
+
+  /// Issue 13: a model file was read whole whatever its size. One whose text and tree would
+  /// take more than half of the machine's memory (kModelReadBytesPerFileByte per byte) is now
+  /// refused from its size, before a byte is read, naming the file and its size. The file is
+  /// sparse (resize_file): the size of the machine's memory costs no disk. The same file cut to
+  /// 64 KB is read (and fails as the malformed JSON it is, not for its size).
+  void modelTooLargeForTheMachineIsRefusedBeforeReading()
+  {
+    const double memory = physicalMemoryBytes();
+    QVERIFY(memory > 0.0);
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const std::string path = dir.filePath(QStringLiteral("huge.rotor.json")).toStdString();
+    {
+      std::ofstream out(path);
+      out << "{";
+    }
+    const auto tooLarge =
+      static_cast<std::uintmax_t>(0.5 * memory / kModelReadBytesPerFileByte) + 4096;
+    std::filesystem::resize_file(path, tooLarge);
+    try
+    {
+      readModelFile(path);
+      QFAIL("expected ModelError");
+    }
+    catch (const ModelError& e)
+    {
+      const std::string what = e.what();
+      QCOMPARE(e.fileName(), path);
+      QVERIFY2(what.find("the file is " + memoryText(double(tooLarge))) != std::string::npos,
+               e.what());
+      QVERIFY2(what.find("of memory") != std::string::npos, e.what());
+    }
+    std::filesystem::resize_file(path, 64 * 1024); // small: read, then refused as malformed
+    try
+    {
+      readModelFile(path);
+      QFAIL("expected ModelError");
+    }
+    catch (const ModelError& e)
+    {
+      QVERIFY2(std::string(e.what()).find("the file is") == std::string::npos, e.what());
     }
   }
 

@@ -17,6 +17,7 @@
 #include "sim/UnbalanceResponse.h"
 #include "twin/Comparison.h"
 #include "twin/ModeIdentification.h"
+#include "twin/ModelUpdate.h"
 #include "twin/RunDocument.h"
 #include "twin/TwinDiagnosis.h"
 #include "workbench/AnalysisJobs.h"
@@ -132,6 +133,61 @@ private Q_SLOTS:
                             .arg(QString::fromStdString(gui.probes[p]))
                             .arg(dphi)));
     }
+  }
+
+  /// Model updating against a log's 1x vectors, in both front ends through twin::updateModel
+  /// (`rotortwin-cli update --log LOG --vector-probes ...` and the Model updating page's
+  /// input: the log as the Import panel maps it, probeChannelsOf). Independent reference: the
+  /// sample is a time simulation of the model itself, so a copy whose unbalance is doubled
+  /// (6e-5 kg m) fitted on that unbalance's magnitude alone must come back to the model's
+  /// 3.0e-5 kg m. Tolerance 2 %: the sample's 1x vectors agree with the steady solution within
+  /// 1 % and 1 deg (vectorsOfALogAreTheTwinsMeasurement); the response is linear in the
+  /// magnitude. The two front ends agree to 1e-9 relative (the same calls on the same samples).
+  void modelUpdateAgainstTheSampleIsTheSameInBoth()
+  {
+    const model::Rotor rotor = model::readModelFile(kModel.toStdString());
+    QCOMPARE(rotor.unbalances.size(), std::size_t(1));
+    const double trueMagnitude = rotor.unbalances.front().magnitudeKgM;
+    model::Rotor start = rotor;
+    start.unbalances.front().magnitudeKgM = 2.0 * trueMagnitude;
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString startPath = dir.filePath(QStringLiteral("doubled.rotor.json"));
+    model::writeModelFile(start, startPath.toStdString());
+    const std::string path = "unbalances/0/magnitude_kg_m";
+    const std::vector<std::string> probes{ "X1", "Y1", "X2", "Y2", "X3", "Y3" };
+
+    const LoadedLog log = importAsTheWorkbenchDoes(kSample, rotor);
+    twin::ModelUpdateInput input;
+    input.parameterPaths = { path };
+    input.log = log.log.get();
+    input.logSource = "log '" + log.reference.name.toStdString() + "'";
+    input.mapping = probeChannelsOf(log);
+    for (const auto& p : probes)
+      input.logVectors.push_back({ p, 1.0 });
+    const twin::ModelUpdateRun gui = twin::updateModel(start, input, twin::ModelUpdateOptions{});
+    QCOMPARE(gui.targets.size(), probes.size());
+    QVERIFY(gui.result.converged);
+    QCOMPARE(gui.result.parameters.size(), std::size_t(1));
+    RT_COMPARE_REL(gui.result.parameters.front().value, trueMagnitude, 0.02);
+
+    const nlohmann::json cli = cliJson({ QStringLiteral("update"),
+                                         startPath,
+                                         QStringLiteral("--params"),
+                                         QString::fromStdString(path),
+                                         QStringLiteral("--log"),
+                                         kSample,
+                                         QStringLiteral("--vector-probes"),
+                                         QStringLiteral("X1,Y1,X2,Y2,X3,Y3"),
+                                         QStringLiteral("--keyphasor"),
+                                         QStringLiteral("KP"),
+                                         QStringLiteral("--json") });
+    const auto& parameter = cli.at("parameters").at(0);
+    QCOMPARE(parameter.at("path").get<std::string>(), path);
+    RT_COMPARE_REL(parameter.at("initial").get<double>(), 2.0 * trueMagnitude, 1e-12);
+    RT_COMPARE_REL(parameter.at("value").get<double>(), gui.result.parameters.front().value, 1e-9);
+    RT_COMPARE_REL(cli.at("cost_after").get<double>(), gui.result.costAfter, 1e-9);
+    QCOMPARE(cli.at("iterations").get<int>(), gui.result.iterations);
   }
 
   void diagnosisOfTheSampleIsTheSameInBoth()
