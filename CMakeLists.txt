@@ -28,6 +28,9 @@ find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+# libhdf5 (serial; a dependency of libmatio-dev): asked directly which chunks of a MAT v7.3
+# variable were written (io/Mat73Storage.h), which matio cannot say.
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 # MQTT client for live sample streams (src/io/MqttStream.h); Debian libmosquitto-dev.
 pkg_check_modules(MOSQUITTO REQUIRED IMPORTED_TARGET libmosquitto)

@@ -1,7 +1,7 @@
 # Rig-log readers and writers: libmatio, libsndfile, zlib (MAT layout check), nlohmann-json
 # (channel maps, JSON sample blocks), libmosquitto (MQTT live streams); no Qt, no VTK.
 rotortwin_add_layer(rotortwin_io PUBLIC_LIBS rotortwin_core
-  PRIVATE_LIBS rotortwin_model PkgConfig::MATIO PkgConfig::SNDFILE ZLIB::ZLIB
+  PRIVATE_LIBS rotortwin_model PkgConfig::MATIO PkgConfig::HDF5 PkgConfig::SNDFILE ZLIB::ZLIB
     nlohmann_json::nlohmann_json PkgConfig::MOSQUITTO
   Threads::Threads
   EXCLUDE_DIRS mat73reader)
@@ -10,9 +10,9 @@ rotortwin_add_layer(rotortwin_io PUBLIC_LIBS rotortwin_core
 # small program, installed beside the others' private files (libexec/rotortwin). It is built
 # from the MAT sources alone, so the io library can depend on it without a cycle.
 add_executable(rotortwin-mat73-reader mat73reader/Mat73ReaderMain.cpp MatContents.cpp
-  MatIsolatedReader.cpp)
+  Mat73Storage.cpp MatIsolatedReader.cpp)
 target_include_directories(rotortwin-mat73-reader PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rotortwin-mat73-reader PRIVATE PkgConfig::MATIO)
+target_link_libraries(rotortwin-mat73-reader PRIVATE PkgConfig::MATIO PkgConfig::HDF5)
 set_target_properties(rotortwin-mat73-reader PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/libexec/rotortwin)
 rotortwin_target_defaults(rotortwin-mat73-reader)

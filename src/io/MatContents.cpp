@@ -1,4 +1,5 @@
 #include "io/MatContents.h"
+#include "io/Mat73Storage.h"
 
 #include "io/RigLogError.h"
 
@@ -146,6 +147,8 @@ void readMatContents(const std::string& path, bool skipUnsupported, MatContentsS
                       "not a readable MATLAB file" +
                         (t_lastMatioMessage.empty() ? "" : " (" + t_lastMatioMessage + ")"));
 
+  const bool v73 = Mat_GetVersion(mat.get()) == MAT_FT_MAT73;
+
   // First pass: names and classes only.
   struct Info
   {
@@ -205,6 +208,19 @@ void readMatContents(const std::string& path, bool skipUnsupported, MatContentsS
                           " bytes, more than a file of " +
                           std::to_string(static_cast<std::uint64_t>(fileBytes)) +
                           " bytes can hold even compressed (a damaged file)");
+    }
+    // v7.3: HDF5 hands the fill value (zeros) out for chunks that were never written; matio
+    // cannot tell, so libhdf5 is asked (Mat73Storage.h) before the variable is read.
+    if (v73)
+    {
+      const Mat73Storage storage = mat73VariableStorage(path, inf.name);
+      if (storage == Mat73Storage::Partial || storage == Mat73Storage::None)
+        throw RigLogError(path,
+                          "variable \"" + inf.name + "\" is cut short: " +
+                            (storage == Mat73Storage::None ? "none" : "only part") +
+                            " of its data was written to the file (a recording stopped early, "
+                            "or a damaged copy); the rest would read as zeros",
+                          RigLogProblem::Truncated);
     }
     t_lastMatioMessage.clear();
     VarPtr v(Mat_VarRead(mat.get(), inf.name.c_str()));

@@ -38,6 +38,7 @@ const QList<ThirdParty>& thirdParties()
     { "nlohmann-json", "nlohmann_json::", { "nlohmann/" } },
     { "FFTW", "PkgConfig::FFTW", { "fftw3" } },
     { "libmatio", "PkgConfig::MATIO", { "matio" } },
+    { "libhdf5", "PkgConfig::HDF5", { "hdf5", "H5" } },
     { "libsndfile", "PkgConfig::SNDFILE", { "sndfile" } },
     { "libmosquitto", "PkgConfig::MOSQUITTO", { "mosquitto" } },
     { "zlib", "ZLIB::", { "zlib.h" } },

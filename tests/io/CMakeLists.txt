@@ -1,7 +1,7 @@
 # Rig-log import and export (src/io): one executable per format, on small files the tests write
 # and on the real measured files in tests/data/real.
 rotortwin_add_test(NAME io_mat_test SOURCES MatReaderTest.cpp
-  LIBS rotortwin_io PkgConfig::MATIO LABELS unit data)
+  LIBS rotortwin_io PkgConfig::MATIO PkgConfig::HDF5 LABELS unit data)
 rotortwin_add_test(NAME io_lvm_test SOURCES LvmReaderTest.cpp LIBS rotortwin_io
   LABELS unit data)
 rotortwin_add_test(NAME io_csv_test SOURCES CsvReaderTest.cpp LIBS rotortwin_io LABELS unit)

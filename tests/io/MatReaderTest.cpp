@@ -5,6 +5,7 @@
 #include "TestSupport.h"
 #include "io/RigLogReader.h"
 
+#include <hdf5.h>
 #include <matio.h>
 
 #include <QTemporaryDir>
@@ -167,6 +168,86 @@ private slots:
     QVERIFY(h);
     QCOMPARE(h->frequencyHz, f);
     QCOMPARE(h->values[3], std::complex<double>(4.0, -1.5));
+  }
+
+  // Issue 13: a MAT v7.3 variable stored in HDF5 chunks of which only some were ever written
+  // (a recorder stopped mid-file) read as a signal that drops to zero: HDF5 returns the fill
+  // value for the missing chunks and matio cannot tell. Made here as such a file is: matio
+  // writes a valid v7.3 file (x, fs), then libhdf5 adds "y", 1000 x 1 doubles in chunks of 100,
+  // of which only the first three chunks are written. Expected: refused, naming the file and
+  // "y", as cut short (RigLogProblem::Truncated). The same variable with all ten chunks written
+  // reads back exactly (so chunking itself is not what is refused).
+  void v73UnwrittenChunksAreRefused()
+  {
+    for (const bool whole : { false, true })
+    {
+      QTemporaryDir dir;
+      const std::string path = dir.filePath("chunks.mat").toStdString();
+      {
+        mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT73);
+        QVERIFY(mat);
+        writeReal(mat, "x", { 1.0, 2.0, 3.0 });
+        writeReal(mat, "fs", { 1000.0 });
+        Mat_Close(mat);
+      }
+      std::vector<double> y(1000);
+      for (std::size_t i = 0; i < y.size(); ++i)
+        y[i] = 1.0 + static_cast<double>(i);
+      {
+        const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+        QVERIFY(file >= 0);
+        const hsize_t dims[2] = { 1, 1000 }; // MATLAB's 1000 x 1, stored transposed
+        const hsize_t chunk[2] = { 1, 100 };
+        const hid_t space = H5Screate_simple(2, dims, nullptr);
+        const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+        QVERIFY(H5Pset_chunk(plist, 2, chunk) >= 0);
+        const hid_t set =
+          H5Dcreate2(file, "/y", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+        QVERIFY(set >= 0);
+        const hsize_t start[2] = { 0, 0 };
+        const hsize_t count[2] = { 1, whole ? 1000u : 300u };
+        const hid_t fileSpace = H5Dget_space(set);
+        QVERIFY(H5Sselect_hyperslab(fileSpace, H5S_SELECT_SET, start, nullptr, count, nullptr) >=
+                0);
+        const hid_t memSpace = H5Screate_simple(2, count, nullptr);
+        QVERIFY(H5Dwrite(set, H5T_NATIVE_DOUBLE, memSpace, fileSpace, H5P_DEFAULT, y.data()) >= 0);
+        const hid_t text = H5Tcopy(H5T_C_S1);
+        H5Tset_size(text, 6);
+        const hid_t scalar = H5Screate(H5S_SCALAR);
+        const hid_t attr = H5Acreate2(set, "MATLAB_class", text, scalar, H5P_DEFAULT, H5P_DEFAULT);
+        QVERIFY(H5Awrite(attr, text, "double") >= 0);
+        for (hid_t a : { attr })
+          H5Aclose(a);
+        for (hid_t sp : { scalar, memSpace, fileSpace, space })
+          H5Sclose(sp);
+        H5Tclose(text);
+        H5Pclose(plist);
+        H5Dclose(set);
+        H5Fclose(file);
+      }
+      if (whole)
+      {
+        const io::RigLog log = io::readRigLog(path);
+        const io::Channel* c = log.find("y");
+        QVERIFY(c);
+        QCOMPARE(c->samples, y);
+        continue;
+      }
+      try
+      {
+        io::readRigLog(path);
+        QFAIL("a v7.3 variable with unwritten chunks was read");
+      }
+      catch (const io::RigLogError& e)
+      {
+        const std::string what = e.what();
+        QVERIFY2(what.find(path) != std::string::npos, e.what());
+        QVERIFY2(what.find("variable \"y\" is cut short: only part of its data") !=
+                   std::string::npos,
+                 e.what());
+        QCOMPARE(int(e.problem()), int(io::RigLogProblem::Truncated));
+      }
+    }
   }
 
   // MAT v7.3 files are read by a child process (MatIsolatedReader.h), so that libhdf5 failing
