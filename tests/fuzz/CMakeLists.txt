@@ -18,7 +18,7 @@ set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover
   -fno-omit-frame-pointer -g)
 target_compile_options(rotortwin_io_fuzz PUBLIC ${fuzz_flags})
 target_link_options(rotortwin_io_fuzz PUBLIC -fsanitize=address,undefined)
-target_link_libraries(rotortwin_io_fuzz PUBLIC PkgConfig::MATIO PkgConfig::SNDFILE ZLIB::ZLIB
+target_link_libraries(rotortwin_io_fuzz PUBLIC PkgConfig::MATIO PkgConfig::HDF5 PkgConfig::SNDFILE ZLIB::ZLIB
   nlohmann_json::nlohmann_json Threads::Threads)
 foreach(parser Csv Lvm Uff ChannelMap Model Mat Wav VectorTable VectorMapping VectorsFile)
   string(TOLOWER ${parser} lower)
@@ -42,10 +42,11 @@ target_link_options(fuzz_project PRIVATE -fsanitize=fuzzer)
 # against whatever libhdf5 returns, as in a release build; and an ASan child costs twice the
 # start-up time per input (66 against 31 ms CPU measured here).
 add_executable(fuzz_mat73_reader ${RT_ROOT}/src/io/mat73reader/Mat73ReaderMain.cpp
-  ${RT_ROOT}/src/io/MatContents.cpp ${RT_ROOT}/src/io/MatIsolatedReader.cpp)
+  ${RT_ROOT}/src/io/MatContents.cpp ${RT_ROOT}/src/io/Mat73Storage.cpp
+  ${RT_ROOT}/src/io/MatIsolatedReader.cpp)
 target_include_directories(fuzz_mat73_reader PRIVATE ${RT_ROOT}/src)
 target_compile_features(fuzz_mat73_reader PRIVATE cxx_std_20)
-target_link_libraries(fuzz_mat73_reader PRIVATE PkgConfig::MATIO)
+target_link_libraries(fuzz_mat73_reader PRIVATE PkgConfig::MATIO PkgConfig::HDF5)
 target_compile_definitions(rotortwin_io_fuzz PRIVATE
   ROTORTWIN_MAT73_READER_BUILD_PATH="$<TARGET_FILE:fuzz_mat73_reader>")
 add_dependencies(rotortwin_io_fuzz fuzz_mat73_reader)
