@@ -27,28 +27,21 @@ if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
 
-# The suites of the sanitizer pass in CI: the readers (every io suite but the CLI's and the
-# corpus replay), the signal layer and modal identification, i.e. what parses outside input or
-# indexes raw sample buffers, on top of the model, signal and io libraries only. Measured on a
-# cold cache (no ccache hits): building them about 20 CPU-minutes, running them about 3 (about
-# 12 min on CI's 2 cores). io_fuzz_corpus_test is left out: it links the twin and sim layers (the
-# project file's run documents), and scripts/fuzz.sh replays every corpus under ASan and UBSan
-# anyway. The other non-GUI suites need the sim, twin and CLI layers (ROTORTWIN_SANITIZER_SUITES=all
-# runs every non-GUI suite). Measured for them (gcc 12.2, asan preset, ccache misses): the sim
-# library's objects about 31 CPU-s each (12 objects in 368 CPU-s; ModalAnalysis.cpp and
-# LiveResponseModel.cpp over 65 CPU-s each), a test file with its moc unit about 23 CPU-s (the
-# three model suites: 68 CPU-s). From those: sim (55 files) about 30 CPU-min, twin (14) about 7,
-# rotortwin-cli (34 files) about 17, the other ~45 test files about 15 with their links; running
-# them about 5x their release time (the 21 suites: about 35 s release, 190 CPU-s here), about 23
-# CPU-min. Every non-GUI suite would so add about 50 min on CI's 2 cores to today's ~40 (release
-# 22, this pass 12, fuzz 6): over the 90-minute budget. The sim and twin layers without the CLI
-# (twin documents, project replay io_fuzz_corpus_test, estimation) would add about 22 min, inside
-# the ~65 min aimed at, but none of those suites has run under the sanitizers yet (this 2-core
-# machine, shared at load 14, built 14 of the 55 sim objects in an hour), and a suite goes into
-# this list only once it has run clean here.
-# The model file's suites (reader, mesh, validation: the model document is outside input too)
-# need only the model library, already built for io: measured 68 CPU-s to build their three
-# test files (ccache misses) and 8 CPU-s to run them, well under a minute on CI.
+# The suites of the sanitizer pass in CI: every non-GUI suite, i.e. the readers, the signal
+# layer and modal identification (what parses outside input or indexes raw sample buffers), the
+# model file's suites, the sim, twin and live suites, and the CLI's suites, which start the
+# rotortwin-cli of this build (built with the sanitizers too, so a report of the CLI a test
+# starts fails the pass even where the test expects a non-zero exit). Not here: the suites that
+# link the workbench or the views (test_twin_front_ends, test_twin_cli_run_documents,
+# live_front_ends_test, live_session_runup_test, test_views_decimation: Qt Widgets and Charts
+# are not configured in this preset) and the arch tests, which scan the source tree and run no
+# RotorTwin code. Measured on this 2-core machine (gcc 12.2, asan preset): the io, signal,
+# modal and model suites about 20 CPU-min to build cold and 3 to run; the sim, twin and live
+# suites 22 CPU-min to build (partly from ccache) and 18 to run (test_faults_runup_fit 305 s,
+# test_response_live 251 s); rotortwin-cli and the 13 CLI suites 8 CPU-min to build with the
+# twin library already built (17 estimated cold) and about 4 to run. The release suite, this
+# pass and the fuzz pass took 43 min here on a fresh clone with a warm ccache (CI: 60 min with
+# the sim and twin suites, before the CLI's were added).
 sanitizer_suites=(
   test_model_file test_model_validation test_model_mesh
   io_mat_test io_lvm_test io_csv_test io_uff_test io_wav_test io_channelmap_test
@@ -65,6 +58,9 @@ sanitizer_suites=(
   test_estimation_tracking test_estimation_mqtt test_estimation_live_twin test_balancing
   test_twin_conventions test_twin_attached_measurements test_twin_run_document
   live_revolution_tracker_test live_stream_test live_mqtt_test io_fuzz_corpus_test
+  test_sim_cli test_sim_conditioning_cli test_response_cli io_cli_test test_signal_cli
+  modal_cli_test test_faults_cli test_faults_forcefile_cli test_estimation_cli
+  test_balancing_campaign test_cli_help test_cli_kill live_cli_test
 )
 
 # True for an AddressSanitizer report of the MAT v7.3 child (rotortwin-mat73-reader) whose error

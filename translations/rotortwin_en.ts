@@ -4,73 +4,101 @@
 <context>
     <name>AnalysisJobs</name>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="398"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="244"/>
         <source>The model has no drive (/drive: motor inertia and coupling): a time response with speed control needs one. Add it in the model file.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="403"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="249"/>
         <source>Kp must be zero or positive (it is %1 N m s/rad).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="407"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="253"/>
         <source>Ki must be zero or positive (it is %1 N m/rad).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="411"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="257"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="289"/>
         <source>Duration must be above 0 s (it is %1 s).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="414"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="260"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="292"/>
         <source>Sample rate must be above 0 Hz (it is %1 Hz).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="418"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="264"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="296"/>
         <source>Duration times sample rate gives %1 samples; at most 2000000 are kept.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="425"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="271"/>
         <source>Ramp time must be above 0 s (it is %1 s).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="429"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="275"/>
         <source>Ramp from and Ramp to must be zero or positive speeds.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="433"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="279"/>
         <source>Reference speed must be zero or positive.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="441"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="287"/>
+        <source>Operating speed must be zero or positive.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="301"/>
+        <source>Sample rate must give at least 4 samples per revolution: at %1 rpm at least %2 Hz.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="309"/>
+        <source>Crack depth must be above 0 and below 1 (a/D, it is %1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="314"/>
+        <source>Crack at must lie on the shaft, between 0 m and %1 m (it is %2 m).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="326"/>
         <source>Unbalance response sweep</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="444"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="329"/>
         <source>Time response with speed control</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="447"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="332"/>
         <source>Modes at the operating speed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="450"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="335"/>
         <source>Campbell diagram</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="453"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="338"/>
         <source>Critical speeds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="341"/>
+        <source>Time response at constant speed</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -112,47 +140,47 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="46"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="40"/>
         <source>%1: unit &quot;%2&quot; is not a length; map it with a scale to mm or m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../src/workbench/LogLoader.cpp" line="103"/>
-        <source>%1 is a table of measured 1X vectors (speed, amplitude and phase per row; RotorTwin reads it with its layout "%2"), not a log of samples over time, so there is nothing to import as a log and no sample rate to enter. To see the model against it, name it in the "measurements" list of the model file and open that model, as models/rk4-two-disk-fitted.rotor.json does with its copy of the RK 4 campaign's tables. To balance with it, choose it as a vector table in Analysis &gt; Balancing.</source>
+        <source>%1 is a table of measured 1X vectors (speed, amplitude and phase per row; RotorTwin reads it with its layout &quot;%2&quot;), not a log of samples over time, so there is nothing to import as a log and no sample rate to enter. To see the model against it, name it in the &quot;measurements&quot; list of the model file and open that model, as models/rk4-two-disk-fitted.rotor.json does with its copy of the RK 4 campaign&apos;s tables. To balance with it, choose it as a vector table in Analysis &gt; Balancing.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="68"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="117"/>
         <source>. Enter the sample rate in the Sample rate field above.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="69"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="118"/>
         <source>. Import the file through the Import panel and enter its sample rate there.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="73"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="122"/>
         <source>. Nothing was imported; copy the file again from where it was recorded.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="91"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="140"/>
         <source>Channel %1: the scale must be a finite, non-zero number</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="101"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="150"/>
         <source>Channel %1: the model has no probe named &quot;%2&quot;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="104"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="153"/>
         <source>Channel %1: probe %2 is already mapped to another channel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="109"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="158"/>
         <source>Only one channel can be the keyphasor (%1 are)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -170,138 +198,33 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="140"/>
-        <source>%1: not in log &apos;%2&apos; (left out)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="147"/>
-        <source>%1: channel &apos;%2&apos; is in &apos;%3&apos;, not a length (left out)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="155"/>
-        <source>%1: the measured vector is NaN (non-finite samples in &apos;%2&apos;; left out)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="212"/>
+        <location filename="../src/workbench/FaultsPageSupport.cpp" line="126"/>
         <source>every bearing</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="233"/>
-        <source>disk %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="236"/>
-        <source>bearing %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="237"/>
-        <source>node %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="277"/>
-        <source>unbalance</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="279"/>
-        <source>force</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="281"/>
-        <source>force and moment</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="293"/>
-        <source>%1 g mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1169"/>
+        <location filename="../src/workbench/FaultsPageSupport.cpp" line="74"/>
         <source>The model has no probes: add the rig&apos;s probes in the Model panel (the measured vectors are compared probe by probe).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1172"/>
+        <location filename="../src/workbench/FaultsPageSupport.cpp" line="77"/>
         <source>No log loaded: import a run with probe channels and a keyphasor (File &gt; Import log).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1176"/>
+        <location filename="../src/workbench/FaultsPageSupport.cpp" line="81"/>
         <source>Log &apos;%1&apos; is no longer loaded.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1178"/>
+        <location filename="../src/workbench/FaultsPageSupport.cpp" line="83"/>
         <source>Log &apos;%1&apos; has no keyphasor channel: map one in the Import panel (the 1x and 2x vectors need the shaft angle).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1185"/>
+        <location filename="../src/workbench/FaultsPageSupport.cpp" line="90"/>
         <source>Log &apos;%1&apos; has no channel mapped to a model probe: map the probe channels in the Import panel.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1770"/>
-        <source>The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 µm): the 2x fit describes noise, not a fault.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1904"/>
-        <source>bearing envelope</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1912"/>
-        <source>%1: envelope band %2-%3 Hz</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2039"/>
-        <source>No residual monitor: it compares the 1x and 2x vectors with the twin&apos;s and needs a keyphasor; the spectral and bearing rules ran at %1 rpm (%2).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2048"/>
-        <source>Bearing defect frequencies at %1 rpm: FTF %2, BPFO %3, BPFI %4, 2x BSF %5 Hz.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2077"/>
-        <source>keyphasor</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2111"/>
-        <source>Residual monitor: every probe and order within its threshold (the log agrees with the twin at %1 rpm).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2116"/>
-        <source>twin residual</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1905"/>
-        <source>spectrum</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1907"/>
-        <source>%1: ISO 10816-1 zone %2 (%3 mm/s RMS)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2164"/>
-        <source>orbit / full spectrum</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
@@ -332,6 +255,99 @@ It is shown in the Spectrum view.</source>
     </message>
 </context>
 <context>
+    <name>QPlatformTheme</name>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="14"/>
+        <source>OK</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="15"/>
+        <source>Save</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="16"/>
+        <source>Save All</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="17"/>
+        <source>Open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="18"/>
+        <source>&amp;Yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="19"/>
+        <source>Yes to &amp;All</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="20"/>
+        <source>&amp;No</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="21"/>
+        <source>N&amp;o to All</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="22"/>
+        <source>Abort</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="23"/>
+        <source>Retry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="24"/>
+        <source>Ignore</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="25"/>
+        <source>Close</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="26"/>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="27"/>
+        <source>Discard</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="28"/>
+        <source>Help</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="29"/>
+        <source>Apply</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="30"/>
+        <source>Reset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="31"/>
+        <source>Restore Defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>RunNaming</name>
     <message>
         <location filename="../src/workbench/RunNaming.cpp" line="17"/>
@@ -345,16 +361,21 @@ It is shown in the Spectrum view.</source>
     </message>
     <message>
         <location filename="../src/workbench/RunNaming.cpp" line="21"/>
-        <source>Modes</source>
+        <source>Constant-speed response</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../src/workbench/RunNaming.cpp" line="23"/>
-        <source>Campbell</source>
+        <source>Modes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../src/workbench/RunNaming.cpp" line="25"/>
+        <source>Campbell</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/RunNaming.cpp" line="27"/>
         <source>Critical speeds</source>
         <translation type="unfinished"></translation>
     </message>
@@ -400,12 +421,12 @@ It is shown in the Spectrum view.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/BodeView.cpp" line="49"/>
+        <location filename="../src/views/BodeView.cpp" line="58"/>
         <source>Amplitude [%1 0-pk]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/BodeView.cpp" line="50"/>
+        <location filename="../src/views/BodeView.cpp" line="59"/>
         <source>Phase lag [deg]</source>
         <translation type="unfinished"></translation>
     </message>
@@ -633,7 +654,7 @@ It is shown in the Spectrum view.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/PolarView.cpp" line="67"/>
+        <location filename="../src/views/PolarView.cpp" line="70"/>
         <source> speed</source>
         <translation type="unfinished"></translation>
     </message>
@@ -657,78 +678,94 @@ It is shown in the Spectrum view.</source>
     </message>
 </context>
 <context>
+    <name>rotortwin::views::ShaftFrameRenderer</name>
+    <message>
+        <location filename="../src/views/ShaftFrameRenderer.cpp" line="66"/>
+        <location filename="../src/views/ShaftFrameRenderer.cpp" line="106"/>
+        <source>The 3D view could not be drawn: no OpenGL on this display</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftFrameRenderer.cpp" line="102"/>
+        <source>The 3D view could not be drawn at %1 x %2 pixels: the OpenGL driver did not return the image (tried twice)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>rotortwin::views::ShaftView</name>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="75"/>
-        <location filename="../src/views/ShaftView.cpp" line="377"/>
+        <location filename="../src/views/ShaftView.cpp" line="33"/>
+        <location filename="../src/views/ShaftView.cpp" line="246"/>
         <source>Play</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="83"/>
+        <location filename="../src/views/ShaftView.cpp" line="41"/>
         <source>Playback speed: cycles per second (harmonic) or recorded seconds per second (time)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="90"/>
+        <location filename="../src/views/ShaftView.cpp" line="48"/>
         <source>Amplitude scale: drawn displacement / true displacement</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="99"/>
+        <location filename="../src/views/ShaftView.cpp" line="57"/>
         <source>Orbit trails</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="103"/>
+        <location filename="../src/views/ShaftView.cpp" line="61"/>
         <source>Reset view</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="110"/>
+        <location filename="../src/views/ShaftView.cpp" line="69"/>
         <source>Speed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="112"/>
+        <location filename="../src/views/ShaftView.cpp" line="71"/>
         <source>Scale</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="284"/>
+        <location filename="../src/views/ShaftView.cpp" line="218"/>
         <source>The 3D view has no image to export (no OpenGL context?)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="285"/>
+        <location filename="../src/views/ShaftView.cpp" line="219"/>
         <source>Cannot write %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="329"/>
+        <location filename="../src/views/ShaftView.cpp" line="229"/>
         <source>   phase %1°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="360"/>
+        <location filename="../src/views/ShaftView.cpp" line="234"/>
         <source>   t = %1 s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="363"/>
+        <location filename="../src/views/ShaftView.cpp" line="237"/>
         <source>   scale x%1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="377"/>
+        <location filename="../src/views/ShaftView.cpp" line="246"/>
         <source>Pause</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../src/views/ShaftRenderBackend.cpp" line="59"/>
         <source>%1 is not the 3D view&apos;s module</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <location filename="../src/views/ShaftRenderBackend.cpp" line="63"/>
         <source>The 3D view cannot be shown: its module (VTK) was not found or did not load (%1).</source>
         <translation type="unfinished"></translation>
     </message>
@@ -737,33 +774,33 @@ It is shown in the Spectrum view.</source>
     <name>rotortwin::views::SpectrumView</name>
     <message>
         <location filename="../src/views/SpectrumView.cpp" line="33"/>
-        <location filename="../src/views/SpectrumView.cpp" line="133"/>
+        <location filename="../src/views/SpectrumView.cpp" line="134"/>
         <source>Frequency [Hz]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="115"/>
+        <location filename="../src/views/SpectrumView.cpp" line="116"/>
         <source>Level [dB re 1 %1]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="116"/>
+        <location filename="../src/views/SpectrumView.cpp" line="117"/>
         <source>Amplitude [%1 0-pk]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="132"/>
+        <location filename="../src/views/SpectrumView.cpp" line="133"/>
         <source>Frequency [Hz] (negative: backward whirl, positive: forward)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="197"/>
-        <location filename="../src/views/SpectrumView.cpp" line="206"/>
+        <location filename="../src/views/SpectrumView.cpp" line="201"/>
+        <location filename="../src/views/SpectrumView.cpp" line="210"/>
         <source>%1x</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="299"/>
+        <location filename="../src/views/SpectrumView.cpp" line="358"/>
         <source>Log amplitude</source>
         <translation type="unfinished"></translation>
     </message>
@@ -783,6 +820,24 @@ It is shown in the Spectrum view.</source>
     <message>
         <location filename="../src/views/StripChartView.cpp" line="66"/>
         <source>%1 threshold</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::ThreadedShaftView</name>
+    <message>
+        <location filename="../src/views/ThreadedShaftView.cpp" line="71"/>
+        <source>Left drag: turn; wheel: zoom; double-click: reset the view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/views/ThreadedShaftView.cpp" line="162"/>
+        <source>   scale x%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/views/ThreadedShaftView.cpp" line="432"/>
+        <source>Preparing the 3D view: its first OpenGL render runs on a thread of its own (about a second with software OpenGL); the session goes on meanwhile.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -838,6 +893,21 @@ It is shown in the Spectrum view.</source>
     <message>
         <location filename="../src/views/TimeTraceView.cpp" line="31"/>
         <source>Cursor B</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::TornadoView</name>
+    <message>
+        <location filename="../src/views/TornadoView.cpp" line="51"/>
+        <location filename="../src/views/TornadoView.cpp" line="109"/>
+        <source>low</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/views/TornadoView.cpp" line="52"/>
+        <location filename="../src/views/TornadoView.cpp" line="110"/>
+        <source>high</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -970,6 +1040,24 @@ It is shown in the Spectrum view.</source>
     <message>
         <location filename="../src/workbench/BalancingJob.cpp" line="107"/>
         <source>Trial weights left on are part of the correction: do not take them off.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::AttachedMeasurementLoader</name>
+    <message>
+        <location filename="../src/workbench/AttachedMeasurements.cpp" line="85"/>
+        <source>%1 measured (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AttachedMeasurements.cpp" line="102"/>
+        <source>%1: no run-up and no probe pair of this model in it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AttachedMeasurements.cpp" line="106"/>
+        <source>%1 (%2 vectors: %3)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1392,67 +1480,67 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::ComparePanel</name>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="78"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="70"/>
         <source>Probe</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="79"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="71"/>
         <source>Measured 1x [%1 pk]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="80"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="72"/>
         <source>Model 1x [%1 pk]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="81"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="73"/>
         <source>Error [%]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="82"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="74"/>
         <source>χ = X_true/X_model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="83"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="75"/>
         <source>Measured lag [°]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="84"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="76"/>
         <source>Model lag [°]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="85"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="77"/>
         <source>Δ phase [°]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="93"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="85"/>
         <source>Import a log with a keyphasor and probe channels to compare.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="124"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="116"/>
         <source>Model: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="129"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="121"/>
         <source>%1 at %2 rpm (%3 revolutions) against the model at the same speed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="156"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="148"/>
         <source>Residual: model - measured, 1x amplitude [%]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="157"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="149"/>
         <source>error %</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1701,153 +1789,153 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::FaultIdentificationPage</name>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="44"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="35"/>
         <source>disk %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="47"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="38"/>
         <source>bearing %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="48"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="39"/>
         <source>node %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="87"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="47"/>
         <source>unbalance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="89"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="49"/>
         <source>force</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="91"/>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="216"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="51"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="116"/>
         <source>force and moment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="103"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="63"/>
         <source>%1 g mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="157"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="201"/>
         <source>The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 µm): the 2x fit describes noise, not a fault.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="194"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="94"/>
         <source>1x as an unbalance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="195"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="95"/>
         <source>2x as</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="197"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="97"/>
         <source>Monte Carlo baseline (thesis), samples per node:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="199"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="99"/>
         <source>&amp;Identify</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="215"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="115"/>
         <source>force (e.g. misalignment)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="274"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="175"/>
         <source>Check 1x, 2x or both.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="280"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="181"/>
         <source>fault identification</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="299"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="220"/>
         <source>Order</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="300"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="221"/>
         <source>Method</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="301"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="222"/>
         <source>Load</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="302"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="223"/>
         <source>Best z [mm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="303"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="224"/>
         <source>At</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="304"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="225"/>
         <source>Magnitude</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="305"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="226"/>
         <source>Angle / phase [deg]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="306"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="227"/>
         <source>Relative residual</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="307"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="228"/>
         <source>Equations / evaluations</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="309"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="230"/>
         <source>Residual map at %1 rpm (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="322"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="243"/>
         <source>Monte Carlo (thesis)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="322"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="243"/>
         <source>least squares</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="337"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="258"/>
         <source>%1x Monte Carlo (thesis)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="338"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="259"/>
         <source>%1x least squares (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="347"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="268"/>
         <source> MC</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2080,7 +2168,7 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::JobRunner</name>
     <message>
-        <location filename="../src/workbench/JobRunner.cpp" line="95"/>
+        <location filename="../src/workbench/JobRunner.cpp" line="101"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2088,163 +2176,163 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::LivePanel</name>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="264"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="258"/>
         <source>Replay of a log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="265"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="259"/>
         <source>MQTT stream</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="266"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="260"/>
         <source>Sound card input</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="267"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="261"/>
         <source>Source:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="268"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="262"/>
         <source>From:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="269"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="263"/>
         <source>Record:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="270"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="264"/>
         <source>Estimated unbalance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="271"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="265"/>
         <source>Events</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="272"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="266"/>
         <source>Browse...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="273"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="267"/>
         <source> x real time</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="274"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="268"/>
         <source>Any log RotorTwin reads (CSV, MAT, LVM, UFF, WAV)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="276"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="270"/>
         <source>mqtt://HOST:PORT/TOPIC; blocks as described in docs/live-streaming.md</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="277"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="271"/>
         <source> mm per full scale</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="279"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="273"/>
         <source>Channel 1 is the keyphasor; channels 2 and up are probes of this sensitivity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="280"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="274"/>
         <source>to file</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="281"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="275"/>
         <source>learn healthy run for </source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="282"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="276"/>
         <source> s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="283"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="277"/>
         <source>Start</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="284"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="278"/>
         <source>Pause</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="285"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="279"/>
         <source>Holds the display; the session goes on and is still recorded</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="286"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="280"/>
         <source>Stop</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="287"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="281"/>
         <source>Time traces</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="287"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="281"/>
         <source>Orbits</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="287"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="281"/>
         <source>Spectrum</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="287"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="281"/>
         <source>Waterfall</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="288"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="282"/>
         <source>Bode</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="288"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="282"/>
         <source>Residuals</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="288"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="282"/>
         <source>3D shaft</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="288"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="282"/>
         <source>Findings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="292"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="286"/>
         <source>Not running</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="314"/>
-        <location filename="../src/workbench/LivePanel.cpp" line="426"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="308"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="412"/>
         <source>No sound input device was found on this computer.</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <location filename="../src/workbench/LivePanel.cpp" line="316"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="310"/>
         <source>%n sound input(s) found.</source>
         <translation>
             <numerusform>%n sound input found.</numerusform>
@@ -2252,27 +2340,27 @@ It is shown in the Spectrum view.</source>
         </translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="379"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="373"/>
         <source>Name the file to record to, or untick Record.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="392"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="386"/>
         <source>Name the log to replay.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="469"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="456"/>
         <source>Starting...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="530"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="518"/>
         <source>(not estimated yet)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="542"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="540"/>
         <source>Stopped: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2280,107 +2368,104 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::LiveSessionWorker</name>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="209"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="229"/>
         <source>%1 rpm, %2 revolutions, %3 blocks (%4 lost, %5 late), %6 stall(s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="220"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="240"/>
         <source>Displacement</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="238"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="258"/>
         <source>Waiting for samples</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="294"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="314"/>
         <source>Time [s]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="327"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="347"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="355"/>
         <source>%1 twin</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="330"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="358"/>
         <source>1X residual |measured - twin|</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="332"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="360"/>
         <source>Waiting for revolutions</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="386"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="415"/>
         <source>1X deflection at %1 rpm: measured at the probes, estimated at the disks and bearings, linear between</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="389"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="418"/>
         <source>1X deflection at %1 rpm measured at the probes, linear between</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="431"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="460"/>
         <source>Building the tracking twin...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="439"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="478"/>
         <source>Tracking twin ready: it learns the healthy run for the first %1 s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="444"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="471"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="481"/>
         <source>no tracking twin (%1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="453"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="494"/>
         <source>Source: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="455"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="496"/>
         <source>Recording to %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="463"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="504"/>
         <source>The session could not start: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="480"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="521"/>
         <source>Recording stopped: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="525"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="596"/>
         <source>Channel %1 is neither the keyphasor nor a displacement probe: shown nowhere</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="622"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="679"/>
         <source>%1: %2 g mm at %3 deg (std %4 g mm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="630"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="687"/>
         <source>%1 s: %2 at %3 (onset %4 s): %5</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="642"/>
-        <source>tracking twin: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="655"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="708"/>
         <source>Block at %1 s not processed: %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2388,229 +2473,229 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::LoadCasePage</name>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="41"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="42"/>
         <source>both bearings, kxx and kyy (k1 = k2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="42"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="43"/>
         <source>bearing 1 (index 0) kxx</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="43"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="44"/>
         <source>bearing 2 (index 1) kxx</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="44"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="45"/>
         <source>bearing 1 (index 0) kyy</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="45"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="46"/>
         <source>bearing 2 (index 1) kyy</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="70"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="64"/>
         <source>&amp;Run study</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="71"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="65"/>
         <source>Export CSV...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="89"/>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="396"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="83"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="374"/>
         <source>Case</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="89"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="83"/>
         <source>Parameter paths (comma-separated, scaled together)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="89"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="83"/>
         <source>Description</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="96"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="90"/>
         <source>Checked cases are run; every path of a case is multiplied by the same increment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="100"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="94"/>
         <source>Any model parameter path, e.g. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="102"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="96"/>
         <source>Add case</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="103"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="97"/>
         <source>Remove case</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="104"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="98"/>
         <source>Thesis LC1–LC5</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="105"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="99"/>
         <source>Factors on the nominal value, separated by commas</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="106"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="100"/>
         <source>Selected log (1x at its measured speed)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="107"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="101"/>
         <source>Thesis digest, 20 Hz run (1200 rpm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="108"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="102"/>
         <source>None (amplitudes only, at the speed below)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="111"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="105"/>
         <source> rpm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="114"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="108"/>
         <source>largest change (any probe)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="125"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="119"/>
         <source>Increments:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="126"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="120"/>
         <source>Measured run:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="127"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="121"/>
         <source>Speed:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="132"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="126"/>
         <source>Tornado for:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="160"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="154"/>
         <source>Case %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="176"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="170"/>
         <source>Export load-case table</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="176"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="170"/>
         <source>CSV table (*.csv)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="185"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="179"/>
         <source>Table written to %1.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="273"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="267"/>
         <source>Case &apos;%1&apos; has no parameter path.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="280"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="274"/>
         <source>No load case is checked.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="290"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="284"/>
         <source>Increment &apos;%1&apos; is not a positive number.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="297"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="291"/>
         <source>No increment given (e.g. 1.05, 1.10, ... 1.30).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="311"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="305"/>
         <source>The model has no probes: the study reports the 1x amplitude at each probe (add probes in the Model panel).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="315"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="309"/>
         <source>The model has no unbalance: the study scales the model&apos;s unbalance response (add one in the Model panel).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="348"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="342"/>
         <source>load-case study</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="396"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="374"/>
         <source>Factor</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="400"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="378"/>
         <source>%1 [µm]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="402"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="380"/>
         <source>%1 error [%]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="412"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="390"/>
         <source>baseline</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="457"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="435"/>
         <source>Change of 1x amplitude</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="458"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="436"/>
         <source>Sensitivity at %1 rpm (probe with the largest change)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="460"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="438"/>
         <source>Sensitivity at %1 rpm, probe %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="496"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="474"/>
         <source>No load-case result to export: run the study first.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="503"/>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="510"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="481"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="488"/>
         <source>Cannot write %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2618,552 +2703,580 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::MainWindow</name>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="733"/>
         <source>Balancing</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="765"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
         <source>&amp;Balancing...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="382"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="404"/>
         <source>&lt;model as opened&gt;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="692"/>
+        <location filename="../src/workbench/AnalysisReactions.cpp" line="37"/>
         <source>Live</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="708"/>
+        <location filename="../src/workbench/MenuReactions.cpp" line="76"/>
         <source>About RotorTwin</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="709"/>
+        <location filename="../src/workbench/MenuReactions.cpp" line="77"/>
         <source>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital-twin workbench for rotor test rigs (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="735"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="719"/>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="736"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="720"/>
         <source>&amp;Edit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="721"/>
         <source>&amp;View</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="722"/>
         <source>&amp;Analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="739"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="723"/>
         <source>&amp;Help</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="740"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="724"/>
         <source>Open &amp;recent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
         <source>Time traces</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1830"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1353"/>
         <source>Orbits</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1831"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1354"/>
         <source>Spectrum</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1829"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1352"/>
         <source>Bode</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
         <source>Polar</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1832"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1355"/>
         <source>Campbell</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
         <source>Waterfall</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
         <source>Mode shapes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
         <source>3D shaft</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
         <source>Import</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
         <source>Modal identification</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
         <source>Model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
         <source>Simulation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
         <source>Compare</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
         <source>History</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="733"/>
         <source>Faults</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
         <source>&amp;Open model...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
         <source>&amp;Open project or model...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="755"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="739"/>
         <source>&amp;Import log...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="756"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="740"/>
         <source>&amp;Save project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="757"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
         <source>Save project &amp;as...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="758"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
         <source>Export &amp;report (HTML/PDF)...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="759"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
         <source>&amp;Export current view (PNG/SVG/CSV)...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="760"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="744"/>
         <source>&amp;Quit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="761"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="745"/>
         <source>&amp;Settings...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="762"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
         <source>&amp;Run analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="763"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
         <source>&amp;Cancel analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="764"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
         <source>&amp;Fault studies...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="766"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="750"/>
         <source>&amp;Live...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="767"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="751"/>
         <source>&amp;About RotorTwin</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="778"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="762"/>
         <source>Show %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="782"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="766"/>
         <source>Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="800"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="784"/>
         <source>untitled</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="805"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="789"/>
         <source>Model: %1, L = %2 m, %3 disks, %4 bearings, %5 probes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="854"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1313"/>
+        <source>Measurement not shown: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1319"/>
+        <source>Measured beside the model: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="166"/>
         <source>Opening %1 ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="860"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="168"/>
         <source>Opening %1 was cancelled; the model shown is unchanged.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="862"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="169"/>
         <source>Cannot open model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="912"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="186"/>
         <source>Opening %1 and its logs ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="918"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="188"/>
         <source>Opening %1 was cancelled; the project shown is unchanged.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="934"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="203"/>
         <source>Logs not loaded: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="954"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="220"/>
         <source>Saving %1 ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="963"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="226"/>
         <source>Saving was cancelled; %1 is as it was before.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="992"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="833"/>
         <source>Reading %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="998"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="839"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1021"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="862"/>
         <source>Reading %1 was cancelled; nothing was imported.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1100"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="941"/>
         <source>Reading the autosaved project ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1107"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="948"/>
         <source>Recovery cancelled; it is offered again at the next start</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1129"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="970"/>
         <source>Logs not found: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1138"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="979"/>
         <source>Recovered the autosaved project; %1 was not opened over it</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1229"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1071"/>
         <source>3D view: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1341"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1191"/>
         <source>No log yet: File &gt; Import log... (Ctrl+I), or drop a file here.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1868"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="69"/>
         <source>PNG image (*.png);;SVG image (*.svg);;PDF document (*.pdf);;CSV data (*.csv)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="920"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="189"/>
         <source>Cannot open project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="966"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="227"/>
         <source>Cannot save project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="974"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="234"/>
         <source>Saved %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1026"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="867"/>
         <source>Cannot import log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1085"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="926"/>
         <source>Recover unsaved work?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1086"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="927"/>
         <source>RotorTwin did not close normally. Recover the project as it was at the last autosave (%1)?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1131"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="972"/>
         <source>Recovered the autosaved project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1110"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="951"/>
         <source>Recovery failed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1321"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1171"/>
         <source>Model: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1323"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1173"/>
         <source>Model response %1 ms</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="113"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="114"/>
         <source>Signal</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="117"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="118"/>
         <source> (simulated)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="166"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="167"/>
         <source>%1 measured%2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="215"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="216"/>
         <source>%1/%2 measured%3</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1427"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="430"/>
         <source>shaft speed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1428"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="434"/>
         <source>reference speed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1487"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="85"/>
         <source>%1 model (live)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1529"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="94"/>
+        <source>%1 model + runout (live)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModelViewData.cpp" line="140"/>
         <source>%1 measured</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1553"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="166"/>
         <source>%1/%2 model 1x (live)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message numerus="yes">
+        <location filename="../src/workbench/ModelViewData.cpp" line="185"/>
+        <source>%1/%2 measured 1x at %3 rpm (%4, %n acquisition(s))</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1590"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="218"/>
         <source>Operating deflection at %1 rpm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1596"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="224"/>
         <source>1x unbalance response</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1612"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="238"/>
         <source>normalised</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1614"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="240"/>
         <source>Modes at %1 rpm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1625"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="249"/>
         <source>mode %1: %2 Hz %3</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1219"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="420"/>
+        <source>crack open fraction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1061"/>
         <source>1x operating deflection at %1 rpm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1704"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="309"/>
         <source>mode %1 %2 (live)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1730"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="352"/>
         <source>live model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1752"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1334"/>
         <source>%1 has no keyphasor: import a log with a keyphasor and probe channels to compare.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1753"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1335"/>
         <source>No log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1762"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="244"/>
         <source>Unsaved changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1763"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="245"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1784"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="113"/>
         <source>Open a rotor model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1786"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="115"/>
         <source>Rotor models (*.rotor.json)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1797"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="123"/>
         <source>Open</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1799"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="125"/>
         <source>Projects and models (*.rotortwin.json *.rotor.json);;All files (*)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1807"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="284"/>
         <source>Save project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1807"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="286"/>
         <source>RotorTwin projects (*.rotortwin.json)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1839"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="33"/>
         <source>Export report</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1839"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="33"/>
         <source>PDF (*.pdf);;HTML (*.html)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1844"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="38"/>
         <source>Report</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1846"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="40"/>
         <source>Report written to %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1856"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="57"/>
         <source>Export 3D view</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1856"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="57"/>
         <source>PNG image (*.png)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1858"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1881"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="59"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="82"/>
         <source>Export</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1866"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="67"/>
         <source>Export view</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3171,163 +3284,224 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::ModalPanel</name>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="50"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
         <source>also damping</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="51"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="88"/>
         <source>&amp;Identify</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="52"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="89"/>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="90"/>
         <source>&amp;Accept into model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="64"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="103"/>
         <source> Hz</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="72"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="108"/>
+        <source>automatic (what the data supports best)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="111"/>
+        <source>LSCF</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="112"/>
+        <source>log decrement (a decay)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="113"/>
+        <source>damped sine fit (a decay)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="124"/>
         <source> kg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="73"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="125"/>
         <source>Mass for k = (2π fn)² m and c = 2 m ζ (2π fn); an equivalent value</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="83"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="135"/>
         <source>Checked: the bearing&apos;s damping c = 2 m ζ ωn is set too; unchecked: only its stiffness k = m ωn²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="138"/>
         <source>Method</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="138"/>
         <source>fn [Hz]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="138"/>
         <source>ζ</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="138"/>
         <source>k [N/m]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="138"/>
         <source>c [N s/m]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="97"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="149"/>
         <source>Hammer test log:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="98"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="150"/>
         <source>Channel:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="103"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="155"/>
         <source>Band:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="104"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="156"/>
+        <source>Method:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="157"/>
         <source>Mass:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="109"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="162"/>
         <source>Into bearing:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="149"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="204"/>
         <source>(project only)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="193"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="220"/>
+        <source>Identification cancelled; nothing was changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="257"/>
         <source>Import a hammer-test log first.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="227"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="263"/>
+        <source>This log has no channel to identify.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="272"/>
+        <source>Identifying %1 ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="337"/>
         <source>Decay</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="262"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="408"/>
+        <source>Stabilisation diagram: choose the method LSCF</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="415"/>
+        <source>No mode found in the band.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="46"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="109"/>
         <source>peak + half power</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="276"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="44"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="110"/>
+        <source>peak</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="48"/>
         <source>log decrement</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="280"/>
-        <location filename="../src/workbench/ModalPanel.cpp" line="312"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="50"/>
+        <source>damped sine fit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="370"/>
         <source>Stabilisation diagram (LSCF)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="287"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="372"/>
         <source>stable</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="291"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="376"/>
         <source>not stable</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="301"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="392"/>
         <source>Frequency [Hz]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="304"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="395"/>
         <source>Model order</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="314"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="52"/>
         <source>LSCF stable pole</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="317"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="406"/>
         <source>Stabilisation diagram: needs complex data (a decay or an FRF); this spectrum is magnitude only</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="326"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="295"/>
         <source>Identification failed: %1</source>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="331"/>
-        <source>No peak found in the band.</source>
-        <translation type="unfinished"></translation>
-    </message>
     <message numerus="yes">
-        <location filename="../src/workbench/ModalPanel.cpp" line="332"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="416"/>
         <source>%n result(s); select one and accept it.</source>
         <translation>
             <numerusform>%n result; select it and accept it.</numerusform>
@@ -3335,42 +3509,42 @@ It is shown in the Spectrum view.</source>
         </translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="357"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="440"/>
         <source>No equivalent stiffness and damping: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="381"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="464"/>
         <source>Select a result to accept.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="425"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="508"/>
         <source>Identified %1 = %2 N/m and %3 = %4 N s/m into %5</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="431"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="514"/>
         <source>Identified %1 = %2 N/m into %3</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="438"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="521"/>
         <source>Rejected: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="443"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="526"/>
         <source> This result has no damping ratio: the damping was left as it was.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="445"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="528"/>
         <source> The damping was left as it was.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="447"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="530"/>
         <source>Accepted fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3558,526 +3732,550 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::SimulationPanel</name>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="44"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="48"/>
+        <source>Rotor weight as a load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="49"/>
+        <source>Breathing crack</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="52"/>
         <source>&amp;Run</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="45"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="53"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="63"/>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="86"/>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="87"/>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="88"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="54"/>
+        <source>Open run...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="55"/>
+        <source>Export run...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="73"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="96"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="97"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="98"/>
         <source> rpm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="75"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="85"/>
         <source>Constant speed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="76"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="86"/>
         <source>Ramp</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="89"/>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="93"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="99"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="103"/>
         <source> s</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="91"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="101"/>
         <source> N m s/rad</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="92"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="102"/>
         <source> N m/rad</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="94"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="104"/>
         <source> Hz</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../src/workbench/SimulationPanel.cpp" line="105"/>
+        <source> m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="117"/>
         <source>Proportional gain of the motor speed controller; Kp = Ki = 0 designs both from the drive inertia for a 2 Hz closed loop</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="113"/>
-        <source>Double-click to rename; checked runs are drawn in the views</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="114"/>
-        <source>Remove run</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="118"/>
-        <source>Analysis:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="119"/>
-        <source>Speed from:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="120"/>
-        <source>Speed to:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <location filename="../src/workbench/SimulationPanel.cpp" line="121"/>
-        <source>Speed steps:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="122"/>
-        <source>Operating speed:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="123"/>
-        <source>Modes:</source>
+        <source>Adds the weight -g M (g = 9.80665 m/s^2, along -y) as a constant load: the shaft sags and the probes read the static deflection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../src/workbench/SimulationPanel.cpp" line="124"/>
-        <source>Reference:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="125"/>
-        <source>Reference speed:</source>
+        <source>A transverse crack that opens and closes with the shaft&apos;s bending (hinge model): the whole model is integrated by Newmark</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../src/workbench/SimulationPanel.cpp" line="126"/>
-        <source>Ramp from:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="127"/>
-        <source>Ramp to:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="128"/>
-        <source>Ramp time:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="129"/>
-        <source>Kp:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="130"/>
-        <source>Ki:</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="131"/>
-        <source>Duration:</source>
+        <source>Crack depth over shaft diameter, a/D (0 &lt; a/D &lt; 1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../src/workbench/SimulationPanel.cpp" line="132"/>
-        <source>Sample rate:</source>
+        <source>Double-click to rename; checked runs are drawn in the views</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="133"/>
+        <source>Remove run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="139"/>
+        <source>Analysis:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../src/workbench/SimulationPanel.cpp" line="141"/>
+        <source>Speed from:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="142"/>
+        <source>Speed to:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="143"/>
+        <source>Speed steps:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="144"/>
+        <source>Operating speed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="145"/>
+        <source>Modes:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="146"/>
+        <source>Reference:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="147"/>
+        <source>Reference speed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="148"/>
+        <source>Ramp from:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="149"/>
+        <source>Ramp to:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="150"/>
+        <source>Ramp time:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="151"/>
+        <source>Kp:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="152"/>
+        <source>Ki:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="153"/>
+        <source>Duration:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="154"/>
+        <source>Sample rate:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="157"/>
+        <source>Crack at:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="158"/>
+        <source>Crack depth a/D:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="167"/>
         <source>Runs:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="242"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="177"/>
+        <source>Add a run from a run document: the JSON answer of rotortwin-cli modal, campbell, critical-speeds, unbalance or simulate, or a run exported here</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="180"/>
+        <source>Save the selected run as a run document, which rotortwin-cli and other projects read</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="221"/>
+        <source>Open a run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="221"/>
+        <source>Run documents (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="233"/>
+        <source>Select the run to export in the list.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="237"/>
+        <source>Export run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="237"/>
+        <source>Run documents (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="330"/>
         <source>Speed to must be above speed from.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="251"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="338"/>
         <source>Running %1 ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="295"/>
-        <source>Cancelling ...</source>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="402"/>
+        <source>Reading %1 ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="307"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="407"/>
+        <source>Run not opened: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="411"/>
+        <source>Opened %1 as a run.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="423"/>
+        <source>Writing %1 ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="437"/>
+        <source>Run not exported: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="440"/>
+        <source>Exported %1 to %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="197"/>
         <source>Cancelled; nothing was added.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="313"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="361"/>
         <source>Failed: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="328"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="393"/>
         <source>Done in %1 ms.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>QPlatformTheme</name>
-    <message>
-        <source>OK</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Save All</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Open</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;Yes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Yes to &amp;All</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&amp;No</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>N&amp;o to All</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Abort</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Retry</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Ignore</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Close</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Discard</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Help</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Apply</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Reset</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Restore Defaults</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>rotortwin::views::TornadoView</name>
-    <message>
-        <source>low</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>high</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>rotortwin::workbench::UpdatingPage</name>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="52"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="54"/>
         <source>&amp;Run update</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="53"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="55"/>
         <source>Apply to model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="70"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="72"/>
         <source>Checked parameters are fitted (log-parametrised, so they stay positive)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="72"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="74"/>
         <source>another parameter path, e.g. disks/*/mass_kg</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="73"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="75"/>
         <source>Add</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="74"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="76"/>
         <source>Target</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="74"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="76"/>
         <source>Value</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="74"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="76"/>
         <source>Weight</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="78"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="80"/>
         <source>One undoable model edit (Ctrl+Z restores the model)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="87"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="89"/>
         <source>Parameters:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="96"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="98"/>
         <source>Targets (identified modes, measured 1x vectors):</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="106"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="108"/>
         <source>Parameters</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="107"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="109"/>
         <source>Correlation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="108"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="110"/>
         <source>Residuals</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="197"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="199"/>
         <source>%1 — cannot be fitted: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="206"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="208"/>
         <source>Not in this model, left out: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="248"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="250"/>
         <source>Natural frequency (%1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="249"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="251"/>
         <source>%1 Hz</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="255"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="257"/>
         <source>Damping ratio of the %1 Hz mode (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="265"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="267"/>
         <source>1x vector at %1 (selected log)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="266"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="268"/>
         <source>from the log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="283"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="285"/>
         <source>No parameter is checked.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="296"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="298"/>
         <source>The weight of &apos;%1&apos; is not a positive number.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="325"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="327"/>
         <source>No target is checked.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="333"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="335"/>
         <source>The model has no unbalance: 1x vector targets compare the model&apos;s unbalance response with the log (add one, or uncheck them).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="342"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="344"/>
         <source>model update</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="345"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="347"/>
         <source>Cancelling: the optimiser stops at its next model evaluation; the previous result stays ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="349"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="351"/>
         <source>Cancelled: %1 after %2 iteration(s); the previous result stays.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="434"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="427"/>
         <source>iteration %1 of at most %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="435"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="428"/>
         <source>Running model update: iteration %1 (at most %2), cost %3 (start %4) ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="452"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="445"/>
         <source>%1 µm ∠%2° at %3 rpm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="466"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="459"/>
         <source>Parameter</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="467"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="460"/>
         <source>Initial</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="468"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="461"/>
         <source>Updated</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="469"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="462"/>
         <source>Change [%]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="470"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="463"/>
         <source>Std dev</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="471"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="464"/>
         <source>Std dev [%]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="472"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="465"/>
         <source>Identifiable</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="487"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="480"/>
         <source>yes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="487"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="480"/>
         <source>NO</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="520"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="513"/>
         <source>Residual</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="520"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="513"/>
         <source>Before</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="520"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="513"/>
         <source>After</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="533"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="526"/>
         <source>cost |r|²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="539"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="532"/>
         <source>%1 after %2 iterations; cost %3 → %4.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="540"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="533"/>
         <source>Converged</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="540"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="533"/>
         <source>Not converged</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="545"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="538"/>
         <source>Warning: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="556"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="549"/>
         <source>The model changed after the update ran; run the update again before applying it.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="563"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="556"/>
         <source>Model updating: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="571"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="564"/>
         <source>The updated model is not valid; nothing was changed:
 %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="573"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="566"/>
         <source>Applied to the model (Edit &gt; Undo restores it).</source>
         <translation type="unfinished"></translation>
     </message>

@@ -2,91 +2,104 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="nb_NO">
 <context>
-    <name>rotortwin::workbench::AttachedMeasurementLoader</name>
-    <message>
-        <source>%1 measured (%2)</source>
-        <translation>%1 målt (%2)</translation>
-    </message>
-    <message>
-        <source>%1: no run-up and no probe pair of this model in it</source>
-        <translation>%1: verken oppkjøring eller sondepar fra denne modellen</translation>
-    </message>
-    <message>
-        <source>%1 (%2 vectors: %3)</source>
-        <translation>%1 (%2 vektorer: %3)</translation>
-    </message>
-</context>
-<context>
     <name>AnalysisJobs</name>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="398"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="244"/>
         <source>The model has no drive (/drive: motor inertia and coupling): a time response with speed control needs one. Add it in the model file.</source>
         <translation>Modellen har ingen drivlinje (/drive: motortreghet og kobling): en tidsrespons med turtallsregulering trenger en. Legg den til i modellfilen.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="403"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="249"/>
         <source>Kp must be zero or positive (it is %1 N m s/rad).</source>
         <translation>Kp må være null eller positiv (den er %1 N m s/rad).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="407"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="253"/>
         <source>Ki must be zero or positive (it is %1 N m/rad).</source>
         <translation>Ki må være null eller positiv (den er %1 N m/rad).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="411"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="257"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="289"/>
         <source>Duration must be above 0 s (it is %1 s).</source>
         <translation>Varighet må være over 0 s (den er %1 s).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="414"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="260"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="292"/>
         <source>Sample rate must be above 0 Hz (it is %1 Hz).</source>
         <translation>Samplingsrate må være over 0 Hz (den er %1 Hz).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="418"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="264"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="296"/>
         <source>Duration times sample rate gives %1 samples; at most 2000000 are kept.</source>
         <translation>Varighet ganger samplingsrate gir %1 sampler; høyst 2000000 beholdes.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="425"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="271"/>
         <source>Ramp time must be above 0 s (it is %1 s).</source>
         <translation>Rampetid må være over 0 s (den er %1 s).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="429"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="275"/>
         <source>Ramp from and Ramp to must be zero or positive speeds.</source>
         <translation>Rampe fra og Rampe til må være null eller positive turtall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="433"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="279"/>
         <source>Reference speed must be zero or positive.</source>
         <translation>Referanseturtall må være null eller positivt.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="441"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="287"/>
+        <source>Operating speed must be zero or positive.</source>
+        <translation>Driftsturtall må være null eller positivt.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="301"/>
+        <source>Sample rate must give at least 4 samples per revolution: at %1 rpm at least %2 Hz.</source>
+        <translation>Samplingsraten må gi minst 4 sampler per omdreining: ved %1 o/min minst %2 Hz.</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="309"/>
+        <source>Crack depth must be above 0 and below 1 (a/D, it is %1).</source>
+        <translation>Sprekkdybden må være over 0 og under 1 (a/D, den er %1).</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="314"/>
+        <source>Crack at must lie on the shaft, between 0 m and %1 m (it is %2 m).</source>
+        <translation>Sprekk ved må ligge på akslingen, mellom 0 m og %1 m (den er %2 m).</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="326"/>
         <source>Unbalance response sweep</source>
         <translation>Ubalanserespons over turtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="444"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="329"/>
         <source>Time response with speed control</source>
         <translation>Tidsrespons med turtallsregulering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="447"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="332"/>
         <source>Modes at the operating speed</source>
         <translation>Moder ved driftsturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="450"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="335"/>
         <source>Campbell diagram</source>
         <translation>Campbell-diagram</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="453"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="338"/>
         <source>Critical speeds</source>
         <translation>Kritiske turtall</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="341"/>
+        <source>Time response at constant speed</source>
+        <translation>Tidsrespons ved konstant turtall</translation>
     </message>
 </context>
 <context>
@@ -848,47 +861,47 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="46"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="40"/>
         <source>%1: unit &quot;%2&quot; is not a length; map it with a scale to mm or m</source>
         <translation>%1: enheten «%2» er ikke en lengde; koble den med en skala til mm eller m</translation>
     </message>
     <message>
         <location filename="../src/workbench/LogLoader.cpp" line="103"/>
-        <source>%1 is a table of measured 1X vectors (speed, amplitude and phase per row; RotorTwin reads it with its layout "%2"), not a log of samples over time, so there is nothing to import as a log and no sample rate to enter. To see the model against it, name it in the "measurements" list of the model file and open that model, as models/rk4-two-disk-fitted.rotor.json does with its copy of the RK 4 campaign's tables. To balance with it, choose it as a vector table in Analysis &gt; Balancing.</source>
-        <translation>%1 er en tabell over målte 1X-vektorer (turtall, amplitude og fase per rad; RotorTwin leser den med oppsettet «%2»), ikke en logg med sampler over tid, så det er ingenting å importere som logg og ingen samplingsrate å skrive inn. For å se modellen mot den, før den opp i listen "measurements" i modellfilen og åpne den modellen, slik models/rk4-two-disk-fitted.rotor.json gjør med sin kopi av RK 4-kampanjens tabeller. For å balansere med den, velg den som vektortabell i Analyse &gt; Balansering.</translation>
+        <source>%1 is a table of measured 1X vectors (speed, amplitude and phase per row; RotorTwin reads it with its layout &quot;%2&quot;), not a log of samples over time, so there is nothing to import as a log and no sample rate to enter. To see the model against it, name it in the &quot;measurements&quot; list of the model file and open that model, as models/rk4-two-disk-fitted.rotor.json does with its copy of the RK 4 campaign&apos;s tables. To balance with it, choose it as a vector table in Analysis &gt; Balancing.</source>
+        <translation>%1 er en tabell over målte 1X-vektorer (turtall, amplitude og fase per rad; RotorTwin leser den med oppsettet «%2»), ikke en logg med sampler over tid, så det er ingenting å importere som logg og ingen samplingsrate å skrive inn. For å se modellen mot den, før den opp i listen &quot;measurements&quot; i modellfilen og åpne den modellen, slik models/rk4-two-disk-fitted.rotor.json gjør med sin kopi av RK 4-kampanjens tabeller. For å balansere med den, velg den som vektortabell i Analyse &gt; Balansering.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="68"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="117"/>
         <source>. Enter the sample rate in the Sample rate field above.</source>
         <translation>. Skriv inn samplingsraten i feltet Samplingsrate over.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="69"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="118"/>
         <source>. Import the file through the Import panel and enter its sample rate there.</source>
         <translation>. Importer filen i Import-panelet og skriv inn samplingsraten der.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="73"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="122"/>
         <source>. Nothing was imported; copy the file again from where it was recorded.</source>
         <translation>. Ingenting ble importert; kopier filen på nytt fra der den ble tatt opp.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="91"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="140"/>
         <source>Channel %1: the scale must be a finite, non-zero number</source>
         <translation>Kanal %1: skalaen må være et endelig tall forskjellig fra null</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="101"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="150"/>
         <source>Channel %1: the model has no probe named &quot;%2&quot;</source>
         <translation>Kanal %1: modellen har ingen probe som heter «%2»</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="104"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="153"/>
         <source>Channel %1: probe %2 is already mapped to another channel</source>
         <translation>Kanal %1: probe %2 er allerede koblet til en annen kanal</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LogLoader.cpp" line="109"/>
+        <location filename="../src/workbench/LogLoader.cpp" line="158"/>
         <source>Only one channel can be the keyphasor (%1 are)</source>
         <translation>Bare én kanal kan være keyphasor (%1 er det)</translation>
     </message>
@@ -906,139 +919,118 @@
         <translation>%1: kan ikke skrive: %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="140"/>
         <source>%1: not in log &apos;%2&apos; (left out)</source>
-        <translation>%1: finnes ikke i loggen «%2» (utelatt)</translation>
+        <translation type="vanished">%1: finnes ikke i loggen «%2» (utelatt)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="147"/>
         <source>%1: channel &apos;%2&apos; is in &apos;%3&apos;, not a length (left out)</source>
-        <translation>%1: kanalen «%2» er i «%3», ikke en lengde (utelatt)</translation>
+        <translation type="vanished">%1: kanalen «%2» er i «%3», ikke en lengde (utelatt)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="155"/>
         <source>%1: the measured vector is NaN (non-finite samples in &apos;%2&apos;; left out)</source>
-        <translation>%1: den målte vektoren er NaN (ikke-endelige sampler i «%2»; utelatt)</translation>
+        <translation type="vanished">%1: den målte vektoren er NaN (ikke-endelige sampler i «%2»; utelatt)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="212"/>
+        <location filename="../src/workbench/FaultsPageSupport.cpp" line="126"/>
         <source>every bearing</source>
         <translation>alle lagre</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="233"/>
         <source>disk %1</source>
-        <translation>skive %1</translation>
+        <translation type="vanished">skive %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="236"/>
         <source>bearing %1</source>
-        <translation>lager %1</translation>
+        <translation type="vanished">lager %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="237"/>
         <source>node %1</source>
-        <translation>node %1</translation>
+        <translation type="vanished">node %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="277"/>
         <source>unbalance</source>
-        <translation>ubalanse</translation>
+        <translation type="vanished">ubalanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="279"/>
         <source>force</source>
-        <translation>kraft</translation>
+        <translation type="vanished">kraft</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="281"/>
         <source>force and moment</source>
-        <translation>kraft og moment</translation>
+        <translation type="vanished">kraft og moment</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="293"/>
         <source>%1 g mm</source>
-        <translation>%1 g mm</translation>
+        <translation type="vanished">%1 g mm</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1169"/>
+        <location filename="../src/workbench/FaultsPageSupport.cpp" line="74"/>
         <source>The model has no probes: add the rig&apos;s probes in the Model panel (the measured vectors are compared probe by probe).</source>
         <translation>Modellen har ingen prober: legg til riggens prober i Modell-panelet (de målte vektorene sammenlignes probe for probe).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1172"/>
+        <location filename="../src/workbench/FaultsPageSupport.cpp" line="77"/>
         <source>No log loaded: import a run with probe channels and a keyphasor (File &gt; Import log).</source>
         <translation>Ingen logg er lastet: importer en kjøring med probekanaler og en keyphasor (Fil &gt; Importer logg).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1176"/>
+        <location filename="../src/workbench/FaultsPageSupport.cpp" line="81"/>
         <source>Log &apos;%1&apos; is no longer loaded.</source>
         <translation>Loggen «%1» er ikke lenger lastet.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1178"/>
+        <location filename="../src/workbench/FaultsPageSupport.cpp" line="83"/>
         <source>Log &apos;%1&apos; has no keyphasor channel: map one in the Import panel (the 1x and 2x vectors need the shaft angle).</source>
         <translation>Loggen «%1» har ingen keyphasor-kanal: koble en i Import-panelet (1x- og 2x-vektorene trenger akslingsvinkelen).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1185"/>
+        <location filename="../src/workbench/FaultsPageSupport.cpp" line="90"/>
         <source>Log &apos;%1&apos; has no channel mapped to a model probe: map the probe channels in the Import panel.</source>
         <translation>Loggen «%1» har ingen kanal koblet til en probe i modellen: koble probekanalene i Import-panelet.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1770"/>
         <source>The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 µm): the 2x fit describes noise, not a fault.</source>
-        <translation>Målt 2x (høyst %1 µm) er under 1 % av 1x (%2 µm): 2x-tilpasningen beskriver støy, ikke en feil.</translation>
+        <translation type="vanished">Målt 2x (høyst %1 µm) er under 1 % av 1x (%2 µm): 2x-tilpasningen beskriver støy, ikke en feil.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1904"/>
         <source>bearing envelope</source>
-        <translation>lager, omhyllingsspekter</translation>
+        <translation type="vanished">lager, omhyllingsspekter</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1912"/>
         <source>%1: envelope band %2-%3 Hz</source>
-        <translation>%1: omhyllingsbånd %2-%3 Hz</translation>
+        <translation type="vanished">%1: omhyllingsbånd %2-%3 Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2039"/>
         <source>No residual monitor: it compares the 1x and 2x vectors with the twin&apos;s and needs a keyphasor; the spectral and bearing rules ran at %1 rpm (%2).</source>
-        <translation>Ingen residualovervåking: den sammenligner 1x- og 2x-vektorene med tvillingens og trenger en keyphasor; spektral- og lagerreglene kjørte ved %1 o/min (%2).</translation>
+        <translation type="vanished">Ingen residualovervåking: den sammenligner 1x- og 2x-vektorene med tvillingens og trenger en keyphasor; spektral- og lagerreglene kjørte ved %1 o/min (%2).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2048"/>
         <source>Bearing defect frequencies at %1 rpm: FTF %2, BPFO %3, BPFI %4, 2x BSF %5 Hz.</source>
-        <translation>Lagerfeilfrekvenser ved %1 o/min: FTF %2, BPFO %3, BPFI %4, 2x BSF %5 Hz.</translation>
+        <translation type="vanished">Lagerfeilfrekvenser ved %1 o/min: FTF %2, BPFO %3, BPFI %4, 2x BSF %5 Hz.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2077"/>
         <source>keyphasor</source>
-        <translation>keyphasor</translation>
+        <translation type="vanished">keyphasor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2111"/>
         <source>Residual monitor: every probe and order within its threshold (the log agrees with the twin at %1 rpm).</source>
-        <translation>Residualovervåking: alle prober og ordener innenfor terskelen (loggen stemmer med tvillingen ved %1 o/min).</translation>
+        <translation type="vanished">Residualovervåking: alle prober og ordener innenfor terskelen (loggen stemmer med tvillingen ved %1 o/min).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2116"/>
         <source>twin residual</source>
-        <translation>tvillingresidual</translation>
+        <translation type="vanished">tvillingresidual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1905"/>
         <source>spectrum</source>
-        <translation>spektrum</translation>
+        <translation type="vanished">spektrum</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="1907"/>
         <source>%1: ISO 10816-1 zone %2 (%3 mm/s RMS)</source>
-        <translation>%1: ISO 10816-1 sone %2 (%3 mm/s RMS)</translation>
+        <translation type="vanished">%1: ISO 10816-1 sone %2 (%3 mm/s RMS)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultsPanel.cpp" line="2164"/>
         <source>orbit / full spectrum</source>
-        <translation>banekurve / fullt spektrum</translation>
+        <translation type="vanished">banekurve / fullt spektrum</translation>
     </message>
     <message>
         <location filename="../src/workbench/FileSpectra.cpp" line="41"/>
@@ -1066,6 +1058,99 @@
 It is shown in the Spectrum view.</source>
         <translation>Denne loggen har ingen tidsserier, bare frekvensdata (%1).
 Den vises i Spektrum-visningen.</translation>
+    </message>
+</context>
+<context>
+    <name>QPlatformTheme</name>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="14"/>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="15"/>
+        <source>Save</source>
+        <translation>Lagre</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="16"/>
+        <source>Save All</source>
+        <translation>Lagre alle</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="17"/>
+        <source>Open</source>
+        <translation>Åpne</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="18"/>
+        <source>&amp;Yes</source>
+        <translation>&amp;Ja</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="19"/>
+        <source>Yes to &amp;All</source>
+        <translation>Ja til &amp;alle</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="20"/>
+        <source>&amp;No</source>
+        <translation>&amp;Nei</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="21"/>
+        <source>N&amp;o to All</source>
+        <translation>N&amp;ei til alle</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="22"/>
+        <source>Abort</source>
+        <translation>Avbryt</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="23"/>
+        <source>Retry</source>
+        <translation>Prøv igjen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="24"/>
+        <source>Ignore</source>
+        <translation>Ignorer</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="25"/>
+        <source>Close</source>
+        <translation>Lukk</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="26"/>
+        <source>Cancel</source>
+        <translation>Avbryt</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="27"/>
+        <source>Discard</source>
+        <translation>Forkast</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="28"/>
+        <source>Help</source>
+        <translation>Hjelp</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="29"/>
+        <source>Apply</source>
+        <translation>Bruk</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="30"/>
+        <source>Reset</source>
+        <translation>Tilbakestill</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/QtStandardTexts.cpp" line="31"/>
+        <source>Restore Defaults</source>
+        <translation>Gjenopprett standardverdier</translation>
     </message>
 </context>
 <context>
@@ -1097,16 +1182,21 @@ Den vises i Spektrum-visningen.</translation>
     </message>
     <message>
         <location filename="../src/workbench/RunNaming.cpp" line="21"/>
+        <source>Constant-speed response</source>
+        <translation>Respons ved konstant turtall</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/RunNaming.cpp" line="23"/>
         <source>Modes</source>
         <translation>Egenmoder</translation>
     </message>
     <message>
-        <location filename="../src/workbench/RunNaming.cpp" line="23"/>
+        <location filename="../src/workbench/RunNaming.cpp" line="25"/>
         <source>Campbell</source>
         <translation>Campbell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/RunNaming.cpp" line="25"/>
+        <location filename="../src/workbench/RunNaming.cpp" line="27"/>
         <source>Critical speeds</source>
         <translation>Kritiske turtall</translation>
     </message>
@@ -1227,12 +1317,12 @@ Den vises i Spektrum-visningen.</translation>
         <translation>Turtall [o/min]</translation>
     </message>
     <message>
-        <location filename="../src/views/BodeView.cpp" line="49"/>
+        <location filename="../src/views/BodeView.cpp" line="58"/>
         <source>Amplitude [%1 0-pk]</source>
         <translation>Amplitude [%1 0-pk]</translation>
     </message>
     <message>
-        <location filename="../src/views/BodeView.cpp" line="50"/>
+        <location filename="../src/views/BodeView.cpp" line="59"/>
         <source>Phase lag [deg]</source>
         <translation>Faseforsinkelse [grader]</translation>
     </message>
@@ -1460,7 +1550,7 @@ Den vises i Spektrum-visningen.</translation>
         <translation>Amplitude [%1 0-pk]</translation>
     </message>
     <message>
-        <location filename="../src/views/PolarView.cpp" line="67"/>
+        <location filename="../src/views/PolarView.cpp" line="70"/>
         <source> speed</source>
         <translation> turtall</translation>
     </message>
@@ -1484,78 +1574,94 @@ Den vises i Spektrum-visningen.</translation>
     </message>
 </context>
 <context>
+    <name>rotortwin::views::ShaftFrameRenderer</name>
+    <message>
+        <location filename="../src/views/ShaftFrameRenderer.cpp" line="66"/>
+        <location filename="../src/views/ShaftFrameRenderer.cpp" line="106"/>
+        <source>The 3D view could not be drawn: no OpenGL on this display</source>
+        <translation>3D-visningen kunne ikke tegnes: ingen OpenGL på denne skjermen</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ShaftFrameRenderer.cpp" line="102"/>
+        <source>The 3D view could not be drawn at %1 x %2 pixels: the OpenGL driver did not return the image (tried twice)</source>
+        <translation>3D-visningen kunne ikke tegnes med %1 x %2 piksler: OpenGL-driveren leverte ikke bildet (prøvd to ganger)</translation>
+    </message>
+</context>
+<context>
     <name>rotortwin::views::ShaftView</name>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="75"/>
-        <location filename="../src/views/ShaftView.cpp" line="377"/>
+        <location filename="../src/views/ShaftView.cpp" line="33"/>
+        <location filename="../src/views/ShaftView.cpp" line="246"/>
         <source>Play</source>
         <translation>Spill av</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="83"/>
+        <location filename="../src/views/ShaftView.cpp" line="41"/>
         <source>Playback speed: cycles per second (harmonic) or recorded seconds per second (time)</source>
         <translation>Avspillingshastighet: perioder per sekund (harmonisk) eller innspilte sekunder per sekund (tid)</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="90"/>
+        <location filename="../src/views/ShaftView.cpp" line="48"/>
         <source>Amplitude scale: drawn displacement / true displacement</source>
         <translation>Amplitudeskala: tegnet forskyvning / virkelig forskyvning</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="99"/>
+        <location filename="../src/views/ShaftView.cpp" line="57"/>
         <source>Orbit trails</source>
         <translation>Banekurvespor</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="103"/>
+        <location filename="../src/views/ShaftView.cpp" line="61"/>
         <source>Reset view</source>
         <translation>Tilbakestill visning</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="110"/>
+        <location filename="../src/views/ShaftView.cpp" line="69"/>
         <source>Speed</source>
         <translation>Hastighet</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="112"/>
+        <location filename="../src/views/ShaftView.cpp" line="71"/>
         <source>Scale</source>
         <translation>Skala</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="284"/>
+        <location filename="../src/views/ShaftView.cpp" line="218"/>
         <source>The 3D view has no image to export (no OpenGL context?)</source>
         <translation>3D-visningen har ikke noe bilde å eksportere (ingen OpenGL-kontekst?)</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="285"/>
+        <location filename="../src/views/ShaftView.cpp" line="219"/>
         <source>Cannot write %1: %2</source>
         <translation>Kan ikke skrive %1: %2</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="329"/>
+        <location filename="../src/views/ShaftView.cpp" line="229"/>
         <source>   phase %1°</source>
         <translation>   fase %1°</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="360"/>
+        <location filename="../src/views/ShaftView.cpp" line="234"/>
         <source>   t = %1 s</source>
         <translation>   t = %1 s</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="363"/>
+        <location filename="../src/views/ShaftView.cpp" line="237"/>
         <source>   scale x%1</source>
         <translation>   skala x%1</translation>
     </message>
     <message>
-        <location filename="../src/views/ShaftView.cpp" line="377"/>
+        <location filename="../src/views/ShaftView.cpp" line="246"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
+        <location filename="../src/views/ShaftRenderBackend.cpp" line="59"/>
         <source>%1 is not the 3D view&apos;s module</source>
         <translation>%1 er ikke 3D-visningens modul</translation>
     </message>
     <message>
+        <location filename="../src/views/ShaftRenderBackend.cpp" line="63"/>
         <source>The 3D view cannot be shown: its module (VTK) was not found or did not load (%1).</source>
         <translation>3D-visningen kan ikke vises: modulen (VTK) ble ikke funnet eller kunne ikke lastes (%1).</translation>
     </message>
@@ -1564,33 +1670,33 @@ Den vises i Spektrum-visningen.</translation>
     <name>rotortwin::views::SpectrumView</name>
     <message>
         <location filename="../src/views/SpectrumView.cpp" line="33"/>
-        <location filename="../src/views/SpectrumView.cpp" line="133"/>
+        <location filename="../src/views/SpectrumView.cpp" line="134"/>
         <source>Frequency [Hz]</source>
         <translation>Frekvens [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="115"/>
+        <location filename="../src/views/SpectrumView.cpp" line="116"/>
         <source>Level [dB re 1 %1]</source>
         <translation>Nivå [dB re 1 %1]</translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="116"/>
+        <location filename="../src/views/SpectrumView.cpp" line="117"/>
         <source>Amplitude [%1 0-pk]</source>
         <translation>Amplitude [%1 0-pk]</translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="132"/>
+        <location filename="../src/views/SpectrumView.cpp" line="133"/>
         <source>Frequency [Hz] (negative: backward whirl, positive: forward)</source>
         <translation>Frekvens [Hz] (negativ: motløpende virvling, positiv: medløpende)</translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="197"/>
-        <location filename="../src/views/SpectrumView.cpp" line="206"/>
+        <location filename="../src/views/SpectrumView.cpp" line="201"/>
+        <location filename="../src/views/SpectrumView.cpp" line="210"/>
         <source>%1x</source>
         <translation>%1x</translation>
     </message>
     <message>
-        <location filename="../src/views/SpectrumView.cpp" line="299"/>
+        <location filename="../src/views/SpectrumView.cpp" line="358"/>
         <source>Log amplitude</source>
         <translation>Logaritmisk amplitude</translation>
     </message>
@@ -1611,6 +1717,24 @@ Den vises i Spektrum-visningen.</translation>
         <location filename="../src/views/StripChartView.cpp" line="66"/>
         <source>%1 threshold</source>
         <translation>%1 terskel</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::ThreadedShaftView</name>
+    <message>
+        <location filename="../src/views/ThreadedShaftView.cpp" line="71"/>
+        <source>Left drag: turn; wheel: zoom; double-click: reset the view</source>
+        <translation>Dra med venstre knapp: drei; hjul: zoom; dobbeltklikk: tilbakestill visningen</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ThreadedShaftView.cpp" line="162"/>
+        <source>   scale x%1</source>
+        <translation>   skala x%1</translation>
+    </message>
+    <message>
+        <location filename="../src/views/ThreadedShaftView.cpp" line="432"/>
+        <source>Preparing the 3D view: its first OpenGL render runs on a thread of its own (about a second with software OpenGL); the session goes on meanwhile.</source>
+        <translation>Klargjør 3D-visningen: den første OpenGL-tegningen kjører i en egen tråd (omtrent ett sekund med programvare-OpenGL); økten fortsetter imens.</translation>
     </message>
 </context>
 <context>
@@ -1650,7 +1774,7 @@ Den vises i Spektrum-visningen.</translation>
     <message>
         <location filename="../src/views/TimeTraceView.cpp" line="113"/>
         <source>Speed</source>
-        <translation>Turtall</translation>
+        <translation>Hastighet</translation>
     </message>
     <message>
         <location filename="../src/views/TimeTraceView.cpp" line="115"/>
@@ -1674,6 +1798,21 @@ Den vises i Spektrum-visningen.</translation>
     <message>
         <source> [see legend]</source>
         <translation type="vanished"> [se tegnforklaring]</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::views::TornadoView</name>
+    <message>
+        <location filename="../src/views/TornadoView.cpp" line="51"/>
+        <location filename="../src/views/TornadoView.cpp" line="109"/>
+        <source>low</source>
+        <translation>lav</translation>
+    </message>
+    <message>
+        <location filename="../src/views/TornadoView.cpp" line="52"/>
+        <location filename="../src/views/TornadoView.cpp" line="110"/>
+        <source>high</source>
+        <translation>høy</translation>
     </message>
 </context>
 <context>
@@ -1806,6 +1945,24 @@ Den vises i Spektrum-visningen.</translation>
         <location filename="../src/workbench/BalancingJob.cpp" line="107"/>
         <source>Trial weights left on are part of the correction: do not take them off.</source>
         <translation>Prøvevekter som blir sittende er en del av korreksjonen: ikke ta dem av.</translation>
+    </message>
+</context>
+<context>
+    <name>rotortwin::workbench::AttachedMeasurementLoader</name>
+    <message>
+        <location filename="../src/workbench/AttachedMeasurements.cpp" line="85"/>
+        <source>%1 measured (%2)</source>
+        <translation>%1 målt (%2)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AttachedMeasurements.cpp" line="102"/>
+        <source>%1: no run-up and no probe pair of this model in it</source>
+        <translation>%1: verken oppkjøring eller sondepar fra denne modellen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/AttachedMeasurements.cpp" line="106"/>
+        <source>%1 (%2 vectors: %3)</source>
+        <translation>%1 (%2 vektorer: %3)</translation>
     </message>
 </context>
 <context>
@@ -2319,67 +2476,67 @@ Den vises i Spektrum-visningen.</translation>
 <context>
     <name>rotortwin::workbench::ComparePanel</name>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="78"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="70"/>
         <source>Probe</source>
         <translation>Probe</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="79"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="71"/>
         <source>Measured 1x [%1 pk]</source>
         <translation>Målt 1x [%1 pk]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="80"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="72"/>
         <source>Model 1x [%1 pk]</source>
         <translation>Modell 1x [%1 pk]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="81"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="73"/>
         <source>Error [%]</source>
         <translation>Feil [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="82"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="74"/>
         <source>χ = X_true/X_model</source>
         <translation>χ = X_sann/X_modell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="83"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="75"/>
         <source>Measured lag [°]</source>
         <translation>Målt faseforsinkelse [°]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="84"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="76"/>
         <source>Model lag [°]</source>
         <translation>Modellens faseforsinkelse [°]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="85"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="77"/>
         <source>Δ phase [°]</source>
         <translation>Δ fase [°]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="93"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="85"/>
         <source>Import a log with a keyphasor and probe channels to compare.</source>
         <translation>Importer en logg med keyphasor og probekanaler for å sammenligne.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="124"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="116"/>
         <source>Model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="129"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="121"/>
         <source>%1 at %2 rpm (%3 revolutions) against the model at the same speed</source>
         <translation>%1 ved %2 o/min (%3 omdreininger) mot modellen ved samme turtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="156"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="148"/>
         <source>Residual: model - measured, 1x amplitude [%]</source>
         <translation>Residual: modell - målt, 1x amplitude [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ComparePanel.cpp" line="157"/>
+        <location filename="../src/workbench/ComparePanel.cpp" line="149"/>
         <source>error %</source>
         <translation>feil %</translation>
     </message>
@@ -2628,153 +2785,153 @@ Den vises i Spektrum-visningen.</translation>
 <context>
     <name>rotortwin::workbench::FaultIdentificationPage</name>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="44"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="35"/>
         <source>disk %1</source>
         <translation>skive %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="47"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="38"/>
         <source>bearing %1</source>
         <translation>lager %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="48"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="39"/>
         <source>node %1</source>
         <translation>node %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="87"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="47"/>
         <source>unbalance</source>
         <translation>ubalanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="89"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="49"/>
         <source>force</source>
         <translation>kraft</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="91"/>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="216"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="51"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="116"/>
         <source>force and moment</source>
         <translation>kraft og moment</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="103"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="63"/>
         <source>%1 g mm</source>
         <translation>%1 g mm</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="157"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="201"/>
         <source>The measured 2x (at most %1 µm) is below 1 % of the 1x (%2 µm): the 2x fit describes noise, not a fault.</source>
         <translation>Målt 2x (høyst %1 µm) er under 1 % av 1x (%2 µm): 2x-tilpasningen beskriver støy, ikke en feil.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="194"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="94"/>
         <source>1x as an unbalance</source>
         <translation>1x som ubalanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="195"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="95"/>
         <source>2x as</source>
         <translation>2x som</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="197"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="97"/>
         <source>Monte Carlo baseline (thesis), samples per node:</source>
         <translation>Monte Carlo-referanse (avhandlingen), trekk per node:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="199"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="99"/>
         <source>&amp;Identify</source>
         <translation>&amp;Identifiser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="215"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="115"/>
         <source>force (e.g. misalignment)</source>
         <translation>kraft (f.eks. feilinnretting)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="274"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="175"/>
         <source>Check 1x, 2x or both.</source>
         <translation>Kryss av for 1x, 2x eller begge.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="280"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="181"/>
         <source>fault identification</source>
         <translation>feilidentifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="299"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="220"/>
         <source>Order</source>
         <translation>Orden</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="300"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="221"/>
         <source>Method</source>
         <translation>Metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="301"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="222"/>
         <source>Load</source>
         <translation>Last</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="302"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="223"/>
         <source>Best z [mm]</source>
         <translation>Beste z [mm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="303"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="224"/>
         <source>At</source>
         <translation>Ved</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="304"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="225"/>
         <source>Magnitude</source>
         <translation>Størrelse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="305"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="226"/>
         <source>Angle / phase [deg]</source>
         <translation>Vinkel / fase [grader]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="306"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="227"/>
         <source>Relative residual</source>
         <translation>Relativ residual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="307"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="228"/>
         <source>Equations / evaluations</source>
         <translation>Ligninger / evalueringer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="309"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="230"/>
         <source>Residual map at %1 rpm (%2)</source>
         <translation>Residualkart ved %1 o/min (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="322"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="243"/>
         <source>Monte Carlo (thesis)</source>
         <translation>Monte Carlo (avhandlingen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="322"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="243"/>
         <source>least squares</source>
         <translation>minste kvadraters metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="337"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="258"/>
         <source>%1x Monte Carlo (thesis)</source>
         <translation>%1x Monte Carlo (avhandlingen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="338"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="259"/>
         <source>%1x least squares (%2)</source>
         <translation>%1x minste kvadrater (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="347"/>
+        <location filename="../src/workbench/FaultIdentificationPage.cpp" line="268"/>
         <source> MC</source>
         <translation> MC</translation>
     </message>
@@ -3031,7 +3188,7 @@ Den vises i Spektrum-visningen.</translation>
 <context>
     <name>rotortwin::workbench::JobRunner</name>
     <message>
-        <location filename="../src/workbench/JobRunner.cpp" line="95"/>
+        <location filename="../src/workbench/JobRunner.cpp" line="101"/>
         <source>Cancel</source>
         <translation>Avbryt</translation>
     </message>
@@ -3039,163 +3196,163 @@ Den vises i Spektrum-visningen.</translation>
 <context>
     <name>rotortwin::workbench::LivePanel</name>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="264"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="258"/>
         <source>Replay of a log</source>
         <translation>Avspilling av en logg</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="265"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="259"/>
         <source>MQTT stream</source>
         <translation>MQTT-strøm</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="266"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="260"/>
         <source>Sound card input</source>
         <translation>Lydkortinngang</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="267"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="261"/>
         <source>Source:</source>
         <translation>Kilde:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="268"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="262"/>
         <source>From:</source>
         <translation>Fra:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="269"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="263"/>
         <source>Record:</source>
         <translation>Opptak:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="270"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="264"/>
         <source>Estimated unbalance</source>
         <translation>Estimert ubalanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="271"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="265"/>
         <source>Events</source>
         <translation>Hendelser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="272"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="266"/>
         <source>Browse...</source>
         <translation>Bla gjennom...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="273"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="267"/>
         <source> x real time</source>
         <translation> x sanntid</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="274"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="268"/>
         <source>Any log RotorTwin reads (CSV, MAT, LVM, UFF, WAV)</source>
         <translation>Enhver logg RotorTwin leser (CSV, MAT, LVM, UFF, WAV)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="276"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="270"/>
         <source>mqtt://HOST:PORT/TOPIC; blocks as described in docs/live-streaming.md</source>
         <translation>mqtt://VERT:PORT/EMNE; blokker som beskrevet i docs/live-streaming.md</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="277"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="271"/>
         <source> mm per full scale</source>
         <translation> mm per fullt utslag</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="279"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="273"/>
         <source>Channel 1 is the keyphasor; channels 2 and up are probes of this sensitivity</source>
         <translation>Kanal 1 er keyphasor; kanal 2 og oppover er prober med denne følsomheten</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="280"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="274"/>
         <source>to file</source>
         <translation>til fil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="281"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="275"/>
         <source>learn healthy run for </source>
         <translation>lær frisk drift i </translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="282"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="276"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="283"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="277"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="284"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="278"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="285"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="279"/>
         <source>Holds the display; the session goes on and is still recorded</source>
         <translation>Holder visningen; økten fortsetter og tas fortsatt opp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="286"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="280"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="287"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="281"/>
         <source>Time traces</source>
         <translation>Tidsforløp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="287"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="281"/>
         <source>Orbits</source>
         <translation>Baner</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="287"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="281"/>
         <source>Spectrum</source>
         <translation>Spektrum</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="287"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="281"/>
         <source>Waterfall</source>
         <translation>Fossefallsdiagram</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="288"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="282"/>
         <source>Bode</source>
         <translation>Bode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="288"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="282"/>
         <source>Residuals</source>
-        <translation>Avvik</translation>
+        <translation>Residualer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="288"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="282"/>
         <source>3D shaft</source>
-        <translation>3D-aksel</translation>
+        <translation>3D-aksling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="288"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="282"/>
         <source>Findings</source>
         <translation>Funn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="292"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="286"/>
         <source>Not running</source>
         <translation>Kjører ikke</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="314"/>
-        <location filename="../src/workbench/LivePanel.cpp" line="426"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="308"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="412"/>
         <source>No sound input device was found on this computer.</source>
         <translation>Ingen lydinngang ble funnet på denne datamaskinen.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../src/workbench/LivePanel.cpp" line="316"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="310"/>
         <source>%n sound input(s) found.</source>
         <translation>
             <numerusform>%n lydinngang funnet.</numerusform>
@@ -3203,27 +3360,27 @@ Den vises i Spektrum-visningen.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="379"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="373"/>
         <source>Name the file to record to, or untick Record.</source>
         <translation>Oppgi filen det skal tas opp til, eller fjern haken for opptak.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="392"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="386"/>
         <source>Name the log to replay.</source>
         <translation>Oppgi loggen som skal spilles av.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="469"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="456"/>
         <source>Starting...</source>
         <translation>Starter...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="530"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="518"/>
         <source>(not estimated yet)</source>
         <translation>(ikke estimert ennå)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LivePanel.cpp" line="542"/>
+        <location filename="../src/workbench/LivePanel.cpp" line="540"/>
         <source>Stopped: %1</source>
         <translation>Stoppet: %1</translation>
     </message>
@@ -3231,107 +3388,108 @@ Den vises i Spektrum-visningen.</translation>
 <context>
     <name>rotortwin::workbench::LiveSessionWorker</name>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="209"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="229"/>
         <source>%1 rpm, %2 revolutions, %3 blocks (%4 lost, %5 late), %6 stall(s)</source>
         <translation>%1 o/min, %2 omdreininger, %3 blokker (%4 tapt, %5 forsinket), %6 stopp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="220"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="240"/>
         <source>Displacement</source>
         <translation>Forskyvning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="238"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="258"/>
         <source>Waiting for samples</source>
         <translation>Venter på sampler</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="294"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="314"/>
         <source>Time [s]</source>
         <translation>Tid [s]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="327"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="347"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="355"/>
         <source>%1 twin</source>
         <translation>%1 tvilling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="330"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="358"/>
         <source>1X residual |measured - twin|</source>
         <translation>1X-avvik |målt - tvilling|</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="332"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="360"/>
         <source>Waiting for revolutions</source>
         <translation>Venter på omdreininger</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="386"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="415"/>
         <source>1X deflection at %1 rpm: measured at the probes, estimated at the disks and bearings, linear between</source>
         <translation>1X-utbøyning ved %1 o/min: målt ved probene, estimert ved skivene og lagrene, lineært mellom</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="389"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="418"/>
         <source>1X deflection at %1 rpm measured at the probes, linear between</source>
         <translation>1X-utbøyning ved %1 o/min målt ved probene, lineært mellom</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="431"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="460"/>
         <source>Building the tracking twin...</source>
         <translation>Bygger følgetvillingen...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="439"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="478"/>
         <source>Tracking twin ready: it learns the healthy run for the first %1 s</source>
         <translation>Følgetvillingen er klar: den lærer frisk drift de første %1 s</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="444"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="471"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="481"/>
         <source>no tracking twin (%1)</source>
         <translation>ingen følgetvilling (%1)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="453"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="494"/>
         <source>Source: %1</source>
         <translation>Kilde: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="455"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="496"/>
         <source>Recording to %1</source>
         <translation>Tar opp til %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="463"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="504"/>
         <source>The session could not start: %1</source>
         <translation>Økten kunne ikke starte: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="480"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="521"/>
         <source>Recording stopped: %1</source>
         <translation>Opptaket stoppet: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="525"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="596"/>
         <source>Channel %1 is neither the keyphasor nor a displacement probe: shown nowhere</source>
         <translation>Kanal %1 er verken keyphasor eller forskyvningsprobe: vises ikke</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="622"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="679"/>
         <source>%1: %2 g mm at %3 deg (std %4 g mm)</source>
         <translation>%1: %2 g mm ved %3 grader (std.avvik %4 g mm)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="630"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="687"/>
         <source>%1 s: %2 at %3 (onset %4 s): %5</source>
         <translation>%1 s: %2 ved %3 (start %4 s): %5</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="642"/>
         <source>tracking twin: %1</source>
-        <translation>følgetvilling: %1</translation>
+        <translation type="vanished">følgetvilling: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LiveSessionWorker.cpp" line="655"/>
+        <location filename="../src/workbench/LiveSessionWorker.cpp" line="708"/>
         <source>Block at %1 s not processed: %2</source>
         <translation>Blokken ved %1 s ble ikke behandlet: %2</translation>
     </message>
@@ -3339,229 +3497,229 @@ Den vises i Spektrum-visningen.</translation>
 <context>
     <name>rotortwin::workbench::LoadCasePage</name>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="41"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="42"/>
         <source>both bearings, kxx and kyy (k1 = k2)</source>
         <translation>begge lagre, kxx og kyy (k1 = k2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="42"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="43"/>
         <source>bearing 1 (index 0) kxx</source>
         <translation>lager 1 (indeks 0) kxx</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="43"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="44"/>
         <source>bearing 2 (index 1) kxx</source>
         <translation>lager 2 (indeks 1) kxx</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="44"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="45"/>
         <source>bearing 1 (index 0) kyy</source>
         <translation>lager 1 (indeks 0) kyy</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="45"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="46"/>
         <source>bearing 2 (index 1) kyy</source>
         <translation>lager 2 (indeks 1) kyy</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="70"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="64"/>
         <source>&amp;Run study</source>
         <translation>&amp;Kjør studie</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="71"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="65"/>
         <source>Export CSV...</source>
         <translation>Eksporter CSV...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="89"/>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="396"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="83"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="374"/>
         <source>Case</source>
         <translation>Tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="89"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="83"/>
         <source>Parameter paths (comma-separated, scaled together)</source>
         <translation>Parameterstier (kommaseparert, skaleres sammen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="89"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="83"/>
         <source>Description</source>
         <translation>Beskrivelse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="96"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="90"/>
         <source>Checked cases are run; every path of a case is multiplied by the same increment</source>
         <translation>Avkryssede tilfeller kjøres; hver sti i et tilfelle multipliseres med samme trinnfaktor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="100"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="94"/>
         <source>Any model parameter path, e.g. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</source>
         <translation>Hvilken som helst parametersti i modellen, f.eks. bearings/0/kxx_n_per_m, disks/*/mass_kg, materials/0/youngs_modulus_pa</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="102"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="96"/>
         <source>Add case</source>
         <translation>Legg til tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="103"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="97"/>
         <source>Remove case</source>
         <translation>Fjern tilfelle</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="104"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="98"/>
         <source>Thesis LC1–LC5</source>
         <translation>Avhandlingens LC1–LC5</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="105"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="99"/>
         <source>Factors on the nominal value, separated by commas</source>
         <translation>Faktorer på nominell verdi, atskilt med komma</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="106"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="100"/>
         <source>Selected log (1x at its measured speed)</source>
         <translation>Valgt logg (1x ved målt turtall)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="107"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="101"/>
         <source>Thesis digest, 20 Hz run (1200 rpm)</source>
         <translation>Avhandlingssammendraget, 20 Hz-kjøring (1200 o/min)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="108"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="102"/>
         <source>None (amplitudes only, at the speed below)</source>
         <translation>Ingen (bare amplituder, ved turtallet nedenfor)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="111"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="105"/>
         <source> rpm</source>
         <translation> o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="114"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="108"/>
         <source>largest change (any probe)</source>
         <translation>største endring (hvilken som helst probe)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="125"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="119"/>
         <source>Increments:</source>
         <translation>Trinnfaktorer:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="126"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="120"/>
         <source>Measured run:</source>
         <translation>Målt kjøring:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="127"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="121"/>
         <source>Speed:</source>
         <translation>Turtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="132"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="126"/>
         <source>Tornado for:</source>
         <translation>Tornadodiagram for:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="160"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="154"/>
         <source>Case %1</source>
         <translation>Tilfelle %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="176"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="170"/>
         <source>Export load-case table</source>
         <translation>Eksporter lasttilfelletabell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="176"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="170"/>
         <source>CSV table (*.csv)</source>
         <translation>CSV-tabell (*.csv)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="185"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="179"/>
         <source>Table written to %1.</source>
         <translation>Tabellen er skrevet til %1.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="273"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="267"/>
         <source>Case &apos;%1&apos; has no parameter path.</source>
         <translation>Tilfellet «%1» har ingen parametersti.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="280"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="274"/>
         <source>No load case is checked.</source>
         <translation>Ingen lasttilfeller er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="290"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="284"/>
         <source>Increment &apos;%1&apos; is not a positive number.</source>
         <translation>Trinnfaktoren «%1» er ikke et positivt tall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="297"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="291"/>
         <source>No increment given (e.g. 1.05, 1.10, ... 1.30).</source>
         <translation>Ingen trinnfaktor oppgitt (f.eks. 1.05, 1.10, ... 1.30).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="311"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="305"/>
         <source>The model has no probes: the study reports the 1x amplitude at each probe (add probes in the Model panel).</source>
         <translation>Modellen har ingen prober: studien rapporterer 1x-amplituden ved hver probe (legg til prober i Modell-panelet).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="315"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="309"/>
         <source>The model has no unbalance: the study scales the model&apos;s unbalance response (add one in the Model panel).</source>
         <translation>Modellen har ingen ubalanse: studien skalerer modellens ubalanserespons (legg til en i Modell-panelet).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="348"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="342"/>
         <source>load-case study</source>
         <translation>lasttilfellestudie</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="396"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="374"/>
         <source>Factor</source>
         <translation>Faktor</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="400"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="378"/>
         <source>%1 [µm]</source>
         <translation>%1 [µm]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="402"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="380"/>
         <source>%1 error [%]</source>
         <translation>%1 feil [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="412"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="390"/>
         <source>baseline</source>
         <translation>referanse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="457"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="435"/>
         <source>Change of 1x amplitude</source>
         <translation>Endring i 1x-amplitude</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="458"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="436"/>
         <source>Sensitivity at %1 rpm (probe with the largest change)</source>
         <translation>Følsomhet ved %1 o/min (proben med størst endring)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="460"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="438"/>
         <source>Sensitivity at %1 rpm, probe %2</source>
         <translation>Følsomhet ved %1 o/min, probe %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="496"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="474"/>
         <source>No load-case result to export: run the study first.</source>
         <translation>Ingen lasttilfelleresultater å eksportere: kjør studien først.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="503"/>
-        <location filename="../src/workbench/LoadCasePage.cpp" line="510"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="481"/>
+        <location filename="../src/workbench/LoadCasePage.cpp" line="488"/>
         <source>Cannot write %1: %2</source>
         <translation>Kan ikke skrive %1: %2</translation>
     </message>
@@ -3569,10 +3727,12 @@ Den vises i Spektrum-visningen.</translation>
 <context>
     <name>rotortwin::workbench::MainWindow</name>
     <message>
+        <location filename="../src/workbench/ModelViewData.cpp" line="94"/>
         <source>%1 model + runout (live)</source>
         <translation>%1 modell + kast (direkte)</translation>
     </message>
     <message numerus="yes">
+        <location filename="../src/workbench/ModelViewData.cpp" line="185"/>
         <source>%1/%2 measured 1x at %3 rpm (%4, %n acquisition(s))</source>
         <translation>
             <numerusform>%1/%2 målt 1x ved %3 o/min (%4, %n opptak)</numerusform>
@@ -3580,560 +3740,567 @@ Den vises i Spektrum-visningen.</translation>
         </translation>
     </message>
     <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1313"/>
         <source>Measurement not shown: %1</source>
         <translation>Måling ikke vist: %1</translation>
     </message>
     <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1319"/>
         <source>Measured beside the model: %1</source>
         <translation>Målt ved siden av modellen: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="733"/>
         <source>Balancing</source>
         <translation>Balansering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="765"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
         <source>&amp;Balancing...</source>
         <translation>&amp;Balansering...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="382"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="404"/>
         <source>&lt;model as opened&gt;</source>
         <translation>&lt;modellen som åpnet&gt;</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="692"/>
+        <location filename="../src/workbench/AnalysisReactions.cpp" line="37"/>
         <source>Live</source>
         <translation>Direkte</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="708"/>
+        <location filename="../src/workbench/MenuReactions.cpp" line="76"/>
         <source>About RotorTwin</source>
         <translation>Om RotorTwin</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="709"/>
+        <location filename="../src/workbench/MenuReactions.cpp" line="77"/>
         <source>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital-twin workbench for rotor test rigs (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</source>
         <translation>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital tvilling-arbeidsbenk for rotorrigger (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="735"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="719"/>
         <source>&amp;File</source>
         <translation>&amp;Fil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="736"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="720"/>
         <source>&amp;Edit</source>
         <translation>R&amp;ediger</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="721"/>
         <source>&amp;View</source>
         <translation>&amp;Vis</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="722"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="739"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="723"/>
         <source>&amp;Help</source>
         <translation>&amp;Hjelp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="740"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="724"/>
         <source>Open &amp;recent</source>
         <translation>Åpne &amp;nylige</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
         <source>Time traces</source>
         <translation>Tidsforløp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1830"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1353"/>
         <source>Orbits</source>
         <translation>Baner</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1831"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1354"/>
         <source>Spectrum</source>
         <translation>Spektrum</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1829"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1352"/>
         <source>Bode</source>
         <translation>Bode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
         <source>Polar</source>
         <translation>Polar</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1832"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1355"/>
         <source>Campbell</source>
         <translation>Campbell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
         <source>Waterfall</source>
         <translation>Fossefallsdiagram</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
         <source>Mode shapes</source>
         <translation>Svingeformer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
         <source>3D shaft</source>
         <translation>3D-aksling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
         <source>Import</source>
         <translation>Import</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
         <source>Modal identification</source>
         <translation>Modalidentifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
         <source>Simulation</source>
         <translation>Simulering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
         <source>Compare</source>
         <translation>Sammenligning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
         <source>History</source>
         <translation>Historikk</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="733"/>
         <source>Faults</source>
         <translation>Feilstudier</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
         <source>&amp;Open model...</source>
         <translation>Åpne &amp;modell...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
         <source>&amp;Open project or model...</source>
         <translation>&amp;Åpne prosjekt eller modell...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="755"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="739"/>
         <source>&amp;Import log...</source>
         <translation>&amp;Importer logg...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="756"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="740"/>
         <source>&amp;Save project</source>
         <translation>&amp;Lagre prosjekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="757"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
         <source>Save project &amp;as...</source>
         <translation>Lagre prosjekt &amp;som...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="758"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
         <source>Export &amp;report (HTML/PDF)...</source>
         <translation>Eksporter &amp;rapport (HTML/PDF)...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="759"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
         <source>&amp;Export current view (PNG/SVG/CSV)...</source>
         <translation>&amp;Eksporter gjeldende visning (PNG/SVG/CSV)...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="760"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="744"/>
         <source>&amp;Quit</source>
         <translation>&amp;Avslutt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="761"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="745"/>
         <source>&amp;Settings...</source>
         <translation>&amp;Innstillinger...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="762"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
         <source>&amp;Run analysis</source>
         <translation>&amp;Kjør analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="763"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
         <source>&amp;Cancel analysis</source>
         <translation>&amp;Avbryt analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="764"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
         <source>&amp;Fault studies...</source>
         <translation>&amp;Feilstudier...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="766"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="750"/>
         <source>&amp;Live...</source>
         <translation>&amp;Direkte...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="767"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="751"/>
         <source>&amp;About RotorTwin</source>
         <translation>&amp;Om RotorTwin</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="778"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="762"/>
         <source>Show %1</source>
         <translation>Vis %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="782"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="766"/>
         <source>Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m</source>
         <translation>Enheter: forskyvning %1 pk, turtall o/min, frekvens Hz, stivhet N/m, demping N s/m</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="800"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="784"/>
         <source>untitled</source>
         <translation>uten navn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="805"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="789"/>
         <source>Model: %1, L = %2 m, %3 disks, %4 bearings, %5 probes</source>
         <translation>Modell: %1, L = %2 m, %3 skiver, %4 lagre, %5 prober</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="854"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="166"/>
         <source>Opening %1 ...</source>
         <translation>Åpner %1 ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="860"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="168"/>
         <source>Opening %1 was cancelled; the model shown is unchanged.</source>
         <translation>Åpningen av %1 ble avbrutt; modellen som vises er uendret.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="862"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="169"/>
         <source>Cannot open model</source>
         <translation>Kan ikke åpne modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="912"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="186"/>
         <source>Opening %1 and its logs ...</source>
         <translation>Åpner %1 og loggene ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="918"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="188"/>
         <source>Opening %1 was cancelled; the project shown is unchanged.</source>
         <translation>Åpningen av %1 ble avbrutt; prosjektet som vises er uendret.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="934"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="203"/>
         <source>Logs not loaded: %1</source>
         <translation>Logger som ikke ble lastet: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="954"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="220"/>
         <source>Saving %1 ...</source>
         <translation>Lagrer %1 ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="963"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="226"/>
         <source>Saving was cancelled; %1 is as it was before.</source>
         <translation>Lagringen ble avbrutt; %1 er som før.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="992"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="833"/>
         <source>Reading %1</source>
         <translation>Leser %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="998"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="839"/>
         <source>Cancel</source>
         <translation>Avbryt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1021"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="862"/>
         <source>Reading %1 was cancelled; nothing was imported.</source>
         <translation>Lesingen av %1 ble avbrutt; ingenting ble importert.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1100"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="941"/>
         <source>Reading the autosaved project ...</source>
         <translation>Leser det autolagrede prosjektet ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1107"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="948"/>
         <source>Recovery cancelled; it is offered again at the next start</source>
         <translation>Gjenopprettingen ble avbrutt; den tilbys igjen ved neste oppstart</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1129"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="970"/>
         <source>Logs not found: %1</source>
         <translation>Fant ikke logger: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1138"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="979"/>
         <source>Recovered the autosaved project; %1 was not opened over it</source>
         <translation>Det autolagrede prosjektet ble gjenopprettet; %1 ble ikke åpnet over det</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1229"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1071"/>
         <source>3D view: %1</source>
         <translation>3D-visning: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1341"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1191"/>
         <source>No log yet: File &gt; Import log... (Ctrl+I), or drop a file here.</source>
         <translation>Ingen logg ennå: Fil &gt; Importer logg... (Ctrl+I), eller slipp en fil her.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1868"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="69"/>
         <source>PNG image (*.png);;SVG image (*.svg);;PDF document (*.pdf);;CSV data (*.csv)</source>
         <translation>PNG-bilde (*.png);;SVG-bilde (*.svg);;PDF-dokument (*.pdf);;CSV-data (*.csv)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="920"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="189"/>
         <source>Cannot open project</source>
         <translation>Kan ikke åpne prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="966"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="227"/>
         <source>Cannot save project</source>
         <translation>Kan ikke lagre prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="974"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="234"/>
         <source>Saved %1</source>
         <translation>Lagret %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1026"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="867"/>
         <source>Cannot import log</source>
         <translation>Kan ikke importere loggen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1085"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="926"/>
         <source>Recover unsaved work?</source>
         <translation>Gjenopprette ulagret arbeid?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1086"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="927"/>
         <source>RotorTwin did not close normally. Recover the project as it was at the last autosave (%1)?</source>
         <translation>RotorTwin ble ikke avsluttet normalt. Gjenopprette prosjektet slik det var ved siste autolagring (%1)?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1131"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="972"/>
         <source>Recovered the autosaved project</source>
         <translation>Gjenopprettet det autolagrede prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1110"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="951"/>
         <source>Recovery failed</source>
         <translation>Gjenoppretting mislyktes</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1321"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1171"/>
         <source>Model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1323"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1173"/>
         <source>Model response %1 ms</source>
         <translation>Modellrespons %1 ms</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="113"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="114"/>
         <source>Signal</source>
         <translation>Signal</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="117"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="118"/>
         <source> (simulated)</source>
         <translation> (simulert)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="166"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="167"/>
         <source>%1 measured%2</source>
         <translation>%1 målt%2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="215"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="216"/>
         <source>%1/%2 measured%3</source>
         <translation>%1/%2 målt%3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1427"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="430"/>
         <source>shaft speed</source>
         <translation>akselturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1428"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="434"/>
         <source>reference speed</source>
         <translation>referanseturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1487"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="85"/>
         <source>%1 model (live)</source>
         <translation>%1 modell (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1529"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="140"/>
         <source>%1 measured</source>
         <translation>%1 målt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1553"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="166"/>
         <source>%1/%2 model 1x (live)</source>
         <translation>%1/%2 modell 1x (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1590"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="218"/>
         <source>Operating deflection at %1 rpm</source>
         <translation>Driftsutbøyning ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1596"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="224"/>
         <source>1x unbalance response</source>
         <translation>1x ubalanserespons</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1612"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="238"/>
         <source>normalised</source>
         <translation>normalisert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1614"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="240"/>
         <source>Modes at %1 rpm</source>
         <translation>Moder ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1625"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="249"/>
         <source>mode %1: %2 Hz %3</source>
         <translation>mode %1: %2 Hz %3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1219"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="420"/>
+        <source>crack open fraction</source>
+        <translation>sprekkens åpne andel</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/MainWindow.cpp" line="1061"/>
         <source>1x operating deflection at %1 rpm</source>
         <translation>1x driftsutbøyning ved %1 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1704"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="309"/>
         <source>mode %1 %2 (live)</source>
         <translation>mode %1 %2 (direkte)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1730"/>
+        <location filename="../src/workbench/ModelViewData.cpp" line="352"/>
         <source>live model</source>
         <translation>direkte modell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1752"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1334"/>
         <source>%1 has no keyphasor: import a log with a keyphasor and probe channels to compare.</source>
         <translation>%1 har ingen keyphasor: importer en logg med keyphasor og probekanaler for å sammenligne.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1753"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1335"/>
         <source>No log</source>
         <translation>Ingen logg</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1762"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="244"/>
         <source>Unsaved changes</source>
         <translation>Ulagrede endringer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1763"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="245"/>
         <source>The project has unsaved changes. Save them?</source>
         <translation>Prosjektet har ulagrede endringer. Lagre dem?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1784"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="113"/>
         <source>Open a rotor model</source>
         <translation>Åpne en rotormodell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1786"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="115"/>
         <source>Rotor models (*.rotor.json)</source>
         <translation>Rotormodeller (*.rotor.json)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1797"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="123"/>
         <source>Open</source>
         <translation>Åpne</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1799"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="125"/>
         <source>Projects and models (*.rotortwin.json *.rotor.json);;All files (*)</source>
         <translation>Prosjekter og modeller (*.rotortwin.json *.rotor.json);;Alle filer (*)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1807"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="284"/>
         <source>Save project</source>
         <translation>Lagre prosjekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1807"/>
+        <location filename="../src/workbench/ProjectFileReactions.cpp" line="286"/>
         <source>RotorTwin projects (*.rotortwin.json)</source>
         <translation>RotorTwin-prosjekter (*.rotortwin.json)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1839"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="33"/>
         <source>Export report</source>
         <translation>Eksporter rapport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1839"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="33"/>
         <source>PDF (*.pdf);;HTML (*.html)</source>
         <translation>PDF (*.pdf);;HTML (*.html)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1844"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="38"/>
         <source>Report</source>
         <translation>Rapport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1846"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="40"/>
         <source>Report written to %1</source>
         <translation>Rapport skrevet til %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1856"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="57"/>
         <source>Export 3D view</source>
         <translation>Eksporter 3D-visning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1856"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="57"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-bilde (*.png)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1858"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1881"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="59"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="82"/>
         <source>Export</source>
         <translation>Eksport</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1866"/>
+        <location filename="../src/workbench/ExportReactions.cpp" line="67"/>
         <source>Export view</source>
         <translation>Eksporter visning</translation>
     </message>
@@ -4145,215 +4312,228 @@ Den vises i Spektrum-visningen.</translation>
 <context>
     <name>rotortwin::workbench::ModalPanel</name>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="89"/>
         <source>Cancel</source>
         <translation>Avbryt</translation>
     </message>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="108"/>
         <source>automatic (what the data supports best)</source>
         <translation>automatisk (det dataene best gir)</translation>
     </message>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="111"/>
         <source>LSCF</source>
         <translation>LSCF</translation>
     </message>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="112"/>
         <source>log decrement (a decay)</source>
         <translation>logaritmisk dekrement (en utsvingning)</translation>
     </message>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="113"/>
         <source>damped sine fit (a decay)</source>
         <translation>dempet sinustilpasning (en utsvingning)</translation>
     </message>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="156"/>
         <source>Method:</source>
         <translation>Metode:</translation>
     </message>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="220"/>
         <source>Identification cancelled; nothing was changed.</source>
         <translation>Identifikasjonen ble avbrutt; ingenting ble endret.</translation>
     </message>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="263"/>
         <source>This log has no channel to identify.</source>
         <translation>Denne loggen har ingen kanal å identifisere.</translation>
     </message>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="272"/>
         <source>Identifying %1 ...</source>
         <translation>Identifiserer %1 ...</translation>
     </message>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="408"/>
         <source>Stabilisation diagram: choose the method LSCF</source>
         <translation>Stabiliseringsdiagram: velg metoden LSCF</translation>
     </message>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="415"/>
         <source>No mode found in the band.</source>
         <translation>Ingen svingeform funnet i båndet.</translation>
     </message>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="44"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="110"/>
         <source>peak</source>
         <translation>topp</translation>
     </message>
     <message>
+        <location filename="../src/workbench/ModalPanel.cpp" line="50"/>
         <source>damped sine fit</source>
         <translation>dempet sinustilpasning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="50"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
         <source>also damping</source>
         <translation>også demping</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="51"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="88"/>
         <source>&amp;Identify</source>
         <translation>&amp;Identifiser</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="52"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="90"/>
         <source>&amp;Accept into model</source>
         <translation>&amp;Godta i modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="64"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="103"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="72"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="124"/>
         <source> kg</source>
         <translation> kg</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="73"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="125"/>
         <source>Mass for k = (2π fn)² m and c = 2 m ζ (2π fn); an equivalent value</source>
         <translation>Masse for k = (2π fn)² m og c = 2 m ζ (2π fn); en ekvivalent verdi</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="83"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="135"/>
         <source>Checked: the bearing&apos;s damping c = 2 m ζ ωn is set too; unchecked: only its stiffness k = m ωn²</source>
         <translation>Avkrysset: lagerets demping c = 2 m ζ ωn settes også; ikke avkrysset: bare stivheten k = m ωn²</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="138"/>
         <source>Method</source>
         <translation>Metode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="138"/>
         <source>fn [Hz]</source>
         <translation>fn [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="138"/>
         <source>ζ</source>
         <translation>ζ</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="138"/>
         <source>k [N/m]</source>
         <translation>k [N/m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="86"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="138"/>
         <source>c [N s/m]</source>
         <translation>c [N s/m]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="97"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="149"/>
         <source>Hammer test log:</source>
         <translation>Hammertest-logg:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="98"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="150"/>
         <source>Channel:</source>
         <translation>Kanal:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="103"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="155"/>
         <source>Band:</source>
         <translation>Bånd:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="104"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="157"/>
         <source>Mass:</source>
         <translation>Masse:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="109"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="162"/>
         <source>Into bearing:</source>
         <translation>Inn i lager:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="149"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="204"/>
         <source>(project only)</source>
         <translation>(bare prosjektet)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="193"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="257"/>
         <source>Import a hammer-test log first.</source>
         <translation>Importer en hammertest-logg først.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="227"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="337"/>
         <source>Decay</source>
         <translation>Utsvingning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="262"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="46"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="109"/>
         <source>peak + half power</source>
         <translation>topp + halv effekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="276"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="48"/>
         <source>log decrement</source>
         <translation>logaritmisk dekrement</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="280"/>
-        <location filename="../src/workbench/ModalPanel.cpp" line="312"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="370"/>
         <source>Stabilisation diagram (LSCF)</source>
         <translation>Stabiliseringsdiagram (LSCF)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="287"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="372"/>
         <source>stable</source>
         <translation>stabil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="291"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="376"/>
         <source>not stable</source>
         <translation>ikke stabil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="301"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="392"/>
         <source>Frequency [Hz]</source>
         <translation>Frekvens [Hz]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="304"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="395"/>
         <source>Model order</source>
         <translation>Modellorden</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="314"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="52"/>
         <source>LSCF stable pole</source>
         <translation>stabil LSCF-pol</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="317"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="406"/>
         <source>Stabilisation diagram: needs complex data (a decay or an FRF); this spectrum is magnitude only</source>
         <translation>Stabiliseringsdiagram: trenger komplekse data (en utsvingning eller en FRF); dette spekteret har bare amplitude</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="326"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="295"/>
         <source>Identification failed: %1</source>
         <translation>Identifikasjon mislyktes: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="331"/>
         <source>No peak found in the band.</source>
-        <translation>Ingen topp funnet i båndet.</translation>
+        <translation type="vanished">Ingen topp funnet i båndet.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../src/workbench/ModalPanel.cpp" line="332"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="416"/>
         <source>%n result(s); select one and accept it.</source>
         <translation>
             <numerusform>%n resultat; velg det og godta det.</numerusform>
@@ -4361,42 +4541,42 @@ Den vises i Spektrum-visningen.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="357"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="440"/>
         <source>No equivalent stiffness and damping: %1</source>
         <translation>Ingen ekvivalent stivhet og demping: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="381"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="464"/>
         <source>Select a result to accept.</source>
         <translation>Velg et resultat å godta.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="425"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="508"/>
         <source>Identified %1 = %2 N/m and %3 = %4 N s/m into %5</source>
         <translation>Identifisert %1 = %2 N/m og %3 = %4 N s/m i %5</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="431"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="514"/>
         <source>Identified %1 = %2 N/m into %3</source>
         <translation>Identifisert %1 = %2 N/m inn i %3</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="438"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="521"/>
         <source>Rejected: %1</source>
         <translation>Avvist: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="443"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="526"/>
         <source> This result has no damping ratio: the damping was left as it was.</source>
         <translation> Dette resultatet har ikke noe dempningsforhold: dempingen ble stående som den var.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="445"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="528"/>
         <source> The damping was left as it was.</source>
         <translation> Dempingen ble stående som den var.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/ModalPanel.cpp" line="447"/>
+        <location filename="../src/workbench/ModalPanel.cpp" line="530"/>
         <source>Accepted fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</source>
         <translation>Godtok fn = %1 Hz, ζ = %2, k = %3 N/m for m = %4 kg.</translation>
     </message>
@@ -4584,613 +4764,559 @@ Den vises i Spektrum-visningen.</translation>
 <context>
     <name>rotortwin::workbench::SimulationPanel</name>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="44"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="52"/>
         <source>&amp;Run</source>
         <translation>&amp;Kjør</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="45"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="53"/>
         <source>Cancel</source>
         <translation>Avbryt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="63"/>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="86"/>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="87"/>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="88"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="73"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="96"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="97"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="98"/>
         <source> rpm</source>
         <translation> o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="75"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="85"/>
         <source>Constant speed</source>
         <translation>Konstant turtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="76"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="86"/>
         <source>Ramp</source>
         <translation>Rampe</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="89"/>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="93"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="99"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="103"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="91"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="101"/>
         <source> N m s/rad</source>
         <translation> N m s/rad</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="92"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="102"/>
         <source> N m/rad</source>
         <translation> N m/rad</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="94"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="104"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="105"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="117"/>
         <source>Proportional gain of the motor speed controller; Kp = Ki = 0 designs both from the drive inertia for a 2 Hz closed loop</source>
         <translation>Proporsjonal forsterkning i motorens turtallsregulator; Kp = Ki = 0 dimensjonerer begge fra drivlinjens treghet for en lukket sløyfe på 2 Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="113"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="132"/>
         <source>Double-click to rename; checked runs are drawn in the views</source>
         <translation>Dobbeltklikk for å gi nytt navn; avkryssede kjøringer tegnes i visningene</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="114"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="133"/>
         <source>Remove run</source>
         <translation>Fjern kjøring</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="54"/>
         <source>Open run...</source>
         <translation>Åpne kjøring...</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="55"/>
         <source>Export run...</source>
         <translation>Eksporter kjøring...</translation>
     </message>
     <message>
         <source>Add a run from a run document: the JSON answer of rotortwin-cli modal, campbell, critical-speeds, unbalance or simulate --speed-control, or a run exported here</source>
-        <translation>Legg til en kjøring fra et kjøringsdokument: JSON-svaret fra rotortwin-cli modal, campbell, critical-speeds, unbalance eller simulate --speed-control, eller en kjøring eksportert her</translation>
+        <translation type="vanished">Legg til en kjøring fra et kjøringsdokument: JSON-svaret fra rotortwin-cli modal, campbell, critical-speeds, unbalance eller simulate --speed-control, eller en kjøring eksportert her</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="180"/>
         <source>Save the selected run as a run document, which rotortwin-cli and other projects read</source>
         <translation>Lagre den valgte kjøringen som et kjøringsdokument, som rotortwin-cli og andre prosjekter leser</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="221"/>
         <source>Open a run</source>
         <translation>Åpne en kjøring</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="221"/>
         <source>Run documents (*.json);;All files (*)</source>
         <translation>Kjøringsdokumenter (*.json);;Alle filer (*)</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="233"/>
         <source>Select the run to export in the list.</source>
         <translation>Velg kjøringen som skal eksporteres, i listen.</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="237"/>
         <source>Export run</source>
         <translation>Eksporter kjøring</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="237"/>
         <source>Run documents (*.json)</source>
         <translation>Kjøringsdokumenter (*.json)</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="402"/>
         <source>Reading %1 ...</source>
         <translation>Leser %1 ...</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="407"/>
         <source>Run not opened: %1</source>
         <translation>Kjøringen ble ikke åpnet: %1</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="411"/>
         <source>Opened %1 as a run.</source>
         <translation>Åpnet %1 som en kjøring.</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="423"/>
         <source>Writing %1 ...</source>
         <translation>Skriver %1 ...</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="437"/>
         <source>Run not exported: %1</source>
         <translation>Kjøringen ble ikke eksportert: %1</translation>
     </message>
     <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="440"/>
         <source>Exported %1 to %2.</source>
         <translation>Eksporterte %1 til %2.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="118"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="139"/>
         <source>Analysis:</source>
         <translation>Analyse:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="119"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="48"/>
+        <source>Rotor weight as a load</source>
+        <translation>Rotorens vekt som last</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="49"/>
+        <source>Breathing crack</source>
+        <translation>Pustende sprekk</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="105"/>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="121"/>
+        <source>Adds the weight -g M (g = 9.80665 m/s^2, along -y) as a constant load: the shaft sags and the probes read the static deflection</source>
+        <translation>Legger til vekten -g M (g = 9,80665 m/s^2, langs -y) som en konstant last: akslingen bøyer seg ned og probene leser den statiske nedbøyningen</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="124"/>
+        <source>A transverse crack that opens and closes with the shaft&apos;s bending (hinge model): the whole model is integrated by Newmark</source>
+        <translation>En tverrgående sprekk som åpner og lukker seg med akslingens bøyning (hengselmodell): hele modellen integreres med Newmark</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="126"/>
+        <source>Crack depth over shaft diameter, a/D (0 &lt; a/D &lt; 1)</source>
+        <translation>Sprekkdybde over akseldiameter, a/D (0 &lt; a/D &lt; 1)</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="141"/>
         <source>Speed from:</source>
         <translation>Turtall fra:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="120"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="142"/>
         <source>Speed to:</source>
         <translation>Turtall til:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="121"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="143"/>
         <source>Speed steps:</source>
         <translation>Turtallssteg:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="122"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="144"/>
         <source>Operating speed:</source>
         <translation>Driftsturtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="123"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="145"/>
         <source>Modes:</source>
         <translation>Moder:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="124"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="146"/>
         <source>Reference:</source>
         <translation>Referanse:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="125"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="147"/>
         <source>Reference speed:</source>
         <translation>Referanseturtall:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="126"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="148"/>
         <source>Ramp from:</source>
         <translation>Rampe fra:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="127"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="149"/>
         <source>Ramp to:</source>
         <translation>Rampe til:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="128"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="150"/>
         <source>Ramp time:</source>
         <translation>Rampetid:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="129"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="151"/>
         <source>Kp:</source>
         <translation>Kp:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="130"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="152"/>
         <source>Ki:</source>
         <translation>Ki:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="131"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="153"/>
         <source>Duration:</source>
         <translation>Varighet:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="132"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="154"/>
         <source>Sample rate:</source>
         <translation>Samplingsrate:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="141"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="157"/>
+        <source>Crack at:</source>
+        <translation>Sprekk ved:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="158"/>
+        <source>Crack depth a/D:</source>
+        <translation>Sprekkdybde a/D:</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="167"/>
         <source>Runs:</source>
         <translation>Kjøringer:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="242"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="177"/>
+        <source>Add a run from a run document: the JSON answer of rotortwin-cli modal, campbell, critical-speeds, unbalance or simulate, or a run exported here</source>
+        <translation>Legg til en kjøring fra et kjøringsdokument: JSON-svaret fra rotortwin-cli modal, campbell, critical-speeds, unbalance eller simulate, eller en kjøring eksportert her</translation>
+    </message>
+    <message>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="330"/>
         <source>Speed to must be above speed from.</source>
         <translation>Turtall til må være over turtall fra.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="251"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="338"/>
         <source>Running %1 ...</source>
         <translation>Kjører %1 ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="295"/>
         <source>Cancelling ...</source>
-        <translation>Avbryter ...</translation>
+        <translation type="vanished">Avbryter ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="307"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="197"/>
         <source>Cancelled; nothing was added.</source>
         <translation>Avbrutt; ingenting ble lagt til.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="313"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="361"/>
         <source>Failed: %1</source>
         <translation>Mislyktes: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/SimulationPanel.cpp" line="328"/>
+        <location filename="../src/workbench/SimulationPanel.cpp" line="393"/>
         <source>Done in %1 ms.</source>
         <translation>Ferdig på %1 ms.</translation>
     </message>
 </context>
 <context>
-    <name>rotortwin::views::ThreadedShaftView</name>
-    <message>
-        <source>Left drag: turn; wheel: zoom; double-click: reset the view</source>
-        <translation>Dra med venstre knapp: drei; hjul: zoom; dobbeltklikk: tilbakestill visningen</translation>
-    </message>
-    <message>
-        <source>   scale x%1</source>
-        <translation>   skala x%1</translation>
-    </message>
-    <message>
-        <source>Preparing the 3D view: its first OpenGL render runs on a thread of its own (about a second with software OpenGL); the session goes on meanwhile.</source>
-        <translation>Klargjør 3D-visningen: den første OpenGL-tegningen kjører i en egen tråd (omtrent ett sekund med programvare-OpenGL); økten fortsetter imens.</translation>
-    </message>
-</context>
-<context>
-    <name>rotortwin::views::ShaftFrameRenderer</name>
-    <message>
-        <source>The 3D view could not be drawn: no OpenGL on this display</source>
-        <translation>3D-visningen kunne ikke tegnes: ingen OpenGL på denne skjermen</translation>
-    </message>
-    <message>
-        <source>The 3D view could not be drawn at %1 x %2 pixels: the OpenGL driver did not return the image (tried twice)</source>
-        <translation>3D-visningen kunne ikke tegnes med %1 x %2 piksler: OpenGL-driveren leverte ikke bildet (prøvd to ganger)</translation>
-    </message>
-</context>
-<context>
-    <name>QPlatformTheme</name>
-    <message>
-        <source>OK</source>
-        <translation>OK</translation>
-    </message>
-    <message>
-        <source>Save</source>
-        <translation>Lagre</translation>
-    </message>
-    <message>
-        <source>Save All</source>
-        <translation>Lagre alle</translation>
-    </message>
-    <message>
-        <source>Open</source>
-        <translation>Åpne</translation>
-    </message>
-    <message>
-        <source>&amp;Yes</source>
-        <translation>&amp;Ja</translation>
-    </message>
-    <message>
-        <source>Yes to &amp;All</source>
-        <translation>Ja til &amp;alle</translation>
-    </message>
-    <message>
-        <source>&amp;No</source>
-        <translation>&amp;Nei</translation>
-    </message>
-    <message>
-        <source>N&amp;o to All</source>
-        <translation>N&amp;ei til alle</translation>
-    </message>
-    <message>
-        <source>Abort</source>
-        <translation>Avbryt</translation>
-    </message>
-    <message>
-        <source>Retry</source>
-        <translation>Prøv igjen</translation>
-    </message>
-    <message>
-        <source>Ignore</source>
-        <translation>Ignorer</translation>
-    </message>
-    <message>
-        <source>Close</source>
-        <translation>Lukk</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Avbryt</translation>
-    </message>
-    <message>
-        <source>Discard</source>
-        <translation>Forkast</translation>
-    </message>
-    <message>
-        <source>Help</source>
-        <translation>Hjelp</translation>
-    </message>
-    <message>
-        <source>Apply</source>
-        <translation>Bruk</translation>
-    </message>
-    <message>
-        <source>Reset</source>
-        <translation>Tilbakestill</translation>
-    </message>
-    <message>
-        <source>Restore Defaults</source>
-        <translation>Gjenopprett standardverdier</translation>
-    </message>
-</context>
-<context>
-    <name>rotortwin::views::TornadoView</name>
-    <message>
-        <source>low</source>
-        <translation>lav</translation>
-    </message>
-    <message>
-        <source>high</source>
-        <translation>høy</translation>
-    </message>
-</context>
-<context>
     <name>rotortwin::workbench::UpdatingPage</name>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="52"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="54"/>
         <source>&amp;Run update</source>
         <translation>&amp;Kjør oppdatering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="53"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="55"/>
         <source>Apply to model</source>
         <translation>Bruk på modellen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="70"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="72"/>
         <source>Checked parameters are fitted (log-parametrised, so they stay positive)</source>
         <translation>Avkryssede parametere tilpasses (logaritmisk parametrisert, så de forblir positive)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="72"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="74"/>
         <source>another parameter path, e.g. disks/*/mass_kg</source>
         <translation>en annen parametersti, f.eks. disks/*/mass_kg</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="73"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="75"/>
         <source>Add</source>
         <translation>Legg til</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="74"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="76"/>
         <source>Target</source>
         <translation>Mål</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="74"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="76"/>
         <source>Value</source>
         <translation>Verdi</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="74"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="76"/>
         <source>Weight</source>
         <translation>Vekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="78"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="80"/>
         <source>One undoable model edit (Ctrl+Z restores the model)</source>
         <translation>Én modellendring som kan angres (Ctrl+Z gjenoppretter modellen)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="87"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="89"/>
         <source>Parameters:</source>
         <translation>Parametere:</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="96"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="98"/>
         <source>Targets (identified modes, measured 1x vectors):</source>
         <translation>Mål (identifiserte moder, målte 1x-vektorer):</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="106"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="108"/>
         <source>Parameters</source>
         <translation>Parametere</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="107"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="109"/>
         <source>Correlation</source>
         <translation>Korrelasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="108"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="110"/>
         <source>Residuals</source>
         <translation>Residualer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="197"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="199"/>
         <source>%1 — cannot be fitted: %2</source>
         <translation>%1 — kan ikke tilpasses: %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="206"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="208"/>
         <source>Not in this model, left out: %1</source>
         <translation>Finnes ikke i denne modellen, utelatt: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="248"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="250"/>
         <source>Natural frequency (%1)</source>
         <translation>Egenfrekvens (%1)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="249"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="251"/>
         <source>%1 Hz</source>
         <translation>%1 Hz</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="255"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="257"/>
         <source>Damping ratio of the %1 Hz mode (%2)</source>
         <translation>Dempingsforhold for %1 Hz-moden (%2)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="265"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="267"/>
         <source>1x vector at %1 (selected log)</source>
         <translation>1x-vektor ved %1 (valgt logg)</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="266"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="268"/>
         <source>from the log</source>
         <translation>fra loggen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="283"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="285"/>
         <source>No parameter is checked.</source>
         <translation>Ingen parameter er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="296"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="298"/>
         <source>The weight of &apos;%1&apos; is not a positive number.</source>
         <translation>Vekten for «%1» er ikke et positivt tall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="325"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="327"/>
         <source>No target is checked.</source>
         <translation>Ingen mål er avkrysset.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="333"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="335"/>
         <source>The model has no unbalance: 1x vector targets compare the model&apos;s unbalance response with the log (add one, or uncheck them).</source>
         <translation>Modellen har ingen ubalanse: 1x-vektormål sammenligner modellens ubalanserespons med loggen (legg til en, eller fjern avkryssingen for dem).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="342"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="344"/>
         <source>model update</source>
         <translation>modelloppdatering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="345"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="347"/>
         <source>Cancelling: the optimiser stops at its next model evaluation; the previous result stays ...</source>
         <translation>Avbryter: optimeringen stopper ved neste modellevaluering; forrige resultat beholdes ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="349"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="351"/>
         <source>Cancelled: %1 after %2 iteration(s); the previous result stays.</source>
         <translation>Avbrutt: %1 etter %2 iterasjon(er); forrige resultat beholdes.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="434"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="427"/>
         <source>iteration %1 of at most %2</source>
         <translation>iterasjon %1 av høyst %2</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="435"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="428"/>
         <source>Running model update: iteration %1 (at most %2), cost %3 (start %4) ...</source>
         <translation>Kjører modelloppdatering: iterasjon %1 (høyst %2), kostnad %3 (start %4) ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="452"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="445"/>
         <source>%1 µm ∠%2° at %3 rpm</source>
         <translation>%1 µm ∠%2° ved %3 o/min</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="466"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="459"/>
         <source>Parameter</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="467"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="460"/>
         <source>Initial</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="468"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="461"/>
         <source>Updated</source>
         <translation>Oppdatert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="469"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="462"/>
         <source>Change [%]</source>
         <translation>Endring [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="470"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="463"/>
         <source>Std dev</source>
         <translation>Std.avvik</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="471"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="464"/>
         <source>Std dev [%]</source>
         <translation>Std.avvik [%]</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="472"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="465"/>
         <source>Identifiable</source>
         <translation>Identifiserbar</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="487"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="480"/>
         <source>yes</source>
         <translation>ja</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="487"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="480"/>
         <source>NO</source>
         <translation>NEI</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="520"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="513"/>
         <source>Residual</source>
         <translation>Residual</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="520"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="513"/>
         <source>Before</source>
         <translation>Før</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="520"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="513"/>
         <source>After</source>
         <translation>Etter</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="533"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="526"/>
         <source>cost |r|²</source>
         <translation>kostnad |r|²</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="539"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="532"/>
         <source>%1 after %2 iterations; cost %3 → %4.</source>
         <translation>%1 etter %2 iterasjoner; kostnad %3 → %4.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="540"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="533"/>
         <source>Converged</source>
         <translation>Konvergert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="540"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="533"/>
         <source>Not converged</source>
         <translation>Ikke konvergert</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="545"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="538"/>
         <source>Warning: %1</source>
         <translation>Advarsel: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="556"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="549"/>
         <source>The model changed after the update ran; run the update again before applying it.</source>
         <translation>Modellen er endret etter at oppdateringen ble kjørt; kjør oppdateringen på nytt før du bruker den.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="563"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="556"/>
         <source>Model updating: %1</source>
         <translation>Modelloppdatering: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="571"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="564"/>
         <source>The updated model is not valid; nothing was changed:
 %1</source>
         <translation>Den oppdaterte modellen er ugyldig; ingenting ble endret:
 %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/UpdatingPage.cpp" line="573"/>
+        <location filename="../src/workbench/UpdatingPage.cpp" line="566"/>
         <source>Applied to the model (Edit &gt; Undo restores it).</source>
         <translation>Brukt på modellen (Rediger &gt; Angre gjenoppretter den).</translation>
     </message>

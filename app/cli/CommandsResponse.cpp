@@ -418,10 +418,13 @@ int runSimulate(const Args& args)
     throw std::runtime_error(path + ": the model has no probes (/probes is empty)");
   {
     // Per sample and value (the time, each probe, one extra column): the trace (8 bytes), the
-    // integrator's own copy (8), the CSV text built in memory (16) and the string it is copied
-    // to for writing (16). 5e7 samples of 4 probes: 14 GB (12.8 GB measured, issue 13).
+    // integrator's own copy (8), the run's copy (8), the CSV text built in memory (16) and the
+    // string it is copied to for writing (16). 5e7 samples of 4 probes: 14 GB (12.8 GB
+    // measured before the run's copy, issue 13). With --json the run document as well: its
+    // JSON tree (16 bytes a value) and its text (up to 24).
     const double values = static_cast<double>(rotor.probes.size()) + 2.0;
-    const double bytes = duration * rate * values * (8.0 + 8.0 + 16.0 + 16.0);
+    const double bytes =
+      duration * rate * values * (8.0 + 8.0 + 8.0 + 16.0 + 16.0 + (args.flag("json") ? 40.0 : 0.0));
     if (const std::string problem = memoryProblem(bytes); !problem.empty())
       throw UsageError("--duration " + args.required("duration") + " x --rate " +
                        args.required("rate") + " gives " + fmt("%.3g", duration * rate) +
@@ -445,58 +448,12 @@ int runSimulate(const Args& args)
   csv.imbue(std::locale::classic());
   Eigen::MatrixXd extra;
   std::vector<std::string> extraHeader;
-  if (cracked)
+  /// The run of a constant-speed time response (twin::runTimeResponse): what the workbench's
+  /// "Time response" job gives for the same settings.
+  std::optional<twin::TimeResponseRun> timeResponseRun;
+  if (!control)
   {
-    sim::faults::BreathingCrackParameters c;
-    c.positionM = parseNumber(args.required("crack-position"), "--crack-position");
-    c.depthRatio = parseNumber(args.required("crack-depth"), "--crack-depth");
-    c.angleDeg = args.number("crack-angle", 0.0);
-    const std::string model = args.value("crack-model").value_or("hinge");
-    if (model != "hinge" && model != "cos")
-      throw UsageError("--crack-model must be hinge or cos");
-    c.breathing = model == "cos" ? sim::faults::CrackBreathing::CosFunction
-                                 : sim::faults::CrackBreathing::Hinge;
-    if (!(c.depthRatio >= 0.0 && c.depthRatio < 1.0))
-      throw UsageError("--crack-depth is a/D, 0 <= a/D < 1");
-    sim::faults::CrackRunOptions o;
-    o.speedRpm = speedRpm;
-    o.durationS = duration;
-    o.sampleRateHz = rate;
-    o.substeps = static_cast<int>(args.number("substeps", 2.0));
-    if (o.substeps < 1 || o.substeps > 1000)
-      throw UsageError("--substeps must be 1..1000");
-    o.gravity = args.flag("gravity");
-    o.includeUnbalance = !args.flag("no-unbalance");
-    auto run = sim::faults::simulateBreathingCrack(rotor, c, o);
-    names = run.probes;
-    traces.timeS = run.timeS;
-    traces.values = run.probeSignals;
-    extra = run.openFraction;
-    extraHeader = { "crack open fraction" };
-    summary["method"] = "newmark";
-    summary["unbalance"] = o.includeUnbalance;
-    summary["gravity"] = o.gravity;
-    auto statics = nlohmann::ordered_json::array();
-    for (Eigen::Index j = 0; j < run.staticHealthyM.size(); ++j)
-      statics.push_back(run.staticHealthyM(j));
-    summary["crack"] = { { "position_m", c.positionM },
-                         { "depth_ratio", c.depthRatio },
-                         { "angle_deg", c.angleDeg },
-                         { "model", model },
-                         { "stiffness_loss_xi", run.loss.bendingXi },
-                         { "stiffness_loss_eta", run.loss.bendingEta },
-                         { "element_start_m", run.elementStartM },
-                         { "element_length_m", run.elementLengthM },
-                         { "mean_open_fraction", run.openFraction.mean() },
-                         { "healthy_static_m", statics } };
-  }
-  else if (!control && (forced || args.flag("gravity") || args.flag("no-unbalance")))
-  {
-    const sim::RotorAssembler assembler(rotor);
-    std::vector<sim::faults::TimeSeriesForce> forces;
-    if (forced)
-      forces.push_back(forceFromFile(args, assembler));
-    sim::faults::ForcedRunOptions o;
+    twin::TimeResponseOptions o;
     o.speedRpm = speedRpm;
     o.durationS = duration;
     o.sampleRateHz = rate;
@@ -505,40 +462,79 @@ int runSimulate(const Args& args)
       method == "newmark" ? sim::TimeIntegration::Newmark : sim::TimeIntegration::StateSpace;
     o.includeUnbalance = !args.flag("no-unbalance");
     o.gravity = args.flag("gravity");
-    auto sim = sim::faults::simulateWithForces(assembler, forces, o);
-    names = sim.probeNames;
-    traces = std::move(sim.traces);
-    summary["method"] = method;
-    summary["system_dofs"] = sim.systemSize;
-    summary["basis_size"] = sim.basisSize;
-    summary["unbalance"] = o.includeUnbalance;
-    summary["gravity"] = o.gravity;
+    // Orbits, spectra and maps are only printed with --json.
+    o.withSignals = json;
+    std::optional<sim::RotorAssembler> assembler;
     if (forced)
-      summary["force"] = { { "source", forces.front().source() },
-                           { "position_m", forces.front().positionM() },
-                           { "covered_s", forces.front().coveredS() } };
-  }
-  else if (!control)
-  {
-    const sim::RotorAssembler assembler(rotor);
-    sim::RotorSimulationOptions o;
-    o.speedRpm = speedRpm;
-    o.durationS = duration;
-    o.sampleRateHz = rate;
-    o.modeCount = modes;
-    o.method =
-      method == "newmark" ? sim::TimeIntegration::Newmark : sim::TimeIntegration::StateSpace;
-    auto sim = sim::simulateUnbalance(assembler, o);
-    names = sim.probeNames;
-    traces = std::move(sim.traces);
-    summary["method"] = method;
-    summary["system_dofs"] = sim.systemSize;
-    summary["basis_size"] = sim.basisSize;
-    if (sim.basisSize)
-      summary["truncation_error_estimate"] = sim.truncationErrorEstimate;
-    if (rotor.unbalances.empty())
+    {
+      assembler.emplace(rotor);
+      o.forces.push_back(forceFromFile(args, *assembler));
+    }
+    if (cracked)
+    {
+      sim::faults::BreathingCrackParameters c;
+      c.positionM = parseNumber(args.required("crack-position"), "--crack-position");
+      c.depthRatio = parseNumber(args.required("crack-depth"), "--crack-depth");
+      c.angleDeg = args.number("crack-angle", 0.0);
+      const std::string model = args.value("crack-model").value_or("hinge");
+      if (model != "hinge" && model != "cos")
+        throw UsageError("--crack-model must be hinge or cos");
+      c.breathing = model == "cos" ? sim::faults::CrackBreathing::CosFunction
+                                   : sim::faults::CrackBreathing::Hinge;
+      if (!(c.depthRatio >= 0.0 && c.depthRatio < 1.0))
+        throw UsageError("--crack-depth is a/D, 0 <= a/D < 1");
+      o.crack = c;
+      o.crackSubsteps = static_cast<int>(args.number("substeps", 2.0));
+      if (o.crackSubsteps < 1 || o.crackSubsteps > 1000)
+        throw UsageError("--substeps must be 1..1000");
+    }
+    twin::TimeResponseResult result = twin::runTimeResponse(rotor, o);
+    result.run.computeMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const twin::TimeResponseRun& run = result.run;
+    for (const twin::RunTrace& p : run.probes)
+      names.push_back(p.name);
+    traces = std::move(result.traces);
+    summary["method"] = run.method;
+    if (!cracked)
+    {
+      summary["system_dofs"] = run.systemDofs;
+      summary["basis_size"] = run.basisSize;
+    }
+    if (cracked || forced || args.flag("gravity") || args.flag("no-unbalance"))
+    {
+      summary["unbalance"] = run.unbalance;
+      summary["gravity"] = run.gravity;
+    }
+    else if (run.truncationErrorEstimate)
+      summary["truncation_error_estimate"] = *run.truncationErrorEstimate;
+    if (forced)
+      summary["force"] = { { "source", o.forces.front().source() },
+                           { "position_m", o.forces.front().positionM() },
+                           { "covered_s", o.forces.front().coveredS() } };
+    if (run.crack)
+    {
+      const twin::RunCrack& c = *run.crack;
+      extra = Eigen::Map<const Eigen::VectorXd>(
+        run.crackOpenFraction.data(), static_cast<Eigen::Index>(run.crackOpenFraction.size()));
+      extraHeader = { "crack open fraction" };
+      summary["crack"] = { { "position_m", c.positionM },
+                           { "depth_ratio", c.depthRatio },
+                           { "angle_deg", c.angleDeg },
+                           { "model", c.model },
+                           { "stiffness_loss_xi", c.stiffnessLossXi },
+                           { "stiffness_loss_eta", c.stiffnessLossEta },
+                           { "element_start_m", c.elementStartM },
+                           { "element_length_m", c.elementLengthM },
+                           { "mean_open_fraction", extra.mean() },
+                           { "healthy_static_m", result.staticHealthyM } };
+    }
+    if (!forced && !cracked && !args.flag("gravity") && !args.flag("no-unbalance") &&
+        rotor.unbalances.empty())
       std::cerr << "rotortwin-cli simulate: warning: the model has no unbalance; the rotor "
                    "stays at rest\n";
+    if (json)
+      timeResponseRun = std::move(result.run);
   }
   else
   {
@@ -630,14 +626,24 @@ int runSimulate(const Args& args)
     probes.push_back(p);
   }
   summary["probes"] = probes;
-  if (json && speedControlRun)
+  if (json && (speedControlRun || timeResponseRun))
   {
     // The run document (twin/RunDocument.h) with every key of the summary beside its fields;
     // each probe of the document ("name", "samples_m") also carries the summary's numbers.
-    nlohmann::ordered_json doc = twin::writeRunDocument(*speedControlRun);
+    nlohmann::ordered_json doc = speedControlRun ? twin::writeRunDocument(*speedControlRun)
+                                                 : twin::writeRunDocument(*timeResponseRun);
+    // An object both have ("crack", "force") gets the summary's figures beside its fields.
     for (const auto& [key, value] : summary.items())
-      if (key != "probes" && !doc.contains(key))
+    {
+      if (key == "probes")
+        continue;
+      if (!doc.contains(key))
         doc[key] = value;
+      else if (doc[key].is_object() && value.is_object())
+        for (const auto& [inner, v] : value.items())
+          if (!doc[key].contains(inner))
+            doc[key][inner] = v;
+    }
     for (std::size_t j = 0; j < probes.size() && j < doc["probes"].size(); ++j)
       for (const auto& [key, value] : probes[j].items())
         if (!doc["probes"][j].contains(key))

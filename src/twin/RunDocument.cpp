@@ -17,6 +17,7 @@ std::string analysisOf(const RunResult& result)
     std::string operator()(const CampbellRun&) const { return "campbell"; }
     std::string operator()(const CriticalSpeedsRun&) const { return "critical-speeds"; }
     std::string operator()(const UnbalanceRun&) const { return "unbalance"; }
+    std::string operator()(const TimeResponseRun&) const { return "time-response"; }
     std::string operator()(const SpeedControlRun&) const { return "speed-control"; }
   };
   return std::visit(Name{}, result);
@@ -363,24 +364,15 @@ void readUnbalance(const Node& d, UnbalanceRun& r)
   r.computeMs = d.number("compute_ms");
 }
 
-void readSpeedControl(const Node& d, SpeedControlRun& r)
+/// The signals a time response keeps (probes, keyphasor, orbits, waterfalls, spectra), read
+/// into any run that has them.
+template<class Run>
+void readRunSignals(const Node& d, Run& r)
 {
-  r.sampleRateHz = d.number("sample_rate_hz");
-  r.durationS = d.number("duration_s");
   const Node probes = d["probes"];
   r.probes.resize(probes.size());
   for (std::size_t i = 0; i < r.probes.size(); ++i)
     r.probes[i] = { probes[i].text("name"), probes[i].numbers("samples_m") };
-  r.shaftSpeedRpm = d.numbers("shaft_speed_rpm");
-  r.referenceRpm = d.numbers("reference_rpm");
-  r.motorTorqueNm = d.numbers("motor_torque_nm");
-  const Node c = d["controller"];
-  r.controller = { c.number("kp_nms_per_rad"),
-                   c.number("ki_nm_per_rad"),
-                   c.number("torque_limit_nm"),
-                   c.number("drive_inertia_kg_m2") };
-  r.finalSpeedRpm = d.number("final_speed_rpm");
-  r.lateralBasisSize = d.count("lateral_basis_size");
   r.keyphasorTimesS = d.numbers("keyphasor_times_s");
   const Node orbits = d["orbits"];
   r.orbits.resize(orbits.size());
@@ -428,6 +420,69 @@ void readSpeedControl(const Node& d, SpeedControlRun& r)
     r.spectra[i] = { s.text("name"), s.numbers("frequency_hz"), s.numbers("amplitude_m") };
     s["amplitude_m"].requireLength(r.spectra[i].frequencyHz.size(), "frequency of frequency_hz");
   }
+}
+
+void readSpeedControl(const Node& d, SpeedControlRun& r)
+{
+  r.sampleRateHz = d.number("sample_rate_hz");
+  r.durationS = d.number("duration_s");
+  r.shaftSpeedRpm = d.numbers("shaft_speed_rpm");
+  r.referenceRpm = d.numbers("reference_rpm");
+  r.motorTorqueNm = d.numbers("motor_torque_nm");
+  const Node c = d["controller"];
+  r.controller = { c.number("kp_nms_per_rad"),
+                   c.number("ki_nm_per_rad"),
+                   c.number("torque_limit_nm"),
+                   c.number("drive_inertia_kg_m2") };
+  r.finalSpeedRpm = d.number("final_speed_rpm");
+  r.lateralBasisSize = d.count("lateral_basis_size");
+  readRunSignals(d, r);
+  r.computeMs = d.number("compute_ms");
+}
+
+void readTimeResponse(const Node& d, TimeResponseRun& r)
+{
+  r.speedRpm = d.number("speed_rpm");
+  r.sampleRateHz = d.number("sample_rate_hz");
+  r.durationS = d.number("duration_s");
+  r.method = d.text("method");
+  if (r.method != "state-space" && r.method != "newmark")
+    fail(d["method"].path, "expected \"state-space\" or \"newmark\"");
+  r.unbalance = d.boolean("unbalance");
+  r.gravity = d.boolean("gravity");
+  const Node force = d["force"];
+  if (!force.value.is_null())
+    r.force = RunForce{ force.text("source"), force.number("position_m") };
+  const Node crack = d["crack"];
+  if (!crack.value.is_null())
+  {
+    RunCrack c;
+    c.positionM = crack.number("position_m");
+    c.depthRatio = crack.number("depth_ratio");
+    c.angleDeg = crack.number("angle_deg");
+    c.model = crack.text("model");
+    if (c.model != "hinge" && c.model != "cos")
+      fail(crack["model"].path, "expected \"hinge\" or \"cos\"");
+    c.stiffnessLossXi = crack.number("stiffness_loss_xi");
+    c.stiffnessLossEta = crack.number("stiffness_loss_eta");
+    c.elementStartM = crack.number("element_start_m");
+    c.elementLengthM = crack.number("element_length_m");
+    r.crack = c;
+  }
+  r.systemDofs = d.count("system_dofs");
+  r.basisSize = d.count("basis_size");
+  if (const Node e = d["truncation_error_estimate"]; !e.value.is_null())
+    r.truncationErrorEstimate = e.number();
+  readRunSignals(d, r);
+  r.crackOpenFraction = d.numbers("crack_open_fraction");
+  for (std::size_t i = 0; i < r.probes.size(); ++i)
+    d["probes"][i]["samples_m"].requireLength(r.probes.front().values.size(),
+                                              "sample of the first probe");
+  if (r.crack)
+    d["crack_open_fraction"].requireLength(r.probes.empty() ? 0 : r.probes.front().values.size(),
+                                           "sample of the probes");
+  else if (!r.crackOpenFraction.empty())
+    fail(d["crack_open_fraction"].path, "expected an empty list: the run has no crack");
   r.computeMs = d.number("compute_ms");
 }
 
@@ -519,7 +574,9 @@ void to_json(RunJson& j, const UnbalanceRun& r)
                { "compute_ms", number(r.computeMs) } };
 }
 
-void to_json(RunJson& j, const SpeedControlRun& r)
+/// The signal fields of a time response (probes ... spectra), added to `j`.
+template<class Run>
+void writeRunSignals(RunJson& j, const Run& r)
 {
   RunJson probes = RunJson::array(), orbits = RunJson::array(), maps = RunJson::array(),
           spectra = RunJson::array();
@@ -547,9 +604,17 @@ void to_json(RunJson& j, const SpeedControlRun& r)
     spectra.push_back({ { "name", s.name },
                         { "frequency_hz", numbers(s.frequencyHz) },
                         { "amplitude_m", numbers(s.amplitudeM) } });
+  j["probes"] = std::move(probes);
+  j["keyphasor_times_s"] = numbers(r.keyphasorTimesS);
+  j["orbits"] = std::move(orbits);
+  j["waterfalls"] = std::move(maps);
+  j["spectra"] = std::move(spectra);
+}
+
+void to_json(RunJson& j, const SpeedControlRun& r)
+{
   j = RunJson{ { "sample_rate_hz", number(r.sampleRateHz) },
                { "duration_s", number(r.durationS) },
-               { "probes", std::move(probes) },
                { "shaft_speed_rpm", numbers(r.shaftSpeedRpm) },
                { "reference_rpm", numbers(r.referenceRpm) },
                { "motor_torque_nm", numbers(r.motorTorqueNm) },
@@ -559,12 +624,41 @@ void to_json(RunJson& j, const SpeedControlRun& r)
                    { "torque_limit_nm", number(r.controller.torqueLimitNm) },
                    { "drive_inertia_kg_m2", number(r.controller.driveInertiaKgM2) } } },
                { "final_speed_rpm", number(r.finalSpeedRpm) },
-               { "lateral_basis_size", r.lateralBasisSize },
-               { "keyphasor_times_s", numbers(r.keyphasorTimesS) },
-               { "orbits", std::move(orbits) },
-               { "waterfalls", std::move(maps) },
-               { "spectra", std::move(spectra) },
-               { "compute_ms", number(r.computeMs) } };
+               { "lateral_basis_size", r.lateralBasisSize } };
+  writeRunSignals(j, r);
+  j["compute_ms"] = number(r.computeMs);
+}
+
+void to_json(RunJson& j, const TimeResponseRun& r)
+{
+  RunJson force = nullptr, crack = nullptr;
+  if (r.force)
+    force = { { "source", r.force->source }, { "position_m", number(r.force->positionM) } };
+  if (r.crack)
+    crack = { { "position_m", number(r.crack->positionM) },
+              { "depth_ratio", number(r.crack->depthRatio) },
+              { "angle_deg", number(r.crack->angleDeg) },
+              { "model", r.crack->model },
+              { "stiffness_loss_xi", number(r.crack->stiffnessLossXi) },
+              { "stiffness_loss_eta", number(r.crack->stiffnessLossEta) },
+              { "element_start_m", number(r.crack->elementStartM) },
+              { "element_length_m", number(r.crack->elementLengthM) } };
+  j = RunJson{ { "speed_rpm", number(r.speedRpm) },
+               { "sample_rate_hz", number(r.sampleRateHz) },
+               { "duration_s", number(r.durationS) },
+               { "method", r.method },
+               { "unbalance", r.unbalance },
+               { "gravity", r.gravity },
+               { "force", std::move(force) },
+               { "crack", std::move(crack) },
+               { "system_dofs", r.systemDofs },
+               { "basis_size", r.basisSize },
+               { "truncation_error_estimate",
+                 r.truncationErrorEstimate ? number(*r.truncationErrorEstimate)
+                                           : RunJson(nullptr) } };
+  writeRunSignals(j, r);
+  j["crack_open_fraction"] = numbers(r.crackOpenFraction);
+  j["compute_ms"] = number(r.computeMs);
 }
 
 void from_json(const RunJson& j, ModesRun& r)
@@ -586,6 +680,10 @@ void from_json(const RunJson& j, UnbalanceRun& r)
 void from_json(const RunJson& j, SpeedControlRun& r)
 {
   readRoot(j, r, readSpeedControl);
+}
+void from_json(const RunJson& j, TimeResponseRun& r)
+{
+  readRoot(j, r, readTimeResponse);
 }
 
 RunJson writeRunDocument(const RunResult& result)
@@ -621,12 +719,14 @@ RunResult readRunFields(const std::string& analysis, const RunJson& body, const 
                      return as(CriticalSpeedsRun{}, readCriticalSpeedsRun);
                    if (analysis == "unbalance")
                      return as(UnbalanceRun{}, readUnbalance);
+                   if (analysis == "time-response")
+                     return as(TimeResponseRun{}, readTimeResponse);
                    if (analysis == "speed-control")
                      return as(SpeedControlRun{}, readSpeedControl);
                    fail(path + "/analysis",
                         "unknown analysis \"" + analysis +
                           "\" (expected \"modes\", \"campbell\", \"critical-speeds\", "
-                          "\"unbalance\" or \"speed-control\")");
+                          "\"unbalance\", \"time-response\" or \"speed-control\")");
                  });
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// The JSON form of a run (twin/RunResults.h): one serializer per result type, used by the
 /// project file's runs (src/workbench/Project.cpp) and by `rotortwin-cli modal|campbell|
-/// critical-speeds|unbalance --json` and `simulate --speed-control --json`, so a CLI result opens
+/// critical-speeds|unbalance|simulate --json`, so a CLI result opens
 /// as a run in the workbench and a run the workbench exports reads back in the CLI.
 ///
 /// A run document is one JSON object:
@@ -44,12 +44,14 @@ void to_json(RunJson& j, const ModesRun& r);
 void to_json(RunJson& j, const CampbellRun& r);
 void to_json(RunJson& j, const CriticalSpeedsRun& r);
 void to_json(RunJson& j, const UnbalanceRun& r);
+void to_json(RunJson& j, const TimeResponseRun& r);
 void to_json(RunJson& j, const SpeedControlRun& r);
 /// Throw RunDocumentError naming the field (paths relative to `j`).
 void from_json(const RunJson& j, ModesRun& r);
 void from_json(const RunJson& j, CampbellRun& r);
 void from_json(const RunJson& j, CriticalSpeedsRun& r);
 void from_json(const RunJson& j, UnbalanceRun& r);
+void from_json(const RunJson& j, TimeResponseRun& r);
 void from_json(const RunJson& j, SpeedControlRun& r);
 
 /// The whole document of a run: format, schema version, analysis and the result's fields.

@@ -1,7 +1,9 @@
 #pragma once
 /// The typed results of the analyses both front ends run on a model: modes at a speed, the
 /// Campbell diagram with its critical speeds, the critical speeds alone, the unbalance (1x)
-/// response sweep and the time response with speed control. A run is one of them
+/// response sweep, the time response at constant speed (with its loads: unbalance, weight, a
+/// force from a rig log, a breathing crack) and the time response with speed control. A run
+/// is one of them
 /// (twin::RunResult); twin/RunDocument.h writes and reads each as JSON, the one form used by
 /// the project file's runs and by `rotortwin-cli ... --json`.
 ///
@@ -196,12 +198,68 @@ struct SpeedControlRun
   bool operator==(const SpeedControlRun&) const = default;
 };
 
+/// A breathing crack of a time response (sim/faults/BreathingCrack.h): where it is, how deep,
+/// its opening law and the stiffness it takes from its element when fully open.
+struct RunCrack
+{
+  double positionM = 0.0;
+  double depthRatio = 0.0; ///< a/D
+  double angleDeg = 0.0;   ///< angle of the crack front in the rotating frame
+  std::string model;       ///< "hinge" or "cos"
+  /// Relative loss of bending stiffness about the crack's own axes (xi along its front).
+  double stiffnessLossXi = 0.0;
+  double stiffnessLossEta = 0.0;
+  double elementStartM = 0.0;
+  double elementLengthM = 0.0;
+  bool operator==(const RunCrack&) const = default;
+};
+
+/// A force of a time response read from a rig log (sim/faults/TimeSeriesForce.h).
+struct RunForce
+{
+  std::string source; ///< sim::faults::TimeSeriesForce::source(): the file and its channels
+  double positionM = 0.0;
+  bool operator==(const RunForce&) const = default;
+};
+
+/// Analysis "time-response": a time response at constant speed (sim::simulateUnbalance,
+/// sim::faults::simulateWithForces or, with a crack, sim::faults::simulateBreathingCrack; the
+/// rotor starts at rest, so the first samples hold the start transient) and what the signal
+/// library finds in it (keyphasor at shaft angle zero, orbits, spectra, a waterfall against
+/// time).
+struct TimeResponseRun
+{
+  double speedRpm = 0.0;
+  double sampleRateHz = 0.0;
+  double durationS = 0.0;
+  std::string method;    ///< "state-space" or "newmark"
+  bool unbalance = true; ///< the model's unbalances were loads
+  bool gravity = false;  ///< the weight -g M u_y was a load
+  /// The force read from a rig log, if any.
+  std::optional<RunForce> force;
+  std::optional<RunCrack> crack;
+  std::size_t systemDofs = 0; ///< of the assembled model; 0 for a crack run (not reported)
+  std::size_t basisSize = 0;  ///< 0: the full system was integrated
+  /// Estimated relative truncation error of the reduced basis at the run speed; none for the
+  /// full system, a force run or a crack run.
+  std::optional<double> truncationErrorEstimate;
+  std::vector<RunTrace> probes;
+  /// The crack's open fraction at each sample (0 closed .. 1 open); empty without a crack.
+  std::vector<double> crackOpenFraction;
+  std::vector<double> keyphasorTimesS;
+  std::vector<RunOrbit> orbits;
+  std::vector<RunWaterfall> waterfalls;
+  std::vector<RunSpectrum> spectra;
+  double computeMs = 0.0;
+  bool operator==(const TimeResponseRun&) const = default;
+};
+
 /// A run: the result of one analysis.
-using RunResult =
-  std::variant<ModesRun, CampbellRun, CriticalSpeedsRun, UnbalanceRun, SpeedControlRun>;
+using RunResult = std::
+  variant<ModesRun, CampbellRun, CriticalSpeedsRun, UnbalanceRun, TimeResponseRun, SpeedControlRun>;
 
 /// The analysis id of a result as documents and projects name it: "modes", "campbell",
-/// "critical-speeds", "unbalance", "speed-control".
+/// "critical-speeds", "unbalance", "time-response", "speed-control".
 std::string analysisOf(const RunResult& result);
 
 } // namespace rotortwin::twin

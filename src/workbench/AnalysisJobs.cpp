@@ -198,6 +198,38 @@ twin::RunResult runSpeedControl(const model::Rotor& rotor,
   return data;
 }
 
+/// Time response at constant speed: the twin use case (twin::runTimeResponse), as
+/// `rotortwin-cli simulate MODEL --speed-rpm S --modes N [--gravity] [--crack-position Z
+/// --crack-depth A]` runs it.
+twin::RunResult runTimeResponse(const model::Rotor& rotor,
+                                const AnalysisParameters& p,
+                                const AnalysisContext& ctx)
+{
+  QElapsedTimer timer;
+  timer.start();
+  if (rotor.probes.empty())
+    throw std::runtime_error("the model has no probes: add the rig's probes in the model editor");
+  twin::TimeResponseOptions o;
+  o.speedRpm = p.operatingSpeedRpm;
+  o.durationS = p.durationS;
+  o.sampleRateHz = p.sampleRateHz;
+  o.modeCount = p.modeCount;
+  o.gravity = p.gravity;
+  if (p.crack)
+  {
+    sim::faults::BreathingCrackParameters c;
+    c.positionM = p.crackPositionM;
+    c.depthRatio = p.crackDepthRatio;
+    o.crack = c;
+  }
+  twin::JobControl control;
+  control.check = [&ctx] { ctx.check(); };
+  control.progress = ctx.progress;
+  twin::TimeResponseRun run = twin::runTimeResponse(rotor, o, control).run;
+  run.computeMs = elapsedMs(timer);
+  return run;
+}
+
 QString referenceName(ReferenceProfile p)
 {
   return p == ReferenceProfile::Ramp ? QStringLiteral("ramp") : QStringLiteral("constant");
@@ -248,6 +280,45 @@ QString speedControlProblem(const AnalysisParameters& p, const model::Rotor& rot
   return {};
 }
 
+QString timeResponseProblem(const AnalysisParameters& p, const model::Rotor& rotor)
+{
+  auto bad = [](double v) { return !std::isfinite(v); };
+  if (bad(p.operatingSpeedRpm) || p.operatingSpeedRpm < 0)
+    return QCoreApplication::translate("AnalysisJobs", "Operating speed must be zero or positive.");
+  if (bad(p.durationS) || p.durationS <= 0)
+    return QCoreApplication::translate("AnalysisJobs", "Duration must be above 0 s (it is %1 s).")
+      .arg(p.durationS);
+  if (bad(p.sampleRateHz) || p.sampleRateHz <= 0)
+    return QCoreApplication::translate("AnalysisJobs",
+                                       "Sample rate must be above 0 Hz (it is %1 Hz).")
+      .arg(p.sampleRateHz);
+  if (p.durationS * p.sampleRateHz > 2.0e6)
+    return QCoreApplication::translate(
+             "AnalysisJobs",
+             "Duration times sample rate gives %1 samples; at most 2000000 are kept.")
+      .arg(p.durationS * p.sampleRateHz, 0, 'f', 0);
+  if (p.sampleRateHz < 4.0 * p.operatingSpeedRpm / 60.0)
+    return QCoreApplication::translate(
+             "AnalysisJobs",
+             "Sample rate must give at least 4 samples per revolution: at %1 rpm at least %2 Hz.")
+      .arg(p.operatingSpeedRpm, 0, 'f', 0)
+      .arg(4.0 * p.operatingSpeedRpm / 60.0, 0, 'f', 0);
+  if (p.crack)
+  {
+    if (bad(p.crackDepthRatio) || p.crackDepthRatio <= 0 || p.crackDepthRatio >= 1)
+      return QCoreApplication::translate("AnalysisJobs",
+                                         "Crack depth must be above 0 and below 1 (a/D, it is %1).")
+        .arg(p.crackDepthRatio);
+    const double length = rotor.shaftLengthM();
+    if (bad(p.crackPositionM) || p.crackPositionM <= 0 || p.crackPositionM >= length)
+      return QCoreApplication::translate(
+               "AnalysisJobs", "Crack at must lie on the shaft, between 0 m and %1 m (it is %2 m).")
+        .arg(length)
+        .arg(p.crackPositionM);
+  }
+  return {};
+}
+
 const QVector<AnalysisKind>& analysisKinds()
 {
   static const QVector<AnalysisKind> kinds = {
@@ -266,6 +337,9 @@ const QVector<AnalysisKind>& analysisKinds()
     { QStringLiteral("critical-speeds"),
       QCoreApplication::translate("AnalysisJobs", "Critical speeds"),
       runCriticalSpeeds },
+    { QStringLiteral("time-response"),
+      QCoreApplication::translate("AnalysisJobs", "Time response at constant speed"),
+      runTimeResponse },
   };
   return kinds;
 }
@@ -295,6 +369,10 @@ QJsonObject parametersToJson(const AnalysisParameters& p)
   o[QStringLiteral("ki_nm_per_rad")] = p.kiNmPerRad;
   o[QStringLiteral("duration_s")] = p.durationS;
   o[QStringLiteral("sample_rate_hz")] = p.sampleRateHz;
+  o[QStringLiteral("gravity")] = p.gravity;
+  o[QStringLiteral("crack")] = p.crack;
+  o[QStringLiteral("crack_position_m")] = p.crackPositionM;
+  o[QStringLiteral("crack_depth_ratio")] = p.crackDepthRatio;
   return o;
 }
 
@@ -320,6 +398,10 @@ AnalysisParameters parametersFromJson(const QJsonObject& o)
   p.kiNmPerRad = number("ki_nm_per_rad", p.kiNmPerRad);
   p.durationS = number("duration_s", p.durationS);
   p.sampleRateHz = number("sample_rate_hz", p.sampleRateHz);
+  p.gravity = o.value(QStringLiteral("gravity")).toBool(p.gravity);
+  p.crack = o.value(QStringLiteral("crack")).toBool(p.crack);
+  p.crackPositionM = number("crack_position_m", p.crackPositionM);
+  p.crackDepthRatio = number("crack_depth_ratio", p.crackDepthRatio);
   return p;
 }
 

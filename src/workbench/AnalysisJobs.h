@@ -45,11 +45,23 @@ struct AnalysisParameters
   double kiNmPerRad = 0.3;
   double durationS = 4.0;
   double sampleRateHz = 2048.0;
+  // Time response at constant speed (twin::runTimeResponse) at operatingSpeedRpm, with
+  // modeCount modes, durationS and sampleRateHz as above.
+  bool gravity = false; ///< the rotor's weight as a load
+  /// A breathing crack (sim/faults/BreathingCrack.h, hinge model) at crackPositionM of depth
+  /// crackDepthRatio (a/D); the full system is then integrated.
+  bool crack = false;
+  double crackPositionM = 0.25;
+  double crackDepthRatio = 0.3;
 };
 
 /// Why the speed-control settings cannot run, naming the field as the panel labels it ("Ki",
 /// "Duration", ...) or the model's missing drive; empty when they can.
 QString speedControlProblem(const AnalysisParameters& p, const model::Rotor& rotor);
+
+/// Why the settings of a time response at constant speed cannot run, naming the field as the
+/// panel labels it ("Duration", "Crack depth", ...); empty when they can.
+QString timeResponseProblem(const AnalysisParameters& p, const model::Rotor& rotor);
 
 /// Thrown inside a job when it sees the cancel flag; the run is then discarded.
 struct AnalysisCancelled

@@ -192,20 +192,22 @@ views::OrbitData ModelViewData::orbits() const
     addOneTurn(c, o.xM, o.yM, perMetre);
     orbits.curves.push_back(std::move(c));
   }
-  forEachCheckedRun<twin::SpeedControlRun>(m_in,
-                                           [&](const twin::SpeedControlRun& d, const QString& run)
-                                           {
-                                             for (const twin::RunOrbit& ov : d.orbits)
-                                             {
-                                               views::OrbitCurve c = orbitOfRun(ov);
-                                               c.name = QStringLiteral("%1 %2").arg(c.name, run);
-                                               for (double& v : c.x)
-                                                 v *= perMetre;
-                                               for (double& v : c.y)
-                                                 v *= perMetre;
-                                               orbits.curves.push_back(std::move(c));
-                                             }
-                                           });
+  // The orbits of time responses, at constant speed or with speed control.
+  auto addRunOrbits = [&](const auto& d, const QString& run)
+  {
+    for (const twin::RunOrbit& ov : d.orbits)
+    {
+      views::OrbitCurve c = orbitOfRun(ov);
+      c.name = QStringLiteral("%1 %2").arg(c.name, run);
+      for (double& v : c.x)
+        v *= perMetre;
+      for (double& v : c.y)
+        v *= perMetre;
+      orbits.curves.push_back(std::move(c));
+    }
+  };
+  forEachCheckedRun<twin::TimeResponseRun>(m_in, addRunOrbits);
+  forEachCheckedRun<twin::SpeedControlRun>(m_in, addRunOrbits);
   return orbits;
 }
 
@@ -356,56 +358,82 @@ std::vector<CriticalSpeedRow> ModelViewData::criticalSpeedTableRows() const
 ModelViewData::SignalViews ModelViewData::withRunSignals(SignalViews out) const
 {
   const DisplayUnit& unit = m_in.unit;
+  // A file's own spectra (dB levels, FRF magnitudes) do not share an axis with a run's
+  // displacement spectra: those show when the active log is a time-domain one.
+  const bool fileSpectraShown = out.spectrum.decibel || !out.spectrum.amplitudeTitle.isEmpty();
+  auto rightAxisChannel = [&](const std::vector<double>& values,
+                              const QString& name,
+                              const QString& unitSymbol,
+                              double rate)
+  {
+    views::TraceChannel tc;
+    tc.name = name;
+    tc.unit = unitSymbol;
+    tc.sampleRateHz = rate;
+    tc.origin = views::CurveOrigin::Model;
+    tc.rightAxis = true;
+    tc.samples = values;
+    out.trace.channels.push_back(std::move(tc));
+  };
+  // Traces, spectra and run-up maps of a time response, at constant speed or with speed control.
+  auto addSignals = [&](const auto& d, const QString& run)
+  {
+    for (const twin::RunTrace& p : d.probes)
+    {
+      views::TraceChannel tc;
+      tc.name = QStringLiteral("%1 %2").arg(QString::fromStdString(p.name), run);
+      tc.unit = unit.symbol;
+      tc.sampleRateHz = d.sampleRateHz;
+      tc.origin = views::CurveOrigin::Model;
+      tc.samples = scaled(p.values, unit.perMetre);
+      out.trace.channels.push_back(std::move(tc));
+    }
+    if (!fileSpectraShown)
+      for (const twin::RunSpectrum& so : d.spectra)
+      {
+        views::SpectrumCurve c;
+        c.name = QStringLiteral("%1 %2").arg(QString::fromStdString(so.name), run);
+        c.origin = views::CurveOrigin::Model;
+        c.frequencyHz = so.frequencyHz;
+        c.amplitude = scaled(so.amplitudeM, unit.perMetre);
+        out.spectrum.unit = unit.symbol;
+        out.spectrum.curves.push_back(std::move(c));
+      }
+    for (const twin::RunWaterfall& wv : d.waterfalls)
+    {
+      views::WaterfallData w = waterfallOfRun(wv);
+      w.name = QStringLiteral("%1 %2").arg(w.name, run);
+      w.unit = unit.symbol;
+      for (auto& row : w.amplitude)
+        for (double& v : row)
+          v *= unit.perMetre;
+      out.maps.push_back(std::move(w));
+    }
+  };
+  forEachCheckedRun<twin::TimeResponseRun>(
+    m_in,
+    [&](const twin::TimeResponseRun& d, const QString& run)
+    {
+      addSignals(d, run);
+      if (!d.crackOpenFraction.empty())
+        rightAxisChannel(d.crackOpenFraction,
+                         QStringLiteral("%1 %2").arg(tr("crack open fraction"), run),
+                         QString(),
+                         d.sampleRateHz);
+    });
   forEachCheckedRun<twin::SpeedControlRun>(
     m_in,
     [&](const twin::SpeedControlRun& d, const QString& run)
     {
-      for (const twin::RunTrace& p : d.probes)
-      {
-        views::TraceChannel tc;
-        tc.name = QStringLiteral("%1 %2").arg(QString::fromStdString(p.name), run);
-        tc.unit = unit.symbol;
-        tc.sampleRateHz = d.sampleRateHz;
-        tc.origin = views::CurveOrigin::Model;
-        tc.samples = scaled(p.values, unit.perMetre);
-        out.trace.channels.push_back(std::move(tc));
-      }
-      for (const auto& [values, label] : { std::pair{ &d.shaftSpeedRpm, tr("shaft speed") },
-                                           std::pair{ &d.referenceRpm, tr("reference speed") } })
-      {
-        views::TraceChannel tc;
-        tc.name = QStringLiteral("%1 %2").arg(label, run);
-        tc.unit = QStringLiteral("rpm");
-        tc.sampleRateHz = d.sampleRateHz;
-        tc.origin = views::CurveOrigin::Model;
-        tc.rightAxis = true;
-        tc.samples = *values;
-        out.trace.channels.push_back(std::move(tc));
-      }
-      // A file's own spectra (dB levels, FRF magnitudes) do not share an axis with a run's
-      // displacement spectra: those show when the active log is a time-domain one.
-      const bool fileSpectraShown = out.spectrum.decibel || !out.spectrum.amplitudeTitle.isEmpty();
-      if (!fileSpectraShown)
-        for (const twin::RunSpectrum& so : d.spectra)
-        {
-          views::SpectrumCurve c;
-          c.name = QStringLiteral("%1 %2").arg(QString::fromStdString(so.name), run);
-          c.origin = views::CurveOrigin::Model;
-          c.frequencyHz = so.frequencyHz;
-          c.amplitude = scaled(so.amplitudeM, unit.perMetre);
-          out.spectrum.unit = unit.symbol;
-          out.spectrum.curves.push_back(std::move(c));
-        }
-      for (const twin::RunWaterfall& wv : d.waterfalls)
-      {
-        views::WaterfallData w = waterfallOfRun(wv);
-        w.name = QStringLiteral("%1 %2").arg(w.name, run);
-        w.unit = unit.symbol;
-        for (auto& row : w.amplitude)
-          for (double& v : row)
-            v *= unit.perMetre;
-        out.maps.push_back(std::move(w));
-      }
+      addSignals(d, run);
+      rightAxisChannel(d.shaftSpeedRpm,
+                       QStringLiteral("%1 %2").arg(tr("shaft speed"), run),
+                       QStringLiteral("rpm"),
+                       d.sampleRateHz);
+      rightAxisChannel(d.referenceRpm,
+                       QStringLiteral("%1 %2").arg(tr("reference speed"), run),
+                       QStringLiteral("rpm"),
+                       d.sampleRateHz);
     });
   return out;
 }

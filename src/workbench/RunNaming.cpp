@@ -17,6 +17,8 @@ QString shortAnalysisName(const QString& analysis)
     return QCoreApplication::translate("RunNaming", "Unbalance");
   if (analysis == QLatin1String("speed-control"))
     return QCoreApplication::translate("RunNaming", "Time response");
+  if (analysis == QLatin1String("time-response"))
+    return QCoreApplication::translate("RunNaming", "Constant-speed response");
   if (analysis == QLatin1String("modes"))
     return QCoreApplication::translate("RunNaming", "Modes");
   if (analysis == QLatin1String("campbell"))
@@ -43,6 +45,10 @@ QString settingLabel(const QString& key)
     { QStringLiteral("ki_nm_per_rad"), QStringLiteral("Ki [N m/rad]") },
     { QStringLiteral("duration_s"), QStringLiteral("duration [s]") },
     { QStringLiteral("sample_rate_hz"), QStringLiteral("rate [Hz]") },
+    { QStringLiteral("gravity"), QStringLiteral("weight") },
+    { QStringLiteral("crack"), QStringLiteral("crack") },
+    { QStringLiteral("crack_position_m"), QStringLiteral("crack at [m]") },
+    { QStringLiteral("crack_depth_ratio"), QStringLiteral("crack a/D") },
   };
   return kLabels.value(key);
 }
@@ -114,7 +120,9 @@ QString firstDifference(const QJsonObject& before, const QJsonObject& now)
     if (a.value(key) == b.value(key))
       continue;
     const QJsonValue v = b.value(key);
-    const QString value = v.isDouble() ? QString::number(v.toDouble(), 'g', 4) : v.toString();
+    const QString value = v.isDouble() ? QString::number(v.toDouble(), 'g', 4)
+                          : v.isBool() ? (v.toBool() ? QStringLiteral("on") : QStringLiteral("off"))
+                                       : v.toString();
     const auto m = kUnit.match(key);
     return m.hasMatch() ? QStringLiteral("%1 %2 %3").arg(m.captured(1), value, m.captured(2))
                         : QStringLiteral("%1 %2").arg(key, value);

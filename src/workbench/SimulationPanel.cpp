@@ -5,6 +5,7 @@
 #include "workbench/ProjectDocument.h"
 #include "workbench/WorkerPool.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
 #include <QDoubleSpinBox>
@@ -44,6 +45,10 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   , m_ki(new QDoubleSpinBox(this))
   , m_duration(new QDoubleSpinBox(this))
   , m_rate(new QDoubleSpinBox(this))
+  , m_gravity(new QCheckBox(tr("Rotor weight as a load"), this))
+  , m_crack(new QCheckBox(tr("Breathing crack"), this))
+  , m_crackAt(new QDoubleSpinBox(this))
+  , m_crackDepth(new QDoubleSpinBox(this))
   , m_run(new QPushButton(QIcon(QStringLiteral(":/icons/run.svg")), tr("&Run"), this))
   , m_cancel(new QPushButton(QIcon(QStringLiteral(":/icons/cancel.svg")), tr("Cancel"), this))
   , m_openRun(new QPushButton(tr("Open run..."), this))
@@ -97,6 +102,8 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
     { m_ki, "simKi", -1e6, 1e6, defaults.kiNmPerRad, 0.1, 4, tr(" N m/rad") },
     { m_duration, "simDuration", -1e4, 1e4, defaults.durationS, 0.5, 2, tr(" s") },
     { m_rate, "simRate", -1e7, 1e7, defaults.sampleRateHz, 256, 0, tr(" Hz") },
+    { m_crackAt, "simCrackAt", -1e3, 1e3, defaults.crackPositionM, 0.01, 4, tr(" m") },
+    { m_crackDepth, "simCrackDepth", -10, 10, defaults.crackDepthRatio, 0.05, 3, QString() },
   };
   for (const auto& sp : spins)
   {
@@ -110,6 +117,13 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   m_kp->setToolTip(tr("Proportional gain of the motor speed controller; Kp = Ki = 0 designs "
                       "both from the drive inertia for a 2 Hz closed loop"));
   m_ki->setToolTip(m_kp->toolTip());
+  m_gravity->setObjectName(QStringLiteral("simGravity"));
+  m_gravity->setToolTip(tr("Adds the weight -g M (g = 9.80665 m/s^2, along -y) as a constant "
+                           "load: the shaft sags and the probes read the static deflection"));
+  m_crack->setObjectName(QStringLiteral("simCrack"));
+  m_crack->setToolTip(tr("A transverse crack that opens and closes with the shaft's bending "
+                         "(hinge model): the whole model is integrated by Newmark"));
+  m_crackDepth->setToolTip(tr("Crack depth over shaft diameter, a/D (0 < a/D < 1)"));
   m_cancel->setEnabled(false);
   m_progress->setRange(0, 1000);
   m_progress->setValue(0);
@@ -138,6 +152,10 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   form->addRow(tr("Ki:"), m_ki);
   form->addRow(tr("Duration:"), m_duration);
   form->addRow(tr("Sample rate:"), m_rate);
+  form->addRow(m_gravity);
+  form->addRow(m_crack);
+  form->addRow(tr("Crack at:"), m_crackAt);
+  form->addRow(tr("Crack depth a/D:"), m_crackDepth);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(m_run);
   buttons->addWidget(m_cancel);
@@ -157,13 +175,14 @@ SimulationPanel::SimulationPanel(ProjectDocument* document, QWidget* parent)
   m_openRun->setObjectName(QStringLiteral("simOpenRun"));
   m_exportRun->setObjectName(QStringLiteral("simExportRun"));
   m_openRun->setToolTip(tr("Add a run from a run document: the JSON answer of rotortwin-cli "
-                           "modal, campbell, critical-speeds, unbalance or simulate "
-                           "--speed-control, or a run exported here"));
+                           "modal, campbell, critical-speeds, unbalance or simulate, "
+                           "or a run exported here"));
   m_exportRun->setToolTip(tr("Save the selected run as a run document, which rotortwin-cli and "
                              "other projects read"));
 
   connect(m_analysis, &QComboBox::currentIndexChanged, this, &SimulationPanel::updateRows);
   connect(m_profile, &QComboBox::currentIndexChanged, this, &SimulationPanel::updateRows);
+  connect(m_crack, &QCheckBox::toggled, this, &SimulationPanel::updateRows);
   updateRows();
   connect(m_run, &QPushButton::clicked, this, &SimulationPanel::run);
   connect(m_cancel, &QPushButton::clicked, this, &SimulationPanel::cancel);
@@ -241,6 +260,10 @@ AnalysisParameters SimulationPanel::parameters() const
   p.kiNmPerRad = m_ki->value();
   p.durationS = m_duration->value();
   p.sampleRateHz = m_rate->value();
+  p.gravity = m_gravity->isChecked();
+  p.crack = m_crack->isChecked();
+  p.crackPositionM = m_crackAt->value();
+  p.crackDepthRatio = m_crackDepth->value();
   return p;
 }
 
@@ -248,26 +271,32 @@ void SimulationPanel::updateRows()
 {
   const QString id = m_analysis->currentData().toString();
   const bool control = id == QLatin1String("speed-control");
+  const bool timeResponse = id == QLatin1String("time-response");
+  const bool crack = timeResponse && m_crack->isChecked();
   const bool ramp =
     static_cast<ReferenceProfile>(m_profile->currentData().toInt()) == ReferenceProfile::Ramp;
-  const bool sweep = !control && id != QLatin1String("modes");
+  const bool sweep = !control && !timeResponse && id != QLatin1String("modes");
   m_form->setRowVisible(m_from, sweep);
   m_form->setRowVisible(m_to, sweep);
   m_form->setRowVisible(m_count, sweep && id != QLatin1String("critical-speeds"));
-  m_form->setRowVisible(m_operating,
-                        id == QLatin1String("unbalance") || id == QLatin1String("modes"));
-  m_form->setRowVisible(m_modes, !control && id != QLatin1String("unbalance"));
+  m_form->setRowVisible(
+    m_operating, id == QLatin1String("unbalance") || id == QLatin1String("modes") || timeResponse);
+  // A crack run integrates the full system: no modal basis to choose.
+  m_form->setRowVisible(m_modes, !control && id != QLatin1String("unbalance") && !crack);
   m_form->setRowVisible(m_profile, control);
   m_form->setRowVisible(m_refSpeed, control && !ramp);
   for (QWidget* w : { static_cast<QWidget*>(m_rampFrom),
                       static_cast<QWidget*>(m_rampTo),
                       static_cast<QWidget*>(m_rampTime) })
     m_form->setRowVisible(w, control && ramp);
-  for (QWidget* w : { static_cast<QWidget*>(m_kp),
-                      static_cast<QWidget*>(m_ki),
-                      static_cast<QWidget*>(m_duration),
-                      static_cast<QWidget*>(m_rate) })
+  for (QWidget* w : { static_cast<QWidget*>(m_kp), static_cast<QWidget*>(m_ki) })
     m_form->setRowVisible(w, control);
+  for (QWidget* w : { static_cast<QWidget*>(m_duration), static_cast<QWidget*>(m_rate) })
+    m_form->setRowVisible(w, control || timeResponse);
+  m_form->setRowVisible(m_gravity, timeResponse);
+  m_form->setRowVisible(m_crack, timeResponse);
+  m_form->setRowVisible(m_crackAt, crack);
+  m_form->setRowVisible(m_crackDepth, crack);
 }
 
 void SimulationPanel::run()
@@ -281,6 +310,15 @@ void SimulationPanel::run()
   if (kind->id == QLatin1String("speed-control"))
   {
     const QString problem = speedControlProblem(p, m_document->rotor());
+    if (!problem.isEmpty())
+    {
+      m_status->setText(problem);
+      return;
+    }
+  }
+  else if (kind->id == QLatin1String("time-response"))
+  {
+    const QString problem = timeResponseProblem(p, m_document->rotor());
     if (!problem.isEmpty())
     {
       m_status->setText(problem);

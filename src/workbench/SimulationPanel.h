@@ -16,6 +16,7 @@
 #include <memory>
 
 class QComboBox;
+class QCheckBox;
 class QDoubleSpinBox;
 class QSpinBox;
 class QListWidget;
@@ -58,6 +59,11 @@ public:
   QDoubleSpinBox* durationSpin() const { return m_duration; }
   QDoubleSpinBox* sampleRateSpin() const { return m_rate; }
   QDoubleSpinBox* rampToSpin() const { return m_rampTo; }
+  /// Time response at constant speed (simGravity, simCrack, simCrackAt, simCrackDepth).
+  QCheckBox* gravityCheck() const { return m_gravity; }
+  QCheckBox* crackCheck() const { return m_crack; }
+  QDoubleSpinBox* crackAtSpin() const { return m_crackAt; }
+  QDoubleSpinBox* crackDepthSpin() const { return m_crackDepth; }
   bool isRunning() const { return m_job.isRunning(); }
   AnalysisParameters parameters() const;
   /// Indices (into the project's runs) of the runs checked for display.
@@ -100,6 +106,10 @@ private:
   QDoubleSpinBox* m_ki;
   QDoubleSpinBox* m_duration;
   QDoubleSpinBox* m_rate;
+  QCheckBox* m_gravity;
+  QCheckBox* m_crack;
+  QDoubleSpinBox* m_crackAt;
+  QDoubleSpinBox* m_crackDepth;
   QFormLayout* m_form = nullptr;
   QPushButton* m_run;
   QPushButton* m_cancel;

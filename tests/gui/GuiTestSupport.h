@@ -12,6 +12,7 @@
 #include "workbench/MainWindow.h"
 
 #include <QAbstractSlider>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDockWidget>
@@ -23,6 +24,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QStyle>
+#include <QStyleOptionButton>
 #include <QStyleOptionSlider>
 #include <QTabBar>
 #include <QTabWidget>
@@ -194,6 +196,16 @@ void typeInto(Spin* box, double value)
   QTest::keyClicks(box, box->locale().toString(value, 'f', decimalsOf(box)));
   QTest::keyClick(box, Qt::Key_Return);
   QCOMPARE(static_cast<double>(box->value()), value);
+}
+
+/// Clicks a check box where a user does, on its indicator (a check box in a form row is as wide
+/// as the row, and a click at its centre, beyond its text, does not toggle it).
+inline void clickCheckBox(QCheckBox* box)
+{
+  QStyleOptionButton option;
+  option.initFrom(box);
+  const QRect indicator = box->style()->subElementRect(QStyle::SE_CheckBoxIndicator, &option, box);
+  QTest::mouseClick(box, Qt::LeftButton, {}, indicator.center());
 }
 
 /// Picks a combo box entry by its text with the keyboard (Home, then Down), as a user would.

@@ -32,6 +32,7 @@
 #include "workbench/WorkbenchApplication.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -314,6 +315,93 @@ private Q_SLOTS:
     screenshot(QStringLiteral("speed-control-waterfall"), m_window.get());
     m_window->viewTabs()->setCurrentIndex(MainWindow::TimeTab);
     screenshot(QStringLiteral("speed-control-time"), m_window.get());
+  }
+
+  /// The Simulation panel's time response at constant speed with the rotor's weight and a
+  /// breathing crack (twin::runTimeResponse, what `rotortwin-cli simulate --gravity
+  /// --crack-position --crack-depth` runs; test_twin_front_ends compares the two). Reference: a
+  /// weight-dominated hinge crack is open about half of each turn (Gasch, J. Sound Vib. 160,
+  /// 1993), so the mean open fraction is 0.5 +- 0.1.
+  void runsATimeResponseWithABreathingCrack()
+  {
+    SimulationPanel* sim = m_window->simulationPanel();
+    dockOf(*m_window, sim)->raise();
+    QComboBox* analysis = sim->analysisCombo();
+    analysis->setFocus();
+    for (int i = 0; i < analysis->count() &&
+                    analysis->currentData().toString() != QLatin1String("time-response");
+         ++i)
+      QTest::keyClick(analysis, Qt::Key_Down);
+    QCOMPARE(analysis->currentData().toString(), QStringLiteral("time-response"));
+    QVERIFY(sim->durationSpin()->isVisible());
+    QVERIFY(!sim->kiSpin()->isVisible());
+    QVERIFY(sim->gravityCheck()->isVisible() && sim->crackCheck()->isVisible());
+    QVERIFY(!sim->crackDepthSpin()->isVisible());
+    test::clickCheckBox(sim->gravityCheck());
+    test::clickCheckBox(sim->crackCheck());
+    QVERIFY(sim->gravityCheck()->isChecked() && sim->crackCheck()->isChecked());
+    QTRY_VERIFY(sim->crackDepthSpin()->isVisible() && sim->crackAtSpin()->isVisible());
+    const int before = m_window->document()->project().runs.size();
+
+    // Bad settings: the field named, nothing runs, nothing is added.
+    typeInto(sim->crackDepthSpin(), 1.2);
+    QTest::mouseClick(sim->runButton(), Qt::LeftButton);
+    QVERIFY(!sim->isRunning());
+    QVERIFY2(sim->statusText().startsWith(QStringLiteral("Crack depth")),
+             qPrintable(sim->statusText()));
+    typeInto(sim->crackDepthSpin(), 0.3);
+    typeInto(sim->crackAtSpin(), 5.0);
+    QTest::mouseClick(sim->runButton(), Qt::LeftButton);
+    QVERIFY2(sim->statusText().startsWith(QStringLiteral("Crack at")),
+             qPrintable(sim->statusText()));
+    typeInto(sim->crackAtSpin(), 0.28);
+    typeInto(sim->durationSpin(), 1.0);
+    typeInto(sim->sampleRateSpin(), 10.0); // 10 Hz at 1200 rpm: below 4 samples a turn
+    QTest::mouseClick(sim->runButton(), Qt::LeftButton);
+    QVERIFY2(sim->statusText().startsWith(QStringLiteral("Sample rate")),
+             qPrintable(sim->statusText()));
+    typeInto(sim->sampleRateSpin(), 2048.0);
+    QCOMPARE(m_window->document()->project().runs.size(), before);
+
+    QTest::mouseClick(sim->runButton(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!sim->isRunning(), 300000);
+    QTRY_COMPARE_WITH_TIMEOUT(m_window->document()->project().runs.size(), before + 1, 5000);
+    QVERIFY2(sim->statusText().startsWith(QStringLiteral("Done")), qPrintable(sim->statusText()));
+    const auto& run = m_window->document()->project().runs.back();
+    QCOMPARE(run.analysis, QStringLiteral("time-response"));
+    const auto* result = runResultAs<twin::TimeResponseRun>(run);
+    QVERIFY(result && result->crack && result->gravity);
+    QCOMPARE(result->crack->depthRatio, 0.3);
+    qInfo("crack run: %.0f ms", result->computeMs);
+
+    // Time traces: the six probes and the crack's open fraction on the right axis.
+    auto* trace = qobject_cast<views::TimeTraceView*>(m_window->chartView(MainWindow::TimeTab));
+    int modelProbes = 0;
+    const views::TraceChannel* open = nullptr;
+    for (const auto& c : trace->data().channels)
+    {
+      if (c.origin == views::CurveOrigin::Model && !c.rightAxis && c.name.endsWith(run.name))
+        ++modelProbes;
+      if (c.rightAxis && c.name.startsWith(QStringLiteral("crack open fraction")))
+        open = &c;
+    }
+    QCOMPARE(modelProbes, 6);
+    QVERIFY(open && open->samples.size() == 2049);
+    double mean = 0.0;
+    for (double f : open->samples)
+      mean += f / static_cast<double>(open->samples.size());
+    QVERIFY2(std::abs(mean - 0.5) < 0.1, qPrintable(QString::number(mean)));
+    int runOrbits = 0;
+    for (const auto& c : m_window->orbitView()->data().curves)
+      runOrbits += c.name.endsWith(run.name) ? 1 : 0;
+    QCOMPARE(runOrbits, 6);
+    m_window->viewTabs()->setCurrentIndex(MainWindow::TimeTab);
+    screenshot(QStringLiteral("crack-time-response"), m_window.get());
+    // Back to the panel's defaults for the tests after this one.
+    test::clickCheckBox(sim->crackCheck());
+    test::clickCheckBox(sim->gravityCheck());
+    QVERIFY(!sim->gravityCheck()->isChecked() && !sim->crackCheck()->isChecked());
+    typeInto(sim->durationSpin(), 4.0);
   }
 
   void stiffnessSliderChangesTheViewAndUndoRestoresIt()

@@ -1,4 +1,4 @@
-/// `rotortwin-cli unbalance --json` and `simulate --speed-control --json` print run documents
+/// `rotortwin-cli unbalance --json` and `simulate [--speed-control] --json` print run documents
 /// (twin/RunDocument.h, docs/run-format.md) made by the twin use cases (twin/ModelRuns.h):
 /// - schema: every field docs/run-format.md lists for the analysis is there with its JSON kind
 ///   (numbers, arrays of one entry per speed or sample, objects), beside format "rotortwin-run"
@@ -13,7 +13,10 @@
 ///   Childs, Turbomachinery Rotordynamics, 1993, ch. 3; Genta, Dynamics of Rotating Systems,
 ///   2005, sec. 4.2); the speed-controlled run at a held 1200 rpm has keyphasor pulses every
 ///   60 / 1200 = 0.05 s (a PI loop has no steady speed error) and its 1x amplitude equals the
-///   steady harmonic solution of the same model within 1 %.
+///   steady harmonic solution of the same model within 1 %; the constant-speed time response
+///   has its pulses exactly 60 / 1200 s apart and the same 1x within 1 %, and with a breathing
+///   crack under the rotor's weight (a weight-dominated hinge crack is open about half of each
+///   turn: Gasch, J. Sound Vib. 160 (1993) 313-332) its mean open fraction is 0.5 +- 0.1.
 #include "CliRun.h"
 #include "TestSupport.h"
 
@@ -352,6 +355,144 @@ private Q_SLOTS:
       const double amplitude = std::abs(2.0 * sum / static_cast<double>(n));
       RT_COMPARE_REL(amplitude, steady.amplitudeM(0, static_cast<Eigen::Index>(j)), 0.01);
     }
+  }
+
+  void timeResponseIsARunDocument()
+  {
+    QTemporaryDir dir;
+    const QString csv = dir.filePath(QStringLiteral("run.csv"));
+    const QStringList args{ QStringLiteral("simulate"),    QString::fromStdString(kModel),
+                            QStringLiteral("--speed-rpm"), QStringLiteral("1200"),
+                            QStringLiteral("--duration"),  QStringLiteral("2"),
+                            QStringLiteral("--rate"),      QStringLiteral("2048"),
+                            QStringLiteral("--modes"),     QStringLiteral("8"),
+                            QStringLiteral("--out"),       csv,
+                            QStringLiteral("--json") };
+    const twin::RunJson doc = cliDocument(args);
+    checkHeader(doc, "time-response");
+    // docs/run-format.md, analysis "time-response".
+    RT_SCHEMA(doc,
+              (Fields{ { "speed_rpm", Kind::Number },
+                       { "sample_rate_hz", Kind::Number },
+                       { "duration_s", Kind::Number },
+                       { "method", Kind::String },
+                       { "unbalance", Kind::Boolean },
+                       { "gravity", Kind::Boolean },
+                       { "system_dofs", Kind::Integer },
+                       { "basis_size", Kind::Integer },
+                       { "truncation_error_estimate", Kind::Number },
+                       { "probes", Kind::Objects },
+                       { "keyphasor_times_s", Kind::Numbers },
+                       { "orbits", Kind::Objects },
+                       { "waterfalls", Kind::Objects },
+                       { "spectra", Kind::Objects },
+                       { "crack_open_fraction", Kind::Numbers },
+                       { "compute_ms", Kind::Number } }),
+              "");
+    QVERIFY(doc.at("force").is_null());
+    QVERIFY(doc.at("crack").is_null());
+    QVERIFY(doc.at("crack_open_fraction").empty());
+    QCOMPARE(doc.at("orbits").size(), std::size_t(6)); // 3 stations: direct and 1x-filtered
+    QCOMPARE(doc.at("spectra").size(), std::size_t(6));
+    QCOMPARE(doc.at("waterfalls").size(), std::size_t(3));
+    // The summary's figures stay beside the run's fields.
+    QVERIFY(doc.at("probes").at(0).contains("rms_m"));
+    QCOMPARE(doc.at("samples").get<std::size_t>(), std::size_t(2 * 2048 + 1));
+
+    twin::RunResult read = twin::readRunDocument(doc);
+    QVERIFY(std::holds_alternative<twin::TimeResponseRun>(read));
+    auto run = std::get<twin::TimeResponseRun>(read);
+    QVERIFY(std::get<twin::TimeResponseRun>(twin::readRunDocument(twin::writeRunDocument(run))) ==
+            run);
+    QCOMPARE(run.basisSize > 0, true);
+    QVERIFY(run.truncationErrorEstimate && std::isfinite(*run.truncationErrorEstimate));
+    const model::Rotor rotor = model::readModelFile(kModel);
+    twin::TimeResponseOptions o;
+    o.speedRpm = 1200.0;
+    o.durationS = 2.0;
+    o.sampleRateHz = 2048.0;
+    o.modeCount = 8;
+    twin::TimeResponseRun here = twin::runTimeResponse(rotor, o).run;
+    here.computeMs = run.computeMs = 0.0;
+    QVERIFY2(run == here, "the CLI's time response differs from the twin use case's");
+
+    // Constant speed: a pulse every 60 / 1200 = 0.05 s from t = 0 (shaft angle zero at the
+    // start), to 1e-9 s (the 41st falls on the last sample, where round-off decides whether the
+    // turn is passed).
+    QVERIFY(run.keyphasorTimesS.size() == 40 || run.keyphasorTimesS.size() == 41);
+    for (std::size_t k = 0; k < run.keyphasorTimesS.size(); ++k)
+      QVERIFY(std::abs(run.keyphasorTimesS[k] - 0.05 * static_cast<double>(k)) < 1e-9);
+
+    // The 1x over the last 20 revolutions against the steady harmonic solution (full model).
+    const sim::RotorAssembler assembler(rotor);
+    sim::UnbalanceResponseOptions ho;
+    ho.reduced = false;
+    ho.refine = false;
+    const auto steady = sim::UnbalanceResponse(assembler, sim::unbalanceLoads(rotor), 1200.0, ho)
+                          .sweep({ 1200.0 })
+                          .front();
+    const double omega = radPerSFromRpm(1200.0);
+    QCOMPARE(run.probes.size(), std::size_t(6));
+    for (std::size_t j = 0; j < run.probes.size(); ++j)
+    {
+      const auto& x = run.probes[j].values;
+      QCOMPARE(x.size(), std::size_t(2 * 2048 + 1));
+      const std::size_t n = 2048;
+      std::complex<double> sum = 0.0;
+      for (std::size_t k = x.size() - n; k < x.size(); ++k)
+        sum += x[k] * std::polar(1.0, -omega * static_cast<double>(k) / 2048.0);
+      const double amplitude = std::abs(2.0 * sum / static_cast<double>(n));
+      RT_COMPARE_REL(amplitude, steady.amplitudeM(0, static_cast<Eigen::Index>(j)), 0.01);
+    }
+  }
+
+  void crackedTimeResponseIsARunDocument()
+  {
+    QTemporaryDir dir;
+    const twin::RunJson doc = cliDocument({ QStringLiteral("simulate"),
+                                            QString::fromStdString(kModel),
+                                            QStringLiteral("--speed-rpm"),
+                                            QStringLiteral("900"),
+                                            QStringLiteral("--duration"),
+                                            QStringLiteral("0.5"),
+                                            QStringLiteral("--rate"),
+                                            QStringLiteral("2000"),
+                                            QStringLiteral("--gravity"),
+                                            QStringLiteral("--crack-position"),
+                                            QStringLiteral("0.28"),
+                                            QStringLiteral("--crack-depth"),
+                                            QStringLiteral("0.3"),
+                                            QStringLiteral("--out"),
+                                            dir.filePath(QStringLiteral("crack.csv")),
+                                            QStringLiteral("--json") });
+    checkHeader(doc, "time-response");
+    RT_SCHEMA(doc.at("crack"),
+              (Fields{ { "position_m", Kind::Number },
+                       { "depth_ratio", Kind::Number },
+                       { "angle_deg", Kind::Number },
+                       { "model", Kind::String },
+                       { "stiffness_loss_xi", Kind::Number },
+                       { "stiffness_loss_eta", Kind::Number },
+                       { "element_start_m", Kind::Number },
+                       { "element_length_m", Kind::Number },
+                       { "mean_open_fraction", Kind::Number }, // the summary's, merged
+                       { "healthy_static_m", Kind::Numbers } }),
+              "/crack");
+    const auto run = std::get<twin::TimeResponseRun>(twin::readRunDocument(doc));
+    QVERIFY(run.crack.has_value());
+    QCOMPARE(run.method, std::string("newmark"));
+    QVERIFY(run.gravity && run.unbalance);
+    QCOMPARE(run.crack->model, std::string("hinge"));
+    QCOMPARE(run.crackOpenFraction.size(), run.probes.front().values.size());
+    double sum = 0.0;
+    for (double f : run.crackOpenFraction)
+    {
+      QVERIFY(f >= 0.0 && f <= 1.0);
+      sum += f;
+    }
+    const double mean = sum / static_cast<double>(run.crackOpenFraction.size());
+    QVERIFY2(std::abs(mean - 0.5) < 0.1, qPrintable(QStringLiteral("mean open %1").arg(mean)));
+    RT_COMPARE_REL(doc.at("crack").at("mean_open_fraction").get<double>(), mean, 1e-12);
   }
 };
 

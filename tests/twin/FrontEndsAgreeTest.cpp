@@ -396,46 +396,52 @@ private Q_SLOTS:
   }
 
   /// Issue 10 item 2: `rotortwin-cli modal|campbell|critical-speeds|unbalance --json` and
-  /// `simulate --speed-control --json` print a run document; read by the workbench's project code
+  /// `simulate [--speed-control] --json` print a run document; read by the workbench's project code
   /// as a run (readRunDocumentFile, what opening a CLI result does) it equals the run the
   /// simulation panel's job makes of the same analysis on the shipped model (AnalysisJobs: the same
   /// library calls on the same speeds), and the workbench's run written out reads back in the CLI's
-  /// format. Modes, the Campbell diagram, the unbalance sweep and the speed-controlled run (one
-  /// twin use case each, twin/ModelRuns.h) to the last bit but for the wall time; critical speeds
+  /// format. Modes, the Campbell diagram, the unbalance sweep, the time response at constant speed
+  /// (with the weight and a breathing crack too) and the speed-controlled run (one twin use case
+  /// each, twin/ModelRuns.h) to the last bit but for the wall time; critical speeds
   /// within 0.02 rpm (both searches stop within sim::CriticalSpeedOptions::toleranceRpm = 0.01 rpm
   /// of the root).
   void cliResultsOpenAsTheWorkbenchsRuns_data()
   {
     QTest::addColumn<QString>("analysis");
     QTest::addColumn<QStringList>("cli");
+    QTest::addColumn<bool>("crack"); // the panel's Breathing crack at 0.28 m, a/D 0.3, weight on
     QTest::newRow("modes") << QStringLiteral("modes")
                            << QStringList{ QStringLiteral("modal"),       kModel,
                                            QStringLiteral("--speed-rpm"), QStringLiteral("1200"),
                                            QStringLiteral("--modes"),     QStringLiteral("8"),
-                                           QStringLiteral("--json") };
-    QTest::newRow("campbell") << QStringLiteral("campbell")
-                              << QStringList{
-                                   QStringLiteral("campbell"),     kModel,
-                                   QStringLiteral("--speeds-rpm"), QStringLiteral("0:6000:101"),
-                                   QStringLiteral("--orders"),     QStringLiteral("1,2"),
-                                   QStringLiteral("--modes"),      QStringLiteral("8"),
-                                   QStringLiteral("--json")
-                                 };
+                                           QStringLiteral("--json") }
+                           << false;
+    QTest::newRow("campbell")
+      << QStringLiteral("campbell")
+      << QStringList{ QStringLiteral("campbell"),     kModel,
+                      QStringLiteral("--speeds-rpm"), QStringLiteral("0:6000:101"),
+                      QStringLiteral("--orders"),     QStringLiteral("1,2"),
+                      QStringLiteral("--modes"),      QStringLiteral("8"),
+                      QStringLiteral("--json") }
+      << false;
     QTest::newRow("critical-speeds")
       << QStringLiteral("critical-speeds")
       << QStringList{ QStringLiteral("critical-speeds"), kModel,
                       QStringLiteral("--max-rpm"),       QStringLiteral("6000"),
                       QStringLiteral("--orders"),        QStringLiteral("1,2"),
                       QStringLiteral("--modes"),         QStringLiteral("8"),
-                      QStringLiteral("--json") };
+                      QStringLiteral("--json") }
+      << false;
     // The sweep of the panel (0 to 6000 rpm, 101 speeds, refined) with its operating speed.
     QTest::newRow("unbalance") << QStringLiteral("unbalance")
-                               << QStringList{
-                                    QStringLiteral("unbalance"),       kModel,
-                                    QStringLiteral("--speeds-rpm"),    QStringLiteral("0:6000:101"),
-                                    QStringLiteral("--operating-rpm"), QStringLiteral("1200"),
-                                    QStringLiteral("--json")
-                                  };
+                               << QStringList{ QStringLiteral("unbalance"),
+                                               kModel,
+                                               QStringLiteral("--speeds-rpm"),
+                                               QStringLiteral("0:6000:101"),
+                                               QStringLiteral("--operating-rpm"),
+                                               QStringLiteral("1200"),
+                                               QStringLiteral("--json") }
+                               << false;
     // A constant reference of 1200 rpm from 1200 rpm, 1 s at 2048 Hz, gains designed for a
     // 2 Hz loop (the panel's Kp = Ki = 0), torque limit of 100 rad/s^2 (both defaults).
     QTest::newRow("speed-control")
@@ -445,13 +451,38 @@ private Q_SLOTS:
                       QStringLiteral("--duration"),      QStringLiteral("1"),
                       QStringLiteral("--rate"),          QStringLiteral("2048"),
                       QStringLiteral("--speed-control"), QStringLiteral("--out"),
-                      QStringLiteral("OUT.csv"),         QStringLiteral("--json") };
+                      QStringLiteral("OUT.csv"),         QStringLiteral("--json") }
+      << false;
+    // At 1200 rpm, 1 s at 2048 Hz, 8 modes: the panel's operating speed, duration, rate and
+    // modes.
+    QTest::newRow("time-response")
+      << QStringLiteral("time-response")
+      << QStringList{ QStringLiteral("simulate"),    kModel,
+                      QStringLiteral("--speed-rpm"), QStringLiteral("1200"),
+                      QStringLiteral("--duration"),  QStringLiteral("1"),
+                      QStringLiteral("--rate"),      QStringLiteral("2048"),
+                      QStringLiteral("--modes"),     QStringLiteral("8"),
+                      QStringLiteral("--out"),       QStringLiteral("OUT.csv"),
+                      QStringLiteral("--json") }
+      << false;
+    QTest::newRow("time-response with a crack")
+      << QStringLiteral("time-response")
+      << QStringList{ QStringLiteral("simulate"),    kModel,
+                      QStringLiteral("--speed-rpm"), QStringLiteral("1200"),
+                      QStringLiteral("--duration"),  QStringLiteral("1"),
+                      QStringLiteral("--rate"),      QStringLiteral("2048"),
+                      QStringLiteral("--gravity"),   QStringLiteral("--crack-position"),
+                      QStringLiteral("0.28"),        QStringLiteral("--crack-depth"),
+                      QStringLiteral("0.3"),         QStringLiteral("--out"),
+                      QStringLiteral("OUT.csv"),     QStringLiteral("--json") }
+      << true;
   }
 
   void cliResultsOpenAsTheWorkbenchsRuns()
   {
     QFETCH(QString, analysis);
     QFETCH(QStringList, cli);
+    QFETCH(bool, crack);
     QTemporaryDir dir;
     cli.replaceInStrings(QStringLiteral("OUT.csv"), dir.filePath(QStringLiteral("run.csv")));
     const test::CliRun r = test::runCli(kCli, cli);
@@ -481,6 +512,10 @@ private Q_SLOTS:
     p.kiNmPerRad = 0.0;
     p.durationS = 1.0;
     p.sampleRateHz = 2048.0;
+    p.gravity = crack;
+    p.crack = crack;
+    p.crackPositionM = 0.28;
+    p.crackDepthRatio = 0.3;
     const AnalysisKind* kind = findAnalysis(analysis);
     QVERIFY(kind);
     twin::RunResult gui = kind->run(rotor, p, AnalysisContext{});

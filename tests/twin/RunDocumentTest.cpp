@@ -89,6 +89,30 @@ SpeedControlRun madeUpSpeedControl()
   s.computeMs = 99.5;
   return s;
 }
+/// A cracked run under its weight with a force from a log: every optional part present.
+TimeResponseRun madeUpTimeResponse()
+{
+  TimeResponseRun t;
+  t.speedRpm = 900.0;
+  t.sampleRateHz = 2000.0;
+  t.durationS = 0.001;
+  t.method = "newmark";
+  t.unbalance = false;
+  t.gravity = true;
+  t.force = RunForce{ "hammer.csv, F", 0.125 };
+  t.truncationErrorEstimate = 2.5e-5;
+  t.crack = RunCrack{ 0.28, 0.3, 45.0, "cos", 0.5912, 0.25, 0.275, 0.0125 };
+  t.systemDofs = 0;
+  t.basisSize = 0;
+  t.probes = { { "X1", { 1e-6, -2e-6, 0.1 + 0.2 } }, { "Y1", { 0.0, 1.0 / 3.0, -1e-300 } } };
+  t.crackOpenFraction = { 0.0, 0.5, 1.0 };
+  t.keyphasorTimesS = { 0.0667 };
+  t.orbits = { { "X1/Y1", "z = 0.100 m", false, { 1.0, 2.0 }, { 3.0, 4.0 }, { 1 } } };
+  t.waterfalls = { { "X1", "Time [s]", { 0.0, 5.0 }, { 0.0005 }, { { 1, 2 } } } };
+  t.spectra = { { "X1", { 0.0, 1.0 }, { 1e-7, 2e-7 } } };
+  t.computeMs = 7.25;
+  return t;
+}
 } // namespace
 
 class RunDocumentTest : public QObject
@@ -149,6 +173,52 @@ private Q_SLOTS:
     QVERIFY(std::get<SpeedControlRun>(throughText(s)) == s);
     // Straight through the JSON value as well (no text in between), as the project code does.
     QVERIFY(std::get<SpeedControlRun>(readRunDocument(writeRunDocument(s))) == s);
+  }
+
+  void timeResponseRoundTripsAndIsCheckedForConsistency()
+  {
+    const TimeResponseRun t = madeUpTimeResponse();
+    QVERIFY(std::get<TimeResponseRun>(throughText(t)) == t);
+    // Without force and crack: both null, the open fraction empty, the estimate NaN as null.
+    TimeResponseRun plain = t;
+    plain.force.reset();
+    plain.truncationErrorEstimate.reset();
+    plain.crack.reset();
+    plain.crackOpenFraction.clear();
+    plain.method = "state-space";
+    const RunJson doc = writeRunDocument(plain);
+    QVERIFY(doc.at("force").is_null() && doc.at("crack").is_null());
+    QVERIFY(doc.at("truncation_error_estimate").is_null());
+    const auto back = std::get<TimeResponseRun>(throughText(plain));
+    QVERIFY(back == plain);
+
+    RunJson bad = writeRunDocument(t);
+    bad["crack_open_fraction"].erase(0);
+    QString why = refusal(bad);
+    QVERIFY2(why.contains(QStringLiteral("/crack_open_fraction: has 2 values, expected 3")),
+             qPrintable(why));
+    bad = writeRunDocument(plain);
+    bad["crack_open_fraction"] = RunJson::array({ 0.5, 0.5, 0.5 });
+    why = refusal(bad);
+    QVERIFY2(why.contains(QStringLiteral("/crack_open_fraction: expected an empty list")),
+             qPrintable(why));
+    bad = writeRunDocument(t);
+    bad["probes"][1]["samples_m"].erase(0);
+    why = refusal(bad);
+    QVERIFY2(why.contains(QStringLiteral("/probes/1/samples_m: has 2 values, expected 3")),
+             qPrintable(why));
+    bad = writeRunDocument(t);
+    bad["crack"]["model"] = "linear";
+    why = refusal(bad);
+    QVERIFY2(why.contains(QStringLiteral("/crack/model: expected")), qPrintable(why));
+    bad = writeRunDocument(t);
+    bad["method"] = "euler";
+    why = refusal(bad);
+    QVERIFY2(why.contains(QStringLiteral("/method: expected")), qPrintable(why));
+    bad = writeRunDocument(t);
+    bad.erase("gravity");
+    why = refusal(bad);
+    QVERIFY2(why.contains(QStringLiteral("/gravity: missing")), qPrintable(why));
   }
 
   void nonFiniteNumbersAreNullAndReadBackAsWhatTheyMean()
