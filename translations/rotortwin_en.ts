@@ -4,100 +4,97 @@
 <context>
     <name>AnalysisJobs</name>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="244"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="265"/>
         <source>The model has no drive (/drive: motor inertia and coupling): a time response with speed control needs one. Add it in the model file.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="249"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="270"/>
         <source>Kp must be zero or positive (it is %1 N m s/rad).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="253"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="274"/>
         <source>Ki must be zero or positive (it is %1 N m/rad).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="257"/>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="289"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="240"/>
         <source>Duration must be above 0 s (it is %1 s).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="260"/>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="292"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="243"/>
         <source>Sample rate must be above 0 Hz (it is %1 Hz).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="264"/>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="296"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="247"/>
         <source>Duration times sample rate gives %1 samples; at most 2000000 are kept.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="271"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="282"/>
         <source>Ramp time must be above 0 s (it is %1 s).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="275"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="286"/>
         <source>Ramp from and Ramp to must be zero or positive speeds.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="279"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="290"/>
         <source>Reference speed must be zero or positive.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="287"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="298"/>
         <source>Operating speed must be zero or positive.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="301"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="302"/>
         <source>Sample rate must give at least 4 samples per revolution: at %1 rpm at least %2 Hz.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="309"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="310"/>
         <source>Crack depth must be above 0 and below 1 (a/D, it is %1).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="314"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="315"/>
         <source>Crack at must lie on the shaft, between 0 m and %1 m (it is %2 m).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="326"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="327"/>
         <source>Unbalance response sweep</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="329"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="330"/>
         <source>Time response with speed control</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="332"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="333"/>
         <source>Modes at the operating speed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="335"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="336"/>
         <source>Campbell diagram</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="338"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="339"/>
         <source>Critical speeds</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="341"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="342"/>
         <source>Time response at constant speed</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2703,12 +2700,12 @@ It is shown in the Spectrum view.</source>
 <context>
     <name>rotortwin::workbench::MainWindow</name>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="733"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="760"/>
         <source>Balancing</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="776"/>
         <source>&amp;Balancing...</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2733,216 +2730,216 @@ It is shown in the Spectrum view.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="719"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="720"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
         <source>&amp;Edit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="721"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
         <source>&amp;View</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="722"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
         <source>&amp;Analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="723"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="750"/>
         <source>&amp;Help</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="724"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="751"/>
         <source>Open &amp;recent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="752"/>
         <source>Time traces</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1353"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="752"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1380"/>
         <source>Orbits</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1354"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="752"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1381"/>
         <source>Spectrum</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1352"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1379"/>
         <source>Bode</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
         <source>Polar</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1355"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1382"/>
         <source>Campbell</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
         <source>Waterfall</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
         <source>Mode shapes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
         <source>3D shaft</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="757"/>
         <source>Import</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="757"/>
         <source>Modal identification</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="758"/>
         <source>Model</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="758"/>
         <source>Simulation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="759"/>
         <source>Compare</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="759"/>
         <source>History</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="733"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="760"/>
         <source>Faults</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="764"/>
         <source>&amp;Open model...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="765"/>
         <source>&amp;Open project or model...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="739"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="766"/>
         <source>&amp;Import log...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="740"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="767"/>
         <source>&amp;Save project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="768"/>
         <source>Save project &amp;as...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="769"/>
         <source>Export &amp;report (HTML/PDF)...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="770"/>
         <source>&amp;Export current view (PNG/SVG/CSV)...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="744"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="771"/>
         <source>&amp;Quit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="745"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="772"/>
         <source>&amp;Settings...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="773"/>
         <source>&amp;Run analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="774"/>
         <source>&amp;Cancel analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="775"/>
         <source>&amp;Fault studies...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="750"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="777"/>
         <source>&amp;Live...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="751"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="778"/>
         <source>&amp;About RotorTwin</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="762"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="789"/>
         <source>Show %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="766"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="793"/>
         <source>Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="784"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="811"/>
         <source>untitled</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="789"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="816"/>
         <source>Model: %1, L = %2 m, %3 disks, %4 bearings, %5 probes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1313"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1340"/>
         <source>Measurement not shown: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1319"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1346"/>
         <source>Measured beside the model: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2987,47 +2984,47 @@ It is shown in the Spectrum view.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="833"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="860"/>
         <source>Reading %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="839"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="866"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="862"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="889"/>
         <source>Reading %1 was cancelled; nothing was imported.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="941"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="968"/>
         <source>Reading the autosaved project ...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="948"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="975"/>
         <source>Recovery cancelled; it is offered again at the next start</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="970"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="997"/>
         <source>Logs not found: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="979"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1006"/>
         <source>Recovered the autosaved project; %1 was not opened over it</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1071"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1098"/>
         <source>3D view: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1191"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1218"/>
         <source>No log yet: File &gt; Import log... (Ctrl+I), or drop a file here.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3052,37 +3049,37 @@ It is shown in the Spectrum view.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="867"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="894"/>
         <source>Cannot import log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="926"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="953"/>
         <source>Recover unsaved work?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="927"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="954"/>
         <source>RotorTwin did not close normally. Recover the project as it was at the last autosave (%1)?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="972"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="999"/>
         <source>Recovered the autosaved project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="951"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="978"/>
         <source>Recovery failed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1171"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1198"/>
         <source>Model: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1173"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1200"/>
         <source>Model response %1 ms</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3175,7 +3172,7 @@ It is shown in the Spectrum view.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1061"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1088"/>
         <source>1x operating deflection at %1 rpm</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3190,12 +3187,12 @@ It is shown in the Spectrum view.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1334"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1361"/>
         <source>%1 has no keyphasor: import a log with a keyphasor and probe channels to compare.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1335"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1362"/>
         <source>No log</source>
         <translation type="unfinished"></translation>
     </message>

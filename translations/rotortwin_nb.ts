@@ -4,100 +4,97 @@
 <context>
     <name>AnalysisJobs</name>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="244"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="265"/>
         <source>The model has no drive (/drive: motor inertia and coupling): a time response with speed control needs one. Add it in the model file.</source>
         <translation>Modellen har ingen drivlinje (/drive: motortreghet og kobling): en tidsrespons med turtallsregulering trenger en. Legg den til i modellfilen.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="249"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="270"/>
         <source>Kp must be zero or positive (it is %1 N m s/rad).</source>
         <translation>Kp må være null eller positiv (den er %1 N m s/rad).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="253"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="274"/>
         <source>Ki must be zero or positive (it is %1 N m/rad).</source>
         <translation>Ki må være null eller positiv (den er %1 N m/rad).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="257"/>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="289"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="240"/>
         <source>Duration must be above 0 s (it is %1 s).</source>
         <translation>Varighet må være over 0 s (den er %1 s).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="260"/>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="292"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="243"/>
         <source>Sample rate must be above 0 Hz (it is %1 Hz).</source>
         <translation>Samplingsrate må være over 0 Hz (den er %1 Hz).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="264"/>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="296"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="247"/>
         <source>Duration times sample rate gives %1 samples; at most 2000000 are kept.</source>
         <translation>Varighet ganger samplingsrate gir %1 sampler; høyst 2000000 beholdes.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="271"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="282"/>
         <source>Ramp time must be above 0 s (it is %1 s).</source>
         <translation>Rampetid må være over 0 s (den er %1 s).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="275"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="286"/>
         <source>Ramp from and Ramp to must be zero or positive speeds.</source>
         <translation>Rampe fra og Rampe til må være null eller positive turtall.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="279"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="290"/>
         <source>Reference speed must be zero or positive.</source>
         <translation>Referanseturtall må være null eller positivt.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="287"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="298"/>
         <source>Operating speed must be zero or positive.</source>
         <translation>Driftsturtall må være null eller positivt.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="301"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="302"/>
         <source>Sample rate must give at least 4 samples per revolution: at %1 rpm at least %2 Hz.</source>
         <translation>Samplingsraten må gi minst 4 sampler per omdreining: ved %1 o/min minst %2 Hz.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="309"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="310"/>
         <source>Crack depth must be above 0 and below 1 (a/D, it is %1).</source>
         <translation>Sprekkdybden må være over 0 og under 1 (a/D, den er %1).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="314"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="315"/>
         <source>Crack at must lie on the shaft, between 0 m and %1 m (it is %2 m).</source>
         <translation>Sprekk ved må ligge på akslingen, mellom 0 m og %1 m (den er %2 m).</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="326"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="327"/>
         <source>Unbalance response sweep</source>
         <translation>Ubalanserespons over turtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="329"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="330"/>
         <source>Time response with speed control</source>
         <translation>Tidsrespons med turtallsregulering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="332"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="333"/>
         <source>Modes at the operating speed</source>
         <translation>Moder ved driftsturtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="335"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="336"/>
         <source>Campbell diagram</source>
         <translation>Campbell-diagram</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="338"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="339"/>
         <source>Critical speeds</source>
         <translation>Kritiske turtall</translation>
     </message>
     <message>
-        <location filename="../src/workbench/AnalysisJobs.cpp" line="341"/>
+        <location filename="../src/workbench/AnalysisJobs.cpp" line="342"/>
         <source>Time response at constant speed</source>
         <translation>Tidsrespons ved konstant turtall</translation>
     </message>
@@ -3740,22 +3737,22 @@ Den vises i Spektrum-visningen.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1313"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1340"/>
         <source>Measurement not shown: %1</source>
         <translation>Måling ikke vist: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1319"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1346"/>
         <source>Measured beside the model: %1</source>
         <translation>Målt ved siden av modellen: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="733"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="760"/>
         <source>Balancing</source>
         <translation>Balansering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="776"/>
         <source>&amp;Balancing...</source>
         <translation>&amp;Balansering...</translation>
     </message>
@@ -3780,206 +3777,206 @@ Den vises i Spektrum-visningen.</translation>
         <translation>&lt;b&gt;RotorTwin&lt;/b&gt; %1&lt;br&gt;Digital tvilling-arbeidsbenk for rotorrigger (Bently Nevada RK 4).&lt;br&gt;GPL-3.0-or-later.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="719"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
         <source>&amp;File</source>
         <translation>&amp;Fil</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="720"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
         <source>&amp;Edit</source>
         <translation>R&amp;ediger</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="721"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
         <source>&amp;View</source>
         <translation>&amp;Vis</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="722"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="749"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="723"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="750"/>
         <source>&amp;Help</source>
         <translation>&amp;Hjelp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="724"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="751"/>
         <source>Open &amp;recent</source>
         <translation>Åpne &amp;nylige</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="752"/>
         <source>Time traces</source>
         <translation>Tidsforløp</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1353"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="752"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1380"/>
         <source>Orbits</source>
         <translation>Baner</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="725"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1354"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="752"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1381"/>
         <source>Spectrum</source>
         <translation>Spektrum</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1352"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1379"/>
         <source>Bode</source>
         <translation>Bode</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
         <source>Polar</source>
         <translation>Polar</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="726"/>
-        <location filename="../src/workbench/MainWindow.cpp" line="1355"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="753"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1382"/>
         <source>Campbell</source>
         <translation>Campbell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
         <source>Waterfall</source>
         <translation>Fossefallsdiagram</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
         <source>Mode shapes</source>
         <translation>Svingeformer</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="727"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="754"/>
         <source>3D shaft</source>
         <translation>3D-aksling</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="757"/>
         <source>Import</source>
         <translation>Import</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="730"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="757"/>
         <source>Modal identification</source>
         <translation>Modalidentifikasjon</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="758"/>
         <source>Model</source>
         <translation>Modell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="731"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="758"/>
         <source>Simulation</source>
         <translation>Simulering</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="759"/>
         <source>Compare</source>
         <translation>Sammenligning</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="732"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="759"/>
         <source>History</source>
         <translation>Historikk</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="733"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="760"/>
         <source>Faults</source>
         <translation>Feilstudier</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="737"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="764"/>
         <source>&amp;Open model...</source>
         <translation>Åpne &amp;modell...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="738"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="765"/>
         <source>&amp;Open project or model...</source>
         <translation>&amp;Åpne prosjekt eller modell...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="739"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="766"/>
         <source>&amp;Import log...</source>
         <translation>&amp;Importer logg...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="740"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="767"/>
         <source>&amp;Save project</source>
         <translation>&amp;Lagre prosjekt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="741"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="768"/>
         <source>Save project &amp;as...</source>
         <translation>Lagre prosjekt &amp;som...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="742"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="769"/>
         <source>Export &amp;report (HTML/PDF)...</source>
         <translation>Eksporter &amp;rapport (HTML/PDF)...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="743"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="770"/>
         <source>&amp;Export current view (PNG/SVG/CSV)...</source>
         <translation>&amp;Eksporter gjeldende visning (PNG/SVG/CSV)...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="744"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="771"/>
         <source>&amp;Quit</source>
         <translation>&amp;Avslutt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="745"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="772"/>
         <source>&amp;Settings...</source>
         <translation>&amp;Innstillinger...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="746"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="773"/>
         <source>&amp;Run analysis</source>
         <translation>&amp;Kjør analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="747"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="774"/>
         <source>&amp;Cancel analysis</source>
         <translation>&amp;Avbryt analyse</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="748"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="775"/>
         <source>&amp;Fault studies...</source>
         <translation>&amp;Feilstudier...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="750"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="777"/>
         <source>&amp;Live...</source>
         <translation>&amp;Direkte...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="751"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="778"/>
         <source>&amp;About RotorTwin</source>
         <translation>&amp;Om RotorTwin</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="762"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="789"/>
         <source>Show %1</source>
         <translation>Vis %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="766"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="793"/>
         <source>Units: displacement %1 pk, speed rpm, frequency Hz, stiffness N/m, damping N s/m</source>
         <translation>Enheter: forskyvning %1 pk, turtall o/min, frekvens Hz, stivhet N/m, demping N s/m</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="784"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="811"/>
         <source>untitled</source>
         <translation>uten navn</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="789"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="816"/>
         <source>Model: %1, L = %2 m, %3 disks, %4 bearings, %5 probes</source>
         <translation>Modell: %1, L = %2 m, %3 skiver, %4 lagre, %5 prober</translation>
     </message>
@@ -4024,47 +4021,47 @@ Den vises i Spektrum-visningen.</translation>
         <translation>Lagringen ble avbrutt; %1 er som før.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="833"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="860"/>
         <source>Reading %1</source>
         <translation>Leser %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="839"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="866"/>
         <source>Cancel</source>
         <translation>Avbryt</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="862"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="889"/>
         <source>Reading %1 was cancelled; nothing was imported.</source>
         <translation>Lesingen av %1 ble avbrutt; ingenting ble importert.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="941"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="968"/>
         <source>Reading the autosaved project ...</source>
         <translation>Leser det autolagrede prosjektet ...</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="948"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="975"/>
         <source>Recovery cancelled; it is offered again at the next start</source>
         <translation>Gjenopprettingen ble avbrutt; den tilbys igjen ved neste oppstart</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="970"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="997"/>
         <source>Logs not found: %1</source>
         <translation>Fant ikke logger: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="979"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1006"/>
         <source>Recovered the autosaved project; %1 was not opened over it</source>
         <translation>Det autolagrede prosjektet ble gjenopprettet; %1 ble ikke åpnet over det</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1071"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1098"/>
         <source>3D view: %1</source>
         <translation>3D-visning: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1191"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1218"/>
         <source>No log yet: File &gt; Import log... (Ctrl+I), or drop a file here.</source>
         <translation>Ingen logg ennå: Fil &gt; Importer logg... (Ctrl+I), eller slipp en fil her.</translation>
     </message>
@@ -4089,37 +4086,37 @@ Den vises i Spektrum-visningen.</translation>
         <translation>Lagret %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="867"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="894"/>
         <source>Cannot import log</source>
         <translation>Kan ikke importere loggen</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="926"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="953"/>
         <source>Recover unsaved work?</source>
         <translation>Gjenopprette ulagret arbeid?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="927"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="954"/>
         <source>RotorTwin did not close normally. Recover the project as it was at the last autosave (%1)?</source>
         <translation>RotorTwin ble ikke avsluttet normalt. Gjenopprette prosjektet slik det var ved siste autolagring (%1)?</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="972"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="999"/>
         <source>Recovered the autosaved project</source>
         <translation>Gjenopprettet det autolagrede prosjektet</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="951"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="978"/>
         <source>Recovery failed</source>
         <translation>Gjenoppretting mislyktes</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1171"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1198"/>
         <source>Model: %1</source>
         <translation>Modell: %1</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1173"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1200"/>
         <source>Model response %1 ms</source>
         <translation>Modellrespons %1 ms</translation>
     </message>
@@ -4199,7 +4196,7 @@ Den vises i Spektrum-visningen.</translation>
         <translation>sprekkens åpne andel</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1061"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1088"/>
         <source>1x operating deflection at %1 rpm</source>
         <translation>1x driftsutbøyning ved %1 o/min</translation>
     </message>
@@ -4214,12 +4211,12 @@ Den vises i Spektrum-visningen.</translation>
         <translation>direkte modell</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1334"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1361"/>
         <source>%1 has no keyphasor: import a log with a keyphasor and probe channels to compare.</source>
         <translation>%1 har ingen keyphasor: importer en logg med keyphasor og probekanaler for å sammenligne.</translation>
     </message>
     <message>
-        <location filename="../src/workbench/MainWindow.cpp" line="1335"/>
+        <location filename="../src/workbench/MainWindow.cpp" line="1362"/>
         <source>No log</source>
         <translation>Ingen logg</translation>
     </message>

@@ -230,6 +230,27 @@ twin::RunResult runTimeResponse(const model::Rotor& rotor,
   return run;
 }
 
+/// Why the duration and sample rate of a time response cannot run ("Duration must be above
+/// 0 s ..."); empty when they can. At most 2e6 samples are kept (a run document of six probes
+/// is then about 200 MB of JSON).
+QString recordProblem(const AnalysisParameters& p)
+{
+  auto bad = [](double v) { return !std::isfinite(v); };
+  if (bad(p.durationS) || p.durationS <= 0)
+    return QCoreApplication::translate("AnalysisJobs", "Duration must be above 0 s (it is %1 s).")
+      .arg(p.durationS);
+  if (bad(p.sampleRateHz) || p.sampleRateHz <= 0)
+    return QCoreApplication::translate("AnalysisJobs",
+                                       "Sample rate must be above 0 Hz (it is %1 Hz).")
+      .arg(p.sampleRateHz);
+  if (p.durationS * p.sampleRateHz > 2.0e6)
+    return QCoreApplication::translate(
+             "AnalysisJobs",
+             "Duration times sample rate gives %1 samples; at most 2000000 are kept.")
+      .arg(p.durationS * p.sampleRateHz, 0, 'f', 0);
+  return {};
+}
+
 QString referenceName(ReferenceProfile p)
 {
   return p == ReferenceProfile::Ramp ? QStringLiteral("ramp") : QStringLiteral("constant");
@@ -253,18 +274,8 @@ QString speedControlProblem(const AnalysisParameters& p, const model::Rotor& rot
     return QCoreApplication::translate("AnalysisJobs",
                                        "Ki must be zero or positive (it is %1 N m/rad).")
       .arg(p.kiNmPerRad);
-  if (bad(p.durationS) || p.durationS <= 0)
-    return QCoreApplication::translate("AnalysisJobs", "Duration must be above 0 s (it is %1 s).")
-      .arg(p.durationS);
-  if (bad(p.sampleRateHz) || p.sampleRateHz <= 0)
-    return QCoreApplication::translate("AnalysisJobs",
-                                       "Sample rate must be above 0 Hz (it is %1 Hz).")
-      .arg(p.sampleRateHz);
-  if (p.durationS * p.sampleRateHz > 2.0e6)
-    return QCoreApplication::translate(
-             "AnalysisJobs",
-             "Duration times sample rate gives %1 samples; at most 2000000 are kept.")
-      .arg(p.durationS * p.sampleRateHz, 0, 'f', 0);
+  if (const QString problem = recordProblem(p); !problem.isEmpty())
+    return problem;
   if (p.profile == ReferenceProfile::Ramp)
   {
     if (bad(p.rampDurationS) || p.rampDurationS <= 0)
@@ -285,18 +296,8 @@ QString timeResponseProblem(const AnalysisParameters& p, const model::Rotor& rot
   auto bad = [](double v) { return !std::isfinite(v); };
   if (bad(p.operatingSpeedRpm) || p.operatingSpeedRpm < 0)
     return QCoreApplication::translate("AnalysisJobs", "Operating speed must be zero or positive.");
-  if (bad(p.durationS) || p.durationS <= 0)
-    return QCoreApplication::translate("AnalysisJobs", "Duration must be above 0 s (it is %1 s).")
-      .arg(p.durationS);
-  if (bad(p.sampleRateHz) || p.sampleRateHz <= 0)
-    return QCoreApplication::translate("AnalysisJobs",
-                                       "Sample rate must be above 0 Hz (it is %1 Hz).")
-      .arg(p.sampleRateHz);
-  if (p.durationS * p.sampleRateHz > 2.0e6)
-    return QCoreApplication::translate(
-             "AnalysisJobs",
-             "Duration times sample rate gives %1 samples; at most 2000000 are kept.")
-      .arg(p.durationS * p.sampleRateHz, 0, 'f', 0);
+  if (const QString problem = recordProblem(p); !problem.isEmpty())
+    return problem;
   if (p.sampleRateHz < 4.0 * p.operatingSpeedRpm / 60.0)
     return QCoreApplication::translate(
              "AnalysisJobs",

@@ -556,48 +556,68 @@ void MainWindow::createActions()
   m_viewMenu = menuBar()->addMenu(QString());
   m_analysisMenu = menuBar()->addMenu(QString());
   m_helpMenu = menuBar()->addMenu(QString());
-  auto* toolbar = addToolBar(QString());
-  toolbar->setObjectName(QStringLiteral("mainToolbar"));
-
   // An action in a menu (its text comes from retranslate); what it does is owned by a reaction
   // class (ProjectFileReactions.h, EditReactions.h, ViewReactions.h, AnalysisReactions.h,
   // ExportReactions.h, MenuReactions.h).
-  auto make =
-    [this](QMenu* menu, const QString& objectName, const QString& icon, QKeySequence shortcut)
-  {
-    auto* a = new QAction(this);
-    a->setObjectName(objectName);
-    if (!icon.isEmpty())
-      a->setIcon(QIcon(icon));
-    a->setShortcut(shortcut);
-    menu->addAction(a);
-    return a;
-  };
+  ToolbarActions toolbar = createFileMenu();
+  const UndoRedoActions undoRedo = createEditMenu();
+  toolbar.undo = undoRedo.undo;
+  toolbar.redo = undoRedo.redo;
+  for (auto* d : m_docks)
+    m_viewMenu->addAction(d->toggleViewAction());
+  m_viewMenu->addSeparator();
+  addShowViewTabActions(m_viewMenu, m_tabs, this);
+  toolbar.run = createAnalysisMenu();
+  new AboutReaction(
+    menuAction(m_helpMenu, QStringLiteral("actAbout"), {}, QKeySequence::HelpContents), this);
+  createToolbar(toolbar);
+}
+
+QAction* MainWindow::menuAction(QMenu* menu,
+                                const QString& objectName,
+                                const QString& icon,
+                                const QKeySequence& shortcut)
+{
+  auto* a = new QAction(this);
+  a->setObjectName(objectName);
+  if (!icon.isEmpty())
+    a->setIcon(QIcon(icon));
+  a->setShortcut(shortcut);
+  menu->addAction(a);
+  return a;
+}
+
+MainWindow::ToolbarActions MainWindow::createFileMenu()
+{
+  ToolbarActions toolbar;
   ProjectFileReactions::Actions files;
-  files.openModel = make(m_fileMenu, QStringLiteral("actNewFromModel"), {}, QKeySequence::New);
-  files.open = make(
+  files.openModel =
+    menuAction(m_fileMenu, QStringLiteral("actNewFromModel"), {}, QKeySequence::New);
+  files.open = menuAction(
     m_fileMenu, QStringLiteral("actOpen"), QStringLiteral(":/icons/open.svg"), QKeySequence::Open);
   m_recentMenu = m_fileMenu->addMenu(QString());
   m_recentMenu->setObjectName(QStringLiteral("menuRecent"));
   files.recentMenu = m_recentMenu;
-  auto* importAct = make(m_fileMenu,
-                         QStringLiteral("actImport"),
-                         QStringLiteral(":/icons/import.svg"),
-                         QKeySequence(Qt::CTRL | Qt::Key_I));
-  new ShowDockReaction(importAct, dockOf(m_import), m_import->pathEdit());
+  toolbar.import = menuAction(m_fileMenu,
+                              QStringLiteral("actImport"),
+                              QStringLiteral(":/icons/import.svg"),
+                              QKeySequence(Qt::CTRL | Qt::Key_I));
+  new ShowDockReaction(toolbar.import, dockOf(m_import), m_import->pathEdit());
   m_fileMenu->addSeparator();
-  files.save = make(
+  files.save = menuAction(
     m_fileMenu, QStringLiteral("actSave"), QStringLiteral(":/icons/save.svg"), QKeySequence::Save);
-  files.saveAs = make(m_fileMenu, QStringLiteral("actSaveAs"), {}, QKeySequence::SaveAs);
+  files.saveAs = menuAction(m_fileMenu, QStringLiteral("actSaveAs"), {}, QKeySequence::SaveAs);
   m_files = new ProjectFileReactions(this, m_document, files, fileHooks());
+  toolbar.open = files.open;
+  toolbar.save = files.save;
   m_fileMenu->addSeparator();
-  auto* reportAct = make(m_fileMenu,
-                         QStringLiteral("actReport"),
-                         QStringLiteral(":/icons/report.svg"),
-                         QKeySequence(Qt::CTRL | Qt::Key_P));
-  m_reportExport = new ReportExportReaction(reportAct, this, [this] { return reportInput(); });
-  auto* exportAct =
-    make(m_fileMenu, QStringLiteral("actExportChart"), {}, QKeySequence(Qt::CTRL | Qt::Key_E));
+  toolbar.report = menuAction(m_fileMenu,
+                              QStringLiteral("actReport"),
+                              QStringLiteral(":/icons/report.svg"),
+                              QKeySequence(Qt::CTRL | Qt::Key_P));
+  m_reportExport = new ReportExportReaction(toolbar.report, this, [this] { return reportInput(); });
+  auto* exportAct = menuAction(
+    m_fileMenu, QStringLiteral("actExportChart"), {}, QKeySequence(Qt::CTRL | Qt::Key_E));
   new ViewExportReaction(exportAct,
                          this,
                          { m_tabs,
@@ -605,73 +625,80 @@ void MainWindow::createActions()
                            [this](int tab) { return chartView(static_cast<ViewTab>(tab)); },
                            [this] { return ensureShaftView(); } });
   m_fileMenu->addSeparator();
-  auto* quitAct = make(m_fileMenu, QStringLiteral("actQuit"), {}, QKeySequence::Quit);
+  auto* quitAct = menuAction(m_fileMenu, QStringLiteral("actQuit"), {}, QKeySequence::Quit);
   connect(quitAct, &QAction::triggered, this, &QWidget::close);
+  return toolbar;
+}
 
+UndoRedoActions MainWindow::createEditMenu()
+{
   const UndoRedoActions undoRedo(m_document->undoStack(), this);
   m_editMenu->addAction(undoRedo.undo);
   m_editMenu->addAction(undoRedo.redo);
   m_editMenu->addSeparator();
-  m_settings->setAction(make(m_editMenu,
-                             QStringLiteral("actSettings"),
-                             QStringLiteral(":/icons/settings.svg"),
-                             QKeySequence::Preferences),
+  m_settings->setAction(menuAction(m_editMenu,
+                                   QStringLiteral("actSettings"),
+                                   QStringLiteral(":/icons/settings.svg"),
+                                   QKeySequence::Preferences),
                         [this]
                         {
                           retranslate();
                           refreshMeasuredViews();
                         });
+  return undoRedo;
+}
 
-  for (auto* d : m_docks)
-    m_viewMenu->addAction(d->toggleViewAction());
-  m_viewMenu->addSeparator();
-  addShowViewTabActions(m_viewMenu, m_tabs, this);
-
-  auto* runAct = make(m_analysisMenu,
-                      QStringLiteral("actRun"),
-                      QStringLiteral(":/icons/run.svg"),
-                      QKeySequence(Qt::Key_F5));
-  auto* cancelAct =
-    make(m_analysisMenu, QStringLiteral("actCancel"), QStringLiteral(":/icons/cancel.svg"), {});
+QAction* MainWindow::createAnalysisMenu()
+{
+  auto* runAct = menuAction(m_analysisMenu,
+                            QStringLiteral("actRun"),
+                            QStringLiteral(":/icons/run.svg"),
+                            QKeySequence(Qt::Key_F5));
+  auto* cancelAct = menuAction(
+    m_analysisMenu, QStringLiteral("actCancel"), QStringLiteral(":/icons/cancel.svg"), {});
   new AnalysisRunReaction(runAct, cancelAct, m_simulation);
-  new FloatingDockReaction(make(m_analysisMenu,
-                                QStringLiteral("actFaults"),
-                                {},
-                                QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F)),
+  new FloatingDockReaction(menuAction(m_analysisMenu,
+                                      QStringLiteral("actFaults"),
+                                      {},
+                                      QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F)),
                            this,
                            m_faultsDock,
                            QSize(1300, 760),
                            true);
-  new FloatingDockReaction(make(m_analysisMenu,
-                                QStringLiteral("actBalancing"),
-                                {},
-                                QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B)),
+  new FloatingDockReaction(menuAction(m_analysisMenu,
+                                      QStringLiteral("actBalancing"),
+                                      {},
+                                      QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B)),
                            this,
                            m_balancingDock,
                            QSize(1250, 900),
                            false);
-  new LiveWindowReaction(make(m_analysisMenu,
-                              QStringLiteral("actLive"),
-                              {},
-                              QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L)),
+  new LiveWindowReaction(menuAction(m_analysisMenu,
+                                    QStringLiteral("actLive"),
+                                    {},
+                                    QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L)),
                          this,
                          m_document);
-  new AboutReaction(make(m_helpMenu, QStringLiteral("actAbout"), {}, QKeySequence::HelpContents),
-                    this);
+  return runAct;
+}
 
+void MainWindow::createToolbar(const ToolbarActions& actions)
+{
+  auto* toolbar = addToolBar(QString());
+  toolbar->setObjectName(QStringLiteral("mainToolbar"));
   m_logCombo = new QComboBox(this);
   m_logCombo->setObjectName(QStringLiteral("logCombo"));
   m_logCombo->setMinimumContentsLength(24);
   connect(m_logCombo, &QComboBox::currentTextChanged, this, &MainWindow::setActiveLog);
-  toolbar->addAction(files.open);
-  toolbar->addAction(files.save);
-  toolbar->addAction(importAct);
+  toolbar->addAction(actions.open);
+  toolbar->addAction(actions.save);
+  toolbar->addAction(actions.import);
   toolbar->addSeparator();
-  toolbar->addAction(undoRedo.undo);
-  toolbar->addAction(undoRedo.redo);
+  toolbar->addAction(actions.undo);
+  toolbar->addAction(actions.redo);
   toolbar->addSeparator();
-  toolbar->addAction(runAct);
-  toolbar->addAction(reportAct);
+  toolbar->addAction(actions.run);
+  toolbar->addAction(actions.report);
   toolbar->addSeparator();
   toolbar->addWidget(m_logCombo);
 }

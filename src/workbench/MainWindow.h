@@ -21,7 +21,9 @@
 #include <functional>
 #include <optional>
 
+class QAction;
 class QComboBox;
+class QKeySequence;
 class QLabel;
 class QMenu;
 class QTabWidget;
@@ -45,6 +47,7 @@ namespace rotortwin::workbench
 {
 
 class ImportPanel;
+struct UndoRedoActions;
 class ModalPanel;
 class ModelEditorPanel;
 class SimulationPanel;
@@ -182,7 +185,29 @@ private:
   void createDocks();
   /// Sizes the docks in proportion to the window (until the user arranges them).
   void fitDocks();
+  /// The menus, their reactions and the tool bar.
   void createActions();
+  /// The tool bar's actions, made with the menus.
+  struct ToolbarActions
+  {
+    QAction* open = nullptr;
+    QAction* save = nullptr;
+    QAction* import = nullptr;
+    QAction* undo = nullptr;
+    QAction* redo = nullptr;
+    QAction* run = nullptr;
+    QAction* report = nullptr;
+  };
+  /// An action of `menu` (its text comes from retranslate).
+  QAction* menuAction(QMenu* menu,
+                      const QString& objectName,
+                      const QString& icon,
+                      const QKeySequence& shortcut);
+  ToolbarActions createFileMenu();
+  UndoRedoActions createEditMenu();
+  /// Returns the Run action.
+  QAction* createAnalysisMenu();
+  void createToolbar(const ToolbarActions& actions);
   void retranslate();
   void updateTitle();
   void requestLive();

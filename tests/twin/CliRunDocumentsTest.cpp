@@ -134,6 +134,33 @@ void checkHeader(const twin::RunJson& doc, const char* analysis)
   QCOMPARE(doc.at("schema_version").get<int>(), 1);
   QCOMPARE(doc.at("analysis").get<std::string>(), std::string(analysis));
 }
+/// The 1x amplitude of each probe trace of a run at 1200 rpm sampled at 2048 Hz, over its last
+/// 20 revolutions (0.05 s x 20 = 1 s, 2048 samples: R = (2/N) sum r_k e^{-i Omega t_k}), against
+/// the steady harmonic solution of the full model within 1 %.
+void checkOneTimesOfTheLastSecond(const model::Rotor& rotor,
+                                  const std::vector<twin::RunTrace>& probes)
+{
+  const sim::RotorAssembler assembler(rotor);
+  sim::UnbalanceResponseOptions ho;
+  ho.reduced = false;
+  ho.refine = false;
+  const auto steady = sim::UnbalanceResponse(assembler, sim::unbalanceLoads(rotor), 1200.0, ho)
+                        .sweep({ 1200.0 })
+                        .front();
+  const double omega = radPerSFromRpm(1200.0);
+  QCOMPARE(probes.size(), std::size_t(6));
+  for (std::size_t j = 0; j < probes.size(); ++j)
+  {
+    const auto& x = probes[j].values;
+    const std::size_t n = 2048;
+    QVERIFY(x.size() >= n);
+    std::complex<double> sum = 0.0;
+    for (std::size_t k = x.size() - n; k < x.size(); ++k)
+      sum += x[k] * std::polar(1.0, -omega * static_cast<double>(k) / 2048.0);
+    const double amplitude = std::abs(2.0 * sum / static_cast<double>(n));
+    RT_COMPARE_REL(amplitude, steady.amplitudeM(0, static_cast<Eigen::Index>(j)), 0.01);
+  }
+}
 } // namespace
 
 class CliRunDocumentsTest : public QObject
@@ -337,24 +364,7 @@ private Q_SLOTS:
 
     // The 1x amplitude of each probe over the last 20 revolutions (0.05 s x 20 = 1 s, 2048
     // samples: R = (2/N) sum r_k e^{-i Omega t_k}) against the steady harmonic solution.
-    const sim::RotorAssembler assembler(rotor);
-    sim::UnbalanceResponseOptions ho;
-    ho.reduced = false;
-    ho.refine = false;
-    const auto steady = sim::UnbalanceResponse(assembler, sim::unbalanceLoads(rotor), 1200.0, ho)
-                          .sweep({ 1200.0 })
-                          .front();
-    QCOMPARE(run.probes.size(), std::size_t(6));
-    for (std::size_t j = 0; j < run.probes.size(); ++j)
-    {
-      const auto& x = run.probes[j].values;
-      const std::size_t n = 2048;
-      std::complex<double> sum = 0.0;
-      for (std::size_t k = x.size() - n; k < x.size(); ++k)
-        sum += x[k] * std::polar(1.0, -omega * static_cast<double>(k) / 2048.0);
-      const double amplitude = std::abs(2.0 * sum / static_cast<double>(n));
-      RT_COMPARE_REL(amplitude, steady.amplitudeM(0, static_cast<Eigen::Index>(j)), 0.01);
-    }
+    checkOneTimesOfTheLastSecond(rotor, run.probes);
   }
 
   void timeResponseIsARunDocument()
@@ -424,26 +434,9 @@ private Q_SLOTS:
       QVERIFY(std::abs(run.keyphasorTimesS[k] - 0.05 * static_cast<double>(k)) < 1e-9);
 
     // The 1x over the last 20 revolutions against the steady harmonic solution (full model).
-    const sim::RotorAssembler assembler(rotor);
-    sim::UnbalanceResponseOptions ho;
-    ho.reduced = false;
-    ho.refine = false;
-    const auto steady = sim::UnbalanceResponse(assembler, sim::unbalanceLoads(rotor), 1200.0, ho)
-                          .sweep({ 1200.0 })
-                          .front();
-    const double omega = radPerSFromRpm(1200.0);
-    QCOMPARE(run.probes.size(), std::size_t(6));
-    for (std::size_t j = 0; j < run.probes.size(); ++j)
-    {
-      const auto& x = run.probes[j].values;
-      QCOMPARE(x.size(), std::size_t(2 * 2048 + 1));
-      const std::size_t n = 2048;
-      std::complex<double> sum = 0.0;
-      for (std::size_t k = x.size() - n; k < x.size(); ++k)
-        sum += x[k] * std::polar(1.0, -omega * static_cast<double>(k) / 2048.0);
-      const double amplitude = std::abs(2.0 * sum / static_cast<double>(n));
-      RT_COMPARE_REL(amplitude, steady.amplitudeM(0, static_cast<Eigen::Index>(j)), 0.01);
-    }
+    for (const auto& p : run.probes)
+      QCOMPARE(p.values.size(), std::size_t(2 * 2048 + 1));
+    checkOneTimesOfTheLastSecond(rotor, run.probes);
   }
 
   void crackedTimeResponseIsARunDocument()
