@@ -52,6 +52,19 @@ double Args::number(const std::string& name, double fallback) const
   return fallback;
 }
 
+double Args::wholeNumber(const std::string& name, double fallback, double min, double max) const
+{
+  const double v = number(name, fallback);
+  if (!(v >= min && v <= max && v == std::floor(v)))
+  {
+    char range[96];
+    std::snprintf(range, sizeof range, "from %.17g to %.17g", min, max);
+    throw UsageError("--" + name + " must be a whole number " + range + " (it is " +
+                     value(name).value_or(shortNumber(v)) + ")");
+  }
+  return v;
+}
+
 std::string shortNumber(double value)
 {
   char buffer[32];

@@ -90,12 +90,20 @@ public:
   std::string required(const std::string& name) const;
   /// Numeric option with a default; throws UsageError naming the option on bad text.
   double number(const std::string& name, double fallback) const;
+  /// Whole-number option with a default, from `min` to `max` (both whole, |max| <= 2^53):
+  /// checked as a number before any conversion, so that a negative, fractional or huge value
+  /// is a UsageError naming the option and its range ("--samples must be a whole number from 1
+  /// to 1000000 (it is -1)"), never an integer wrapped by an out-of-range cast.
+  double wholeNumber(const std::string& name, double fallback, double min, double max) const;
 
 private:
   std::vector<std::string> m_positionals;
   std::map<std::string, std::string> m_values;
   std::vector<std::string> m_flags;
 };
+
+/// The largest seed a command takes: 2^53, the largest whole number a double holds exactly.
+inline constexpr double kMaxExactSeed = 9007199254740992.0;
 
 /// Parse a number; throws UsageError naming `what` on bad text, NaN or infinity.
 double parseNumber(const std::string& text, const std::string& what);

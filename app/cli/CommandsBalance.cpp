@@ -94,7 +94,7 @@ int runBalance(const Args& args)
   if (auto probes = args.value("probes"))
     o.probes = splitList(*probes);
   o.screwMassesKg = screwMassesOf(args);
-  o.maxHolesPerPlane = static_cast<int>(args.number("max-holes", 2));
+  o.maxHolesPerPlane = static_cast<int>(args.wholeNumber("max-holes", 2, 1, 1000));
   twin::BalancingResult r;
   try
   {
@@ -312,7 +312,7 @@ int runBalanceCampaign(const Args& args)
   so.hybridPriorRelativeStd = args.number("prior-std", so.hybridPriorRelativeStd);
   const Eigen::MatrixXcd h = sb::twinResponses(rotor, channels, planes);
   const sb::CampaignScores s = sb::scoreCampaign(conditions, h, channels, planes, so);
-  const int resamples = static_cast<int>(args.number("repeatability", 20));
+  const int resamples = static_cast<int>(args.wholeNumber("repeatability", 20, 0, 100000));
   const auto repeatability =
     resamples > 1 ? sb::summaryRepeatability(conditions, h, channels, planes, so, resamples)
                   : std::vector<sb::MethodSummary>{};

@@ -230,14 +230,8 @@ int runMonteCarlo(const Args& args)
   const model::Rotor rotor = model::readModelFile(args.positional(0, "MODEL"));
   const std::string specPath = args.required("spec");
   MonteCarloSpec spec = parseMonteCarloSpec(readText(specPath), specPath);
-  const double samples = args.number("samples", 100);
-  if (samples < 1 || samples != std::floor(samples) || samples > 1e7)
-    throw UsageError("--samples must be a whole number from 1 to 1e7");
-  spec.samples = static_cast<std::size_t>(samples);
-  const double seed = args.number("seed", 1);
-  if (seed < 0 || seed != std::floor(seed))
-    throw UsageError("--seed must be a whole number >= 0");
-  spec.seed = static_cast<std::uint64_t>(seed);
+  spec.samples = static_cast<std::size_t>(args.wholeNumber("samples", 100, 1, 1e7));
+  spec.seed = static_cast<std::uint64_t>(args.wholeNumber("seed", 1, 0, kMaxExactSeed));
   const Shard shard = shardOf(args);
   MonteCarloStudy study(rotor, spec);
   const auto run = study.run(shard);
@@ -561,8 +555,8 @@ int runIdentify(const Args& args)
   sim::RotorAssembler assembler(rotor);
   FaultForceIdentifier identifier(assembler, data);
   MonteCarloSearchOptions mc;
-  mc.samplesPerNode = static_cast<std::size_t>(args.number("samples", 3000));
-  mc.seed = static_cast<std::uint64_t>(args.number("seed", 1));
+  mc.samplesPerNode = static_cast<std::size_t>(args.wholeNumber("samples", 3000, 1, 1e7));
+  mc.seed = static_cast<std::uint64_t>(args.wholeNumber("seed", 1, 0, kMaxExactSeed));
   std::vector<OrderIdentification> ids;
   std::vector<TwoFaultIdentification> pairs;
   for (int order : identifier.orders())

@@ -484,9 +484,7 @@ int runSimulate(const Args& args)
       if (!(c.depthRatio >= 0.0 && c.depthRatio < 1.0))
         throw UsageError("--crack-depth is a/D, 0 <= a/D < 1");
       o.crack = c;
-      o.crackSubsteps = static_cast<int>(args.number("substeps", 2.0));
-      if (o.crackSubsteps < 1 || o.crackSubsteps > 1000)
-        throw UsageError("--substeps must be 1..1000");
+      o.crackSubsteps = static_cast<int>(args.wholeNumber("substeps", 2.0, 1, 1000));
     }
     twin::TimeResponseResult result = twin::runTimeResponse(rotor, o);
     result.run.computeMs =

@@ -111,7 +111,7 @@ int runFitRunUp(const Args& args)
   s.fitRunout = !args.flag("no-runout");
   s.fitModalDamping = !args.flag("no-modal-damping");
   s.transient = args.flag("transient");
-  s.maxIterations = static_cast<int>(args.number("iterations", 40));
+  s.maxIterations = static_cast<int>(args.wholeNumber("iterations", 40, 1, 10000));
   const double range = args.number("range-factor", 10.0);
   if (!(range > 1.0))
     throw UsageError("--range-factor: must be greater than 1 (each parameter within start/F .. "

@@ -109,10 +109,7 @@ int runSpectrum(const Args& args)
   {
     throw UsageError(e.what());
   }
-  const double averages = args.number("averages", 1.0);
-  if (averages < 1 || averages != std::floor(averages))
-    throw UsageError("--averages must be a whole number >= 1");
-  o.averages = static_cast<std::size_t>(averages);
+  o.averages = static_cast<std::size_t>(args.wholeNumber("averages", 1.0, 1, 1e6));
   o.overlap = args.number("overlap", 0.5);
   const double pad = args.number("zero-pad", 1.0);
   if (pad < 1 || pad != std::floor(pad) || pad > 64)
@@ -126,7 +123,7 @@ int runSpectrum(const Args& args)
                                : signal::amplitudeSpectrum(c.samples, c.sampleRateHz, o, c.unit);
   const double maxHz = args.number("max-hz", 0.0);
   signal::PeakOptions po;
-  po.maxPeaks = static_cast<std::size_t>(std::max(1.0, args.number("peaks", 10.0)));
+  po.maxPeaks = static_cast<std::size_t>(args.wholeNumber("peaks", 10.0, 1, 1e6));
   po.highHz = maxHz;
   po.lowHz = s.binSpacingHz; // skip DC
   po.minSeparationHz = 3.0 * s.binSpacingHz;
@@ -243,11 +240,17 @@ int runOrbit(const Args& args)
   }
   else
   {
-    std::size_t count = static_cast<std::size_t>(std::max(0.0, args.number("samples", 0.0)));
+    std::size_t count = static_cast<std::size_t>(args.wholeNumber("samples", 0.0, 0, 1e12));
     const double revolutions = args.number("revolutions", 5.0);
+    if (!(revolutions > 0 && revolutions <= 1e6))
+      throw UsageError("--revolutions must be above 0 and at most 1000000");
     if (count == 0)
-      count = shaftHz > 0.0 ? static_cast<std::size_t>(revolutions * fs / shaftHz)
-                            : std::min<std::size_t>(xy.x.size(), 2048);
+    {
+      // As a number first: revolutions x rate / shaft rate can exceed any integer.
+      const double wanted = shaftHz > 0.0 ? revolutions * fs / shaftHz : 2048.0;
+      count =
+        wanted >= static_cast<double>(xy.x.size()) ? xy.x.size() : static_cast<std::size_t>(wanted);
+    }
     orbit = signal::rawOrbit(xy.x, xy.y, pulses ? &*pulses : nullptr, 0, count, cx.unit);
   }
   const signal::OverallValues ox = signal::overallValues(orbit.x),

@@ -83,6 +83,63 @@ private Q_SLOTS:
     QCOMPARE(ok.exitCode, 0);
   }
 
+  /// Whole-number options are checked as numbers before they become integers (issue 13): a
+  /// negative, fractional or huge value (1e30 does not fit a 64-bit integer: converting it is
+  /// undefined behaviour, which GCC's UBSan does not check) is a usage error (exit 2) that names
+  /// the option and its range.
+  void wholeNumberOptionsAreCheckedBeforeConversion_data()
+  {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("expected");
+    const QString model =
+      QString::fromStdString(rotortwin::test::modelPath("rk4-thesis.rotor.json"));
+    const QString sample =
+      QString::fromStdString(rotortwin::test::modelPath("rk4-thesis-simulated-sample.csv"));
+    const QStringList crack{ "simulate", model,  "--speed-rpm",      "900",  "--duration",    "0.1",
+                             "--rate",   "2000", "--crack-position", "0.28", "--crack-depth", "0.3",
+                             "--out",    "OUT" };
+    QTest::newRow("simulate --substeps 1e30")
+      << (crack + QStringList{ "--substeps", "1e30" })
+      << "--substeps must be a whole number from 1 to 1000 (it is 1e30)";
+    QTest::newRow("simulate --substeps 1.5")
+      << (crack + QStringList{ "--substeps", "1.5" })
+      << "--substeps must be a whole number from 1 to 1000 (it is 1.5)";
+    QTest::newRow("spectrum --averages 1e30")
+      << QStringList{ "spectrum", sample, "--channel", "X1", "--averages", "1e30" }
+      << "--averages must be a whole number from 1 to 1000000 (it is 1e30)";
+    QTest::newRow("spectrum --peaks -1")
+      << QStringList{ "spectrum", sample, "--channel", "X1", "--peaks", "-1" }
+      << "--peaks must be a whole number from 1 to 1000000 (it is -1)";
+    QTest::newRow("orbit --revolutions 1e300")
+      << QStringList{ "orbit", sample, "--x", "X1", "--y", "Y1", "--revolutions", "1e300" }
+      << "--revolutions must be above 0 and at most 1000000";
+    QTest::newRow("montecarlo --seed 1e30")
+      << QStringList{ "montecarlo", model, "--spec", "SPEC", "--seed", "1e30" }
+      << "--seed must be a whole number from 0 to 9007199254740992 (it is 1e30)";
+    QTest::newRow("montecarlo --samples -1")
+      << QStringList{ "montecarlo", model, "--spec", "SPEC", "--samples", "-1" }
+      << "--samples must be a whole number from 1 to 10000000 (it is -1)";
+  }
+
+  void wholeNumberOptionsAreCheckedBeforeConversion()
+  {
+    QFETCH(QStringList, args);
+    QFETCH(QString, expected);
+    QTemporaryDir dir;
+    const QString spec = dir.filePath(QStringLiteral("spec.json"));
+    {
+      QFile f(spec);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(R"({"speeds_rpm": [1200], "parameters": []})");
+    }
+    args.replaceInStrings(QStringLiteral("OUT"), dir.filePath(QStringLiteral("out.csv")));
+    args.replaceInStrings(QStringLiteral("SPEC"), spec);
+    const auto r = run(args);
+    QVERIFY2(r.err.contains(expected.toUtf8()), r.err.constData());
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("out.csv"))));
+  }
+
   void rotorWithoutBearingsIsWarned()
   {
     const QString path =
