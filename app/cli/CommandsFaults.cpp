@@ -8,7 +8,7 @@
 ///         [--measured FILE|digest] [--shard K/N] [--out FILE] [--csv FILE] [--json]
 ///   montecarlo MODEL --spec FILE --samples N [--seed S] [--shard K/N] [--out FILE] [--json]
 ///   merge FILES... --out FILE
-///   update MODEL --params P1,P2,... [--targets FILE] [--log LOG --vector-probes P1,...]
+///   update MODEL --params P1,P2,... [--targets FILE] [--log LOG --vector-probes P1[:W],...]
 ///          [--max-iterations N] [--out MODEL2] [--json]
 ///   identify-faults MODEL --vectors FILE [--method ls|montecarlo|both] [--faults 1|2|auto]
 ///                   [--alpha A] [--samples N] [--json]
@@ -330,8 +330,21 @@ int runUpdate(const Args& args)
     if (probes.empty())
       throw UsageError("update: --log needs --vector-probes P1,P2,... (the probes whose 1x "
                        "vectors are fitted)");
+    // PROBE or PROBE:WEIGHT, as the updating page's weight column (the weight of its residual).
     for (const auto& p : probes)
-      input.logVectors.push_back({ p, 1.0 });
+    {
+      const auto colon = p.find(':');
+      twin::LogVectorTarget target{ p.substr(0, colon), 1.0 };
+      if (colon != std::string::npos)
+      {
+        target.weight = parseNumber(p.substr(colon + 1), "--vector-probes " + p);
+        if (!(target.weight > 0.0))
+          throw UsageError("--vector-probes " + p + ": the weight must be above 0");
+      }
+      if (target.probe.empty())
+        throw UsageError("--vector-probes " + p + ": no probe name before the weight");
+      input.logVectors.push_back(target);
+    }
     readOption(args, twin::nxVectorOptionTable(), "keyphasor", input.vectors);
     readOption(args, twin::nxVectorOptionTable(), "samples-per-rev", input.vectors);
   }
@@ -834,8 +847,9 @@ const CommandRegistrar kUpdate{
       line.requiredValue("params", "P1,P2,...", "the model parameters updated (JSON pointers)");
       line.value("log", "LOG", "a rig log with a keyphasor: its 1x vectors are targets too");
       line.value("vector-probes",
-                 "P1,P2,...",
-                 "with --log: the probes whose measured 1x vectors are fitted");
+                 "P1[:W],P2[:W],...",
+                 "with --log: the probes whose measured 1x vectors are fitted, each with the "
+                 "weight of its residual (default 1)");
       declareOption(line, twin::nxVectorOptionTable(), "keyphasor");
       declareOption(line, twin::nxVectorOptionTable(), "samples-per-rev");
       declareOptions(line, twin::modelUpdateOptionTable());

@@ -163,8 +163,11 @@ private Q_SLOTS:
     input.log = log.log.get();
     input.logSource = "log '" + log.reference.name.toStdString() + "'";
     input.mapping = probeChannelsOf(log);
-    for (const auto& p : probes)
-      input.logVectors.push_back({ p, 1.0 });
+    // Weights as the page's weight column and the CLI's PROBE:WEIGHT give them (a weight that
+    // the CLI dropped would change the cost compared below).
+    const std::vector<double> weights{ 2.0, 1.0, 0.5, 1.0, 1.0, 1.0 };
+    for (std::size_t k = 0; k < probes.size(); ++k)
+      input.logVectors.push_back({ probes[k], weights[k] });
     const twin::ModelUpdateRun gui = twin::updateModel(start, input, twin::ModelUpdateOptions{});
     QCOMPARE(gui.targets.size(), probes.size());
     QVERIFY(gui.result.converged);
@@ -178,7 +181,7 @@ private Q_SLOTS:
                                          QStringLiteral("--log"),
                                          kSample,
                                          QStringLiteral("--vector-probes"),
-                                         QStringLiteral("X1,Y1,X2,Y2,X3,Y3"),
+                                         QStringLiteral("X1:2,Y1,X2:0.5,Y2,X3,Y3"),
                                          QStringLiteral("--keyphasor"),
                                          QStringLiteral("KP"),
                                          QStringLiteral("--json") });
@@ -188,6 +191,23 @@ private Q_SLOTS:
     RT_COMPARE_REL(parameter.at("value").get<double>(), gui.result.parameters.front().value, 1e-9);
     RT_COMPARE_REL(cli.at("cost_after").get<double>(), gui.result.costAfter, 1e-9);
     QCOMPARE(cli.at("iterations").get<int>(), gui.result.iterations);
+
+    // A weight that is not a positive number is refused, naming the item.
+    for (const QString& bad :
+         { QStringLiteral("X1:0,Y1"), QStringLiteral(":2"), QStringLiteral("X1:w") })
+    {
+      const test::CliRun r = test::runCli(kCli,
+                                          { QStringLiteral("update"),
+                                            startPath,
+                                            QStringLiteral("--params"),
+                                            QString::fromStdString(path),
+                                            QStringLiteral("--log"),
+                                            kSample,
+                                            QStringLiteral("--vector-probes"),
+                                            bad });
+      QCOMPARE(r.exitCode, 2);
+      QVERIFY2(r.err.contains("--vector-probes"), r.err.constData());
+    }
   }
 
   void diagnosisOfTheSampleIsTheSameInBoth()
