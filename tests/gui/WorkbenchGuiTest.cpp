@@ -91,6 +91,17 @@ private:
   QTemporaryDir m_dir;
   rotortwin::test::StallProbe m_stall;
 
+  /// Chooses the Simulation panel's analysis `id` with the keyboard (Home, then Down), as a user
+  /// would.
+  static void chooseAnalysis(SimulationPanel* sim, const QString& id)
+  {
+    QComboBox* analysis = sim->analysisCombo();
+    analysis->setFocus();
+    QTest::keyClick(analysis, Qt::Key_Home);
+    for (int i = 0; i < analysis->count() && analysis->currentData().toString() != id; ++i)
+      QTest::keyClick(analysis, Qt::Key_Down);
+  }
+
 private Q_SLOTS:
   void init() { m_stall.start(); }
   void cleanup() { m_stall.stop(QString::fromLatin1(QTest::currentTestFunction())); }
@@ -191,14 +202,8 @@ private Q_SLOTS:
   {
     SimulationPanel* sim = m_window->simulationPanel();
     dockOf(*m_window, sim)->raise();
-    // Choose the analysis with the keyboard.
-    QComboBox* analysis = sim->analysisCombo();
-    analysis->setFocus();
-    for (int i = 0; i < analysis->count() &&
-                    analysis->currentData().toString() != QLatin1String("speed-control");
-         ++i)
-      QTest::keyClick(analysis, Qt::Key_Down);
-    QCOMPARE(analysis->currentData().toString(), QStringLiteral("speed-control"));
+    chooseAnalysis(sim, QStringLiteral("speed-control"));
+    QCOMPARE(sim->analysisCombo()->currentData().toString(), QStringLiteral("speed-control"));
     QVERIFY(sim->kiSpin()->isVisible());
     QVERIFY(sim->rampToSpin()->isVisible());
     const int before = m_window->document()->project().runs.size();
@@ -326,13 +331,8 @@ private Q_SLOTS:
   {
     SimulationPanel* sim = m_window->simulationPanel();
     dockOf(*m_window, sim)->raise();
-    QComboBox* analysis = sim->analysisCombo();
-    analysis->setFocus();
-    for (int i = 0; i < analysis->count() &&
-                    analysis->currentData().toString() != QLatin1String("time-response");
-         ++i)
-      QTest::keyClick(analysis, Qt::Key_Down);
-    QCOMPARE(analysis->currentData().toString(), QStringLiteral("time-response"));
+    chooseAnalysis(sim, QStringLiteral("time-response"));
+    QCOMPARE(sim->analysisCombo()->currentData().toString(), QStringLiteral("time-response"));
     QVERIFY(sim->durationSpin()->isVisible());
     QVERIFY(!sim->kiSpin()->isVisible());
     QVERIFY(sim->gravityCheck()->isVisible() && sim->crackCheck()->isVisible());
