@@ -3,7 +3,13 @@
 ///     basis (goal 20 ms), with the error against the full-model solve at the same speeds;
 ///   response_time_10s_10khz: 10 s of unbalance response at 1200 rpm sampled at 10 kHz on the
 ///     reduced basis by the exact state-space recursion (goal 100 ms), with the RMS difference
-///     against the full-model run (Newmark on all DOFs).
+///     against the full-model run (Newmark on all DOFs);
+///   twin_time_response_panel: the Simulation panel's "Time response at constant speed" with
+///     its defaults (twin::runTimeResponse on models/rk4-thesis.rotor.json, 1200 rpm, 4 s at
+///     2048 Hz, 8 modes) with what the views show (keyphasor, orbits, waterfalls, spectra);
+///     goal 500 ms, a wait a user does not mind for a click;
+///   twin_time_response_crack: the same with the weight and a breathing crack (a/D 0.3 at
+///     0.28 m), the full system by Newmark with the crack's stiffness at every step; goal 2 s.
 #include "BenchRegistry.h"
 
 #include "model/ModelFile.h"
@@ -11,6 +17,7 @@
 #include "sim/RotorAssembler.h"
 #include "sim/TimeResponse.h"
 #include "sim/UnbalanceResponse.h"
+#include "twin/ModelRuns.h"
 
 #include <chrono>
 #include <cmath>
@@ -169,6 +176,43 @@ nlohmann::json benchTime()
              std::sqrt(dn.squaredNorm() / static_cast<double>(dn.size())) / rms } };
 }
 
+/// The panel's time response (see the top of the file), with or without the crack.
+nlohmann::json benchPanelTimeResponse(bool crack)
+{
+  const model::Rotor rotor = model::readModelFile(sourcePath("models/rk4-thesis.rotor.json"));
+  twin::TimeResponseOptions o;
+  o.speedRpm = 1200.0;
+  o.durationS = 4.0;
+  o.sampleRateHz = 2048.0;
+  o.modeCount = 8;
+  if (crack)
+  {
+    o.gravity = true;
+    sim::faults::BreathingCrackParameters c;
+    c.positionM = 0.28;
+    c.depthRatio = 0.3;
+    o.crack = c;
+  }
+  twin::TimeResponseResult result;
+  const double ms = bestOfMs(3, [&] { result = twin::runTimeResponse(rotor, o); });
+  const double cpuMs = bestCpuMs(3, [&] { result = twin::runTimeResponse(rotor, o); });
+  double meanOpen = 0.0;
+  for (double f : result.run.crackOpenFraction)
+    meanOpen += f / static_cast<double>(result.run.crackOpenFraction.size());
+  return { { "milliseconds", ms },
+           { "goal_ms", crack ? 2000.0 : 500.0 },
+           { "cpu_ms", cpuMs },
+           { "samples", result.traces.timeS.size() },
+           { "basis_size", result.run.basisSize },
+           { "orbits", result.run.orbits.size() },
+           { "spectra", result.run.spectra.size() },
+           { "mean_open_fraction", crack ? nlohmann::json(meanOpen) : nlohmann::json(nullptr) } };
+}
+
+const BenchRegistrar kPanelTime{ { "twin_time_response_panel",
+                                   [] { return benchPanelTimeResponse(false); } } };
+const BenchRegistrar kPanelCrack{ { "twin_time_response_crack",
+                                    [] { return benchPanelTimeResponse(true); } } };
 const BenchRegistrar kUnbalance{ { "response_unbalance_1000", &benchUnbalance } };
 const BenchRegistrar kTime{ { "response_time_10s_10khz", &benchTime } };
 
