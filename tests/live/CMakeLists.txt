@@ -14,6 +14,12 @@ if(TARGET rotortwin-cli)
     LIBS rotortwin_io LABELS unit TIMEOUT 180)
   target_compile_definitions(live_cli_test PRIVATE ROTORTWIN_CLI_PATH="$<TARGET_FILE:rotortwin-cli>")
   add_dependencies(live_cli_test rotortwin-cli)
+  # Its real-time throughput check (blocks a second of a live stream) holds in the release
+  # build only: under the sanitizers the twin runs slower than real time by the cost of the
+  # instrumentation, not by a defect.
+  if(ROTORTWIN_SANITIZER)
+    target_compile_definitions(live_cli_test PRIVATE ROTORTWIN_SANITIZED_BUILD=1)
+  endif()
 endif()
 # The live twin through rotortwin-cli live and through the Live panel's worker on the same
 # replay: the same per-revolution speed, 1X per probe and estimated unbalance.
