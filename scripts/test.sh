@@ -34,12 +34,15 @@ fi
 # starts fails the pass even where the test expects a non-zero exit). Not here: the suites that
 # link the workbench or the views (test_twin_front_ends, test_twin_cli_run_documents,
 # live_front_ends_test, live_session_runup_test, test_views_decimation: Qt Widgets and Charts
-# are not configured in this preset) and the arch tests, which scan the source tree and run no
-# RotorTwin code. Measured on this 2-core machine (gcc 12.2, asan preset): the io, signal,
+# are not configured in this preset), the arch tests, which scan the source tree and run no
+# RotorTwin code, and test_cli_help, which starts rotortwin-cli for every command's --help, man
+# page and completion only (438 s under the sanitizers on this machine against 10 s in
+# release: the instrumented start-up and exit of each of its processes; no input is parsed). Measured on this 2-core machine (gcc 12.2, asan preset): the io, signal,
 # modal and model suites about 20 CPU-min to build cold and 3 to run; the sim, twin and live
 # suites 22 CPU-min to build (partly from ccache) and 18 to run (test_faults_runup_fit 305 s,
-# test_response_live 251 s); rotortwin-cli and the 13 CLI suites 8 CPU-min to build with the
-# twin library already built (17 estimated cold) and about 4 to run. The release suite, this
+# test_response_live 251 s); rotortwin-cli and the 12 CLI suites 8 CPU-min to build with the
+# twin library already built (17 estimated cold) and about 4 to run. A fresh clone's whole run
+# (release suite, this pass with 66 suites, before test_cli_help left it) took 46 min here. The release suite, this
 # pass and the fuzz pass took 43 min here on a fresh clone with a warm ccache (CI: 60 min with
 # the sim and twin suites, before the CLI's were added).
 sanitizer_suites=(
@@ -60,7 +63,7 @@ sanitizer_suites=(
   live_revolution_tracker_test live_stream_test live_mqtt_test io_fuzz_corpus_test
   test_sim_cli test_sim_conditioning_cli test_response_cli io_cli_test test_signal_cli
   modal_cli_test test_faults_cli test_faults_forcefile_cli test_estimation_cli
-  test_balancing_campaign test_cli_help test_cli_kill live_cli_test
+  test_balancing_campaign test_cli_kill live_cli_test
 )
 
 # True for an AddressSanitizer report of the MAT v7.3 child (rotortwin-mat73-reader) whose error
