@@ -424,7 +424,7 @@ int runSimulate(const Args& args)
     // JSON tree (16 bytes a value) and its text (up to 24).
     const double values = static_cast<double>(rotor.probes.size()) + 2.0;
     const double bytes =
-      duration * rate * values * (8.0 + 8.0 + 8.0 + 16.0 + 16.0 + (args.flag("json") ? 40.0 : 0.0));
+      duration * rate * values * (8.0 + 8.0 + 8.0 + 16.0 + 16.0 + (json ? 40.0 : 0.0));
     if (const std::string problem = memoryProblem(bytes); !problem.empty())
       throw UsageError("--duration " + args.required("duration") + " x --rate " +
                        args.required("rate") + " gives " + fmt("%.3g", duration * rate) +

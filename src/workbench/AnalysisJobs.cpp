@@ -24,6 +24,17 @@ namespace rotortwin::workbench
 namespace
 {
 
+/// The twin use case's view of a job's context: its cancel check, and its progress mapped
+/// from [0, 1] onto [from, to] of the job's bar (a use case that is the last part of a job).
+twin::JobControl jobControlOf(const AnalysisContext& ctx, double from = 0.0, double to = 1.0)
+{
+  twin::JobControl control;
+  control.check = [&ctx] { ctx.check(); };
+  if (ctx.progress)
+    control.progress = [&ctx, from, to](double f) { ctx.progress(from + (to - from) * f); };
+  return control;
+}
+
 double elapsedMs(const QElapsedTimer& timer)
 {
   return static_cast<double>(timer.nsecsElapsed()) * 1e-6;
@@ -46,9 +57,7 @@ twin::RunResult runUnbalance(const model::Rotor& rotor,
   options.speedsRpm = linearSpeeds(p.speedFromRpm, p.speedToRpm, p.speedCount);
   options.operatingSpeedRpm = p.operatingSpeedRpm;
   options.refine = true;
-  twin::JobControl control;
-  control.check = [&ctx] { ctx.check(); };
-  control.progress = ctx.progress;
+  const twin::JobControl control = jobControlOf(ctx);
   twin::UnbalanceRun run = twin::sweepUnbalance(rotor, options, control).run;
   run.computeMs = elapsedMs(timer);
   return run;
@@ -188,10 +197,7 @@ twin::RunResult runSpeedControl(const model::Rotor& rotor,
   o.torqueLimitNm = o.controller.torqueLimitNm;
   const sim::SpeedControlledRunResult run = sim::runSpeedControlled(system, o);
   ctx.check();
-  twin::JobControl control;
-  control.check = [&ctx] { ctx.check(); };
-  if (ctx.progress)
-    control.progress = [&ctx](double f) { ctx.progress(0.92 + 0.08 * f); };
+  const twin::JobControl control = jobControlOf(ctx, 0.92, 1.0);
   twin::SpeedControlRun data =
     twin::speedControlRunOf(rotor, system, run, p.sampleRateHz, p.durationS, control);
   data.computeMs = elapsedMs(timer);
@@ -222,9 +228,7 @@ twin::RunResult runTimeResponse(const model::Rotor& rotor,
     c.depthRatio = p.crackDepthRatio;
     o.crack = c;
   }
-  twin::JobControl control;
-  control.check = [&ctx] { ctx.check(); };
-  control.progress = ctx.progress;
+  const twin::JobControl control = jobControlOf(ctx);
   twin::TimeResponseRun run = twin::runTimeResponse(rotor, o, control).run;
   run.computeMs = elapsedMs(timer);
   return run;
